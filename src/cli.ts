@@ -1,0 +1,173 @@
+/**
+ * The x3d-svg command: X3D file in, SVG file out.
+ *
+ *   x3d-svg input.x3d -o out.svg [--width W --height H --viewpoint N]
+ *
+ * Errors print as `file:line:column: message` and exit non-zero; the output
+ * is written to a temporary file beside the target and renamed over it only
+ * once complete, so a failed run never creates or truncates an output file.
+ */
+
+import { readFileSync, renameSync, unlinkSync, writeFileSync } from 'node:fs';
+import { basename, dirname, join } from 'node:path';
+import { parseArgs } from 'node:util';
+import { renderToString } from './render-to-string.js';
+import type { TessellationOption } from './tessellate/detail.js';
+import { parseX3D, X3DParseError } from './x3d/parse.js';
+
+const USAGE = `usage: x3d-svg INPUT.x3d [-o OUTPUT.svg] [options]
+
+Renders an X3D scene to a standalone SVG. Without -o, or with -o -, the SVG
+goes to standard output.
+
+options:
+  -o, --output FILE       where to write the SVG ('-' for standard output)
+  -w, --width PX          picture width in pixels (default 512)
+  -h, --height PX         picture height in pixels (default 512)
+  -v, --viewpoint N|TEXT  Viewpoint by number (0 = first) or description
+  -t, --tessellation M    auto (default), seed, or a number of segments
+      --tolerance PX      silhouette error allowed by auto tessellation (0.5)
+  -p, --precision D       decimals in coordinates (default 1)
+      --background C      CSS colour behind the scene, or none (default black)
+  -q, --quiet             do not print warnings
+      --stats             print polygon counts and timing to standard error
+      --help              show this help
+      --version           show the version
+`;
+
+export interface CliIO {
+  stdout: (text: string) => void;
+  stderr: (text: string) => void;
+}
+
+const defaultIO: CliIO = {
+  stdout: (t) => process.stdout.write(t),
+  stderr: (t) => process.stderr.write(t),
+};
+
+class UsageError extends Error {}
+
+function number(name: string, v: string | undefined): number | undefined {
+  if (v === undefined) return undefined;
+  const n = Number(v);
+  if (v.trim() === '' || !Number.isFinite(n)) throw new UsageError(`--${name} expects a number, got '${v}'`);
+  return n;
+}
+
+function tessellation(v: string | undefined): TessellationOption | undefined {
+  if (v === undefined || v === 'auto') return v === undefined ? undefined : 'auto';
+  if (v === 'seed') return 'seed';
+  const n = Number(v);
+  if (!Number.isInteger(n) || n < 3 || n > 1024) {
+    throw new UsageError(`--tessellation expects auto, seed or a whole number of segments 3–1024, got '${v}'`);
+  }
+  return { segments: n };
+}
+
+/** Writes `text` to `path` atomically: a temporary file, then a rename. */
+export function writeAtomic(path: string, text: string): void {
+  const tmp = join(dirname(path), `.${basename(path)}.${process.pid}.tmp`);
+  try {
+    writeFileSync(tmp, text);
+    renameSync(tmp, path);
+  } catch (e) {
+    try { unlinkSync(tmp); } catch { /* it was never created */ }
+    throw e;
+  }
+}
+
+/** Runs the command; returns the exit code (0 ok, 1 bad input, 2 bad usage). */
+export function main(argv: readonly string[], io: CliIO = defaultIO): number {
+  let args;
+  try {
+    args = parseArgs({
+      args: [...argv],
+      allowPositionals: true,
+      options: {
+        output: { type: 'string', short: 'o' },
+        width: { type: 'string', short: 'w' },
+        height: { type: 'string', short: 'h' },
+        viewpoint: { type: 'string', short: 'v' },
+        tessellation: { type: 'string', short: 't' },
+        tolerance: { type: 'string' },
+        precision: { type: 'string', short: 'p' },
+        background: { type: 'string' },
+        quiet: { type: 'boolean', short: 'q' },
+        stats: { type: 'boolean' },
+        help: { type: 'boolean' },
+        version: { type: 'boolean' },
+      },
+    });
+  } catch (e) {
+    io.stderr(`x3d-svg: ${(e as Error).message}\n\n${USAGE}`);
+    return 2;
+  }
+  const o = args.values;
+  if (o.help) { io.stdout(USAGE); return 0; }
+  if (o.version) { io.stdout(`x3d-svg ${VERSION}\n`); return 0; }
+  if (args.positionals.length !== 1) {
+    io.stderr(`x3d-svg: expected one input file, got ${args.positionals.length}\n\n${USAGE}`);
+    return 2;
+  }
+  const input = args.positionals[0]!;
+
+  let svg: string;
+  try {
+    const vp = o.viewpoint;
+    const viewpoint = vp === undefined ? undefined : /^\d+$/.test(vp) ? Number(vp) : vp;
+    const options = {
+      width: number('width', o.width),
+      height: number('height', o.height),
+      tessellation: tessellation(o.tessellation),
+      tolerancePx: number('tolerance', o.tolerance),
+      precision: number('precision', o.precision),
+      background: o.background,
+      viewpoint,
+    };
+    let bytes: Buffer;
+    try {
+      bytes = readFileSync(input);
+    } catch (e) {
+      io.stderr(`${input}: cannot read: ${(e as NodeJS.ErrnoException).code ?? (e as Error).message}\n`);
+      return 1;
+    }
+    let text: string;
+    try {
+      text = new TextDecoder('utf-8', { fatal: true }).decode(bytes);
+    } catch {
+      io.stderr(`${input}:1:1: the file is not UTF-8 text\n`);
+      return 1;
+    }
+    const scene = parseX3D(text, { file: input, parser: 'xml' });
+    if (!o.quiet) {
+      for (const w of scene.warnings) io.stderr(`${input}:${w.line}:${w.column}: warning: ${w.message}\n`);
+    }
+    const t0 = performance.now();
+    svg = renderToString(scene, options);
+    if (o.stats) io.stderr(`${input}: rendered in ${(performance.now() - t0).toFixed(1)} ms\n`);
+  } catch (e) {
+    if (e instanceof X3DParseError) { io.stderr(`${e.message}\n`); return 1; }
+    if (e instanceof UsageError || e instanceof RangeError) { io.stderr(`x3d-svg: ${e.message}\n`); return 2; }
+    throw e;
+  }
+
+  if (o.output === undefined || o.output === '-') {
+    io.stdout(svg);
+    return 0;
+  }
+  try {
+    writeAtomic(o.output, svg);
+  } catch (e) {
+    io.stderr(`${o.output}: cannot write: ${(e as NodeJS.ErrnoException).code ?? (e as Error).message}\n`);
+    return 1;
+  }
+  return 0;
+}
+
+const VERSION = ((): string => {
+  try {
+    return (JSON.parse(readFileSync(new URL('../package.json', import.meta.url), 'utf8')) as { version: string }).version;
+  } catch {
+    return 'unknown';
+  }
+})();

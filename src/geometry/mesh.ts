@@ -1,0 +1,122 @@
+/**
+ * Flat polygon-mesh storage: every per-frame loop reads these typed arrays
+ * and nothing else. Vertices are shared between faces where position and
+ * normal agree (a sphere's grid), and duplicated where the surface creases
+ * (a box's corners). Each face also keeps its plane — for back-face culling —
+ * and the surface's own normal at its centre, for flat shading with the
+ * primitive's analytic normal instead of the facet's.
+ */
+
+export interface Mesh {
+  readonly vertexCount: number;
+  readonly faceCount: number;
+  /** x y z per vertex. */
+  readonly positions: Float64Array;
+  /** Unit analytic normal per vertex. */
+  readonly normals: Float64Array;
+  /** Face f uses indices[faceStart[f] .. faceStart[f+1]), counter-clockwise seen from outside. */
+  readonly faceStart: Uint32Array;
+  readonly indices: Uint32Array;
+  /** nx ny nz d per face, unit outward normal with n·p = d on the face. */
+  readonly facePlanes: Float64Array;
+  /** Unit analytic surface normal at each face's centre. */
+  readonly faceNormals: Float64Array;
+  /** Centroid of each face's vertices. */
+  readonly faceCenters: Float64Array;
+  /** Bounding sphere: x y z r. */
+  readonly bounds: Float64Array;
+  /** Most vertices on any face (sizes the clipper's scratch space). */
+  readonly maxFaceVertices: number;
+}
+
+/** Accumulates vertices and faces, then freezes them into a Mesh. */
+export class MeshBuilder {
+  private readonly pos: number[] = [];
+  private readonly nrm: number[] = [];
+  private readonly idx: number[] = [];
+  private readonly starts: number[] = [0];
+  private readonly centreNormals: number[] = [];
+
+  vertex(x: number, y: number, z: number, nx: number, ny: number, nz: number): number {
+    this.pos.push(x, y, z);
+    const len = Math.hypot(nx, ny, nz) || 1;
+    this.nrm.push(nx / len, ny / len, nz / len);
+    return this.pos.length / 3 - 1;
+  }
+
+  /** Adds a face; `normal` is the surface normal at its centre (analytic). */
+  face(vertices: readonly number[], nx: number, ny: number, nz: number): void {
+    for (const v of vertices) this.idx.push(v);
+    this.starts.push(this.idx.length);
+    const len = Math.hypot(nx, ny, nz) || 1;
+    this.centreNormals.push(nx / len, ny / len, nz / len);
+  }
+
+  build(): Mesh {
+    const positions = Float64Array.from(this.pos);
+    const normals = Float64Array.from(this.nrm);
+    const faceStart = Uint32Array.from(this.starts);
+    const indices = Uint32Array.from(this.idx);
+    const faceCount = faceStart.length - 1;
+    const facePlanes = new Float64Array(faceCount * 4);
+    const faceCenters = new Float64Array(faceCount * 3);
+    let maxFaceVertices = 0;
+    for (let f = 0; f < faceCount; f++) {
+      const s = faceStart[f]!, e = faceStart[f + 1]!;
+      maxFaceVertices = Math.max(maxFaceVertices, e - s);
+      // Newell's method: a robust normal for any planar polygon
+      let nx = 0, ny = 0, nz = 0, cx = 0, cy = 0, cz = 0;
+      for (let k = s; k < e; k++) {
+        const a = indices[k]! * 3;
+        const b = indices[k + 1 < e ? k + 1 : s]! * 3;
+        const ax = positions[a]!, ay = positions[a + 1]!, az = positions[a + 2]!;
+        const bx = positions[b]!, by = positions[b + 1]!, bz = positions[b + 2]!;
+        nx += (ay - by) * (az + bz);
+        ny += (az - bz) * (ax + bx);
+        nz += (ax - bx) * (ay + by);
+        cx += ax; cy += ay; cz += az;
+      }
+      const len = Math.hypot(nx, ny, nz) || 1;
+      const n = e - s;
+      nx /= len; ny /= len; nz /= len;
+      cx /= n; cy /= n; cz /= n;
+      facePlanes[f * 4] = nx;
+      facePlanes[f * 4 + 1] = ny;
+      facePlanes[f * 4 + 2] = nz;
+      facePlanes[f * 4 + 3] = nx * cx + ny * cy + nz * cz;
+      faceCenters[f * 3] = cx;
+      faceCenters[f * 3 + 1] = cy;
+      faceCenters[f * 3 + 2] = cz;
+    }
+    // Bounding sphere about the box centre: tight enough for primitives.
+    let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
+    for (let i = 0; i < positions.length; i += 3) {
+      minX = Math.min(minX, positions[i]!); maxX = Math.max(maxX, positions[i]!);
+      minY = Math.min(minY, positions[i + 1]!); maxY = Math.max(maxY, positions[i + 1]!);
+      minZ = Math.min(minZ, positions[i + 2]!); maxZ = Math.max(maxZ, positions[i + 2]!);
+    }
+    const bounds = new Float64Array(4);
+    if (positions.length > 0) {
+      bounds[0] = (minX + maxX) / 2; bounds[1] = (minY + maxY) / 2; bounds[2] = (minZ + maxZ) / 2;
+      let r2 = 0;
+      for (let i = 0; i < positions.length; i += 3) {
+        const dx = positions[i]! - bounds[0]!, dy = positions[i + 1]! - bounds[1]!, dz = positions[i + 2]! - bounds[2]!;
+        r2 = Math.max(r2, dx * dx + dy * dy + dz * dz);
+      }
+      bounds[3] = Math.sqrt(r2);
+    }
+    return {
+      vertexCount: positions.length / 3,
+      faceCount,
+      positions,
+      normals,
+      faceStart,
+      indices,
+      facePlanes,
+      faceNormals: Float64Array.from(this.centreNormals),
+      faceCenters,
+      bounds,
+      maxFaceVertices,
+    };
+  }
+}

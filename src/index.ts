@@ -1,0 +1,25 @@
+/**
+ * x3d-svg: X3D scenes as live SVG, with no plugin and no WebGL.
+ *
+ *   parseX3D(text)            X3D XML → typed scene graph (+ warnings)
+ *   renderToString(scene)     → a standalone SVG document
+ *   new Viewer(el).load(text) → a live <svg>, re-rendered in place
+ */
+
+export { parseX3D, X3DParseError, type ParseOptions } from './x3d/parse.js';
+export { createNode } from './x3d/create.js';
+export type * from './x3d/graph.js';
+export type { FieldType, FieldValue } from './x3d/fields.js';
+export { renderToString, type StringOptions } from './render-to-string.js';
+export type { OutputOptions } from './options.js';
+export { Renderer, cameraFor, type RenderOptions } from './render.js';
+export type { TessellationOption } from './tessellate/detail.js';
+export type { FrameStats } from './pipeline/frame.js';
+export { SceneState, type ShapeInstance } from './scene/state.js';
+export { Camera } from './scene/camera.js';
+export { Viewer, type ViewerOptions } from './ui/viewer.js';
+export type { ViewName } from './ui/navigate.js';
+export { Point3D } from './geometry/point.js';
+export { Polygon } from './geometry/polygon.js';
+export { Primitive, Box, Cone, Cylinder, Sphere, type PrimitiveDetail } from './geometry/primitive.js';
+export type { Mesh } from './geometry/mesh.js';

@@ -1,0 +1,102 @@
+/**
+ * Polygon clipping in homogeneous pixel space (X, Y, W), Sutherland–Hodgman
+ * (1974), one plane at a time. Each vertex gets an outcode with two kinds
+ * of bits: the picture's own planes (a polygon wholly outside one of them
+ * is invisible and rejected) and the guard-band planes (only a polygon that
+ * crosses one of those, or the near plane, is actually cut). Most polygons
+ * of most frames pass with no clipping work at all.
+ */
+
+import type { View } from './view.js';
+
+export const OUT_NEAR = 1;
+export const OUT_LEFT = 2;
+export const OUT_RIGHT = 4;
+export const OUT_TOP = 8;
+export const OUT_BOTTOM = 16;
+const GUARD_LEFT = 32;
+const GUARD_RIGHT = 64;
+const GUARD_TOP = 128;
+const GUARD_BOTTOM = 256;
+
+/** A polygon outside all vertices' common one of these is invisible. */
+export const REJECT = OUT_NEAR | OUT_LEFT | OUT_RIGHT | OUT_TOP | OUT_BOTTOM;
+/** A polygon with a vertex beyond one of these must be cut. */
+export const CUT = OUT_NEAR | GUARD_LEFT | GUARD_RIGHT | GUARD_TOP | GUARD_BOTTOM;
+
+export function outcode(X: number, Y: number, W: number, v: View): number {
+  let c = 0;
+  if (W < v.near) c |= OUT_NEAR;
+  const w = v.width * W, h = v.height * W, g = v.guard * W;
+  if (X < 0) { c |= OUT_LEFT; if (X < -g) c |= GUARD_LEFT; }
+  if (X > w) { c |= OUT_RIGHT; if (X > w + g) c |= GUARD_RIGHT; }
+  if (Y < 0) { c |= OUT_TOP; if (Y < -g) c |= GUARD_TOP; }
+  if (Y > h) { c |= OUT_BOTTOM; if (Y > h + g) c |= GUARD_BOTTOM; }
+  return c;
+}
+
+/** Signed distance-like value, ≥ 0 inside, of (X, Y, W) to one cutting plane. */
+function inside(plane: number, X: number, Y: number, W: number, v: View): number {
+  switch (plane) {
+    case OUT_NEAR: return W - v.near;
+    case GUARD_LEFT: return X + v.guard * W;
+    case GUARD_RIGHT: return (v.width + v.guard) * W - X;
+    case GUARD_TOP: return Y + v.guard * W;
+    default: return (v.height + v.guard) * W - Y; // GUARD_BOTTOM
+  }
+}
+
+const PLANES = [OUT_NEAR, GUARD_LEFT, GUARD_RIGHT, GUARD_TOP, GUARD_BOTTOM];
+
+export class Clipper {
+  /** Input and output: X Y W triples; after clip() the result is in `points`. */
+  points = new Float64Array(64 * 3);
+  private spare = new Float64Array(64 * 3);
+
+  /** Makes room for a polygon of n vertices (each plane adds at most one). */
+  reserve(n: number): void {
+    const need = (n + PLANES.length) * 3;
+    if (this.points.length < need) {
+      this.points = new Float64Array(need * 2);
+      this.spare = new Float64Array(need * 2);
+    }
+  }
+
+  /**
+   * Clips the n-vertex polygon in `points` against the planes in `mask`
+   * (bits of CUT); returns the new vertex count (0 when nothing remains).
+   */
+  clip(n: number, mask: number, v: View): number {
+    for (let k = 0; k < PLANES.length && n > 0; k++) {
+      const plane = PLANES[k]!;
+      if ((mask & plane) === 0) continue;
+      const src = this.points, dst = this.spare;
+      let m = 0;
+      let px = src[(n - 1) * 3]!, py = src[(n - 1) * 3 + 1]!, pw = src[(n - 1) * 3 + 2]!;
+      let pd = inside(plane, px, py, pw, v);
+      for (let i = 0; i < n; i++) {
+        const cx = src[i * 3]!, cy = src[i * 3 + 1]!, cw = src[i * 3 + 2]!;
+        const cd = inside(plane, cx, cy, cw, v);
+        if ((cd >= 0) !== (pd >= 0)) {
+          // the edge crosses the plane: add the crossing point
+          const t = pd / (pd - cd);
+          dst[m * 3] = px + t * (cx - px);
+          dst[m * 3 + 1] = py + t * (cy - py);
+          dst[m * 3 + 2] = pw + t * (cw - pw);
+          m++;
+        }
+        if (cd >= 0) {
+          dst[m * 3] = cx;
+          dst[m * 3 + 1] = cy;
+          dst[m * 3 + 2] = cw;
+          m++;
+        }
+        px = cx; py = cy; pw = cw; pd = cd;
+      }
+      this.points = dst;
+      this.spare = src;
+      n = m >= 3 ? m : 0;
+    }
+    return n;
+  }
+}

@@ -1,0 +1,113 @@
+/**
+ * One frame's output: screen-space polygons in flat typed arrays, ready for
+ * the visibility stage to order and a writer to turn into SVG. The arrays
+ * grow by doubling and are then reused, so a steady stream of frames
+ * allocates nothing.
+ */
+
+export interface FrameStats {
+  /** Shapes in the scene, and those culled whole by the view frustum. */
+  shapes: number;
+  shapesCulled: number;
+  /** Polygons of the shapes that reached the polygon stage. */
+  polygonsIn: number;
+  culledBackface: number;
+  culledFrustum: number;
+  /** Polygons cut by the near plane or the guard band. */
+  clipped: number;
+  drawn: number;
+  /** Attributes the DOM writer changed (0 for string output). */
+  attributesWritten: number;
+  /** Time spent from scene update to draw order, and writing the output, in ms. */
+  computeMs: number;
+  writeMs: number;
+}
+
+export function emptyStats(): FrameStats {
+  return {
+    shapes: 0, shapesCulled: 0, polygonsIn: 0, culledBackface: 0, culledFrustum: 0, clipped: 0,
+    drawn: 0, attributesWritten: 0, computeMs: 0, writeMs: 0,
+  };
+}
+
+function grow<T extends Float64Array | Float32Array | Uint32Array | Int32Array>(a: T, need: number): T {
+  if (need <= a.length) return a;
+  let n = a.length || 16;
+  while (n < need) n *= 2;
+  const b = new (a.constructor as new (n: number) => T)(n);
+  b.set(a);
+  return b;
+}
+
+export class Frame {
+  width = 0;
+  height = 0;
+  /** Polygons written this frame. */
+  count = 0;
+  /** Screen vertices, x y pairs; polygon p owns [start[p], start[p+1]). */
+  xy = new Float64Array(1024);
+  start = new Uint32Array(257);
+  /** 0xRRGGBB per polygon. */
+  color = new Uint32Array(256);
+  /** Fill opacity per polygon. */
+  alpha = new Float32Array(256);
+  /** View depth of the polygon's centre (larger is farther). */
+  depth = new Float64Array(256);
+  /** Shape instance and face the polygon came from. */
+  shape = new Int32Array(256);
+  face = new Int32Array(256);
+  /** Draw order after the visibility stage: polygon indices, back to front. */
+  order = new Uint32Array(256);
+  readonly stats: FrameStats = emptyStats();
+  private vertices = 0;
+
+  begin(width: number, height: number): void {
+    this.width = width;
+    this.height = height;
+    this.count = 0;
+    this.vertices = 0;
+    this.start[0] = 0;
+    const s = this.stats;
+    s.shapes = s.shapesCulled = s.polygonsIn = s.culledBackface = s.culledFrustum = s.clipped = 0;
+    s.drawn = s.attributesWritten = 0;
+    s.computeMs = s.writeMs = 0;
+  }
+
+  /** Room for `n` more vertices in the polygon being written. */
+  reserve(n: number): void {
+    this.xy = grow(this.xy, (this.vertices + n) * 2);
+  }
+
+  vertex(x: number, y: number): void {
+    const i = this.vertices++ * 2;
+    this.xy[i] = x;
+    this.xy[i + 1] = y;
+  }
+
+  /** Closes the polygon made of the vertices written since the last one. */
+  polygon(color: number, alpha: number, depth: number, shape: number, face: number): void {
+    const p = this.count;
+    if (p + 2 > this.start.length) {
+      const n = p + 2;
+      this.start = grow(this.start, n);
+      this.color = grow(this.color, n);
+      this.alpha = grow(this.alpha, n);
+      this.depth = grow(this.depth, n);
+      this.shape = grow(this.shape, n);
+      this.face = grow(this.face, n);
+      this.order = grow(this.order, n);
+    }
+    this.color[p] = color;
+    this.alpha[p] = alpha;
+    this.depth[p] = depth;
+    this.shape[p] = shape;
+    this.face[p] = face;
+    this.start[p + 1] = this.vertices;
+    this.count = p + 1;
+  }
+
+  /** Drops vertices written since the last polygon (a polygon clipped away). */
+  discard(): void {
+    this.vertices = this.start[this.count]!;
+  }
+}

@@ -1,0 +1,26 @@
+/**
+ * renderToString: an X3D scene (or its text) → one standalone SVG document.
+ * Works anywhere: browsers, Node, workers; no DOM needed.
+ */
+
+import { checkBackground, checkPrecision, checkSize, type OutputOptions } from './options.js';
+import { Renderer, cameraFor } from './render.js';
+import { SceneState } from './scene/state.js';
+import { frameToSvg } from './svg/string.js';
+import type { X3DScene } from './x3d/graph.js';
+import { parseX3D, type ParseOptions } from './x3d/parse.js';
+
+export interface StringOptions extends OutputOptions, Pick<ParseOptions, 'file' | 'parser' | 'DOMParser'> {}
+
+export function renderToString(scene: X3DScene | SceneState | string, options: StringOptions = {}): string {
+  const width = checkSize('width', options.width, 512);
+  const height = checkSize('height', options.height, 512);
+  const precision = checkPrecision(options.precision);
+  const background = checkBackground(options.background);
+  const state = scene instanceof SceneState
+    ? scene
+    : new SceneState(typeof scene === 'string' ? parseX3D(scene, options) : scene);
+  const renderer = new Renderer(state, options);
+  renderer.render(cameraFor(state, options.viewpoint), width, height);
+  return frameToSvg(renderer.frame, { precision, background, title: state.title });
+}

@@ -1,0 +1,170 @@
+/**
+ * The render loop, top to bottom. Per camera change:
+ *
+ *   1. scene    bring cached world matrices up to date (only what changed)
+ *   2. view     camera → view matrix, projection, frustum planes, lights
+ *   3. shapes   cull whole shapes by bounding sphere against the frustum,
+ *               pick each one's tessellation for its size on screen
+ *   4. faces    back-face cull, clip in homogeneous space, project, shade
+ *   5. order    visibility: painter's sort, back to front
+ *
+ * and a writer (svg/) turns the frame into a string or updates the DOM.
+ * Nothing here allocates per polygon or per vertex; a frame whose camera,
+ * size and scene are unchanged is not recomputed at all.
+ */
+
+import type { Mesh } from './geometry/mesh.js';
+import { Frame } from './pipeline/frame.js';
+import { FaceScratch, drawShape } from './pipeline/faces.js';
+import { View } from './pipeline/view.js';
+import { Camera } from './scene/camera.js';
+import type { SceneState, ShapeInstance } from './scene/state.js';
+import { LightSet } from './shade/lighting.js';
+import { LEVELS, chooseLevel, detailOf, type TessellationOption } from './tessellate/detail.js';
+import { unitBox, unitCone, unitCylinder, unitSphere, type Detail } from './tessellate/primitives.js';
+import { paintersOrder } from './visibility/painter.js';
+
+export interface RenderOptions {
+  /** Tessellation: 'auto' (default) by size on screen, 'seed', or fixed segments. */
+  tessellation?: TessellationOption;
+  /** Largest silhouette error allowed by 'auto' tessellation, in pixels (default 0.5). */
+  tolerancePx?: number;
+  /** Most segments 'auto' may use around a primitive (default 256). */
+  maxSegments?: number;
+  /** Hidden-surface method; 'painter' sorts polygons by centre depth. */
+  visibility?: 'painter';
+}
+
+const now = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
+
+export class Renderer {
+  readonly frame = new Frame();
+  private readonly view = new View();
+  private readonly lights = new LightSet();
+  private readonly scratch = new FaceScratch();
+  private readonly last = new Float64Array(12);
+  private readonly current = new Float64Array(12);
+  private lastSize = [-1, -1];
+  private lastVersion = -1;
+  private readonly options: Required<RenderOptions>;
+  private readonly sphereDetail: Detail[];
+  private readonly roundDetail: Detail[];
+
+  constructor(readonly scene: SceneState, options: RenderOptions = {}) {
+    this.options = {
+      tessellation: options.tessellation ?? 'auto',
+      tolerancePx: options.tolerancePx ?? 0.5,
+      maxSegments: options.maxSegments ?? 256,
+      visibility: options.visibility ?? 'painter',
+    };
+    const t = this.options.tessellation;
+    const levels = t === 'auto' ? LEVELS.length : 1;
+    this.sphereDetail = Array.from({ length: levels }, (_, i) => detailOf(t, 'sphere', i));
+    this.roundDetail = Array.from({ length: levels }, (_, i) => detailOf(t, 'round', i));
+  }
+
+  /** Forces the next render() to recompute even if nothing changed. */
+  invalidate(): void {
+    this.lastVersion = -1;
+  }
+
+  /**
+   * Computes the frame for this camera and size. Returns false (and leaves
+   * the previous frame in place) when nothing that affects it has changed.
+   */
+  render(camera: Camera, width: number, height: number): boolean {
+    const t0 = now();
+    const scene = this.scene;
+    // 1. scene
+    scene.update();
+    camera.snapshot(this.current);
+    if (scene.version === this.lastVersion && width === this.lastSize[0] && height === this.lastSize[1]
+      && sameNumbers(this.current, this.last)) {
+      return false;
+    }
+    this.last.set(this.current);
+    this.lastSize[0] = width;
+    this.lastSize[1] = height;
+    this.lastVersion = scene.version;
+
+    // 2. view
+    const view = this.view, frame = this.frame;
+    view.setup(camera, width, height);
+    this.setupLights(view);
+    const headlight = scene.navigationInfo?.headlight ?? true;
+    frame.begin(width, height);
+    frame.stats.shapes = scene.shapes.length;
+
+    // 3–4. shapes, faces
+    for (const s of scene.shapes) {
+      if (!s.drawable) continue;
+      if (view.sphereOutside(s.bounds[0]!, s.bounds[1]!, s.bounds[2]!, s.bounds[3]!)) {
+        frame.stats.shapesCulled++;
+        continue;
+      }
+      const mesh = this.meshFor(s);
+      if (mesh.faceCount === 0) continue;
+      drawShape(s, mesh, s.geometry.solid, view, this.lights, headlight, frame, this.scratch);
+    }
+
+    // 5. order
+    paintersOrder(frame);
+    frame.stats.drawn = frame.count;
+    frame.stats.computeMs = now() - t0;
+    return true;
+  }
+
+  private setupLights(view: View): void {
+    const lights = this.lights;
+    lights.reset();
+    // Slot 0: the headlight, a white directional light along the view (23.4.4).
+    lights.add(view.forward[0]!, view.forward[1]!, view.forward[2]!, 1, 1, 1, 1, 0, true);
+    for (const l of this.scene.lights) {
+      const n = l.node;
+      lights.add(l.direction[0]!, l.direction[1]!, l.direction[2]!, n.color[0], n.color[1], n.color[2],
+        n.intensity, n.ambientIntensity, n.on);
+    }
+  }
+
+  private meshFor(s: ShapeInstance): Mesh {
+    const g = s.geometry;
+    const o = this.options;
+    let level = 0;
+    if (o.tessellation === 'auto' && g.nodeType !== 'Box') {
+      const v = this.view;
+      const dx = s.bounds[0]! - v.eye[0]!, dy = s.bounds[1]! - v.eye[1]!, dz = s.bounds[2]! - v.eye[2]!;
+      const distance = Math.max(Math.hypot(dx, dy, dz) - s.bounds[3]!, v.near);
+      level = chooseLevel((v.focal * s.roundRadius) / distance, o.tolerancePx, o.maxSegments, s.level);
+    }
+    if (s.mesh && s.level === level) return s.mesh;
+    s.level = level;
+    switch (g.nodeType) {
+      case 'Box':
+        return (s.mesh = unitBox());
+      case 'Sphere':
+        return (s.mesh = unitSphere(this.sphereDetail[level]!));
+      case 'Cylinder':
+        return (s.mesh = unitCylinder(this.roundDetail[level]!, g));
+      case 'Cone':
+        return (s.mesh = unitCone(this.roundDetail[level]!, { side: g.side, bottom: g.bottom }));
+    }
+  }
+}
+
+function sameNumbers(a: Float64Array, b: Float64Array): boolean {
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
+
+/** Picks a Viewpoint by index or description; the first one (bound by default) when omitted. */
+export function cameraFor(scene: SceneState, viewpoint?: number | string): Camera {
+  let vp = scene.viewpoints[0] ?? null;
+  if (typeof viewpoint === 'number') {
+    vp = scene.viewpoints[viewpoint] ?? null;
+    if (!vp) throw new RangeError(`the scene has ${scene.viewpoints.length} Viewpoint(s); there is no number ${viewpoint}`);
+  } else if (typeof viewpoint === 'string') {
+    vp = scene.viewpoints.find((v) => v.node.description === viewpoint || v.node.DEF === viewpoint) ?? null;
+    if (!vp) throw new RangeError(`no Viewpoint has description or DEF '${viewpoint}'`);
+  }
+  return Camera.from(vp, scene.navigationInfo);
+}

@@ -1,0 +1,304 @@
+/**
+ * The scene as the renderer consumes it: the graph flattened once into
+ * shape instances (one per path to a Shape, so a USE'd subtree is drawn
+ * wherever it is used), each holding its world matrix, its inverse and
+ * normal matrix, its world bounding sphere, its resolved material and the
+ * lights that reach it (a DirectionalLight lights its siblings and their
+ * descendants unless `global`, ISO/IEC 19775-1 17.2.1).
+ *
+ * Matrices are cached: `setField` on a Transform marks it changed, and the
+ * next `update()` recomputes only the instances below it.
+ */
+
+import type { Mesh } from '../geometry/mesh.js';
+import * as mat4 from '../math/mat4.js';
+import { coerceField } from '../x3d/create.js';
+import type { FieldValue } from '../x3d/fields.js';
+import type {
+  ChildNode, DirectionalLightNode, GeometryNode, NavigationInfoNode, ShapeNode, TransformNode,
+  ViewpointNode, X3DNode, X3DScene,
+} from '../x3d/graph.js';
+import { transformMatrix } from './transform.js';
+
+export type PrimitiveKind = 'box' | 'sphere' | 'cylinder' | 'cone';
+
+/** Material values after X3D's rules for missing Appearance/Material (12.4.4). */
+export interface ResolvedMaterial {
+  lit: boolean;
+  diffuse: Float64Array;
+  emissive: Float64Array;
+  specular: Float64Array;
+  ambientIntensity: number;
+  shininess: number;
+  transparency: number;
+}
+
+export interface ShapeInstance {
+  readonly id: number;
+  readonly shape: ShapeNode;
+  readonly geometry: GeometryNode;
+  readonly kind: PrimitiveKind;
+  /** Transforms from the root down to the shape. */
+  readonly chain: readonly TransformNode[];
+  /** World matrix times the primitive's size: maps the unit mesh to world space. */
+  readonly object: mat4.Mat4;
+  readonly inverse: mat4.Mat4;
+  readonly normal: mat4.Mat4;
+  /** False for zero scale or zero size: not displayed (10.4.4). */
+  drawable: boolean;
+  /** World bounding sphere x y z r. */
+  readonly bounds: Float64Array;
+  /** World radius of the round part (for tessellation detail); 0 for a box. */
+  roundRadius: number;
+  readonly material: ResolvedMaterial;
+  /** Indices into SceneState.lights that light this shape. */
+  lights: number[];
+  /** Current tessellation level (−1 before the first frame) and its mesh. */
+  level: number;
+  mesh: Mesh | null;
+}
+
+export interface LightInstance {
+  readonly node: DirectionalLightNode;
+  readonly chain: readonly TransformNode[];
+  /** Unit direction the light travels, world space. */
+  readonly direction: Float64Array;
+}
+
+export interface ViewpointInstance {
+  readonly node: ViewpointNode;
+  readonly chain: readonly TransformNode[];
+  /** The Viewpoint's parent coordinate system. */
+  readonly world: mat4.Mat4;
+}
+
+const UNIT_RADIUS: Record<PrimitiveKind, number> = {
+  box: Math.sqrt(3), sphere: 1, cylinder: Math.SQRT2, cone: Math.SQRT2,
+};
+
+const _m = mat4.create();
+const _s = mat4.create();
+
+function chainMatrix(out: mat4.Mat4, chain: readonly TransformNode[], cache: Map<TransformNode, mat4.Mat4>): mat4.Mat4 {
+  mat4.identity(out);
+  for (const t of chain) {
+    let local = cache.get(t);
+    if (!local) {
+      local = transformMatrix(mat4.create(), t);
+      cache.set(t, local);
+    }
+    mat4.multiply(out, out, local);
+  }
+  return out;
+}
+
+function kindOf(g: GeometryNode): PrimitiveKind {
+  switch (g.nodeType) {
+    case 'Box': return 'box';
+    case 'Sphere': return 'sphere';
+    case 'Cylinder': return 'cylinder';
+    case 'Cone': return 'cone';
+  }
+}
+
+/** The unit mesh → primitive scale, or null when a size is not positive. */
+function sizeScale(out: mat4.Mat4, g: GeometryNode): mat4.Mat4 | null {
+  let x: number, y: number, z: number;
+  switch (g.nodeType) {
+    case 'Box': [x, y, z] = [g.size[0] / 2, g.size[1] / 2, g.size[2] / 2]; break;
+    case 'Sphere': x = y = z = g.radius; break;
+    case 'Cylinder': x = z = g.radius; y = g.height / 2; break;
+    case 'Cone': x = z = g.bottomRadius; y = g.height / 2; break;
+  }
+  if (!(x > 0 && y > 0 && z > 0)) return null;
+  return mat4.fromScaling(out, x, y, z);
+}
+
+function resolveMaterial(out: ResolvedMaterial, shape: ShapeNode): ResolvedMaterial {
+  const m = shape.appearance?.material ?? null;
+  out.lit = m !== null;
+  if (m === null) {
+    // No Appearance or no Material: unlit, colour (1, 1, 1) (12.4.4).
+    out.diffuse.fill(0);
+    out.specular.fill(0);
+    out.emissive.fill(1);
+    out.ambientIntensity = 0;
+    out.shininess = 0;
+    out.transparency = 0;
+    return out;
+  }
+  out.diffuse.set(m.diffuseColor);
+  out.emissive.set(m.emissiveColor);
+  out.specular.set(m.specularColor);
+  out.ambientIntensity = m.ambientIntensity;
+  out.shininess = m.shininess;
+  out.transparency = m.transparency;
+  return out;
+}
+
+export class SceneState {
+  readonly shapes: ShapeInstance[] = [];
+  readonly lights: LightInstance[] = [];
+  readonly viewpoints: ViewpointInstance[] = [];
+  readonly navigationInfo: NavigationInfoNode | null;
+  readonly title: string;
+  /** Increments on every change that can alter the picture. */
+  version = 0;
+
+  private readonly locals = new Map<TransformNode, mat4.Mat4>();
+  private readonly changed = new Set<X3DNode>();
+  private navigation: NavigationInfoNode | null = null;
+  private worldTitle = '';
+
+  constructor(readonly scene: X3DScene) {
+    const globals: number[] = [];
+    this.walk(scene.children, [], [], globals, 0);
+    if (globals.length > 0) for (const s of this.shapes) s.lights.push(...globals);
+    this.navigationInfo = this.navigation;
+    this.title = this.worldTitle || scene.meta['title'] || '';
+    this.refresh(true);
+  }
+
+  private walk(
+    nodes: readonly ChildNode[], chain: readonly TransformNode[], scope: readonly number[],
+    globals: number[], depth: number,
+  ): void {
+    if (depth > 1000) return; // graphs built by hand could loop; parsed ones cannot
+    let here: number[] | null = null;
+    for (const n of nodes) {
+      if (n.nodeType !== 'DirectionalLight') continue;
+      const i = this.lights.push({ node: n, chain, direction: new Float64Array(3) }) - 1;
+      if (n.global) globals.push(i);
+      else (here ??= scope.slice()).push(i);
+    }
+    const lights = here ?? scope;
+    for (const n of nodes) {
+      switch (n.nodeType) {
+        case 'Transform':
+          this.walk(n.children, [...chain, n], lights, globals, depth + 1);
+          break;
+        case 'Group':
+          this.walk(n.children, chain, lights, globals, depth + 1);
+          break;
+        case 'Shape':
+          if (n.geometry) this.addShape(n, n.geometry, chain, lights);
+          break;
+        case 'Viewpoint':
+          this.viewpoints.push({ node: n, chain, world: mat4.create() });
+          break;
+        case 'NavigationInfo':
+          this.navigation ??= n;
+          break;
+        case 'WorldInfo':
+          if (!this.worldTitle) this.worldTitle = n.title;
+          break;
+        default:
+          break;
+      }
+    }
+  }
+
+  private addShape(shape: ShapeNode, geometry: GeometryNode, chain: readonly TransformNode[], lights: readonly number[]): void {
+    this.shapes.push({
+      id: this.shapes.length,
+      shape,
+      geometry,
+      kind: kindOf(geometry),
+      chain,
+      object: mat4.create(),
+      inverse: mat4.create(),
+      normal: mat4.create(),
+      drawable: false,
+      bounds: new Float64Array(4),
+      roundRadius: 0,
+      material: {
+        lit: false, diffuse: new Float64Array(3), emissive: new Float64Array(3), specular: new Float64Array(3),
+        ambientIntensity: 0, shininess: 0, transparency: 0,
+      },
+      lights: lights.slice(),
+      level: -1,
+      mesh: null,
+    });
+  }
+
+  /**
+   * Changes a field of a node in this scene, checked against the node
+   * table (a string is parsed as in a file), and marks what depends on it.
+   * Throws TypeError for an unknown field or a bad value.
+   */
+  setField(node: X3DNode, field: string, value: FieldValue): void {
+    const v = coerceField(node.nodeType, field, value);
+    (node as unknown as Record<string, unknown>)[field] = v;
+    if (node.nodeType === 'Transform') this.locals.delete(node);
+    this.changed.add(node);
+    this.version++;
+  }
+
+  /** Brings cached matrices and materials up to date; returns true if anything changed. */
+  update(): boolean {
+    if (this.changed.size === 0) return false;
+    this.refresh(false);
+    this.changed.clear();
+    return true;
+  }
+
+  private touches(chain: readonly TransformNode[], ...nodes: (X3DNode | null | undefined)[]): boolean {
+    for (const t of chain) if (this.changed.has(t)) return true;
+    for (const n of nodes) if (n && this.changed.has(n)) return true;
+    return false;
+  }
+
+  private refresh(all: boolean): void {
+    for (const s of this.shapes) {
+      if (!all && !this.touches(s.chain, s.shape, s.geometry, s.shape.appearance, s.shape.appearance?.material)) continue;
+      resolveMaterial(s.material, s.shape);
+      s.mesh = null; // geometry fields (side, top, …) may have changed
+      chainMatrix(_m, s.chain, this.locals);
+      const scale = sizeScale(_s, s.geometry);
+      s.drawable = false;
+      if (!scale) continue;
+      mat4.multiply(s.object, _m, scale);
+      if (!mat4.invert(s.inverse, s.object) || !mat4.normalMatrix(s.normal, s.object)) continue;
+      const k = mat4.maxScale(s.object);
+      if (!(k > 0) || !Number.isFinite(k)) continue;
+      s.drawable = true;
+      mat4.transformPointInto(s.bounds, 0, s.object, 0, 0, 0);
+      s.bounds[3] = UNIT_RADIUS[s.kind] * k;
+      s.roundRadius = s.kind === 'box' ? 0 : k;
+    }
+    for (const l of this.lights) {
+      if (!all && !this.touches(l.chain, l.node)) continue;
+      chainMatrix(_m, l.chain, this.locals);
+      const [dx, dy, dz] = l.node.direction;
+      mat4.transformDirectionInto(l.direction, 0, _m, dx, dy, dz);
+      const len = Math.hypot(l.direction[0]!, l.direction[1]!, l.direction[2]!);
+      if (len > 0) for (let i = 0; i < 3; i++) l.direction[i]! /= len;
+    }
+    for (const v of this.viewpoints) {
+      if (!all && !this.touches(v.chain, v.node)) continue;
+      chainMatrix(v.world, v.chain, this.locals);
+    }
+  }
+
+  /** World bounding sphere of everything drawable: x y z r (r = 0 when empty). */
+  bounds(out: Float64Array = new Float64Array(4)): Float64Array {
+    let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
+    for (const s of this.shapes) {
+      if (!s.drawable) continue;
+      const [x, y, z, r] = s.bounds;
+      minX = Math.min(minX, x! - r!); maxX = Math.max(maxX, x! + r!);
+      minY = Math.min(minY, y! - r!); maxY = Math.max(maxY, y! + r!);
+      minZ = Math.min(minZ, z! - r!); maxZ = Math.max(maxZ, z! + r!);
+    }
+    if (minX > maxX) { out.fill(0); return out; }
+    out[0] = (minX + maxX) / 2; out[1] = (minY + maxY) / 2; out[2] = (minZ + maxZ) / 2;
+    let r = 0;
+    for (const s of this.shapes) {
+      if (!s.drawable) continue;
+      const d = Math.hypot(s.bounds[0]! - out[0]!, s.bounds[1]! - out[1]!, s.bounds[2]! - out[2]!) + s.bounds[3]!;
+      r = Math.max(r, d);
+    }
+    out[3] = r;
+    return out;
+  }
+}

@@ -1,0 +1,54 @@
+/**
+ * The one place numbers, colours and text become SVG. Every writer goes
+ * through here so string and DOM output are identical character for
+ * character, and tests can compare them.
+ */
+
+import type { Frame } from '../pipeline/frame.js';
+
+/**
+ * x rounded to `digits` decimals, shortest form ("12.5", "-3", never
+ * "-0" or "1e-7"). Rounding to k/10ᵈ and printing gives the shortest
+ * round-trip text of that double, which is exactly k/10ᵈ written out.
+ */
+export function formatNumber(x: number, digits: number): string {
+  const s = POW10[digits] ?? 10 ** digits;
+  const r = Math.round(x * s) / s;
+  return r === 0 ? '0' : String(r);
+}
+
+const POW10 = [1, 10, 100, 1000, 10000, 100000, 1000000];
+
+const HEX: string[] = [];
+for (let i = 0; i < 256; i++) HEX.push(i.toString(16).padStart(2, '0'));
+
+/** 0xRRGGBB → "#rrggbb". */
+export function hexColor(c: number): string {
+  return '#' + HEX[(c >>> 16) & 255]! + HEX[(c >>> 8) & 255]! + HEX[c & 255]!;
+}
+
+/** Fill opacity text, or '' when opaque. */
+export function opacityText(alpha: number): string {
+  return alpha >= 1 ? '' : formatNumber(alpha, 3);
+}
+
+/** The `points` attribute of polygon p of the frame. */
+export function pointsText(frame: Frame, p: number, digits: number): string {
+  const xy = frame.xy;
+  const a = frame.start[p]! * 2, b = frame.start[p + 1]! * 2;
+  let s = formatNumber(xy[a]!, digits) + ',' + formatNumber(xy[a + 1]!, digits);
+  for (let i = a + 2; i < b; i += 2) {
+    s += ' ' + formatNumber(xy[i]!, digits) + ',' + formatNumber(xy[i + 1]!, digits);
+  }
+  return s;
+}
+
+const ESCAPES: Record<string, string> = { '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&apos;' };
+
+// Characters XML 1.0 does not allow at all, and lone UTF-16 surrogates.
+const INVALID = /[\u0000-\u0008\u000B\u000C\u000E-\u001F\uFFFE\uFFFF]|[\uD800-\uDBFF](?![\uDC00-\uDFFF])|(?<![\uD800-\uDBFF])[\uDC00-\uDFFF]/g;
+
+/** Text safe inside an XML element or a quoted attribute. */
+export function escapeXml(text: string): string {
+  return text.replace(INVALID, '').replace(/[&<>"']/g, (c) => ESCAPES[c]!);
+}

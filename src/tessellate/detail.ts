@@ -1,0 +1,55 @@
+/**
+ * How finely to tessellate a curved primitive for the size it appears on
+ * screen. An n-gon inscribed in a circle of radius ρ pixels misses the
+ * circle by δ = ρ(1 − cos(π/n)) pixels (REFERENCES.md, "Tessellation"), so
+ * the fewest segments keeping the silhouette within `tolerancePx` is
+ * n = π / acos(1 − tolerancePx/ρ). Levels are quantized so the unit-mesh
+ * cache stays small and a slow zoom does not re-tessellate every frame.
+ */
+
+import type { Detail } from './primitives.js';
+
+/** How tessellation is chosen. */
+export type TessellationOption =
+  /** By on-screen size, to keep silhouettes within `tolerancePx` (default 0.5 px). */
+  | 'auto'
+  /** The original X3D-to-SVG translator's counts: a cone 32 polygons, a sphere 64. */
+  | 'seed'
+  /** Fixed segments around the axis (spheres get segments/2 bands). */
+  | { segments: number; rings?: number; fan?: boolean };
+
+export const LEVELS: readonly number[] = [8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256];
+
+/** The original translator's fixed counts (seed 000's timing table). */
+export const SEED_SPHERE: Detail = { segments: 8, rings: 8, fan: true };
+export const SEED_ROUND: Detail = { segments: 16, rings: 8, fan: true };
+
+export function segmentsFor(screenRadiusPx: number, tolerancePx: number): number {
+  if (!(screenRadiusPx > tolerancePx)) return 3;
+  return Math.PI / Math.acos(1 - tolerancePx / screenRadiusPx);
+}
+
+/**
+ * The level index for a primitive whose circle appears `screenRadiusPx`
+ * pixels in radius. `current` (or −1) adds hysteresis: a level is only
+ * given up for a coarser one when a clearly coarser one suffices.
+ */
+export function chooseLevel(
+  screenRadiusPx: number, tolerancePx: number, maxSegments: number, current: number,
+): number {
+  const need = segmentsFor(screenRadiusPx, tolerancePx);
+  let level = 0;
+  while (level < LEVELS.length - 1 && LEVELS[level]! < need && LEVELS[level + 1]! <= maxSegments) level++;
+  if (current > level && current < LEVELS.length && need > LEVELS[current - 1]! * 0.8) return current;
+  return level;
+}
+
+export function detailOf(option: TessellationOption, kind: 'sphere' | 'round', level: number): Detail {
+  if (option === 'seed') return kind === 'sphere' ? SEED_SPHERE : SEED_ROUND;
+  if (option === 'auto') {
+    const n = LEVELS[level]!;
+    return { segments: n, rings: Math.max(4, n / 2), fan: false };
+  }
+  const n = Math.max(3, Math.floor(option.segments));
+  return { segments: n, rings: Math.max(2, Math.floor(option.rings ?? n / 2)), fan: option.fan ?? false };
+}

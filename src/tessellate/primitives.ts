@@ -1,0 +1,160 @@
+/**
+ * Unit meshes of the X3D primitives (ISO/IEC 19775-1 clause 13.3): a Box of
+ * size 2, a Sphere of radius 1, a Cone and a Cylinder of radius 1 and
+ * height 2, all centred on the origin with the axis along +Y. A shape's own
+ * size is folded into its object matrix (the normal matrix keeps analytic
+ * normals right under the resulting non-uniform scale), so one unit mesh
+ * per detail level serves every primitive in every scene: built once,
+ * cached, shared.
+ */
+
+import { MeshBuilder, type Mesh } from '../geometry/mesh.js';
+
+export interface Detail {
+  /** Facets around the axis. */
+  readonly segments: number;
+  /** Sphere bands from pole to pole. */
+  readonly rings: number;
+  /** Caps as fans of triangles (the seed's counting) instead of one polygon. */
+  readonly fan: boolean;
+}
+
+/** Which parts of a cone or cylinder exist (X3D side / top / bottom). */
+export interface Parts {
+  readonly side: boolean;
+  readonly top: boolean;
+  readonly bottom: boolean;
+}
+
+const cache = new Map<string, Mesh>();
+
+function cached(key: string, make: () => Mesh): Mesh {
+  let m = cache.get(key);
+  if (!m) {
+    m = make();
+    cache.set(key, m);
+  }
+  return m;
+}
+
+export function unitBox(): Mesh {
+  return cached('box', () => {
+    const b = new MeshBuilder();
+    // Each face: outward normal, then its corners counter-clockwise from outside.
+    const faces: [number, number, number, number[][]][] = [
+      [0, 0, 1, [[-1, -1, 1], [1, -1, 1], [1, 1, 1], [-1, 1, 1]]],
+      [0, 0, -1, [[1, -1, -1], [-1, -1, -1], [-1, 1, -1], [1, 1, -1]]],
+      [1, 0, 0, [[1, -1, 1], [1, -1, -1], [1, 1, -1], [1, 1, 1]]],
+      [-1, 0, 0, [[-1, -1, -1], [-1, -1, 1], [-1, 1, 1], [-1, 1, -1]]],
+      [0, 1, 0, [[-1, 1, 1], [1, 1, 1], [1, 1, -1], [-1, 1, -1]]],
+      [0, -1, 0, [[-1, -1, -1], [1, -1, -1], [1, -1, 1], [-1, -1, 1]]],
+    ];
+    for (const [nx, ny, nz, corners] of faces) {
+      b.face(corners.map(([x, y, z]) => b.vertex(x!, y!, z!, nx, ny, nz)), nx, ny, nz);
+    }
+    return b.build();
+  });
+}
+
+/** Point on the unit circle at angle t, in the XZ plane: (sin t, cos t). */
+const cx = (t: number): number => Math.sin(t);
+const cz = (t: number): number => Math.cos(t);
+
+export function unitSphere(d: Detail): Mesh {
+  const n = Math.max(3, d.segments), rings = Math.max(2, d.rings);
+  return cached(`sphere:${n}:${rings}`, () => {
+    const b = new MeshBuilder();
+    const top = b.vertex(0, 1, 0, 0, 1, 0);
+    const grid: number[][] = [];
+    for (let j = 1; j < rings; j++) {
+      const phi = Math.PI / 2 - (j * Math.PI) / rings;
+      const row: number[] = [];
+      for (let i = 0; i < n; i++) {
+        const t = (2 * Math.PI * i) / n;
+        const x = Math.cos(phi) * cx(t), y = Math.sin(phi), z = Math.cos(phi) * cz(t);
+        row.push(b.vertex(x, y, z, x, y, z));
+      }
+      grid.push(row);
+    }
+    const bottom = b.vertex(0, -1, 0, 0, -1, 0);
+    const centre = (j: number, i: number): [number, number, number] => {
+      // analytic normal at the face's parametric centre
+      const phi = Math.PI / 2 - ((j + 0.5) * Math.PI) / rings;
+      const t = (2 * Math.PI * (i + 0.5)) / n;
+      return [Math.cos(phi) * cx(t), Math.sin(phi), Math.cos(phi) * cz(t)];
+    };
+    for (let i = 0; i < n; i++) {
+      const i1 = (i + 1) % n;
+      b.face([top, grid[0]![i]!, grid[0]![i1]!], ...centre(0, i));
+      for (let j = 0; j + 1 < grid.length; j++) {
+        b.face([grid[j + 1]![i]!, grid[j + 1]![i1]!, grid[j]![i1]!, grid[j]![i]!], ...centre(j + 1, i));
+      }
+      b.face([grid[grid.length - 1]![i]!, bottom, grid[grid.length - 1]![i1]!], ...centre(rings - 1, i));
+    }
+    return b.build();
+  });
+}
+
+/** A cap at height y facing up (+1) or down (−1): one polygon, or a fan of triangles. */
+function cap(b: MeshBuilder, n: number, y: number, facing: 1 | -1, fan: boolean): void {
+  const ring: number[] = [];
+  for (let k = 0; k < n; k++) {
+    // counter-clockwise seen from outside: increasing angle on top, decreasing below
+    const i = facing > 0 ? k : (n - k) % n;
+    const t = (2 * Math.PI * i) / n;
+    ring.push(b.vertex(cx(t), y, cz(t), 0, facing, 0));
+  }
+  if (!fan) {
+    b.face(ring, 0, facing, 0);
+    return;
+  }
+  const c = b.vertex(0, y, 0, 0, facing, 0);
+  for (let k = 0; k < n; k++) b.face([c, ring[k]!, ring[(k + 1) % n]!], 0, facing, 0);
+}
+
+export function unitCylinder(d: Detail, parts: Parts): Mesh {
+  const n = Math.max(3, d.segments);
+  const key = `cylinder:${n}:${d.fan ? 1 : 0}:${+parts.side}${+parts.top}${+parts.bottom}`;
+  return cached(key, () => {
+    const b = new MeshBuilder();
+    if (parts.side) {
+      const lo: number[] = [], hi: number[] = [];
+      for (let i = 0; i < n; i++) {
+        const t = (2 * Math.PI * i) / n;
+        lo.push(b.vertex(cx(t), -1, cz(t), cx(t), 0, cz(t)));
+        hi.push(b.vertex(cx(t), 1, cz(t), cx(t), 0, cz(t)));
+      }
+      for (let i = 0; i < n; i++) {
+        const i1 = (i + 1) % n, t = (2 * Math.PI * (i + 0.5)) / n;
+        b.face([lo[i]!, lo[i1]!, hi[i1]!, hi[i]!], cx(t), 0, cz(t));
+      }
+    }
+    if (parts.top) cap(b, n, 1, 1, d.fan);
+    if (parts.bottom) cap(b, n, -1, -1, d.fan);
+    return b.build();
+  });
+}
+
+export function unitCone(d: Detail, parts: Pick<Parts, 'side' | 'bottom'>): Mesh {
+  const n = Math.max(3, d.segments);
+  return cached(`cone:${n}:${d.fan ? 1 : 0}:${+parts.side}${+parts.bottom}`, () => {
+    const b = new MeshBuilder();
+    if (parts.side) {
+      // Unit cone: radius 1 at y = −1, apex at y = +1; the side normal at
+      // angle t is (2 sin t, 1, 2 cos t) before normalizing (height 2, radius 1).
+      const base: number[] = [];
+      for (let i = 0; i < n; i++) {
+        const t = (2 * Math.PI * i) / n;
+        base.push(b.vertex(cx(t), -1, cz(t), 2 * cx(t), 1, 2 * cz(t)));
+      }
+      for (let i = 0; i < n; i++) {
+        const t = (2 * Math.PI * (i + 0.5)) / n;
+        // the apex has no normal of its own: each facet's apex takes its mid-angle normal
+        const apex = b.vertex(0, 1, 0, 2 * cx(t), 1, 2 * cz(t));
+        b.face([apex, base[i]!, base[(i + 1) % n]!], 2 * cx(t), 1, 2 * cz(t));
+      }
+    }
+    if (parts.bottom) cap(b, n, -1, -1, d.fan);
+    return b.build();
+  });
+}

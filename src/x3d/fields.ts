@@ -1,0 +1,171 @@
+/**
+ * X3D field types (ISO/IEC 19775-1 clause 5) as they are written in the XML
+ * encoding (ISO/IEC 19776-1 clause 5): numbers separated by whitespace or
+ * commas, booleans as true/false, MFString as a list of quoted strings.
+ *
+ * `parseField` never throws: it returns either a value or a short reason the
+ * text is not a value of that type, so the caller can warn and fall back to
+ * the field's default.
+ */
+
+export type FieldType =
+  | 'SFBool' | 'SFInt32' | 'SFFloat' | 'SFDouble' | 'SFTime' | 'SFString'
+  | 'SFVec2f' | 'SFVec3f' | 'SFVec3d' | 'SFRotation' | 'SFColor' | 'SFColorRGBA'
+  | 'MFBool' | 'MFInt32' | 'MFFloat' | 'MFDouble' | 'MFString'
+  | 'MFVec2f' | 'MFVec3f' | 'MFVec3d' | 'MFRotation' | 'MFColor' | 'MFColorRGBA'
+  | 'SFNode' | 'MFNode';
+
+export type FieldValue = boolean | number | string | number[] | string[] | boolean[];
+
+export type ParseResult = { ok: true; value: FieldValue } | { ok: false; reason: string };
+
+/** How many numbers make one value of a numeric field type (0: not numeric). */
+const TUPLE: Partial<Record<FieldType, number>> = {
+  SFInt32: 1, SFFloat: 1, SFDouble: 1, SFTime: 1,
+  SFVec2f: 2, SFVec3f: 3, SFVec3d: 3, SFRotation: 4, SFColor: 3, SFColorRGBA: 4,
+  MFInt32: 1, MFFloat: 1, MFDouble: 1,
+  MFVec2f: 2, MFVec3f: 3, MFVec3d: 3, MFRotation: 4, MFColor: 3, MFColorRGBA: 4,
+};
+
+export function tupleSize(type: FieldType): number {
+  return TUPLE[type] ?? 0;
+}
+
+export function isMulti(type: FieldType): boolean {
+  return type.charCodeAt(0) === 77; // 'M'
+}
+
+/** Splits on XML whitespace and commas, dropping empty pieces. */
+function tokens(text: string): string[] {
+  const out: string[] = [];
+  const re = /[^\s,]+/g;
+  let m: RegExpExecArray | null;
+  while ((m = re.exec(text)) !== null) out.push(m[0]);
+  return out;
+}
+
+// A decimal or hex number as X3D allows (no NaN, no Infinity words).
+const NUMBER = /^[+-]?(?:\d+\.?\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?|0[xX][0-9a-fA-F]+)$/;
+
+function parseNumber(tok: string, integer: boolean): number | null {
+  if (!NUMBER.test(tok)) return null;
+  const v = /^[+-]?0[xX]/.test(tok) ? parseInt(tok, 16) : Number(tok);
+  if (!Number.isFinite(v)) return null;
+  if (integer && (!Number.isInteger(v) || v < -2147483648 || v > 2147483647)) return null;
+  return v;
+}
+
+function parseBool(tok: string): boolean | null {
+  // The XML encoding writes true/false; VRML's TRUE/FALSE is common in files
+  // converted from VRML, so case is not held against the author.
+  const t = tok.toLowerCase();
+  if (t === 'true') return true;
+  if (t === 'false') return false;
+  return null;
+}
+
+/**
+ * MFString in XML: `"EXAMINE" "ANY"` with \" and \\ escapes inside quotes.
+ * A value with no quotes at all is taken as one string, as browsers do.
+ */
+function parseMFString(text: string): ParseResult {
+  const s = text.trim();
+  if (s === '') return { ok: true, value: [] };
+  if (s[0] !== '"') return { ok: true, value: [s] };
+  const out: string[] = [];
+  let i = 0;
+  while (i < s.length) {
+    const c = s[i]!;
+    if (c === ' ' || c === '\t' || c === '\n' || c === '\r' || c === ',') { i++; continue; }
+    if (c !== '"') return { ok: false, reason: `expected a quoted string at character ${i + 1}` };
+    let j = i + 1;
+    let str = '';
+    while (j < s.length && s[j] !== '"') {
+      if (s[j] === '\\' && j + 1 < s.length) { str += s[j + 1]; j += 2; } else { str += s[j]; j++; }
+    }
+    if (j >= s.length) return { ok: false, reason: 'unterminated quoted string' };
+    out.push(str);
+    i = j + 1;
+  }
+  return { ok: true, value: out };
+}
+
+export function parseField(type: FieldType, text: string): ParseResult {
+  switch (type) {
+    case 'SFString':
+      return { ok: true, value: text };
+    case 'MFString':
+      return parseMFString(text);
+    case 'SFBool': {
+      const t = tokens(text);
+      if (t.length !== 1) return { ok: false, reason: 'expected true or false' };
+      const b = parseBool(t[0]!);
+      return b === null ? { ok: false, reason: `"${t[0]}" is not true or false` } : { ok: true, value: b };
+    }
+    case 'MFBool': {
+      const out: boolean[] = [];
+      for (const tok of tokens(text)) {
+        const b = parseBool(tok);
+        if (b === null) return { ok: false, reason: `"${tok}" is not true or false` };
+        out.push(b);
+      }
+      return { ok: true, value: out };
+    }
+    case 'SFNode':
+    case 'MFNode':
+      return { ok: false, reason: 'node fields are given as child elements, not attributes' };
+    default: {
+      const n = TUPLE[type]!;
+      const integer = type === 'SFInt32' || type === 'MFInt32';
+      const toks = tokens(text);
+      const nums: number[] = new Array(toks.length);
+      for (let i = 0; i < toks.length; i++) {
+        const v = parseNumber(toks[i]!, integer);
+        if (v === null) {
+          return { ok: false, reason: `"${toks[i]}" is not ${integer ? 'an integer' : 'a finite number'}` };
+        }
+        nums[i] = v;
+      }
+      if (!isMulti(type)) {
+        if (nums.length !== n) {
+          return { ok: false, reason: `expected ${n} number${n > 1 ? 's' : ''}, found ${nums.length}` };
+        }
+        return { ok: true, value: n === 1 ? nums[0]! : nums };
+      }
+      if (nums.length % n !== 0) {
+        return { ok: false, reason: `expected a multiple of ${n} numbers, found ${nums.length}` };
+      }
+      return { ok: true, value: nums };
+    }
+  }
+}
+
+/** An allowed interval for every number of a field, e.g. (0,∞) or [0,1]. */
+export interface Range {
+  min: number;
+  max: number;
+  minOpen?: boolean;
+  maxOpen?: boolean;
+  /** Only check components [from, to) of each tuple (SFRotation: the angle is free). */
+  components?: readonly [number, number];
+}
+
+export function rangeText(r: Range): string {
+  const hi = r.max === Infinity ? '∞' : String(r.max);
+  return `${r.minOpen ? '(' : '['}${r.min}, ${hi}${r.maxOpen || r.max === Infinity ? ')' : ']'}`;
+}
+
+/** Returns the first number outside the range, or null when all are inside. */
+export function outOfRange(value: FieldValue, range: Range, tuple: number): number | null {
+  const values = typeof value === 'number' ? [value] : Array.isArray(value) ? value : [];
+  const [from, to] = range.components ?? [0, tuple || 1];
+  for (let i = 0; i < values.length; i++) {
+    const k = i % (tuple || 1);
+    if (k < from || k >= to) continue;
+    const v = values[i] as number;
+    if (typeof v !== 'number') continue;
+    if (range.minOpen ? v <= range.min : v < range.min) return v;
+    if (range.maxOpen ? v >= range.max : v > range.max) return v;
+  }
+  return null;
+}

@@ -1,0 +1,174 @@
+/**
+ * The typed scene graph `parseX3D` returns. Field names and meanings are the
+ * spec's; vectors are plain number arrays so a graph is plain data that
+ * serializes to JSON (which is how the two XML front ends are compared).
+ * A USE is the very same object as its DEF.
+ */
+
+export type Vec3 = [number, number, number];
+/** Axis x y z and angle in radians. */
+export type Rotation = [number, number, number, number];
+
+export interface NodeBase {
+  readonly nodeType: string;
+  DEF?: string;
+  /** Where the node's element starts in the source; 0 when unknown. */
+  line: number;
+  column: number;
+}
+
+export interface GroupNode extends NodeBase {
+  nodeType: 'Group';
+  children: ChildNode[];
+  bboxCenter: Vec3;
+  bboxSize: Vec3;
+}
+
+export interface TransformNode extends NodeBase {
+  nodeType: 'Transform';
+  children: ChildNode[];
+  center: Vec3;
+  rotation: Rotation;
+  scale: Vec3;
+  scaleOrientation: Rotation;
+  translation: Vec3;
+  bboxCenter: Vec3;
+  bboxSize: Vec3;
+}
+
+export interface ShapeNode extends NodeBase {
+  nodeType: 'Shape';
+  appearance: AppearanceNode | null;
+  geometry: GeometryNode | null;
+  bboxCenter: Vec3;
+  bboxSize: Vec3;
+}
+
+export interface AppearanceNode extends NodeBase {
+  nodeType: 'Appearance';
+  material: MaterialNode | null;
+}
+
+export interface MaterialNode extends NodeBase {
+  nodeType: 'Material';
+  ambientIntensity: number;
+  diffuseColor: Vec3;
+  emissiveColor: Vec3;
+  shininess: number;
+  specularColor: Vec3;
+  transparency: number;
+}
+
+export interface BoxNode extends NodeBase {
+  nodeType: 'Box';
+  size: Vec3;
+  solid: boolean;
+}
+
+export interface ConeNode extends NodeBase {
+  nodeType: 'Cone';
+  bottom: boolean;
+  bottomRadius: number;
+  height: number;
+  side: boolean;
+  solid: boolean;
+}
+
+export interface CylinderNode extends NodeBase {
+  nodeType: 'Cylinder';
+  bottom: boolean;
+  height: number;
+  radius: number;
+  side: boolean;
+  solid: boolean;
+  top: boolean;
+}
+
+export interface SphereNode extends NodeBase {
+  nodeType: 'Sphere';
+  radius: number;
+  solid: boolean;
+}
+
+export interface ViewpointNode extends NodeBase {
+  nodeType: 'Viewpoint';
+  centerOfRotation: Vec3;
+  description: string;
+  fieldOfView: number;
+  jump: boolean;
+  orientation: Rotation;
+  position: Vec3;
+  retainUserOffsets: boolean;
+}
+
+export interface NavigationInfoNode extends NodeBase {
+  nodeType: 'NavigationInfo';
+  avatarSize: number[];
+  headlight: boolean;
+  speed: number;
+  transitionTime: number;
+  transitionType: string[];
+  type: string[];
+  visibilityLimit: number;
+}
+
+export interface DirectionalLightNode extends NodeBase {
+  nodeType: 'DirectionalLight';
+  ambientIntensity: number;
+  color: Vec3;
+  direction: Vec3;
+  global: boolean;
+  intensity: number;
+  on: boolean;
+}
+
+export interface WorldInfoNode extends NodeBase {
+  nodeType: 'WorldInfo';
+  info: string[];
+  title: string;
+}
+
+export type GeometryNode = BoxNode | ConeNode | CylinderNode | SphereNode;
+export type GroupingNode = GroupNode | TransformNode;
+export type ChildNode =
+  | GroupNode | TransformNode | ShapeNode | ViewpointNode | NavigationInfoNode
+  | DirectionalLightNode | WorldInfoNode;
+export type X3DNode = ChildNode | AppearanceNode | MaterialNode | GeometryNode;
+
+export type WarningCode =
+  | 'unknown-node'        // not an X3D node at all
+  | 'unsupported-node'    // an X3D node x3d-svg does not draw yet
+  | 'misplaced-node'      // a node where its parent has no field for it
+  | 'node-name-case'      // <transform> read as <Transform>
+  | 'unknown-field'
+  | 'unsupported-field'   // a real field whose effect is not drawn yet
+  | 'field-name-case'
+  | 'bad-value'
+  | 'out-of-range'
+  | 'duplicate-def'
+  | 'unknown-use'
+  | 'use-cycle';
+
+export interface X3DWarning {
+  readonly code: WarningCode;
+  readonly message: string;
+  /** Node type the warning is about (for unsupported-node: the unsupported type). */
+  readonly node: string;
+  readonly field?: string;
+  readonly line: number;
+  readonly column: number;
+  /** For unsupported-node: how many such nodes the file has (reported once per type). */
+  count?: number;
+}
+
+export interface X3DScene {
+  readonly profile: string;
+  readonly version: string;
+  /** `<meta name content>` pairs from `<head>`. */
+  readonly meta: Record<string, string>;
+  /** The Scene's root nodes. */
+  readonly children: ChildNode[];
+  readonly warnings: X3DWarning[];
+  /** The source name given to parseX3D, used in messages. */
+  readonly file?: string;
+}

@@ -1,0 +1,217 @@
+/**
+ * The node table: every node x3d-svg reads, with each field's type, default
+ * and allowed range, from ISO/IEC 19775-1 v3.3 (clause numbers below). The
+ * parser validates input against this table the way the original X3D-to-SVG
+ * translator validated against a DTD, but a bad value costs one warning and
+ * the default, not the whole file.
+ */
+
+import type { FieldType, FieldValue, Range } from './fields.js';
+
+/** Which SFNode/MFNode fields a node may be put into. */
+export type NodeKind = 'child' | 'geometry' | 'appearance' | 'material' | 'metadata';
+
+export interface FieldSpec {
+  readonly name: string;
+  readonly type: FieldType;
+  /** Default value; node fields use null (SFNode) or [] (MFNode). */
+  readonly value: FieldValue | null;
+  readonly range?: Range;
+  /** For SFNode/MFNode: the kind of node accepted. */
+  readonly accepts?: NodeKind;
+  /** The field is read but does not yet change the picture: warn when an author sets it. */
+  readonly unsupported?: true;
+}
+
+export interface NodeSpec {
+  readonly name: string;
+  readonly kind: NodeKind;
+  readonly containerField: string;
+  readonly fields: readonly FieldSpec[];
+}
+
+const POSITIVE: Range = { min: 0, max: Infinity, minOpen: true };
+const NON_NEGATIVE: Range = { min: 0, max: Infinity };
+const UNIT: Range = { min: 0, max: 1 };
+const BBOX_SIZE: Range = { min: -1, max: Infinity };
+
+const f = (
+  name: string, type: FieldType, value: FieldValue | null, range?: Range,
+): FieldSpec => (range ? { name, type, value, range } : { name, type, value });
+const node = (name: string, accepts: NodeKind): FieldSpec => ({
+  name, type: 'SFNode', value: null, accepts,
+});
+const nodes = (name: string, accepts: NodeKind): FieldSpec => ({
+  name, type: 'MFNode', value: [], accepts,
+});
+
+const metadata = node('metadata', 'metadata');
+const bbox = [f('bboxCenter', 'SFVec3f', [0, 0, 0]), f('bboxSize', 'SFVec3f', [-1, -1, -1], BBOX_SIZE)];
+
+const TABLE: readonly NodeSpec[] = [
+  // 10.4.1
+  { name: 'Group', kind: 'child', containerField: 'children', fields: [metadata, nodes('children', 'child'), ...bbox] },
+  // 10.4.4
+  {
+    name: 'Transform', kind: 'child', containerField: 'children', fields: [
+      metadata, nodes('children', 'child'),
+      f('center', 'SFVec3f', [0, 0, 0]),
+      f('rotation', 'SFRotation', [0, 0, 1, 0]),
+      f('scale', 'SFVec3f', [1, 1, 1]),
+      f('scaleOrientation', 'SFRotation', [0, 0, 1, 0]),
+      f('translation', 'SFVec3f', [0, 0, 0]),
+      ...bbox,
+    ],
+  },
+  // 12.4.9
+  {
+    name: 'Shape', kind: 'child', containerField: 'children', fields: [
+      metadata, node('appearance', 'appearance'), node('geometry', 'geometry'), ...bbox,
+    ],
+  },
+  // 12.4.1 (its texture, fillProperties, lineProperties and shaders fields take
+  // nodes that are not in this table, so those children are reported as unsupported)
+  { name: 'Appearance', kind: 'appearance', containerField: 'appearance', fields: [metadata, node('material', 'material')] },
+  // 12.4.4
+  {
+    name: 'Material', kind: 'material', containerField: 'material', fields: [
+      metadata,
+      f('ambientIntensity', 'SFFloat', 0.2, UNIT),
+      f('diffuseColor', 'SFColor', [0.8, 0.8, 0.8], UNIT),
+      f('emissiveColor', 'SFColor', [0, 0, 0], UNIT),
+      f('shininess', 'SFFloat', 0.2, UNIT),
+      f('specularColor', 'SFColor', [0, 0, 0], UNIT),
+      f('transparency', 'SFFloat', 0, UNIT),
+    ],
+  },
+  // 13.3.1
+  { name: 'Box', kind: 'geometry', containerField: 'geometry', fields: [metadata, f('size', 'SFVec3f', [2, 2, 2], POSITIVE), f('solid', 'SFBool', true)] },
+  // 13.3.2
+  {
+    name: 'Cone', kind: 'geometry', containerField: 'geometry', fields: [
+      metadata, f('bottom', 'SFBool', true), f('bottomRadius', 'SFFloat', 1, POSITIVE),
+      f('height', 'SFFloat', 2, POSITIVE), f('side', 'SFBool', true), f('solid', 'SFBool', true),
+    ],
+  },
+  // 13.3.3
+  {
+    name: 'Cylinder', kind: 'geometry', containerField: 'geometry', fields: [
+      metadata, f('bottom', 'SFBool', true), f('height', 'SFFloat', 2, POSITIVE),
+      f('radius', 'SFFloat', 1, POSITIVE), f('side', 'SFBool', true), f('solid', 'SFBool', true),
+      f('top', 'SFBool', true),
+    ],
+  },
+  // 13.3.6
+  { name: 'Sphere', kind: 'geometry', containerField: 'geometry', fields: [metadata, f('radius', 'SFFloat', 1, POSITIVE), f('solid', 'SFBool', true)] },
+  // 23.4.6
+  {
+    name: 'Viewpoint', kind: 'child', containerField: 'children', fields: [
+      metadata,
+      f('centerOfRotation', 'SFVec3f', [0, 0, 0]),
+      f('description', 'SFString', ''),
+      f('fieldOfView', 'SFFloat', 0.785398, { min: 0, max: Math.PI, minOpen: true, maxOpen: true }),
+      f('jump', 'SFBool', true),
+      f('orientation', 'SFRotation', [0, 0, 1, 0]),
+      f('position', 'SFVec3f', [0, 0, 10]),
+      f('retainUserOffsets', 'SFBool', false),
+    ],
+  },
+  // 23.4.4
+  {
+    name: 'NavigationInfo', kind: 'child', containerField: 'children', fields: [
+      metadata,
+      f('avatarSize', 'MFFloat', [0.25, 1.6, 0.75], NON_NEGATIVE),
+      f('headlight', 'SFBool', true),
+      f('speed', 'SFFloat', 1, NON_NEGATIVE),
+      f('transitionTime', 'SFTime', 1, NON_NEGATIVE),
+      f('transitionType', 'MFString', ['LINEAR']),
+      f('type', 'MFString', ['EXAMINE', 'ANY']),
+      { ...f('visibilityLimit', 'SFFloat', 0, NON_NEGATIVE), unsupported: true },
+    ],
+  },
+  // 17.4.1
+  {
+    name: 'DirectionalLight', kind: 'child', containerField: 'children', fields: [
+      metadata,
+      f('ambientIntensity', 'SFFloat', 0, UNIT),
+      f('color', 'SFColor', [1, 1, 1], UNIT),
+      f('direction', 'SFVec3f', [0, 0, -1]),
+      f('global', 'SFBool', false),
+      f('intensity', 'SFFloat', 1, UNIT),
+      f('on', 'SFBool', true),
+    ],
+  },
+  // 7.4.7
+  { name: 'WorldInfo', kind: 'child', containerField: 'children', fields: [metadata, f('info', 'MFString', []), f('title', 'SFString', '')] },
+];
+
+export const NODE_SPECS: ReadonlyMap<string, NodeSpec> = new Map(TABLE.map((s) => [s.name, s]));
+
+const FIELD_INDEX = new Map<string, Map<string, FieldSpec>>(
+  TABLE.map((s) => [s.name, new Map(s.fields.map((fs) => [fs.name, fs]))]),
+);
+
+export function fieldSpec(nodeType: string, field: string): FieldSpec | undefined {
+  return FIELD_INDEX.get(nodeType)?.get(field);
+}
+
+/** Case-insensitive lookups, for authors who wrote `diffusecolor` or `<transform>`. */
+const NODE_LOWER = new Map(TABLE.map((s) => [s.name.toLowerCase(), s.name]));
+export function nodeNameIgnoringCase(name: string): string | undefined {
+  return NODE_LOWER.get(name.toLowerCase());
+}
+export function fieldNameIgnoringCase(nodeType: string, field: string): string | undefined {
+  const fields = FIELD_INDEX.get(nodeType);
+  if (!fields) return undefined;
+  const lower = field.toLowerCase();
+  for (const name of fields.keys()) if (name.toLowerCase() === lower) return name;
+  return undefined;
+}
+
+/**
+ * Every other node type of ISO/IEC 19775-1 (v3.3 and v4.0). A name on this
+ * list is a real X3D node that x3d-svg does not draw yet; a name on neither
+ * list is a typing error or a foreign element.
+ */
+export const OTHER_X3D_NODES: ReadonlySet<string> = new Set((
+  'Anchor Arc2D ArcClose2D AudioClip Background BallJointCollidableOffset Billboard BlendedVolumeStyle BooleanFilter ' +
+  'BooleanSequencer BooleanToggle BooleanTrigger BoundaryEnhancementVolumeStyle BoundedPhysicsModel CADAssembly CADFace ' +
+  'CADLayer CADPart CartoonVolumeStyle Circle2D ClipPlane CollidableOffset CollidableShape Collision CollisionCollection ' +
+  'CollisionSensor CollisionSpace Color ColorChaser ColorDamper ColorInterpolator ColorRGBA ComposedCubeMapTexture ' +
+  'ComposedShader ComposedTexture3D ComposedVolumeStyle ConeEmitter Contact Contour2D ContourPolyline2D Coordinate ' +
+  'CoordinateChaser CoordinateDamper CoordinateDouble CoordinateInterpolator CoordinateInterpolator2D CylinderSensor ' +
+  'DISEntityManager DISEntityTypeMapping Disk2D DoubleAxisHingeJoint EaseInEaseOut EdgeEnhancementVolumeStyle ' +
+  'ElevationGrid EspduTransform ExplosionEmitter Extrusion FillProperties FloatVertexAttribute Fog FogCoordinate ' +
+  'FontStyle ForcePhysicsModel GeneratedCubeMapTexture GeoCoordinate GeoElevationGrid GeoLOD GeoLocation GeoMetadata ' +
+  'GeoOrigin GeoPositionInterpolator GeoProximitySensor GeoTouchSensor GeoTransform GeoViewpoint GravityPhysicsModel ' +
+  'HAnimDisplacer HAnimHumanoid HAnimJoint HAnimMotion HAnimSegment HAnimSite ImageCubeMapTexture ImageTexture ' +
+  'ImageTexture3D IndexedFaceSet IndexedLineSet IndexedQuadSet IndexedTriangleFanSet IndexedTriangleSet ' +
+  'IndexedTriangleStripSet Inline IntegerSequencer IntegerTrigger IsoSurfaceVolumeData KeySensor Layer LayerSet Layout ' +
+  'LayoutGroup LayoutLayer LinePickSensor LineProperties LineSet ListenerPointSource LoadSensor LocalFog LOD Matrix3VertexAttribute ' +
+  'Matrix4VertexAttribute MetadataBoolean MetadataDouble MetadataFloat MetadataInteger MetadataSet MetadataString ' +
+  'MotorJoint MovieTexture MultiTexture MultiTextureCoordinate MultiTextureTransform NurbsCurve NurbsCurve2D ' +
+  'NurbsOrientationInterpolator NurbsPatchSurface NurbsPositionInterpolator NurbsSet NurbsSurfaceInterpolator ' +
+  'NurbsSweptSurface NurbsSwungSurface NurbsTextureCoordinate NurbsTrimmedSurface OpacityMapVolumeStyle ' +
+  'OrientationChaser OrientationDamper OrientationInterpolator OrthoViewpoint PackagedShader ParticleSystem ' +
+  'PhysicalMaterial PickableGroup PixelTexture PixelTexture3D PlaneSensor PointEmitter PointLight PointPickSensor ' +
+  'PointProperties PointSet Polyline2D PolylineEmitter Polypoint2D PositionChaser PositionChaser2D PositionDamper ' +
+  'PositionDamper2D PositionInterpolator PositionInterpolator2D PrimitivePickSensor ProgramShader ProjectionVolumeStyle ' +
+  'ProtoInstance ProximitySensor QuadSet ReceiverPdu Rectangle2D RigidBody RigidBodyCollection ScalarChaser ' +
+  'ScalarDamper ScalarInterpolator ScreenFontStyle ScreenGroup Script SegmentedVolumeData ShadedVolumeStyle ' +
+  'ShaderPart ShaderProgram SignalPdu SilhouetteEnhancementVolumeStyle SingleAxisHingeJoint SliderJoint Sound ' +
+  'SpotLight SplinePositionInterpolator SplinePositionInterpolator2D SplineScalarInterpolator SquadOrientationInterpolator ' +
+  'StaticGroup StringSensor SurfaceEmitter Switch TexCoordChaser2D TexCoordDamper2D Text TextureBackground ' +
+  'TextureCoordinate TextureCoordinate3D TextureCoordinate4D TextureCoordinateGenerator TextureProperties ' +
+  'TextureTransform TextureTransform3D TextureTransformMatrix3D TimeSensor TimeTrigger ToneMappedVolumeStyle ' +
+  'TouchSensor TransformSensor TransmitterPdu TriangleFanSet TriangleSet TriangleSet2D TriangleStripSet TwoSidedMaterial ' +
+  'UniversalJoint UnlitMaterial Viewport VisibilitySensor VolumeData VolumeEmitter VolumePickSensor WindPhysicsModel ' +
+  'AcousticProperties Analyser AudioDestination BiquadFilter BufferAudioSource ChannelMerger ChannelSelector ChannelSplitter ' +
+  'Convolver Delay DynamicsCompressor EnvironmentLight Gain HAnimMotion MicrophoneSource OscillatorSource ' +
+  'PeriodicWave SpatialSound StreamAudioDestination StreamAudioSource TextureProjector TextureProjectorParallel WaveShaper'
+).split(' '));
+
+/** X3D statements that are not nodes (clause 4.4 and the XML encoding). */
+export const STATEMENTS: ReadonlySet<string> = new Set([
+  'ROUTE', 'ProtoDeclare', 'ExternProtoDeclare', 'ProtoInterface', 'ProtoBody', 'IS', 'connect',
+  'field', 'fieldValue', 'IMPORT', 'EXPORT',
+]);

@@ -1,0 +1,308 @@
+/**
+ * parseX3D: X3D XML text → typed scene graph.
+ *
+ * Two stages: an XML front end (DOMParser in browsers, fast-xml-parser
+ * elsewhere) gives a plain element tree; the reader below checks every
+ * element and attribute against the node table and builds typed nodes.
+ * Only malformed XML or a root that is not <X3D> is fatal (X3DParseError
+ * with line and column). Everything else — unknown nodes, bad values,
+ * dangling USE — becomes a warning and the rest of the scene survives.
+ */
+
+import { outOfRange, parseField, rangeText, tupleSize, type FieldValue } from './fields.js';
+import type { ChildNode, WarningCode, X3DNode, X3DScene, X3DWarning } from './graph.js';
+import {
+  NODE_SPECS, OTHER_X3D_NODES, STATEMENTS, fieldNameIgnoringCase, fieldSpec, nodeNameIgnoringCase,
+  type NodeKind, type NodeSpec,
+} from './nodes.js';
+import { parseXmlWithDom } from './xml-dom.js';
+import { parseXmlWithoutDom } from './xml-fxp.js';
+import { X3DParseError, assignPositions, type XmlElement } from './xml.js';
+
+export { X3DParseError };
+
+export interface ParseOptions {
+  /** Source name for messages (file name or URL). */
+  file?: string;
+  /**
+   * 'dom' uses DOMParser, 'xml' uses fast-xml-parser, 'auto' (default)
+   * takes DOMParser where the platform has one.
+   */
+  parser?: 'auto' | 'dom' | 'xml';
+  /** A DOMParser class to use instead of the global one (e.g. jsdom's). */
+  DOMParser?: typeof DOMParser;
+  /** Deepest element nesting accepted (default 512). */
+  maxDepth?: number;
+}
+
+/** Attributes every X3D element may carry that are not fields. */
+const NON_FIELDS = new Set(['DEF', 'USE', 'containerField', 'class', 'id', 'style']);
+
+function cloneDefault(v: FieldValue | null): unknown {
+  return Array.isArray(v) ? v.slice() : v;
+}
+
+class Reader {
+  readonly warnings: X3DWarning[] = [];
+  private readonly defs = new Map<string, X3DNode>();
+  private readonly open = new Set<X3DNode>();
+  private readonly unsupported = new Map<string, X3DWarning>();
+
+  warn(code: WarningCode, el: XmlElement, node: string, message: string, field?: string): void {
+    const w: X3DWarning = field === undefined
+      ? { code, message, node, line: el.line, column: el.column }
+      : { code, message, node, field, line: el.line, column: el.column };
+    this.warnings.push(w);
+  }
+
+  /** One warning per unsupported node type, with a running count. */
+  private noteUnsupported(el: XmlElement, what: 'X3D node' | 'statement' | 'element'): void {
+    const prior = this.unsupported.get(el.name);
+    if (prior) {
+      prior.count = (prior.count ?? 1) + 1;
+      return;
+    }
+    const code: WarningCode = what === 'element' ? 'unknown-node' : 'unsupported-node';
+    const message = what === 'element'
+      ? `<${el.name}> is not an X3D node; it is skipped`
+      : `<${el.name}> (${what}) is not supported yet; it is skipped`;
+    const w: X3DWarning = { code, message, node: el.name, line: el.line, column: el.column, count: 1 };
+    this.unsupported.set(el.name, w);
+    this.warnings.push(w);
+  }
+
+  /** Reports every element of a skipped subtree so no node type is dropped silently. */
+  private skip(el: XmlElement): void {
+    const known = NODE_SPECS.has(el.name);
+    if (!known) {
+      this.noteUnsupported(el, OTHER_X3D_NODES.has(el.name) ? 'X3D node' : STATEMENTS.has(el.name) ? 'statement' : 'element');
+    }
+    for (const c of el.children) this.skip(c);
+  }
+
+  readChildren(el: XmlElement, target: X3DNode | null, parentName: string, into: ChildNode[] | null): void {
+    for (const c of el.children) {
+      const child = this.readNode(c);
+      if (!child) continue;
+      const spec = NODE_SPECS.get(child.nodeType)!;
+      const container = attr(c, 'containerField') ?? spec.containerField;
+      if (target === null) {
+        // The Scene: it takes child nodes only.
+        if (spec.kind === 'child' && into) into.push(child as ChildNode);
+        else this.warn('misplaced-node', c, child.nodeType, `<${child.nodeType}> cannot be a root node of the Scene; it is skipped`);
+        continue;
+      }
+      const fs = fieldSpec(parentName, container);
+      if (!fs || (fs.type !== 'SFNode' && fs.type !== 'MFNode') || !accepts(fs.accepts, spec.kind)) {
+        this.warn('misplaced-node', c, child.nodeType,
+          `<${child.nodeType}> cannot go in field '${container}' of <${parentName}>; it is skipped`, container);
+        continue;
+      }
+      const holder = target as unknown as Record<string, unknown>;
+      if (fs.type === 'MFNode') {
+        (holder[container] as X3DNode[]).push(child);
+      } else if (holder[container] !== null) {
+        this.warn('misplaced-node', c, child.nodeType,
+          `<${parentName}> already has a ${container}; this <${child.nodeType}> is skipped`, container);
+      } else {
+        holder[container] = child;
+      }
+    }
+  }
+
+  readNode(el: XmlElement): X3DNode | null {
+    let type = el.name;
+    if (!NODE_SPECS.has(type)) {
+      const fixed = nodeNameIgnoringCase(type);
+      if (fixed && !OTHER_X3D_NODES.has(type)) {
+        this.warn('node-name-case', el, fixed, `<${type}> should be spelled <${fixed}>; read as ${fixed}`);
+        type = fixed;
+      } else {
+        this.skip(el);
+        return null;
+      }
+    }
+    const spec = NODE_SPECS.get(type)!;
+
+    const use = attr(el, 'USE');
+    if (use !== undefined) return this.readUse(el, type, use);
+
+    const n: Record<string, unknown> = { nodeType: type };
+    for (const fs of spec.fields) n[fs.name] = cloneDefault(fs.value);
+    n.line = el.line;
+    n.column = el.column;
+    const node = n as unknown as X3DNode;
+
+    const def = attr(el, 'DEF');
+    if (def !== undefined) {
+      node.DEF = def;
+      if (this.defs.has(def)) {
+        this.warn('duplicate-def', el, type, `DEF name '${def}' is used twice; later USEs refer to this one`);
+      }
+      this.defs.set(def, node);
+    }
+
+    this.readFields(el, spec, n);
+    this.open.add(node);
+    this.readChildren(el, node, type, null);
+    this.open.delete(node);
+    return node;
+  }
+
+  private readUse(el: XmlElement, type: string, name: string): X3DNode | null {
+    const target = this.defs.get(name);
+    if (!target) {
+      this.warn('unknown-use', el, type, `USE='${name}' names no DEF before it; the node is skipped`, 'USE');
+      return null;
+    }
+    if (target.nodeType !== type) {
+      this.warn('unknown-use', el, type,
+        `USE='${name}' names a <${target.nodeType}>, not a <${type}>; the node is skipped`, 'USE');
+      return null;
+    }
+    if (this.open.has(target)) {
+      this.warn('use-cycle', el, type, `USE='${name}' is inside its own DEF (a cycle); the node is skipped`, 'USE');
+      return null;
+    }
+    for (const [k] of el.attributes) {
+      if (k !== 'USE' && k !== 'containerField' && !k.includes(':') && !NON_FIELDS.has(k)) {
+        this.warn('unknown-field', el, type, `<${type} USE='${name}'> ignores its other attributes ('${k}')`, k);
+      }
+    }
+    if (el.children.length > 0) {
+      this.warn('misplaced-node', el, type, `<${type} USE='${name}'> ignores its child elements`);
+    }
+    return target;
+  }
+
+  private readFields(el: XmlElement, spec: NodeSpec, n: Record<string, unknown>): void {
+    for (const [rawName, text] of el.attributes) {
+      if (NON_FIELDS.has(rawName) || rawName.includes(':') || rawName === 'xmlns') continue;
+      let name = rawName;
+      let fs = fieldSpec(spec.name, name);
+      if (!fs) {
+        const fixed = fieldNameIgnoringCase(spec.name, name);
+        if (fixed) {
+          this.warn('field-name-case', el, spec.name,
+            `field '${rawName}' of <${spec.name}> should be spelled '${fixed}'; read as ${fixed}`, fixed);
+          name = fixed;
+          fs = fieldSpec(spec.name, fixed)!;
+        } else {
+          this.warn('unknown-field', el, spec.name, `<${spec.name}> has no field '${rawName}'; it is ignored`, rawName);
+          continue;
+        }
+      }
+      if (fs.type === 'SFNode' || fs.type === 'MFNode') {
+        this.warn('bad-value', el, spec.name, `field '${name}' of <${spec.name}> takes child nodes, not text`, name);
+        continue;
+      }
+      const r = parseField(fs.type, text);
+      if (!r.ok) {
+        this.warn('bad-value', el, spec.name,
+          `field '${name}' of <${spec.name}>: ${r.reason} (${fs.type}); the default ${show(fs.value)} is used`, name);
+        continue;
+      }
+      if (fs.range) {
+        const bad = outOfRange(r.value, fs.range, tupleSize(fs.type));
+        if (bad !== null) {
+          this.warn('out-of-range', el, spec.name,
+            `field '${name}' of <${spec.name}>: ${bad} is outside ${rangeText(fs.range)}; the default ${show(fs.value)} is used`, name);
+          continue;
+        }
+      }
+      if (fs.unsupported) {
+        this.warn('unsupported-field', el, spec.name,
+          `field '${name}' of <${spec.name}> is read but not drawn yet`, name);
+      }
+      n[name] = r.value;
+    }
+  }
+}
+
+function accepts(fieldKind: NodeKind | undefined, nodeKind: NodeKind): boolean {
+  return fieldKind === nodeKind;
+}
+
+function attr(el: XmlElement, name: string): string | undefined {
+  for (const [k, v] of el.attributes) if (k === name) return v;
+  return undefined;
+}
+
+function show(v: FieldValue | null): string {
+  if (Array.isArray(v)) return v.length === 0 ? '(empty)' : `"${v.join(' ')}"`;
+  return JSON.stringify(v);
+}
+
+function readXml(text: string, options: ParseOptions): XmlElement {
+  const maxDepth = options.maxDepth ?? 512;
+  const mode = options.parser ?? 'auto';
+  const Dom = options.DOMParser ?? (typeof DOMParser === 'undefined' ? undefined : DOMParser);
+  if (mode === 'dom' || (mode === 'auto' && Dom)) {
+    if (!Dom) throw new Error("parseX3D: parser 'dom' needs a DOMParser (pass options.DOMParser)");
+    return parseXmlWithDom(text, options.file, maxDepth, Dom);
+  }
+  return parseXmlWithoutDom(text, options.file, maxDepth);
+}
+
+/**
+ * Parses X3D XML. Throws X3DParseError for malformed XML or a root that is
+ * not <X3D>; returns the scene with `warnings` for everything else.
+ */
+export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
+  const file = options.file;
+  if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
+  if (text.trim() === '') throw new X3DParseError('the document is empty', 1, 1, file);
+  let root: XmlElement;
+  try {
+    root = readXml(text, options);
+  } catch (e) {
+    if (e instanceof X3DParseError && e.line === 0) {
+      throw new X3DParseError(e.reason, 1, 1, file);
+    }
+    throw e;
+  }
+  assignPositions(root, text);
+  if (root.name !== 'X3D') {
+    throw new X3DParseError(`the root element is <${root.name}>; an X3D document starts with <X3D>`,
+      root.line || 1, root.column || 1, file);
+  }
+  const reader = new Reader();
+  const meta: Record<string, string> = {};
+  const children: ChildNode[] = [];
+  let scenes = 0;
+  for (const el of root.children) {
+    if (el.name === 'head') {
+      for (const h of el.children) {
+        if (h.name === 'meta') {
+          const name = attr(h, 'name');
+          if (name !== undefined) meta[name] = attr(h, 'content') ?? '';
+        } else if (h.name !== 'component' && h.name !== 'unit') {
+          reader.warn('unknown-node', h, h.name, `<${h.name}> does not belong in <head>; it is ignored`);
+        }
+      }
+    } else if (el.name === 'Scene') {
+      if (++scenes > 1) {
+        reader.warn('misplaced-node', el, 'Scene', 'a second <Scene> is ignored');
+        continue;
+      }
+      reader.readChildren(el, null, 'Scene', children);
+    } else {
+      reader.warn('misplaced-node', el, el.name, `<${el.name}> cannot be a child of <X3D>; it is ignored`);
+    }
+  }
+  const scene: X3DScene = {
+    profile: attr(root, 'profile') ?? '',
+    version: attr(root, 'version') ?? '',
+    meta,
+    children,
+    warnings: reader.warnings,
+  };
+  if (file !== undefined) (scene as { file?: string }).file = file;
+  for (const w of scene.warnings) {
+    if (w.code === 'unsupported-node' || w.code === 'unknown-node') {
+      if ((w.count ?? 1) > 1) (w as { message: string }).message += ` (${w.count} in the file)`;
+    }
+  }
+  return scene;
+}
+

@@ -1,0 +1,147 @@
+import { readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import type { ShapeNode, SphereNode, TransformNode } from '../../src/x3d/graph.js';
+import { X3DParseError } from '../../src/x3d/parse.js';
+import { BOTH, parseDom, parseXml, x3d } from '../helpers/parse.js';
+
+function parseError(fn: () => unknown): X3DParseError {
+  try {
+    fn();
+  } catch (e) {
+    if (e instanceof X3DParseError) return e;
+    throw e;
+  }
+  throw new Error('no error was thrown');
+}
+
+describe.each(BOTH)('parseX3D with %s', (_name, parse) => {
+  it('reads nodes, fields and spec defaults into a typed graph', () => {
+    const s = parse(x3d(`<Transform translation="1 2 3"><Shape>
+      <Appearance><Material diffuseColor="1 0 0"/></Appearance><Sphere radius="2"/></Shape></Transform>`));
+    expect(s.warnings).toEqual([]);
+    const t = s.children[0] as TransformNode;
+    expect(t.nodeType).toBe('Transform');
+    expect(t.translation).toEqual([1, 2, 3]);
+    expect(t.rotation).toEqual([0, 0, 1, 0]);
+    expect(t.scale).toEqual([1, 1, 1]);
+    const shape = t.children[0] as ShapeNode;
+    expect(shape.appearance?.material?.diffuseColor).toEqual([1, 0, 0]);
+    expect(shape.appearance?.material?.ambientIntensity).toBe(0.2);
+    expect(shape.geometry).toMatchObject({ nodeType: 'Sphere', radius: 2, solid: true, line: 4 });
+  });
+
+  it('reports malformed XML with line and column', () => {
+    const e = parseError(() => parse('<X3D>\n<Scene>\n  <Shape></Scene>\n</X3D>', { file: 'bad.x3d' }));
+    expect(e.line).toBe(3);
+    expect(e.column).toBeGreaterThan(0);
+    expect(e.message).toMatch(/^bad\.x3d:3:\d+: malformed XML: /);
+  });
+
+  it('reports a root other than <X3D> at the root', () => {
+    const e = parseError(() => parse('<?xml version="1.0"?>\n<svg><g/></svg>', { file: 'a.svg' }));
+    expect([e.line, e.column]).toEqual([2, 1]);
+    expect(e.message).toBe('a.svg:2:1: the root element is <svg>; an X3D document starts with <X3D>');
+  });
+
+  it('reports an empty document', () => {
+    expect(parseError(() => parse('  \n')).reason).toBe('the document is empty');
+  });
+
+  it('warns about a bad value, names node, field and line, and uses the default', () => {
+    const s = parse(x3d('<Shape>\n<Sphere radius="abc"/>\n</Shape>\n<Shape><Box size="-1 2 2"/></Shape>\n<Shape><Cone height="NaN"/></Shape>'));
+    const [a, b, c] = s.warnings;
+    expect(a).toMatchObject({ code: 'bad-value', node: 'Sphere', field: 'radius', line: 4 });
+    expect(a!.message).toBe('field \'radius\' of <Sphere>: "abc" is not a finite number (SFFloat); the default 1 is used');
+    expect(b).toMatchObject({ code: 'out-of-range', node: 'Box', field: 'size', line: 6 });
+    expect(b!.message).toBe('field \'size\' of <Box>: -1 is outside (0, ∞); the default "2 2 2" is used');
+    expect(c).toMatchObject({ code: 'bad-value', node: 'Cone', field: 'height', line: 7 });
+    const shapes = s.children as ShapeNode[];
+    expect((shapes[0]!.geometry as SphereNode).radius).toBe(1);
+    expect(shapes[1]!.geometry).toMatchObject({ size: [2, 2, 2] });
+  });
+
+  it('warns once per unsupported node type, counts them, and keeps the rest', () => {
+    const s = parse(x3d(`<Shape><Text string='"a"'/></Shape>\n<Shape><Text/></Shape>\n<Shape><Box/></Shape>\n<Frobnicate/>`));
+    const kinds = s.warnings.map((w) => [w.code, w.node, w.count]);
+    expect(kinds).toEqual([['unsupported-node', 'Text', 2], ['unknown-node', 'Frobnicate', 1]]);
+    expect(s.warnings[0]!.message).toBe('<Text> (X3D node) is not supported yet; it is skipped (2 in the file)');
+    expect(s.warnings[0]!.line).toBe(3);
+    expect((s.children[2] as ShapeNode).geometry?.nodeType).toBe('Box');
+  });
+
+  it('names every node type inside a skipped subtree', () => {
+    const s = parse(x3d('<Billboard><Shape><Text><FontStyle/></Text></Shape></Billboard>'));
+    expect(s.warnings.map((w) => w.node)).toEqual(['Billboard', 'Text', 'FontStyle']);
+  });
+
+  it('warns about an unknown field and ignores it', () => {
+    const s = parse(x3d('<Shape><Sphere radius="2" colour="red"/></Shape>'));
+    expect(s.warnings).toHaveLength(1);
+    expect(s.warnings[0]).toMatchObject({ code: 'unknown-field', node: 'Sphere', field: 'colour' });
+    expect(((s.children[0] as ShapeNode).geometry as SphereNode).radius).toBe(2);
+  });
+
+  it('reads the wrong case of a node or field name, with a warning', () => {
+    const s = parse(x3d('<shape><Appearance><Material diffusecolor="0 1 0"/></Appearance><Cone bottomradius="2"/></shape>'));
+    expect(s.warnings.map((w) => w.code)).toEqual(['node-name-case', 'field-name-case', 'field-name-case']);
+    const shape = s.children[0] as ShapeNode;
+    expect(shape.appearance?.material?.diffuseColor).toEqual([0, 1, 0]);
+    expect(shape.geometry).toMatchObject({ nodeType: 'Cone', bottomRadius: 2 });
+  });
+
+  it('makes a USE share the very node of its DEF', () => {
+    const s = parse(x3d('<Shape DEF="ball"><Sphere/></Shape><Transform translation="3 0 0"><Shape USE="ball"/></Transform>'));
+    expect(s.warnings).toEqual([]);
+    const t = s.children[1] as TransformNode;
+    expect(t.children[0]).toBe(s.children[0]);
+    expect((s.children[0] as ShapeNode).DEF).toBe('ball');
+  });
+
+  it('warns about a USE of an unknown name, of the wrong type, or inside its own DEF', () => {
+    const s = parse(x3d('<Shape USE="nothing"/><Shape DEF="s"><Sphere/></Shape><Group><Transform USE="s"/></Group>'
+      + '<Group DEF="g"><Group USE="g"/></Group>'));
+    expect(s.warnings.map((w) => w.code)).toEqual(['unknown-use', 'unknown-use', 'use-cycle']);
+    expect(s.warnings[0]!.message).toBe("USE='nothing' names no DEF before it; the node is skipped");
+  });
+
+  it('warns about a node in a field that cannot take it', () => {
+    const s = parse(x3d('<Shape><Material/><Box/><Sphere/></Shape>'));
+    expect(s.warnings.map((w) => [w.code, w.node])).toEqual([['misplaced-node', 'Material'], ['misplaced-node', 'Sphere']]);
+    expect((s.children[0] as ShapeNode).geometry?.nodeType).toBe('Box');
+  });
+
+  it('reads head meta, and decodes entities and character references', () => {
+    const s = parse(x3d('<WorldInfo title="a &amp; b &#x263A;"/>', '<head><meta name="title" content="T&lt;1&gt;"/></head>'));
+    expect(s.meta).toEqual({ title: 'T<1>' });
+    expect(s.children[0]).toMatchObject({ nodeType: 'WorldInfo', title: 'a & b ☺' });
+  });
+});
+
+describe('the two XML front ends', () => {
+  const files = [
+    ...readdirSync('scenes').filter((f) => f.endsWith('.x3d')).map((f) => join('scenes', f)),
+  ];
+  it.each(files)('give the same graph and warnings for %s', (file) => {
+    const text = readFileSync(file, 'utf8');
+    const a = parseDom(text, { file });
+    const b = parseXml(text, { file });
+    expect(JSON.stringify(a)).toBe(JSON.stringify(b));
+    expect(a.children.length).toBeGreaterThan(0);
+  });
+
+  it('give the same graph for a file full of awkward XML', () => {
+    const text = `<?xml version="1.0" encoding="UTF-8"?>
+<!DOCTYPE X3D PUBLIC "ISO//Web3D//DTD X3D 3.3//EN" "http://www.web3d.org/specifications/x3d-3.3.dtd">
+<X3D xmlns:xsd="http://www.w3.org/2001/XMLSchema-instance" xsd:noNamespaceSchemaLocation="x.xsd">
+<!-- a comment with <Box/> inside -->
+<Scene><WorldInfo title='single "quoted"' info='"a&#10;b" "c"'/>
+<Transform rotation="0,1,0,
+ 1.57" DEF="t&amp;"><Shape><Box size="1 1 1"></Box></Shape></Transform>
+<Transform USE="t&amp;"/><Unknown x="1"/><![CDATA[ <Sphere/> ]]>
+</Scene></X3D>`;
+    const a = parseDom(text), b = parseXml(text);
+    expect(JSON.stringify(a)).toBe(JSON.stringify(b));
+    expect(a.warnings.map((w) => [w.code, w.line])).toEqual([['unknown-node', 7]]);
+  });
+});
