@@ -133,7 +133,9 @@ export class Renderer {
     if (o.tessellation === 'auto' && g.nodeType !== 'Box') {
       const v = this.view;
       const dx = s.bounds[0]! - v.eye[0]!, dy = s.bounds[1]! - v.eye[1]!, dz = s.bounds[2]! - v.eye[2]!;
-      const distance = Math.max(Math.hypot(dx, dy, dz) - s.bounds[3]!, v.near);
+      // Distance from the eye to the nearest point of the bounding sphere's
+      // surface — from inside, the surface is still at least this far away.
+      const distance = Math.max(Math.abs(Math.hypot(dx, dy, dz) - s.bounds[3]!), v.near);
       level = chooseLevel((v.focal * s.roundRadius) / distance, o.tolerancePx, o.maxSegments, s.level);
     }
     if (s.mesh && s.level === level) return s.mesh;

@@ -87,7 +87,7 @@ export class Frame {
   /** Closes the polygon made of the vertices written since the last one. */
   polygon(color: number, alpha: number, depth: number, shape: number, face: number): void {
     const p = this.count;
-    if (p + 2 > this.start.length) {
+    if (p + 1 >= this.color.length || p + 2 > this.start.length) {
       const n = p + 2;
       this.start = grow(this.start, n);
       this.color = grow(this.color, n);

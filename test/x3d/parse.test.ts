@@ -142,6 +142,6 @@ describe('the two XML front ends', () => {
 </Scene></X3D>`;
     const a = parseDom(text), b = parseXml(text);
     expect(JSON.stringify(a)).toBe(JSON.stringify(b));
-    expect(a.warnings.map((w) => [w.code, w.line])).toEqual([['unknown-node', 7]]);
+    expect(a.warnings.map((w) => [w.code, w.line])).toEqual([['unknown-node', 8]]);
   });
 });

@@ -1,0 +1,34 @@
+/** The polygons of an SVG string, in document (draw) order. */
+export interface DrawnPolygon {
+  points: [number, number][];
+  fill: string;
+  opacity: number;
+}
+
+export function polygonsOf(svg: string): DrawnPolygon[] {
+  const out: DrawnPolygon[] = [];
+  const re = /<polygon points="([^"]*)" fill="([^"]*)"(?: fill-opacity="([^"]*)")?\/>/g;
+  let m: RegExpExecArray | null;
+  while ((m = re.exec(svg)) !== null) {
+    out.push({
+      points: m[1]!.split(' ').map((p) => p.split(',').map(Number) as [number, number]),
+      fill: m[2]!,
+      opacity: m[3] === undefined ? 1 : Number(m[3]),
+    });
+  }
+  return out;
+}
+
+/** Every number in the SVG string's polygon coordinates (NaN for anything that is not a plain number). */
+export function numbersOf(svg: string): number[] {
+  const out: number[] = [];
+  for (const m of svg.matchAll(/points="([^"]*)"/g)) {
+    for (const t of m[1]!.split(/[ ,]/)) out.push(/^-?\d+(\.\d+)?$/.test(t) ? Number(t) : NaN);
+  }
+  return out;
+}
+
+export function rgb(fill: string): [number, number, number] {
+  const v = parseInt(fill.slice(1), 16);
+  return [(v >> 16) & 255, (v >> 8) & 255, v & 255];
+}

@@ -1,0 +1,180 @@
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { Renderer, cameraFor } from '../src/render.js';
+import { renderToString } from '../src/render-to-string.js';
+import { SceneState } from '../src/scene/state.js';
+import { parseXml, x3d } from './helpers/parse.js';
+import { numbersOf, polygonsOf, rgb } from './helpers/svg.js';
+
+const render = (scene: string, options = {}): string => renderToString(parseXml(x3d(scene)), options);
+const lit = (geometry: string, material = ''): string =>
+  `<Shape><Appearance><Material ${material}/></Appearance>${geometry}</Shape>`;
+
+describe('a default Box from the default Viewpoint', () => {
+  // Viewpoint at z = 10, fieldOfView π/4 on a 512 px square: f = 256 / tan(π/8) = 618.039 px.
+  // The front face (z = 1) is 9 units away: half-width 618.039 / 9 = 68.671 px about the centre.
+  const svg = render(lit('<Box/>'));
+  const polys = polygonsOf(svg);
+
+  it('projects to the exact expected square', () => {
+    expect(polys).toHaveLength(1);
+    const xs = polys[0]!.points.map((p) => p[0]), ys = polys[0]!.points.map((p) => p[1]);
+    expect(Math.min(...xs)).toBe(187.3);
+    expect(Math.max(...xs)).toBe(324.7);
+    expect(Math.min(...ys)).toBe(187.3);
+    expect(Math.max(...ys)).toBe(324.7);
+  });
+
+  it('shades the front face 0.8 under the headlight: rgb(204, 204, 204)', () => {
+    expect(rgb(polys[0]!.fill)).toEqual([204, 204, 204]);
+  });
+
+  it('is a valid standalone SVG document with the size asked for', () => {
+    expect(svg.startsWith('<svg xmlns="http://www.w3.org/2000/svg" width="512" height="512" viewBox="0 0 512 512">')).toBe(true);
+    expect(svg.trimEnd().endsWith('</svg>')).toBe(true);
+  });
+});
+
+describe('renderToString', () => {
+  it('draws a Shape without Material unlit white', () => {
+    expect(polygonsOf(render('<Shape><Box/></Shape>'))[0]!.fill).toBe('#ffffff');
+  });
+
+  it('evaluates the X3D lighting equation for a coloured DirectionalLight', () => {
+    // headlight off; red light, intensity 0.5, ambientIntensity 0.5, shining along −z onto the front face:
+    // R = 1·(0.5·0.2 + 0.5·1)·0.8 = 0.48 → 122; G = B = 0
+    const svg = render('<NavigationInfo headlight="false"/><DirectionalLight color="1 0 0" intensity="0.5" ambientIntensity="0.5"/>'
+      + lit('<Box/>'));
+    expect(rgb(polygonsOf(svg)[0]!.fill)).toEqual([122, 0, 0]);
+  });
+
+  it('adds emissive colour and the specular term', () => {
+    // headlight and viewer straight ahead: N·H = 1, so specular = specularColor
+    const svg = render(lit('<Box/>', 'diffuseColor="0.2 0.2 0.2" specularColor="0.5 0 0" emissiveColor="0 0 0.25" shininess="0.5"'));
+    const [r, g, b] = rgb(polygonsOf(svg)[0]!.fill);
+    expect(r).toBe(Math.round((0.2 + 0.5) * 255));
+    expect(g).toBe(Math.round(0.2 * 255));
+    expect(b).toBe(Math.round(0.45 * 255));
+  });
+
+  it('turns transparency into fill opacity', () => {
+    expect(polygonsOf(render(lit('<Box/>', 'transparency="0.25"')))[0]!.opacity).toBe(0.75);
+  });
+
+  it('culls back faces of solid geometry and draws them lit from their own side when solid is false', () => {
+    const scene = new SceneState(parseXml(x3d(lit('<Box/>'))));
+    const r = new Renderer(scene);
+    r.render(cameraFor(scene), 512, 512);
+    expect(r.frame.stats).toMatchObject({ polygonsIn: 6, culledBackface: 5, drawn: 1 });
+    // inside a non-solid box, looking at the far wall: it is drawn, lit by the headlight
+    const inside = render('<Viewpoint position="0 0 0"/>' + lit('<Box size="4 4 4" solid="false"/>'));
+    // a 45° view from the centre of a 4-unit box sees only the far wall
+    expect(polygonsOf(inside).map((p) => p.fill)).toEqual(['#cccccc']);
+    expect(polygonsOf(inside)[0]!.points).toHaveLength(4);
+  });
+
+  it('culls shapes outside the view frustum whole', () => {
+    const scene = new SceneState(parseXml(x3d(lit('<Box/>') + '<Transform translation="0 0 30">' + lit('<Sphere/>') + '</Transform>')));
+    const r = new Renderer(scene);
+    r.render(cameraFor(scene), 512, 512);
+    expect(r.frame.stats.shapesCulled).toBe(1);
+    expect(r.frame.stats.drawn).toBe(1);
+  });
+
+  it('never writes a NaN or a wild coordinate with the camera inside or touching objects', () => {
+    for (const position of ['0 0 0', '0 0 1', '0 0 1.125', '0.99 0.99 0.99', '1 1 1', '0 0 -1']) {
+      const svg = render(`<Viewpoint position="${position}"/>` + lit('<Box solid="false"/>') + lit('<Sphere radius="1.5" solid="false"/>'));
+      const nums = numbersOf(svg);
+      expect(nums.every(Number.isFinite)).toBe(true);
+      expect(nums.every((v) => v >= -512 && v <= 1024)).toBe(true);
+    }
+  });
+
+  it('paints back to front across shapes', () => {
+    // a red box in front of a green one, overlapping on screen: green must come first
+    const svg = render('<Transform translation="0.5 0 -5">' + lit('<Box/>', 'diffuseColor="0 1 0"') + '</Transform>'
+      + lit('<Box/>', 'diffuseColor="1 0 0"'));
+    const fills = polygonsOf(svg).map((p) => p.fill);
+    expect(fills).toEqual(['#00ff00', '#ff0000']);
+  });
+
+  it('gives the seed translator\'s polygon counts with tessellation "seed"', () => {
+    const counts = (file: string): number => {
+      const scene = new SceneState(parseXml(readFileSync(`scenes/${file}`, 'utf8')));
+      const r = new Renderer(scene, { tessellation: 'seed' });
+      r.render(cameraFor(scene), 512, 512);
+      return r.frame.stats.polygonsIn;
+    };
+    expect(counts('timing-cone.x3d')).toBe(32);
+    expect(counts('timing-spheres-01.x3d')).toBe(64);
+    expect(counts('timing-spheres-10.x3d')).toBe(640);
+    expect(counts('timing-spheres-10-cone.x3d')).toBe(672);
+  });
+
+  it('is deterministic: the same input gives the same string', () => {
+    const text = readFileSync('scenes/seed.x3d', 'utf8');
+    expect(renderToString(parseXml(text))).toBe(renderToString(parseXml(text)));
+  });
+
+  it('renders the Viewpoint asked for, by number or description', () => {
+    const scene = lit('<Box/>') + '<Viewpoint description="near" position="0 0 5"/><Viewpoint description="far" position="0 0 20"/>';
+    const width = (svg: string): number => {
+      const xs = polygonsOf(svg)[0]!.points.map((p) => p[0]);
+      return Math.max(...xs) - Math.min(...xs);
+    };
+    expect(width(render(scene, { viewpoint: 'far' }))).toBeLessThan(width(render(scene, { viewpoint: 0 })));
+    expect(width(render(scene, { viewpoint: 1 }))).toBe(width(render(scene, { viewpoint: 'far' })));
+    expect(() => render(scene, { viewpoint: 5 })).toThrow('the scene has 2 Viewpoint(s); there is no number 5');
+  });
+
+  it('applies fieldOfView to the smaller side of the picture', () => {
+    // the Box's front face is as tall on a wide picture as it is wide on a tall one
+    const wide = polygonsOf(render(lit('<Box/>'), { width: 800, height: 400 }))[0]!.points;
+    const tall = polygonsOf(render(lit('<Box/>'), { width: 400, height: 800 }))[0]!.points;
+    const span = (ps: [number, number][], k: 0 | 1): number => Math.max(...ps.map((p) => p[k])) - Math.min(...ps.map((p) => p[k]));
+    expect(span(wide, 1)).toBeCloseTo(span(tall, 0), 1);
+    expect(span(wide, 1)).toBeCloseTo(2 * (200 / Math.tan(0.785398 / 2)) / 9, 0);
+  });
+
+  it('escapes the title and rejects a background that is not a colour', () => {
+    const svg = render('<WorldInfo title="a &lt;b&gt; &amp; &quot;c&quot;"/>');
+    expect(svg).toContain('<title>a &lt;b&gt; &amp; &quot;c&quot;</title>');
+    expect(() => render('', { background: 'url(javascript:alert(1))' })).toThrow(RangeError);
+    expect(render('', { background: null })).not.toContain('<rect');
+  });
+});
+
+describe('Renderer', () => {
+  it('does no work when nothing changed, and recomputes when the camera or scene does', () => {
+    const scene = new SceneState(parseXml(x3d('<Transform DEF="t">' + lit('<Sphere/>') + '</Transform>')));
+    const r = new Renderer(scene);
+    const camera = cameraFor(scene);
+    expect(r.render(camera, 300, 200)).toBe(true);
+    expect(r.render(camera, 300, 200)).toBe(false);
+    camera.position[0] = 1;
+    expect(r.render(camera, 300, 200)).toBe(true);
+    expect(r.render(camera, 300, 201)).toBe(true);
+    scene.setField(scene.scene.children[0]!, 'translation', '0 1 0');
+    expect(r.render(camera, 300, 201)).toBe(true);
+    expect(r.render(camera, 300, 201)).toBe(false);
+  });
+});
+
+describe('Frame', () => {
+  it('keeps every polygon when it grows past its first sizes (regression: 513th polygon lost)', async () => {
+    const { Frame } = await import('../src/pipeline/frame.js');
+    const { paintersOrder } = await import('../src/visibility/painter.js');
+    const f = new Frame();
+    f.begin(10, 10);
+    for (let i = 0; i < 5000; i++) {
+      f.reserve(1);
+      f.vertex(i, 0);
+      f.polygon(i, 1, 1 + ((i * 7919) % 1000) / 1000, 0, i);
+    }
+    paintersOrder(f);
+    const order = [...f.order.subarray(0, f.count)];
+    expect(new Set(order).size).toBe(5000);
+    for (let i = 0; i < 5000; i++) expect(f.color[i]).toBe(i);
+    for (let i = 1; i < order.length; i++) expect(f.depth[order[i - 1]!]).toBeGreaterThanOrEqual(f.depth[order[i]!]!);
+  });
+});

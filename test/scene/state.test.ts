@@ -1,0 +1,71 @@
+import { describe, expect, it } from 'vitest';
+import { SceneState } from '../../src/scene/state.js';
+import type { TransformNode } from '../../src/x3d/graph.js';
+import { parseXml, x3d } from '../helpers/parse.js';
+
+describe('SceneState', () => {
+  it('makes one instance per path to a Shape, so a USE is drawn where it is used', () => {
+    const s = new SceneState(parseXml(x3d(
+      '<Transform DEF="a" translation="1 0 0"><Shape DEF="s"><Sphere/></Shape></Transform>'
+      + '<Transform translation="0 5 0"><Transform USE="a"/></Transform>')));
+    expect(s.shapes).toHaveLength(2);
+    expect(s.shapes[0]!.shape).toBe(s.shapes[1]!.shape);
+    expect([...s.shapes[0]!.bounds.subarray(0, 3)]).toEqual([1, 0, 0]);
+    expect([...s.shapes[1]!.bounds.subarray(0, 3)]).toEqual([1, 5, 0]);
+  });
+
+  it('sizes the unit mesh into the object matrix and bounds', () => {
+    const s = new SceneState(parseXml(x3d('<Transform scale="2 2 2"><Shape><Sphere radius="3"/></Shape></Transform>')));
+    expect(s.shapes[0]!.bounds[3]).toBeCloseTo(6, 12);
+    expect(s.shapes[0]!.roundRadius).toBeCloseTo(6, 12);
+  });
+
+  it('does not display geometry under a zero scale', () => {
+    const s = new SceneState(parseXml(x3d('<Transform scale="1 0 1"><Shape><Box/></Shape></Transform>')));
+    expect(s.shapes[0]!.drawable).toBe(false);
+  });
+
+  it('scopes a DirectionalLight to its siblings and their descendants, unless global', () => {
+    const s = new SceneState(parseXml(x3d(
+      '<Group><DirectionalLight DEF="local"/><Shape><Box/></Shape><Transform><Shape><Box/></Shape></Transform></Group>'
+      + '<Group><Shape><Sphere/></Shape><DirectionalLight global="true"/></Group>')));
+    expect(s.lights).toHaveLength(2);
+    expect(s.shapes.map((sh) => sh.lights)).toEqual([[0, 1], [0, 1], [1]]);
+  });
+
+  it('maps light directions through their transforms', () => {
+    const s = new SceneState(parseXml(x3d('<Transform rotation="0 1 0 1.5707963267948966"><DirectionalLight direction="0 0 -1"/></Transform>')));
+    const d = s.lights[0]!.direction;
+    expect(d[0]).toBeCloseTo(-1, 12);
+    expect(d[2]).toBeCloseTo(0, 12);
+  });
+
+  it('recomputes only the shapes under a changed Transform', () => {
+    const s = new SceneState(parseXml(x3d(
+      '<Transform DEF="moved"><Shape><Box/></Shape></Transform><Transform><Shape><Box/></Shape></Transform>')));
+    const moved = s.scene.children[0] as TransformNode;
+    const other = s.shapes[1]!;
+    const before = Float64Array.from(other.object);
+    other.object[0] = 42; // a stale value that a full recompute would overwrite
+    s.setField(moved, 'translation', [0, 3, 0]);
+    expect(s.update()).toBe(true);
+    expect(s.shapes[0]!.bounds[1]).toBe(3);
+    expect(other.object[0]).toBe(42);
+    other.object.set(before);
+    expect(s.update()).toBe(false);
+  });
+
+  it('setField rejects unknown fields and bad values', () => {
+    const s = new SceneState(parseXml(x3d('<Transform><Shape><Sphere/></Shape></Transform>')));
+    const t = s.scene.children[0] as TransformNode;
+    expect(() => s.setField(t, 'translation', [1, 2])).toThrow('expected 3 numbers, found 2');
+    expect(() => s.setField(t, 'size', [1, 2, 3])).toThrow("<Transform> has no value field 'size'");
+    expect(() => s.setField(s.shapes[0]!.geometry, 'radius', -1)).toThrow('-1 is outside (0, ∞)');
+  });
+
+  it('takes the first NavigationInfo and the WorldInfo title', () => {
+    const s = new SceneState(parseXml(x3d('<WorldInfo title="Hello"/><NavigationInfo headlight="false"/><NavigationInfo/>')));
+    expect(s.navigationInfo?.headlight).toBe(false);
+    expect(s.title).toBe('Hello');
+  });
+});
