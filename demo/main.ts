@@ -1,0 +1,93 @@
+// The demo page: every scene in scenes/ in one live Viewer, the original
+// translator's perspective buttons, and the counts of the last frame.
+import { Viewer, X3DParseError, type TessellationOption, type ViewName, type X3DScene } from '../src/index.js';
+
+const scenes = import.meta.glob('../scenes/*.x3d', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
+const names = Object.keys(scenes).sort((a, b) => (a.endsWith('/seed.x3d') ? -1 : b.endsWith('/seed.x3d') ? 1 : a.localeCompare(b)));
+
+const $ = <T extends HTMLElement>(id: string): T => document.getElementById(id) as T;
+const stage = $<HTMLDivElement>('stage');
+const picker = $<HTMLSelectElement>('scene');
+const tessellation = $<HTMLSelectElement>('tessellation');
+const stats = $<HTMLParagraphElement>('stats');
+const messages = $<HTMLDivElement>('messages');
+
+for (const name of names) picker.add(new Option(name.replace(/^.*\//, ''), name));
+
+let viewer: Viewer | null = null;
+let current = { text: scenes[names[0]!]!, file: names[0]!.replace(/^.*\//, '') };
+
+function size(): [number, number] {
+  const r = stage.getBoundingClientRect();
+  return [Math.max(1, Math.round(r.width)), Math.max(1, Math.round(r.height))];
+}
+
+function showMessages(scene: X3DScene | null, error: unknown): void {
+  messages.replaceChildren();
+  if (error) {
+    const box = document.createElement('div');
+    box.className = 'error';
+    box.textContent = error instanceof X3DParseError ? error.message : String(error);
+    messages.append(box);
+  }
+  for (const w of scene?.warnings ?? []) {
+    const p = document.createElement('p');
+    p.className = 'warning';
+    p.textContent = `${current.file}:${w.line}:${w.column}: ${w.message}`;
+    messages.append(p);
+  }
+}
+
+function build(): void {
+  viewer?.destroy();
+  const [width, height] = size();
+  const t = tessellation.value as 'auto' | 'seed';
+  viewer = new Viewer(stage, { width, height, tessellation: t as TessellationOption });
+  load();
+}
+
+function load(): void {
+  if (!viewer) return;
+  try {
+    const scene = viewer.load(current.text, { file: current.file });
+    showMessages(scene, null);
+  } catch (e) {
+    // The viewer keeps its last good picture; say why the new one failed.
+    showMessages(null, e);
+  }
+  report();
+}
+
+function report(): void {
+  const s = viewer?.stats;
+  if (!s) return;
+  stats.textContent = `${s.polygonsIn} polygons in · ${s.culledBackface} back-facing · ${s.culledFrustum} off-screen`
+    + ` · ${s.shapesCulled}/${s.shapes} shapes culled · ${s.drawn} drawn · ${s.attributesWritten} attributes written`
+    + ` · ${s.computeMs.toFixed(1)} ms compute + ${s.writeMs.toFixed(1)} ms DOM`;
+}
+
+picker.addEventListener('change', () => {
+  current = { text: scenes[picker.value]!, file: picker.value.replace(/^.*\//, '') };
+  load();
+});
+$<HTMLInputElement>('file').addEventListener('change', async (e) => {
+  const f = (e.target as HTMLInputElement).files?.[0];
+  if (!f) return;
+  current = { text: await f.text(), file: f.name };
+  load();
+});
+tessellation.addEventListener('change', build);
+for (const b of document.querySelectorAll<HTMLButtonElement>('[data-view]')) {
+  b.addEventListener('click', () => {
+    viewer?.view(b.dataset.view as ViewName | 'reset');
+    requestAnimationFrame(() => requestAnimationFrame(report));
+  });
+}
+stage.addEventListener('pointermove', () => requestAnimationFrame(report));
+stage.addEventListener('wheel', () => requestAnimationFrame(report), { passive: true });
+new ResizeObserver(() => {
+  const [w, h] = size();
+  viewer?.resize(w, h);
+}).observe(stage);
+
+build();

@@ -1,0 +1,89 @@
+import { execFileSync, spawnSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { main } from '../src/cli.js';
+import { polygonsOf } from './helpers/svg.js';
+
+function run(args: string[]): { code: number; out: string; err: string } {
+  let out = '', err = '';
+  const code = main(args, { stdout: (t) => { out += t; }, stderr: (t) => { err += t; } });
+  return { code, out, err };
+}
+
+const dir = mkdtempSync(join(tmpdir(), 'x3d-svg-cli-'));
+const file = (name: string, text: string): string => {
+  const p = join(dir, name);
+  writeFileSync(p, text);
+  return p;
+};
+
+describe('x3d-svg command', () => {
+  it('renders a file to an SVG file', () => {
+    const out = join(dir, 'seed.svg');
+    const r = run(['scenes/seed.x3d', '-o', out, '--width', '640', '--height', '480']);
+    expect(r).toMatchObject({ code: 0, err: '' });
+    const svg = readFileSync(out, 'utf8');
+    expect(svg).toContain('viewBox="0 0 640 480"');
+    expect(polygonsOf(svg).length).toBeGreaterThan(50);
+  });
+
+  it('writes to standard output without -o or with -o -', () => {
+    const a = run(['scenes/timing-cone.x3d']);
+    const b = run(['scenes/timing-cone.x3d', '-o', '-']);
+    expect(a.code).toBe(0);
+    expect(a.out.startsWith('<svg')).toBe(true);
+    expect(b.out).toBe(a.out);
+  });
+
+  it('reports malformed input as file:line:col, exits non-zero, and leaves the output file alone', () => {
+    const bad = file('bad.x3d', '<X3D>\n<Scene>\n<Shape>\n</Scene>\n</X3D>\n');
+    const out = join(dir, 'kept.svg');
+    writeFileSync(out, 'previous picture');
+    const r = run([bad, '-o', out]);
+    expect(r.code).toBe(1);
+    expect(r.err).toMatch(new RegExp(`^${bad.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}:4:\\d+: malformed XML: `));
+    expect(readFileSync(out, 'utf8')).toBe('previous picture');
+    const fresh = join(dir, 'never.svg');
+    expect(run([bad, '-o', fresh]).code).toBe(1);
+    expect(existsSync(fresh)).toBe(false);
+  });
+
+  it('prints warnings as file:line:col: warning: and still renders', () => {
+    const f = file('warn.x3d', '<X3D><Scene>\n<Shape><Sphere radius="abc"/></Shape>\n</Scene></X3D>');
+    const r = run([f]);
+    expect(r.code).toBe(0);
+    expect(r.err).toBe(`${f}:2:8: warning: field 'radius' of <Sphere>: "abc" is not a finite number (SFFloat); the default 1 is used\n`);
+    expect(run([f, '-q']).err).toBe('');
+  });
+
+  it('rejects bad usage with exit code 2', () => {
+    expect(run([]).code).toBe(2);
+    expect(run(['a.x3d', 'b.x3d']).code).toBe(2);
+    expect(run(['scenes/seed.x3d', '--width', 'wide']).err).toBe("x3d-svg: --width expects a number, got 'wide'\n");
+    expect(run(['scenes/seed.x3d', '--viewpoint', '7']).err).toBe('x3d-svg: the scene has 1 Viewpoint(s); there is no number 7\n');
+    expect(run(['scenes/seed.x3d', '--frobnicate']).code).toBe(2);
+  });
+
+  it('reports a missing file and a file that is not UTF-8', () => {
+    expect(run([join(dir, 'missing.x3d')]).err).toBe(`${join(dir, 'missing.x3d')}: cannot read: ENOENT\n`);
+    const latin = join(dir, 'latin1.x3d');
+    writeFileSync(latin, Buffer.from([0x3c, 0x58, 0x33, 0x44, 0x3e, 0xe9, 0x3c, 0x2f, 0x58, 0x33, 0x44, 0x3e]));
+    expect(run([latin]).err).toBe(`${latin}:1:1: the file is not UTF-8 text\n`);
+  });
+
+  it('gives the seed translator\'s polygon counts with --tessellation seed', () => {
+    expect(polygonsOf(run(['scenes/timing-cone.x3d', '-t', 'seed']).out).length).toBeLessThanOrEqual(32);
+    expect(run(['scenes/seed.x3d', '-t', '2']).code).toBe(2);
+  });
+
+  it('runs as an installed command (bin/x3d-svg.js on the built package)', () => {
+    const out = join(dir, 'bin.svg');
+    execFileSync(process.execPath, ['bin/x3d-svg.js', 'scenes/seed.x3d', '-o', out]);
+    expect(readFileSync(out, 'utf8')).toBe(run(['scenes/seed.x3d']).out);
+    const bad = spawnSync(process.execPath, ['bin/x3d-svg.js', join(dir, 'bad.x3d')], { encoding: 'utf8' });
+    expect(bad.status).toBe(1);
+    expect(bad.stdout).toBe('');
+  });
+});
