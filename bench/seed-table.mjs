@@ -47,6 +47,8 @@ console.log(`median of ${STEPS} camera changes along an orbit, 640 × 480; times
 console.log('| scene | seed polygons | seed 2003 (ms) | tessellation seed: polygons / drawn | compute | SVG text | tessellation auto: polygons / drawn | compute | SVG text |');
 console.log('|---|---:|---:|---:|---:|---:|---:|---:|---:|');
 let sum = 0;
+// Warm the JIT on every scene first, so the first row is not measured cold.
+for (const [file] of rows) { measure(file, 'seed'); measure(file, 'auto'); }
 for (const [file, label, seedMs] of rows) {
   const s = measure(file, 'seed');
   const a = measure(file, 'auto');

@@ -189,7 +189,7 @@ export const OTHER_X3D_NODES: ReadonlySet<string> = new Set((
   'IndexedTriangleStripSet Inline IntegerSequencer IntegerTrigger IsoSurfaceVolumeData KeySensor Layer LayerSet Layout ' +
   'LayoutGroup LayoutLayer LinePickSensor LineProperties LineSet ListenerPointSource LoadSensor LocalFog LOD Matrix3VertexAttribute ' +
   'Matrix4VertexAttribute MetadataBoolean MetadataDouble MetadataFloat MetadataInteger MetadataSet MetadataString ' +
-  'MotorJoint MovieTexture MultiTexture MultiTextureCoordinate MultiTextureTransform NurbsCurve NurbsCurve2D ' +
+  'MotorJoint MovieTexture MultiTexture MultiTextureCoordinate MultiTextureTransform Normal NormalInterpolator NurbsCurve NurbsCurve2D ' +
   'NurbsOrientationInterpolator NurbsPatchSurface NurbsPositionInterpolator NurbsSet NurbsSurfaceInterpolator ' +
   'NurbsSweptSurface NurbsSwungSurface NurbsTextureCoordinate NurbsTrimmedSurface OpacityMapVolumeStyle ' +
   'OrientationChaser OrientationDamper OrientationInterpolator OrthoViewpoint PackagedShader ParticleSystem ' +

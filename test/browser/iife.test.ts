@@ -1,0 +1,105 @@
+// The browser build in a real browser (Debian's headless Chromium): the
+// platform DOMParser path, its error positions, and the live in-place SVG.
+import { mkdirSync } from 'node:fs';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { launch, serve } from '../helpers/browser.js';
+
+const PAGE = `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,"><body style="margin:0;background:#fff">
+<div id="host"></div>
+<script src="/dist/x3d-svg.iife.js"></script>
+<script>
+  window.errors = [];
+  window.addEventListener('error', (e) => window.errors.push(String(e.message)));
+</script></body>`;
+
+let browser: Browser;
+let page: Page;
+let site: Awaited<ReturnType<typeof serve>>;
+const consoleErrors: string[] = [];
+
+beforeAll(async () => {
+  site = await serve('.', { '/test.html': PAGE });
+  browser = await launch();
+  page = await browser.newPage({ viewport: { width: 700, height: 560 } });
+  page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+  page.on('pageerror', (e) => consoleErrors.push(String(e)));
+  await page.goto(`${site.url}/test.html`);
+}, 60_000);
+
+afterAll(async () => {
+  await browser?.close();
+  await site?.close();
+});
+
+describe('x3d-svg.iife.js in Chromium', () => {
+  it('renders the seed scene into a live SVG, and dragging orbits it in place', async () => {
+    const result = await page.evaluate(async () => {
+      const text = await (await fetch('/scenes/seed.x3d')).text();
+      const api = (window as any).X3DSVG;
+      const viewer = new api.Viewer(document.getElementById('host'), { width: 640, height: 480 });
+      (window as any).viewer = viewer;
+      const scene = viewer.load(text, { file: 'seed.x3d' });
+      const polygons = [...document.querySelectorAll('#host polygon')];
+      return { warnings: scene.warnings.length, drawn: viewer.stats.drawn, elements: polygons.length };
+    });
+    expect(result.warnings).toBe(0);
+    expect(result.drawn).toBeGreaterThan(50);
+    expect(result.elements).toBe(result.drawn);
+
+    const before = await page.evaluate(() => document.querySelector('#host svg')!.innerHTML);
+    const first = await page.evaluate(() => document.querySelector('#host polygon'));
+    expect(first).not.toBeNull();
+    const box = (await page.locator('#host svg').boundingBox())!;
+    await page.mouse.move(box.x + 300, box.y + 240);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 360, box.y + 260, { steps: 5 });
+    await page.mouse.up();
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const after = await page.evaluate(() => ({
+      html: document.querySelector('#host svg')!.innerHTML,
+      svgCount: document.querySelectorAll('#host svg').length,
+    }));
+    expect(after.html).not.toBe(before);
+    expect(after.svgCount).toBe(1);
+    mkdirSync('test-output', { recursive: true });
+    await page.locator('#host svg').screenshot({ path: 'test-output/iife-seed.png' });
+    expect(consoleErrors).toEqual([]);
+  });
+
+  it('reports malformed XML from the real DOMParser with its line and column', async () => {
+    const e = await page.evaluate(() => {
+      try {
+        (window as any).X3DSVG.parseX3D('<X3D>\n<Scene>\n  <Shape></Scene>\n</X3D>', { file: 'bad.x3d' });
+        return null;
+      } catch (err: any) {
+        return { name: err.name, line: err.line, column: err.column, message: err.message };
+      }
+    });
+    expect(e).not.toBeNull();
+    expect(e!.name).toBe('X3DParseError');
+    expect(e!.line).toBe(3);
+    expect(e!.column).toBeGreaterThan(1);
+    expect(e!.message).toMatch(/^bad\.x3d:3:\d+: malformed XML: /);
+  });
+
+  it('keeps the last good picture when a broken scene is loaded', async () => {
+    const r = await page.evaluate(() => {
+      const v = (window as any).viewer;
+      const before = document.querySelector('#host svg')!.innerHTML;
+      let message = '';
+      try { v.load('<X3D><Scene><Box></Scene></X3D>', { file: 'broken.x3d' }); } catch (err: any) { message = err.message; }
+      return { same: document.querySelector('#host svg')!.innerHTML === before, message };
+    });
+    expect(r.same).toBe(true);
+    expect(r.message).toMatch(/^broken\.x3d:1:\d+: malformed XML/);
+  });
+
+  it('parses the same graph with the browser\'s DOMParser as Node does with fast-xml-parser', async () => {
+    const { readFileSync } = await import('node:fs');
+    const { parseXml } = await import('../helpers/parse.js');
+    const text = readFileSync('scenes/seed.x3d', 'utf8');
+    const inBrowser = await page.evaluate((t) => JSON.stringify((window as any).X3DSVG.parseX3D(t, { file: 'seed.x3d' })), text);
+    expect(inBrowser).toBe(JSON.stringify(parseXml(text, { file: 'seed.x3d' })));
+  });
+});
