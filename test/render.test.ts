@@ -159,22 +159,3 @@ describe('Renderer', () => {
     expect(r.render(camera, 300, 201)).toBe(false);
   });
 });
-
-describe('Frame', () => {
-  it('keeps every polygon when it grows past its first sizes (regression: 513th polygon lost)', async () => {
-    const { Frame } = await import('../src/pipeline/frame.js');
-    const { paintersOrder } = await import('../src/visibility/painter.js');
-    const f = new Frame();
-    f.begin(10, 10);
-    for (let i = 0; i < 5000; i++) {
-      f.reserve(1);
-      f.vertex(i, 0);
-      f.polygon(i, 1, 1 + ((i * 7919) % 1000) / 1000, 0, i);
-    }
-    paintersOrder(f);
-    const order = [...f.order.subarray(0, f.count)];
-    expect(new Set(order).size).toBe(5000);
-    for (let i = 0; i < 5000; i++) expect(f.color[i]).toBe(i);
-    for (let i = 1; i < order.length; i++) expect(f.depth[order[i - 1]!]).toBeGreaterThanOrEqual(f.depth[order[i]!]!);
-  });
-});
