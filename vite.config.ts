@@ -1,8 +1,25 @@
-// The demo site: index.html and the scenes/ it shows, served by `npm start`.
+// The demo site: index.html (the live viewer) and conformance.html (the
+// NIST conformance gallery, which reads the scenes in ../shared/conformance).
+// Relative URLs throughout, so the built site works from any sub-path; in
+// the browser x3d-svg parses with DOMParser, so the Node XML front end is
+// swapped for its stub as in the script-tag bundle.
+import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
 
+const here = (p: string): string => fileURLToPath(new URL(p, import.meta.url));
+
 export default defineConfig({
-  server: { host: '127.0.0.1', port: 5173 },
+  base: './',
+  resolve: {
+    alias: [{ find: /^\.\/xml-fxp\.js$/, replacement: here('./src/x3d/xml-fxp.browser.ts') }],
+  },
+  server: { host: '127.0.0.1', port: 5173, fs: { allow: ['.', '../shared/conformance'] } },
   preview: { host: '127.0.0.1', port: 4173 },
-  build: { outDir: 'dist-site' },
+  build: {
+    outDir: 'dist-site',
+    chunkSizeWarningLimit: 2000, // the gallery carries all 220 conformance scenes
+    rollupOptions: {
+      input: { index: here('./index.html'), conformance: here('./conformance.html') },
+    },
+  },
 });

@@ -4,6 +4,7 @@ import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
 
 export default defineConfig({
+  publicDir: false, // the site's public files are not part of the library
   resolve: {
     alias: [
       { find: /^\.\/xml-fxp\.js$/, replacement: fileURLToPath(new URL('./src/x3d/xml-fxp.browser.ts', import.meta.url)) },

@@ -22,8 +22,8 @@ goes to standard output.
 
 options:
   -o, --output FILE       where to write the SVG ('-' for standard output)
-  -w, --width PX          picture width in pixels (default 512)
-  -h, --height PX         picture height in pixels (default 512)
+      --width PX          picture width in pixels (default 512)
+      --height PX         picture height in pixels (default 512)
   -v, --viewpoint N|TEXT  Viewpoint by number (0 = first) or description
   -t, --tessellation M    auto (default), seed, or a number of segments
       --tolerance PX      silhouette error allowed by auto tessellation (0.5)
@@ -31,7 +31,7 @@ options:
       --background C      CSS colour behind the scene, or none (default black)
   -q, --quiet             do not print warnings
       --stats             print polygon counts and timing to standard error
-      --help              show this help
+  -h, --help              show this help
       --version           show the version
 `;
 
@@ -64,6 +64,20 @@ function tessellation(v: string | undefined): TessellationOption | undefined {
   return { segments: n };
 }
 
+const PROBLEMS: Record<string, string> = {
+  ENOENT: 'no such file or directory',
+  EACCES: 'permission denied',
+  EISDIR: 'it is a directory',
+  ENOTDIR: 'a part of the path is not a directory',
+  ENOSPC: 'no space left on the device',
+  EROFS: 'read-only file system',
+};
+
+function fileProblem(e: unknown): string {
+  const code = (e as NodeJS.ErrnoException).code;
+  return code ? `${PROBLEMS[code] ?? (e as Error).message} (${code})` : String((e as Error).message);
+}
+
 /** Writes `text` to `path` atomically: a temporary file, then a rename. */
 export function writeAtomic(path: string, text: string): void {
   const tmp = join(dirname(path), `.${basename(path)}.${process.pid}.tmp`);
@@ -85,8 +99,8 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number {
       allowPositionals: true,
       options: {
         output: { type: 'string', short: 'o' },
-        width: { type: 'string', short: 'w' },
-        height: { type: 'string', short: 'h' },
+        width: { type: 'string' },
+        height: { type: 'string' },
         viewpoint: { type: 'string', short: 'v' },
         tessellation: { type: 'string', short: 't' },
         tolerance: { type: 'string' },
@@ -94,7 +108,7 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number {
         background: { type: 'string' },
         quiet: { type: 'boolean', short: 'q' },
         stats: { type: 'boolean' },
-        help: { type: 'boolean' },
+        help: { type: 'boolean', short: 'h' },
         version: { type: 'boolean' },
       },
     });
@@ -128,7 +142,7 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number {
     try {
       bytes = readFileSync(input);
     } catch (e) {
-      io.stderr(`${input}: cannot read: ${(e as NodeJS.ErrnoException).code ?? (e as Error).message}\n`);
+      io.stderr(`${input}: cannot read: ${fileProblem(e)}\n`);
       return 1;
     }
     let text: string;
@@ -158,7 +172,7 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number {
   try {
     writeAtomic(o.output, svg);
   } catch (e) {
-    io.stderr(`${o.output}: cannot write: ${(e as NodeJS.ErrnoException).code ?? (e as Error).message}\n`);
+    io.stderr(`${o.output}: cannot write: ${fileProblem(e)}\n`);
     return 1;
   }
   return 0;

@@ -64,10 +64,12 @@ describe('x3d-svg command', () => {
     expect(run(['scenes/seed.x3d', '--width', 'wide']).err).toBe("x3d-svg: --width expects a number, got 'wide'\n");
     expect(run(['scenes/seed.x3d', '--viewpoint', '7']).err).toBe('x3d-svg: the scene has 1 Viewpoint(s); there is no number 7\n');
     expect(run(['scenes/seed.x3d', '--frobnicate']).code).toBe(2);
+    expect(run(['-h']).out).toMatch(/^usage: x3d-svg /);
   });
 
   it('reports a missing file and a file that is not UTF-8', () => {
-    expect(run([join(dir, 'missing.x3d')]).err).toBe(`${join(dir, 'missing.x3d')}: cannot read: ENOENT\n`);
+    expect(run([join(dir, 'missing.x3d')]).err).toBe(`${join(dir, 'missing.x3d')}: cannot read: no such file or directory (ENOENT)\n`);
+    expect(run(['scenes/seed.x3d', '-o', join(dir, 'no-such-dir', 'out.svg')]).err).toMatch(/: cannot write: no such file or directory \(ENOENT\)\n$/);
     const latin = join(dir, 'latin1.x3d');
     writeFileSync(latin, Buffer.from([0x3c, 0x58, 0x33, 0x44, 0x3e, 0xe9, 0x3c, 0x2f, 0x58, 0x33, 0x44, 0x3e]));
     expect(run([latin]).err).toBe(`${latin}:1:1: the file is not UTF-8 text\n`);

@@ -1,6 +1,7 @@
 // The NIST X3D conformance scenes (../shared/conformance): real X3D written
 // outside this project. Every one must load, render to well-formed SVG, and
 // name every node it could not draw — nothing dropped silently.
+import { spawnSync } from 'node:child_process';
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { XMLValidator } from 'fast-xml-parser';
@@ -8,9 +9,10 @@ import { describe, expect, it } from 'vitest';
 import { renderToString } from '../src/render-to-string.js';
 import { NODE_SPECS } from '../src/x3d/nodes.js';
 import { scanStartTags } from '../src/x3d/xml.js';
+import { CONFORMANCE_DIR, HAVE_CONFORMANCE } from './helpers/conformance.js';
 import { parseXml } from './helpers/parse.js';
 
-const ROOT = '../shared/conformance';
+const ROOT = CONFORMANCE_DIR;
 const STRUCTURE = new Set(['X3D', 'head', 'meta', 'component', 'unit', 'Scene']);
 
 function walk(dir: string, out: string[] = []): string[] {
@@ -22,11 +24,17 @@ function walk(dir: string, out: string[] = []): string[] {
   return out;
 }
 
-const files = walk(ROOT);
+const files = HAVE_CONFORMANCE ? walk(ROOT) : [];
 
-describe('NIST conformance scenes', () => {
+describe.skipIf(!HAVE_CONFORMANCE)('NIST conformance scenes', () => {
   it('are all there', () => {
     expect(files).toHaveLength(220);
+  });
+
+  it('keep CONFORMANCE.md and the README summary current (npm run conformance)', () => {
+    const r = spawnSync(process.execPath, ['scripts/conformance.mjs', '--check', ROOT], { encoding: 'utf8' });
+    expect(r.stderr).toBe('');
+    expect(r.status).toBe(0);
   });
 
   it.each(files.map((f) => relative(ROOT, f)))('%s loads, renders and reports what it skips', (name) => {

@@ -80,20 +80,6 @@ export function fromRotation(out: Mat4, x: number, y: number, z: number, angle: 
   return out;
 }
 
-export function determinant(a: ReadonlyMat4): number {
-  const a00 = a[0]!, a01 = a[1]!, a02 = a[2]!, a03 = a[3]!;
-  const a10 = a[4]!, a11 = a[5]!, a12 = a[6]!, a13 = a[7]!;
-  const a20 = a[8]!, a21 = a[9]!, a22 = a[10]!, a23 = a[11]!;
-  const a30 = a[12]!, a31 = a[13]!, a32 = a[14]!, a33 = a[15]!;
-  const b00 = a00 * a11 - a01 * a10, b01 = a00 * a12 - a02 * a10;
-  const b02 = a00 * a13 - a03 * a10, b03 = a01 * a12 - a02 * a11;
-  const b04 = a01 * a13 - a03 * a11, b05 = a02 * a13 - a03 * a12;
-  const b06 = a20 * a31 - a21 * a30, b07 = a20 * a32 - a22 * a30;
-  const b08 = a20 * a33 - a23 * a30, b09 = a21 * a32 - a22 * a31;
-  const b10 = a21 * a33 - a23 * a31, b11 = a22 * a33 - a23 * a32;
-  return b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;
-}
-
 /** out = a⁻¹; returns null (and leaves out untouched) when a is singular. */
 export function invert(out: Mat4, a: ReadonlyMat4): Mat4 | null {
   const a00 = a[0]!, a01 = a[1]!, a02 = a[2]!, a03 = a[3]!;
