@@ -11,7 +11,8 @@
 import { readFileSync, renameSync, unlinkSync, writeFileSync } from 'node:fs';
 import { basename, dirname, join } from 'node:path';
 import { parseArgs } from 'node:util';
-import { renderToString } from './render-to-string.js';
+import { OptionError } from './options.js';
+import { renderSvg } from './render-to-string.js';
 import type { TessellationOption } from './tessellate/detail.js';
 import { parseX3D, X3DParseError } from './x3d/parse.js';
 
@@ -156,13 +157,20 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number {
     if (!o.quiet) {
       for (const w of scene.warnings) io.stderr(`${input}:${w.line}:${w.column}: warning: ${w.message}\n`);
     }
-    const t0 = performance.now();
-    svg = renderToString(scene, options);
-    if (o.stats) io.stderr(`${input}: rendered in ${(performance.now() - t0).toFixed(1)} ms\n`);
+    const out = renderSvg(scene, options);
+    svg = out.svg;
+    if (o.stats) {
+      const s = out.stats;
+      io.stderr(`${input}: ${s.polygonsIn} polygons in, ${s.culledBackface} back-facing, ${s.culledFrustum} outside the view `
+        + `(${s.shapesCulled} of ${s.shapes} shapes whole), ${s.clipped} clipped, ${s.drawn} drawn; `
+        + `${s.computeMs.toFixed(2)} ms compute, ${s.writeMs.toFixed(2)} ms SVG text\n`);
+    }
   } catch (e) {
     if (e instanceof X3DParseError) { io.stderr(`${e.message}\n`); return 1; }
-    if (e instanceof UsageError || e instanceof RangeError) { io.stderr(`x3d-svg: ${e.message}\n`); return 2; }
-    throw e;
+    if (e instanceof UsageError || e instanceof OptionError) { io.stderr(`x3d-svg: ${e.message}\n`); return 2; }
+    // Anything else is a fault of ours, not of the input: say so plainly.
+    io.stderr(`${input}: internal error: ${(e as Error).message ?? String(e)}\n`);
+    return 1;
   }
 
   if (o.output === undefined || o.output === '-') {

@@ -20,19 +20,24 @@ export interface OutputOptions extends RenderOptions {
   viewpoint?: number | string;
 }
 
+/** A bad option value (size, precision, colour, Viewpoint, tessellation …). */
+export class OptionError extends RangeError {
+  override name = 'OptionError';
+}
+
 const COLOR = /^(#[0-9a-fA-F]{3,8}|rgba?\(\s*[\d.%\s,/]+\)|[a-zA-Z]{3,24})$/;
 
 export function checkSize(name: string, v: number | undefined, fallback: number): number {
   if (v === undefined) return fallback;
   if (typeof v !== 'number' || !Number.isFinite(v) || v <= 0 || v > 1e6) {
-    throw new RangeError(`${name} must be a positive number of pixels (got ${String(v)})`);
+    throw new OptionError(`${name} must be a positive number of pixels (got ${String(v)})`);
   }
   return v;
 }
 
 export function checkPrecision(v: number | undefined): number {
   if (v === undefined) return 1;
-  if (!Number.isInteger(v) || v < 0 || v > 6) throw new RangeError(`precision must be an integer 0–6 (got ${String(v)})`);
+  if (!Number.isInteger(v) || v < 0 || v > 6) throw new OptionError(`precision must be an integer 0–6 (got ${String(v)})`);
   return v;
 }
 
@@ -40,7 +45,22 @@ export function checkBackground(v: string | null | undefined): string | null {
   if (v === undefined) return '#000000';
   if (v === null || v === 'none' || v === 'transparent') return null;
   if (typeof v !== 'string' || !COLOR.test(v.trim())) {
-    throw new RangeError(`background must be a CSS colour such as #ffffff, rgb(…) or a colour name (got ${String(v)})`);
+    throw new OptionError(`background must be a CSS colour such as #ffffff, rgb(…) or a colour name (got ${String(v)})`);
   }
   return v.trim();
+}
+
+export function checkTessellation(o: RenderOptions): void {
+  const t = o.tessellation;
+  if (t !== undefined && t !== 'auto' && t !== 'seed') {
+    const ok = typeof t === 'object' && t !== null && Number.isInteger(t.segments) && t.segments >= 3 && t.segments <= 1024
+      && (t.rings === undefined || (Number.isInteger(t.rings) && t.rings >= 2 && t.rings <= 1024));
+    if (!ok) throw new OptionError(`tessellation must be 'auto', 'seed' or { segments: 3–1024, rings?: 2–1024 } (got ${JSON.stringify(t)})`);
+  }
+  if (o.tolerancePx !== undefined && !(typeof o.tolerancePx === 'number' && o.tolerancePx > 0 && o.tolerancePx < 1e6)) {
+    throw new OptionError(`tolerancePx must be a positive number of pixels (got ${String(o.tolerancePx)})`);
+  }
+  if (o.maxSegments !== undefined && !(Number.isInteger(o.maxSegments) && o.maxSegments >= 8 && o.maxSegments <= 1024)) {
+    throw new OptionError(`maxSegments must be a whole number 8–1024 (got ${String(o.maxSegments)})`);
+  }
 }

@@ -3,6 +3,7 @@
  * Works anywhere: browsers, Node, workers; no DOM needed.
  */
 
+import type { FrameStats } from './pipeline/frame.js';
 import { checkBackground, checkPrecision, checkSize, type OutputOptions } from './options.js';
 import { Renderer, cameraFor } from './render.js';
 import { SceneState } from './scene/state.js';
@@ -12,7 +13,8 @@ import { parseX3D, type ParseOptions } from './x3d/parse.js';
 
 export interface StringOptions extends OutputOptions, Pick<ParseOptions, 'file' | 'parser' | 'DOMParser'> {}
 
-export function renderToString(scene: X3DScene | SceneState | string, options: StringOptions = {}): string {
+/** Renders one SVG document; also returns the frame's counts and times. */
+export function renderSvg(scene: X3DScene | SceneState | string, options: StringOptions = {}): { svg: string; stats: FrameStats } {
   const width = checkSize('width', options.width, 512);
   const height = checkSize('height', options.height, 512);
   const precision = checkPrecision(options.precision);
@@ -22,5 +24,15 @@ export function renderToString(scene: X3DScene | SceneState | string, options: S
     : new SceneState(typeof scene === 'string' ? parseX3D(scene, options) : scene);
   const renderer = new Renderer(state, options);
   renderer.render(cameraFor(state, options.viewpoint), width, height);
-  return frameToSvg(renderer.frame, { precision, background, title: state.title });
+  const t0 = now();
+  const svg = frameToSvg(renderer.frame, { precision, background, title: state.title });
+  const stats = renderer.frame.stats;
+  stats.writeMs = now() - t0;
+  return { svg, stats };
 }
+
+export function renderToString(scene: X3DScene | SceneState | string, options: StringOptions = {}): string {
+  return renderSvg(scene, options).svg;
+}
+
+const now = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());

@@ -14,6 +14,7 @@
  */
 
 import type { Mesh } from './geometry/mesh.js';
+import { OptionError, checkTessellation } from './options.js';
 import { Frame } from './pipeline/frame.js';
 import { FaceScratch, drawShape } from './pipeline/faces.js';
 import { View } from './pipeline/view.js';
@@ -51,6 +52,7 @@ export class Renderer {
   private readonly roundDetail: Detail[];
 
   constructor(readonly scene: SceneState, options: RenderOptions = {}) {
+    checkTessellation(options);
     this.options = {
       tessellation: options.tessellation ?? 'auto',
       tolerancePx: options.tolerancePx ?? 0.5,
@@ -98,11 +100,13 @@ export class Renderer {
     // 3–4. shapes, faces
     for (const s of scene.shapes) {
       if (!s.drawable) continue;
+      const mesh = this.meshFor(s);
       if (view.sphereOutside(s.bounds[0]!, s.bounds[1]!, s.bounds[2]!, s.bounds[3]!)) {
         frame.stats.shapesCulled++;
+        frame.stats.polygonsIn += mesh.faceCount;
+        frame.stats.culledFrustum += mesh.faceCount;
         continue;
       }
-      const mesh = this.meshFor(s);
       if (mesh.faceCount === 0) continue;
       drawShape(s, mesh, s.geometry.solid, view, this.lights, headlight, frame, this.scratch);
     }
@@ -163,10 +167,10 @@ export function cameraFor(scene: SceneState, viewpoint?: number | string): Camer
   let vp = scene.viewpoints[0] ?? null;
   if (typeof viewpoint === 'number') {
     vp = scene.viewpoints[viewpoint] ?? null;
-    if (!vp) throw new RangeError(`the scene has ${scene.viewpoints.length} Viewpoint(s); there is no number ${viewpoint}`);
+    if (!vp) throw new OptionError(`the scene has ${scene.viewpoints.length} Viewpoint(s); there is no number ${viewpoint}`);
   } else if (typeof viewpoint === 'string') {
     vp = scene.viewpoints.find((v) => v.node.description === viewpoint || v.node.DEF === viewpoint) ?? null;
-    if (!vp) throw new RangeError(`no Viewpoint has description or DEF '${viewpoint}'`);
+    if (!vp) throw new OptionError(`no Viewpoint has description or DEF '${viewpoint}'`);
   }
   return Camera.from(vp, scene.navigationInfo);
 }

@@ -64,6 +64,8 @@ describe('x3d-svg command', () => {
     expect(run(['scenes/seed.x3d', '--width', 'wide']).err).toBe("x3d-svg: --width expects a number, got 'wide'\n");
     expect(run(['scenes/seed.x3d', '--viewpoint', '7']).err).toBe('x3d-svg: the scene has 1 Viewpoint(s); there is no number 7\n');
     expect(run(['scenes/seed.x3d', '--frobnicate']).code).toBe(2);
+    expect(run(['scenes/seed.x3d', '--tessellation', '1025']).err).toMatch(/^x3d-svg: --tessellation expects/);
+    expect(run(['scenes/seed.x3d', '--background', 'url(#x)']).code).toBe(2);
     expect(run(['-h']).out).toMatch(/^usage: x3d-svg /);
   });
 
@@ -76,7 +78,11 @@ describe('x3d-svg command', () => {
   });
 
   it('gives the seed translator\'s polygon counts with --tessellation seed', () => {
-    expect(polygonsOf(run(['scenes/timing-cone.x3d', '-t', 'seed']).out).length).toBeLessThanOrEqual(32);
+    const r = run(['scenes/timing-cone.x3d', '-t', 'seed', '--stats']);
+    expect(r.err).toMatch(/^scenes\/timing-cone\.x3d: 32 polygons in, (\d+) back-facing, 0 outside the view \(0 of 1 shapes whole\), 0 clipped, (\d+) drawn; /);
+    const [, back, drawn] = /(\d+) back-facing.* (\d+) drawn/.exec(r.err)!;
+    expect(Number(back) + Number(drawn)).toBe(32);
+    expect(polygonsOf(r.out)).toHaveLength(Number(drawn));
     expect(run(['scenes/seed.x3d', '-t', '2']).code).toBe(2);
   });
 

@@ -73,12 +73,52 @@ describe('renderToString', () => {
     expect(polygonsOf(inside)[0]!.points).toHaveLength(4);
   });
 
-  it('culls shapes outside the view frustum whole', () => {
-    const scene = new SceneState(parseXml(x3d(lit('<Box/>') + '<Transform translation="0 0 30">' + lit('<Sphere/>') + '</Transform>')));
+  it('culls shapes outside the view frustum whole: behind, and beyond each side', () => {
+    // at depth 10 the view reaches 10·tan(π/8) ≈ 4.1 to each side; these spheres sit at 6
+    const around = ['0 0 30', '16 0 0', '-16 0 0', '0 16 0', '0 -16 0']
+      .map((t) => `<Transform translation="${t}">${lit('<Sphere/>')}</Transform>`).join('');
+    const scene = new SceneState(parseXml(x3d(lit('<Box/>') + around)));
     const r = new Renderer(scene);
     r.render(cameraFor(scene), 512, 512);
-    expect(r.frame.stats.shapesCulled).toBe(1);
+    expect(r.frame.stats.shapesCulled).toBe(5);
     expect(r.frame.stats.drawn).toBe(1);
+    // a sphere just inside the left edge is kept
+    const edge = new SceneState(parseXml(x3d(`<Transform translation="-4.5 0 0">${lit('<Sphere/>')}</Transform>`)));
+    const r2 = new Renderer(edge);
+    r2.render(cameraFor(edge), 512, 512);
+    expect(r2.frame.stats.shapesCulled).toBe(0);
+    expect(r2.frame.stats.drawn).toBeGreaterThan(0);
+  });
+
+  it('accounts for every polygon: in = back-facing + outside the view + drawn', () => {
+    const scene = new SceneState(parseXml(readFileSync('scenes/seed.x3d', 'utf8')));
+    const r = new Renderer(scene);
+    const camera = cameraFor(scene);
+    for (const [x, y, z] of [[0, 1, 14], [0, 0, 0.5], [3, 3, 0], [-30, 0, 0], [0, 0, -14]]) {
+      camera.position.set([x!, y!, z!]);
+      r.render(camera, 400, 300);
+      const s = r.frame.stats;
+      expect(s.polygonsIn).toBe(s.culledBackface + s.culledFrustum + s.drawn);
+      expect(s.polygonsIn).toBeGreaterThan(0);
+    }
+  });
+
+  it('tessellates a long thin cylinder by its radius, not its length', () => {
+    const segments = (geometry: string): number => {
+      const scene = new SceneState(parseXml(x3d(lit(geometry))));
+      const r = new Renderer(scene);
+      r.render(cameraFor(scene), 512, 512);
+      return r.frame.stats.polygonsIn;
+    };
+    // A 0.1-unit radius 10 units away is ~6 px: 12 segments (+ 2 caps) keep its outline within
+    // 0.5 px. Its length must not count as a radius (regression: it got 64 segments).
+    expect(segments('<Cylinder radius="0.1" height="8"/>')).toBeLessThanOrEqual(12 + 2);
+    expect(segments('<Cylinder radius="3" height="0.2"/>')).toBeGreaterThan(segments('<Cylinder radius="0.1" height="8"/>'));
+  });
+
+  it('rejects tessellation options that make no sense', () => {
+    expect(() => render(lit('<Sphere/>'), { tolerancePx: -1 })).toThrow('tolerancePx must be a positive number');
+    expect(() => render(lit('<Sphere/>'), { tessellation: { segments: Number.NaN } })).toThrow('tessellation must be');
   });
 
   it('never writes a NaN or a wild coordinate with the camera inside or touching objects', () => {

@@ -195,3 +195,16 @@ export function maxScale(m: ReadonlyMat4): number {
   const lambda = q + 2 * p * Math.cos(Math.acos(r) / 3);
   return Math.sqrt(Math.max(lambda, a, b, c));
 }
+
+/**
+ * Largest stretch of the plane spanned by the X and Z columns: how big a
+ * circle in the XZ plane (a cylinder's or cone's cross-section) can appear,
+ * without the Y axis's length counting (largest singular value of [x z]).
+ */
+export function maxScaleXZ(m: ReadonlyMat4): number {
+  const a = m[0]! * m[0]! + m[1]! * m[1]! + m[2]! * m[2]!;
+  const b = m[8]! * m[8]! + m[9]! * m[9]! + m[10]! * m[10]!;
+  const d = m[0]! * m[8]! + m[1]! * m[9]! + m[2]! * m[10]!;
+  const h = (a - b) / 2;
+  return Math.sqrt((a + b) / 2 + Math.sqrt(h * h + d * d));
+}

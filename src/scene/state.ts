@@ -48,7 +48,7 @@ export interface ShapeInstance {
   drawable: boolean;
   /** World bounding sphere x y z r. */
   readonly bounds: Float64Array;
-  /** World radius of the round part (for tessellation detail); 0 for a box. */
+  /** Largest world radius of the round cross-section (for tessellation detail); 0 for a box. */
   roundRadius: number;
   readonly material: ResolvedMaterial;
   /** Indices into SceneState.lights that light this shape. */
@@ -79,15 +79,21 @@ const UNIT_RADIUS: Record<PrimitiveKind, number> = {
 const _m = mat4.create();
 const _s = mat4.create();
 
-function chainMatrix(out: mat4.Mat4, chain: readonly TransformNode[], cache: Map<TransformNode, mat4.Mat4>): mat4.Mat4 {
+/** A Transform's local matrix, computed once and again only after the Transform changed. */
+interface LocalMatrix { matrix: mat4.Mat4; stale: boolean }
+
+function chainMatrix(out: mat4.Mat4, chain: readonly TransformNode[], cache: Map<TransformNode, LocalMatrix>): mat4.Mat4 {
   mat4.identity(out);
   for (const t of chain) {
     let local = cache.get(t);
     if (!local) {
-      local = transformMatrix(mat4.create(), t);
+      local = { matrix: transformMatrix(mat4.create(), t), stale: false };
       cache.set(t, local);
+    } else if (local.stale) {
+      transformMatrix(local.matrix, t);
+      local.stale = false;
     }
-    mat4.multiply(out, out, local);
+    mat4.multiply(out, out, local.matrix);
   }
   return out;
 }
@@ -145,7 +151,7 @@ export class SceneState {
   /** Increments on every change that can alter the picture. */
   version = 0;
 
-  private readonly locals = new Map<TransformNode, mat4.Mat4>();
+  private readonly locals = new Map<TransformNode, LocalMatrix>();
   private readonly changed = new Set<X3DNode>();
   private navigation: NavigationInfoNode | null = null;
   private worldTitle = '';
@@ -229,7 +235,10 @@ export class SceneState {
   setField(node: X3DNode, field: string, value: FieldValue): void {
     const v = coerceField(node.nodeType, field, value);
     (node as unknown as Record<string, unknown>)[field] = v;
-    if (node.nodeType === 'Transform') this.locals.delete(node);
+    if (node.nodeType === 'Transform') {
+      const local = this.locals.get(node);
+      if (local) local.stale = true;
+    }
     this.changed.add(node);
     this.version++;
   }
@@ -242,10 +251,10 @@ export class SceneState {
     return true;
   }
 
-  private touches(chain: readonly TransformNode[], ...nodes: (X3DNode | null | undefined)[]): boolean {
-    for (const t of chain) if (this.changed.has(t)) return true;
-    for (const n of nodes) if (n && this.changed.has(n)) return true;
-    return false;
+  private touches(chain: readonly TransformNode[], a: X3DNode, b?: X3DNode | null, c?: X3DNode | null, d?: X3DNode | null): boolean {
+    const changed = this.changed;
+    for (const t of chain) if (changed.has(t)) return true;
+    return changed.has(a) || (!!b && changed.has(b)) || (!!c && changed.has(c)) || (!!d && changed.has(d));
   }
 
   private refresh(all: boolean): void {
@@ -264,7 +273,8 @@ export class SceneState {
       s.drawable = true;
       mat4.transformPointInto(s.bounds, 0, s.object, 0, 0, 0);
       s.bounds[3] = UNIT_RADIUS[s.kind] * k;
-      s.roundRadius = s.kind === 'box' ? 0 : k;
+      // the circle's radius on screen: a sphere's any axis, a cylinder's or cone's cross-section only
+      s.roundRadius = s.kind === 'box' ? 0 : s.kind === 'sphere' ? k : mat4.maxScaleXZ(s.object);
     }
     for (const l of this.lights) {
       if (!all && !this.touches(l.chain, l.node)) continue;

@@ -9,7 +9,7 @@
  */
 
 import type { Frame } from '../pipeline/frame.js';
-import { formatNumber, hexColor, opacityText, pointsText } from './format.js';
+import { POW10, formatNumber, formatScaled, hexColor, opacityText } from './format.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
@@ -19,11 +19,20 @@ export class SvgDomWriter {
   private readonly backgroundEl: SVGRectElement;
   private readonly group: SVGGElement;
   private readonly pool: SVGPolygonElement[] = [];
-  private points: string[] = [];
-  private fills: string[] = [];
-  private opacities: string[] = [];
   private hidden: boolean[] = [];
-  private size = '';
+  /** Per pool slot: fill as 0xRRGGBB (−1: none yet) and opacity in thousandths (−1: none yet). */
+  private colors = new Float64Array(0);
+  private alphas = new Float64Array(0);
+  /** Rounded coordinates of this and the last frame, slot by slot. */
+  private keys = new Float64Array(1024);
+  private keyStart = new Uint32Array(257);
+  private oldKeys = new Float64Array(1024);
+  private oldKeyStart = new Uint32Array(257);
+  /** Polygons and precision of the last frame written. */
+  private count = 0;
+  private precision = -1;
+  private width = -1;
+  private height = -1;
   private background: string | null = '\u0000';
   private title = '\u0000';
 
@@ -39,11 +48,11 @@ export class SvgDomWriter {
   /** Writes the frame; returns how many attributes it changed. */
   write(frame: Frame, precision: number, background: string | null, title: string): number {
     let written = 0;
-    const w = formatNumber(frame.width, 3), h = formatNumber(frame.height, 3);
-    const size = `${w} ${h}`;
-    if (size !== this.size) {
-      this.size = size;
-      this.svg.setAttribute('viewBox', `0 0 ${size}`);
+    if (frame.width !== this.width || frame.height !== this.height) {
+      this.width = frame.width;
+      this.height = frame.height;
+      const w = formatNumber(frame.width, 3), h = formatNumber(frame.height, 3);
+      this.svg.setAttribute('viewBox', `0 0 ${w} ${h}`);
       this.svg.setAttribute('width', w);
       this.svg.setAttribute('height', h);
       this.backgroundEl.setAttribute('width', w);
@@ -71,38 +80,61 @@ export class SvgDomWriter {
       const el = doc.createElementNS(SVG_NS, 'polygon') as SVGPolygonElement;
       this.group.appendChild(el);
       this.pool.push(el);
-      this.points.push('');
-      this.fills.push('');
-      this.opacities.push('');
       this.hidden.push(false);
     }
+    if (this.colors.length < this.pool.length) this.growSlots(this.pool.length);
+
+    // This frame's rounded coordinates, slot by slot in draw order. Comparing
+    // them as numbers with the last frame's finds what changed without
+    // building a string for anything that did not.
+    const scale = POW10[precision]!;
+    const xy = frame.xy, start = frame.start;
+    let total = 0;
+    for (let i = 0; i < n; i++) total += (start[order[i]! + 1]! - start[order[i]!]!) * 2;
+    if (this.keys.length < total) this.keys = new Float64Array(total * 2);
+    if (this.keyStart.length < n + 1) this.keyStart = new Uint32Array((n + 1) * 2);
+    const keys = this.keys, keyStart = this.keyStart, old = this.oldKeys, oldStart = this.oldKeyStart;
+    const samePrecision = precision === this.precision;
+    let k = 0;
     for (let i = 0; i < n; i++) {
       const p = order[i]!, el = this.pool[i]!;
+      keyStart[i] = k;
+      for (let v = start[p]! * 2, e = start[p + 1]! * 2; v < e; v++) keys[k++] = Math.round(xy[v]! * scale);
       if (this.hidden[i]) {
         el.removeAttribute('display');
         this.hidden[i] = false;
         written++;
       }
-      const pts = pointsText(frame, p, precision);
-      if (pts !== this.points[i]) {
-        el.setAttribute('points', pts);
-        this.points[i] = pts;
+      let changed = !samePrecision || i >= this.count || oldStart[i + 1]! - oldStart[i]! !== k - keyStart[i]!;
+      for (let a = keyStart[i]!, b = oldStart[i]!; !changed && a < k; a++, b++) changed = keys[a] !== old[b];
+      if (changed) {
+        let text = formatScaled(keys[keyStart[i]!]!, scale) + ',' + formatScaled(keys[keyStart[i]! + 1]!, scale);
+        for (let a = keyStart[i]! + 2; a < k; a += 2) text += ' ' + formatScaled(keys[a]!, scale) + ',' + formatScaled(keys[a + 1]!, scale);
+        el.setAttribute('points', text);
         written++;
       }
-      const fill = hexColor(frame.color[p]!);
-      if (fill !== this.fills[i]) {
-        el.setAttribute('fill', fill);
-        this.fills[i] = fill;
+      const color = frame.color[p]!;
+      if (color !== this.colors[i]) {
+        el.setAttribute('fill', hexColor(color));
+        this.colors[i] = color;
         written++;
       }
-      const op = opacityText(frame.alpha[p]!);
-      if (op !== this.opacities[i]) {
-        if (op) el.setAttribute('fill-opacity', op);
-        else el.removeAttribute('fill-opacity');
-        this.opacities[i] = op;
+      const alpha = frame.alpha[p]! >= 1 ? 1000 : Math.round(frame.alpha[p]! * 1000);
+      if (alpha !== this.alphas[i]) {
+        if (alpha >= 1000) el.removeAttribute('fill-opacity');
+        else el.setAttribute('fill-opacity', opacityText(frame.alpha[p]!));
+        this.alphas[i] = alpha;
         written++;
       }
     }
+    keyStart[n] = k;
+    // this frame's keys become the next frame's old ones (buffers swap, none made)
+    this.keys = old;
+    this.oldKeys = keys;
+    this.keyStart = oldStart;
+    this.oldKeyStart = keyStart;
+    this.count = n;
+    this.precision = precision;
     for (let i = n; i < this.pool.length; i++) {
       if (!this.hidden[i]) {
         this.pool[i]!.setAttribute('display', 'none');
@@ -111,6 +143,14 @@ export class SvgDomWriter {
       }
     }
     return written;
+  }
+
+  private growSlots(n: number): void {
+    const colors = new Float64Array(n * 2).fill(-1), alphas = new Float64Array(n * 2).fill(-1);
+    colors.set(this.colors);
+    alphas.set(this.alphas);
+    this.colors = colors;
+    this.alphas = alphas;
   }
 
   /** Elements in the pool (for tests and stats). */

@@ -17,7 +17,13 @@ export function formatNumber(x: number, digits: number): string {
   return r === 0 ? '0' : String(r);
 }
 
-const POW10 = [1, 10, 100, 1000, 10000, 100000, 1000000];
+export const POW10 = [1, 10, 100, 1000, 10000, 100000, 1000000];
+
+/** The text of k / scale where k = Math.round(x · scale): the same as formatNumber(x, digits). */
+export function formatScaled(k: number, scale: number): string {
+  const r = k / scale;
+  return r === 0 ? '0' : String(r);
+}
 
 const HEX: string[] = [];
 for (let i = 0; i < 256; i++) HEX.push(i.toString(16).padStart(2, '0'));

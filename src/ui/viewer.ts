@@ -40,6 +40,8 @@ export class Viewer {
   private pending = 0;
   private readonly detach: (() => void)[] = [];
   private lastStats: FrameStats | null = null;
+  /** The Viewpoint that 'reset' returns to: the one last loaded or bound. */
+  private bound: number | string | undefined;
 
   /** `target`: an <svg> to draw into, or an element to put a new <svg> in. */
   constructor(target: Element, options: ViewerOptions = {}) {
@@ -78,8 +80,10 @@ export class Viewer {
       ? parseX3D(source, { ...this.options, file: options.file })
       : source;
     const state = new SceneState(scene);
-    const camera = cameraFor(state, options.viewpoint ?? this.options.viewpoint);
+    const bound = options.viewpoint ?? this.options.viewpoint;
+    const camera = cameraFor(state, bound);
     this.state = state;
+    this.bound = bound;
     this.renderer = new Renderer(state, this.options);
     this.camera = camera;
     this.render();
@@ -122,6 +126,7 @@ export class Viewer {
   setViewpoint(viewpoint: number | string): void {
     if (!this.state) return;
     this.camera = cameraFor(this.state, viewpoint);
+    this.bound = viewpoint;
     this.requestRender();
   }
 
@@ -139,7 +144,7 @@ export class Viewer {
   /** One of the fixed views, or 'reset' to go back to the bound Viewpoint. */
   view(name: ViewName | 'reset'): void {
     if (!this.state) return;
-    if (name === 'reset') this.camera = cameraFor(this.state, this.options.viewpoint);
+    if (name === 'reset') this.camera = cameraFor(this.state, this.bound);
     else standardView(this.camera, this.camera.centerOfRotation, name);
     this.requestRender();
   }

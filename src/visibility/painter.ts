@@ -51,5 +51,5 @@ export function paintersOrder(frame: Frame): void {
     let t = src; src = dst; dst = t;
     t = ks; ks = kd; kd = t;
   }
-  if (src !== order) order.set(src.subarray(0, n));
+  if (src !== order) for (let i = 0; i < n; i++) order[i] = src[i]!;
 }

@@ -17,7 +17,7 @@ import {
 } from './nodes.js';
 import { parseXmlWithDom } from './xml-dom.js';
 import { parseXmlWithoutDom } from './xml-fxp.js';
-import { X3DParseError, assignPositions, type XmlElement } from './xml.js';
+import { X3DParseError, assignPositions, scanXml, type XmlElement } from './xml.js';
 
 export { X3DParseError };
 
@@ -233,8 +233,7 @@ function show(v: FieldValue | null): string {
   return JSON.stringify(v);
 }
 
-function readXml(text: string, options: ParseOptions): XmlElement {
-  const maxDepth = options.maxDepth ?? 512;
+function readXml(text: string, options: ParseOptions, maxDepth: number): XmlElement {
   const mode = options.parser ?? 'auto';
   const Dom = options.DOMParser ?? (typeof DOMParser === 'undefined' ? undefined : DOMParser);
   if (mode === 'dom' || (mode === 'auto' && Dom)) {
@@ -252,16 +251,19 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
   const file = options.file;
   if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
   if (text.trim() === '') throw new X3DParseError('the document is empty', 1, 1, file);
+  const maxDepth = options.maxDepth ?? 512;
+  // One scan first: both front ends then see only input they agree on.
+  const tags = scanXml(text, maxDepth, file);
   let root: XmlElement;
   try {
-    root = readXml(text, options);
+    root = readXml(text, options, maxDepth);
   } catch (e) {
     if (e instanceof X3DParseError && e.line === 0) {
       throw new X3DParseError(e.reason, 1, 1, file);
     }
     throw e;
   }
-  assignPositions(root, text);
+  assignPositions(root, text, tags);
   if (root.name !== 'X3D') {
     throw new X3DParseError(`the root element is <${root.name}>; an X3D document starts with <X3D>`,
       root.line || 1, root.column || 1, file);

@@ -7,18 +7,30 @@
 import { XMLParser, XMLValidator } from 'fast-xml-parser';
 import { X3DParseError, normalizeAttribute, type XmlElement } from './xml.js';
 
-const parser = new XMLParser({
+const OPTIONS = {
   preserveOrder: true,
   ignoreAttributes: false,
   attributeNamePrefix: '',
-  allowBooleanAttributes: true,
+  allowBooleanAttributes: false, // <Box solid/> is not XML
   parseAttributeValue: false,
   parseTagValue: false,
   processEntities: false, // decoded by normalizeAttribute, like a DOM would
   ignoreDeclaration: true,
   ignorePiTags: true,
   trimValues: true,
-});
+} as const;
+
+const parsers = new Map<number, XMLParser>();
+
+/** A parser whose nesting limit is the reader's own (the library's default is 100). */
+function parserFor(maxDepth: number): XMLParser {
+  let p = parsers.get(maxDepth);
+  if (!p) {
+    p = new XMLParser({ ...OPTIONS, maxNestedTags: maxDepth + 2 } as ConstructorParameters<typeof XMLParser>[0]);
+    parsers.set(maxDepth, p);
+  }
+  return p;
+}
 
 type Ordered = Record<string, unknown>;
 
@@ -45,12 +57,17 @@ function convert(item: Ordered, depth: number, maxDepth: number): XmlElement | n
 }
 
 export function parseXmlWithoutDom(text: string, file: string | undefined, maxDepth: number): XmlElement {
-  const check = XMLValidator.validate(text, { allowBooleanAttributes: true });
+  const check = XMLValidator.validate(text, { allowBooleanAttributes: false });
   if (check !== true) {
     const { msg, line, col } = check.err;
     throw new X3DParseError(`malformed XML: ${msg}`, line, col, file);
   }
-  const doc = parser.parse(text) as Ordered[];
+  let doc: Ordered[];
+  try {
+    doc = parserFor(maxDepth).parse(text) as Ordered[];
+  } catch (e) {
+    throw new X3DParseError(`malformed XML: ${(e as Error).message}`, 1, 1, file);
+  }
   let root: XmlElement | null = null;
   for (const item of doc) {
     root = convert(item, 0, maxDepth);

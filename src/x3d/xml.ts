@@ -57,56 +57,120 @@ export class LineIndex {
 const isNameStart = (c: number): boolean =>
   (c >= 65 && c <= 90) || (c >= 97 && c <= 122) || c === 95 || c === 58 || c > 127;
 
-/** Offsets and names of all start tags, in document order. */
-export function scanStartTags(text: string): { offsets: number[]; names: string[] } {
+const REFERENCE = /&(?:#[0-9]+|#x[0-9a-fA-F]+|amp|lt|gt|quot|apos);/y;
+
+/**
+ * One pass over the text before either XML front end sees it: records every
+ * start tag (offset and name, in document order), and rejects — with line
+ * and column — what the two front ends would otherwise treat differently or
+ * what no X3D file needs: nesting deeper than `maxDepth` (an error, not a
+ * stack overflow), unclosed comments, CDATA, tags and attribute values, a
+ * raw '<' or a stray '&' in a value, and entity declarations (the DOM would
+ * expand them, and expansion bombs are an old attack).
+ */
+export function scanXml(text: string, maxDepth: number, file?: string): { offsets: number[]; names: string[] } {
   const offsets: number[] = [];
   const names: string[] = [];
   const n = text.length;
-  let i = text.indexOf('<');
-  while (i >= 0 && i < n) {
-    if (text.startsWith('<!--', i)) {
-      const e = text.indexOf('-->', i + 4);
-      i = e < 0 ? n : e + 3;
-    } else if (text.startsWith('<![CDATA[', i)) {
-      const e = text.indexOf(']]>', i + 9);
-      i = e < 0 ? n : e + 3;
-    } else if (text.startsWith('<?', i)) {
-      const e = text.indexOf('?>', i + 2);
-      i = e < 0 ? n : e + 2;
-    } else if (text.startsWith('<!', i)) {
-      // DOCTYPE and friends: skip quoted strings and an internal subset [ … ]
-      let j = i + 2, depth = 0;
-      while (j < n) {
-        const c = text[j]!;
-        if (c === '"' || c === "'") { const e = text.indexOf(c, j + 1); j = e < 0 ? n : e + 1; continue; }
-        if (c === '[') depth++;
-        else if (c === ']') depth--;
-        else if (c === '>' && depth <= 0) break;
-        j++;
+  let lines: LineIndex | null = null;
+  const fail = (at: number, reason: string): never => {
+    lines ??= new LineIndex(text);
+    throw new X3DParseError(reason, lines.line(at), lines.column(at), file);
+  };
+  const checkReferences = (from: number, to: number): void => {
+    for (let k = text.indexOf('&', from); k >= 0 && k < to; k = text.indexOf('&', k + 1)) {
+      REFERENCE.lastIndex = k;
+      if (!REFERENCE.test(text)) {
+        const m = /^&[A-Za-z_][\w.-]*;/.exec(text.slice(k, k + 64));
+        fail(k, m ? `malformed XML: ${m[0]} is not a defined entity (only &amp; &lt; &gt; &quot; &apos; and &#…; are)`
+          : "malformed XML: '&' must start a reference such as &amp;");
       }
-      i = j + 1;
-    } else if (isNameStart(text.charCodeAt(i + 1))) {
-      let j = i + 1;
-      while (j < n && !/[\s/>]/.test(text[j]!)) j++;
-      offsets.push(i);
-      names.push(text.slice(i + 1, j));
-      while (j < n && text[j] !== '>') {
-        const c = text[j]!;
-        if (c === '"' || c === "'") { const e = text.indexOf(c, j + 1); j = e < 0 ? n : e + 1; continue; }
-        j++;
-      }
-      i = j + 1;
-    } else {
-      i++; // end tag or stray '<': the parser itself reports real errors
     }
-    i = text.indexOf('<', i);
+  };
+  let depth = 0;
+  let i = 0;
+  for (;;) {
+    const j = text.indexOf('<', i);
+    checkReferences(i, j < 0 ? n : j);
+    if (j < 0) break;
+    if (text.startsWith('<!--', j)) {
+      const e = text.indexOf('-->', j + 4);
+      if (e < 0) fail(j, 'malformed XML: a comment is never closed (-->)');
+      i = e + 3;
+    } else if (text.startsWith('<![CDATA[', j)) {
+      const e = text.indexOf(']]>', j + 9);
+      if (e < 0) fail(j, 'malformed XML: a CDATA section is never closed (]]>)');
+      i = e + 3;
+    } else if (text.startsWith('<?', j)) {
+      const e = text.indexOf('?>', j + 2);
+      if (e < 0) fail(j, 'malformed XML: a processing instruction is never closed (?>)');
+      i = e + 2;
+    } else if (text.startsWith('<!', j)) {
+      // DOCTYPE: quoted strings and an internal subset [ … ] may hold '>'
+      let k = j + 2, bracket = 0;
+      while (k < n) {
+        const c = text[k]!;
+        if (c === '"' || c === "'") {
+          const e = text.indexOf(c, k + 1);
+          if (e < 0) fail(k, 'malformed XML: a quoted string in the DOCTYPE is never closed');
+          k = e + 1;
+          continue;
+        }
+        if (c === '<' && text.startsWith('<!ENTITY', k)) {
+          fail(k, 'entity declarations are not supported: X3D files do not need them, and expanding them can be abused');
+        }
+        if (c === '[') bracket++;
+        else if (c === ']') bracket--;
+        else if (c === '>' && bracket <= 0) break;
+        k++;
+      }
+      if (k >= n) fail(j, 'malformed XML: a declaration is never closed (>)');
+      i = k + 1;
+    } else if (text.charCodeAt(j + 1) === 47) { // '</'
+      const e = text.indexOf('>', j + 2);
+      if (e < 0) fail(j, 'malformed XML: an end tag is never closed (>)');
+      depth--;
+      i = e + 1;
+    } else if (isNameStart(text.charCodeAt(j + 1))) {
+      let k = j + 1;
+      while (k < n && !/[\s/>]/.test(text[k]!)) k++;
+      if (++depth > maxDepth) fail(j, `elements are nested deeper than ${maxDepth} levels`);
+      offsets.push(j);
+      names.push(text.slice(j + 1, k));
+      while (k < n && text[k] !== '>') {
+        const c = text[k]!;
+        if (c === '"' || c === "'") {
+          const e = text.indexOf(c, k + 1);
+          if (e < 0) fail(k, 'malformed XML: an attribute value is never closed');
+          const lt = text.indexOf('<', k + 1);
+          if (lt >= 0 && lt < e) fail(lt, "malformed XML: '<' is not allowed in an attribute value (write &lt;)");
+          checkReferences(k + 1, e);
+          k = e + 1;
+          continue;
+        }
+        if (c === '<') fail(k, 'malformed XML: a start tag is never closed (>)');
+        k++;
+      }
+      if (k >= n) fail(j, 'malformed XML: a start tag is never closed (>)');
+      if (text.charCodeAt(k - 1) === 47) depth--; // '/>' closes it at once
+      i = k + 1;
+    } else {
+      i = j + 1; // a stray '<': the XML front end reports it
+    }
   }
   return { offsets, names };
 }
 
+/** Offsets and names of all start tags, in document order. */
+export function scanStartTags(text: string): { offsets: number[]; names: string[] } {
+  return scanXml(text, Infinity);
+}
+
 /** Gives each element of the tree its start-tag position (pre-order walk). */
-export function assignPositions(root: XmlElement, text: string): void {
-  const { offsets, names } = scanStartTags(text);
+export function assignPositions(
+  root: XmlElement, text: string, tags: { offsets: number[]; names: string[] } = scanStartTags(text),
+): void {
+  const { offsets, names } = tags;
   const lines = new LineIndex(text);
   let k = 0;
   const stack: XmlElement[] = [root];

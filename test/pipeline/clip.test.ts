@@ -37,7 +37,7 @@ describe('homogeneous clipping', () => {
     const v = view();
     const c = new Clipper();
     // a huge triangle far beyond the left and right edges
-    c.points.set([-1e9, 50, 1, 1e9, 50, 1, 0, 1e9, 1]);
+    c.points.set([-1e9, 50, 1, 1e9, -1e9, 1, 0, 1e9, 1]);
     const n = c.clip(3, CUT, v);
     expect(n).toBeGreaterThanOrEqual(3);
     for (let i = 0; i < n; i++) {
@@ -45,6 +45,7 @@ describe('homogeneous clipping', () => {
       expect(x).toBeGreaterThanOrEqual(-100 - 1e-6);
       expect(x).toBeLessThanOrEqual(200 + 1e-6);
       expect(y).toBeLessThanOrEqual(200 + 1e-6);
+      expect(y).toBeGreaterThanOrEqual(-100 - 1e-6);
     }
   });
 

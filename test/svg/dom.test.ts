@@ -46,8 +46,35 @@ describe('SvgDomWriter', () => {
     const second = writer.write(renderer.frame, 1, '#000000', '');
     expect(second).toBeGreaterThan(0);
     const after = [...svg.querySelectorAll('polygon')];
-    expect(after.slice(0, elements.length)).toEqual(elements.slice(0, after.length));
-    if (renderer.frame.count <= poolBefore) expect(writer.poolSize).toBe(poolBefore);
+    for (let i = 0; i < elements.length; i++) expect(after[i]).toBe(elements[i]);
+    expect(writer.poolSize).toBe(Math.max(poolBefore, renderer.frame.count));
+    expect(after).toHaveLength(writer.poolSize);
+  });
+
+  it('writes only the attributes that changed when one shape changes colour', () => {
+    const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+    const scene = new SceneState(parseXml(x3d(`<Transform DEF="left" translation="-2 0 0"><Shape><Appearance><Material DEF="paint"/></Appearance><Sphere/></Shape></Transform>
+      <Transform translation="2 0 0"><Shape><Appearance><Material/></Appearance><Sphere/></Shape></Transform>`)));
+    const writer = new SvgDomWriter(svg), renderer = new Renderer(scene), camera = cameraFor(scene);
+    renderer.render(camera, 512, 512);
+    writer.write(renderer.frame, 1, '#000000', '');
+    const total = renderer.frame.count;
+    const right = [...svg.querySelectorAll('polygon')].filter((p) => Number(p.getAttribute('points')!.split(',')[0]) > 256);
+    expect(right.length).toBeGreaterThan(20);
+    const rightPoints = right.map((p) => p.getAttribute('points'));
+    const fills = (): string[] => [...svg.querySelectorAll('polygon')].map((p) => p.getAttribute('fill')!);
+    const before = fills();
+    // repaint the left sphere: same polygons in the same order, only its fills change
+    const paint = scene.shapes[0]!.shape.appearance!.material!;
+    scene.setField(paint, 'diffuseColor', '1 0 0');
+    renderer.render(camera, 512, 512);
+    const written = writer.write(renderer.frame, 1, '#000000', '');
+    const after = fills();
+    const changed = after.filter((f, i) => f !== before[i]).length;
+    // every left-sphere polygon the light reaches changes colour (the unlit rim stays black)
+    expect(changed).toBeGreaterThan((total - right.length) * 0.9);
+    expect(written).toBe(changed);
+    expect(right.map((p) => p.getAttribute('points'))).toEqual(rightPoints);
   });
 
   it('hides spare elements when a frame has fewer polygons, and shows them again', () => {

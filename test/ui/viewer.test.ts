@@ -62,6 +62,17 @@ describe('Viewer', () => {
     expect(picture(v)).toBe(start);
   });
 
+  it('resets to the Viewpoint it was loaded with', () => {
+    const v = viewer();
+    v.load(`<X3D><Scene><Viewpoint position="0 0 10"/><Viewpoint description="side" position="10 0 0" orientation="0 1 0 1.5708"/>
+      <Shape><Box/></Shape></Scene></X3D>`, { viewpoint: 'side' });
+    const start = [...v.camera.position];
+    v.orbit(1, 0.5);
+    v.view('reset');
+    expect([...v.camera.position]).toEqual(start);
+    expect(start[0]).toBe(10);
+  });
+
   it('orbits when dragged', () => {
     const v = viewer();
     v.load(seed);

@@ -44,6 +44,25 @@ describe.each(BOTH)('parseX3D with %s', (_name, parse) => {
     expect(e.message).toBe('a.svg:2:1: the root element is <svg>; an X3D document starts with <X3D>');
   });
 
+  it.each([
+    ['a boolean attribute with no value', '<X3D><Scene><Shape><Box solid/></Shape></Scene></X3D>'],
+    ['a raw & in a value', '<X3D><Scene><WorldInfo title="a & b"/></Scene></X3D>'],
+    ['a raw < in a value', '<X3D><Scene><WorldInfo title="a < b"/></Scene></X3D>'],
+    ['an undefined entity', '<X3D><Scene><WorldInfo title="&foo;"/></Scene></X3D>'],
+    ['an entity declaration', '<!DOCTYPE X3D [<!ENTITY s "1 1 1">]><X3D><Scene><Shape><Box size="&s;"/></Shape></Scene></X3D>'],
+    ['nesting beyond maxDepth', `<X3D><Scene>${'<Group>'.repeat(600)}${'</Group>'.repeat(600)}</Scene></X3D>`],
+  ])('rejects %s as malformed (regression: the Node front end accepted it)', (_what, text) => {
+    const e = parseError(() => parse(text, { file: 'm.x3d' }));
+    expect(e.line).toBe(1);
+    expect(e.column).toBeGreaterThan(1);
+  });
+
+  it('accepts nesting up to maxDepth (regression: the Node front end stopped at 100)', () => {
+    const s = parse(`<X3D><Scene>${'<Group>'.repeat(300)}<Shape><Box/></Shape>${'</Group>'.repeat(300)}</Scene></X3D>`);
+    expect(s.warnings).toEqual([]);
+    expect(s.children).toHaveLength(1);
+  });
+
   it('reports an empty document', () => {
     expect(parseError(() => parse('  \n')).reason).toBe('the document is empty');
   });
