@@ -8,6 +8,7 @@ import { cpus } from 'node:os';
 import { Renderer, SceneState, cameraFor, parseX3D } from '../dist/index.js';
 import { frameToSvg } from '../dist/svg/string.js';
 import { orbit } from '../dist/ui/navigate.js';
+import { writeSection } from './report.mjs';
 
 const STEPS = Number(process.env.STEPS ?? 300);
 const rows = [
@@ -42,10 +43,12 @@ function measure(file, tessellation) {
   return { polygons, drawn, compute: median(compute), write: median(write), checksum };
 }
 
-console.log(`x3d-svg seed timing table — ${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}, Node ${process.version}`);
-console.log(`median of ${STEPS} camera changes along an orbit, 640 × 480; times in ms\n`);
-console.log('| scene | seed polygons | seed 2003 (ms) | tessellation seed: polygons / drawn | compute | SVG text | tessellation auto: polygons / drawn | compute | SVG text |');
-console.log('|---|---:|---:|---:|---:|---:|---:|---:|---:|');
+const out = [];
+const log = (line) => { out.push(line); console.log(line); };
+log(`x3d-svg seed timing table — ${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}, Node ${process.version}`);
+log(`median of ${STEPS} camera changes along an orbit, 640 × 480; times in ms\n`);
+log('| scene | seed polygons | seed 2003 (ms) | tessellation seed: polygons / drawn | compute | SVG text | tessellation auto: polygons / drawn | compute | SVG text |');
+log('|---|---:|---:|---:|---:|---:|---:|---:|---:|');
 let sum = 0;
 // Warm the JIT on every scene first, so the first row is not measured cold.
 for (const [file] of rows) { measure(file, 'seed'); measure(file, 'auto'); }
@@ -54,7 +57,9 @@ for (const [file, label, seedMs] of rows) {
   const a = measure(file, 'auto');
   sum += s.checksum + a.checksum;
   const seedCount = Number(/seed-polygons" content="(\d+)"/.exec(readFileSync(`scenes/${file}`, 'utf8'))[1]);
-  console.log(`| ${label} | ${seedCount} | ${seedMs || '—'} | ${s.polygons} / ${s.drawn} | ${s.compute.toFixed(3)} | ${s.write.toFixed(3)} | ${a.polygons} / ${a.drawn} | ${a.compute.toFixed(3)} | ${a.write.toFixed(3)} |`);
+  log(`| ${label} | ${seedCount} | ${seedMs || '—'} | ${s.polygons} / ${s.drawn} | ${s.compute.toFixed(3)} | ${s.write.toFixed(3)} | ${a.polygons} / ${a.drawn} | ${a.compute.toFixed(3)} | ${a.write.toFixed(3)} |`);
 }
-console.log(`\nchecksum ${sum} (total SVG characters written; keeps the work from being optimized away)`);
-console.log('seed 2003 column: the figures legible in the original slides (AthlonXP / Pentium IV, 512 MB); "—" where the transcription lost them.');
+log(`\nchecksum ${sum} (total SVG characters written; keeps the work from being optimized away)`);
+log('seed 2003 column: the figures legible in the original slides (AthlonXP / Pentium IV, 512 MB); "—" where the transcription lost them.');
+
+if (process.argv.includes('--write')) writeSection('BENCHMARKS.md', 'seed-node', '```\n' + out.join('\n') + '\n```');

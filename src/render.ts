@@ -49,6 +49,10 @@ export class Renderer {
   private lastVersion = -1;
   private readonly options: Required<RenderOptions>;
   private readonly sphereDetail: Detail[];
+  /** Per shape instance: its mesh, the level and geometry version it was made for. */
+  private meshes: (Mesh | null)[] = [];
+  private levels = new Int32Array(0);
+  private versions = new Int32Array(0);
   private readonly roundDetail: Detail[];
 
   constructor(readonly scene: SceneState, options: RenderOptions = {}) {
@@ -91,6 +95,10 @@ export class Renderer {
 
     // 2. view
     const view = this.view, frame = this.frame;
+    if (this.levels.length < scene.shapes.length) {
+      this.levels = new Int32Array(scene.shapes.length);
+      this.versions = new Int32Array(scene.shapes.length).fill(-1);
+    }
     view.setup(camera, width, height);
     this.setupLights(view);
     const headlight = scene.navigationInfo?.headlight ?? true;
@@ -140,20 +148,23 @@ export class Renderer {
       // Distance from the eye to the nearest point of the bounding sphere's
       // surface — from inside, the surface is still at least this far away.
       const distance = Math.max(Math.abs(Math.hypot(dx, dy, dz) - s.bounds[3]!), v.near);
-      level = chooseLevel((v.focal * s.roundRadius) / distance, o.tolerancePx, o.maxSegments, s.level);
+      const current = this.meshes[s.id] ? this.levels[s.id]! : -1;
+      level = chooseLevel((v.focal * s.roundRadius) / distance, o.tolerancePx, o.maxSegments, current);
     }
-    if (s.mesh && s.level === level) return s.mesh;
-    s.level = level;
+    const id = s.id;
+    const cached = this.meshes[id];
+    if (cached && this.levels[id] === level && this.versions[id] === s.geometryVersion) return cached;
+    let mesh: Mesh;
     switch (g.nodeType) {
-      case 'Box':
-        return (s.mesh = unitBox());
-      case 'Sphere':
-        return (s.mesh = unitSphere(this.sphereDetail[level]!));
-      case 'Cylinder':
-        return (s.mesh = unitCylinder(this.roundDetail[level]!, g));
-      case 'Cone':
-        return (s.mesh = unitCone(this.roundDetail[level]!, { side: g.side, bottom: g.bottom }));
+      case 'Box': mesh = unitBox(); break;
+      case 'Sphere': mesh = unitSphere(this.sphereDetail[level]!); break;
+      case 'Cylinder': mesh = unitCylinder(this.roundDetail[level]!, g); break;
+      case 'Cone': mesh = unitCone(this.roundDetail[level]!, { side: g.side, bottom: g.bottom }); break;
     }
+    this.meshes[id] = mesh;
+    this.levels[id] = level;
+    this.versions[id] = s.geometryVersion;
+    return mesh;
   }
 }
 

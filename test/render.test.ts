@@ -185,6 +185,29 @@ describe('renderToString', () => {
 });
 
 describe('Renderer', () => {
+  it('keeps its tessellation to itself when renderers share a scene (regression: the first one\'s meshes were reused)', () => {
+    const scene = new SceneState(parseXml(x3d(lit('<Sphere/>'))));
+    const counts = [{ tessellation: 'seed' as const }, { tessellation: { segments: 16 } }, {}].map((o) => {
+      const r = new Renderer(scene, o);
+      r.render(cameraFor(scene), 512, 512);
+      return r.frame.stats.polygonsIn;
+    });
+    expect(counts[0]).toBe(64);
+    expect(counts[1]).toBe(16 * 8);
+    expect(counts[2]).not.toBe(counts[0]);
+  });
+
+  it('rebuilds a mesh when its geometry changes', () => {
+    const scene = new SceneState(parseXml(x3d(lit('<Cylinder/>'))));
+    const r = new Renderer(scene, { tessellation: { segments: 12 } });
+    const camera = cameraFor(scene);
+    r.render(camera, 512, 512);
+    expect(r.frame.stats.polygonsIn).toBe(14);
+    scene.setField(scene.shapes[0]!.geometry, 'top', false);
+    r.render(camera, 512, 512);
+    expect(r.frame.stats.polygonsIn).toBe(13);
+  });
+
   it('does no work when nothing changed, and recomputes when the camera or scene does', () => {
     const scene = new SceneState(parseXml(x3d('<Transform DEF="t">' + lit('<Sphere/>') + '</Transform>')));
     const r = new Renderer(scene);

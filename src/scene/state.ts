@@ -10,7 +10,6 @@
  * next `update()` recomputes only the instances below it.
  */
 
-import type { Mesh } from '../geometry/mesh.js';
 import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
@@ -53,9 +52,8 @@ export interface ShapeInstance {
   readonly material: ResolvedMaterial;
   /** Indices into SceneState.lights that light this shape. */
   lights: number[];
-  /** Current tessellation level (−1 before the first frame) and its mesh. */
-  level: number;
-  mesh: Mesh | null;
+  /** Bumped whenever the geometry's fields may have changed (renderers rebuild their mesh). */
+  geometryVersion: number;
 }
 
 export interface LightInstance {
@@ -222,8 +220,7 @@ export class SceneState {
         ambientIntensity: 0, shininess: 0, transparency: 0,
       },
       lights: lights.slice(),
-      level: -1,
-      mesh: null,
+      geometryVersion: 0,
     });
   }
 
@@ -261,7 +258,7 @@ export class SceneState {
     for (const s of this.shapes) {
       if (!all && !this.touches(s.chain, s.shape, s.geometry, s.shape.appearance, s.shape.appearance?.material)) continue;
       resolveMaterial(s.material, s.shape);
-      s.mesh = null; // geometry fields (side, top, …) may have changed
+      s.geometryVersion++; // geometry fields (side, top, …) may have changed
       chainMatrix(_m, s.chain, this.locals);
       const scale = sizeScale(_s, s.geometry);
       s.drawable = false;

@@ -1,0 +1,75 @@
+// Comparing x3d-svg's picture with the analytic reference (raycast.mjs).
+//
+// Our SVG is rasterized by a real SVG rasterizer (resvg) at the reference's
+// size, once as drawn and once as an object-ID picture (each shape one flat
+// colour, anti-aliasing off). The metrics, kept apart as REFERENCES.md asks:
+//   wrongObject   fraction of covered pixels (by either picture) whose
+//                 object differs, centre sample against ID picture;
+//   meanColor / p99Color   absolute RGB difference, 0–255, over pixels that
+//                 both pictures cover completely (silhouette pixels left out);
+//   silhouettePx  mean distance between the two silhouettes in pixels: the
+//                 area where exactly one picture is covered, divided by the
+//                 length of the reference's outline;
+//   imageError    mean absolute RGB difference, 0–255, over every pixel
+//                 either picture covers — one number for the whole error.
+import { Resvg } from '@resvg/resvg-js';
+
+export function rasterize(svg) {
+  const r = new Resvg(svg, { background: 'rgba(0,0,0,0)', font: { loadSystemFonts: false } }).render();
+  return { width: r.width, height: r.height, pixels: r.pixels };
+}
+
+/** The frame as an object-ID SVG: polygon fill encodes shape id + 1, no anti-aliasing. */
+export function idSvg(frame) {
+  const parts = [`<svg xmlns="http://www.w3.org/2000/svg" width="${frame.width}" height="${frame.height}" viewBox="0 0 ${frame.width} ${frame.height}"><g shape-rendering="crispEdges">`];
+  for (let i = 0; i < frame.count; i++) {
+    const p = frame.order[i];
+    const code = frame.shape[p] + 1;
+    let pts = '';
+    for (let v = frame.start[p]; v < frame.start[p + 1]; v++) pts += `${frame.xy[v * 2]},${frame.xy[v * 2 + 1]} `;
+    parts.push(`<polygon points="${pts}" fill="rgb(${code & 255},${(code >> 8) & 255},${(code >> 16) & 255})"/>`);
+  }
+  parts.push('</g></svg>');
+  return parts.join('');
+}
+
+export function compare(reference, drawn, ids) {
+  const { width, height } = reference;
+  const n = width * height;
+  let covered = 0, wrong = 0, diff = 0, outline = 0, union = 0, unionError = 0;
+  const errors = [];
+  const ourId = (i) => {
+    if (ids.pixels[i * 4 + 3] < 128) return -1;
+    return (ids.pixels[i * 4] | (ids.pixels[i * 4 + 1] << 8) | (ids.pixels[i * 4 + 2] << 16)) - 1;
+  };
+  const refIn = (x, y) => x >= 0 && y >= 0 && x < width && y < height && reference.id[y * width + x] >= 0;
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const i = y * width + x;
+      const a = reference.id[i], b = ourId(i);
+      if (a >= 0 || b >= 0) {
+        covered++;
+        if (a !== b) wrong++;
+      }
+      if ((a >= 0) !== (b >= 0)) diff++;
+      if (a >= 0 && (!refIn(x - 1, y) || !refIn(x + 1, y) || !refIn(x, y - 1) || !refIn(x, y + 1))) outline++;
+      const alpha = drawn.pixels[i * 4 + 3] / 255;
+      const ref = [reference.rgb[i * 3] * 255, reference.rgb[i * 3 + 1] * 255, reference.rgb[i * 3 + 2] * 255];
+      // resvg's pixels are premultiplied: they are our picture over black, like the reference's background
+      const ours = [drawn.pixels[i * 4], drawn.pixels[i * 4 + 1], drawn.pixels[i * 4 + 2]];
+      const e = (Math.abs(ours[0] - ref[0]) + Math.abs(ours[1] - ref[1]) + Math.abs(ours[2] - ref[2])) / 3;
+      if (reference.coverage[i] > 0 || alpha > 0) { union++; unionError += e; }
+      if (reference.coverage[i] === 1 && alpha === 1 && a === b) errors.push(e);
+    }
+  }
+  errors.sort((p, q) => p - q);
+  const mean = errors.length ? errors.reduce((s, e) => s + e, 0) / errors.length : 0;
+  return {
+    pixels: n,
+    wrongObject: covered ? wrong / covered : 0,
+    meanColor: mean,
+    p99Color: errors.length ? errors[Math.min(errors.length - 1, Math.floor(errors.length * 0.99))] : 0,
+    silhouettePx: outline ? diff / outline : 0,
+    imageError: union ? unionError / union : 0,
+  };
+}
