@@ -62,10 +62,10 @@ function run(config) {
       const drawn = rasterize(frameToSvg(r.frame, { precision: 2, background: null, title: '' }));
       return { ...compare(refs[k], drawn, rasterize(idSvg(r.frame))), polygons: r.frame.stats.polygonsIn };
     });
-    per.push({ file, ms: median(times), ...Object.fromEntries(['imageError', 'wrongObject', 'silhouettePx', 'meanColor', 'p99Color', 'polygons'].map((k) => [k, mean(metrics.map((m) => m[k]))])) });
+    per.push({ file, ms: median(times), ...Object.fromEntries(['imageError', 'wrongObject', 'wrongInterior', 'silhouettePx', 'meanColor', 'p99Color', 'polygons'].map((k) => [k, mean(metrics.map((m) => m[k]))])) });
   }
   const agg = (k) => mean(per.map((p) => p[k]));
-  return { ...config, per, ms: agg('ms'), imageError: agg('imageError'), wrongObject: agg('wrongObject'), silhouettePx: agg('silhouettePx'), meanColor: agg('meanColor'), p99Color: agg('p99Color'), polygons: agg('polygons') };
+  return { ...config, per, ms: agg('ms'), imageError: agg('imageError'), wrongObject: agg('wrongObject'), wrongInterior: agg('wrongInterior'), silhouettePx: agg('silhouettePx'), meanColor: agg('meanColor'), p99Color: agg('p99Color'), polygons: agg('polygons') };
 }
 
 // warm up the JIT, then measure
@@ -80,20 +80,20 @@ const lines = [];
 lines.push(`${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}, Node ${process.version}; ${W} × ${H} px, reference ${SAMPLES}×${SAMPLES} samples per pixel;`);
 lines.push(`scenes: ${SCENES.join(', ')}; ${VIEWS.length} views each. Visibility: painter's order; shading: flat (the only modes so far).`);
 lines.push('');
-lines.push('| configuration | polygons (mean) | compute ms / camera change | image error (0–255) | wrong object | silhouette px | colour error mean / p99 | Pareto front |');
+lines.push('| configuration | polygons (mean) | compute ms / camera change | image error (0–255) | wrong object (all / away from outlines) | silhouette px | colour error mean / p99 | Pareto front |');
 lines.push('|---|---:|---:|---:|---:|---:|---:|:---:|');
 for (const r of results) {
-  lines.push(`| ${r.name} | ${r.polygons.toFixed(0)} | ${r.ms.toFixed(3)} | ${r.imageError.toFixed(2)} | ${(r.wrongObject * 100).toFixed(2)} % | ${r.silhouettePx.toFixed(3)} | ${r.meanColor.toFixed(2)} / ${r.p99Color.toFixed(1)} | ${r.front ? '●' : ''} |`);
+  lines.push(`| ${r.name} | ${r.polygons.toFixed(0)} | ${r.ms.toFixed(3)} | ${r.imageError.toFixed(2)} | ${(r.wrongObject * 100).toFixed(2)} % / ${(r.wrongInterior * 100).toFixed(2)} % | ${r.silhouettePx.toFixed(3)} | ${r.meanColor.toFixed(2)} / ${r.p99Color.toFixed(1)} | ${r.front ? '●' : ''} |`);
 }
 lines.push('');
 lines.push(`The default (${def.name}) is ${def.front ? 'on' : 'NOT on'} the Pareto front of compute time against image error.`);
 lines.push('');
 lines.push('Per scene, default configuration:');
 lines.push('');
-lines.push('| scene | polygons | compute ms | image error | wrong object | silhouette px | colour error mean / p99 |');
+lines.push('| scene | polygons | compute ms | image error | wrong object (all / away from outlines) | silhouette px | colour error mean / p99 |');
 lines.push('|---|---:|---:|---:|---:|---:|---:|');
 for (const p of def.per) {
-  lines.push(`| ${p.file} | ${p.polygons.toFixed(0)} | ${p.ms.toFixed(3)} | ${p.imageError.toFixed(2)} | ${(p.wrongObject * 100).toFixed(2)} % | ${p.silhouettePx.toFixed(3)} | ${p.meanColor.toFixed(2)} / ${p.p99Color.toFixed(1)} |`);
+  lines.push(`| ${p.file} | ${p.polygons.toFixed(0)} | ${p.ms.toFixed(3)} | ${p.imageError.toFixed(2)} | ${(p.wrongObject * 100).toFixed(2)} % / ${(p.wrongInterior * 100).toFixed(2)} % | ${p.silhouettePx.toFixed(3)} | ${p.meanColor.toFixed(2)} / ${p.p99Color.toFixed(1)} |`);
 }
 const text = lines.join('\n');
 console.log(text);

@@ -5,6 +5,9 @@
 // colour, anti-aliasing off). The metrics, kept apart as REFERENCES.md asks:
 //   wrongObject   fraction of covered pixels (by either picture) whose
 //                 object differs, centre sample against ID picture;
+//   wrongInterior the same over pixels away from any outline (the pixel and
+//                 its four neighbours show one object in the reference): a
+//                 visibility error, free of edge sampling;
 //   meanColor / p99Color   absolute RGB difference, 0–255, over pixels that
 //                 both pictures cover completely (silhouette pixels left out);
 //   silhouettePx  mean distance between the two silhouettes in pixels: the
@@ -36,7 +39,7 @@ export function idSvg(frame) {
 export function compare(reference, drawn, ids) {
   const { width, height } = reference;
   const n = width * height;
-  let covered = 0, wrong = 0, diff = 0, outline = 0, union = 0, unionError = 0;
+  let covered = 0, wrong = 0, diff = 0, outline = 0, union = 0, unionError = 0, interior = 0, wrongInside = 0;
   const errors = [];
   const ourId = (i) => {
     if (ids.pixels[i * 4 + 3] < 128) return -1;
@@ -53,6 +56,13 @@ export function compare(reference, drawn, ids) {
       }
       if ((a >= 0) !== (b >= 0)) diff++;
       if (a >= 0 && (!refIn(x - 1, y) || !refIn(x + 1, y) || !refIn(x, y - 1) || !refIn(x, y + 1))) outline++;
+      if (x > 0 && y > 0 && x + 1 < width && y + 1 < height) {
+        const same = reference.id[i - 1] === a && reference.id[i + 1] === a && reference.id[i - width] === a && reference.id[i + width] === a;
+        if (same && (a >= 0 || b >= 0)) {
+          interior++;
+          if (a !== b) wrongInside++;
+        }
+      }
       const alpha = drawn.pixels[i * 4 + 3] / 255;
       const ref = [reference.rgb[i * 3] * 255, reference.rgb[i * 3 + 1] * 255, reference.rgb[i * 3 + 2] * 255];
       // resvg's pixels are premultiplied: they are our picture over black, like the reference's background
@@ -67,6 +77,7 @@ export function compare(reference, drawn, ids) {
   return {
     pixels: n,
     wrongObject: covered ? wrong / covered : 0,
+    wrongInterior: interior ? wrongInside / interior : 0,
     meanColor: mean,
     p99Color: errors.length ? errors[Math.min(errors.length - 1, Math.floor(errors.length * 0.99))] : 0,
     silhouettePx: outline ? diff / outline : 0,

@@ -1,0 +1,75 @@
+// x3d-svg against the analytic reference renderer (raycast.mjs), with the
+// metric and tolerance of each claim stated.
+import { describe, expect, it } from 'vitest';
+import { Renderer, cameraFor } from '../../src/render.js';
+import { SceneState } from '../../src/scene/state.js';
+import { frameToSvg } from '../../src/svg/string.js';
+import { parseXml, x3d } from '../helpers/parse.js';
+import { compare, idSvg, rasterize } from './compare.mjs';
+import { raycast } from './raycast.mjs';
+
+function measure(scene: string, width = 256, height = 192, options = {}) {
+  const state = new SceneState(parseXml(x3d(scene)));
+  const camera = cameraFor(state);
+  const r = new Renderer(state, options);
+  r.render(camera, width, height);
+  const reference = raycast(state, camera, width, height, { samples: 3 });
+  const drawn = rasterize(frameToSvg(r.frame, { precision: 2, background: null, title: '' }));
+  return { reference, metrics: compare(reference, drawn, rasterize(idSvg(r.frame))), stats: r.frame.stats };
+}
+
+const lit = (g: string, m = ''): string => `<Shape><Appearance><Material ${m}/></Appearance>${g}</Shape>`;
+
+describe('the reference renderer', () => {
+  it('sees the default Box as the hand-computed square, shaded 0.8', () => {
+    // 512 px: f = 256 / tan(π/8) = 618.04 px; the front face spans 256 ± 68.67 px
+    const state = new SceneState(parseXml(x3d(lit('<Box/>'))));
+    const ref = raycast(state, cameraFor(state), 512, 512, { samples: 1 });
+    const at = (x: number, y: number): number => ref.id[y * 512 + x]!;
+    expect(at(256, 256)).toBe(0);
+    expect(at(188, 256)).toBe(0);
+    expect(at(186, 256)).toBe(-1);
+    expect(at(324, 256)).toBe(0);
+    expect(at(325, 256)).toBe(-1);
+    expect(Math.round(ref.rgb[(256 * 512 + 256) * 3]! * 255)).toBe(204);
+  });
+
+  it('hides what is behind the near plane and the back of solid shapes', () => {
+    const state = new SceneState(parseXml(x3d('<Viewpoint position="0 0 0"/>' + lit('<Sphere radius="3"/>'))));
+    expect(raycast(state, cameraFor(state), 32, 24, { samples: 1 }).id.every((i: number) => i === -1)).toBe(true);
+    const open = new SceneState(parseXml(x3d('<Viewpoint position="0 0 0"/>' + lit('<Sphere radius="3" solid="false"/>'))));
+    expect(raycast(open, cameraFor(open), 32, 24, { samples: 1 }).id.every((i: number) => i === 0)).toBe(true);
+  });
+});
+
+describe('x3d-svg against the reference', () => {
+  it('keeps the silhouettes of curved primitives within the 0.5 px tolerance, near and far', () => {
+    for (const z of ['0', '-20', '-60']) {
+      const { metrics } = measure(`<Transform translation="0 0 ${z}">${lit('<Sphere/>')}${
+        '<Transform translation="2.5 0 0">'}${lit('<Cylinder radius="0.8"/>')}</Transform>${
+        '<Transform translation="-2.5 0 0">'}${lit('<Cone/>')}</Transform></Transform>`);
+      // Mean outline distance in px (area covered by one picture only ÷ outline length).
+      // Chords that stray at most 0.5 px from the arc stray 2/3 of that on average:
+      // ≤ 0.33 px, plus about 0.05 px of the measure's own pixel noise.
+      expect(metrics.silhouettePx).toBeLessThan(0.4);
+      // separate convex objects: away from the outlines every pixel shows the right one
+      expect(metrics.wrongInterior).toBe(0);
+    }
+  });
+
+  it('shades flat faces exactly under directional light (only 8-bit rounding left)', () => {
+    const { metrics } = measure('<Transform rotation="1 1 0 0.6">' + lit('<Box/>', 'diffuseColor="0.9 0.5 0.2"') + '</Transform>'
+      + '<DirectionalLight direction="1 -1 -1" color="0.5 0.7 1"/>');
+    expect(metrics.meanColor).toBeLessThan(0.6);
+    expect(metrics.p99Color).toBeLessThan(1.5);
+  });
+
+  it('needs many fewer polygons for the same silhouette error than a fixed tessellation', () => {
+    // a small far sphere and a large near one: auto tessellates each for its size
+    const scene = '<Transform translation="-3 0 -30">' + lit('<Sphere/>') + '</Transform><Transform translation="1 0 4">' + lit('<Sphere radius="1.5"/>') + '</Transform>';
+    const auto = measure(scene);
+    const fixed = measure(scene, 256, 192, { tessellation: { segments: 64 } });
+    expect(auto.metrics.silhouettePx).toBeLessThan(0.4);
+    expect(auto.stats.polygonsIn).toBeLessThan(fixed.stats.polygonsIn / 2);
+  });
+});
