@@ -19,7 +19,7 @@ export default defineConfig({
     outDir: 'dist-site',
     chunkSizeWarningLimit: 2000, // the gallery carries all 220 conformance scenes
     rollupOptions: {
-      input: { index: here('./index.html'), conformance: here('./conformance.html') },
+      input: { index: here('./index.html'), conformance: here('./conformance.html'), bench: here('./bench.html') },
     },
   },
 });

@@ -9,7 +9,7 @@
  */
 
 import type { Frame } from '../pipeline/frame.js';
-import { POW10, formatNumber, formatScaled, hexColor, opacityText } from './format.js';
+import { CoordinateTexts, POW10, formatNumber, hexColor, opacityText } from './format.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
@@ -33,6 +33,9 @@ export class SvgDomWriter {
   private precision = -1;
   private width = -1;
   private height = -1;
+  private texts: CoordinateTexts | null = null;
+  private textsWidth = -1;
+  private textsHeight = -1;
   private background: string | null = '\u0000';
   private title = '\u0000';
 
@@ -88,6 +91,14 @@ export class SvgDomWriter {
     // them as numbers with the last frame's finds what changed without
     // building a string for anything that did not.
     const scale = POW10[precision]!;
+    if (!this.texts || this.texts.scale !== scale || frame.width !== this.textsWidth || frame.height !== this.textsHeight) {
+      // the clipper keeps coordinates within one viewport of each edge
+      const guard = Math.max(frame.width, frame.height) + 1;
+      this.texts = new CoordinateTexts(scale, -guard, Math.max(frame.width, frame.height) + guard);
+      this.textsWidth = frame.width;
+      this.textsHeight = frame.height;
+    }
+    const texts = this.texts;
     const xy = frame.xy, start = frame.start;
     let total = 0;
     for (let i = 0; i < n; i++) total += (start[order[i]! + 1]! - start[order[i]!]!) * 2;
@@ -108,8 +119,8 @@ export class SvgDomWriter {
       let changed = !samePrecision || i >= this.count || oldStart[i + 1]! - oldStart[i]! !== k - keyStart[i]!;
       for (let a = keyStart[i]!, b = oldStart[i]!; !changed && a < k; a++, b++) changed = keys[a] !== old[b];
       if (changed) {
-        let text = formatScaled(keys[keyStart[i]!]!, scale) + ',' + formatScaled(keys[keyStart[i]! + 1]!, scale);
-        for (let a = keyStart[i]! + 2; a < k; a += 2) text += ' ' + formatScaled(keys[a]!, scale) + ',' + formatScaled(keys[a + 1]!, scale);
+        let text = texts.text(keys[keyStart[i]!]!) + ',' + texts.text(keys[keyStart[i]! + 1]!);
+        for (let a = keyStart[i]! + 2; a < k; a += 2) text += ' ' + texts.text(keys[a]!) + ',' + texts.text(keys[a + 1]!);
         el.setAttribute('points', text);
         written++;
       }

@@ -25,6 +25,31 @@ export function formatScaled(k: number, scale: number): string {
   return r === 0 ? '0' : String(r);
 }
 
+/**
+ * A cache of coordinate texts for one precision over a bounded range of
+ * values: each distinct rounded coordinate is turned into text once, then
+ * looked up. Picture coordinates are bounded (the clipper's guard band), so
+ * after the first frames a camera move formats no numbers at all.
+ */
+export class CoordinateTexts {
+  private readonly texts: (string | undefined)[];
+  private readonly offset: number;
+
+  /** Covers values in [min, max] pixels at `scale` (= 10^digits). */
+  constructor(readonly scale: number, min: number, max: number) {
+    this.offset = -Math.floor(min * scale);
+    const size = Math.ceil(max * scale) + this.offset + 1;
+    this.texts = size > 0 && size <= 4_000_000 ? new Array<string | undefined>(size) : [];
+  }
+
+  /** Text for k = Math.round(x · scale). */
+  text(k: number): string {
+    const i = k + this.offset;
+    if (i < 0 || i >= this.texts.length) return formatScaled(k, this.scale);
+    return this.texts[i] ?? (this.texts[i] = formatScaled(k, this.scale));
+  }
+}
+
 const HEX: string[] = [];
 for (let i = 0; i < 256; i++) HEX.push(i.toString(16).padStart(2, '0'));
 

@@ -1,0 +1,48 @@
+// The timing table in Debian's headless Chromium: builds on `npm run build:site`,
+// opens dist-site/bench.html with the frame-rate limit off, and prints (or, with
+// --write, puts into BENCHMARKS.md) what the page measured.
+//
+//   npm run bench:browser [-- --write]
+import { cpus } from 'node:os';
+import { execFileSync } from 'node:child_process';
+import { chromium } from 'playwright-core';
+import { serve } from '../test/helpers/browser-serve.mjs';
+import { writeSection } from './report.mjs';
+
+const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+const FLAGS = [
+  '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+  // measure frames below 16.7 ms: no vsync, no frame-rate cap
+  '--disable-frame-rate-limit', '--disable-gpu-vsync',
+  // heap figures: precise memory info and a callable gc()
+  '--enable-precise-memory-info', '--js-flags=--expose-gc',
+];
+
+const site = await serve('dist-site');
+const browser = await chromium.launch({ executablePath: CHROMIUM, args: FLAGS });
+const version = browser.version();
+const page = await browser.newPage({ viewport: { width: 1000, height: 900 } });
+page.on('pageerror', (e) => { console.error(String(e)); process.exitCode = 1; });
+const only = process.argv.find((a) => a.startsWith('--rows='));
+await page.goto(`${site.url}/bench.html?auto${only ? `&rows=${only.slice(7)}` : ''}`);
+await page.waitForFunction(() => window.__results, null, { timeout: 30 * 60_000, polling: 1000 });
+const { rows, memory } = await page.evaluate(() => window.__results);
+await browser.close();
+await site.close();
+
+const f = (x) => x.toFixed(2);
+const lines = [
+  `${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}; headless Chromium ${version} (software rendering, frame-rate limit off); 640 × 480.`,
+  'Per camera change along a scripted orbit, each frame waiting for the next animation frame (so style, layout and paint count). The three ways run in alternating blocks of one orbit each, side by side in one run; each figure is the best block mean after a warm-up block. Compute and DOM are x3d-svg\'s own split of its frame.',
+  'x3d-svg uses the rows\' own tessellation and painter\'s order; three.js SVGRenderer gets the same meshes as triangles and the same camera path; the raw-DOM floor writes the same precomputed polygons.',
+  '',
+  '| scene | polygons (drawn) | seed 2003 ms | x3d-svg compute ms | DOM ms | frame ms | three.js triangles | three.js frame ms | raw-DOM frame ms | three.js ÷ x3d-svg | x3d-svg ÷ floor |',
+  '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
+  ...rows.map((r) => `| ${r.label} | ${r.polygons} (${r.drawn}) | ${r.seedMs} | ${f(r.compute)} | ${f(r.dom)} | ${f(r.frame)} | ${r.threeTriangles} | ${f(r.threeFrame)} | ${f(r.floorFrame)} | ${f(r.threeFrame / r.frame)} | ${f(r.frame / r.floorFrame)} |`),
+  '',
+  memory ? `JS heap after 10 camera changes of the seed scene: ${(memory.after10 / 1048576).toFixed(2)} MiB; after 1000: ${(memory.after1000 / 1048576).toFixed(2)} MiB (after gc()).` : 'JS heap: not available in this browser.',
+];
+const text = lines.join('\n');
+console.log(text);
+if (process.argv.includes('--write')) writeSection('BENCHMARKS.md', 'browser', text);

@@ -1,0 +1,272 @@
+// The timing table in a real browser. For each row, the same scripted orbit
+// of camera changes is drawn three ways, in alternating blocks in this page:
+//   x3d-svg      compute (Renderer) + in-place DOM update (SvgDomWriter) + paint
+//   three.js     SVGRenderer on the same meshes (triangulated) and camera path
+//   raw DOM      the same polygons precomputed: only setAttribute + paint — the
+//                floor for any renderer that draws SVG polygons
+// A frame is timed from the start of its work to the next animation frame,
+// so it includes style, layout and paint (run Chromium without its frame-rate
+// limit to measure below 16.7 ms). Results go to window.__results.
+import * as THREE from 'three';
+import { SVGRenderer } from 'three/examples/jsm/renderers/SVGRenderer.js';
+import { Renderer, SceneState, cameraFor, parseX3D, type Camera, type TessellationOption } from '../src/index.js';
+import type { Mesh } from '../src/geometry/mesh.js';
+import { SvgDomWriter } from '../src/svg/dom.js';
+import { unitBox, unitCone, unitCylinder, unitSphere } from '../src/tessellate/primitives.js';
+import { detailOf } from '../src/tessellate/detail.js';
+import { orbit } from '../src/ui/navigate.js';
+
+const W = 640, H = 480;
+const timing = import.meta.glob('../scenes/timing-*.x3d', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
+const seed = import.meta.glob('../scenes/seed.x3d', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
+
+interface Row { label: string; text: string; tessellation: TessellationOption; seedMs: string; frames: number }
+
+/** n spheres of 16 × 8 polygons on a grid in front of the camera. */
+function spheres(n: number): string {
+  const side = Math.ceil(Math.sqrt(n));
+  let body = '';
+  for (let i = 0; i < n; i++) {
+    const x = ((i % side) - (side - 1) / 2) * (8 / side), y = (Math.floor(i / side) - (side - 1) / 2) * (8 / side);
+    body += `<Transform translation="${x.toFixed(3)} ${y.toFixed(3)} 0"><Shape><Appearance><Material diffuseColor="0.8 0.4 0.3"/></Appearance><Sphere radius="${(3 / side).toFixed(3)}"/></Shape></Transform>`;
+  }
+  return `<X3D><Scene><Viewpoint position="0 0 12"/>${body}</Scene></X3D>`;
+}
+
+const SEED_MS: Record<string, string> = { 'timing-cone.x3d': '~30–60', 'timing-spheres-10-cone.x3d': '< 1000' };
+const rows: Row[] = [
+  ...Object.keys(timing).sort().map((path) => {
+    const name = path.replace(/^.*\//, '');
+    return { label: name.replace(/^timing-|\.x3d$/g, ''), text: timing[path]!, tessellation: 'seed' as const, seedMs: SEED_MS[name] ?? '—', frames: 120 };
+  }),
+  { label: '1k', text: spheres(8), tessellation: { segments: 16 }, seedMs: '', frames: 120 },
+  { label: '10k', text: spheres(78), tessellation: { segments: 16 }, seedMs: '', frames: 40 },
+  { label: '50k', text: spheres(391), tessellation: { segments: 16 }, seedMs: '', frames: 12 },
+  { label: '100k', text: spheres(782), tessellation: { segments: 16 }, seedMs: '', frames: 8 },
+];
+// 'cone', 'spheres-01' … sort the cone first, the combined scene last
+rows.sort((a, b) => order(a.label) - order(b.label));
+function order(label: string): number {
+  if (label === 'cone') return 0;
+  const m = /^spheres-(\d+)(-cone)?$/.exec(label);
+  if (m) return Number(m[1]) + (m[2] ? 0.5 : 0);
+  return 100 + rows.findIndex((r) => r.label === label);
+}
+
+const stage = document.getElementById('stage')!;
+const statusEl = document.getElementById('status')!;
+const nextFrame = (): Promise<number> => new Promise((r) => requestAnimationFrame(r));
+// Mean, not median: the page's clock ticks in 0.1 ms, and a mean over many frames resolves below that.
+const mean = (a: number[]): number => a.reduce((s, x) => s + x, 0) / a.length;
+
+function cameraPath(state: SceneState, frames: number): Camera[] {
+  const c = cameraFor(state);
+  const path: Camera[] = [];
+  for (let i = 0; i < frames; i++) {
+    orbit(c, c.centerOfRotation, (2 * Math.PI) / frames, 0.4 * Math.sin((2 * Math.PI * i) / frames) / frames);
+    path.push(c.clone());
+  }
+  return path;
+}
+
+/** One way of drawing: a frame function that does all of a camera change's work. */
+interface Method { el: Element; frame: (i: number) => void; stats?: () => Record<string, number> }
+
+function ours(state: SceneState, row: Row, path: Camera[]): Method {
+  const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+  const renderer = new Renderer(state, { tessellation: row.tessellation });
+  const writer = new SvgDomWriter(svg);
+  const compute: number[] = [], dom: number[] = [];
+  let polygons = 0, drawn = 0;
+  return {
+    el: svg,
+    frame(i) {
+      const t0 = performance.now();
+      renderer.render(path[i]!, W, H);
+      const t1 = performance.now();
+      writer.write(renderer.frame, 1, '#000000', '');
+      compute.push(t1 - t0);
+      dom.push(performance.now() - t1);
+      polygons = renderer.frame.stats.polygonsIn;
+      drawn = renderer.frame.stats.drawn;
+    },
+    stats: () => ({ polygons, drawn, compute: mean(compute), dom: mean(dom) }),
+  };
+}
+
+/** The same polygons, precomputed per frame: only attribute writes and paint remain. */
+function floor(state: SceneState, row: Row, path: Camera[]): Method {
+  const renderer = new Renderer(state, { tessellation: row.tessellation });
+  const frames = path.map((cam) => {
+    renderer.render(cam, W, H);
+    const f = renderer.frame, points: string[] = [], fills: string[] = [];
+    for (let i = 0; i < f.count; i++) {
+      const p = f.order[i]!;
+      let s = '';
+      for (let v = f.start[p]!; v < f.start[p + 1]!; v++) s += `${(Math.round(f.xy[v * 2]! * 10) / 10)},${Math.round(f.xy[v * 2 + 1]! * 10) / 10} `;
+      points.push(s);
+      fills.push('#' + f.color[p]!.toString(16).padStart(6, '0'));
+    }
+    return { points, fills };
+  });
+  // the same picture as ours: size, black background, then the polygons
+  const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+  svg.setAttribute('width', String(W));
+  svg.setAttribute('height', String(H));
+  svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
+  const background = svg.appendChild(document.createElementNS('http://www.w3.org/2000/svg', 'rect'));
+  background.setAttribute('width', String(W));
+  background.setAttribute('height', String(H));
+  background.setAttribute('fill', '#000000');
+  const group = svg.appendChild(document.createElementNS('http://www.w3.org/2000/svg', 'g'));
+  const pool: SVGPolygonElement[] = [];
+  return {
+    el: svg,
+    frame(i) {
+      const f = frames[i]!;
+      while (pool.length < f.points.length) pool.push(group.appendChild(document.createElementNS('http://www.w3.org/2000/svg', 'polygon')));
+      for (let k = 0; k < f.points.length; k++) {
+        pool[k]!.setAttribute('points', f.points[k]!);
+        pool[k]!.setAttribute('fill', f.fills[k]!);
+      }
+      for (let k = f.points.length; k < pool.length; k++) pool[k]!.setAttribute('points', '');
+    },
+  };
+}
+
+function meshOf(kind: string, g: Record<string, unknown>, t: TessellationOption): Mesh {
+  const sphere = detailOf(t, 'sphere', 0), round = detailOf(t, 'round', 0);
+  switch (kind) {
+    case 'box': return unitBox();
+    case 'sphere': return unitSphere(sphere);
+    case 'cylinder': return unitCylinder(round, g as never);
+    default: return unitCone(round, g as never);
+  }
+}
+
+/** three.js SVGRenderer on the same meshes (polygons fanned into triangles), same camera path. */
+function three(state: SceneState, row: Row, path: Camera[]): Method {
+  const scene = new THREE.Scene();
+  const camera = new THREE.PerspectiveCamera((path[0]!.fieldOfView * 180) / Math.PI, W / H, path[0]!.near, 1e5);
+  const headlight = new THREE.DirectionalLight(0xffffff, 1);
+  headlight.position.set(0, 0, 1);
+  camera.add(headlight);
+  scene.add(camera);
+  let triangles = 0;
+  for (const s of state.shapes) {
+    if (!s.drawable) continue;
+    const m = meshOf(s.kind, s.geometry as never, row.tessellation);
+    const pos: number[] = [];
+    for (let f = 0; f < m.faceCount; f++) {
+      const a = m.faceStart[f]!, b = m.faceStart[f + 1]!;
+      for (let k = a + 1; k + 1 < b; k++) {
+        for (const v of [m.indices[a]!, m.indices[k]!, m.indices[k + 1]!] as number[]) pos.push(m.positions[v * 3]!, m.positions[v * 3 + 1]!, m.positions[v * 3 + 2]!);
+        triangles++;
+      }
+    }
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.Float32BufferAttribute(pos, 3));
+    geometry.computeVertexNormals();
+    const d = s.material.diffuse;
+    const mesh = new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({ color: new THREE.Color(d[0]!, d[1]!, d[2]!) }));
+    mesh.matrixAutoUpdate = false;
+    mesh.matrix.fromArray(Array.from(s.object));
+    scene.add(mesh);
+  }
+  const renderer = new SVGRenderer();
+  renderer.setSize(W, H);
+  renderer.setClearColor(new THREE.Color(0, 0, 0), 1);
+  return {
+    el: renderer.domElement,
+    frame(i) {
+      const cam = path[i]!;
+      camera.position.set(cam.position[0]!, cam.position[1]!, cam.position[2]!);
+      camera.quaternion.set(cam.orientation[0]!, cam.orientation[1]!, cam.orientation[2]!, cam.orientation[3]!);
+      renderer.render(scene, camera);
+    },
+    stats: () => ({ triangles }),
+  };
+}
+
+/**
+ * Runs the methods in alternating blocks (A B C A B C …, one orbit each) so
+ * that the machine's drift hits all of them alike; a method's figure is the
+ * best of its blocks' mean frame times. The first block of each is a warm-up.
+ */
+async function sideBySide(methods: Method[], frames: number, blocks: number): Promise<number[]> {
+  const best = methods.map(() => Infinity);
+  for (const m of methods) { stage.append(m.el); (m.el as HTMLElement).style.display = 'none'; }
+  for (let b = 0; b <= blocks; b++) {
+    for (let k = 0; k < methods.length; k++) {
+      const m = methods[k]!;
+      (m.el as HTMLElement).style.display = '';
+      await nextFrame();
+      const t0 = performance.now();
+      for (let i = 0; i < frames; i++) {
+        m.frame(i);
+        await nextFrame();
+      }
+      const perFrame = (performance.now() - t0) / frames;
+      if (b > 0) best[k] = Math.min(best[k]!, perFrame);
+      (m.el as HTMLElement).style.display = 'none';
+    }
+  }
+  stage.replaceChildren();
+  return best;
+}
+
+async function heap() {
+  const mem = (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory;
+  const gc = (window as unknown as { gc?: () => void }).gc;
+  if (!mem || !gc) return null;
+  const state = new SceneState(parseX3D(Object.values(seed)[0]!));
+  const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+  stage.replaceChildren(svg);
+  const renderer = new Renderer(state), writer = new SvgDomWriter(svg), cam = cameraFor(state);
+  const step = async (n: number): Promise<void> => {
+    for (let i = 0; i < n; i++) {
+      orbit(cam, cam.centerOfRotation, 0.01, 0.003);
+      renderer.render(cam, W, H);
+      writer.write(renderer.frame, 1, '#000000', '');
+      if (i % 50 === 0) await nextFrame();
+    }
+  };
+  await step(10);
+  gc();
+  const after10 = mem.usedJSHeapSize;
+  await step(990);
+  gc();
+  return { after10, after1000: mem.usedJSHeapSize };
+}
+
+const f2 = (x: number): string => x.toFixed(2);
+
+async function run(): Promise<void> {
+  const table = document.getElementById('results') as HTMLTableElement;
+  table.innerHTML = '<tr><th>scene</th><th>polygons (drawn)</th><th>seed 2003 ms</th><th>x3d-svg compute ms</th><th>DOM ms</th><th>frame ms</th>'
+    + '<th>three.js triangles</th><th>three.js frame ms</th><th>raw DOM frame ms</th><th>× three.js</th><th>× floor</th></tr>';
+  // memory first, before the rows leave their objects around
+  statusEl.textContent = 'measuring memory…';
+  const memory = await heap();
+  const results = [];
+  const only = new URLSearchParams(location.search).get('rows')?.split(',');
+  for (const row of rows) {
+    if (only && !only.includes(row.label)) continue;
+    statusEl.textContent = `measuring ${row.label}…`;
+    const state = new SceneState(parseX3D(row.text));
+    const path = cameraPath(state, row.frames);
+    const a = ours(state, row, path), b = three(state, row, path), c = floor(state, row, path);
+    const [frame, threeFrame, floorFrame] = await sideBySide([a, b, c], row.frames, row.frames >= 100 ? 3 : 2);
+    const r = { label: row.label, seedMs: row.seedMs, ...(a.stats!() as { polygons: number; drawn: number; compute: number; dom: number }),
+      frame: frame!, threeTriangles: b.stats!().triangles!, threeFrame: threeFrame!, floorFrame: floorFrame! };
+    results.push(r);
+    const tr = table.insertRow();
+    for (const cell of [r.label, `${r.polygons} (${r.drawn})`, r.seedMs, f2(r.compute), f2(r.dom), f2(r.frame), r.threeTriangles, f2(r.threeFrame), f2(r.floorFrame),
+      f2(r.threeFrame / r.frame), f2(r.frame / r.floorFrame)]) tr.insertCell().textContent = String(cell);
+  }
+  statusEl.textContent = memory ? `done; JS heap after 10 camera changes ${(memory.after10 / 1048576).toFixed(2)} MiB, after 1000 ${(memory.after1000 / 1048576).toFixed(2)} MiB` : 'done';
+  (window as unknown as { __results: unknown }).__results = { rows: results, memory, userAgent: navigator.userAgent };
+}
+
+document.getElementById('run')!.addEventListener('click', () => void run());
+if (new URLSearchParams(location.search).has('auto')) void run();
