@@ -12,7 +12,7 @@ import { frameToSvg } from '../dist/svg/string.js';
 import { orbit } from '../dist/ui/navigate.js';
 import { compare, idSvg, rasterize } from '../test/reference/compare.mjs';
 import { raycast } from '../test/reference/raycast.mjs';
-import { writeSection } from './report.mjs';
+import { writeResults, writeSection } from './report.mjs';
 
 const W = 320, H = 240, SAMPLES = 3, STEPS = Number(process.env.STEPS ?? 60);
 const SCENES = ['seed.x3d', 'timing-spheres-10-cone.x3d', 'golf.x3d', 'interlocking-bars.x3d', 'pierced-box.x3d', 'many-spheres.x3d'];
@@ -97,4 +97,7 @@ for (const p of def.per) {
 }
 const text = lines.join('\n');
 console.log(text);
-if (process.argv.includes('--write')) writeSection('BENCHMARKS.md', 'accuracy', text);
+if (process.argv.includes('--write')) {
+  writeSection('BENCHMARKS.md', 'accuracy', text);
+  writeResults('accuracy', results.map(({ per, options, ...r }) => r));
+}

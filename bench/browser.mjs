@@ -7,7 +7,7 @@ import { cpus } from 'node:os';
 import { execFileSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
 import { serve } from '../test/helpers/browser-serve.mjs';
-import { writeSection } from './report.mjs';
+import { writeResults, writeSection } from './report.mjs';
 
 const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 const FLAGS = [
@@ -45,4 +45,7 @@ const lines = [
 ];
 const text = lines.join('\n');
 console.log(text);
-if (process.argv.includes('--write')) writeSection('BENCHMARKS.md', 'browser', text);
+if (process.argv.includes('--write')) {
+  writeSection('BENCHMARKS.md', 'browser', text);
+  writeResults('browser', { chromium: version, rows, memory });
+}

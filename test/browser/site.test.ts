@@ -65,6 +65,21 @@ describe('demo site', () => {
   });
 });
 
+describe('benchmark page', () => {
+  it('runs a row of the timing table, all three ways, and reports finite figures', async () => {
+    const { page, errors } = await open('bench.html?auto&rows=cone');
+    await page.waitForFunction(() => (window as unknown as { __results?: unknown }).__results, null, { timeout: 60_000 });
+    const { rows } = await page.evaluate(() => (window as unknown as { __results: { rows: Record<string, number>[] } }).__results);
+    expect(rows).toHaveLength(1);
+    expect(rows[0]!.polygons).toBe(32);
+    for (const k of ['frame', 'threeFrame', 'floorFrame', 'compute', 'dom']) {
+      expect(Number.isFinite(rows[0]![k]) && rows[0]![k]! >= 0).toBe(true);
+    }
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
+
 describe.skipIf(!HAVE_CONFORMANCE)('conformance gallery', () => {
   it('lists every scene with its description and draws the ones in view', async () => {
     const { page, errors } = await open('conformance.html');

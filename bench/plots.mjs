@@ -1,0 +1,70 @@
+// Draws the benchmark plots as SVG from bench/results/*.json:
+//   bench/plots/time-vs-error.svg      compute time against image error, Pareto front
+//   bench/plots/frame-vs-polygons.svg  frame time against polygon count: x3d-svg, three.js, raw-DOM floor
+//   node bench/plots.mjs   (after bench:accuracy and bench:browser with --write)
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+
+const W = 640, H = 400, L = 70, R = 90, T = 30, B = 50;
+const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
+
+function axes(title, xLabel, yLabel, xs, ys, logX, logY) {
+  const fx = logX ? Math.log10 : (v) => v, fy = logY ? Math.log10 : (v) => v;
+  const [x0, x1] = [Math.min(...xs.map(fx)), Math.max(...xs.map(fx))];
+  const [y0, y1] = [Math.min(...ys.map(fy), logY ? Infinity : 0), Math.max(...ys.map(fy))];
+  const padX = (x1 - x0) * 0.05 || 1, padY = (y1 - y0) * 0.08 || 1;
+  const X = (v) => L + ((fx(v) - (x0 - padX)) / (x1 - x0 + 2 * padX)) * (W - L - R);
+  const Y = (v) => H - B - ((fy(v) - (y0 - padY)) / (y1 - y0 + 2 * padY)) * (H - T - B);
+  const ticks = (lo, hi, log) => {
+    if (log) { const out = []; for (let e = Math.floor(lo); e <= Math.ceil(hi); e++) for (const m of [1, 2, 5]) out.push(+(m * 10 ** e).toPrecision(3)); return out; }
+    const step = 10 ** Math.floor(Math.log10((hi - lo) / 4 || 1));
+    const out = []; for (let v = Math.ceil(lo / step) * step; v <= hi; v += step) out.push(+v.toPrecision(6)); return out;
+  };
+  let svg = `<svg xmlns="http://www.w3.org/2000/svg" width="${W}" height="${H}" viewBox="0 0 ${W} ${H}" font-family="sans-serif" font-size="11">`
+    + `<rect width="${W}" height="${H}" fill="#fff"/><text x="${W / 2}" y="18" text-anchor="middle" font-size="13">${esc(title)}</text>`
+    + `<line x1="${L}" y1="${H - B}" x2="${W - R}" y2="${H - B}" stroke="#333"/><line x1="${L}" y1="${T}" x2="${L}" y2="${H - B}" stroke="#333"/>`
+    + `<text x="${(L + W - R) / 2}" y="${H - 12}" text-anchor="middle">${esc(xLabel)}</text>`
+    + `<text transform="translate(16 ${(T + H - B) / 2}) rotate(-90)" text-anchor="middle">${esc(yLabel)}</text>`;
+  for (const v of ticks(x0 - padX, x1 + padX, logX)) {
+    const x = X(v); if (x < L || x > W - R) continue;
+    svg += `<line x1="${x}" y1="${H - B}" x2="${x}" y2="${H - B + 4}" stroke="#333"/><text x="${x}" y="${H - B + 16}" text-anchor="middle">${v}</text>`;
+  }
+  for (const v of ticks(y0 - padY, y1 + padY, logY)) {
+    const y = Y(v); if (y < T || y > H - B) continue;
+    svg += `<line x1="${L - 4}" y1="${y}" x2="${L}" y2="${y}" stroke="#333"/><line x1="${L}" y1="${y}" x2="${W - R}" y2="${y}" stroke="#eee"/><text x="${L - 6}" y="${y + 4}" text-anchor="end">${v}</text>`;
+  }
+  return { svg, X, Y };
+}
+
+mkdirSync('bench/plots', { recursive: true });
+
+const acc = JSON.parse(readFileSync('bench/results/accuracy.json', 'utf8'));
+{
+  const { svg: head, X, Y } = axes('Run time against error (bench:accuracy)', 'compute ms per camera change', 'image error (mean |ΔRGB|, 0–255)',
+    acc.map((r) => r.ms), acc.map((r) => r.imageError), true, false);
+  let svg = head;
+  const front = acc.filter((r) => r.front).sort((a, b) => a.ms - b.ms);
+  svg += `<polyline fill="none" stroke="#0a7" stroke-width="1.5" points="${front.map((r) => `${X(r.ms)},${Y(r.imageError)}`).join(' ')}"/>`;
+  for (const r of acc) {
+    svg += `<circle cx="${X(r.ms)}" cy="${Y(r.imageError)}" r="${r.isDefault ? 6 : 4}" fill="${r.front ? '#0a7' : '#999'}" stroke="${r.isDefault ? '#000' : 'none'}"/>`
+      + `<text x="${X(r.ms) + 8}" y="${Y(r.imageError) - 6}" font-size="10">${esc(r.name)}</text>`;
+  }
+  writeFileSync('bench/plots/time-vs-error.svg', `${svg}</svg>\n`);
+}
+
+const br = JSON.parse(readFileSync('bench/results/browser.json', 'utf8'));
+{
+  const rows = br.rows;
+  const all = rows.flatMap((r) => [r.frame, r.threeFrame, r.floorFrame]);
+  const { svg: head, X, Y } = axes(`Frame time against polygons (bench:browser, Chromium ${br.chromium})`, 'polygons', 'ms per camera change',
+    rows.map((r) => r.polygons), all, true, true);
+  let svg = head;
+  const series = [['x3d-svg', 'frame', '#c33'], ['three.js SVGRenderer', 'threeFrame', '#36c'], ['raw-DOM floor', 'floorFrame', '#777']];
+  series.forEach(([name, key, color], k) => {
+    const pts = [...rows].sort((a, b) => a.polygons - b.polygons);
+    svg += `<polyline fill="none" stroke="${color}" stroke-width="1.5" points="${pts.map((r) => `${X(r.polygons)},${Y(r[key])}`).join(' ')}"/>`;
+    for (const r of pts) svg += `<circle cx="${X(r.polygons)}" cy="${Y(r[key])}" r="2.5" fill="${color}"/>`;
+    svg += `<rect x="${L + 12}" y="${T + 8 + k * 16}" width="12" height="3" fill="${color}"/><text x="${L + 30}" y="${T + 13 + k * 16}">${esc(name)}</text>`;
+  });
+  writeFileSync('bench/plots/frame-vs-polygons.svg', `${svg}</svg>\n`);
+}
+console.log('wrote bench/plots/time-vs-error.svg and bench/plots/frame-vs-polygons.svg');
