@@ -57,16 +57,23 @@ export class LineIndex {
 const isNameStart = (c: number): boolean =>
   (c >= 65 && c <= 90) || (c >= 97 && c <= 122) || c === 95 || c === 58 || c > 127;
 
-const REFERENCE = /&(?:#[0-9]+|#x[0-9a-fA-F]+|amp|lt|gt|quot|apos);/y;
+const REFERENCE = /&(?:#([0-9]+)|#x([0-9a-fA-F]+)|amp|lt|gt|quot|apos);/y;
+// Characters XML 1.0 (§2.2) does not allow anywhere, even as references.
+const FORBIDDEN = /[\u0000-\u0008\u000B\u000C\u000E-\u001F\uFFFE\uFFFF]/;
+const allowedCode = (c: number): boolean =>
+  c === 0x9 || c === 0xa || c === 0xd || (c >= 0x20 && c <= 0xd7ff) || (c >= 0xe000 && c <= 0xfffd) || (c >= 0x10000 && c <= 0x10ffff);
 
 /**
  * One pass over the text before either XML front end sees it: records every
  * start tag (offset and name, in document order), and rejects — with line
  * and column — what the two front ends would otherwise treat differently or
  * what no X3D file needs: nesting deeper than `maxDepth` (an error, not a
- * stack overflow), unclosed comments, CDATA, tags and attribute values, a
- * raw '<' or a stray '&' in a value, and entity declarations (the DOM would
- * expand them, and expansion bombs are an old attack).
+ * stack overflow), end tags that do not match, anything after the root
+ * element, unclosed comments, CDATA, tags and attribute values, repeated
+ * attributes, a raw '<' or a stray '&' in a value, characters XML forbids,
+ * prefixes with no namespace, and entity declarations (the DOM would expand
+ * them, and expansion bombs are an old attack). Both front ends then report
+ * every such error at the same place.
  */
 export function scanXml(text: string, maxDepth: number, file?: string): { offsets: number[]; names: string[] } {
   const offsets: number[] = [];
@@ -77,29 +84,60 @@ export function scanXml(text: string, maxDepth: number, file?: string): { offset
     lines ??= new LineIndex(text);
     throw new X3DParseError(reason, lines.line(at), lines.column(at), file);
   };
+  const where = (at: number): string => {
+    lines ??= new LineIndex(text);
+    return `line ${lines.line(at)}, column ${lines.column(at)}`;
+  };
+  const checkChars = (from: number, to: number): void => {
+    const m = FORBIDDEN.exec(text.slice(from, to));
+    if (m) fail(from + m.index, `malformed XML: character U+${m[0].charCodeAt(0).toString(16).toUpperCase().padStart(4, '0')} is not allowed in XML`);
+  };
   const checkReferences = (from: number, to: number): void => {
     for (let k = text.indexOf('&', from); k >= 0 && k < to; k = text.indexOf('&', k + 1)) {
       REFERENCE.lastIndex = k;
-      if (!REFERENCE.test(text)) {
-        const m = /^&[A-Za-z_][\w.-]*;/.exec(text.slice(k, k + 64));
-        fail(k, m ? `malformed XML: ${m[0]} is not a defined entity (only &amp; &lt; &gt; &quot; &apos; and &#…; are)`
+      const m = REFERENCE.exec(text);
+      if (!m) {
+        const named = /^&[A-Za-z_][\w.-]*;/.exec(text.slice(k, k + 64));
+        fail(k, named ? `malformed XML: ${named[0]} is not a defined entity (only &amp; &lt; &gt; &quot; &apos; and &#…; are)`
           : "malformed XML: '&' must start a reference such as &amp;");
+      } else if (m[1] !== undefined || m[2] !== undefined) {
+        const code = m[1] !== undefined ? Number(m[1]) : parseInt(m[2]!, 16);
+        if (!allowedCode(code)) fail(k, `malformed XML: ${m[0]} refers to a character XML does not allow`);
       }
     }
   };
-  let depth = 0;
+  // Text between tags: references, characters, and no ']]>' outside CDATA.
+  const checkText = (from: number, to: number): void => {
+    checkReferences(from, to);
+    checkChars(from, to);
+    const cd = text.indexOf(']]>', from);
+    if (cd >= 0 && cd < to) fail(cd, "malformed XML: ']]>' is not allowed in text");
+    if (stack.length === 0 && /\S/.test(text.slice(from, to))) {
+      fail(from + text.slice(from, to).search(/\S/), rootSeen ? 'malformed XML: text after the root element' : 'malformed XML: text before the root element');
+    }
+  };
+  // open elements: names, where their start tags are, and the prefixes they declare
+  const stack: string[] = [];
+  const openAt: number[] = [];
+  const bound: Set<string>[] = [];
+  let rootSeen = false;
   let i = 0;
   for (;;) {
     const j = text.indexOf('<', i);
-    checkReferences(i, j < 0 ? n : j);
+    checkText(i, j < 0 ? n : j);
     if (j < 0) break;
     if (text.startsWith('<!--', j)) {
       const e = text.indexOf('-->', j + 4);
       if (e < 0) fail(j, 'malformed XML: a comment is never closed (-->)');
+      const dd = text.indexOf('--', j + 4);
+      if (dd >= 0 && dd < e) fail(dd, "malformed XML: '--' is not allowed inside a comment");
+      checkChars(j, e);
       i = e + 3;
     } else if (text.startsWith('<![CDATA[', j)) {
       const e = text.indexOf(']]>', j + 9);
       if (e < 0) fail(j, 'malformed XML: a CDATA section is never closed (]]>)');
+      if (stack.length === 0) fail(j, 'malformed XML: a CDATA section outside the root element');
+      checkChars(j, e);
       i = e + 3;
     } else if (text.startsWith('<?', j)) {
       const e = text.indexOf('?>', j + 2);
@@ -107,6 +145,7 @@ export function scanXml(text: string, maxDepth: number, file?: string): { offset
       i = e + 2;
     } else if (text.startsWith('<!', j)) {
       // DOCTYPE: quoted strings and an internal subset [ … ] may hold '>'
+      if (rootSeen || stack.length > 0) fail(j, 'malformed XML: a declaration inside or after the root element');
       let k = j + 2, bracket = 0;
       while (k < n) {
         const c = text[k]!;
@@ -129,14 +168,24 @@ export function scanXml(text: string, maxDepth: number, file?: string): { offset
     } else if (text.charCodeAt(j + 1) === 47) { // '</'
       const e = text.indexOf('>', j + 2);
       if (e < 0) fail(j, 'malformed XML: an end tag is never closed (>)');
-      depth--;
+      const name = text.slice(j + 2, e).trim();
+      const open = stack.pop();
+      const at = openAt.pop();
+      bound.pop();
+      if (open === undefined) fail(j, `malformed XML: </${name}> closes nothing`);
+      if (open !== name) fail(j, `malformed XML: </${name}> does not close <${open}> (opened at ${where(at!)})`);
       i = e + 1;
     } else if (isNameStart(text.charCodeAt(j + 1))) {
+      if (rootSeen && stack.length === 0) fail(j, 'malformed XML: a second root element');
       let k = j + 1;
       while (k < n && !/[\s/>]/.test(text[k]!)) k++;
-      if (++depth > maxDepth) fail(j, `elements are nested deeper than ${maxDepth} levels`);
+      const name = text.slice(j + 1, k);
+      if (stack.length + 1 > maxDepth) fail(j, `elements are nested deeper than ${maxDepth} levels`);
       offsets.push(j);
-      names.push(text.slice(j + 1, k));
+      names.push(name);
+      const seen = new Set<string>();
+      const prefixes = new Set<string>();
+      const attrsAt: number[] = [];
       while (k < n && text[k] !== '>') {
         const c = text[k]!;
         if (c === '"' || c === "'") {
@@ -145,19 +194,48 @@ export function scanXml(text: string, maxDepth: number, file?: string): { offset
           const lt = text.indexOf('<', k + 1);
           if (lt >= 0 && lt < e) fail(lt, "malformed XML: '<' is not allowed in an attribute value (write &lt;)");
           checkReferences(k + 1, e);
+          checkChars(k + 1, e);
           k = e + 1;
           continue;
         }
         if (c === '<') fail(k, 'malformed XML: a start tag is never closed (>)');
+        if (isNameStart(text.charCodeAt(k))) {
+          let e = k;
+          while (e < n && !/[\s=/>]/.test(text[e]!)) e++;
+          const attr = text.slice(k, e);
+          if (seen.has(attr)) fail(k, `malformed XML: attribute '${attr}' is repeated`);
+          seen.add(attr);
+          attrsAt.push(k);
+          if (attr.startsWith('xmlns:')) prefixes.add(attr.slice(6));
+          k = e;
+          continue;
+        }
         k++;
       }
       if (k >= n) fail(j, 'malformed XML: a start tag is never closed (>)');
-      if (text.charCodeAt(k - 1) === 47) depth--; // '/>' closes it at once
+      // prefixes must be declared here or on an ancestor (xml: is always bound)
+      const known = (p: string): boolean => p === 'xml' || p === 'xmlns' || prefixes.has(p) || bound.some((b) => b.has(p));
+      const colon = name.indexOf(':');
+      if (colon > 0 && !known(name.slice(0, colon))) fail(j, `malformed XML: the prefix '${name.slice(0, colon)}' of <${name}> has no namespace`);
+      let a2 = 0;
+      for (const attr of seen) {
+        const c2 = attr.indexOf(':');
+        if (c2 > 0 && !known(attr.slice(0, c2))) fail(attrsAt[a2]!, `malformed XML: the prefix '${attr.slice(0, c2)}' of attribute '${attr}' has no namespace`);
+        a2++;
+      }
+      rootSeen = true;
+      if (text.charCodeAt(k - 1) !== 47) { // not '/>': the element stays open
+        stack.push(name);
+        openAt.push(j);
+        bound.push(prefixes);
+      }
       i = k + 1;
     } else {
-      i = j + 1; // a stray '<': the XML front end reports it
+      fail(j, "malformed XML: '<' must start a tag (write &lt;)");
     }
   }
+  if (stack.length > 0) fail(openAt[openAt.length - 1]!, `malformed XML: <${stack[stack.length - 1]}> is never closed`);
+  if (!rootSeen) fail(0, 'malformed XML: there is no root element');
   return { offsets, names };
 }
 

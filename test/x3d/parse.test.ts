@@ -138,6 +138,37 @@ describe.each(BOTH)('parseX3D with %s', (_name, parse) => {
 });
 
 describe('the two XML front ends', () => {
+  it.each([
+    ['a reference to character 0', '<X3D><Scene><WorldInfo title="&#0;"/></Scene></X3D>', '1:31: malformed XML: &#0; refers to a character XML does not allow'],
+    ['a reference to a lone surrogate', '<X3D><Scene><WorldInfo title="&#xD800;"/></Scene></X3D>', '1:31: malformed XML: &#xD800; refers to a character XML does not allow'],
+    ['a reference beyond Unicode', '<X3D><Scene><WorldInfo title="&#x110000;"/></Scene></X3D>', '1:31: malformed XML: &#x110000; refers to a character XML does not allow'],
+    ['a raw control character', '<X3D><Scene><WorldInfo title="a\u0001"/></Scene></X3D>', '1:32: malformed XML: character U+0001 is not allowed in XML'],
+    ["'--' inside a comment", '<X3D><Scene><!-- a -- b --><Shape><Box/></Shape></Scene></X3D>', "1:20: malformed XML: '--' is not allowed inside a comment"],
+    ["']]>' in text", '<X3D><Scene>]]><Shape><Box/></Shape></Scene></X3D>', "1:13: malformed XML: ']]>' is not allowed in text"],
+    ['a second root element', '<X3D><Scene/></X3D><X3D/>', '1:20: malformed XML: a second root element'],
+    ['a prefix with no namespace', '<X3D><Scene><a:Box/></Scene></X3D>', "1:13: malformed XML: the prefix 'a' of <a:Box> has no namespace"],
+    ['an end tag that closes nothing', '<X3D><Scene/></X3D></a>', '1:20: malformed XML: </a> closes nothing'],
+    ['a mismatched end tag', '<X3D>\n<Scene></Group></X3D>', '2:8: malformed XML: </Group> does not close <Scene> (opened at line 2, column 1)'],
+    ['a repeated attribute', '<X3D><Scene><Shape><Box size="1 1 1" size="2 2 2"/></Shape></Scene></X3D>', "1:38: malformed XML: attribute 'size' is repeated"],
+    ['an element never closed', '<X3D><Scene>\n<Shape><Box/></Scene>', '2:14: malformed XML: </Scene> does not close <Shape> (opened at line 2, column 1)'],
+    ['text after the root', '<X3D/>oops', '1:7: malformed XML: text after the root element'],
+  ])('reject %s at the same place with the same message (regression: the Node front end let it through)', (_what, text, message) => {
+    const errors = BOTH.map(([, parse]) => {
+      try {
+        parse(text, { file: 'f.x3d' });
+      } catch (e) {
+        return (e as Error).message;
+      }
+      return 'no error';
+    });
+    expect(errors).toEqual([`f.x3d:${message}`, `f.x3d:${message}`]);
+  });
+
+  it('accept a prefix declared on an ancestor, as X3D files declare xsd:', () => {
+    const text = '<X3D xmlns:xsd="http://www.w3.org/2001/XMLSchema-instance" xsd:noNamespaceSchemaLocation="x.xsd"><Scene/></X3D>';
+    for (const [, parse] of BOTH) expect(parse(text).warnings).toEqual([]);
+  });
+
   const files = [
     ...readdirSync('scenes').filter((f) => f.endsWith('.x3d')).map((f) => join('scenes', f)),
   ];
