@@ -10,7 +10,7 @@ import { cpus } from 'node:os';
 import { Renderer, SceneState, cameraFor, parseX3D } from '../dist/index.js';
 import { frameToSvg } from '../dist/svg/string.js';
 import { orbit } from '../dist/ui/navigate.js';
-import { compare, idSvg, rasterize } from '../test/reference/compare.mjs';
+import { compare, coverageSvg, idSvg, rasterize } from '../test/reference/compare.mjs';
 import { raycast } from '../test/reference/raycast.mjs';
 import { writeResults, writeSection } from './report.mjs';
 
@@ -59,8 +59,10 @@ function run(config) {
     }
     const metrics = VIEWS.map((v, k) => {
       r.render(cameraAt(state, v), W, H);
-      const drawn = rasterize(frameToSvg(r.frame, { precision: 2, background: null, title: '' }));
-      return { ...compare(refs[k], drawn, rasterize(idSvg(r.frame))), polygons: r.frame.stats.polygonsIn };
+      // the output as shipped: default precision (1 decimal) for the picture and its object IDs
+      const drawn = rasterize(frameToSvg(r.frame, { precision: 1, background: null, title: '' }));
+      const m = compare(refs[k], drawn, rasterize(idSvg(r.frame, 1)), rasterize(coverageSvg(r.frame, 1)));
+      return { ...m, polygons: r.frame.stats.polygonsIn };
     });
     per.push({ file, ms: median(times), ...Object.fromEntries(['imageError', 'wrongObject', 'wrongInterior', 'silhouettePx', 'meanColor', 'p99Color', 'polygons'].map((k) => [k, mean(metrics.map((m) => m[k]))])) });
   }
@@ -68,8 +70,8 @@ function run(config) {
   return { ...config, per, ms: agg('ms'), imageError: agg('imageError'), wrongObject: agg('wrongObject'), wrongInterior: agg('wrongInterior'), silhouettePx: agg('silhouettePx'), meanColor: agg('meanColor'), p99Color: agg('p99Color'), polygons: agg('polygons') };
 }
 
-// warm up the JIT, then measure
-run(CONFIGS[6]);
+// warm up the JIT on every configuration, then measure
+for (const c of CONFIGS) run(c);
 const results = CONFIGS.map(run);
 for (const a of results) {
   a.front = !results.some((b) => b !== a && b.ms <= a.ms && b.imageError <= a.imageError && (b.ms < a.ms || b.imageError < a.imageError));
@@ -78,7 +80,7 @@ const def = results.find((r) => r.isDefault);
 
 const lines = [];
 lines.push(`${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}, Node ${process.version}; ${W} × ${H} px, reference ${SAMPLES}×${SAMPLES} samples per pixel;`);
-lines.push(`scenes: ${SCENES.join(', ')}; ${VIEWS.length} views each. Visibility: painter's order; shading: flat (the only modes so far).`);
+lines.push(`scenes: ${SCENES.join(', ')}; ${VIEWS.length} views each. Visibility: painter's order; shading: flat (the only modes so far). No triangle-mesh scene yet: meshes are not supported yet.`);
 lines.push('');
 lines.push('| configuration | polygons (mean) | compute ms / camera change | image error (0–255) | wrong object (all / away from outlines) | silhouette px | colour error mean / p99 | Pareto front |');
 lines.push('|---|---:|---:|---:|---:|---:|---:|:---:|');

@@ -25,23 +25,41 @@ const version = browser.version();
 const page = await browser.newPage({ viewport: { width: 1000, height: 900 } });
 page.on('pageerror', (e) => { console.error(String(e)); process.exitCode = 1; });
 const only = process.argv.find((a) => a.startsWith('--rows='));
-await page.goto(`${site.url}/bench.html?auto${only ? `&rows=${only.slice(7)}` : ''}`);
+
+// JS heap after 10 and after 1000 camera changes, read through the DevTools
+// protocol after a full garbage collection (the page's own figure is coarse).
+await page.goto(`${site.url}/bench.html`);
+const cdp = await page.context().newCDPSession(page);
+const heapNow = async () => {
+  await cdp.send('HeapProfiler.collectGarbage');
+  return (await cdp.send('Runtime.getHeapUsage')).usedSize;
+};
+await page.evaluate(() => { window.__step = window.__heapRunner(); });
+await page.evaluate(() => window.__step(10));
+const after10 = await heapNow();
+await page.evaluate(() => window.__step(990));
+const after1000 = await heapNow();
+await page.evaluate(() => window.__step(9000));
+const after10000 = await heapNow();
+const memory = { after10, after1000, after10000 };
+
+await page.goto(`${site.url}/bench.html?auto&noheap${only ? `&rows=${only.slice(7)}` : ''}`);
 await page.waitForFunction(() => window.__results, null, { timeout: 30 * 60_000, polling: 1000 });
-const { rows, memory } = await page.evaluate(() => window.__results);
+const { rows } = await page.evaluate(() => window.__results);
 await browser.close();
 await site.close();
 
 const f = (x) => x.toFixed(2);
 const lines = [
   `${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}; headless Chromium ${version} (software rendering, frame-rate limit off); 640 × 480.`,
-  'Per camera change along a scripted orbit, each frame waiting for the next animation frame (so style, layout and paint count). The three ways run in alternating blocks of one orbit each, side by side in one run; each figure is the best block mean after a warm-up block. Compute and DOM are x3d-svg\'s own split of its frame.',
-  'x3d-svg uses the rows\' own tessellation and painter\'s order; three.js SVGRenderer gets the same meshes as triangles and the same camera path; the raw-DOM floor writes the same precomputed polygons.',
+  'Per camera change along a scripted orbit, each frame waiting for the next animation frame (so style, layout and paint count). The three ways run in alternating blocks of one orbit each, side by side in one run; each figure is the best block mean after a warm-up block. Compute and DOM are x3d-svg\'s own split of its frame, from its fastest block.',
+  'x3d-svg uses the rows\' own tessellation and painter\'s order; three.js SVGRenderer (precision 1 decimal as ours, its default 0.5 px overdraw) gets the same meshes as triangles and the same camera path; the raw-DOM floor writes the same precomputed polygon texts, and only those that changed.',
   '',
   '| scene | polygons (drawn) | seed 2003 ms | x3d-svg compute ms | DOM ms | frame ms | three.js triangles | three.js frame ms | raw-DOM frame ms | three.js ÷ x3d-svg | x3d-svg ÷ floor |',
   '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
   ...rows.map((r) => `| ${r.label} | ${r.polygons} (${r.drawn}) | ${r.seedMs} | ${f(r.compute)} | ${f(r.dom)} | ${f(r.frame)} | ${r.threeTriangles} | ${f(r.threeFrame)} | ${f(r.floorFrame)} | ${f(r.threeFrame / r.frame)} | ${f(r.frame / r.floorFrame)} |`),
   '',
-  memory ? `JS heap after 10 camera changes of the seed scene: ${(memory.after10 / 1048576).toFixed(2)} MiB; after 1000: ${(memory.after1000 / 1048576).toFixed(2)} MiB (after gc()).` : 'JS heap: not available in this browser.',
+  `JS heap, each after a full garbage collection (DevTools protocol), along an orbit of the seed scene: ${memory.after10} bytes after 10 camera changes, ${memory.after1000} after 1000, ${memory.after10000} after 10,000.`,
 ];
 const text = lines.join('\n');
 console.log(text);

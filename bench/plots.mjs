@@ -1,4 +1,5 @@
-// Draws the benchmark plots as SVG from bench/results/*.json:
+// Draws the benchmark plots as SVG from bench/results/*.json, and writes the
+// README's headline figures from them:
 //   bench/plots/time-vs-error.svg      compute time against image error, Pareto front
 //   bench/plots/frame-vs-polygons.svg  frame time against polygon count: x3d-svg, three.js, raw-DOM floor
 //   node bench/plots.mjs   (after bench:accuracy and bench:browser with --write)
@@ -68,3 +69,32 @@ const br = JSON.parse(readFileSync('bench/results/browser.json', 'utf8'));
   writeFileSync('bench/plots/frame-vs-polygons.svg', `${svg}</svg>\n`);
 }
 console.log('wrote bench/plots/time-vs-error.svg and bench/plots/frame-vs-polygons.svg');
+
+// The README's headline figures, from the same results, with the targets and whether they are met.
+{
+  const rows = br.rows;
+  const seedRows = rows.filter((r) => /^(cone|spheres-)/.test(r.label));
+  const big = rows.filter((r) => r.polygons >= 9000);
+  const small = rows.filter((r) => r.polygons <= 1100);
+  const row = (label) => rows.find((r) => r.label === label);
+  const range = (xs, d = 1) => `${Math.min(...xs).toFixed(d)}–${Math.max(...xs).toFixed(d)}`;
+  const ratio = (r) => r.threeFrame / r.frame, floor = (r) => r.frame / r.floorFrame;
+  const def = acc.find((r) => r.isDefault);
+  const k10 = row('10k');
+  const seedMax = Math.max(...seedRows.map((r) => r.frame));
+  const floorMax = Math.max(...rows.map(floor));
+  const lines = [
+    `- **The original translator's timing table** (32 to 672 polygons, its tessellation): a whole camera change — compute, DOM update and paint — takes ${range(seedRows.map((r) => r.frame))} ms (target: one 60 Hz frame, 16.7 ms — ${seedMax <= 16.7 ? 'met' : 'not met'}). The original took ~30–60 ms for 32 polygons and up to a second for 672, on a 2003 PC.`,
+    `- **Against three.js's SVGRenderer**, same meshes and camera path: ${range(seedRows.map(ratio))}× faster per frame across the table, ${ratio(k10).toFixed(1)}× at 10k polygons, ${range(rows.filter((r) => r.polygons >= 45000).map(ratio))}× at 50k–100k. Target: 3× at ~10k with exact visibility on — ${ratio(k10) >= 3 ? 'reached in this run, but' : 'not reached, and'} without exact visibility, which is still to come (both use painter's order here).`,
+    `- **Against the raw-DOM floor** (writing and painting the same precomputed polygons): ${range(small.map(floor), 2)}× up to 1k polygons (below 1: the measurement's noise), ${range(big.map(floor), 2)}× from 10k to 100k. Target: within 1.3× at every size — ${floorMax <= 1.3 ? 'met' : 'not met yet'}.`,
+    `- **Memory**: JS heap after 10, 1000 and 10,000 camera changes of the seed scene (after a full garbage collection): ${(br.memory.after10 / 1e6).toFixed(3)}, ${(br.memory.after1000 / 1e6).toFixed(3)} and ${(br.memory.after10000 / 1e6).toFixed(3)} MB — the caches fill during the first changes (coordinate texts, one per position the picture has used), then the heap ${Math.abs(br.memory.after10000 - br.memory.after1000) < 0.01 * br.memory.after1000 ? 'stays flat' : 'keeps changing'}.`,
+    `- **Accuracy**: the default tessellation keeps outlines ${def.silhouettePx.toFixed(2)} px from the exact ones on average (analytic reference, six scenes, three views each) and ${def.front ? 'sits on' : 'is off'} the Pareto front of compute time against image error. X_ITE and the analytic reference agree with each other far more closely than either with us: what is left is flat shading (smooth shading is next) and painter's order in scenes of intersecting objects (exact visibility is next).`,
+  ];
+  const readme = readFileSync('README.md', 'utf8');
+  const start = '<!-- headline:start -->', end = '<!-- headline:end -->';
+  const a = readme.indexOf(start), b = readme.indexOf(end);
+  if (a >= 0 && b > a) {
+    writeFileSync('README.md', `${readme.slice(0, a + start.length)}\n${lines.join('\n')}\n${readme.slice(b)}`);
+    console.log('updated the README headline figures');
+  }
+}

@@ -43,7 +43,12 @@ await page.waitForFunction(() => document.getElementById('xite').browser);
 
 const decode = (buffer) => PNG.sync.read(buffer).data;
 
-/** Mean |ΔRGB| (0–255) over pixels either picture covers, and the share covered by only one. */
+/**
+ * Mean |ΔRGB| (0–255) over pixels either picture covers, and the share
+ * covered by only one. Coverage is read the same way from all three
+ * pictures: a pixel not black (so a surface lit to black counts as background
+ * in every one of them).
+ */
 function differ(a, b) {
   let union = 0, only = 0, sum = 0;
   for (let i = 0; i < W * H; i++) {
@@ -78,6 +83,7 @@ for (const file of SCENES) {
     for (let c = 0; c < 3; c++) analytic[i * 4 + c] = Math.round(ref.rgb[i * 3 + c] * 255);
     analytic[i * 4 + 3] = 255;
   }
+  // one rule of coverage for all three pictures, so the pairs compare alike
   rows.push({ file, oursAnalytic: differ(ours, analytic), oursXite: differ(ours, xite), xiteAnalytic: differ(xite, analytic) });
 }
 const version = browser.version();
@@ -88,7 +94,7 @@ const cell = (d) => `${d.mean.toFixed(2)} / ${(d.only * 100).toFixed(2)} %`;
 const xiteVersion = JSON.parse(readFileSync('node_modules/x_ite/package.json', 'utf8')).version;
 const lines = [
   `${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}; headless Chromium ${version} (SwiftShader WebGL for X_ITE ${xiteVersion}); ${W} × ${H} px; each scene's bound Viewpoint.`,
-  'Each cell: mean |ΔRGB| (0–255) over pixels either picture covers / share of those covered by only one picture.',
+  'Each cell: mean |ΔRGB| (0–255) over pixels either picture covers / share of those covered by only one picture (covered: not black, in all three alike).',
   '',
   '| scene | x3d-svg vs analytic | x3d-svg vs X_ITE | X_ITE vs analytic |',
   '|---|---:|---:|---:|',

@@ -12,6 +12,7 @@ import { SVGRenderer } from 'three/examples/jsm/renderers/SVGRenderer.js';
 import { Renderer, SceneState, cameraFor, parseX3D, type Camera, type TessellationOption } from '../src/index.js';
 import type { Mesh } from '../src/geometry/mesh.js';
 import { SvgDomWriter } from '../src/svg/dom.js';
+import { formatNumber } from '../src/svg/format.js';
 import { unitBox, unitCone, unitCylinder, unitSphere } from '../src/tessellate/primitives.js';
 import { detailOf } from '../src/tessellate/detail.js';
 import { orbit } from '../src/ui/navigate.js';
@@ -69,17 +70,27 @@ function cameraPath(state: SceneState, frames: number): Camera[] {
   return path;
 }
 
-/** One way of drawing: a frame function that does all of a camera change's work. */
-interface Method { el: Element; frame: (i: number) => void; stats?: () => Record<string, number> }
+/**
+ * One way of drawing: a frame function that does all of a camera change's
+ * work; `block()` starts a new block of frames (for per-block figures).
+ */
+interface Method { el: Element; frame: (i: number) => void; block?: () => void; stats?: () => Record<string, number> }
 
 function ours(state: SceneState, row: Row, path: Camera[]): Method {
   const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
   const renderer = new Renderer(state, { tessellation: row.tessellation });
   const writer = new SvgDomWriter(svg);
-  const compute: number[] = [], dom: number[] = [];
+  let compute: number[] = [], dom: number[] = [];
+  const blocks: { compute: number; dom: number }[] = [];
   let polygons = 0, drawn = 0;
+  const close = (): void => {
+    if (compute.length) blocks.push({ compute: mean(compute), dom: mean(dom) });
+    compute = [];
+    dom = [];
+  };
   return {
     el: svg,
+    block: close,
     frame(i) {
       const t0 = performance.now();
       renderer.render(path[i]!, W, H);
@@ -90,7 +101,12 @@ function ours(state: SceneState, row: Row, path: Camera[]): Method {
       polygons = renderer.frame.stats.polygonsIn;
       drawn = renderer.frame.stats.drawn;
     },
-    stats: () => ({ polygons, drawn, compute: mean(compute), dom: mean(dom) }),
+    // the split of the block with the fastest compute + DOM (the warm-up block is block 0)
+    stats: () => {
+      close();
+      const best = blocks.slice(1).reduce((a, b) => (b.compute + b.dom < a.compute + a.dom ? b : a));
+      return { polygons, drawn, compute: best.compute, dom: best.dom };
+    },
   };
 }
 
@@ -102,9 +118,9 @@ function floor(state: SceneState, row: Row, path: Camera[]): Method {
     const f = renderer.frame, points: string[] = [], fills: string[] = [];
     for (let i = 0; i < f.count; i++) {
       const p = f.order[i]!;
-      let s = '';
-      for (let v = f.start[p]!; v < f.start[p + 1]!; v++) s += `${(Math.round(f.xy[v * 2]! * 10) / 10)},${Math.round(f.xy[v * 2 + 1]! * 10) / 10} `;
-      points.push(s);
+      const pairs: string[] = [];
+      for (let v = f.start[p]!; v < f.start[p + 1]!; v++) pairs.push(`${formatNumber(f.xy[v * 2]!, 1)},${formatNumber(f.xy[v * 2 + 1]!, 1)}`);
+      points.push(pairs.join(' '));
       fills.push('#' + f.color[p]!.toString(16).padStart(6, '0'));
     }
     return { points, fills };
@@ -119,17 +135,26 @@ function floor(state: SceneState, row: Row, path: Camera[]): Method {
   background.setAttribute('height', String(H));
   background.setAttribute('fill', '#000000');
   const group = svg.appendChild(document.createElementNS('http://www.w3.org/2000/svg', 'g'));
-  const pool: SVGPolygonElement[] = [];
+  // As little work as possible: an attribute is written only when its text
+  // changes, and a spare element is hidden once.
+  const pool: SVGPolygonElement[] = [], points: string[] = [], fills: string[] = [], hidden: boolean[] = [];
   return {
     el: svg,
     frame(i) {
       const f = frames[i]!;
-      while (pool.length < f.points.length) pool.push(group.appendChild(document.createElementNS('http://www.w3.org/2000/svg', 'polygon')));
-      for (let k = 0; k < f.points.length; k++) {
-        pool[k]!.setAttribute('points', f.points[k]!);
-        pool[k]!.setAttribute('fill', f.fills[k]!);
+      while (pool.length < f.points.length) {
+        pool.push(group.appendChild(document.createElementNS('http://www.w3.org/2000/svg', 'polygon')));
+        points.push(''); fills.push(''); hidden.push(false);
       }
-      for (let k = f.points.length; k < pool.length; k++) pool[k]!.setAttribute('points', '');
+      for (let k = 0; k < f.points.length; k++) {
+        const el = pool[k]!;
+        if (hidden[k]) { el.removeAttribute('display'); hidden[k] = false; }
+        if (points[k] !== f.points[k]) { el.setAttribute('points', f.points[k]!); points[k] = f.points[k]!; }
+        if (fills[k] !== f.fills[k]) { el.setAttribute('fill', f.fills[k]!); fills[k] = f.fills[k]!; }
+      }
+      for (let k = f.points.length; k < pool.length; k++) {
+        if (!hidden[k]) { pool[k]!.setAttribute('display', 'none'); hidden[k] = true; }
+      }
     },
   };
 }
@@ -174,6 +199,7 @@ function three(state: SceneState, row: Row, path: Camera[]): Method {
     scene.add(mesh);
   }
   const renderer = new SVGRenderer();
+  renderer.setPrecision(1); // one decimal, as ours (its overdraw stays at its default, 0.5 px)
   renderer.setSize(W, H);
   renderer.setClearColor(new THREE.Color(0, 0, 0), 1);
   return {
@@ -200,6 +226,7 @@ async function sideBySide(methods: Method[], frames: number, blocks: number): Pr
     for (let k = 0; k < methods.length; k++) {
       const m = methods[k]!;
       (m.el as HTMLElement).style.display = '';
+      m.block?.();
       await nextFrame();
       const t0 = performance.now();
       for (let i = 0; i < frames; i++) {
@@ -214,6 +241,23 @@ async function sideBySide(methods: Method[], frames: number, blocks: number): Pr
   stage.replaceChildren();
   return best;
 }
+
+/** Camera changes of the seed scene for the heap measurement, driven from outside (bench/browser.mjs). */
+function heapRunner(): (n: number) => Promise<void> {
+  const state = new SceneState(parseX3D(Object.values(seed)[0]!));
+  const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+  stage.replaceChildren(svg);
+  const renderer = new Renderer(state), writer = new SvgDomWriter(svg), cam = cameraFor(state);
+  return async (n) => {
+    for (let i = 0; i < n; i++) {
+      orbit(cam, cam.centerOfRotation, 0.01, 0.003);
+      renderer.render(cam, W, H);
+      writer.write(renderer.frame, 1, '#000000', '');
+      if (i % 50 === 0) await nextFrame();
+    }
+  };
+}
+(window as unknown as { __heapRunner: typeof heapRunner }).__heapRunner = heapRunner;
 
 async function heap() {
   const mem = (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory;
@@ -245,9 +289,9 @@ async function run(): Promise<void> {
   const table = document.getElementById('results') as HTMLTableElement;
   table.innerHTML = '<tr><th>scene</th><th>polygons (drawn)</th><th>seed 2003 ms</th><th>x3d-svg compute ms</th><th>DOM ms</th><th>frame ms</th>'
     + '<th>three.js triangles</th><th>three.js frame ms</th><th>raw DOM frame ms</th><th>× three.js</th><th>× floor</th></tr>';
-  // memory first, before the rows leave their objects around
+  // memory first, before the rows leave their objects around (skipped when measured from outside)
   statusEl.textContent = 'measuring memory…';
-  const memory = await heap();
+  const memory = new URLSearchParams(location.search).has('noheap') ? null : await heap();
   const results = [];
   const only = new URLSearchParams(location.search).get('rows')?.split(',');
   for (const row of rows) {
@@ -256,7 +300,7 @@ async function run(): Promise<void> {
     const state = new SceneState(parseX3D(row.text));
     const path = cameraPath(state, row.frames);
     const a = ours(state, row, path), b = three(state, row, path), c = floor(state, row, path);
-    const [frame, threeFrame, floorFrame] = await sideBySide([a, b, c], row.frames, row.frames >= 100 ? 3 : 2);
+    const [frame, threeFrame, floorFrame] = await sideBySide([a, b, c], row.frames, row.frames >= 100 ? 5 : 3);
     const r = { label: row.label, seedMs: row.seedMs, ...(a.stats!() as { polygons: number; drawn: number; compute: number; dom: number }),
       frame: frame!, threeTriangles: b.stats!().triangles!, threeFrame: threeFrame!, floorFrame: floorFrame! };
     results.push(r);

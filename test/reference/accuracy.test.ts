@@ -5,7 +5,7 @@ import { Renderer, cameraFor } from '../../src/render.js';
 import { SceneState } from '../../src/scene/state.js';
 import { frameToSvg } from '../../src/svg/string.js';
 import { parseXml, x3d } from '../helpers/parse.js';
-import { compare, idSvg, rasterize } from './compare.mjs';
+import { compare, coverageSvg, idSvg, rasterize } from './compare.mjs';
 import { raycast } from './raycast.mjs';
 
 function measure(scene: string, width = 256, height = 192, options = {}) {
@@ -14,8 +14,10 @@ function measure(scene: string, width = 256, height = 192, options = {}) {
   const r = new Renderer(state, options);
   r.render(camera, width, height);
   const reference = raycast(state, camera, width, height, { samples: 3 });
-  const drawn = rasterize(frameToSvg(r.frame, { precision: 2, background: null, title: '' }));
-  return { reference, metrics: compare(reference, drawn, rasterize(idSvg(r.frame))), stats: r.frame.stats };
+  // the default output precision (1 decimal) for both pictures
+  const drawn = rasterize(frameToSvg(r.frame, { precision: 1, background: null, title: '' }));
+  const metrics = compare(reference, drawn, rasterize(idSvg(r.frame, 1)), rasterize(coverageSvg(r.frame, 1)));
+  return { reference, metrics, stats: r.frame.stats };
 }
 
 const lit = (g: string, m = ''): string => `<Shape><Appearance><Material ${m}/></Appearance>${g}</Shape>`;
@@ -42,16 +44,40 @@ describe('the reference renderer', () => {
   });
 });
 
+describe('the silhouette measure', () => {
+  it('reads a known outline offset to within 0.05 px (a disc drawn δ px too large)', () => {
+    const W = 160, H = 160;
+    const disc = (r: number) => {
+      const id = new Int32Array(W * H).fill(-1), coverage = new Float32Array(W * H), rgb = new Float32Array(W * H * 3), pure = new Uint8Array(W * H);
+      for (let y = 0; y < H; y++) {
+        for (let x = 0; x < W; x++) {
+          const i = y * W + x;
+          let c = 0;
+          for (let a = 0; a < 8; a++) for (let b = 0; b < 8; b++) if ((x + (a + 0.5) / 8 - 80) ** 2 + (y + (b + 0.5) / 8 - 80) ** 2 <= r * r) c++;
+          coverage[i] = c / 64;
+          pure[i] = c === 0 || c === 64 ? 1 : 0;
+          if ((x + 0.5 - 80) ** 2 + (y + 0.5 - 80) ** 2 <= r * r) id[i] = 0;
+        }
+      }
+      return { width: W, height: H, id, coverage, rgb, pure };
+    };
+    for (const [r, d] of [[12, 0.25], [50, 0.1], [50, 0.5], [70, 1]] as const) {
+      const svg = (extra: string): string => `<svg xmlns="http://www.w3.org/2000/svg" width="${W}" height="${H}"><circle cx="80" cy="80" r="${r + d}" fill="rgb(1,0,0)" ${extra}/></svg>`;
+      const m = compare(disc(r), rasterize(svg('')), rasterize(svg('shape-rendering="crispEdges"')));
+      expect(Math.abs(m.silhouettePx - d)).toBeLessThan(0.05);
+    }
+  });
+});
+
 describe('x3d-svg against the reference', () => {
   it('keeps the silhouettes of curved primitives within the 0.5 px tolerance, near and far', () => {
     for (const z of ['0', '-20', '-60']) {
       const { metrics } = measure(`<Transform translation="0 0 ${z}">${lit('<Sphere/>')}${
         '<Transform translation="2.5 0 0">'}${lit('<Cylinder radius="0.8"/>')}</Transform>${
         '<Transform translation="-2.5 0 0">'}${lit('<Cone/>')}</Transform></Transform>`);
-      // Mean outline distance in px (area covered by one picture only ÷ outline length).
-      // Chords that stray at most 0.5 px from the arc stray 2/3 of that on average:
-      // ≤ 0.33 px, plus about 0.05 px of the measure's own pixel noise.
-      expect(metrics.silhouettePx).toBeLessThan(0.4);
+      // Mean outline distance in px. Chords that stray at most 0.5 px from the arc
+      // stray 2/3 of that on average (≤ 0.33 px); the measure reads within 0.05 px.
+      expect(metrics.silhouettePx).toBeLessThan(0.38);
       // separate convex objects: away from the outlines every pixel shows the right one
       expect(metrics.wrongInterior).toBe(0);
     }
@@ -64,12 +90,15 @@ describe('x3d-svg against the reference', () => {
     expect(metrics.p99Color).toBeLessThan(1.5);
   });
 
-  it('needs many fewer polygons for the same silhouette error than a fixed tessellation', () => {
-    // a small far sphere and a large near one: auto tessellates each for its size
-    const scene = '<Transform translation="-3 0 -30">' + lit('<Sphere/>') + '</Transform><Transform translation="1 0 4">' + lit('<Sphere radius="1.5"/>') + '</Transform>';
+  it('needs fewer polygons than the cheapest fixed tessellation that is as accurate', () => {
+    // small far spheres and a large near one: auto tessellates each for its size
+    const far = [-3, -1.5, 0, 1.5, 3].map((x) => `<Transform translation="${x} -2 -30">${lit('<Sphere/>')}</Transform>`).join('');
+    const scene = far + '<Transform translation="1 0 4">' + lit('<Sphere radius="1.5"/>') + '</Transform>';
     const auto = measure(scene);
-    const fixed = measure(scene, 256, 192, { tessellation: { segments: 64 } });
-    expect(auto.metrics.silhouettePx).toBeLessThan(0.4);
-    expect(auto.stats.polygonsIn).toBeLessThan(fixed.stats.polygonsIn / 2);
+    expect(auto.metrics.silhouettePx).toBeLessThan(0.38);
+    const fixed = [8, 12, 16, 24, 32, 48, 64, 96].map((n) => measure(scene, 256, 192, { tessellation: { segments: n } }));
+    const asGood = fixed.find((f) => f.metrics.silhouettePx <= auto.metrics.silhouettePx)!;
+    expect(asGood).toBeDefined();
+    expect(auto.stats.polygonsIn).toBeLessThan(asGood.stats.polygonsIn * 0.75);
   });
 });

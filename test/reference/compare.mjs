@@ -9,10 +9,13 @@
 //                 its four neighbours show one object in the reference): a
 //                 visibility error, free of edge sampling;
 //   meanColor / p99Color   absolute RGB difference, 0–255, over pixels that
-//                 both pictures cover completely (silhouette pixels left out);
-//   silhouettePx  mean distance between the two silhouettes in pixels: the
-//                 area where exactly one picture is covered, divided by the
-//                 length of the reference's outline;
+//                 both pictures cover completely with one object (every
+//                 reference sample on it, our picture opaque there);
+//   silhouettePx  mean distance between the two outlines in pixels: the
+//                 summed difference of coverage (the reference's supersampled
+//                 coverage against our polygons' union, anti-aliased), divided by the
+//                 length of the reference's outline (4-neighbour crossings
+//                 × π/4, the mean of |cos| + |sin| over directions);
 //   imageError    mean absolute RGB difference, 0–255, over every pixel
 //                 either picture covers — one number for the whole error.
 import { Resvg } from '@resvg/resvg-js';
@@ -22,24 +25,51 @@ export function rasterize(svg) {
   return { width: r.width, height: r.height, pixels: r.pixels };
 }
 
-/** The frame as an object-ID SVG: polygon fill encodes shape id + 1, no anti-aliasing. */
-export function idSvg(frame) {
+/**
+ * The frame as an object-ID SVG: polygon fill encodes shape id + 1, no
+ * anti-aliasing; coordinates rounded to `precision` decimals like the output.
+ */
+export function idSvg(frame, precision = 1) {
+  const k = 10 ** precision;
   const parts = [`<svg xmlns="http://www.w3.org/2000/svg" width="${frame.width}" height="${frame.height}" viewBox="0 0 ${frame.width} ${frame.height}"><g shape-rendering="crispEdges">`];
   for (let i = 0; i < frame.count; i++) {
     const p = frame.order[i];
     const code = frame.shape[p] + 1;
     let pts = '';
-    for (let v = frame.start[p]; v < frame.start[p + 1]; v++) pts += `${frame.xy[v * 2]},${frame.xy[v * 2 + 1]} `;
+    for (let v = frame.start[p]; v < frame.start[p + 1]; v++) pts += `${Math.round(frame.xy[v * 2] * k) / k},${Math.round(frame.xy[v * 2 + 1] * k) / k} `;
     parts.push(`<polygon points="${pts}" fill="rgb(${code & 255},${(code >> 8) & 255},${(code >> 16) & 255})"/>`);
   }
   parts.push('</g></svg>');
   return parts.join('');
 }
 
-export function compare(reference, drawn, ids) {
+/**
+ * The frame's coverage alone: every polygon as a sub-path of one path, so
+ * the rasterizer anti-aliases only the outline of their union — no seams
+ * between neighbouring polygons to count as uncovered.
+ */
+export function coverageSvg(frame, precision = 1) {
+  const k = 10 ** precision;
+  let d = '';
+  for (let i = 0; i < frame.count; i++) {
+    const p = frame.order[i];
+    for (let v = frame.start[p]; v < frame.start[p + 1]; v++) {
+      d += `${v === frame.start[p] ? 'M' : 'L'}${Math.round(frame.xy[v * 2] * k) / k} ${Math.round(frame.xy[v * 2 + 1] * k) / k}`;
+    }
+    d += 'Z';
+  }
+  return `<svg xmlns="http://www.w3.org/2000/svg" width="${frame.width}" height="${frame.height}"><path d="${d}" fill="#fff" fill-rule="nonzero"/></svg>`;
+}
+
+/**
+ * `drawn`: our picture rasterized; `ids`: idSvg rasterized; `outline`
+ * (optional): coverageSvg rasterized — without it, the drawn picture's alpha
+ * stands for coverage (seams then count as outline error).
+ */
+export function compare(reference, drawn, ids, outline = drawn) {
   const { width, height } = reference;
   const n = width * height;
-  let covered = 0, wrong = 0, diff = 0, outline = 0, union = 0, unionError = 0, interior = 0, wrongInside = 0;
+  let covered = 0, wrong = 0, coverageDiff = 0, crossings = 0, union = 0, unionError = 0, interior = 0, wrongInside = 0;
   const errors = [];
   const ourId = (i) => {
     if (ids.pixels[i * 4 + 3] < 128) return -1;
@@ -54,8 +84,8 @@ export function compare(reference, drawn, ids) {
         covered++;
         if (a !== b) wrong++;
       }
-      if ((a >= 0) !== (b >= 0)) diff++;
-      if (a >= 0 && (!refIn(x - 1, y) || !refIn(x + 1, y) || !refIn(x, y - 1) || !refIn(x, y + 1))) outline++;
+      if (x + 1 < width && (a >= 0) !== refIn(x + 1, y)) crossings++;
+      if (y + 1 < height && (a >= 0) !== refIn(x, y + 1)) crossings++;
       if (x > 0 && y > 0 && x + 1 < width && y + 1 < height) {
         const same = reference.id[i - 1] === a && reference.id[i + 1] === a && reference.id[i - width] === a && reference.id[i + width] === a;
         if (same && (a >= 0 || b >= 0)) {
@@ -64,12 +94,13 @@ export function compare(reference, drawn, ids) {
         }
       }
       const alpha = drawn.pixels[i * 4 + 3] / 255;
+      coverageDiff += Math.abs(reference.coverage[i] - outline.pixels[i * 4 + 3] / 255);
       const ref = [reference.rgb[i * 3] * 255, reference.rgb[i * 3 + 1] * 255, reference.rgb[i * 3 + 2] * 255];
       // resvg's pixels are premultiplied: they are our picture over black, like the reference's background
       const ours = [drawn.pixels[i * 4], drawn.pixels[i * 4 + 1], drawn.pixels[i * 4 + 2]];
       const e = (Math.abs(ours[0] - ref[0]) + Math.abs(ours[1] - ref[1]) + Math.abs(ours[2] - ref[2])) / 3;
       if (reference.coverage[i] > 0 || alpha > 0) { union++; unionError += e; }
-      if (reference.coverage[i] === 1 && alpha === 1 && a === b) errors.push(e);
+      if (reference.pure[i] && a >= 0 && alpha === 1 && a === b) errors.push(e);
     }
   }
   errors.sort((p, q) => p - q);
@@ -80,7 +111,7 @@ export function compare(reference, drawn, ids) {
     wrongInterior: interior ? wrongInside / interior : 0,
     meanColor: mean,
     p99Color: errors.length ? errors[Math.min(errors.length - 1, Math.floor(errors.length * 0.99))] : 0,
-    silhouettePx: outline ? diff / outline : 0,
+    silhouettePx: crossings ? coverageDiff / (crossings * Math.PI / 4) : 0,
     imageError: union ? unionError / union : 0,
   };
 }

@@ -6,10 +6,14 @@
 // sample with the exact surface normal, supersampled. It also writes an
 // object-ID image (the shape seen at each pixel's centre).
 //
-// Shapes are placed by the matrices of x3d-svg's SceneState (their order is
-// tested on its own, against hand-computed points); the intersection,
-// visibility and lighting code here is separate from the renderer's, so the
-// two can disagree.
+// What it takes from x3d-svg's SceneState: each shape's placement (object
+// matrix, its inverse and normal matrix), its resolved material and the
+// lights in its scope with their world directions — all tested on their own
+// against hand-computed values. What it does itself, separately from the
+// renderer, so the two can disagree: the geometry (exact surfaces instead of
+// tessellations), visibility (nearest hit beyond the near plane, back faces
+// of solid shapes skipped), normals and the lighting equation. Transparency
+// is not composited: a transparent shape is drawn as if opaque.
 //
 // Plain JavaScript so that both the TypeScript tests and the Node benchmark
 // scripts can use it.
@@ -141,6 +145,8 @@ export function raycast(state, camera, width, height, { samples = 3 } = {}) {
   const rgb = new Float32Array(width * height * 3);
   const id = new Int32Array(width * height).fill(-1);
   const coverage = new Float32Array(width * height);
+  // 1 where every sample of the pixel shows the same object (or all background)
+  const pure = new Uint8Array(width * height);
   const list = [];
   const trace = (px, py) => {
     // view-space direction (x, y, −1): the ray parameter t is then the view depth
@@ -168,18 +174,20 @@ export function raycast(state, camera, width, height, { samples = 3 } = {}) {
   for (let y = 0; y < height; y++) {
     for (let x = 0; x < width; x++) {
       const i = y * width + x;
-      let r = 0, g = 0, b = 0, hit = 0;
+      let r = 0, g = 0, b = 0, hit = 0, first = -2, same = true;
       for (let sy = 0; sy < samples; sy++) {
         for (let sx = 0; sx < samples; sx++) {
-          const { color } = trace(x + (sx + 0.5) / samples, y + (sy + 0.5) / samples);
+          const { who, color } = trace(x + (sx + 0.5) / samples, y + (sy + 0.5) / samples);
+          if (first === -2) first = who; else if (who !== first) same = false;
           if (color) { r += color[0]; g += color[1]; b += color[2]; hit++; }
         }
       }
+      pure[i] = same ? 1 : 0;
       const n = samples * samples;
       rgb[i * 3] = r / n; rgb[i * 3 + 1] = g / n; rgb[i * 3 + 2] = b / n;
       coverage[i] = hit / n;
       id[i] = trace(x + 0.5, y + 0.5).who;
     }
   }
-  return { width, height, rgb, id, coverage };
+  return { width, height, rgb, id, coverage, pure };
 }
