@@ -53,9 +53,17 @@ export class CoordinateTexts {
 const HEX: string[] = [];
 for (let i = 0; i < 256; i++) HEX.push(i.toString(16).padStart(2, '0'));
 
-/** 0xRRGGBB → "#rrggbb". */
+const colorTexts = new Map<number, string>();
+
+/** 0xRRGGBB → "#rrggbb" (cached: a flat-shaded picture repeats its colours). */
 export function hexColor(c: number): string {
-  return '#' + HEX[(c >>> 16) & 255]! + HEX[(c >>> 8) & 255]! + HEX[c & 255]!;
+  let t = colorTexts.get(c);
+  if (t === undefined) {
+    if (colorTexts.size >= 65536) colorTexts.clear();
+    t = '#' + HEX[(c >>> 16) & 255]! + HEX[(c >>> 8) & 255]! + HEX[c & 255]!;
+    colorTexts.set(c, t);
+  }
+  return t;
 }
 
 /** Fill opacity text, or '' when opaque. */
