@@ -300,7 +300,7 @@ async function run(): Promise<void> {
     const state = new SceneState(parseX3D(row.text));
     const path = cameraPath(state, row.frames);
     const a = ours(state, row, path), b = three(state, row, path), c = floor(state, row, path);
-    const [frame, threeFrame, floorFrame] = await sideBySide([a, b, c], row.frames, row.frames >= 100 ? 5 : 3);
+    const [frame, threeFrame, floorFrame] = await sideBySide([a, b, c], row.frames, 5);
     const r = { label: row.label, seedMs: row.seedMs, ...(a.stats!() as { polygons: number; drawn: number; compute: number; dom: number }),
       frame: frame!, threeTriangles: b.stats!().triangles!, threeFrame: threeFrame!, floorFrame: floorFrame! };
     results.push(r);
