@@ -6,21 +6,17 @@
 import { cpus } from 'node:os';
 import { execFileSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
-import { serve } from '../test/helpers/browser-serve.mjs';
+import { CHROMIUM, FLAGS, UNTHROTTLED, serve } from '../test/helpers/browser-serve.mjs';
 import { writeResults, writeSection } from './report.mjs';
 
-const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
-const FLAGS = [
-  '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync',
-  // measure frames below 16.7 ms: no vsync, no frame-rate cap
-  '--disable-frame-rate-limit', '--disable-gpu-vsync',
-  // heap figures: precise memory info and a callable gc()
+const ARGS = [
+  ...FLAGS, ...UNTHROTTLED,
+  // heap figures: precise memory info and a callable gc() for the page's own fallback
   '--enable-precise-memory-info', '--js-flags=--expose-gc',
 ];
 
 const site = await serve('dist-site');
-const browser = await chromium.launch({ executablePath: CHROMIUM, args: FLAGS });
+const browser = await chromium.launch({ executablePath: CHROMIUM, args: ARGS });
 const version = browser.version();
 const page = await browser.newPage({ viewport: { width: 1000, height: 900 } });
 page.on('pageerror', (e) => { console.error(String(e)); process.exitCode = 1; });

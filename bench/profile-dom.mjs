@@ -5,9 +5,8 @@
 //
 //   npm run bench:profile
 import { chromium } from 'playwright-core';
-import { serve } from '../test/helpers/browser-serve.mjs';
+import { CHROMIUM, FLAGS, UNTHROTTLED, serve } from '../test/helpers/browser-serve.mjs';
 
-const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 // 78 spheres of 16 × 8 polygons: the 10k row of the timing table
 const n = 78, side = Math.ceil(Math.sqrt(n));
 let body = '';
@@ -18,10 +17,7 @@ for (let i = 0; i < n; i++) {
 const scene = `<X3D><Scene><Viewpoint position="0 0 12"/>${body}</Scene></X3D>`;
 
 const site = await serve('.', { '/profile.html': '<!doctype html><link rel="icon" href="data:,"><script src="/dist/x3d-svg.iife.js"></script><div id="host"></div>' });
-const browser = await chromium.launch({
-  executablePath: CHROMIUM,
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-frame-rate-limit', '--disable-gpu-vsync', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-});
+const browser = await chromium.launch({ executablePath: CHROMIUM, args: [...FLAGS, ...UNTHROTTLED] });
 const page = await browser.newPage();
 await page.goto(`${site.url}/profile.html`);
 await page.evaluate((text) => {

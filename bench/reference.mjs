@@ -14,12 +14,11 @@ import { PNG } from 'pngjs';
 import { chromium } from 'playwright-core';
 import { SceneState, cameraFor, parseX3D } from '../dist/index.js';
 import { raycast } from '../test/reference/raycast.mjs';
-import { serve } from '../test/helpers/browser-serve.mjs';
+import { CHROMIUM, SWIFTSHADER, serve } from '../test/helpers/browser-serve.mjs';
 import { writeSection } from './report.mjs';
 
 const W = 320, H = 240;
 const SCENES = ['seed.x3d', 'timing-spheres-10-cone.x3d', 'golf.x3d', 'interlocking-bars.x3d', 'pierced-box.x3d'];
-const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 
 const PAGE = `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,">
 <script src="/node_modules/x_ite/dist/x_ite.min.js"></script>
@@ -31,11 +30,7 @@ const PAGE = `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,
 </body>`;
 
 const site = await serve('.', { '/reference.html': PAGE });
-const browser = await chromium.launch({
-  executablePath: CHROMIUM,
-  args: ['--headless', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-quic',
-    '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-});
+const browser = await chromium.launch({ executablePath: CHROMIUM, args: SWIFTSHADER });
 const page = await browser.newPage({ viewport: { width: W + 20, height: 2 * H + 20 } });
 page.on('pageerror', (e) => { console.error(String(e)); process.exitCode = 1; });
 await page.goto(`${site.url}/reference.html`);

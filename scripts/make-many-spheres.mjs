@@ -1,6 +1,7 @@
 // scenes/many-spheres.x3d: 200 spheres of mixed sizes on a seeded random
 // grid, some nearly touching — a scene of many small objects.
 import { writeFileSync } from 'node:fs';
+import { x3dFile } from './x3d-file.mjs';
 
 let seed = 7;
 const random = () => {
@@ -16,16 +17,12 @@ for (let i = 0; i < 200; i++) {
   const c = [random(), random(), random()].map((v) => (0.3 + 0.7 * v).toFixed(2)).join(' ');
   body += `    <Transform translation="${x.toFixed(2)} ${y.toFixed(2)} ${z.toFixed(2)}"><Shape><Appearance><Material diffuseColor="${c}"/></Appearance><Sphere radius="${r}"/></Shape></Transform>\n`;
 }
-writeFileSync('scenes/many-spheres.x3d', `<?xml version="1.0" encoding="UTF-8"?>
-<!DOCTYPE X3D PUBLIC "ISO//Web3D//DTD X3D 3.3//EN" "http://www.web3d.org/specifications/x3d-3.3.dtd">
-<X3D profile="Interchange" version="3.3">
-  <head>
-    <meta name="title" content="many-spheres.x3d"/>
-    <meta name="description" content="200 spheres of mixed sizes and colours on a jittered grid (made by scripts/make-many-spheres.mjs)."/>
-  </head>
-  <Scene>
-    <WorldInfo title="200 spheres"/>
-    <Viewpoint description="Front" position="0 0 16"/>
-${body}  </Scene>
-</X3D>
-`);
+writeFileSync('scenes/many-spheres.x3d', x3dFile({
+  meta: {
+    title: 'many-spheres.x3d',
+    description: '200 spheres of mixed sizes and colours on a jittered grid (made by scripts/make-many-spheres.mjs).',
+  },
+  title: '200 spheres',
+  viewpoint: 'description="Front" position="0 0 16"',
+  body,
+}));

@@ -100,8 +100,8 @@ export class SvgDomWriter {
     }
     const texts = this.texts;
     const xy = frame.xy, start = frame.start;
-    let total = 0;
-    for (let i = 0; i < n; i++) total += (start[order[i]! + 1]! - start[order[i]!]!) * 2;
+    // draw order is a permutation of the frame's polygons: their vertices, all of them
+    const total = start[n]! * 2;
     if (this.keys.length < total) this.keys = new Float64Array(total * 2);
     if (this.keyStart.length < n + 1) this.keyStart = new Uint32Array((n + 1) * 2);
     const keys = this.keys, keyStart = this.keyStart, old = this.oldKeys, oldStart = this.oldKeyStart;

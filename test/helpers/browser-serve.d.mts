@@ -1,1 +1,5 @@
 export function serve(root: string, pages?: Record<string, string>): Promise<{ url: string; close: () => Promise<void> }>;
+export const CHROMIUM: string;
+export const FLAGS: string[];
+export const UNTHROTTLED: string[];
+export const SWIFTSHADER: string[];

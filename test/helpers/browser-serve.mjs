@@ -1,5 +1,6 @@
-// A static file server on 127.0.0.1 for pages under test and benchmark:
-// serve(root, pages) serves files below root, plus in-memory pages by path.
+// Helpers for pages under test and benchmark: serve(root, pages) serves files
+// below root on 127.0.0.1, plus in-memory pages by path; and the one place
+// that says where Chromium is and which flags every headless run takes.
 import { createReadStream, existsSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
 import { extname, join, normalize, resolve } from 'node:path';
@@ -31,3 +32,18 @@ export async function serve(root, pages = {}) {
   const { port } = server.address();
   return { url: `http://127.0.0.1:${port}`, close: () => new Promise((ok) => server.close(() => ok())) };
 }
+
+/** Debian's Chromium, or CHROMIUM_PATH. */
+export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+
+/** Flags for every headless run: no sandbox, no GPU, no traffic beyond loopback. */
+export const FLAGS = [
+  '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+];
+
+/** For timing: no vsync and no frame-rate cap, so frames below 16.7 ms can be seen. */
+export const UNTHROTTLED = ['--disable-frame-rate-limit', '--disable-gpu-vsync'];
+
+/** For WebGL pages (X_ITE): software WebGL through SwiftShader instead of no GPU at all. */
+export const SWIFTSHADER = FLAGS.filter((f) => f !== '--disable-gpu').concat(['--use-angle=swiftshader', '--enable-unsafe-swiftshader']);
