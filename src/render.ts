@@ -49,11 +49,11 @@ export class Renderer {
   private lastVersion = -1;
   private readonly options: Required<RenderOptions>;
   private readonly sphereDetail: Detail[];
+  private readonly roundDetail: Detail[];
   /** Per shape instance: its mesh, the level and geometry version it was made for. */
   private meshes: (Mesh | null)[] = [];
   private levels = new Int32Array(0);
   private versions = new Int32Array(0);
-  private readonly roundDetail: Detail[];
 
   constructor(readonly scene: SceneState, options: RenderOptions = {}) {
     checkTessellation(options);
