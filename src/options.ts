@@ -3,7 +3,7 @@
  * in one place: a bad option is a RangeError naming it, never a broken SVG.
  */
 
-import type { RenderOptions } from './render.js';
+import type { RenderOptions, Visibility } from './render.js';
 
 export interface OutputOptions extends RenderOptions {
   /** Picture size in pixels (default 512 × 512 for string output). */
@@ -62,5 +62,11 @@ export function checkTessellation(o: RenderOptions): void {
   }
   if (o.maxSegments !== undefined && !(Number.isInteger(o.maxSegments) && o.maxSegments >= 8 && o.maxSegments <= 1024)) {
     throw new OptionError(`maxSegments must be a whole number 8–1024 (got ${String(o.maxSegments)})`);
+  }
+}
+
+export function checkVisibility(v: Visibility | undefined): void {
+  if (v !== undefined && v !== 'exact' && v !== 'painter') {
+    throw new OptionError(`visibility must be 'exact' or 'painter' (got ${JSON.stringify(v)})`);
   }
 }

@@ -3,10 +3,13 @@
  *
  *   1. scene    bring cached world matrices up to date (only what changed)
  *   2. view     camera → view matrix, projection, frustum planes, lights
- *   3. shapes   cull whole shapes by bounding sphere against the frustum,
- *               pick each one's tessellation for its size on screen
- *   4. faces    back-face cull, clip in homogeneous space, project, shade
- *   5. order    visibility: painter's sort, back to front
+ *   3. shapes   pick each shape's tessellation for its size on screen,
+ *               cull whole shapes by bounding sphere against the frustum
+ *   4. order    exact visibility: traverse the scene's tree of separating
+ *               planes and its clusters' BSPs, back to front
+ *   5. faces    back-face cull, clip in homogeneous space, project, shade,
+ *               in that order — or, for 'painter', in any order followed
+ *               by a sort on centre depth
  *
  * and a writer (svg/) turns the frame into a string or updates the DOM.
  * Nothing here allocates per polygon or per vertex; a frame whose camera,
@@ -14,16 +17,19 @@
  */
 
 import type { Mesh } from './geometry/mesh.js';
-import { OptionError, checkTessellation } from './options.js';
+import { OptionError, checkTessellation, checkVisibility } from './options.js';
 import { Frame } from './pipeline/frame.js';
-import { FaceScratch, drawShape } from './pipeline/faces.js';
+import { BACK_THEN_FRONT, FaceScratch, drawFragments, drawShape } from './pipeline/faces.js';
 import { View } from './pipeline/view.js';
 import { Camera } from './scene/camera.js';
 import type { SceneState, ShapeInstance } from './scene/state.js';
 import { LightSet } from './shade/lighting.js';
 import { LEVELS, chooseLevel, detailOf, type TessellationOption } from './tessellate/detail.js';
 import { unitBox, unitCone, unitCylinder, unitSphere, type Detail } from './tessellate/primitives.js';
+import { ExactVisibility } from './visibility/exact.js';
 import { paintersOrder } from './visibility/painter.js';
+
+export type Visibility = 'exact' | 'painter';
 
 export interface RenderOptions {
   /** Tessellation: 'auto' (default) by size on screen, 'seed', or fixed segments. */
@@ -32,8 +38,11 @@ export interface RenderOptions {
   tolerancePx?: number;
   /** Most segments 'auto' may use around a primitive (default 256). */
   maxSegments?: number;
-  /** Hidden-surface method; 'painter' sorts polygons by centre depth. */
-  visibility?: 'painter';
+  /**
+   * Hidden-surface method: 'exact' (right for intersecting objects; see
+   * visibility/exact.ts) or 'painter' (sorts polygons by centre depth).
+   */
+  visibility?: Visibility;
 }
 
 const now = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
@@ -54,15 +63,21 @@ export class Renderer {
   private meshes: (Mesh | null)[] = [];
   private levels = new Int32Array(0);
   private versions = new Int32Array(0);
+  /** Per shape instance: 1 when it passed frustum culling this frame. */
+  private visible = new Uint8Array(0);
+  /** The exact visibility structure, for visibility 'exact'. */
+  private readonly exact: ExactVisibility | null;
 
   constructor(readonly scene: SceneState, options: RenderOptions = {}) {
     checkTessellation(options);
+    checkVisibility(options.visibility);
     this.options = {
       tessellation: options.tessellation ?? 'auto',
       tolerancePx: options.tolerancePx ?? 0.5,
       maxSegments: options.maxSegments ?? 256,
       visibility: options.visibility ?? 'painter',
     };
+    this.exact = this.options.visibility === 'exact' ? new ExactVisibility() : null;
     const t = this.options.tessellation;
     const levels = t === 'auto' ? LEVELS.length : 1;
     this.sphereDetail = Array.from({ length: levels }, (_, i) => detailOf(t, 'sphere', i));
@@ -98,6 +113,7 @@ export class Renderer {
     if (this.levels.length < scene.shapes.length) {
       this.levels = new Int32Array(scene.shapes.length);
       this.versions = new Int32Array(scene.shapes.length).fill(-1);
+      this.visible = new Uint8Array(scene.shapes.length);
     }
     view.setup(camera, width, height);
     this.setupLights(view);
@@ -105,25 +121,81 @@ export class Renderer {
     frame.begin(width, height);
     frame.stats.shapes = scene.shapes.length;
 
-    // 3–4. shapes, faces
+    // 3. shapes
     for (const s of scene.shapes) {
+      this.visible[s.id] = 0;
       if (!s.drawable) continue;
       const mesh = this.meshFor(s);
+      if (mesh.faceCount === 0) continue;
       if (view.sphereOutside(s.bounds[0]!, s.bounds[1]!, s.bounds[2]!, s.bounds[3]!)) {
         frame.stats.shapesCulled++;
+        continue;
+      }
+      this.visible[s.id] = 1;
+    }
+
+    // 4–5. order, faces
+    if (this.exact) this.drawExact(this.exact, headlight);
+    else this.drawPainter(headlight);
+    frame.stats.drawn = frame.count;
+    frame.stats.computeMs = now() - t0;
+    return true;
+  }
+
+  /** The mesh shape `id` was drawn with in the last frame (null if never drawn). */
+  meshOf(id: number): Mesh | null {
+    return this.meshes[id] ?? null;
+  }
+
+  private drawPainter(headlight: boolean): void {
+    const frame = this.frame, meshes = this.meshes;
+    for (const s of this.scene.shapes) {
+      const mesh = meshes[s.id];
+      if (!s.drawable || !mesh || mesh.faceCount === 0) continue;
+      if (this.visible[s.id] === 0) {
         frame.stats.polygonsIn += mesh.faceCount;
         frame.stats.culledFrustum += mesh.faceCount;
         continue;
       }
-      if (mesh.faceCount === 0) continue;
-      drawShape(s, mesh, s.geometry.solid, view, this.lights, headlight, frame, this.scratch);
+      drawShape(s, mesh, s.geometry.solid, this.view, this.lights, headlight, frame, this.scratch);
     }
-
-    // 5. order
     paintersOrder(frame);
-    frame.stats.drawn = frame.count;
-    frame.stats.computeMs = now() - t0;
-    return true;
+  }
+
+  private drawExact(x: ExactVisibility, headlight: boolean): void {
+    const frame = this.frame, stats = frame.stats, meshes = this.meshes, shapes = this.scene.shapes;
+    const view = this.view;
+    x.prepare(this.scene, meshes);
+    x.traverse(view, this.visible);
+    // shapes and clusters left out whole
+    for (const s of shapes) {
+      const mesh = meshes[s.id];
+      if (!s.drawable || !mesh || this.visible[s.id] === 1 || x.clusterOf[s.id]! >= 0) continue;
+      stats.polygonsIn += mesh.faceCount;
+      stats.culledFrustum += mesh.faceCount;
+    }
+    let unseen = x.stats.fragments; // cluster fragments, less those of the clusters drawn
+    for (let k = 0; k < x.count; k++) {
+      const item = x.order[k]!;
+      const id = x.itemShape(item);
+      if (id >= 0) {
+        const s = shapes[id]!;
+        drawShape(s, meshes[id]!, s.geometry.solid, view, this.lights, headlight, frame, this.scratch, BACK_THEN_FRONT);
+        continue;
+      }
+      const c = x.itemCluster(item), bsp = x.clusters[c]!.bsp!;
+      const n = x.clusterOrder(c, view);
+      unseen -= bsp.fragments;
+      stats.polygonsIn += bsp.fragments;
+      stats.culledBackface += bsp.fragments - n;
+      drawFragments(bsp, x.fragments, 0, n, shapes, meshes, view, this.lights, headlight, frame, this.scratch);
+    }
+    stats.polygonsIn += unseen;
+    stats.culledFrustum += unseen;
+    for (let i = 0; i < frame.count; i++) frame.order[i] = i;
+    stats.splits = x.stats.splits;
+    stats.rebuilds = x.stats.rebuilds;
+    stats.clusters = x.stats.clusters;
   }
 
   private setupLights(view: View): void {

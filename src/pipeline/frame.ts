@@ -16,6 +16,12 @@ export interface FrameStats {
   /** Polygons cut by the near plane or the guard band. */
   clipped: number;
   drawn: number;
+  /** Exact visibility: clusters of intersecting shapes, fragments their BSPs added by splitting, structures rebuilt this frame. */
+  clusters: number;
+  splits: number;
+  rebuilds: number;
+  /** Shapes left out because a nearer opaque shape hides them. */
+  occluded: number;
   /** Attributes the DOM writer changed (0 for string output). */
   attributesWritten: number;
   /** Time spent from scene update to draw order, and writing the output, in ms. */
@@ -26,7 +32,7 @@ export interface FrameStats {
 export function emptyStats(): FrameStats {
   return {
     shapes: 0, shapesCulled: 0, polygonsIn: 0, culledBackface: 0, culledFrustum: 0, clipped: 0,
-    drawn: 0, attributesWritten: 0, computeMs: 0, writeMs: 0,
+    drawn: 0, clusters: 0, splits: 0, rebuilds: 0, occluded: 0, attributesWritten: 0, computeMs: 0, writeMs: 0,
   };
 }
 
@@ -70,6 +76,7 @@ export class Frame {
     const s = this.stats;
     s.shapes = s.shapesCulled = s.polygonsIn = s.culledBackface = s.culledFrustum = s.clipped = 0;
     s.drawn = s.attributesWritten = 0;
+    s.clusters = s.splits = s.rebuilds = s.occluded = 0;
     s.computeMs = s.writeMs = 0;
   }
 

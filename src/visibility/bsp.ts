@@ -1,0 +1,365 @@
+/**
+ * A binary space partition (Fuchs, Kedem & Naylor 1980) of one cluster of
+ * intersecting objects, built in world space from their faces and then
+ * only traversed: a camera change reads one plane per node.
+ *
+ * It is built over convex pieces rather than bare polygons. A piece is the
+ * part of one convex object's surface on one side of the planes above it;
+ * its faces lie on the boundary of a convex body, so they need no order
+ * among themselves — the back-facing ones first, then the front-facing
+ * ones, is right from every eye position. A node is only needed where two
+ * pieces meet, and the tree stops as soon as a cell holds one piece. Each
+ * splitter is chosen among the planes of the cell's faces by the work it
+ * leaves: faces it cuts plus faces that stay in a cell with more than one
+ * piece (weighing the two alike kept the fewest fragments on random scenes
+ * of intersecting primitives, against cuts weighted 1/2 to 8). A face cut by a splitter becomes two fragments that keep their
+ * face's identity (shape, face), so they are shaded as the face and drawn
+ * without the edge between them.
+ *
+ * One more free order: when every other piece of a cell lies inside the
+ * convex body of one piece Y (tested on Y's whole tessellated object), the
+ * cell needs no plane at all — Y's back-facing faces, then the rest, then
+ * Y's front-facing faces, since any ray meets Y's front before and its back
+ * after everything inside. A shape poking into another is cut where it
+ * pokes out, and what is left inside is such a nest.
+ *
+ * Classification uses a tolerance `eps` relative to the cluster's size: a
+ * vertex within eps of a plane is on it, and faces on a splitter's plane
+ * stay at its node, drawn between the two sides in a fixed order, so
+ * coplanar faces resolve the same way in every frame.
+ */
+
+import * as mat4 from '../math/mat4.js';
+import type { Mesh } from '../geometry/mesh.js';
+import type { ShapeInstance } from '../scene/state.js';
+
+interface Fragment {
+  /** x y z per vertex, world space, counter-clockwise seen from the front. */
+  readonly pts: number[];
+  /** The face's world plane: unit normal (outward) and offset. */
+  readonly a: number; readonly b: number; readonly c: number; readonly d: number;
+  readonly shape: number;
+  readonly face: number;
+}
+
+interface Piece {
+  readonly frags: Fragment[];
+  /** World face planes of the whole object the piece is part of (a b c d each). */
+  readonly hull: Float64Array;
+}
+
+const FRONT = 1, BACK = 2, SPLIT = 3, ON = 0;
+/** Node kinds: a splitting plane, a leaf, and a nest (own fragments around one child). */
+export const PLANE = 0, LEAF = 1, NEST = 2;
+
+/** Beyond this depth a cell is drawn as it is (only degenerate input gets there). */
+const MAX_DEPTH = 400;
+/** Splitter candidates examined per node. */
+const CANDIDATES = 24;
+
+export interface BspMember {
+  readonly shape: ShapeInstance;
+  readonly mesh: Mesh;
+}
+
+export class ClusterBsp {
+  /** Fragments: vertices (x y z), start offsets, plane, origin, and whether back faces are culled. */
+  readonly positions: Float64Array;
+  readonly start: Uint32Array;
+  readonly planes: Float64Array;
+  readonly shape: Int32Array;
+  readonly face: Int32Array;
+  readonly solid: Uint8Array;
+  /** Nodes: plane (leaves have none), children (−1 for none), own fragments [first, last). */
+  readonly nodePlane: Float64Array;
+  readonly front: Int32Array;
+  readonly back: Int32Array;
+  readonly kind: Uint8Array;
+  readonly first: Uint32Array;
+  readonly last: Uint32Array;
+  /** Faces given, and fragments after splitting. */
+  readonly facesIn: number;
+  readonly fragments: number;
+  readonly buildMs: number;
+
+  constructor(members: readonly BspMember[], eps: number) {
+    const t0 = typeof performance !== 'undefined' ? performance.now() : Date.now();
+    const pieces: Piece[] = [];
+    const solid = new Map<number, boolean>();
+    let facesIn = 0;
+    for (const m of members) {
+      const frags = worldFaces(m.shape, m.mesh);
+      const hull = new Float64Array(frags.length * 4);
+      frags.forEach((g, i) => { hull[i * 4] = g.a; hull[i * 4 + 1] = g.b; hull[i * 4 + 2] = g.c; hull[i * 4 + 3] = g.d; });
+      pieces.push({ frags, hull });
+      solid.set(m.shape.id, m.shape.geometry.solid);
+      facesIn += m.mesh.faceCount;
+    }
+    const nodes: { kind: number; plane: number[] | null; front: number; back: number; frags: Fragment[] }[] = [];
+    const build = (cell: Piece[], depth: number): number => {
+      const index = nodes.length;
+      const leaf = (): number => {
+        nodes.push({ kind: LEAF, plane: null, front: -1, back: -1, frags: cell.flatMap((p) => p.frags) });
+        return index;
+      };
+      if (cell.length <= 1 || depth >= MAX_DEPTH) return leaf();
+      const outer = nestOuter(cell, eps);
+      if (outer >= 0) {
+        nodes.push({ kind: NEST, plane: null, front: -1, back: -1, frags: cell[outer]!.frags });
+        nodes[index]!.front = build(cell.filter((_, i) => i !== outer), depth + 1);
+        return index;
+      }
+      // Null when every face plane has every other piece behind it: the
+      // pieces coincide (coplanar duplicates) and are drawn in a fixed order.
+      const plane = chooseSplitter(cell, eps);
+      if (!plane) return leaf();
+      const on: Fragment[] = [], fronts: Piece[] = [], backs: Piece[] = [];
+      for (const p of cell) {
+        const f: Fragment[] = [], b: Fragment[] = [];
+        for (const g of p.frags) {
+          const side = classify(g, plane, eps);
+          if (side === ON) on.push(g);
+          else if (side === FRONT) f.push(g);
+          else if (side === BACK) b.push(g);
+          else splitInto(g, plane, eps, f, b);
+        }
+        if (f.length > 0) fronts.push({ frags: f, hull: p.hull });
+        if (b.length > 0) backs.push({ frags: b, hull: p.hull });
+      }
+      nodes.push({ kind: PLANE, plane, front: -1, back: -1, frags: on });
+      const front = fronts.length > 0 ? build(fronts, depth + 1) : -1;
+      const back = backs.length > 0 ? build(backs, depth + 1) : -1;
+      nodes[index]!.front = front;
+      nodes[index]!.back = back;
+      return index;
+    };
+    if (pieces.length > 0) build(pieces, 0);
+
+    // Freeze into flat arrays: fragments in node order, each node's own run.
+    const all: Fragment[] = [];
+    let vertices = 0;
+    for (const n of nodes) for (const g of n.frags) { all.push(g); vertices += g.pts.length / 3; }
+    this.positions = new Float64Array(vertices * 3);
+    this.start = new Uint32Array(all.length + 1);
+    this.planes = new Float64Array(all.length * 4);
+    this.shape = new Int32Array(all.length);
+    this.face = new Int32Array(all.length);
+    this.solid = new Uint8Array(all.length);
+    let v = 0;
+    all.forEach((g, i) => {
+      this.positions.set(g.pts, v * 3);
+      v += g.pts.length / 3;
+      this.start[i + 1] = v;
+      this.planes[i * 4] = g.a; this.planes[i * 4 + 1] = g.b; this.planes[i * 4 + 2] = g.c; this.planes[i * 4 + 3] = g.d;
+      this.shape[i] = g.shape;
+      this.face[i] = g.face;
+      this.solid[i] = solid.get(g.shape) ? 1 : 0;
+    });
+    const nn = nodes.length;
+    this.nodePlane = new Float64Array(nn * 4);
+    this.front = new Int32Array(nn);
+    this.back = new Int32Array(nn);
+    this.kind = new Uint8Array(nn);
+    this.first = new Uint32Array(nn);
+    this.last = new Uint32Array(nn);
+    let k = 0;
+    nodes.forEach((n, i) => {
+      if (n.plane) this.nodePlane.set(n.plane, i * 4);
+      this.kind[i] = n.kind;
+      this.front[i] = n.front;
+      this.back[i] = n.back;
+      this.first[i] = k;
+      k += n.frags.length;
+      this.last[i] = k;
+    });
+    this.facesIn = facesIn;
+    this.fragments = all.length;
+    this.buildMs = (typeof performance !== 'undefined' ? performance.now() : Date.now()) - t0;
+  }
+
+  /**
+   * Appends the fragments to draw, back to front as seen from `eye`, to
+   * out[count..] and returns the new count. Back faces of solid shapes are
+   * left out; within a node the back-facing fragments come first.
+   */
+  traverse(eye: Float64Array, out: Uint32Array, count: number, stack: Int32Array): number {
+    if (this.kind.length === 0) return count;
+    const ex = eye[0]!, ey = eye[1]!, ez = eye[2]!;
+    const planes = this.planes, solid = this.solid, kind = this.kind;
+    // The stack holds nodes to visit (≥ 0) and runs of a node's own
+    // fragments that are due: −1 − (2·node + pass), pass 0 the back-facing
+    // ones and pass 1 the front-facing ones.
+    let top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const ref = stack[--top]!;
+      if (ref >= 0) {
+        const k = kind[ref]!;
+        const own0 = -1 - 2 * ref, own1 = own0 - 1;
+        if (k === LEAF) {
+          stack[top++] = own1;
+          stack[top++] = own0;
+        } else if (k === NEST) {
+          // outer back faces, what is inside, outer front faces
+          stack[top++] = own1;
+          stack[top++] = this.front[ref]!;
+          stack[top++] = own0;
+        } else {
+          const p = ref * 4, np = this.nodePlane;
+          const inFront = np[p]! * ex + np[p + 1]! * ey + np[p + 2]! * ez - np[p + 3]! > 0;
+          const near = inFront ? this.front[ref]! : this.back[ref]!;
+          const far = inFront ? this.back[ref]! : this.front[ref]!;
+          if (near >= 0) stack[top++] = near;
+          stack[top++] = own1;
+          stack[top++] = own0;
+          if (far >= 0) stack[top++] = far;
+        }
+        continue;
+      }
+      const code = -1 - ref, node = code >> 1, wantFront = (code & 1) === 1;
+      for (let g = this.first[node]!; g < this.last[node]!; g++) {
+        const q = g * 4;
+        const facing = planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez - planes[q + 3]! > 0;
+        if (facing !== wantFront || (!facing && solid[g] === 1)) continue;
+        out[count++] = g;
+      }
+    }
+    return count;
+  }
+
+  /** Deepest stack traverse() can need. */
+  get stackSize(): number {
+    return this.kind.length * 4 + 4;
+  }
+}
+
+/** The mesh's faces as world-space fragments. */
+function worldFaces(s: ShapeInstance, mesh: Mesh): Fragment[] {
+  const m = s.object, nm = s.normal;
+  const pos = mesh.positions, starts = mesh.faceStart, idx = mesh.indices, planes = mesh.facePlanes;
+  const world = new Float64Array(mesh.vertexCount * 3);
+  for (let v = 0; v < mesh.vertexCount; v++) {
+    mat4.transformPointInto(world, v * 3, m, pos[v * 3]!, pos[v * 3 + 1]!, pos[v * 3 + 2]!);
+  }
+  const n = new Float64Array(3);
+  const out: Fragment[] = [];
+  for (let f = 0; f < mesh.faceCount; f++) {
+    const pts: number[] = [];
+    for (let k = starts[f]!; k < starts[f + 1]!; k++) {
+      const v = idx[k]! * 3;
+      pts.push(world[v]!, world[v + 1]!, world[v + 2]!);
+    }
+    // The normal matrix carries outward normals to outward normals, mirrors included.
+    mat4.transformDirectionInto(n, 0, nm, planes[f * 4]!, planes[f * 4 + 1]!, planes[f * 4 + 2]!);
+    const l = Math.hypot(n[0]!, n[1]!, n[2]!) || 1;
+    const a = n[0]! / l, b = n[1]! / l, c = n[2]! / l;
+    out.push({ pts, a, b, c, d: a * pts[0]! + b * pts[1]! + c * pts[2]!, shape: s.id, face: f });
+  }
+  return out;
+}
+
+function classify(g: Fragment, p: number[], eps: number): number {
+  const a = p[0]!, b = p[1]!, c = p[2]!, d = p[3]!;
+  let front = false, back = false;
+  const pts = g.pts;
+  for (let i = 0; i < pts.length; i += 3) {
+    const s = a * pts[i]! + b * pts[i + 1]! + c * pts[i + 2]! - d;
+    if (s > eps) front = true;
+    else if (s < -eps) back = true;
+  }
+  return front ? (back ? SPLIT : FRONT) : back ? BACK : ON;
+}
+
+function splitInto(g: Fragment, p: number[], eps: number, fronts: Fragment[], backs: Fragment[]): void {
+  const a = p[0]!, b = p[1]!, c = p[2]!, d = p[3]!;
+  const pts = g.pts, n = pts.length / 3;
+  const f: number[] = [], k: number[] = [];
+  let px = pts[(n - 1) * 3]!, py = pts[(n - 1) * 3 + 1]!, pz = pts[(n - 1) * 3 + 2]!;
+  let ps = a * px + b * py + c * pz - d;
+  for (let i = 0; i < n; i++) {
+    const x = pts[i * 3]!, y = pts[i * 3 + 1]!, z = pts[i * 3 + 2]!;
+    const s = a * x + b * y + c * z - d;
+    if ((ps > eps && s < -eps) || (ps < -eps && s > eps)) {
+      const t = ps / (ps - s);
+      const ix = px + t * (x - px), iy = py + t * (y - py), iz = pz + t * (z - pz);
+      f.push(ix, iy, iz);
+      k.push(ix, iy, iz);
+    }
+    if (s >= -eps) f.push(x, y, z);
+    if (s <= eps) k.push(x, y, z);
+    px = x; py = y; pz = z; ps = s;
+  }
+  if (f.length >= 9) fronts.push({ ...g, pts: f });
+  if (k.length >= 9) backs.push({ ...g, pts: k });
+}
+
+/** True when (x, y, z) is inside or on the convex hull given by its face planes. */
+function insideHull(hull: Float64Array, x: number, y: number, z: number, eps: number): boolean {
+  for (let i = 0; i < hull.length; i += 4) {
+    if (hull[i]! * x + hull[i + 1]! * y + hull[i + 2]! * z - hull[i + 3]! > eps) return false;
+  }
+  return true;
+}
+
+/** A piece whose object contains every vertex of the cell's other pieces, or −1. */
+function nestOuter(cell: Piece[], eps: number): number {
+  for (let o = 0; o < cell.length; o++) {
+    const hull = cell[o]!.hull;
+    let all = true;
+    for (let i = 0; i < cell.length && all; i++) {
+      if (i === o) continue;
+      for (const g of cell[i]!.frags) {
+        const p = g.pts;
+        for (let k = 0; k < p.length && all; k += 3) all = insideHull(hull, p[k]!, p[k + 1]!, p[k + 2]!, eps);
+        if (!all) break;
+      }
+    }
+    if (all) return o;
+  }
+  return -1;
+}
+
+/**
+ * The splitter for a cell of two or more pieces: among a spread-out sample
+ * of its face planes, the one that leaves the least work — each face cut,
+ * and each face left in a cell that still holds several pieces, counts one.
+ * Null when no plane has pieces on both sides.
+ */
+function chooseSplitter(cell: Piece[], eps: number): number[] | null {
+  const per = Math.max(1, Math.ceil(CANDIDATES / cell.length));
+  let best: number[] | null = null, bestScore = Infinity;
+  // a sample first; every face only when the sample has no useful plane
+  for (let round = 0; round < 2 && !best; round++) {
+    for (const piece of cell) {
+      const frags = piece.frags;
+      const stride = round === 0 ? Math.max(1, Math.floor(frags.length / per)) : 1;
+      for (let i = 0; i < frags.length; i += stride) {
+        const g = frags[i]!;
+        const plane = [g.a, g.b, g.c, g.d];
+        const score = workLeft(cell, plane, eps);
+        if (score < bestScore) { bestScore = score; best = plane; }
+      }
+    }
+  }
+  return best;
+}
+
+/** The score of a splitter (lower is better); Infinity when it has every piece on one side. */
+function workLeft(cell: Piece[], plane: number[], eps: number): number {
+  let splits = 0, frontFrags = 0, backFrags = 0, frontPieces = 0, backPieces = 0;
+  for (const p of cell) {
+    let f = 0, b = 0;
+    for (const g of p.frags) {
+      const side = classify(g, plane, eps);
+      if (side === FRONT) f++;
+      else if (side === BACK) b++;
+      else if (side === SPLIT) { splits++; f++; b++; }
+    }
+    frontFrags += f; backFrags += b;
+    if (f > 0) frontPieces++;
+    if (b > 0) backPieces++;
+  }
+  const P = cell.length;
+  if ((frontPieces === 0 && backPieces === P) || (backPieces === 0 && frontPieces === P)) return Infinity;
+  return splits + (frontPieces > 1 ? frontFrags : 0) + (backPieces > 1 ? backFrags : 0);
+}

@@ -1,0 +1,331 @@
+/**
+ * Exact visibility: a back-to-front order of the scene that is right for
+ * intersecting and cyclically overlapping objects, computed once in world
+ * space and only traversed per camera change.
+ *
+ * It uses what the geometry gives for free (REFERENCES.md, "Visibility"):
+ *   - every X3D primitive is convex, and the faces of a convex body need no
+ *     order among themselves — back-facing ones first, then front-facing
+ *     ones, is right from any eye;
+ *   - two disjoint convex bodies have a separating plane, and from the eye's
+ *     side of it the far one can be drawn first without splitting anything.
+ *
+ * So the scene becomes a tree of free cuts: planes that split the shapes
+ * into two groups without passing through any of them, found with the
+ * shapes' exact support functions (visibility/support.ts), so the tree
+ * holds at every tessellation level. Shapes that intersect are merged into
+ * clusters first; a cluster is one leaf of the tree and gets its own BSP
+ * over its faces (visibility/bsp.ts), the only place where anything is
+ * split. A group with no free cut (a cyclic overlap) is merged into a
+ * cluster too.
+ *
+ * Rebuilding: the tree of free cuts is rebuilt when the scene changes (it
+ * costs a sort per level); a cluster's BSP only when one of its shapes
+ * moved or changed tessellation.
+ */
+
+import type { Mesh } from '../geometry/mesh.js';
+import type { SceneState, ShapeInstance } from '../scene/state.js';
+import type { View } from '../pipeline/view.js';
+import { ClusterBsp } from './bsp.js';
+import { separate, support } from './support.js';
+
+/** Classification tolerance, relative to the size and distance from the origin of what is classified. */
+const EPS = 1e-9;
+/** Stored pair planes tried per tree node, beside the three axes. */
+const PAIR_DIRECTIONS = 16;
+
+export interface Cluster {
+  /** Shape ids, ascending. */
+  readonly members: number[];
+  /** World bounding sphere x y z r. */
+  readonly bounds: Float64Array;
+  bsp: ClusterBsp | null;
+  /** The meshes and geometry versions the BSP was built from. */
+  meshes: (Mesh | null)[];
+  versions: number[];
+  /** Merged into a larger cluster: no longer drawn. */
+  dead: boolean;
+}
+
+interface Item { readonly shape: number; readonly cluster: number; readonly bounds: Float64Array }
+
+/** Counts for viewer.stats. */
+export interface ExactStats {
+  clusters: number;
+  /** Fragments in all clusters' BSPs, and those beyond the input faces. */
+  fragments: number;
+  splits: number;
+  /** Cluster BSPs and free-cut trees built in the last prepare(). */
+  rebuilds: number;
+}
+
+export class ExactVisibility {
+  clusters: Cluster[] = [];
+  readonly stats: ExactStats = { clusters: 0, fragments: 0, splits: 0, rebuilds: 0 };
+  /** Per shape id: the cluster it belongs to, or −1. */
+  clusterOf = new Int32Array(0);
+  /** Tree: node planes, children (≥ 0 a node, < 0 the item −1 − ref), bounding spheres. */
+  private nodePlane = new Float64Array(0);
+  private nodeFront = new Int32Array(0);
+  private nodeBack = new Int32Array(0);
+  private nodeBounds = new Float64Array(0);
+  private items: Item[] = [];
+  private root = 0;
+  private builtVersion = -1;
+  private stack = new Int32Array(64);
+  /** Draw order of the last traversal: item indices. */
+  order = new Int32Array(64);
+  count = 0;
+  /** Cluster fragment ids in draw order, and their stack. */
+  fragments = new Uint32Array(256);
+  private fragmentStack = new Int32Array(64);
+
+  /**
+   * Brings the structure up to date with the scene and the meshes chosen
+   * for this frame (indexed by shape id; null where a shape is not drawn).
+   */
+  prepare(scene: SceneState, meshes: readonly (Mesh | null)[]): void {
+    this.stats.rebuilds = 0;
+    if (scene.version !== this.builtVersion) {
+      this.buildTree(scene, meshes);
+      this.builtVersion = scene.version;
+      this.stats.rebuilds++;
+    }
+    let splits = 0, fragments = 0;
+    let clusters = 0;
+    for (const c of this.clusters) {
+      if (c.dead) continue;
+      clusters++;
+      let stale = !c.bsp;
+      for (let i = 0; i < c.members.length && !stale; i++) {
+        const s = scene.shapes[c.members[i]!]!;
+        stale = c.meshes[i] !== meshes[s.id] || c.versions[i] !== s.geometryVersion;
+      }
+      if (stale) {
+        const members = c.members.map((id) => ({ shape: scene.shapes[id]!, mesh: meshes[id]! }));
+        c.bsp = new ClusterBsp(members, EPS * (c.bounds[3]! + Math.hypot(c.bounds[0]!, c.bounds[1]!, c.bounds[2]!)));
+        c.meshes = c.members.map((id) => meshes[id] ?? null);
+        c.versions = c.members.map((id) => scene.shapes[id]!.geometryVersion);
+        this.stats.rebuilds++;
+      }
+      splits += c.bsp!.fragments - c.bsp!.facesIn;
+      fragments += c.bsp!.fragments;
+    }
+    this.stats.splits = splits;
+    this.stats.fragments = fragments;
+    this.stats.clusters = clusters;
+  }
+
+  /**
+   * Orders the items back to front for this view, leaving out subtrees
+   * whose bounding sphere is outside the frustum and shapes not `visible`
+   * (by shape id). Afterwards order[0..count) holds item indices;
+   * itemShape/itemCluster say what each is.
+   */
+  traverse(view: View, visible: Uint8Array): void {
+    this.count = 0;
+    if (this.items.length === 0) return;
+    if (this.order.length < this.items.length) this.order = new Int32Array(this.items.length * 2);
+    const eye = view.eye, ex = eye[0]!, ey = eye[1]!, ez = eye[2]!;
+    const np = this.nodePlane, nb = this.nodeBounds, stack = this.stack;
+    let top = 0;
+    stack[top++] = this.root;
+    while (top > 0) {
+      const ref = stack[--top]!;
+      if (ref < 0) {
+        const item = -1 - ref, it = this.items[item]!, b = it.bounds;
+        const shown = it.shape >= 0 ? visible[it.shape] === 1 : !view.sphereOutside(b[0]!, b[1]!, b[2]!, b[3]!);
+        if (shown) this.order[this.count++] = item;
+        continue;
+      }
+      const q = ref * 4;
+      if (view.sphereOutside(nb[q]!, nb[q + 1]!, nb[q + 2]!, nb[q + 3]!)) continue;
+      const inFront = np[q]! * ex + np[q + 1]! * ey + np[q + 2]! * ez - np[q + 3]! > 0;
+      // pushed near side first, so the far side is popped (drawn) first
+      stack[top++] = inFront ? this.nodeFront[ref]! : this.nodeBack[ref]!;
+      stack[top++] = inFront ? this.nodeBack[ref]! : this.nodeFront[ref]!;
+    }
+  }
+
+  itemShape(item: number): number {
+    return this.items[item]!.shape;
+  }
+
+  itemCluster(item: number): number {
+    return this.items[item]!.cluster;
+  }
+
+  /** Fills `fragments` with a cluster's fragments in draw order; returns how many. */
+  clusterOrder(cluster: number, view: View): number {
+    const bsp = this.clusters[cluster]!.bsp!;
+    if (this.fragments.length < bsp.fragments) this.fragments = new Uint32Array(bsp.fragments * 2);
+    if (this.fragmentStack.length < bsp.stackSize) this.fragmentStack = new Int32Array(bsp.stackSize);
+    return bsp.traverse(view.eye, this.fragments, 0, this.fragmentStack);
+  }
+
+  private buildTree(scene: SceneState, meshes: readonly (Mesh | null)[]): void {
+    const shapes = scene.shapes.filter((s) => s.drawable && (meshes[s.id]?.faceCount ?? 0) > 0);
+    const sceneBounds = scene.bounds();
+    const eps = EPS * (sceneBounds[3]! + Math.hypot(sceneBounds[0]!, sceneBounds[1]!, sceneBounds[2]!));
+
+    // 1. Pairs whose boxes overlap (sweep and prune along x): intersecting
+    //    ones join a cluster, the others keep the plane that separates them.
+    const n = shapes.length;
+    const box = new Float64Array(n * 6);
+    shapes.forEach((s, i) => {
+      box[i * 6] = -support(s, -1, 0, 0); box[i * 6 + 1] = support(s, 1, 0, 0);
+      box[i * 6 + 2] = -support(s, 0, -1, 0); box[i * 6 + 3] = support(s, 0, 1, 0);
+      box[i * 6 + 4] = -support(s, 0, 0, -1); box[i * 6 + 5] = support(s, 0, 0, 1);
+    });
+    const byX = shapes.map((_, i) => i).sort((a, b) => box[a * 6]! - box[b * 6]! || a - b);
+    const parent = shapes.map((_, i) => i);
+    const find = (i: number): number => {
+      while (parent[i] !== i) i = parent[i] = parent[parent[i]!]!;
+      return i;
+    };
+    const pairDirs: { a: number; b: number; n: Float64Array }[] = [];
+    const plane = new Float64Array(4);
+    for (let u = 0; u < n; u++) {
+      const i = byX[u]!;
+      for (let v = u + 1; v < n; v++) {
+        const j = byX[v]!;
+        if (box[j * 6]! > box[i * 6 + 1]! + eps) break;
+        if (box[j * 6 + 2]! > box[i * 6 + 3]! + eps || box[i * 6 + 2]! > box[j * 6 + 3]! + eps) continue;
+        if (box[j * 6 + 4]! > box[i * 6 + 5]! + eps || box[i * 6 + 4]! > box[j * 6 + 5]! + eps) continue;
+        if (find(i) === find(j)) continue;
+        if (separate(shapes[i]!, shapes[j]!, eps, plane)) pairDirs.push({ a: i, b: j, n: plane.slice(0, 3) });
+        else parent[find(i)] = find(j);
+      }
+    }
+
+    // 2. Items: single shapes and clusters.
+    const groups = new Map<number, number[]>();
+    for (let i = 0; i < n; i++) {
+      const r = find(i);
+      let g = groups.get(r);
+      if (!g) groups.set(r, (g = []));
+      g.push(i);
+    }
+    this.previous = new Map(this.clusters.filter((c) => !c.dead).map((c) => [c.members.join(','), c]));
+    this.clusters = [];
+    this.items = [];
+    const itemOf = new Int32Array(n);
+    for (const g of groups.values()) {
+      const item = this.items.length;
+      for (const i of g) itemOf[i] = item;
+      if (g.length === 1) this.items.push({ shape: shapes[g[0]!]!.id, cluster: -1, bounds: shapes[g[0]!]!.bounds });
+      else this.items.push({ shape: -1, cluster: this.addCluster(g.map((i) => shapes[i]!)), bounds: new Float64Array(0) });
+    }
+    for (const it of this.items) {
+      if (it.cluster >= 0) (it as { bounds: Float64Array }).bounds = this.clusters[it.cluster]!.bounds;
+    }
+
+    // 3. The tree of free cuts over the items.
+    const members = (item: number): ShapeInstance[] => {
+      const it = this.items[item]!;
+      return it.cluster < 0 ? [scene.shapes[it.shape]!] : this.clusters[it.cluster]!.members.map((id) => scene.shapes[id]!);
+    };
+    const planes: number[] = [], fronts: number[] = [], backs: number[] = [], bounds: number[] = [];
+    const inSet = new Uint8Array(this.items.length + n);
+    const lo = new Float64Array(this.items.length), hi = new Float64Array(this.items.length);
+    const interval = (item: number, x: number, y: number, z: number): void => {
+      let a = Infinity, b = -Infinity;
+      for (const s of members(item)) {
+        a = Math.min(a, -support(s, -x, -y, -z));
+        b = Math.max(b, support(s, x, y, z));
+      }
+      lo[item] = a;
+      hi[item] = b;
+    };
+    const build = (set: number[]): number => {
+      if (set.length === 1) return -1 - set[0]!;
+      for (const it of set) inSet[it] = 1;
+      const dirs: number[][] = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+      for (const p of pairDirs) {
+        if (dirs.length >= 3 + PAIR_DIRECTIONS) break;
+        const ia = itemOf[p.a]!, ib = itemOf[p.b]!;
+        if (ia !== ib && inSet[ia] === 1 && inSet[ib] === 1) dirs.push([p.n[0]!, p.n[1]!, p.n[2]!]);
+      }
+      for (const it of set) inSet[it] = 0;
+      let best: { back: number[]; front: number[]; plane: number[]; balance: number } | null = null;
+      for (const [x, y, z] of dirs) {
+        for (const it of set) interval(it, x!, y!, z!);
+        const sorted = set.slice().sort((a, b) => lo[a]! - lo[b]! || a - b);
+        let reach = -Infinity;
+        for (let k = 0; k + 1 < sorted.length; k++) {
+          reach = Math.max(reach, hi[sorted[k]!]!);
+          const next = lo[sorted[k + 1]!]!;
+          if (reach > next + eps) continue;
+          const balance = Math.abs(2 * (k + 1) - sorted.length);
+          if (!best || balance < best.balance) {
+            best = { back: sorted.slice(0, k + 1), front: sorted.slice(k + 1), plane: [x!, y!, z!, (reach + next) / 2], balance };
+          }
+        }
+        if (best && best.balance <= 1) break;
+      }
+      if (!best) {
+        // No free cut: a cyclic overlap (or one the candidates missed). One cluster.
+        const all = set.flatMap((it) => members(it));
+        for (const it of set) {
+          const c = this.items[it]!.cluster;
+          if (c >= 0) this.clusters[c]!.dead = true;
+        }
+        const item = this.items.length;
+        this.items.push({ shape: -1, cluster: this.addCluster(all), bounds: new Float64Array(0) });
+        (this.items[item] as { bounds: Float64Array }).bounds = this.clusters[this.clusters.length - 1]!.bounds;
+        return -1 - item;
+      }
+      const node = planes.length / 4;
+      planes.push(...best.plane);
+      fronts.push(0);
+      backs.push(0);
+      bounds.push(0, 0, 0, 0);
+      const b = sphereAround(set.map((it) => this.items[it]!.bounds));
+      bounds.splice(node * 4, 4, b[0]!, b[1]!, b[2]!, b[3]!);
+      const back = build(best.back), front = build(best.front);
+      backs[node] = back;
+      fronts[node] = front;
+      return node;
+    };
+    this.root = this.items.length > 0 ? build(this.items.map((_, i) => i)) : 0;
+    this.nodePlane = Float64Array.from(planes);
+    this.nodeFront = Int32Array.from(fronts);
+    this.nodeBack = Int32Array.from(backs);
+    this.nodeBounds = Float64Array.from(bounds);
+    this.stack = new Int32Array(2 * (fronts.length + 2));
+    this.clusterOf = new Int32Array(scene.shapes.length).fill(-1);
+    this.clusters.forEach((c, i) => { if (!c.dead) for (const id of c.members) this.clusterOf[id] = i; });
+  }
+
+  private addCluster(shapes: ShapeInstance[]): number {
+    const members = shapes.map((s) => s.id).sort((a, b) => a - b);
+    // Reuse the BSP of an identical cluster from the last build.
+    const old = this.previous.get(members.join(','));
+    const cluster: Cluster = old ?? {
+      members, bounds: sphereAround(shapes.map((s) => s.bounds)), bsp: null, meshes: [], versions: [], dead: false,
+    };
+    if (old) old.bounds.set(sphereAround(shapes.map((s) => s.bounds)));
+    this.clusters.push(cluster);
+    return this.clusters.length - 1;
+  }
+
+  private previous = new Map<string, Cluster>();
+}
+
+/** A sphere around the given spheres (not the smallest; centre of their box). */
+function sphereAround(spheres: readonly Float64Array[]): Float64Array {
+  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
+  for (const s of spheres) {
+    const r = s[3]!;
+    minX = Math.min(minX, s[0]! - r); maxX = Math.max(maxX, s[0]! + r);
+    minY = Math.min(minY, s[1]! - r); maxY = Math.max(maxY, s[1]! + r);
+    minZ = Math.min(minZ, s[2]! - r); maxZ = Math.max(maxZ, s[2]! + r);
+  }
+  const out = new Float64Array(4);
+  out[0] = (minX + maxX) / 2; out[1] = (minY + maxY) / 2; out[2] = (minZ + maxZ) / 2;
+  let r = 0;
+  for (const s of spheres) r = Math.max(r, Math.hypot(s[0]! - out[0]!, s[1]! - out[1]!, s[2]! - out[2]!) + s[3]!);
+  out[3] = r;
+  return out;
+}

@@ -1,0 +1,132 @@
+// The z-buffer reference for visibility (test and benchmark tooling, not
+// shipped), and the same pixel grid filled from a frame in draw order.
+//
+// zbufferIds rasterizes every face of every shape from the tessellation the
+// renderer chose (renderer.meshOf), through the renderer's projection (its
+// View, tested on its own), with its own back-face test, its own clipping
+// at the near plane and a depth test per pixel centre on 1/W, which is
+// affine in screen space for a planar polygon: an exact answer to "which
+// surface is nearest at this sample", with no ordering involved.
+//
+// frameIds fills the frame's polygons in the order a writer would draw them,
+// later over earlier, at the same pixel centres. Both images hold shape
+// id + 1 per pixel, 0 for nothing. Plain JavaScript so that tests and the
+// benchmark scripts share it.
+
+/** Fills the pixels whose centres lie in the triangle; calls put(i, l0, l1, l2). */
+function triangle(width, height, x0, y0, x1, y1, x2, y2, put) {
+  const area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
+  if (!(Math.abs(area) > 0)) return;
+  const minX = Math.max(0, Math.floor(Math.min(x0, x1, x2))), maxX = Math.min(width - 1, Math.ceil(Math.max(x0, x1, x2)));
+  const minY = Math.max(0, Math.floor(Math.min(y0, y1, y2))), maxY = Math.min(height - 1, Math.ceil(Math.max(y0, y1, y2)));
+  for (let y = minY; y <= maxY; y++) {
+    const py = y + 0.5;
+    for (let x = minX; x <= maxX; x++) {
+      const px = x + 0.5;
+      const l0 = ((x1 - px) * (y2 - py) - (y1 - py) * (x2 - px)) / area;
+      const l1 = ((x2 - px) * (y0 - py) - (y2 - py) * (x0 - px)) / area;
+      const l2 = 1 - l0 - l1;
+      if (l0 < 0 || l1 < 0 || l2 < 0) continue;
+      put(y * width + x, l0, l1, l2);
+    }
+  }
+}
+
+/** Object IDs of the nearest surface at each pixel centre. */
+export function zbufferIds(state, renderer, view) {
+  const { width, height } = view;
+  const ids = new Int32Array(width * height);
+  const depth = new Float64Array(width * height); // 1/W, larger is nearer; 0 = nothing
+  const m = view.viewProjection;
+  for (const s of state.shapes) {
+    const mesh = renderer.meshOf(s.id);
+    if (!s.drawable || !mesh) continue;
+    const o = s.object, inv = s.inverse, e = view.eye;
+    // the eye in object space, for the back-face test on the mesh's own planes
+    const ex = inv[0] * e[0] + inv[4] * e[1] + inv[8] * e[2] + inv[12];
+    const ey = inv[1] * e[0] + inv[5] * e[1] + inv[9] * e[2] + inv[13];
+    const ez = inv[2] * e[0] + inv[6] * e[1] + inv[10] * e[2] + inv[14];
+    for (let f = 0; f < mesh.faceCount; f++) {
+      const pl = mesh.facePlanes;
+      const facing = pl[f * 4] * ex + pl[f * 4 + 1] * ey + pl[f * 4 + 2] * ez - pl[f * 4 + 3] > 0;
+      if (!facing && s.geometry.solid) continue;
+      let poly = [];
+      for (let k = mesh.faceStart[f]; k < mesh.faceStart[f + 1]; k++) {
+        const v = mesh.indices[k] * 3;
+        const x = mesh.positions[v], y = mesh.positions[v + 1], z = mesh.positions[v + 2];
+        const wx = o[0] * x + o[4] * y + o[8] * z + o[12];
+        const wy = o[1] * x + o[5] * y + o[9] * z + o[13];
+        const wz = o[2] * x + o[6] * y + o[10] * z + o[14];
+        poly.push([
+          m[0] * wx + m[4] * wy + m[8] * wz + m[12],
+          m[1] * wx + m[5] * wy + m[9] * wz + m[13],
+          m[3] * wx + m[7] * wy + m[11] * wz + m[15],
+        ]);
+      }
+      // W ≥ near, the only plane that matters for depth; the pixel grid does the rest
+      const cut = [];
+      for (let i = 0; i < poly.length; i++) {
+        const p = poly[(i + poly.length - 1) % poly.length], c = poly[i];
+        const dp = p[2] - view.near, dc = c[2] - view.near;
+        if ((dp >= 0) !== (dc >= 0)) {
+          const t = dp / (dp - dc);
+          cut.push([p[0] + t * (c[0] - p[0]), p[1] + t * (c[1] - p[1]), p[2] + t * (c[2] - p[2])]);
+        }
+        if (dc >= 0) cut.push(c);
+      }
+      poly = cut;
+      if (poly.length < 3) continue;
+      const sx = poly.map((p) => p[0] / p[2]), sy = poly.map((p) => p[1] / p[2]), iw = poly.map((p) => 1 / p[2]);
+      for (let k = 1; k + 1 < poly.length; k++) {
+        triangle(width, height, sx[0], sy[0], sx[k], sy[k], sx[k + 1], sy[k + 1], (i, l0, l1, l2) => {
+          const d = l0 * iw[0] + l1 * iw[k] + l2 * iw[k + 1];
+          if (d > depth[i]) { depth[i] = d; ids[i] = s.id + 1; }
+        });
+      }
+    }
+  }
+  return ids;
+}
+
+/** The frame's polygons filled in draw order at the same pixel centres. */
+export function frameIds(frame) {
+  const { width, height } = frame;
+  const ids = new Int32Array(width * height);
+  for (let i = 0; i < frame.count; i++) {
+    const p = frame.order[i], a = frame.start[p], b = frame.start[p + 1], id = frame.shape[p] + 1;
+    const xy = frame.xy;
+    for (let k = a + 1; k + 1 < b; k++) {
+      triangle(width, height, xy[a * 2], xy[a * 2 + 1], xy[k * 2], xy[k * 2 + 1], xy[k * 2 + 2], xy[k * 2 + 3], (j) => { ids[j] = id; });
+    }
+  }
+  return ids;
+}
+
+/**
+ * Pixels where the two images show different objects, over pixels either
+ * covers; `interior` counts those of them with no other object (nor
+ * background) in the reference's 3 × 3 neighbourhood — differences that are
+ * not at an edge.
+ */
+export function idDifference(reference, drawn, width, height) {
+  let covered = 0, wrong = 0, interior = 0;
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const i = y * width + x, r = reference[i];
+      if (r === 0 && drawn[i] === 0) continue;
+      covered++;
+      if (r === drawn[i]) continue;
+      wrong++;
+      let edge = false;
+      for (let dy = -1; dy <= 1 && !edge; dy++) {
+        for (let dx = -1; dx <= 1 && !edge; dx++) {
+          const u = x + dx, v = y + dy;
+          if (u < 0 || v < 0 || u >= width || v >= height) { edge = true; continue; }
+          if (reference[v * width + u] !== r) edge = true;
+        }
+      }
+      if (!edge) interior++;
+    }
+  }
+  return { covered, wrong, interior };
+}
