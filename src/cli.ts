@@ -14,6 +14,7 @@ import { parseArgs } from 'node:util';
 import { OptionError } from './options.js';
 import { renderSvg } from './render-to-string.js';
 import type { TessellationOption } from './tessellate/detail.js';
+import type { Visibility } from './render.js';
 import { parseX3D, X3DParseError } from './x3d/parse.js';
 
 const USAGE = `usage: x3d-svg INPUT.x3d [-o OUTPUT.svg] [options]
@@ -28,6 +29,7 @@ options:
   -v, --viewpoint N|TEXT  Viewpoint by number (0 = first) or description
   -t, --tessellation M    auto (default), seed, or a number of segments
       --tolerance PX      silhouette error allowed by auto tessellation (0.5)
+      --visibility M      exact (default: right for intersecting shapes) or painter
   -p, --precision D       decimals in coordinates (default 1)
       --background C      CSS colour behind the scene, or none (default black)
   -q, --quiet             do not print warnings
@@ -105,6 +107,7 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number {
         viewpoint: { type: 'string', short: 'v' },
         tessellation: { type: 'string', short: 't' },
         tolerance: { type: 'string' },
+        visibility: { type: 'string' },
         precision: { type: 'string', short: 'p' },
         background: { type: 'string' },
         quiet: { type: 'boolean', short: 'q' },
@@ -135,6 +138,7 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number {
       height: number('height', o.height),
       tessellation: tessellation(o.tessellation),
       tolerancePx: number('tolerance', o.tolerance),
+      visibility: o.visibility as Visibility | undefined,
       precision: number('precision', o.precision),
       background: o.background,
       viewpoint,
@@ -162,7 +166,8 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number {
     if (o.stats) {
       const s = out.stats;
       io.stderr(`${input}: ${s.polygonsIn} polygons in, ${s.culledBackface} back-facing, ${s.culledFrustum} outside the view `
-        + `(${s.shapesCulled} of ${s.shapes} shapes whole), ${s.clipped} clipped, ${s.drawn} drawn; `
+        + `(${s.shapesCulled} of ${s.shapes} shapes whole), ${s.culledOccluded} hidden (${s.occluded} shapes), ${s.clipped} clipped, `
+        + `${s.drawn} drawn; ${s.clusters} clusters of intersecting shapes, ${s.splits} fragments from splitting; `
         + `${s.computeMs.toFixed(2)} ms compute, ${s.writeMs.toFixed(2)} ms SVG text\n`);
     }
   } catch (e) {

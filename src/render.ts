@@ -27,6 +27,7 @@ import { LightSet } from './shade/lighting.js';
 import { LEVELS, chooseLevel, detailOf, type TessellationOption } from './tessellate/detail.js';
 import { unitBox, unitCone, unitCylinder, unitSphere, type Detail } from './tessellate/primitives.js';
 import { ExactVisibility } from './visibility/exact.js';
+import { Occlusion } from './visibility/occlusion.js';
 import { paintersOrder } from './visibility/painter.js';
 
 export type Visibility = 'exact' | 'painter';
@@ -67,6 +68,7 @@ export class Renderer {
   private visible = new Uint8Array(0);
   /** The exact visibility structure, for visibility 'exact'. */
   private readonly exact: ExactVisibility | null;
+  private readonly occlusion = new Occlusion();
 
   constructor(readonly scene: SceneState, options: RenderOptions = {}) {
     checkTessellation(options);
@@ -75,7 +77,7 @@ export class Renderer {
       tessellation: options.tessellation ?? 'auto',
       tolerancePx: options.tolerancePx ?? 0.5,
       maxSegments: options.maxSegments ?? 256,
-      visibility: options.visibility ?? 'painter',
+      visibility: options.visibility ?? 'exact',
     };
     this.exact = this.options.visibility === 'exact' ? new ExactVisibility() : null;
     const t = this.options.tessellation;
@@ -167,6 +169,8 @@ export class Renderer {
     const view = this.view;
     x.prepare(this.scene, meshes);
     x.traverse(view, this.visible);
+    stats.occluded = this.occlusion.run(x, view, shapes, meshes);
+    const hidden = this.occlusion.hidden;
     // shapes and clusters left out whole
     for (const s of shapes) {
       const mesh = meshes[s.id];
@@ -178,6 +182,14 @@ export class Renderer {
     for (let k = 0; k < x.count; k++) {
       const item = x.order[k]!;
       const id = x.itemShape(item);
+      if (hidden[k] === 1) {
+        const c = id >= 0 ? null : x.clusters[x.itemCluster(item)]!.bsp!;
+        const faces = c ? c.fragments : meshes[id]!.faceCount;
+        if (c) unseen -= faces;
+        stats.polygonsIn += faces;
+        stats.culledOccluded += faces;
+        continue;
+      }
       if (id >= 0) {
         const s = shapes[id]!;
         drawShape(s, meshes[id]!, s.geometry.solid, view, this.lights, headlight, frame, this.scratch, BACK_THEN_FRONT);

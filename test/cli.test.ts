@@ -79,7 +79,7 @@ describe('x3d-svg command', () => {
 
   it('gives the seed translator\'s polygon counts with --tessellation seed', () => {
     const r = run(['scenes/timing-cone.x3d', '-t', 'seed', '--stats']);
-    expect(r.err).toMatch(/^scenes\/timing-cone\.x3d: 32 polygons in, (\d+) back-facing, 0 outside the view \(0 of 1 shapes whole\), 0 clipped, (\d+) drawn; /);
+    expect(r.err).toMatch(/^scenes\/timing-cone\.x3d: 32 polygons in, (\d+) back-facing, 0 outside the view \(0 of 1 shapes whole\), 0 hidden \(0 shapes\), 0 clipped, (\d+) drawn; 0 clusters/);
     const [, back, drawn] = /(\d+) back-facing.* (\d+) drawn/.exec(r.err)!;
     expect(Number(back) + Number(drawn)).toBe(32);
     expect(polygonsOf(r.out)).toHaveLength(Number(drawn));

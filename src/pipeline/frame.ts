@@ -13,6 +13,8 @@ export interface FrameStats {
   polygonsIn: number;
   culledBackface: number;
   culledFrustum: number;
+  /** Polygons of shapes hidden whole behind a nearer one (exact visibility). */
+  culledOccluded: number;
   /** Polygons cut by the near plane or the guard band. */
   clipped: number;
   drawn: number;
@@ -31,7 +33,7 @@ export interface FrameStats {
 
 export function emptyStats(): FrameStats {
   return {
-    shapes: 0, shapesCulled: 0, polygonsIn: 0, culledBackface: 0, culledFrustum: 0, clipped: 0,
+    shapes: 0, shapesCulled: 0, polygonsIn: 0, culledBackface: 0, culledFrustum: 0, culledOccluded: 0, clipped: 0,
     drawn: 0, clusters: 0, splits: 0, rebuilds: 0, occluded: 0, attributesWritten: 0, computeMs: 0, writeMs: 0,
   };
 }
@@ -74,7 +76,7 @@ export class Frame {
     this.vertices = 0;
     this.start[0] = 0;
     const s = this.stats;
-    s.shapes = s.shapesCulled = s.polygonsIn = s.culledBackface = s.culledFrustum = s.clipped = 0;
+    s.shapes = s.shapesCulled = s.polygonsIn = s.culledBackface = s.culledFrustum = s.culledOccluded = s.clipped = 0;
     s.drawn = s.attributesWritten = 0;
     s.clusters = s.splits = s.rebuilds = s.occluded = 0;
     s.computeMs = s.writeMs = 0;

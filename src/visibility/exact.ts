@@ -63,6 +63,8 @@ export interface ExactStats {
 export class ExactVisibility {
   clusters: Cluster[] = [];
   readonly stats: ExactStats = { clusters: 0, fragments: 0, splits: 0, rebuilds: 0 };
+  /** World box of each item: min x, max x, min y, max y, min z, max z. */
+  itemBox = new Float64Array(0);
   /** Per shape id: the cluster it belongs to, or −1. */
   clusterOf = new Int32Array(0);
   /** Tree: node planes, children (≥ 0 a node, < 0 the item −1 − ref), bounding spheres. */
@@ -294,6 +296,16 @@ export class ExactVisibility {
     this.nodeBack = Int32Array.from(backs);
     this.nodeBounds = Float64Array.from(bounds);
     this.stack = new Int32Array(2 * (fronts.length + 2));
+    this.itemBox = new Float64Array(this.items.length * 6);
+    const slot = new Int32Array(scene.shapes.length).fill(-1);
+    shapes.forEach((s, i) => { slot[s.id] = i; });
+    this.items.forEach((it, k) => {
+      const ids = it.cluster < 0 ? [it.shape] : this.clusters[it.cluster]!.members;
+      for (let a = 0; a < 6; a += 2) {
+        this.itemBox[k * 6 + a] = Math.min(...ids.map((id) => box[slot[id]! * 6 + a]!));
+        this.itemBox[k * 6 + a + 1] = Math.max(...ids.map((id) => box[slot[id]! * 6 + a + 1]!));
+      }
+    });
     this.clusterOf = new Int32Array(scene.shapes.length).fill(-1);
     this.clusters.forEach((c, i) => { if (!c.dead) for (const id of c.members) this.clusterOf[id] = i; });
   }

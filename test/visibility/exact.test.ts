@@ -1,0 +1,248 @@
+// Exact visibility against the z-buffer reference (test/reference/zbuffer.mjs):
+// the metric is the fraction of covered pixels (either image) showing a
+// different object, at pixel centres, from the same tessellation and camera.
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import * as quat from '../../src/math/quat.js';
+import { View } from '../../src/pipeline/view.js';
+import { Renderer, cameraFor } from '../../src/render.js';
+import { Camera } from '../../src/scene/camera.js';
+import { SceneState } from '../../src/scene/state.js';
+import { unitBox, unitCone, unitCylinder, unitSphere } from '../../src/tessellate/primitives.js';
+import { orbit } from '../../src/ui/navigate.js';
+import { separate, support } from '../../src/visibility/support.js';
+import { parseXml, x3d } from '../helpers/parse.js';
+import { randomCamera, randomScene, rng } from '../reference/random-scenes.mjs';
+import { frameIds, idDifference, zbufferIds } from '../reference/zbuffer.mjs';
+
+function difference(state: SceneState, r: Renderer, camera: Camera, w: number, h: number) {
+  r.render(camera, w, h);
+  const view = new View();
+  view.setup(camera, w, h);
+  return idDifference(zbufferIds(state, r, view), frameIds(r.frame), w, h);
+}
+
+function randomCase(seed: number): { state: SceneState; camera: Camera } {
+  const state = new SceneState(parseXml(randomScene(seed)));
+  const c = randomCamera(seed);
+  const camera = new Camera();
+  camera.position.set(c.position);
+  quat.lookRotation(camera.orientation, c.look[0], c.look[1], c.look[2], 0, 1, 0);
+  camera.near = 0.05;
+  return { state, camera };
+}
+
+describe('exact visibility against a z-buffer', () => {
+  it('shows the wrong object on at most 0.1 % of covered pixels over 300 random scenes, only at edges', () => {
+    const total = { exact: { covered: 0, wrong: 0, interior: 0 }, painter: { covered: 0, wrong: 0, interior: 0 } };
+    let inside = 0;
+    for (let seed = 1; seed <= 300; seed++) {
+      const { state, camera } = randomCase(seed);
+      if (Math.hypot(...camera.position) < 1.2) inside++;
+      for (const mode of ['exact', 'painter'] as const) {
+        const r = new Renderer(state, { visibility: mode, tessellation: { segments: 12 } });
+        const d = difference(state, r, camera, 96, 96);
+        total[mode].covered += d.covered;
+        total[mode].wrong += d.wrong;
+        total[mode].interior += d.interior;
+      }
+    }
+    expect(inside).toBeGreaterThan(30); // cameras among (and inside) the objects are part of the set
+    expect(total.exact.covered).toBeGreaterThan(300 * 1000);
+    expect(total.exact.wrong / total.exact.covered).toBeLessThanOrEqual(0.001);
+    expect(total.exact.interior).toBe(0);
+    // the scenes are hard: centre-depth sorting gets a large share wrong
+    expect(total.painter.wrong / total.painter.covered).toBeGreaterThan(0.01);
+  });
+
+  it("draws the scenes/ cases right from every side, where painter's order fails", () => {
+    for (const name of ['golf', 'interlocking-bars', 'pierced-box']) {
+      const state = new SceneState(parseXml(readFileSync(`scenes/${name}.x3d`, 'utf8')));
+      const centre = state.bounds().slice(0, 3);
+      const wrong = { exact: 0, painter: 0 };
+      let covered = 0;
+      for (const mode of ['exact', 'painter'] as const) {
+        const r = new Renderer(state, { visibility: mode });
+        const camera = cameraFor(state);
+        for (let k = 0; k < 8; k++) {
+          orbit(camera, centre, 0.8, k % 2 === 0 ? 0.5 : -0.7);
+          const d = difference(state, r, camera, 160, 120);
+          wrong[mode] += d.wrong;
+          if (mode === 'exact') covered += d.covered;
+        }
+      }
+      expect(wrong.exact / covered, name).toBeLessThanOrEqual(0.001);
+      expect(wrong.painter / covered, name).toBeGreaterThan(0.002);
+    }
+  });
+
+  it('agrees with the z-buffer for solid="false" shapes seen from inside and outside', () => {
+    const scene = x3d(
+      '<Shape><Appearance><Material/></Appearance><Cone bottom="false" solid="false"/></Shape>'
+      + '<Transform translation="0.3 0 0"><Shape><Appearance><Material/></Appearance><Cylinder solid="false" top="false" radius="0.5"/></Shape></Transform>',
+    );
+    const state = new SceneState(parseXml(scene));
+    const r = new Renderer(state, { visibility: 'exact' });
+    for (const [p, look] of [[[0, -4, 1], [0, 1, -0.25]], [[0.1, -0.2, 0], [0.3, 1, 0.2]], [[3, 1, 3], [-1, -0.3, -1]]] as const) {
+      const camera = new Camera();
+      camera.position.set(p);
+      quat.lookRotation(camera.orientation, look[0], look[1], look[2], 0, 1, 0);
+      camera.near = 0.01;
+      const d = difference(state, r, camera, 120, 120);
+      expect(d.covered).toBeGreaterThan(500);
+      expect(d.wrong).toBe(0);
+    }
+  });
+});
+
+describe('the structure', () => {
+  it('splits only clusters of intersecting shapes, and keeps fragments within 2× on random scenes', () => {
+    let faces = 0, fragments = 0;
+    for (let seed = 1; seed <= 100; seed++) {
+      const { state, camera } = randomCase(seed);
+      const r = new Renderer(state, { visibility: 'exact', tessellation: { segments: 24 } });
+      r.render(camera, 64, 64);
+      fragments += r.frame.stats.polygonsIn;
+      faces += r.frame.stats.polygonsIn - r.frame.stats.splits;
+    }
+    expect(fragments).toBeGreaterThan(faces);
+    expect(fragments / faces).toBeLessThanOrEqual(2);
+    // apart shapes are never split
+    const apart = new SceneState(parseXml(readFileSync('scenes/many-spheres.x3d', 'utf8')));
+    const r = new Renderer(apart, { visibility: 'exact' });
+    r.render(cameraFor(apart), 256, 256);
+    expect(r.frame.stats).toMatchObject({ clusters: 0, splits: 0 });
+  });
+
+  it('rebuilds only the cluster a changed Transform touches, and nothing when nothing changed', () => {
+    const pair = (x: number, def: string): string => `<Transform DEF="${def}" translation="${x} 0 0">`
+      + '<Shape><Appearance><Material/></Appearance><Box/></Shape>'
+      + '<Transform translation="0.8 0.5 0"><Shape><Appearance><Material/></Appearance><Sphere radius="0.7"/></Shape></Transform></Transform>';
+    const state = new SceneState(parseXml(x3d(pair(-3, 'A') + pair(3, 'B'))));
+    const r = new Renderer(state, { visibility: 'exact', tessellation: { segments: 16 } });
+    const camera = cameraFor(state);
+    camera.position.set([0, 0, 14]);
+    r.render(camera, 100, 100);
+    expect(r.frame.stats).toMatchObject({ clusters: 2, rebuilds: 3 }); // the tree and two BSPs
+    const bspOfB = (): unknown => (r as unknown as { exact: { clusters: { members: number[]; bsp: unknown }[] } })
+      .exact.clusters.find((c) => c.members.includes(2))!.bsp;
+    const before = bspOfB();
+    orbit(camera, new Float64Array(3), 0.3, 0);
+    r.render(camera, 100, 100);
+    expect(r.frame.stats.rebuilds).toBe(0);
+    expect(r.render(camera, 100, 100)).toBe(false);
+    state.setField(state.scene.children[0]!, 'rotation', [0, 1, 0, 0.5]);
+    r.render(camera, 100, 100);
+    expect(r.frame.stats.rebuilds).toBe(2); // the tree and A's cluster; B's BSP is kept
+    expect(bspOfB()).toBe(before);
+    const d = difference(state, r, camera, 100, 100);
+    expect(d.wrong).toBe(0);
+  });
+
+  it('resolves coincident and coplanar faces the same way every time', () => {
+    const twin = '<Shape><Appearance><Material diffuseColor="1 0 0"/></Appearance><Box/></Shape>'
+      + '<Shape><Appearance><Material diffuseColor="0 0 1"/></Appearance><Box/></Shape>'
+      + '<Transform translation="1 1 0"><Shape><Appearance><Material diffuseColor="0 1 0"/></Appearance><Box/></Shape></Transform>';
+    const state = new SceneState(parseXml(x3d(twin)));
+    const render = (): string => {
+      const r = new Renderer(state, { visibility: 'exact' });
+      const camera = cameraFor(state);
+      orbit(camera, new Float64Array(3), 0.4, 0.3);
+      r.render(camera, 80, 80);
+      return JSON.stringify([...r.frame.shape.subarray(0, r.frame.count)]) + [...r.frame.xy.subarray(0, 2 * r.frame.start[r.frame.count]!)].join();
+    };
+    const first = render();
+    expect(first.length).toBeGreaterThan(10);
+    for (let i = 0; i < 3; i++) expect(render()).toBe(first);
+  });
+
+  it('leaves out shapes hidden behind a nearer opaque one, and counts them', () => {
+    let spheres = '';
+    for (let i = 0; i < 4; i++) {
+      for (let j = 0; j < 4; j++) spheres += `<Transform translation="${i * 0.5 - 0.75} ${j * 0.5 - 0.75} 0"><Shape><Appearance><Material/></Appearance><Sphere radius="0.2"/></Shape></Transform>`;
+    }
+    const wall = (t: number): string => `<Transform translation="0 0 2"><Shape><Appearance><Material transparency="${t}"/></Appearance><Box size="3 3 0.5"/></Shape></Transform>`;
+    const hidden = new SceneState(parseXml(x3d(wall(0) + spheres)));
+    const r = new Renderer(hidden, { visibility: 'exact' });
+    const d = difference(hidden, r, new Camera(), 200, 200);
+    expect(r.frame.stats.occluded).toBe(16);
+    expect(r.frame.stats.drawn).toBe(1);
+    expect(d.wrong).toBe(0);
+    const s = r.frame.stats;
+    expect(s.polygonsIn).toBe(s.culledBackface + s.culledFrustum + s.culledOccluded + s.drawn);
+    // a see-through wall hides nothing
+    const glass = new SceneState(parseXml(x3d(wall(0.5) + spheres)));
+    const g = new Renderer(glass, { visibility: 'exact' });
+    g.render(new Camera(), 200, 200);
+    expect(g.frame.stats.occluded).toBe(0);
+    expect(g.frame.stats.drawn).toBeGreaterThan(200);
+  });
+});
+
+describe('the geometry it relies on', () => {
+  it('unit meshes are convex: every vertex on or behind every face plane', () => {
+    const d = (n: number) => ({ segments: n, rings: Math.max(2, n / 2), fan: false });
+    const meshes = [unitBox()];
+    for (const n of [3, 8, 12, 24, 64]) {
+      meshes.push(unitSphere(d(n)), unitCylinder(d(n), { side: true, top: true, bottom: true }), unitCone(d(n), { side: true, bottom: true }));
+    }
+    meshes.push(unitSphere({ segments: 8, rings: 8, fan: true }), unitCone({ segments: 16, rings: 8, fan: true }, { side: true, bottom: true }));
+    for (const m of meshes) {
+      let worst = -Infinity;
+      for (let f = 0; f < m.faceCount; f++) {
+        const p = m.facePlanes;
+        for (let v = 0; v < m.vertexCount; v++) {
+          const s = p[f * 4]! * m.positions[v * 3]! + p[f * 4 + 1]! * m.positions[v * 3 + 1]! + p[f * 4 + 2]! * m.positions[v * 3 + 2]! - p[f * 4 + 3]!;
+          worst = Math.max(worst, s);
+        }
+      }
+      expect(worst).toBeLessThan(1e-12);
+    }
+  });
+
+  it('support functions bound every tessellation and are reached by the exact primitive', () => {
+    const state = new SceneState(parseXml(randomScene(7, { count: 12, spread: 3 })));
+    const r = rng(99);
+    for (const s of state.shapes) {
+      const detail = { segments: 64, rings: 32, fan: false };
+      const mesh = s.kind === 'box' ? unitBox() : s.kind === 'sphere' ? unitSphere(detail)
+        : s.kind === 'cylinder' ? unitCylinder(detail, { side: true, top: true, bottom: true }) : unitCone(detail, { side: true, bottom: true });
+      for (let k = 0; k < 20; k++) {
+        const n = [r() - 0.5, r() - 0.5, r() - 0.5];
+        const l = Math.hypot(...n);
+        const [x, y, z] = n.map((c) => c / l) as [number, number, number];
+        const h = support(s, x, y, z);
+        let best = -Infinity;
+        const o = s.object, p = mesh.positions;
+        for (let v = 0; v < mesh.vertexCount; v++) {
+          const wx = o[0]! * p[v * 3]! + o[4]! * p[v * 3 + 1]! + o[8]! * p[v * 3 + 2]! + o[12]!;
+          const wy = o[1]! * p[v * 3]! + o[5]! * p[v * 3 + 1]! + o[9]! * p[v * 3 + 2]! + o[13]!;
+          const wz = o[2]! * p[v * 3]! + o[6]! * p[v * 3 + 1]! + o[10]! * p[v * 3 + 2]! + o[14]!;
+          best = Math.max(best, x * wx + y * wy + z * wz);
+        }
+        expect(best).toBeLessThanOrEqual(h + 1e-12);
+        expect(best).toBeGreaterThan(h - 0.01 * s.bounds[3]!); // 64 segments come within 0.12 % of the circle
+      }
+    }
+  });
+
+  it('a separating plane, when found, has one shape wholly on each side; overlapping centres never separate', () => {
+    const state = new SceneState(parseXml(randomScene(11, { count: 30, spread: 2 })));
+    const plane = new Float64Array(4);
+    let found = 0, refused = 0;
+    for (const a of state.shapes) {
+      for (const b of state.shapes) {
+        if (a === b) continue;
+        if (!separate(a, b, 1e-9, plane)) { refused++; continue; }
+        found++;
+        const [x, y, z, d] = plane as unknown as [number, number, number, number];
+        expect(support(a, x, y, z)).toBeLessThanOrEqual(d + 1e-9);
+        expect(-support(b, -x, -y, -z)).toBeGreaterThanOrEqual(d - 1e-9);
+      }
+    }
+    expect(found).toBeGreaterThan(100);
+    expect(refused).toBeGreaterThan(10);
+    const same = new SceneState(parseXml(x3d('<Shape><Sphere/></Shape><Transform rotation="0 1 0 1"><Shape><Box size="0.1 5 0.1"/></Shape></Transform>')));
+    expect(separate(same.shapes[0]!, same.shapes[1]!, 1e-9, plane)).toBe(false);
+  });
+});
