@@ -25,6 +25,8 @@ const CONFIGS = [
   { name: 'auto, 2 px', options: { tolerancePx: 2 } },
   { name: 'auto, 1 px', options: { tolerancePx: 1 } },
   { name: 'auto, 0.5 px (default)', options: {}, isDefault: true },
+  { name: "auto, 0.5 px, painter's order", options: { visibility: 'painter' } },
+  { name: "16 segments, painter's order", options: { tessellation: { segments: 16 }, visibility: 'painter' } },
   { name: 'auto, 0.25 px', options: { tolerancePx: 0.25 } },
   { name: 'auto, 0.1 px', options: { tolerancePx: 0.1 } },
 ];

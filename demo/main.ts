@@ -9,6 +9,7 @@ const $ = <T extends HTMLElement>(id: string): T => document.getElementById(id) 
 const stage = $<HTMLDivElement>('stage');
 const picker = $<HTMLSelectElement>('scene');
 const tessellation = $<HTMLSelectElement>('tessellation');
+const visibility = $<HTMLSelectElement>('visibility');
 const stats = $<HTMLParagraphElement>('stats');
 const messages = $<HTMLDivElement>('messages');
 
@@ -42,7 +43,7 @@ function build(): void {
   viewer?.destroy();
   const [width, height] = size();
   const t = tessellation.value as 'auto' | 'seed';
-  viewer = new Viewer(stage, { width, height, tessellation: t as TessellationOption });
+  viewer = new Viewer(stage, { width, height, tessellation: t as TessellationOption, visibility: visibility.value as 'exact' | 'painter' });
   load();
 }
 
@@ -62,7 +63,8 @@ function report(): void {
   const s = viewer?.stats;
   if (!s) return;
   stats.textContent = `${s.polygonsIn} polygons in · ${s.culledBackface} back-facing · ${s.culledFrustum} off-screen`
-    + ` · ${s.shapesCulled}/${s.shapes} shapes culled · ${s.drawn} drawn · ${s.attributesWritten} attributes written`
+    + ` · ${s.shapesCulled}/${s.shapes} shapes culled · ${s.occluded} hidden behind others · ${s.drawn} drawn`
+    + ` · ${s.clusters} clusters, ${s.splits} fragments split off, ${s.rebuilds} rebuilt · ${s.attributesWritten} attributes written`
     + ` · ${s.computeMs.toFixed(1)} ms compute + ${s.writeMs.toFixed(1)} ms DOM`;
 }
 
@@ -77,6 +79,7 @@ $<HTMLInputElement>('file').addEventListener('change', async (e) => {
   load();
 });
 tessellation.addEventListener('change', build);
+visibility.addEventListener('change', build);
 for (const b of document.querySelectorAll<HTMLButtonElement>('[data-view]')) {
   b.addEventListener('click', () => {
     viewer?.view(b.dataset.view as ViewName | 'reset');

@@ -42,10 +42,16 @@ interface Fragment {
   readonly face: number;
 }
 
+interface Hull {
+  readonly planes: Float64Array;
+  /** The plane to try first when testing containment. */
+  hint: number;
+}
+
 interface Piece {
   readonly frags: Fragment[];
-  /** World face planes of the whole object the piece is part of (a b c d each). */
-  readonly hull: Float64Array;
+  /** The whole object the piece is part of: its world face planes (a b c d each). */
+  readonly hull: Hull;
 }
 
 const FRONT = 1, BACK = 2, SPLIT = 3, ON = 0;
@@ -55,7 +61,9 @@ export const PLANE = 0, LEAF = 1, NEST = 2;
 /** Beyond this depth a cell is drawn as it is (only degenerate input gets there). */
 const MAX_DEPTH = 400;
 /** Splitter candidates examined per node. */
-const CANDIDATES = 24;
+const CANDIDATES = 12;
+/** Faces per piece a splitter's score is estimated from. */
+const SCORE_SAMPLE = 24;
 
 export interface BspMember {
   readonly shape: ShapeInstance;
@@ -75,6 +83,8 @@ export class ClusterBsp {
   readonly front: Int32Array;
   readonly back: Int32Array;
   readonly kind: Uint8Array;
+  /** 1 when a node's own fragments include a shape drawn two-sided (solid FALSE). */
+  readonly twoSided: Uint8Array;
   readonly first: Uint32Array;
   readonly last: Uint32Array;
   /** Faces given, and fragments after splitting. */
@@ -89,9 +99,9 @@ export class ClusterBsp {
     let facesIn = 0;
     for (const m of members) {
       const frags = worldFaces(m.shape, m.mesh);
-      const hull = new Float64Array(frags.length * 4);
-      frags.forEach((g, i) => { hull[i * 4] = g.a; hull[i * 4 + 1] = g.b; hull[i * 4 + 2] = g.c; hull[i * 4 + 3] = g.d; });
-      pieces.push({ frags, hull });
+      const planes = new Float64Array(frags.length * 4);
+      frags.forEach((g, i) => { planes[i * 4] = g.a; planes[i * 4 + 1] = g.b; planes[i * 4 + 2] = g.c; planes[i * 4 + 3] = g.d; });
+      pieces.push({ frags, hull: { planes, hint: 0 } });
       solid.set(m.shape.id, m.shape.geometry.solid);
       facesIn += m.mesh.faceCount;
     }
@@ -160,12 +170,14 @@ export class ClusterBsp {
     this.front = new Int32Array(nn);
     this.back = new Int32Array(nn);
     this.kind = new Uint8Array(nn);
+    this.twoSided = new Uint8Array(nn);
     this.first = new Uint32Array(nn);
     this.last = new Uint32Array(nn);
     let k = 0;
     nodes.forEach((n, i) => {
       if (n.plane) this.nodePlane.set(n.plane, i * 4);
       this.kind[i] = n.kind;
+      this.twoSided[i] = n.frags.some((g) => !solid.get(g.shape)) ? 1 : 0;
       this.front[i] = n.front;
       this.back[i] = n.back;
       this.first[i] = k;
@@ -185,7 +197,8 @@ export class ClusterBsp {
   traverse(eye: Float64Array, out: Uint32Array, count: number, stack: Int32Array): number {
     if (this.kind.length === 0) return count;
     const ex = eye[0]!, ey = eye[1]!, ez = eye[2]!;
-    const planes = this.planes, solid = this.solid, kind = this.kind;
+    const planes = this.planes, solid = this.solid, kind = this.kind, first = this.first, last = this.last;
+    const front = this.front, back = this.back, np = this.nodePlane, twoSided = this.twoSided;
     // The stack holds nodes to visit (≥ 0) and runs of a node's own
     // fragments that are due: −1 − (2·node + pass), pass 0 the back-facing
     // ones and pass 1 the front-facing ones.
@@ -195,33 +208,40 @@ export class ClusterBsp {
       const ref = stack[--top]!;
       if (ref >= 0) {
         const k = kind[ref]!;
-        const own0 = -1 - 2 * ref, own1 = own0 - 1;
+        // the back-facing pass only where back faces are drawn at all
+        const own0 = -1 - 2 * ref, own1 = own0 - 1, both = twoSided[ref] === 1;
         if (k === LEAF) {
           stack[top++] = own1;
-          stack[top++] = own0;
+          if (both) stack[top++] = own0;
         } else if (k === NEST) {
           // outer back faces, what is inside, outer front faces
           stack[top++] = own1;
-          stack[top++] = this.front[ref]!;
-          stack[top++] = own0;
+          stack[top++] = front[ref]!;
+          if (both) stack[top++] = own0;
         } else {
-          const p = ref * 4, np = this.nodePlane;
+          const p = ref * 4;
           const inFront = np[p]! * ex + np[p + 1]! * ey + np[p + 2]! * ez - np[p + 3]! > 0;
-          const near = inFront ? this.front[ref]! : this.back[ref]!;
-          const far = inFront ? this.back[ref]! : this.front[ref]!;
+          const near = inFront ? front[ref]! : back[ref]!;
+          const far = inFront ? back[ref]! : front[ref]!;
           if (near >= 0) stack[top++] = near;
           stack[top++] = own1;
-          stack[top++] = own0;
+          if (both) stack[top++] = own0;
           if (far >= 0) stack[top++] = far;
         }
         continue;
       }
-      const code = -1 - ref, node = code >> 1, wantFront = (code & 1) === 1;
-      for (let g = this.first[node]!; g < this.last[node]!; g++) {
-        const q = g * 4;
-        const facing = planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez - planes[q + 3]! > 0;
-        if (facing !== wantFront || (!facing && solid[g] === 1)) continue;
-        out[count++] = g;
+      const code = -1 - ref, node = code >> 1;
+      const end = last[node]!;
+      if ((code & 1) === 1) {
+        for (let g = first[node]!; g < end; g++) {
+          const q = g * 4;
+          if (planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez > planes[q + 3]!) out[count++] = g;
+        }
+      } else {
+        for (let g = first[node]!; g < end; g++) {
+          const q = g * 4;
+          if (solid[g] === 0 && !(planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez > planes[q + 3]!)) out[count++] = g;
+        }
       }
     }
     return count;
@@ -293,25 +313,28 @@ function splitInto(g: Fragment, p: number[], eps: number, fronts: Fragment[], ba
   if (k.length >= 9) backs.push({ ...g, pts: k });
 }
 
-/** True when (x, y, z) is inside or on the convex hull given by its face planes. */
-function insideHull(hull: Float64Array, x: number, y: number, z: number, eps: number): boolean {
-  for (let i = 0; i < hull.length; i += 4) {
-    if (hull[i]! * x + hull[i + 1]! * y + hull[i + 2]! * z - hull[i + 3]! > eps) return false;
-  }
-  return true;
-}
-
-/** A piece whose object contains every vertex of the cell's other pieces, or −1. */
+/**
+ * A piece whose object contains every vertex of the cell's other pieces, or
+ * −1. Plane by plane, starting with the one that last failed for that
+ * object: down a chain of cells the same plane tends to fail again, so a
+ * "no" usually costs one pass over the vertices.
+ */
 function nestOuter(cell: Piece[], eps: number): number {
   for (let o = 0; o < cell.length; o++) {
-    const hull = cell[o]!.hull;
+    const hull = cell[o]!.hull, planes = hull.planes, count = planes.length / 4;
     let all = true;
-    for (let i = 0; i < cell.length && all; i++) {
-      if (i === o) continue;
-      for (const g of cell[i]!.frags) {
-        const p = g.pts;
-        for (let k = 0; k < p.length && all; k += 3) all = insideHull(hull, p[k]!, p[k + 1]!, p[k + 2]!, eps);
-        if (!all) break;
+    for (let j = 0; j < count && all; j++) {
+      const q = ((hull.hint + j) % count) * 4;
+      const a = planes[q]!, b = planes[q + 1]!, c = planes[q + 2]!, d = planes[q + 3]! + eps;
+      for (let i = 0; i < cell.length && all; i++) {
+        if (i === o) continue;
+        for (const g of cell[i]!.frags) {
+          const p = g.pts;
+          for (let k = 0; k < p.length; k += 3) {
+            if (a * p[k]! + b * p[k + 1]! + c * p[k + 2]! > d) { all = false; break; }
+          }
+          if (!all) { hull.hint = q / 4; break; }
+        }
       }
     }
     if (all) return o;
@@ -320,40 +343,72 @@ function nestOuter(cell: Piece[], eps: number): number {
 }
 
 /**
- * The splitter for a cell of two or more pieces: among a spread-out sample
- * of its face planes, the one that leaves the least work — each face cut,
- * and each face left in a cell that still holds several pieces, counts one.
- * Null when no plane has pieces on both sides.
+ * The splitter for a cell of two or more pieces: the one that leaves the
+ * least work — each face cut, and each face left in a cell that still holds
+ * several pieces, counts one — among a spread-out sample of the cell's face
+ * planes and, for each piece, the plane of its object that another piece
+ * was last found poking through (nestOuter's hint: the plane that cuts off
+ * what stops a nest). Only when none of those has pieces on both sides are
+ * the other face planes searched for one that does; null when none has:
+ * then every piece lies within every other one's object, and they coincide.
  */
 function chooseSplitter(cell: Piece[], eps: number): number[] | null {
   const per = Math.max(1, Math.ceil(CANDIDATES / cell.length));
   let best: number[] | null = null, bestScore = Infinity;
-  // a sample first; every face only when the sample has no useful plane
-  for (let round = 0; round < 2 && !best; round++) {
-    for (const piece of cell) {
-      const frags = piece.frags;
-      const stride = round === 0 ? Math.max(1, Math.floor(frags.length / per)) : 1;
-      for (let i = 0; i < frags.length; i += stride) {
-        const g = frags[i]!;
-        const plane = [g.a, g.b, g.c, g.d];
-        const score = workLeft(cell, plane, eps);
-        if (score < bestScore) { bestScore = score; best = plane; }
-      }
+  const consider = (plane: number[], hint: boolean): void => {
+    let score = workLeft(cell, plane, eps);
+    // a hint may cut off only a few faces, which the sampled score can miss
+    if (score === Infinity && hint && splitsCell(cell, plane, eps)) score = 1e15;
+    if (score < bestScore) { bestScore = score; best = plane; }
+  };
+  for (const piece of cell) {
+    const h = piece.hull.planes, q = piece.hull.hint * 4;
+    consider([h[q]!, h[q + 1]!, h[q + 2]!, h[q + 3]!], true);
+    const frags = piece.frags;
+    const stride = Math.max(1, Math.floor(frags.length / per));
+    for (let i = 0; i < frags.length; i += stride) {
+      const g = frags[i]!;
+      consider([g.a, g.b, g.c, g.d], false);
     }
   }
-  return best;
+  if (best) return best;
+  for (const piece of cell) {
+    for (const g of piece.frags) {
+      const plane = [g.a, g.b, g.c, g.d];
+      if (splitsCell(cell, plane, eps)) return plane;
+    }
+  }
+  return null;
 }
 
-/** The score of a splitter (lower is better); Infinity when it has every piece on one side. */
+/** True when the plane has some piece's faces (all of them checked) on each side. */
+function splitsCell(cell: Piece[], plane: number[], eps: number): boolean {
+  let front = false, back = false;
+  for (const p of cell) {
+    for (const g of p.frags) {
+      const side = classify(g, plane, eps);
+      if (side === FRONT || side === SPLIT) front = true;
+      if (side === BACK || side === SPLIT) back = true;
+    }
+    if (front && back) return true;
+  }
+  return false;
+}
+
+/**
+ * The score of a splitter (lower is better), estimated from at most
+ * SCORE_SAMPLE faces per piece; Infinity when it has every piece on one side.
+ */
 function workLeft(cell: Piece[], plane: number[], eps: number): number {
   let splits = 0, frontFrags = 0, backFrags = 0, frontPieces = 0, backPieces = 0;
   for (const p of cell) {
     let f = 0, b = 0;
-    for (const g of p.frags) {
-      const side = classify(g, plane, eps);
-      if (side === FRONT) f++;
-      else if (side === BACK) b++;
-      else if (side === SPLIT) { splits++; f++; b++; }
+    const frags = p.frags, stride = Math.max(1, Math.floor(frags.length / SCORE_SAMPLE));
+    for (let i = 0; i < frags.length; i += stride) {
+      const side = classify(frags[i]!, plane, eps);
+      if (side === FRONT) f += stride;
+      else if (side === BACK) b += stride;
+      else if (side === SPLIT) { splits += stride; f += stride; b += stride; }
     }
     frontFrags += f; backFrags += b;
     if (f > 0) frontPieces++;
