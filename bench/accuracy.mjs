@@ -82,7 +82,7 @@ const def = results.find((r) => r.isDefault);
 
 const lines = [];
 lines.push(`${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}, Node ${process.version}; ${W} × ${H} px, reference ${SAMPLES}×${SAMPLES} samples per pixel;`);
-lines.push(`scenes: ${SCENES.join(', ')}; ${VIEWS.length} views each. Visibility: painter's order; shading: flat (the only modes so far). No triangle-mesh scene yet: meshes are not supported yet.`);
+lines.push(`scenes: ${SCENES.join(', ')}; ${VIEWS.length} views each. Visibility: exact unless a row says painter's order; shading: flat (the only mode so far). No triangle-mesh scene yet: meshes are not supported yet.`);
 lines.push('');
 lines.push('| configuration | polygons (mean) | compute ms / camera change | image error (0–255) | wrong object (all / away from outlines) | silhouette px | colour error mean / p99 | Pareto front |');
 lines.push('|---|---:|---:|---:|---:|---:|---:|:---:|');
