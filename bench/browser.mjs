@@ -49,7 +49,7 @@ const f = (x) => x.toFixed(2);
 const lines = [
   `${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}; headless Chromium ${version} (software rendering, frame-rate limit off); 640 × 480.`,
   'Per camera change along a scripted orbit, each frame waiting for the next animation frame (so style, layout and paint count). The three ways run in alternating blocks of one orbit each, side by side in one run; each figure is the best block mean after a warm-up block. Compute and DOM are x3d-svg\'s own split of its frame, from its fastest block.',
-  'x3d-svg uses the rows\' own tessellation and painter\'s order; three.js SVGRenderer (precision 1 decimal as ours, its default 0.5 px overdraw) gets the same meshes as triangles and the same camera path; the raw-DOM floor writes the same precomputed polygon texts, and only those that changed.',
+  'x3d-svg uses the rows\' own tessellation and exact visibility (its default); three.js SVGRenderer (precision 1 decimal as ours, its default 0.5 px overdraw) gets the same meshes as triangles and the same camera path; the raw-DOM floor writes the same precomputed polygon texts, and only those that changed.',
   '',
   '| scene | polygons (drawn) | seed 2003 ms | x3d-svg compute ms | DOM ms | frame ms | three.js triangles | three.js frame ms | raw-DOM frame ms | three.js ÷ x3d-svg | x3d-svg ÷ floor |',
   '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|',

@@ -53,6 +53,7 @@ const acc = JSON.parse(readFileSync('bench/results/accuracy.json', 'utf8'));
 }
 
 const br = JSON.parse(readFileSync('bench/results/browser.json', 'utf8'));
+const vis = JSON.parse(readFileSync('bench/results/visibility.json', 'utf8'));
 {
   const rows = br.rows;
   const all = rows.flatMap((r) => [r.frame, r.threeFrame, r.floorFrame]);
@@ -85,10 +86,16 @@ console.log('wrote bench/plots/time-vs-error.svg and bench/plots/frame-vs-polygo
   const floorMax = Math.max(...rows.map(floor));
   const lines = [
     `- **The original translator's timing table** (32 to 672 polygons, its tessellation): a whole camera change — compute, DOM update and paint — takes ${range(seedRows.map((r) => r.frame))} ms (target: one 60 Hz frame, 16.7 ms — ${seedMax <= 16.7 ? 'met' : 'not met'}). The original took ~30–60 ms for 32 polygons and up to a second for 672, on a 2003 PC.`,
-    `- **Against three.js's SVGRenderer**, same meshes and camera path: ${range(seedRows.map(ratio))}× faster per frame across the table, ${ratio(k10).toFixed(1)}× at 10k polygons, ${range(rows.filter((r) => r.polygons >= 45000).map(ratio))}× at 50k–100k. Target: 3× at ~10k with exact visibility on — ${ratio(k10) >= 3 ? 'reached in this run, but' : 'not reached, and'} without exact visibility, which is still to come (both use painter's order here).`,
+    `- **Against three.js's SVGRenderer**, same meshes and camera path: ${range(seedRows.map(ratio))}× faster per frame across the table, ${ratio(k10).toFixed(1)}× at 10k polygons, ${range(rows.filter((r) => r.polygons >= 45000).map(ratio))}× at 50k–100k. Target: 3× at ~10k with exact visibility on (x3d-svg's default; three.js only sorts) — ${ratio(k10) >= 3 ? 'met in this run' : 'not met in this run'}.`,
     `- **Against the raw-DOM floor** (writing and painting the same precomputed polygons): ${range(small.map(floor), 2)}× up to 1k polygons (below 1: the measurement's noise), ${range(big.map(floor), 2)}× from 10k to 100k. Target: within 1.3× at every size — ${floorMax <= 1.3 ? 'met' : 'not met yet'}.`,
     `- **Memory**: JS heap after 10, 1000 and 10,000 camera changes of the seed scene (after a full garbage collection): ${(br.memory.after10 / 1e6).toFixed(3)}, ${(br.memory.after1000 / 1e6).toFixed(3)} and ${(br.memory.after10000 / 1e6).toFixed(3)} MB — the caches fill during the first changes (coordinate texts, one per position the picture has used), then the heap ${Math.abs(br.memory.after10000 - br.memory.after1000) < 0.01 * br.memory.after1000 ? 'stays flat' : 'keeps changing'}.`,
-    `- **Accuracy**: the default tessellation keeps outlines ${def.silhouettePx.toFixed(2)} px from the exact ones on average (analytic reference, six scenes, three views each) and ${def.front ? 'sits on' : 'is off'} the Pareto front of compute time against image error. X_ITE and the analytic reference agree with each other far more closely than either with us: what is left is flat shading (smooth shading is next) and painter's order in scenes of intersecting objects (exact visibility is next).`,
+    `- **Accuracy**: the default tessellation keeps outlines ${def.silhouettePx.toFixed(2)} px from the exact ones on average (analytic reference, six scenes, three views each) and ${def.front ? 'sits on' : 'is off'} the Pareto front of compute time against image error. X_ITE and the analytic reference agree with each other far more closely than either with us: what is left is mostly flat shading (smooth shading is next).`,
+    (() => {
+      const pct = (t) => (100 * t[1] / t[0]).toFixed(t[1] === 0 ? 0 : 3);
+      const apart = vis.rows.filter((r) => r.clusters === 0), dense = vis.rows.filter((r) => r.name.includes('groups'));
+      const speed = (rs) => range(rs.map((r) => r.sortMs / r.traverseMs));
+      return `- **Exact visibility**: against a z-buffer on 300 random scenes of intersecting primitives, ${pct(vis.accuracy.auto.exact)} % of pixels show the wrong object (painter's order: ${pct(vis.accuracy.auto.painter)} %). Per camera change, walking the structure is ${speed(apart)}× faster than painter's sort on shapes that do not touch (target: no slower — met), but ${range(dense.map((r) => r.traverseMs / r.sortMs))}× slower on grids where every shape intersects others (not met there); splitting adds ${range(dense.map((r) => r.fragments / r.faces), 2)}× fragments on those grids (target ≤ 2×).`;
+    })(),
   ];
   const readme = readFileSync('README.md', 'utf8');
   const start = '<!-- headline:start -->', end = '<!-- headline:end -->';
