@@ -302,8 +302,13 @@ export class ExactVisibility {
     this.items.forEach((it, k) => {
       const ids = it.cluster < 0 ? [it.shape] : this.clusters[it.cluster]!.members;
       for (let a = 0; a < 6; a += 2) {
-        this.itemBox[k * 6 + a] = Math.min(...ids.map((id) => box[slot[id]! * 6 + a]!));
-        this.itemBox[k * 6 + a + 1] = Math.max(...ids.map((id) => box[slot[id]! * 6 + a + 1]!));
+        let lo = Infinity, hi = -Infinity;
+        for (const id of ids) {
+          lo = Math.min(lo, box[slot[id]! * 6 + a]!);
+          hi = Math.max(hi, box[slot[id]! * 6 + a + 1]!);
+        }
+        this.itemBox[k * 6 + a] = lo;
+        this.itemBox[k * 6 + a + 1] = hi;
       }
     });
     this.clusterOf = new Int32Array(scene.shapes.length).fill(-1);
