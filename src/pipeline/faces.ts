@@ -52,21 +52,8 @@ export function drawShape(
   t.reserve(mesh.vertexCount, mesh.maxFaceVertices);
 
   // Vertices → (X, Y, W) and outcodes.
-  const m = mat4.multiply(t.matrix, view.viewProjection, s.object);
-  const pos = mesh.positions, clip = t.clip, codes = t.codes;
-  const m0 = m[0]!, m4 = m[4]!, m8 = m[8]!, m12 = m[12]!;
-  const m1 = m[1]!, m5 = m[5]!, m9 = m[9]!, m13 = m[13]!;
-  const m3 = m[3]!, m7 = m[7]!, m11 = m[11]!, m15 = m[15]!;
-  for (let v = 0; v < mesh.vertexCount; v++) {
-    const x = pos[v * 3]!, y = pos[v * 3 + 1]!, z = pos[v * 3 + 2]!;
-    const X = m0 * x + m4 * y + m8 * z + m12;
-    const Y = m1 * x + m5 * y + m9 * z + m13;
-    const W = m3 * x + m7 * y + m11 * z + m15;
-    clip[v * 3] = X;
-    clip[v * 3 + 1] = Y;
-    clip[v * 3 + 2] = W;
-    codes[v] = outcode(X, Y, W, view);
-  }
+  const clip = t.clip, codes = t.codes;
+  toClip(mat4.multiply(t.matrix, view.viewProjection, s.object), mesh.positions, 0, mesh.vertexCount, clip, codes, view);
 
   mat4.transformPointInto(t.eye, 0, s.inverse, view.eye[0]!, view.eye[1]!, view.eye[2]!);
   const ex = t.eye[0]!, ey = t.eye[1]!, ez = t.eye[2]!;
@@ -111,36 +98,44 @@ export function drawFragments(
   bsp: ClusterBsp, ids: Uint32Array, from: number, to: number, shapes: readonly ShapeInstance[],
   meshes: readonly (Mesh | null)[], view: View, lights: LightSet, headlight: boolean, frame: Frame, t: FaceScratch,
 ): void {
-  const m = view.viewProjection;
-  const m0 = m[0]!, m4 = m[4]!, m8 = m[8]!, m12 = m[12]!;
-  const m1 = m[1]!, m5 = m[5]!, m9 = m[9]!, m13 = m[13]!;
-  const m3 = m[3]!, m7 = m[7]!, m11 = m[11]!, m15 = m[15]!;
   const pos = bsp.positions, start = bsp.start, planes = bsp.planes;
   const ex = view.eye[0]!, ey = view.eye[1]!, ez = view.eye[2]!;
   for (let i = from; i < to; i++) {
     const g = ids[i]!;
-    const a = start[g]!, b = start[g + 1]!, n = b - a;
-    t.clipper.reserve(n);
-    const p = t.clipper.points;
+    const a = start[g]!, n = start[g + 1]! - a;
+    t.reserve(n, n);
+    const codes = t.codes;
+    toClip(view.viewProjection, pos, a, n, t.clipper.points, codes, view);
     let all = 0xffff, any = 0;
     for (let k = 0; k < n; k++) {
-      const v = (a + k) * 3;
-      const x = pos[v]!, y = pos[v + 1]!, z = pos[v + 2]!;
-      const X = m0 * x + m4 * y + m8 * z + m12;
-      const Y = m1 * x + m5 * y + m9 * z + m13;
-      const W = m3 * x + m7 * y + m11 * z + m15;
-      p[k * 3] = X;
-      p[k * 3 + 1] = Y;
-      p[k * 3 + 2] = W;
-      const c = outcode(X, Y, W, view);
-      all &= c;
-      any |= c;
+      all &= codes[k]!;
+      any |= codes[k]!;
     }
     if ((all & REJECT) !== 0) { frame.stats.culledFrustum++; continue; }
     const q = g * 4;
     const back = !(planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez - planes[q + 3]! > 0);
     const s = shapes[bsp.shape[g]!]!;
     emitFace(s, meshes[s.id]!, bsp.face[g]!, back, n, any, view, lights, headlight, frame, t);
+  }
+}
+
+/** Vertices first … first + count − 1 of `pos` (x y z) through m to (X, Y, W) in out, and their outcodes. */
+function toClip(
+  m: mat4.Mat4, pos: Float64Array, first: number, count: number, out: Float64Array, codes: Uint16Array, view: View,
+): void {
+  const m0 = m[0]!, m4 = m[4]!, m8 = m[8]!, m12 = m[12]!;
+  const m1 = m[1]!, m5 = m[5]!, m9 = m[9]!, m13 = m[13]!;
+  const m3 = m[3]!, m7 = m[7]!, m11 = m[11]!, m15 = m[15]!;
+  for (let v = 0; v < count; v++) {
+    const i = (first + v) * 3;
+    const x = pos[i]!, y = pos[i + 1]!, z = pos[i + 2]!;
+    const X = m0 * x + m4 * y + m8 * z + m12;
+    const Y = m1 * x + m5 * y + m9 * z + m13;
+    const W = m3 * x + m7 * y + m11 * z + m15;
+    out[v * 3] = X;
+    out[v * 3 + 1] = Y;
+    out[v * 3 + 2] = W;
+    codes[v] = outcode(X, Y, W, view);
   }
 }
 
