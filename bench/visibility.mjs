@@ -103,7 +103,7 @@ function measure(name, text, tessellation) {
     sort.push(now() - t0);
   }
   return {
-    name, shapes: scene.shapes.length, faces, fragments, clusters: exact.frame.stats.clusters,
+    name, shapes: scene.shapes.length, faces, fragments, clusters: exact.frame.stats.clusters, sorted: exact.frame.stats.clustersSorted,
     buildMs: median(builds), traverseMs: median(traverse), sortMs: median(sort), sortedPolygons: painter.frame.count,
     exactMs: median(computeExact), painterMs: median(computePainter),
   };
@@ -141,7 +141,7 @@ const fmt = (v, d = 2) => v.toFixed(d);
 const table = [
   '| scene | shapes | polygons | fragments (×) | clusters | build ms | traverse ms | painter sort ms | compute ms exact | compute ms painter |',
   '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
-  ...rows.map((r) => `| ${r.name} | ${r.shapes} | ${r.faces} | ${r.fragments} (${fmt(r.fragments / r.faces)}) | ${r.clusters} | ${fmt(r.buildMs, 1)} | ${fmt(r.traverseMs, 3)} | ${fmt(r.sortMs, 3)} | ${fmt(r.exactMs)} | ${fmt(r.painterMs)} |`),
+  ...rows.map((r) => `| ${r.name} | ${r.shapes} | ${r.faces} | ${r.fragments} (${fmt(r.fragments / r.faces)}) | ${r.clusters}${r.sorted ? ` (${r.sorted} sorted)` : ''} | ${fmt(r.buildMs, 1)} | ${fmt(r.traverseMs, 3)} | ${fmt(r.sortMs, 3)} | ${fmt(r.exactMs)} | ${fmt(r.painterMs)} |`),
 ];
 const fixed = accuracy({ segments: 12 }), auto = accuracy('auto');
 const pct = (t) => `${(100 * t[1] / t[0]).toFixed(3)} %`;

@@ -208,6 +208,7 @@ export class Renderer {
     stats.splits = x.stats.splits;
     stats.rebuilds = x.stats.rebuilds;
     stats.clusters = x.stats.clusters;
+    stats.clustersSorted = x.stats.sorted;
   }
 
   private setupLights(view: View): void {

@@ -21,6 +21,8 @@ export interface FrameStats {
   /** Exact visibility: clusters of intersecting shapes, fragments their BSPs added by splitting, structures rebuilt this frame. */
   clusters: number;
   splits: number;
+  /** Clusters too costly to split (over the BSP's work budget), drawn sorted by distance instead. */
+  clustersSorted: number;
   rebuilds: number;
   /** Shapes left out because a nearer opaque shape hides them. */
   occluded: number;
@@ -34,7 +36,7 @@ export interface FrameStats {
 export function emptyStats(): FrameStats {
   return {
     shapes: 0, shapesCulled: 0, polygonsIn: 0, culledBackface: 0, culledFrustum: 0, culledOccluded: 0, clipped: 0,
-    drawn: 0, clusters: 0, splits: 0, rebuilds: 0, occluded: 0, attributesWritten: 0, computeMs: 0, writeMs: 0,
+    drawn: 0, clusters: 0, splits: 0, clustersSorted: 0, rebuilds: 0, occluded: 0, attributesWritten: 0, computeMs: 0, writeMs: 0,
   };
 }
 
@@ -78,7 +80,7 @@ export class Frame {
     const s = this.stats;
     s.shapes = s.shapesCulled = s.polygonsIn = s.culledBackface = s.culledFrustum = s.culledOccluded = s.clipped = 0;
     s.drawn = s.attributesWritten = 0;
-    s.clusters = s.splits = s.rebuilds = s.occluded = 0;
+    s.clusters = s.splits = s.clustersSorted = s.rebuilds = s.occluded = 0;
     s.computeMs = s.writeMs = 0;
   }
 

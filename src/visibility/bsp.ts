@@ -55,8 +55,19 @@ interface Piece {
 }
 
 const FRONT = 1, BACK = 2, SPLIT = 3, ON = 0;
+/** Vertex coordinates read while building, and how many more the budget allows. */
+let work = 0;
+let budgetLeft = Infinity;
+const OVER_BUDGET = new Error('over the work budget');
+/**
+ * The build's work budget, in vertex coordinates read: the worst cluster of
+ * the random test scenes reads about 11,000 per face; the cap stops any one
+ * cluster after about a second on the benchmark machine (8 ns per coordinate
+ * for 600k faces).
+ */
+const BUDGET_PER_FACE = 30_000, BUDGET_FLOOR = 1e6, BUDGET_CAP = 1e8;
 /** Node kinds: a splitting plane, a leaf, and a nest (own fragments around one child). */
-export const PLANE = 0, LEAF = 1, NEST = 2;
+export const PLANE = 0, LEAF = 1, NEST = 2, SORTED = 3;
 
 /** Beyond this depth a cell is drawn as it is (only degenerate input gets there). */
 const MAX_DEPTH = 400;
@@ -91,9 +102,24 @@ export class ClusterBsp {
   readonly facesIn: number;
   readonly fragments: number;
   readonly buildMs: number;
+  readonly work: number;
 
-  constructor(members: readonly BspMember[], eps: number) {
+  /**
+   * True when building went over the work budget: the cluster's faces are
+   * then kept whole and ordered by distance every frame, as painter's
+   * order would (right in most views, not in all).
+   */
+  readonly sorted: boolean;
+  /** Fragment centroids, for the sorted fallback only. */
+  private readonly centroids: Float64Array;
+
+  /**
+   * `budget`: most vertex coordinates the build may read before it gives up
+   * (default: in proportion to the faces, capped; see BUDGET_PER_FACE).
+   */
+  constructor(members: readonly BspMember[], eps: number, budget?: number) {
     const t0 = typeof performance !== 'undefined' ? performance.now() : Date.now();
+    work = 0;
     const pieces: Piece[] = [];
     const solid = new Map<number, boolean>();
     let facesIn = 0;
@@ -143,7 +169,20 @@ export class ClusterBsp {
       nodes[index]!.back = back;
       return index;
     };
-    if (pieces.length > 0) build(pieces, 0);
+    const limit = budget ?? Math.min(BUDGET_CAP, Math.max(BUDGET_FLOOR, BUDGET_PER_FACE * facesIn));
+    let sorted = false;
+    if (pieces.length > 0) {
+      try {
+        budgetLeft = limit;
+        build(pieces, 0);
+      } catch (e) {
+        if (e !== OVER_BUDGET) throw e;
+        sorted = true;
+        nodes.length = 0;
+        nodes.push({ kind: SORTED, plane: null, front: -1, back: -1, frags: pieces.flatMap((p) => p.frags) });
+      }
+    }
+    this.sorted = sorted;
 
     // Freeze into flat arrays: fragments in node order, each node's own run.
     const all: Fragment[] = [];
@@ -184,8 +223,20 @@ export class ClusterBsp {
       k += n.frags.length;
       this.last[i] = k;
     });
+    this.centroids = new Float64Array(sorted ? all.length * 3 : 0);
+    if (sorted) {
+      all.forEach((g, i) => {
+        const n = g.pts.length / 3;
+        let x = 0, y = 0, z = 0;
+        for (let k = 0; k < g.pts.length; k += 3) { x += g.pts[k]!; y += g.pts[k + 1]!; z += g.pts[k + 2]!; }
+        this.centroids[i * 3] = x / n;
+        this.centroids[i * 3 + 1] = y / n;
+        this.centroids[i * 3 + 2] = z / n;
+      });
+    }
     this.facesIn = facesIn;
     this.fragments = all.length;
+    this.work = work;
     this.buildMs = (typeof performance !== 'undefined' ? performance.now() : Date.now()) - t0;
   }
 
@@ -196,6 +247,7 @@ export class ClusterBsp {
    */
   traverse(eye: Float64Array, out: Uint32Array, count: number, stack: Int32Array): number {
     if (this.kind.length === 0) return count;
+    if (this.sorted) return this.farToNear(eye, out, count);
     const ex = eye[0]!, ey = eye[1]!, ez = eye[2]!;
     const planes = this.planes, solid = this.solid, kind = this.kind, first = this.first, last = this.last;
     const front = this.front, back = this.back, np = this.nodePlane, twoSided = this.twoSided;
@@ -247,11 +299,31 @@ export class ClusterBsp {
     return count;
   }
 
+  /** The fallback order: fragments drawn from the eye's side, farthest centroid first. */
+  private farToNear(eye: Float64Array, out: Uint32Array, count: number): number {
+    const ex = eye[0]!, ey = eye[1]!, ez = eye[2]!, planes = this.planes, c = this.centroids;
+    if (keys.length < this.fragments) keys = new Float64Array(this.fragments * 2);
+    const begin = count;
+    for (let g = 0; g < this.fragments; g++) {
+      const q = g * 4;
+      const facing = planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez > planes[q + 3]!;
+      if (!facing && this.solid[g] === 1) continue;
+      const dx = c[g * 3]! - ex, dy = c[g * 3 + 1]! - ey, dz = c[g * 3 + 2]! - ez;
+      keys[g] = dx * dx + dy * dy + dz * dz;
+      out[count++] = g;
+    }
+    out.subarray(begin, count).sort(fartherFirst);
+    return count;
+  }
+
   /** Deepest stack traverse() can need. */
   get stackSize(): number {
     return this.kind.length * 4 + 4;
   }
 }
+
+let keys = new Float64Array(256);
+const fartherFirst = (a: number, b: number): number => keys[b]! - keys[a]! || a - b;
 
 /** The mesh's faces as world-space fragments. */
 function worldFaces(s: ShapeInstance, mesh: Mesh): Fragment[] {
@@ -282,6 +354,7 @@ function classify(g: Fragment, p: number[], eps: number): number {
   const a = p[0]!, b = p[1]!, c = p[2]!, d = p[3]!;
   let front = false, back = false;
   const pts = g.pts;
+  if ((work += pts.length) > budgetLeft) throw OVER_BUDGET;
   for (let i = 0; i < pts.length; i += 3) {
     const s = a * pts[i]! + b * pts[i + 1]! + c * pts[i + 2]! - d;
     if (s > eps) front = true;
@@ -330,6 +403,7 @@ function nestOuter(cell: Piece[], eps: number): number {
         if (i === o) continue;
         for (const g of cell[i]!.frags) {
           const p = g.pts;
+          if ((work += p.length) > budgetLeft) throw OVER_BUDGET;
           for (let k = 0; k < p.length; k += 3) {
             if (a * p[k]! + b * p[k + 1]! + c * p[k + 2]! > d) { all = false; break; }
           }

@@ -56,13 +56,15 @@ export interface ExactStats {
   /** Fragments in all clusters' BSPs, and those beyond the input faces. */
   fragments: number;
   splits: number;
+  /** Clusters whose BSP went over its work budget: kept whole, sorted by distance. */
+  sorted: number;
   /** Cluster BSPs and free-cut trees built in the last prepare(). */
   rebuilds: number;
 }
 
 export class ExactVisibility {
   clusters: Cluster[] = [];
-  readonly stats: ExactStats = { clusters: 0, fragments: 0, splits: 0, rebuilds: 0 };
+  readonly stats: ExactStats = { clusters: 0, fragments: 0, splits: 0, sorted: 0, rebuilds: 0 };
   /** World box of each item: min x, max x, min y, max y, min z, max z. */
   itemBox = new Float64Array(0);
   /** Per shape id: the cluster it belongs to, or −1. */
@@ -94,7 +96,7 @@ export class ExactVisibility {
       this.builtVersion = scene.version;
       this.stats.rebuilds++;
     }
-    let splits = 0, fragments = 0;
+    let splits = 0, fragments = 0, sorted = 0;
     let clusters = 0;
     for (const c of this.clusters) {
       if (c.dead) continue;
@@ -113,7 +115,9 @@ export class ExactVisibility {
       }
       splits += c.bsp!.fragments - c.bsp!.facesIn;
       fragments += c.bsp!.fragments;
+      if (c.bsp!.sorted) sorted++;
     }
+    this.stats.sorted = sorted;
     this.stats.splits = splits;
     this.stats.fragments = fragments;
     this.stats.clusters = clusters;

@@ -10,6 +10,7 @@ import { Camera } from '../../src/scene/camera.js';
 import { SceneState } from '../../src/scene/state.js';
 import { unitBox, unitCone, unitCylinder, unitSphere } from '../../src/tessellate/primitives.js';
 import { orbit } from '../../src/ui/navigate.js';
+import { ClusterBsp } from '../../src/visibility/bsp.js';
 import { separate, support } from '../../src/visibility/support.js';
 import { parseXml, x3d } from '../helpers/parse.js';
 import { randomCamera, randomScene, rng } from '../reference/random-scenes.mjs';
@@ -76,6 +77,29 @@ describe('exact visibility against a z-buffer', () => {
     }
   });
 
+  it('stays exact at tiny and huge scales and far from the origin', () => {
+    const cases: [number, number][] = [[1e-6, 0], [1e6, 0], [1, 1e6], [1e3, 1e9]];
+    for (const [k, t] of cases) {
+      let wrong = 0, covered = 0;
+      for (let seed = 1; seed <= 30; seed++) {
+        const scene = randomScene(seed)
+          .replace('<Scene>', `<Scene><Transform translation="${t} 0 0" scale="${k} ${k} ${k}">`)
+          .replace('</Scene>', '</Transform></Scene>');
+        const state = new SceneState(parseXml(scene));
+        const c = randomCamera(seed);
+        const camera = new Camera();
+        camera.position.set(c.position.map((v: number, i: number) => v * k + (i === 0 ? t : 0)));
+        quat.lookRotation(camera.orientation, c.look[0], c.look[1], c.look[2], 0, 1, 0);
+        camera.near = 0.05 * k;
+        const d = difference(state, new Renderer(state, { tessellation: { segments: 12 } }), camera, 80, 80);
+        wrong += d.wrong;
+        covered += d.covered;
+      }
+      expect(covered, `scale ${k}, offset ${t}`).toBeGreaterThan(30 * 300);
+      expect(wrong / covered, `scale ${k}, offset ${t}`).toBeLessThanOrEqual(0.001);
+    }
+  });
+
   it('agrees with the z-buffer for solid="false" shapes seen from inside and outside', () => {
     const scene = x3d(
       '<Shape><Appearance><Material/></Appearance><Cone bottom="false" solid="false"/></Shape>'
@@ -96,6 +120,11 @@ describe('exact visibility against a z-buffer', () => {
 });
 
 describe('the structure', () => {
+  it('refuses an unknown visibility mode, naming it', () => {
+    const state = new SceneState(parseXml(x3d('<Shape><Box/></Shape>')));
+    expect(() => new Renderer(state, { visibility: 'zbuffer' as 'exact' })).toThrow(/visibility must be 'exact' or 'painter' \(got "zbuffer"\)/);
+  });
+
   it('splits only clusters of intersecting shapes, and keeps fragments within 2× on random scenes', () => {
     let faces = 0, fragments = 0;
     for (let seed = 1; seed <= 100; seed++) {
@@ -176,6 +205,55 @@ describe('the structure', () => {
     g.render(new Camera(), 200, 200);
     expect(g.frame.stats.occluded).toBe(0);
     expect(g.frame.stats.drawn).toBeGreaterThan(200);
+  });
+});
+
+describe('the work budget', () => {
+  const spheres = (n: number, segments: number) => {
+    let body = '';
+    for (let i = 0; i < n; i++) body += `<Transform translation="${(i % 3) * 0.1} ${(i % 5) * 0.07} ${i * 0.05}"><Shape><Appearance><Material/></Appearance><Sphere/></Shape></Transform>`;
+    const state = new SceneState(parseXml(x3d(body)));
+    const d = { segments, rings: segments / 2, fan: false };
+    return { state, members: state.shapes.map((shape) => ({ shape, mesh: unitSphere(d) })) };
+  };
+
+  it('keeps a cluster too costly to split whole, drawn farthest face first', () => {
+    const { members } = spheres(2, 16);
+    const bsp = new ClusterBsp(members, 1e-9, 5000);
+    expect(bsp.sorted).toBe(true);
+    expect(bsp.fragments).toBe(bsp.facesIn);
+    const eye = new Float64Array([0.3, 0.4, 6]);
+    const out = new Uint32Array(bsp.fragments);
+    const n = bsp.traverse(eye, out, 0, new Int32Array(bsp.stackSize));
+    // every front face once, by decreasing distance of its centre
+    let front = 0;
+    for (let g = 0; g < bsp.fragments; g++) {
+      const p = bsp.planes;
+      if (p[g * 4]! * eye[0]! + p[g * 4 + 1]! * eye[1]! + p[g * 4 + 2]! * eye[2]! > p[g * 4 + 3]!) front++;
+    }
+    expect(n).toBe(front);
+    const dist = (g: number): number => {
+      let x = 0, y = 0, z = 0;
+      const a = bsp.start[g]!, b = bsp.start[g + 1]!;
+      for (let v = a; v < b; v++) { x += bsp.positions[v * 3]!; y += bsp.positions[v * 3 + 1]!; z += bsp.positions[v * 3 + 2]!; }
+      const k = b - a;
+      return Math.hypot(x / k - eye[0]!, y / k - eye[1]!, z / k - eye[2]!);
+    };
+    for (let i = 1; i < n; i++) expect(dist(out[i - 1]!)).toBeGreaterThanOrEqual(dist(out[i]!) - 1e-12);
+    // with the default budget the same pair is split exactly
+    expect(new ClusterBsp(members, 1e-9).sorted).toBe(false);
+  });
+
+  it('bounds the work of a pile of intersecting spheres, and still draws it', () => {
+    const { state } = spheres(40, 32);
+    const r = new Renderer(state, { tessellation: { segments: 32 } });
+    const camera = new Camera();
+    r.render(camera, 120, 120);
+    const bsp = (r as unknown as { exact: { clusters: { bsp: ClusterBsp; dead: boolean }[] } }).exact.clusters.find((c) => !c.dead)!.bsp;
+    expect(bsp.work).toBeLessThan(1e8 + 1e5); // stops within one face of the cap
+    expect(r.frame.stats.clusters).toBe(1);
+    expect(r.frame.stats.drawn).toBeGreaterThan(100);
+    expect(r.frame.stats.clustersSorted).toBe(bsp.sorted ? 1 : 0);
   });
 });
 
