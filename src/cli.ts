@@ -167,7 +167,7 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number {
       const s = out.stats;
       io.stderr(`${input}: ${s.polygonsIn} polygons in, ${s.culledBackface} back-facing, ${s.culledFrustum} outside the view `
         + `(${s.shapesCulled} of ${s.shapes} shapes whole), ${s.culledOccluded} hidden (${s.occluded} shapes), ${s.clipped} clipped, `
-        + `${s.drawn} drawn; ${s.clusters} clusters of intersecting shapes, ${s.splits} fragments from splitting`
+        + `${s.drawn} drawn; ${s.clusters} clusters of intersecting shapes, whose splitting added ${s.splits} of the polygons in`
         + `${s.clustersSorted > 0 ? ` (${s.clustersSorted} too costly to split, sorted by distance instead)` : ''}; `
         + `${s.computeMs.toFixed(2)} ms compute, ${s.writeMs.toFixed(2)} ms SVG text\n`);
     }

@@ -169,7 +169,7 @@ export class Renderer {
     const view = this.view;
     x.prepare(this.scene, meshes);
     x.traverse(view, this.visible);
-    stats.occluded = this.occlusion.run(x, view, shapes, meshes);
+    stats.occluded = this.occlusion.run(x, view, shapes, meshes, this.visible);
     const hidden = this.occlusion.hidden;
     // shapes and clusters left out whole
     for (const s of shapes) {

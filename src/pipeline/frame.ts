@@ -9,7 +9,7 @@ export interface FrameStats {
   /** Shapes in the scene, and those culled whole by the view frustum. */
   shapes: number;
   shapesCulled: number;
-  /** Polygons of the shapes that reached the polygon stage. */
+  /** Polygons of the shapes that reached the polygon stage (with exact visibility: after splitting, so splits are included). */
   polygonsIn: number;
   culledBackface: number;
   culledFrustum: number;

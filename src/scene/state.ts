@@ -52,8 +52,10 @@ export interface ShapeInstance {
   readonly material: ResolvedMaterial;
   /** Indices into SceneState.lights that light this shape. */
   lights: number[];
-  /** Bumped whenever the geometry's fields may have changed (renderers rebuild their mesh). */
+  /** Bumped whenever the geometry node's fields may have changed (renderers rebuild their mesh). */
   geometryVersion: number;
+  /** Bumped when the shape moved, changed size or geometry, or stopped (or started) being drawn. */
+  placementVersion: number;
 }
 
 export interface LightInstance {
@@ -76,6 +78,12 @@ const UNIT_RADIUS: Record<PrimitiveKind, number> = {
 
 const _m = mat4.create();
 const _s = mat4.create();
+const _old = mat4.create();
+
+function sameMatrix(a: mat4.ReadonlyMat4, b: mat4.ReadonlyMat4): boolean {
+  for (let i = 0; i < 16; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
 
 /** A Transform's local matrix, computed once and again only after the Transform changed. */
 interface LocalMatrix { matrix: mat4.Mat4; stale: boolean }
@@ -148,6 +156,8 @@ export class SceneState {
   readonly title: string;
   /** Increments on every change that can alter the picture. */
   version = 0;
+  /** Increments whenever some shape's placementVersion does. */
+  placementVersion = 0;
 
   private readonly locals = new Map<TransformNode, LocalMatrix>();
   private readonly changed = new Set<X3DNode>();
@@ -221,6 +231,7 @@ export class SceneState {
       },
       lights: lights.slice(),
       geometryVersion: 0,
+      placementVersion: 0,
     });
   }
 
@@ -254,24 +265,36 @@ export class SceneState {
     return changed.has(a) || (!!b && changed.has(b)) || (!!c && changed.has(c)) || (!!d && changed.has(d));
   }
 
+  /** World matrices and bounds of one shape. */
+  private place(s: ShapeInstance): void {
+    chainMatrix(_m, s.chain, this.locals);
+    const scale = sizeScale(_s, s.geometry);
+    s.drawable = false;
+    if (!scale) return;
+    mat4.multiply(s.object, _m, scale);
+    if (!mat4.invert(s.inverse, s.object) || !mat4.normalMatrix(s.normal, s.object)) return;
+    const k = mat4.maxScale(s.object);
+    if (!(k > 0) || !Number.isFinite(k)) return;
+    s.drawable = true;
+    mat4.transformPointInto(s.bounds, 0, s.object, 0, 0, 0);
+    s.bounds[3] = UNIT_RADIUS[s.kind] * k;
+    // the circle's radius on screen: a sphere's any axis, a cylinder's or cone's cross-section only
+    s.roundRadius = s.kind === 'box' ? 0 : s.kind === 'sphere' ? k : mat4.maxScaleXZ(s.object);
+  }
+
   private refresh(all: boolean): void {
     for (const s of this.shapes) {
       if (!all && !this.touches(s.chain, s.shape, s.geometry, s.shape.appearance, s.shape.appearance?.material)) continue;
       resolveMaterial(s.material, s.shape);
-      s.geometryVersion++; // geometry fields (side, top, …) may have changed
-      chainMatrix(_m, s.chain, this.locals);
-      const scale = sizeScale(_s, s.geometry);
-      s.drawable = false;
-      if (!scale) continue;
-      mat4.multiply(s.object, _m, scale);
-      if (!mat4.invert(s.inverse, s.object) || !mat4.normalMatrix(s.normal, s.object)) continue;
-      const k = mat4.maxScale(s.object);
-      if (!(k > 0) || !Number.isFinite(k)) continue;
-      s.drawable = true;
-      mat4.transformPointInto(s.bounds, 0, s.object, 0, 0, 0);
-      s.bounds[3] = UNIT_RADIUS[s.kind] * k;
-      // the circle's radius on screen: a sphere's any axis, a cylinder's or cone's cross-section only
-      s.roundRadius = s.kind === 'box' ? 0 : s.kind === 'sphere' ? k : mat4.maxScaleXZ(s.object);
+      const geometry = all || this.changed.has(s.geometry);
+      if (geometry) s.geometryVersion++; // its fields (side, top, solid …) may have changed
+      _old.set(s.object);
+      const wasDrawable = s.drawable;
+      this.place(s);
+      if (geometry || s.drawable !== wasDrawable || (s.drawable && !sameMatrix(_old, s.object))) {
+        s.placementVersion++;
+        this.placementVersion++;
+      }
     }
     for (const l of this.lights) {
       if (!all && !this.touches(l.chain, l.node)) continue;
@@ -289,23 +312,26 @@ export class SceneState {
 
   /** World bounding sphere of everything drawable: x y z r (r = 0 when empty). */
   bounds(out: Float64Array = new Float64Array(4)): Float64Array {
-    let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
-    for (const s of this.shapes) {
-      if (!s.drawable) continue;
-      const [x, y, z, r] = s.bounds;
-      minX = Math.min(minX, x! - r!); maxX = Math.max(maxX, x! + r!);
-      minY = Math.min(minY, y! - r!); maxY = Math.max(maxY, y! + r!);
-      minZ = Math.min(minZ, z! - r!); maxZ = Math.max(maxZ, z! + r!);
-    }
-    if (minX > maxX) { out.fill(0); return out; }
-    out[0] = (minX + maxX) / 2; out[1] = (minY + maxY) / 2; out[2] = (minZ + maxZ) / 2;
-    let r = 0;
-    for (const s of this.shapes) {
-      if (!s.drawable) continue;
-      const d = Math.hypot(s.bounds[0]! - out[0]!, s.bounds[1]! - out[1]!, s.bounds[2]! - out[2]!) + s.bounds[3]!;
-      r = Math.max(r, d);
-    }
-    out[3] = r;
-    return out;
+    return sphereAround(this.shapes.filter((s) => s.drawable).map((s) => s.bounds), out);
   }
+}
+
+/**
+ * A sphere around the given spheres (x y z r each): centred on their common
+ * box, so not the smallest, but tight for a scene's worth; r = 0 when empty.
+ */
+export function sphereAround(spheres: readonly Float64Array[], out: Float64Array = new Float64Array(4)): Float64Array {
+  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
+  for (const s of spheres) {
+    const r = s[3]!;
+    minX = Math.min(minX, s[0]! - r); maxX = Math.max(maxX, s[0]! + r);
+    minY = Math.min(minY, s[1]! - r); maxY = Math.max(maxY, s[1]! + r);
+    minZ = Math.min(minZ, s[2]! - r); maxZ = Math.max(maxZ, s[2]! + r);
+  }
+  if (minX > maxX) { out.fill(0); return out; }
+  out[0] = (minX + maxX) / 2; out[1] = (minY + maxY) / 2; out[2] = (minZ + maxZ) / 2;
+  let r = 0;
+  for (const s of spheres) r = Math.max(r, Math.hypot(s[0]! - out[0]!, s[1]! - out[1]!, s[2]! - out[2]!) + s[3]!);
+  out[3] = r;
+  return out;
 }

@@ -32,9 +32,10 @@
 import * as mat4 from '../math/mat4.js';
 import type { Mesh } from '../geometry/mesh.js';
 import type { ShapeInstance } from '../scene/state.js';
+import { farthestFirst } from './painter.js';
 
 interface Fragment {
-  /** x y z per vertex, world space, counter-clockwise seen from the front. */
+  /** x y z per vertex, world space, in the face's order (its plane, not its winding, says which side is out). */
   readonly pts: number[];
   /** The face's world plane: unit normal (outward) and offset. */
   readonly a: number; readonly b: number; readonly c: number; readonly d: number;
@@ -55,7 +56,7 @@ interface Piece {
 }
 
 const FRONT = 1, BACK = 2, SPLIT = 3, ON = 0;
-/** Vertex coordinates read while building, and how many more the budget allows. */
+/** Vertex coordinates read while building, and the most the budget allows. */
 let work = 0;
 let budgetLeft = Infinity;
 const OVER_BUDGET = new Error('over the work budget');
@@ -66,14 +67,14 @@ const OVER_BUDGET = new Error('over the work budget');
  * for 600k faces).
  */
 const BUDGET_PER_FACE = 30_000, BUDGET_FLOOR = 1e6, BUDGET_CAP = 1e8;
-/** Node kinds: a splitting plane, a leaf, and a nest (own fragments around one child). */
+/** Node kinds: a splitting plane, a leaf, a nest (own fragments around one child), and the sorted fallback. */
 export const PLANE = 0, LEAF = 1, NEST = 2, SORTED = 3;
 
 /** Beyond this depth a cell is drawn as it is (only degenerate input gets there). */
 const MAX_DEPTH = 400;
-/** Splitter candidates examined per node. */
+/** Face planes sampled per node as splitter candidates, spread over its pieces (at least one per piece, beside each piece's hint). */
 const CANDIDATES = 12;
-/** Faces per piece a splitter's score is estimated from. */
+/** Faces per piece a splitter's score is estimated from (the stride rounds down, so up to twice this). */
 const SCORE_SAMPLE = 24;
 
 export interface BspMember {
@@ -106,8 +107,8 @@ export class ClusterBsp {
 
   /**
    * True when building went over the work budget: the cluster's faces are
-   * then kept whole and ordered by distance every frame, as painter's
-   * order would (right in most views, not in all).
+   * then kept whole and drawn farthest centre first every frame (a
+   * centre-distance sort, right in most views, not in all).
    */
   readonly sorted: boolean;
   /** Fragment centroids, for the sorted fallback only. */
@@ -302,17 +303,22 @@ export class ClusterBsp {
   /** The fallback order: fragments drawn from the eye's side, farthest centroid first. */
   private farToNear(eye: Float64Array, out: Uint32Array, count: number): number {
     const ex = eye[0]!, ey = eye[1]!, ez = eye[2]!, planes = this.planes, c = this.centroids;
-    if (keys.length < this.fragments) keys = new Float64Array(this.fragments * 2);
-    const begin = count;
+    if (distances.length < this.fragments) {
+      distances = new Float64Array(this.fragments * 2);
+      picked = new Uint32Array(this.fragments * 2);
+      ranked = new Uint32Array(this.fragments * 2);
+    }
+    let m = 0;
     for (let g = 0; g < this.fragments; g++) {
       const q = g * 4;
       const facing = planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez > planes[q + 3]!;
       if (!facing && this.solid[g] === 1) continue;
       const dx = c[g * 3]! - ex, dy = c[g * 3 + 1]! - ey, dz = c[g * 3 + 2]! - ez;
-      keys[g] = dx * dx + dy * dy + dz * dz;
-      out[count++] = g;
+      distances[m] = dx * dx + dy * dy + dz * dz;
+      picked[m++] = g;
     }
-    out.subarray(begin, count).sort(fartherFirst);
+    farthestFirst(distances, m, ranked);
+    for (let i = 0; i < m; i++) out[count++] = picked[ranked[i]!]!;
     return count;
   }
 
@@ -322,8 +328,10 @@ export class ClusterBsp {
   }
 }
 
-let keys = new Float64Array(256);
-const fartherFirst = (a: number, b: number): number => keys[b]! - keys[a]! || a - b;
+/** Scratch for the sorted fallback. */
+let distances = new Float64Array(256);
+let picked = new Uint32Array(256);
+let ranked = new Uint32Array(256);
 
 /** The mesh's faces as world-space fragments. */
 function worldFaces(s: ShapeInstance, mesh: Mesh): Fragment[] {
@@ -470,8 +478,9 @@ function splitsCell(cell: Piece[], plane: number[], eps: number): boolean {
 }
 
 /**
- * The score of a splitter (lower is better), estimated from at most
- * SCORE_SAMPLE faces per piece; Infinity when it has every piece on one side.
+ * The score of a splitter (lower is better), estimated from about
+ * SCORE_SAMPLE (fewer than twice that) faces per piece; Infinity when
+ * it has every piece on one side.
  */
 function workLeft(cell: Piece[], plane: number[], eps: number): number {
   let splits = 0, frontFrags = 0, backFrags = 0, frontPieces = 0, backPieces = 0;

@@ -19,13 +19,17 @@
  * split. A group with no free cut (a cyclic overlap) is merged into a
  * cluster too.
  *
- * Rebuilding: the tree of free cuts is rebuilt when the scene changes (it
- * costs a sort per level); a cluster's BSP only when one of its shapes
- * moved or changed tessellation.
+ * Rebuilding: the tree of free cuts is rebuilt when a shape moves, changes
+ * size or geometry (a sweep over the shapes' boxes, a separating-plane test
+ * per pair of overlapping boxes, and sorts per level); a cluster's BSP only
+ * when one of its own shapes did, or changed tessellation level — with
+ * 'auto' tessellation a zoom can do that, and the rebuild then happens in
+ * that frame (its work budget bounds it). Materials, lights and viewpoints
+ * rebuild nothing.
  */
 
 import type { Mesh } from '../geometry/mesh.js';
-import type { SceneState, ShapeInstance } from '../scene/state.js';
+import { sphereAround, type SceneState, type ShapeInstance } from '../scene/state.js';
 import type { View } from '../pipeline/view.js';
 import { ClusterBsp } from './bsp.js';
 import { separate, support } from './support.js';
@@ -41,7 +45,7 @@ export interface Cluster {
   /** World bounding sphere x y z r. */
   readonly bounds: Float64Array;
   bsp: ClusterBsp | null;
-  /** The meshes and geometry versions the BSP was built from. */
+  /** The meshes and placement versions the BSP was built from. */
   meshes: (Mesh | null)[];
   versions: number[];
   /** Merged into a larger cluster: no longer drawn. */
@@ -91,9 +95,9 @@ export class ExactVisibility {
    */
   prepare(scene: SceneState, meshes: readonly (Mesh | null)[]): void {
     this.stats.rebuilds = 0;
-    if (scene.version !== this.builtVersion) {
+    if (scene.placementVersion !== this.builtVersion) {
       this.buildTree(scene, meshes);
-      this.builtVersion = scene.version;
+      this.builtVersion = scene.placementVersion;
       this.stats.rebuilds++;
     }
     let splits = 0, fragments = 0, sorted = 0;
@@ -104,13 +108,13 @@ export class ExactVisibility {
       let stale = !c.bsp;
       for (let i = 0; i < c.members.length && !stale; i++) {
         const s = scene.shapes[c.members[i]!]!;
-        stale = c.meshes[i] !== meshes[s.id] || c.versions[i] !== s.geometryVersion;
+        stale = c.meshes[i] !== meshes[s.id] || c.versions[i] !== s.placementVersion;
       }
       if (stale) {
         const members = c.members.map((id) => ({ shape: scene.shapes[id]!, mesh: meshes[id]! }));
         c.bsp = new ClusterBsp(members, EPS * (c.bounds[3]! + Math.hypot(c.bounds[0]!, c.bounds[1]!, c.bounds[2]!)));
         c.meshes = c.members.map((id) => meshes[id] ?? null);
-        c.versions = c.members.map((id) => scene.shapes[id]!.geometryVersion);
+        c.versions = c.members.map((id) => scene.shapes[id]!.placementVersion);
         this.stats.rebuilds++;
       }
       splits += c.bsp!.fragments - c.bsp!.facesIn;
@@ -205,7 +209,7 @@ export class ExactVisibility {
       }
     }
 
-    // 2. Items: single shapes and clusters.
+    // 2. Items: single shapes and clusters, each with its shapes.
     const groups = new Map<number, number[]>();
     for (let i = 0; i < n; i++) {
       const r = find(i);
@@ -213,31 +217,32 @@ export class ExactVisibility {
       if (!g) groups.set(r, (g = []));
       g.push(i);
     }
-    this.previous = new Map(this.clusters.filter((c) => !c.dead).map((c) => [c.members.join(','), c]));
+    this.previous = new Map(this.clusters.map((c) => [c.members.join(','), c]));
     this.clusters = [];
     this.items = [];
     const itemOf = new Int32Array(n);
+    const shapesOf: ShapeInstance[][] = [];
+    const addItem = (members: ShapeInstance[]): number => {
+      const cluster = members.length > 1 ? this.addCluster(members) : -1;
+      const bounds = cluster >= 0 ? this.clusters[cluster]!.bounds : members[0]!.bounds;
+      shapesOf.push(members);
+      return this.items.push({ shape: cluster >= 0 ? -1 : members[0]!.id, cluster, bounds }) - 1;
+    };
     for (const g of groups.values()) {
-      const item = this.items.length;
+      const item = addItem(g.map((i) => shapes[i]!));
       for (const i of g) itemOf[i] = item;
-      if (g.length === 1) this.items.push({ shape: shapes[g[0]!]!.id, cluster: -1, bounds: shapes[g[0]!]!.bounds });
-      else this.items.push({ shape: -1, cluster: this.addCluster(g.map((i) => shapes[i]!)), bounds: new Float64Array(0) });
     }
-    for (const it of this.items) {
-      if (it.cluster >= 0) (it as { bounds: Float64Array }).bounds = this.clusters[it.cluster]!.bounds;
-    }
+    // the separating directions known for each item's pairs
+    const pairsOf: number[][] = this.items.map(() => []);
+    pairDirs.forEach((p, k) => { pairsOf[itemOf[p.a]!]!.push(k); pairsOf[itemOf[p.b]!]!.push(k); });
 
     // 3. The tree of free cuts over the items.
-    const members = (item: number): ShapeInstance[] => {
-      const it = this.items[item]!;
-      return it.cluster < 0 ? [scene.shapes[it.shape]!] : this.clusters[it.cluster]!.members.map((id) => scene.shapes[id]!);
-    };
     const planes: number[] = [], fronts: number[] = [], backs: number[] = [], bounds: number[] = [];
-    const inSet = new Uint8Array(this.items.length + n);
+    const inSet = new Uint8Array(this.items.length);
     const lo = new Float64Array(this.items.length), hi = new Float64Array(this.items.length);
     const interval = (item: number, x: number, y: number, z: number): void => {
       let a = Infinity, b = -Infinity;
-      for (const s of members(item)) {
+      for (const s of shapesOf[item]!) {
         a = Math.min(a, -support(s, -x, -y, -z));
         b = Math.max(b, support(s, x, y, z));
       }
@@ -248,10 +253,12 @@ export class ExactVisibility {
       if (set.length === 1) return -1 - set[0]!;
       for (const it of set) inSet[it] = 1;
       const dirs: number[][] = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
-      for (const p of pairDirs) {
-        if (dirs.length >= 3 + PAIR_DIRECTIONS) break;
-        const ia = itemOf[p.a]!, ib = itemOf[p.b]!;
-        if (ia !== ib && inSet[ia] === 1 && inSet[ib] === 1) dirs.push([p.n[0]!, p.n[1]!, p.n[2]!]);
+      for (let i = 0; i < set.length && dirs.length < 3 + PAIR_DIRECTIONS; i++) {
+        for (const k of pairsOf[set[i]!]!) {
+          const p = pairDirs[k]!, ia = itemOf[p.a]!, ib = itemOf[p.b]!;
+          if (ia !== ib && inSet[ia] === 1 && inSet[ib] === 1) dirs.push([p.n[0]!, p.n[1]!, p.n[2]!]);
+          if (dirs.length >= 3 + PAIR_DIRECTIONS) break;
+        }
       }
       for (const it of set) inSet[it] = 0;
       let best: { back: number[]; front: number[]; plane: number[]; balance: number } | null = null;
@@ -272,26 +279,20 @@ export class ExactVisibility {
       }
       if (!best) {
         // No free cut: a cyclic overlap (or one the candidates missed). One cluster.
-        const all = set.flatMap((it) => members(it));
         for (const it of set) {
           const c = this.items[it]!.cluster;
           if (c >= 0) this.clusters[c]!.dead = true;
         }
-        const item = this.items.length;
-        this.items.push({ shape: -1, cluster: this.addCluster(all), bounds: new Float64Array(0) });
-        (this.items[item] as { bounds: Float64Array }).bounds = this.clusters[this.clusters.length - 1]!.bounds;
-        return -1 - item;
+        return -1 - addItem(set.flatMap((it) => shapesOf[it]!));
       }
       const node = planes.length / 4;
+      const b = sphereAround(set.map((it) => this.items[it]!.bounds));
       planes.push(...best.plane);
+      bounds.push(b[0]!, b[1]!, b[2]!, b[3]!);
       fronts.push(0);
       backs.push(0);
-      bounds.push(0, 0, 0, 0);
-      const b = sphereAround(set.map((it) => this.items[it]!.bounds));
-      bounds.splice(node * 4, 4, b[0]!, b[1]!, b[2]!, b[3]!);
-      const back = build(best.back), front = build(best.front);
-      backs[node] = back;
-      fronts[node] = front;
+      backs[node] = build(best.back);
+      fronts[node] = build(best.front);
       return node;
     };
     this.root = this.items.length > 0 ? build(this.items.map((_, i) => i)) : 0;
@@ -315,6 +316,7 @@ export class ExactVisibility {
         this.itemBox[k * 6 + a + 1] = hi;
       }
     });
+    this.previous.clear(); // what was not reused goes
     this.clusterOf = new Int32Array(scene.shapes.length).fill(-1);
     this.clusters.forEach((c, i) => { if (!c.dead) for (const id of c.members) this.clusterOf[id] = i; });
   }
@@ -326,27 +328,13 @@ export class ExactVisibility {
     const cluster: Cluster = old ?? {
       members, bounds: sphereAround(shapes.map((s) => s.bounds)), bsp: null, meshes: [], versions: [], dead: false,
     };
-    if (old) old.bounds.set(sphereAround(shapes.map((s) => s.bounds)));
+    if (old) {
+      sphereAround(shapes.map((s) => s.bounds), old.bounds);
+      old.dead = false;
+    }
     this.clusters.push(cluster);
     return this.clusters.length - 1;
   }
 
   private previous = new Map<string, Cluster>();
-}
-
-/** A sphere around the given spheres (not the smallest; centre of their box). */
-function sphereAround(spheres: readonly Float64Array[]): Float64Array {
-  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
-  for (const s of spheres) {
-    const r = s[3]!;
-    minX = Math.min(minX, s[0]! - r); maxX = Math.max(maxX, s[0]! + r);
-    minY = Math.min(minY, s[1]! - r); maxY = Math.max(maxY, s[1]! + r);
-    minZ = Math.min(minZ, s[2]! - r); maxZ = Math.max(maxZ, s[2]! + r);
-  }
-  const out = new Float64Array(4);
-  out[0] = (minX + maxX) / 2; out[1] = (minY + maxY) / 2; out[2] = (minZ + maxZ) / 2;
-  let r = 0;
-  for (const s of spheres) r = Math.max(r, Math.hypot(s[0]! - out[0]!, s[1]! - out[1]!, s[2]! - out[2]!) + s[3]!);
-  out[3] = r;
-  return out;
 }

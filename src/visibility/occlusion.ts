@@ -15,6 +15,7 @@
  * only when the scene has enough items for the test to pay.
  */
 
+import * as mat4 from '../math/mat4.js';
 import type { Mesh } from '../geometry/mesh.js';
 import type { View } from '../pipeline/view.js';
 import type { ShapeInstance } from '../scene/state.js';
@@ -31,20 +32,27 @@ export class Occlusion {
   hidden = new Uint8Array(64);
   private hull = new Float64Array(512);
   private points = new Float64Array(512);
-  private sortIndex = new Uint32Array(256);
-  private readonly rect = new Float64Array(4);
+  /** Per position in the draw order: screen rectangles (x0 y0 x1 y1) and 0 unknown / 1 known / 2 unusable. */
+  private rects = new Float64Array(256);
+  private rectState = new Uint8Array(64);
+  private readonly matrix = mat4.create();
   private readonly candidates = new Int32Array(OCCLUDERS);
   private readonly radii = new Float64Array(OCCLUDERS);
 
   /**
    * Marks hidden[i] for the items at positions i of x.order; returns the
-   * number of shapes hidden.
+   * number of shapes hidden that had passed frustum culling (`visible`).
    */
-  run(x: ExactVisibility, view: View, shapes: readonly ShapeInstance[], meshes: readonly (Mesh | null)[]): number {
+  run(x: ExactVisibility, view: View, shapes: readonly ShapeInstance[], meshes: readonly (Mesh | null)[], visible: Uint8Array): number {
     const n = x.count;
-    if (this.hidden.length < n) this.hidden = new Uint8Array(n * 2);
+    if (this.hidden.length < n) {
+      this.hidden = new Uint8Array(n * 2);
+      this.rectState = new Uint8Array(n * 2);
+      this.rects = new Float64Array(n * 8);
+    }
     this.hidden.fill(0, 0, n);
     if (n < MIN_ITEMS) return 0;
+    this.rectState.fill(0, 0, n);
     // the largest closed, opaque, convex shapes on screen
     const cand = this.candidates, radii = this.radii;
     cand.fill(-1);
@@ -76,58 +84,62 @@ export class Occlusion {
       const h = this.silhouette(shapes[id]!, meshes[id]!, view);
       if (h < 3) continue;
       for (let i = 0; i < j; i++) {
-        if (this.hidden[i] === 1 || !this.screenRect(x, x.order[i]!, view)) continue;
-        const r = this.rect;
-        if (this.inside(h, r[0]!, r[1]!) && this.inside(h, r[2]!, r[1]!)
-          && this.inside(h, r[2]!, r[3]!) && this.inside(h, r[0]!, r[3]!)) {
+        if (this.hidden[i] === 1 || !this.screenRect(x, i, view)) continue;
+        const r = this.rects, q = i * 4;
+        if (this.inside(h, r[q]!, r[q + 1]!) && this.inside(h, r[q + 2]!, r[q + 1]!)
+          && this.inside(h, r[q + 2]!, r[q + 3]!) && this.inside(h, r[q]!, r[q + 3]!)) {
           this.hidden[i] = 1;
           const item = x.order[i]!, c = x.itemCluster(item);
-          occluded += c >= 0 ? x.clusters[c]!.members.length : 1;
+          if (c < 0) occluded += visible[x.itemShape(item)]!;
+          else for (const m of x.clusters[c]!.members) occluded += visible[m]!;
         }
       }
     }
     return occluded;
   }
 
-  /** Convex hull of the shape's projected vertices into `hull` (x y, counter-clockwise); its size, 0 if unusable. */
+  /**
+   * The convex hull of the shape's projected vertices into `hull` (x y,
+   * counter-clockwise), by gift wrapping (Jarvis 1973): no sort, no
+   * allocation, and few steps, since a primitive's outline has few vertices
+   * next to its mesh. Returns its size, 0 when part of the shape is behind
+   * the near plane.
+   */
   private silhouette(s: ShapeInstance, mesh: Mesh, view: View): number {
     const nv = mesh.vertexCount;
-    if (this.points.length < nv * 2) {
-      this.points = new Float64Array(nv * 4);
-      this.hull = new Float64Array(nv * 4 + 4);
-    }
-    if (this.sortIndex.length < nv) this.sortIndex = new Uint32Array(nv * 2);
-    const m = view.viewProjection, o = s.object, pos = mesh.positions, pts = this.points;
+    if (this.points.length < nv * 2) this.points = new Float64Array(nv * 4);
+    if (this.hull.length < (nv + 2) * 2) this.hull = new Float64Array((nv + 2) * 4);
+    const m = mat4.multiply(this.matrix, view.viewProjection, s.object), pos = mesh.positions, pts = this.points;
+    const m0 = m[0]!, m4 = m[4]!, m8 = m[8]!, m12 = m[12]!;
+    const m1 = m[1]!, m5 = m[5]!, m9 = m[9]!, m13 = m[13]!;
+    const m3 = m[3]!, m7 = m[7]!, m11 = m[11]!, m15 = m[15]!;
+    let start = 0;
     for (let v = 0; v < nv; v++) {
       const x = pos[v * 3]!, y = pos[v * 3 + 1]!, z = pos[v * 3 + 2]!;
-      const wx = o[0]! * x + o[4]! * y + o[8]! * z + o[12]!;
-      const wy = o[1]! * x + o[5]! * y + o[9]! * z + o[13]!;
-      const wz = o[2]! * x + o[6]! * y + o[10]! * z + o[14]!;
-      const W = m[3]! * wx + m[7]! * wy + m[11]! * wz + m[15]!;
+      const W = m3 * x + m7 * y + m11 * z + m15;
       if (!(W > view.near)) return 0;
-      pts[v * 2] = (m[0]! * wx + m[4]! * wy + m[8]! * wz + m[12]!) / W;
-      pts[v * 2 + 1] = (m[1]! * wx + m[5]! * wy + m[9]! * wz + m[13]!) / W;
+      const px = (m0 * x + m4 * y + m8 * z + m12) / W, py = (m1 * x + m5 * y + m9 * z + m13) / W;
+      pts[v * 2] = px;
+      pts[v * 2 + 1] = py;
+      if (px < pts[start * 2]! || (px === pts[start * 2]! && py < pts[start * 2 + 1]!)) start = v;
     }
-    // Andrew's monotone chain over the points sorted by x, then y.
-    const index = this.sortIndex.subarray(0, nv);
-    for (let v = 0; v < nv; v++) index[v] = v;
-    sorting = pts;
-    index.sort(byPosition);
     const hull = this.hull;
-    let h = 0;
-    for (let pass = 0; pass < 2; pass++) {
-      const floor = h;
-      for (let k = 0; k < nv; k++) {
-        const v = index[pass === 0 ? k : nv - 1 - k]!;
-        const px = pts[v * 2]!, py = pts[v * 2 + 1]!;
-        while (h - floor >= 2 && cross(hull[(h - 2) * 2]!, hull[(h - 2) * 2 + 1]!, hull[(h - 1) * 2]!, hull[(h - 1) * 2 + 1]!, px, py) <= 0) h--;
-        hull[h * 2] = px;
-        hull[h * 2 + 1] = py;
-        h++;
+    let h = 0, p = start;
+    do {
+      hull[h * 2] = pts[p * 2]!;
+      hull[h * 2 + 1] = pts[p * 2 + 1]!;
+      h++;
+      const px = pts[p * 2]!, py = pts[p * 2 + 1]!;
+      let q = p === 0 ? 1 : 0;
+      for (let r = 0; r < nv; r++) {
+        const qx = pts[q * 2]! - px, qy = pts[q * 2 + 1]! - py, rx = pts[r * 2]! - px, ry = pts[r * 2 + 1]! - py;
+        const c = qx * ry - qy * rx;
+        // r lies clockwise of p→q, or on that line and farther: q is not the next corner
+        if (c < 0 || (c === 0 && rx * rx + ry * ry > qx * qx + qy * qy)) q = r;
       }
-      h--; // the last point of each chain starts the other
-    }
-    return h;
+      p = q;
+    } while (p !== start && h <= nv);
+    return h <= nv ? h : 0;
   }
 
   /** True when (x, y) is inside the hull's h vertices (counter-clockwise in screen axes). */
@@ -140,32 +152,30 @@ export class Occlusion {
     return true;
   }
 
-  /** Screen rectangle of an item's world box into rect; false when part of it is behind the near plane. */
-  private screenRect(x: ExactVisibility, item: number, view: View): boolean {
-    const b = x.itemBox, m = view.viewProjection, r = this.rect;
-    r[0] = r[1] = Infinity;
-    r[2] = r[3] = -Infinity;
+  /**
+   * The screen rectangle of the world box of the item at draw position i,
+   * computed once per frame; false when part of it is behind the near plane.
+   */
+  private screenRect(x: ExactVisibility, i: number, view: View): boolean {
+    if (this.rectState[i] !== 0) return this.rectState[i] === 1;
+    const item = x.order[i]!, b = x.itemBox, m = view.viewProjection, r = this.rects, q = i * 4;
+    r[q] = r[q + 1] = Infinity;
+    r[q + 2] = r[q + 3] = -Infinity;
+    this.rectState[i] = 2;
     for (let c = 0; c < 8; c++) {
       const wx = b[item * 6 + (c & 1)]!, wy = b[item * 6 + 2 + ((c >> 1) & 1)]!, wz = b[item * 6 + 4 + (c >> 2)]!;
       const W = m[3]! * wx + m[7]! * wy + m[11]! * wz + m[15]!;
       if (!(W > view.near)) return false;
       const sx = (m[0]! * wx + m[4]! * wy + m[8]! * wz + m[12]!) / W;
       const sy = (m[1]! * wx + m[5]! * wy + m[9]! * wz + m[13]!) / W;
-      if (sx < r[0]!) r[0] = sx;
-      if (sx > r[2]!) r[2] = sx;
-      if (sy < r[1]!) r[1] = sy;
-      if (sy > r[3]!) r[3] = sy;
+      if (sx < r[q]!) r[q] = sx;
+      if (sx > r[q + 2]!) r[q + 2] = sx;
+      if (sy < r[q + 1]!) r[q + 1] = sy;
+      if (sy > r[q + 3]!) r[q + 3] = sy;
     }
+    this.rectState[i] = 1;
     return true;
   }
-}
-
-let sorting = new Float64Array(0);
-const byPosition = (a: number, b: number): number =>
-  sorting[a * 2]! - sorting[b * 2]! || sorting[a * 2 + 1]! - sorting[b * 2 + 1]!;
-
-function cross(ax: number, ay: number, bx: number, by: number, cx: number, cy: number): number {
-  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
 }
 
 /** A primitive with every part present: its faces enclose it. */

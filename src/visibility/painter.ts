@@ -21,22 +21,28 @@ const f32 = new Float32Array(1);
 const u32 = new Uint32Array(f32.buffer);
 
 export function paintersOrder(frame: Frame): void {
-  const n = frame.count;
-  const order = frame.order;
+  farthestFirst(frame.depth, frame.count, frame.order);
+}
+
+/**
+ * order[0..n) = 0 … n−1 sorted by `values` (all ≥ 0), largest first; equal
+ * values (as float32) keep their index order.
+ */
+export function farthestFirst(values: Float64Array, n: number, order: Uint32Array): void {
   if (keys.length < n) {
     keys = new Uint32Array(n * 2);
     keysB = new Uint32Array(n * 2);
     tmp = new Uint32Array(n * 2);
   }
-  const depth = frame.depth;
   for (let i = 0; i < n; i++) {
-    // Depths are positive (W ≥ near after clipping), whose IEEE bits sort
-    // like unsigned integers; inverting them puts the farthest first.
-    f32[0] = depth[i]!;
+    // Non-negative floats (depths are W ≥ near after clipping) have IEEE
+    // bits that sort like unsigned integers; inverting them puts the
+    // largest first.
+    f32[0] = values[i]!;
     keys[i] = ~u32[0]! >>> 0;
     order[i] = i;
   }
-  let src = order, dst = tmp, ks = keys, kd = keysB;
+  let src: Uint32Array = order, dst: Uint32Array = tmp, ks: Uint32Array = keys, kd: Uint32Array = keysB;
   for (let shift = 0; shift < 32; shift += 8) {
     counts.fill(0);
     for (let i = 0; i < n; i++) counts[(ks[i]! >>> shift) & 255]!++;

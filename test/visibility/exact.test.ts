@@ -164,6 +164,12 @@ describe('the structure', () => {
     r.render(camera, 100, 100);
     expect(r.frame.stats.rebuilds).toBe(2); // the tree and A's cluster; B's BSP is kept
     expect(bspOfB()).toBe(before);
+    // a colour is not a placement: nothing is rebuilt
+    const afterMove = bspOfB();
+    state.setField(state.shapes[2]!.shape.appearance!.material!, 'diffuseColor', [1, 0, 0]);
+    r.render(camera, 100, 100);
+    expect(r.frame.stats.rebuilds).toBe(0);
+    expect(bspOfB()).toBe(afterMove);
     const d = difference(state, r, camera, 100, 100);
     expect(d.wrong).toBe(0);
   });
@@ -197,6 +203,20 @@ describe('the structure', () => {
     expect(r.frame.stats.occluded).toBe(16);
     expect(r.frame.stats.drawn).toBe(1);
     expect(d.wrong).toBe(0);
+    // a round occluder of any tessellation hides exactly what the z-buffer hides
+    const ball = new SceneState(parseXml(x3d('<Transform translation="0 0 3"><Shape><Appearance><Material/></Appearance><Sphere radius="1.5"/></Shape></Transform>' + spheres)));
+    for (const segments of [8, 24, 64, 128]) {
+      const b = new Renderer(ball, { tessellation: { segments } });
+      const camera = new Camera();
+      for (const x of [0, 0.6, 1.5]) {
+        camera.position.set([x, 0.2, 10]);
+        expect(difference(ball, b, camera, 200, 200).wrong, `${segments} segments, x ${x}`).toBe(0);
+      }
+      expect(b.frame.stats.occluded + b.frame.stats.shapesCulled).toBeLessThanOrEqual(16);
+    }
+    const headOn = new Renderer(ball, { tessellation: { segments: 64 } });
+    headOn.render(new Camera(), 200, 200);
+    expect(headOn.frame.stats.occluded, 'the ball, seen head on, hides the small spheres behind it').toBeGreaterThan(4);
     const s = r.frame.stats;
     expect(s.polygonsIn).toBe(s.culledBackface + s.culledFrustum + s.culledOccluded + s.drawn);
     // a see-through wall hides nothing
