@@ -68,6 +68,9 @@ export interface RenderOptions {
   normals?: NormalWeighting;
 }
 
+/** The coarsest draft level (see Renderer.setDraft). */
+export const DRAFT_LEVELS = 3;
+
 /** Gouraud boxes under a point or spot light: screen pixels per grid cell, and at most 2^MAX_BOX_LEVEL cells a side. */
 const BOX_CELL_PX = 24;
 const MAX_BOX_LEVEL = 4;
@@ -84,6 +87,9 @@ export class Renderer {
   private lastSize = [-1, -1];
   private lastVersion = -1;
   private readonly options: Required<RenderOptions>;
+  /** The options as given; `options` differs from them at draft levels above 0. */
+  private readonly full: Required<RenderOptions>;
+  private draftLevel = 0;
   private readonly sphereDetail: Detail[];
   private readonly roundDetail: Detail[];
   /** Per shape instance: its mesh, the level and geometry version it was made for. */
@@ -110,6 +116,7 @@ export class Renderer {
       shadingTolerance: options.shadingTolerance ?? 1.5,
       normals: options.normals ?? DEFAULT_WEIGHTING,
     };
+    this.full = { ...this.options };
     this.scratch.gouraud = this.options.shading === 'gouraud';
     this.scratch.meshOrder = this.options.visibility === 'exact';
     this.scratch.overlap = this.options.seamOverlap;
@@ -119,6 +126,28 @@ export class Renderer {
     const levels = t === 'auto' ? LEVELS.length : 1;
     this.sphereDetail = Array.from({ length: levels }, (_, i) => detailOf(t, 'sphere', i));
     this.roundDetail = Array.from({ length: levels }, (_, i) => detailOf(t, 'round', i));
+  }
+
+  /**
+   * Draft quality for frames drawn while the user moves the camera:
+   * 0 renders as configured; 1 shades flat; 2 also makes 'auto'
+   * tessellation 4× coarser (fewer polygons); 3 makes it 16× coarser, with
+   * at most 32 segments. The next render() recomputes.
+   */
+  setDraft(level: number): void {
+    const l = Math.max(0, Math.min(DRAFT_LEVELS, Math.floor(level) || 0));
+    if (l === this.draftLevel) return;
+    this.draftLevel = l;
+    const o = this.options, f = this.full;
+    o.shading = l >= 1 ? 'flat' : f.shading;
+    o.tolerancePx = f.tolerancePx * (l >= 3 ? 16 : l >= 2 ? 4 : 1);
+    o.maxSegments = l >= 3 ? Math.min(32, f.maxSegments) : f.maxSegments;
+    this.scratch.gouraud = o.shading === 'gouraud';
+    this.invalidate();
+  }
+
+  get draft(): number {
+    return this.draftLevel;
   }
 
   /** Forces the next render() to recompute even if nothing changed. */

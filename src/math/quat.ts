@@ -149,3 +149,24 @@ export function lookRotation(
   }
   return normalize(out, out);
 }
+
+/**
+ * Spherical linear interpolation from a (t = 0) to b (t = 1) along the
+ * shorter arc; near-equal rotations fall back to a normalized lerp.
+ */
+export function slerp(out: Quat, a: ReadonlyQuat, b: ReadonlyQuat, t: number): Quat {
+  let bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
+  let cos = a[0]! * bx + a[1]! * by + a[2]! * bz + a[3]! * bw;
+  if (cos < 0) { cos = -cos; bx = -bx; by = -by; bz = -bz; bw = -bw; }
+  let ka = 1 - t, kb = t;
+  if (cos < 0.9995) {
+    const angle = Math.acos(cos), sin = Math.sin(angle);
+    ka = Math.sin((1 - t) * angle) / sin;
+    kb = Math.sin(t * angle) / sin;
+  }
+  out[0] = ka * a[0]! + kb * bx;
+  out[1] = ka * a[1]! + kb * by;
+  out[2] = ka * a[2]! + kb * bz;
+  out[3] = ka * a[3]! + kb * bw;
+  return normalize(out, out);
+}

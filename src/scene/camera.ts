@@ -16,6 +16,11 @@ export class Camera {
   readonly position = new Float64Array([0, 0, 10]);
   readonly orientation = quat.create();
   readonly centerOfRotation = new Float64Array(3);
+  /**
+   * Which way is up for walking and flying: the +Y axis of the bound
+   * Viewpoint's parent coordinate system (23.4.4), unit length, world space.
+   */
+  readonly worldUp = new Float64Array([0, 1, 0]);
   fieldOfView = 0.785398;
   near = 0.125;
 
@@ -34,6 +39,7 @@ export class Camera {
       this.position.set([0, 0, 10]);
       quat.fromAxisAngle(this.orientation, 0, 0, 1, 0);
       this.centerOfRotation.fill(0);
+      this.worldUp.set([0, 1, 0]);
       this.fieldOfView = 0.785398;
       return this;
     }
@@ -51,6 +57,10 @@ export class Camera {
     mat4.transformDirectionInto(_v, 0, world, _v[0]!, _v[1]!, _v[2]!);
     mat4.transformDirectionInto(_v, 3, world, _v[3]!, _v[4]!, _v[5]!);
     quat.lookRotation(this.orientation, _v[0]!, _v[1]!, _v[2]!, _v[3]!, _v[4]!, _v[5]!);
+    mat4.transformDirectionInto(_v, 0, world, 0, 1, 0);
+    const len = Math.hypot(_v[0]!, _v[1]!, _v[2]!);
+    if (len > 0) this.worldUp.set([_v[0]! / len, _v[1]! / len, _v[2]! / len]);
+    else this.worldUp.set([0, 1, 0]);
     this.fieldOfView = node.fieldOfView;
     return this;
   }
@@ -59,6 +69,7 @@ export class Camera {
     this.position.set(c.position);
     this.orientation.set(c.orientation);
     this.centerOfRotation.set(c.centerOfRotation);
+    this.worldUp.set(c.worldUp);
     this.fieldOfView = c.fieldOfView;
     this.near = c.near;
     return this;

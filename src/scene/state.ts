@@ -183,6 +183,8 @@ export class SceneState {
   readonly viewpoints: ViewpointInstance[] = [];
   readonly navigationInfo: NavigationInfoNode | null;
   readonly title: string;
+  /** The first WorldInfo's info strings. */
+  readonly worldInfo: readonly string[];
   /** Increments on every change that can alter the picture. */
   version = 0;
   /** Increments whenever some shape's placementVersion does. */
@@ -198,11 +200,13 @@ export class SceneState {
   private readonly changed = new Set<X3DNode>();
   private navigation: NavigationInfoNode | null = null;
   private worldTitle = '';
+  private info: string[] | null = null;
 
   constructor(readonly scene: X3DScene) {
     this.walk(scene.children, [], [], 0);
     this.navigationInfo = this.navigation;
     this.title = this.worldTitle || scene.meta['title'] || '';
+    this.worldInfo = this.info ?? [];
     this.refresh(true);
   }
 
@@ -240,6 +244,7 @@ export class SceneState {
           break;
         case 'WorldInfo':
           if (!this.worldTitle) this.worldTitle = n.title;
+          this.info ??= n.info;
           break;
         default:
           break;

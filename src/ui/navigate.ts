@@ -1,8 +1,12 @@
 /**
- * Camera moves for examining a scene: orbit about a centre, zoom towards
- * it, and the original translator's fixed views (front, back, left, right,
- * top, bottom). Each works on the camera in place and keeps it a rigid pose:
- * orbiting keeps the distance to the centre, views keep it too.
+ * Camera moves, as pure maths on a Camera in place:
+ *   examining   orbit about a centre (keeps the distance to it), pan, zoom,
+ *               and the original translator's fixed views;
+ *   travelling  turn and walk or fly (keep the camera level: its right axis
+ *               stays at right angles to worldUp, so there is no roll);
+ *   framing     fit a bounding sphere into view, look at one;
+ *   transitions interpolate between two cameras.
+ * Nothing here allocates.
  */
 
 import * as quat from '../math/quat.js';
@@ -66,3 +70,143 @@ export function standardView(camera: Camera, center: Float64Array, name: ViewNam
 }
 
 export const VIEW_NAMES: readonly ViewName[] = ['front', 'back', 'left', 'right', 'top', 'bottom'];
+
+/** Moves camera and centre of rotation together by (dx, dy) world units along the camera's right and up axes. */
+export function pan(camera: Camera, dx: number, dy: number): void {
+  quat.rotateInto(_v, 0, camera.orientation, 1, 0, 0);
+  quat.rotateInto(_v, 3, camera.orientation, 0, 1, 0);
+  const p = camera.position, c = camera.centerOfRotation;
+  for (let i = 0; i < 3; i++) {
+    const d = _v[i]! * dx + _v[3 + i]! * dy;
+    p[i] = p[i]! + d;
+    c[i] = c[i]! + d;
+  }
+}
+
+/** How far the forward axis may come to worldUp (or its opposite) when pitching: 1°. */
+const PITCH_MARGIN = Math.PI / 180;
+
+/**
+ * Turns the camera where it stands: `yaw` radians about worldUp (positive
+ * turns left), `pitch` about its right axis (positive looks up), stopping
+ * one degree short of straight up or down. The result is level.
+ */
+export function turn(camera: Camera, yaw: number, pitch: number): void {
+  const u = camera.worldUp;
+  camera.forward(_v, 0);
+  // angle between forward and up, after the pitch, kept inside (margin, π − margin)
+  const cos = Math.max(-1, Math.min(1, _v[0]! * u[0]! + _v[1]! * u[1]! + _v[2]! * u[2]!));
+  const from = Math.acos(cos);
+  const to = Math.max(PITCH_MARGIN, Math.min(Math.PI - PITCH_MARGIN, from - pitch));
+  // forward = cos(to)·up + sin(to)·h, with h the horizontal part of forward (turned by yaw)
+  let hx = _v[0]! - cos * u[0]!, hy = _v[1]! - cos * u[1]!, hz = _v[2]! - cos * u[2]!;
+  let len = Math.hypot(hx, hy, hz);
+  if (len < 1e-12) {
+    // looking straight along up: take the camera's up axis, turned, as the horizontal
+    camera.up(_v, 3);
+    const k = -Math.sign(cos) || 1;
+    hx = _v[3]! * k; hy = _v[4]! * k; hz = _v[5]! * k;
+    len = Math.hypot(hx, hy, hz) || 1;
+  }
+  hx /= len; hy /= len; hz /= len;
+  if (yaw !== 0) {
+    quat.fromAxisAngle(_q, u[0]!, u[1]!, u[2]!, yaw);
+    quat.rotateInto(_v, 3, _q, hx, hy, hz);
+    hx = _v[3]!; hy = _v[4]!; hz = _v[5]!;
+  }
+  const c = Math.cos(to), s = Math.sin(to);
+  quat.lookRotation(camera.orientation, c * u[0]! + s * hx, c * u[1]! + s * hy, c * u[2]! + s * hz, u[0]!, u[1]!, u[2]!);
+}
+
+/** Removes any roll: the same view direction, with the camera's up as close to worldUp as it can be. */
+export function level(camera: Camera): void {
+  turn(camera, 0, 0);
+}
+
+/**
+ * WALK: moves `ahead` units along the view direction projected onto the
+ * ground plane (at right angles to worldUp) and `aside` units to the right.
+ * Height above the ground and the up vector do not change.
+ */
+export function walk(camera: Camera, ahead: number, aside: number): void {
+  const u = camera.worldUp;
+  camera.forward(_v, 0);
+  const d = _v[0]! * u[0]! + _v[1]! * u[1]! + _v[2]! * u[2]!;
+  let fx = _v[0]! - d * u[0]!, fy = _v[1]! - d * u[1]!, fz = _v[2]! - d * u[2]!;
+  let len = Math.hypot(fx, fy, fz);
+  if (len < 1e-12) {
+    // looking straight down or up: walk the way the top of the picture points
+    camera.up(_v, 0);
+    const k = -Math.sign(d) || 1;
+    fx = _v[0]! * k; fy = _v[1]! * k; fz = _v[2]! * k;
+    len = Math.hypot(fx, fy, fz) || 1;
+  }
+  fx /= len; fy /= len; fz /= len;
+  // right = forward × up
+  const rx = fy * u[2]! - fz * u[1]!, ry = fz * u[0]! - fx * u[2]!, rz = fx * u[1]! - fy * u[0]!;
+  const p = camera.position;
+  p[0] = p[0]! + fx * ahead + rx * aside;
+  p[1] = p[1]! + fy * ahead + ry * aside;
+  p[2] = p[2]! + fz * ahead + rz * aside;
+}
+
+/** FLY: moves `ahead` units along the view direction itself and `aside` units to the right. */
+export function fly(camera: Camera, ahead: number, aside: number): void {
+  camera.forward(_v, 0);
+  quat.rotateInto(_v, 3, camera.orientation, 1, 0, 0);
+  const p = camera.position;
+  for (let i = 0; i < 3; i++) p[i] = p[i]! + _v[i]! * ahead + _v[3 + i]! * aside;
+}
+
+/**
+ * Distance from which a sphere of `radius` just fits the picture: the field
+ * of view applies to the smaller side (23.4.6), so the sphere fits both ways.
+ */
+export function fitDistance(camera: Camera, radius: number): number {
+  const half = Math.min(camera.fieldOfView, Math.PI * 0.99) / 2;
+  return Math.max(radius / Math.sin(half), camera.near + radius);
+}
+
+/** Keeps the view direction and backs the camera off so the sphere (cx, cy, cz, r) fills the picture; it becomes the centre of rotation. */
+export function fitSphere(camera: Camera, cx: number, cy: number, cz: number, radius: number): void {
+  if (!(radius > 0) || !Number.isFinite(radius)) radius = 1;
+  const d = fitDistance(camera, radius);
+  camera.forward(_v, 0);
+  const p = camera.position;
+  p[0] = cx - _v[0]! * d;
+  p[1] = cy - _v[1]! * d;
+  p[2] = cz - _v[2]! * d;
+  camera.centerOfRotation[0] = cx;
+  camera.centerOfRotation[1] = cy;
+  camera.centerOfRotation[2] = cz;
+}
+
+/** LOOKAT: turns to face the sphere (level, keeping worldUp) and moves along that line until it fills the picture. */
+export function lookAt(camera: Camera, cx: number, cy: number, cz: number, radius: number): void {
+  const p = camera.position, u = camera.worldUp;
+  const dx = cx - p[0]!, dy = cy - p[1]!, dz = cz - p[2]!;
+  if (Math.hypot(dx, dy, dz) > 1e-12) quat.lookRotation(camera.orientation, dx, dy, dz, u[0]!, u[1]!, u[2]!);
+  fitSphere(camera, cx, cy, cz, radius);
+}
+
+/** Transition easing (NavigationInfo transitionType): LINEAR, or ANIMATE's ease in and out. */
+export function ease(t: number, type: 'LINEAR' | 'ANIMATE'): number {
+  const x = Math.max(0, Math.min(1, t));
+  return type === 'LINEAR' ? x : x * x * (3 - 2 * x);
+}
+
+/**
+ * The camera a fraction `t` of the way from `a` to `b`: positions, centres
+ * and fields of view in a straight line, orientation along the shorter arc.
+ */
+export function interpolate(out: Camera, a: Camera, b: Camera, t: number): Camera {
+  for (let i = 0; i < 3; i++) {
+    out.position[i] = a.position[i]! + (b.position[i]! - a.position[i]!) * t;
+    out.centerOfRotation[i] = a.centerOfRotation[i]! + (b.centerOfRotation[i]! - a.centerOfRotation[i]!) * t;
+  }
+  quat.slerp(out.orientation, a.orientation, b.orientation, t);
+  out.fieldOfView = a.fieldOfView + (b.fieldOfView - a.fieldOfView) * t;
+  out.near = t < 1 ? Math.min(a.near, b.near) : b.near;
+  out.worldUp.set(b.worldUp);
+  return out;
+}

@@ -1,29 +1,52 @@
 /**
  * Viewer: one live <svg> in a page showing an X3D scene, re-rendered in
- * place on every camera change (drag to orbit, wheel to zoom, or the
- * methods below). Camera changes are coalesced to one render per animation
- * frame; a frame with nothing changed writes nothing.
+ * place on every camera change. Camera changes are coalesced to one render
+ * per animation frame; a frame with nothing changed writes nothing.
+ *
+ * The user navigates as NavigationInfo allows (controls.ts, travel.ts);
+ * Viewpoint changes, the fixed views and "fit all" are animated as its
+ * transitionType and transitionTime say. While the camera moves, frames
+ * are drawn at the draft level AdaptiveQuality picks to keep 30 frames per
+ * second, and at full quality as soon as the motion stops.
  *
  * Loading a new scene that fails keeps the last good picture on screen and
  * reports the error to the caller.
  */
 
 import type { FrameStats } from '../pipeline/frame.js';
-import { checkBackground, checkPrecision, checkSize, type OutputOptions } from '../options.js';
-import { Renderer, cameraFor } from '../render.js';
+import { checkBackground, checkPrecision, checkSize, OptionError, type OutputOptions } from '../options.js';
+import { DRAFT_LEVELS, Renderer, cameraFor } from '../render.js';
 import { Camera } from '../scene/camera.js';
 import { SceneState } from '../scene/state.js';
 import { SvgDomWriter } from '../svg/dom.js';
 import type { X3DScene } from '../x3d/graph.js';
 import { parseX3D, type ParseOptions } from '../x3d/parse.js';
-import { orbit, standardView, zoom, type ViewName } from './navigate.js';
+import { AdaptiveQuality } from './adaptive.js';
+import { attachControls, examine, none, type ModeHandler, type NavigationHost, type NavigationMode } from './controls.js';
+import { loadTravel } from './lazy.js';
+import { ease, fitSphere, interpolate, orbit, pan, standardView, zoom, type ViewName } from './navigate.js';
+import { pickShape } from './pick.js';
+
+export type { NavigationMode } from './controls.js';
 
 export interface ViewerOptions extends OutputOptions, Pick<ParseOptions, 'parser' | 'DOMParser'> {
-  /** Drag to orbit and wheel to zoom (default true). */
+  /** Pointer, wheel and keyboard navigation (default true). */
   interactive?: boolean;
+  /** Start in this navigation mode instead of the scene's NavigationInfo type. */
+  navigation?: NavigationMode;
+  /** Draw coarser frames while the camera moves to keep 30 frames per second (default true). */
+  adaptive?: boolean;
+}
+
+export interface MoveOptions {
+  /** Animate the change as NavigationInfo's transition says (default true). */
+  animate?: boolean;
 }
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
+const MODES: readonly NavigationMode[] = ['EXAMINE', 'WALK', 'FLY', 'LOOKAT', 'NONE'];
+/** A motion has stopped when the camera has not changed for this long. */
+const SETTLE_MS = 150;
 
 export class Viewer {
   readonly svg: SVGSVGElement;
@@ -32,6 +55,7 @@ export class Viewer {
   private state: SceneState | null = null;
   private renderer: Renderer | null = null;
   private readonly writer: SvgDomWriter;
+  private readonly desc: SVGDescElement;
   private readonly options: ViewerOptions;
   private width: number;
   private height: number;
@@ -42,6 +66,16 @@ export class Viewer {
   private lastStats: FrameStats | null = null;
   /** The Viewpoint that 'reset' returns to: the one last loaded or bound. */
   private bound: number | string | undefined;
+  private boundIndex = -1;
+  private navMode: NavigationMode = 'EXAMINE';
+  private handler: ModeHandler = none;
+  private travel: Awaited<ReturnType<typeof loadTravel>> | null = null;
+  private readonly host: NavigationHost;
+  private readonly adaptive = new AdaptiveQuality(DRAFT_LEVELS);
+  private moving = false;
+  private settleTimer: ReturnType<typeof setTimeout> | 0 = 0;
+  /** The transition under way: from, to, the camera between, start time, duration (ms), easing. */
+  private transition: { from: Camera; to: Camera; start: number; ms: number; type: 'LINEAR' | 'ANIMATE'; frame: number } | null = null;
 
   /** `target`: an <svg> to draw into, or an element to put a new <svg> in. */
   constructor(target: Element, options: ViewerOptions = {}) {
@@ -50,15 +84,43 @@ export class Viewer {
     this.height = checkSize('height', options.height, 512);
     this.precision = checkPrecision(options.precision);
     this.background = checkBackground(options.background);
+    if (options.navigation !== undefined && !MODES.includes(options.navigation)) {
+      throw new OptionError(`navigation must be one of ${MODES.join(', ')} (got ${String(options.navigation)})`);
+    }
     if (target.namespaceURI === SVG_NS && target.localName === 'svg') {
       this.svg = target as SVGSVGElement;
     } else {
       this.svg = target.ownerDocument.createElementNS(SVG_NS, 'svg') as SVGSVGElement;
       target.appendChild(this.svg);
     }
-    this.svg.setAttribute('role', 'img');
+    const interactive = options.interactive !== false;
+    this.svg.setAttribute('role', interactive ? 'application' : 'img');
+    this.svg.setAttribute('aria-roledescription', '3D scene');
+    this.svg.setAttribute('aria-label', 'X3D scene');
     this.writer = new SvgDomWriter(this.svg);
-    if (options.interactive !== false) this.attachPointer();
+    this.desc = this.svg.ownerDocument.createElementNS(SVG_NS, 'desc') as SVGDescElement;
+    this.svg.insertBefore(this.desc, this.svg.firstChild?.nextSibling ?? null);
+    const viewer = this;
+    this.host = {
+      get camera() { return viewer.camera; },
+      get width() { return viewer.width; },
+      get height() { return viewer.height; },
+      get speed() { return viewer.state?.navigationInfo?.speed ?? 1; },
+      moved: () => { this.transition = null; this.motion(); },
+      pick: (x, y) => {
+        const id = this.renderer && this.state ? pickShape(this.renderer.frame, x, y) : -1;
+        return id >= 0 ? this.state!.shapes[id]!.bounds : null;
+      },
+      travelTo: (to) => this.travelTo(to, true),
+    };
+    if (interactive) {
+      this.svg.setAttribute('tabindex', '0');
+      this.detach.push(attachControls(this.svg, () => this.handler, {
+        reset: () => this.view('reset'),
+        stepViewpoint: (by) => this.stepViewpoint(by),
+        fitAll: () => this.fitAll(),
+      }, (active) => { if (!active) this.settle(); }, (cx, cy, out) => this.toPicture(cx, cy, out)));
+    }
   }
 
   /** The loaded scene, or null before the first successful load. */
@@ -69,6 +131,41 @@ export class Viewer {
   /** Counts and times for the last frame that was computed (updated in place). */
   get stats(): FrameStats | null {
     return this.lastStats;
+  }
+
+  /** The navigation mode in use. */
+  get mode(): NavigationMode {
+    return this.navMode;
+  }
+
+  /** The modes the scene's NavigationInfo lets the user choose (ANY: all of them). */
+  get modes(): NavigationMode[] {
+    const types = this.state?.navigationInfo?.type ?? ['EXAMINE', 'ANY'];
+    if (types.includes('ANY')) return [...MODES];
+    const listed = MODES.filter((m) => types.includes(m));
+    const chosen = this.options.navigation;
+    if (chosen && !listed.includes(chosen)) listed.unshift(chosen);
+    return listed.length ? listed : ['EXAMINE'];
+  }
+
+  /** Each Viewpoint's description (or DEF, or a number), in document order. */
+  get viewpoints(): string[] {
+    return (this.state?.viewpoints ?? []).map((v, i) => v.node.description || v.node.DEF || `Viewpoint ${i + 1}`);
+  }
+
+  /** Index of the Viewpoint last bound (−1: the default view). */
+  get viewpoint(): number {
+    return this.boundIndex;
+  }
+
+  /** The draft level of the last frame (0: full quality). */
+  get quality(): number {
+    return this.renderer?.draft ?? 0;
+  }
+
+  /** A transition between views is under way. */
+  get transitioning(): boolean {
+    return this.transition !== null;
   }
 
   /**
@@ -84,10 +181,33 @@ export class Viewer {
     const camera = cameraFor(state, bound);
     this.state = state;
     this.bound = bound;
+    this.boundIndex = indexOf(state, bound);
     this.renderer = new Renderer(state, this.options);
     this.camera = camera;
+    this.transition = null;
+    this.describe(options.file);
+    const types = state.navigationInfo?.type ?? ['EXAMINE', 'ANY'];
+    const first = MODES.find((m) => types.includes(m)) ?? (types.length === 0 ? 'NONE' : 'EXAMINE');
+    void this.setMode(this.options.navigation ?? first);
     this.render();
     return scene;
+  }
+
+  /**
+   * Switches navigation mode. WALK, FLY and LOOKAT load their code on first
+   * use, so the promise settles when the mode is in effect.
+   */
+  async setMode(mode: NavigationMode): Promise<void> {
+    if (!MODES.includes(mode)) throw new OptionError(`navigation must be one of ${MODES.join(', ')} (got ${String(mode)})`);
+    this.navMode = mode;
+    if (mode === 'EXAMINE') this.handler = examine(this.host);
+    else if (mode === 'NONE') this.handler = none;
+    else {
+      this.handler = none; // until the code is here
+      const travel = this.travel ??= await loadTravel();
+      if (this.navMode !== mode) return; // switched again meanwhile
+      this.handler = mode === 'WALK' ? travel.walkMode(this.host) : mode === 'FLY' ? travel.flyMode(this.host) : travel.lookAtMode(this.host);
+    }
   }
 
   /** Renders now if anything changed; returns whether the SVG was recomputed. */
@@ -98,12 +218,21 @@ export class Viewer {
     }
     const r = this.renderer;
     if (!r || !this.state) return false;
+    const t0 = now();
+    if (this.transition) this.stepTransition(t0);
     if (!r.render(this.camera, this.width, this.height)) return false;
-    const t0 = performance.now();
+    const t1 = now();
     const frame = r.frame;
     frame.stats.attributesWritten = this.writer.write(frame, this.precision, this.background, this.state.title);
-    frame.stats.writeMs = performance.now() - t0;
+    frame.stats.writeMs = now() - t1;
     this.lastStats = frame.stats;
+    if (this.moving && this.options.adaptive !== false && typeof requestAnimationFrame === 'function') {
+      // the next animation frame comes once this one is painted: its wait is the whole frame's cost
+      requestAnimationFrame(() => {
+        if (this.moving) r.setDraft(this.adaptive.frame(now() - t0));
+      });
+    }
+    if (this.transition) this.requestRender();
     return true;
   }
 
@@ -122,81 +251,158 @@ export class Viewer {
     this.requestRender();
   }
 
-  /** Binds a Viewpoint (index or description) and jumps to it. */
-  setViewpoint(viewpoint: number | string): void {
+  /** Binds a Viewpoint (index or description) and goes to it. */
+  setViewpoint(viewpoint: number | string, options: MoveOptions = {}): void {
     if (!this.state) return;
-    this.camera = cameraFor(this.state, viewpoint);
+    const to = cameraFor(this.state, viewpoint);
     this.bound = viewpoint;
-    this.requestRender();
+    this.boundIndex = indexOf(this.state, viewpoint);
+    this.travelTo(to, options.animate ?? true);
+  }
+
+  /** Binds the next (by = 1) or previous (by = −1) Viewpoint, wrapping round. */
+  stepViewpoint(by: number): void {
+    const n = this.state?.viewpoints.length ?? 0;
+    if (n === 0) return;
+    this.setViewpoint((((this.boundIndex < 0 ? 0 : this.boundIndex) + by) % n + n) % n);
   }
 
   /** Orbits about the centre of rotation by the given angles (radians). */
   orbit(yaw: number, pitch: number): void {
+    this.transition = null;
     orbit(this.camera, this.camera.centerOfRotation, yaw, pitch);
     this.requestRender();
   }
 
   zoom(factor: number): void {
+    this.transition = null;
     zoom(this.camera, this.camera.centerOfRotation, factor);
     this.requestRender();
   }
 
-  /** One of the fixed views, or 'reset' to go back to the bound Viewpoint. */
-  view(name: ViewName | 'reset'): void {
-    if (!this.state) return;
-    if (name === 'reset') this.camera = cameraFor(this.state, this.bound);
-    else standardView(this.camera, this.camera.centerOfRotation, name);
+  /** Moves the camera by (dx, dy) pixels of the picture, measured at the centre of rotation. */
+  pan(dx: number, dy: number): void {
+    this.transition = null;
+    const c = this.camera, p = c.position, o = c.centerOfRotation;
+    const k = (2 * (Math.hypot(p[0]! - o[0]!, p[1]! - o[1]!, p[2]! - o[2]!) || 1) * Math.tan(c.fieldOfView / 2)) / Math.min(this.width, this.height);
+    pan(c, -dx * k, dy * k);
     this.requestRender();
+  }
+
+  /** One of the fixed views, or 'reset' to go back to the bound Viewpoint. */
+  view(name: ViewName | 'reset', options: MoveOptions = {}): void {
+    if (!this.state) return;
+    let to: Camera;
+    if (name === 'reset') to = cameraFor(this.state, this.bound);
+    else {
+      to = this.camera.clone();
+      standardView(to, to.centerOfRotation, name);
+    }
+    this.travelTo(to, options.animate ?? true);
+  }
+
+  /** Keeps the view direction and moves so the whole scene fills the picture; its centre becomes the centre of rotation. */
+  fitAll(options: MoveOptions = {}): void {
+    if (!this.state) return;
+    const b = this.state.bounds();
+    const to = this.camera.clone();
+    fitSphere(to, b[0]!, b[1]!, b[2]!, b[3]!);
+    this.travelTo(to, options.animate ?? true);
   }
 
   destroy(): void {
     if (this.pending) cancelFrame(this.pending);
+    if (this.settleTimer) clearTimeout(this.settleTimer);
+    this.transition = null;
     for (const d of this.detach) d();
     this.writer.remove();
+    this.desc.remove();
   }
 
-  private attachPointer(): void {
-    const svg = this.svg;
-    let dragging = -1, lastX = 0, lastY = 0;
-    const down = (e: PointerEvent): void => {
-      dragging = e.pointerId;
-      lastX = e.clientX;
-      lastY = e.clientY;
-      svg.setPointerCapture?.(e.pointerId);
-      e.preventDefault();
-    };
-    const move = (e: PointerEvent): void => {
-      if (e.pointerId !== dragging) return;
-      const dx = e.clientX - lastX, dy = e.clientY - lastY;
-      lastX = e.clientX;
-      lastY = e.clientY;
-      // A drag across the smaller side of the picture turns the scene half round.
-      const k = Math.PI / Math.min(this.width, this.height);
-      this.orbit(dx * k, dy * k);
-    };
-    const up = (e: PointerEvent): void => {
-      if (e.pointerId === dragging) dragging = -1;
-    };
-    const wheel = (e: WheelEvent): void => {
-      e.preventDefault();
-      this.zoom(Math.exp(Math.max(-1, Math.min(1, e.deltaY / 500))));
-    };
-    svg.addEventListener('pointerdown', down);
-    svg.addEventListener('pointermove', move);
-    svg.addEventListener('pointerup', up);
-    svg.addEventListener('pointercancel', up);
-    svg.addEventListener('wheel', wheel, { passive: false });
-    svg.style.touchAction = 'none';
-    this.detach.push(() => {
-      svg.removeEventListener('pointerdown', down);
-      svg.removeEventListener('pointermove', move);
-      svg.removeEventListener('pointerup', up);
-      svg.removeEventListener('pointercancel', up);
-      svg.removeEventListener('wheel', wheel);
-    });
+  /** Moves to `to`: at once, or animated as NavigationInfo's transitionType and transitionTime say. */
+  private travelTo(to: Camera, animate: boolean): void {
+    const nav = this.state?.navigationInfo;
+    const type = (nav?.transitionType ?? ['LINEAR']).find((t) => t === 'LINEAR' || t === 'ANIMATE' || t === 'TELEPORT') ?? 'LINEAR';
+    const seconds = nav?.transitionTime ?? 1;
+    if (!animate || type === 'TELEPORT' || !(seconds > 0) || typeof requestAnimationFrame !== 'function') {
+      this.transition = null;
+      this.camera = to;
+      this.requestRender();
+      return;
+    }
+    this.transition = { from: this.camera.clone(), to, start: now(), ms: seconds * 1000, type, frame: 0 };
+    this.camera = this.camera.clone();
+    this.requestRender();
+  }
+
+  private stepTransition(t: number): void {
+    const tr = this.transition!;
+    const k = ease((t - tr.start) / tr.ms, tr.type);
+    interpolate(this.camera, tr.from, tr.to, k);
+    tr.frame++;
+    if (k >= 1) {
+      this.transition = null;
+      this.camera = tr.to;
+      this.settle();
+    } else {
+      this.motion();
+    }
+  }
+
+  /** The camera is moving: draw drafts until it has been still for SETTLE_MS. */
+  private motion(): void {
+    const r = this.renderer;
+    if (r && this.options.adaptive !== false) {
+      if (!this.moving) r.setDraft(this.adaptive.begin());
+      this.moving = true;
+      if (this.settleTimer) clearTimeout(this.settleTimer);
+      this.settleTimer = setTimeout(() => this.settle(), SETTLE_MS);
+    }
+    this.requestRender();
+  }
+
+  /** The motion stopped: full quality. */
+  private settle(): void {
+    if (this.settleTimer) clearTimeout(this.settleTimer);
+    this.settleTimer = 0;
+    if (this.transition) return;
+    if (this.moving) this.adaptive.end();
+    this.moving = false;
+    if (this.renderer && this.renderer.draft !== 0) {
+      this.renderer.setDraft(0);
+      this.requestRender();
+    }
+  }
+
+  /** Names the picture for assistive technology: the WorldInfo title, its info, the Viewpoints, the keys. */
+  private describe(file: string | undefined): void {
+    const s = this.state!;
+    this.svg.setAttribute('aria-label', s.title || file || 'X3D scene');
+    const parts: string[] = [];
+    const info = s.worldInfo;
+    if (info.length) parts.push(info.join(' '));
+    const vps = this.viewpoints;
+    if (vps.length) parts.push(`Viewpoints: ${vps.join(', ')}.`);
+    if (this.options.interactive !== false) {
+      parts.push('Drag to turn, scroll or pinch to zoom; arrow keys turn, + and − zoom, Home resets, Page Up and Page Down change Viewpoint, A shows all.');
+    }
+    this.desc.textContent = parts.join(' ');
+  }
+
+  private toPicture(clientX: number, clientY: number, out: Float64Array): void {
+    const r = this.svg.getBoundingClientRect();
+    out[0] = r.width > 0 ? ((clientX - r.left) * this.width) / r.width : clientX - r.left;
+    out[1] = r.height > 0 ? ((clientY - r.top) * this.height) / r.height : clientY - r.top;
   }
 }
 
+function indexOf(state: SceneState, viewpoint: number | string | undefined): number {
+  if (typeof viewpoint === 'number') return viewpoint;
+  if (typeof viewpoint === 'string') return state.viewpoints.findIndex((v) => v.node.description === viewpoint || v.node.DEF === viewpoint);
+  return state.viewpoints.length ? 0 : -1;
+}
+
+const now = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 const requestFrame = (cb: () => void): number =>
   typeof requestAnimationFrame === 'function' ? requestAnimationFrame(cb) : (setTimeout(cb, 16) as unknown as number);
 const cancelFrame = (id: number): void => {

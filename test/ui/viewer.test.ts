@@ -51,13 +51,13 @@ describe('Viewer', () => {
     const v = viewer();
     v.load(seed);
     const start = picture(v);
-    v.view('top');
+    v.view('top', { animate: false });
     v.render();
     const top = picture(v);
     expect(top).not.toBe(start);
     // the camera sits above the centre at the same distance, looking down
     expect(v.camera.position[1]).toBeCloseTo(Math.hypot(0, 1, 14), 9);
-    v.view('reset');
+    v.view('reset', { animate: false });
     v.render();
     expect(picture(v)).toBe(start);
   });
@@ -68,7 +68,7 @@ describe('Viewer', () => {
       <Shape><Box/></Shape></Scene></X3D>`, { viewpoint: 'side' });
     const start = [...v.camera.position];
     v.orbit(1, 0.5);
-    v.view('reset');
+    v.view('reset', { animate: false });
     expect([...v.camera.position]).toEqual(start);
     expect(start[0]).toBe(10);
   });

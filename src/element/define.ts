@@ -1,0 +1,56 @@
+/**
+ * Importing this module (or loading the script-tag bundle) registers the
+ * `<x3d-svg>` element and upgrades every inline `<X3D>` block in the page,
+ * now and as they are added, as X3DOM pages expect: each gets an
+ * `<x3d-svg>` inside it, sized by the block's width and height attributes.
+ * Where there is no DOM (Node, workers) it does nothing.
+ */
+
+import { createElementClass } from './element.js';
+import { inlineX3DText } from './inline.js';
+
+export const ELEMENT_NAME = 'x3d-svg';
+
+/** Registers the element (once) and starts upgrading inline X3D. */
+export function defineX3DSvg(): void {
+  if (typeof window === 'undefined' || typeof customElements === 'undefined' || typeof HTMLElement === 'undefined') return;
+  if (!customElements.get(ELEMENT_NAME)) customElements.define(ELEMENT_NAME, createElementClass());
+  const doc = window.document;
+  const start = (): void => {
+    upgradeInline(doc);
+    if (typeof MutationObserver === 'function') {
+      new MutationObserver((records) => {
+        for (const r of records) for (const n of Array.from(r.addedNodes)) {
+          if (n.nodeType === 1) upgradeInline(n as Element);
+        }
+      }).observe(doc.documentElement, { childList: true, subtree: true });
+    }
+  };
+  if (doc.readyState === 'loading') doc.addEventListener('DOMContentLoaded', start, { once: true });
+  else start();
+}
+
+const upgraded = new WeakSet<Element>();
+
+/** Upgrades the inline `<X3D>` blocks in (or at) `root`. */
+export function upgradeInline(root: Element | Document): void {
+  const blocks = root instanceof Element && root.localName === 'x3d' ? [root] : Array.from(root.querySelectorAll('x3d'));
+  let n = 0;
+  for (const x3d of blocks) {
+    n++;
+    // blocks inside <x3d-svg> are its own source; XML-namespaced X3D is not HTML's to upgrade
+    if (upgraded.has(x3d) || x3d.closest(ELEMENT_NAME) || x3d.namespaceURI !== 'http://www.w3.org/1999/xhtml') continue;
+    upgraded.add(x3d);
+    const el = x3d.ownerDocument.createElement(ELEMENT_NAME) as HTMLElement & { source: string | null };
+    for (const a of ['width', 'height', 'toolbar', 'shading', 'visibility', 'tessellation', 'background', 'navigation', 'viewpoint']) {
+      const v = x3d.getAttribute(a);
+      if (v !== null) el.setAttribute(a, v);
+    }
+    el.setAttribute('aria-label', x3d.getAttribute('aria-label') ?? `inline X3D ${n}`);
+    el.source = inlineX3DText(x3d);
+    x3d.insertBefore(el, x3d.firstChild);
+    (x3d as HTMLElement).style.display ||= 'inline-block';
+  }
+}
+
+defineX3DSvg();

@@ -1,0 +1,375 @@
+/**
+ * `<x3d-svg src="scene.x3d">`: a custom element showing an X3D scene as a
+ * live SVG, for pages that only add a script tag. It
+ *
+ *   - fetches `src` (relative to the page) or reads an inline `<X3D>` block
+ *     it contains, or text given to its `source` property;
+ *   - sizes itself from its width/height attributes or CSS, and follows
+ *     resizes;
+ *   - shows a light placeholder while loading, and a readable message in
+ *     place of the scene when it cannot load or parse it (the last good
+ *     picture stays when a later load fails); it never throws into the
+ *     page, and says what happened with `load` and `error` events;
+ *   - with the `toolbar` attribute, offers the fixed views, fit all, a
+ *     Viewpoint menu and a navigation mode menu.
+ *
+ * Its own children are fallback content: they show where the script does
+ * not run, and are hidden once the element is upgraded.
+ */
+
+import { OptionError } from '../options.js';
+import type { TessellationOption } from '../tessellate/detail.js';
+import { VIEW_NAMES, type ViewName } from '../ui/navigate.js';
+import { Viewer, type NavigationMode, type ViewerOptions } from '../ui/viewer.js';
+import type { X3DScene } from '../x3d/graph.js';
+import { X3DParseError, parseX3D } from '../x3d/parse.js';
+import { inlineX3DText } from './inline.js';
+
+const ATTRIBUTES = ['src', 'width', 'height', 'viewpoint', 'navigation', 'shading', 'visibility', 'tessellation', 'background', 'toolbar', 'adaptive'] as const;
+/** Attributes that change how the scene is drawn: a new one makes a new Viewer for the same scene. */
+const DRAWING = new Set(['navigation', 'shading', 'visibility', 'tessellation', 'background', 'adaptive']);
+
+const STYLE = `
+:host { display: inline-block; position: relative; box-sizing: border-box; overflow: hidden; vertical-align: top;
+  width: var(--x3d-svg-width, 400px); height: var(--x3d-svg-height, 300px); contain: content; font: 13px/1.4 system-ui, sans-serif; }
+:host([hidden]) { display: none; }
+.stage, svg { display: block; width: 100%; height: 100%; }
+svg:focus { outline: none; }
+svg:focus-visible { outline: 3px solid #1a73e8; outline-offset: -3px; }
+.status { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; padding: 1em;
+  box-sizing: border-box; text-align: center; color: #555; background: #f4f4f4; }
+.status[hidden] { display: none; }
+.status.error { inset: auto 0 0 0; display: block; text-align: left; color: #7a1010; background: #fdecec; border-top: 2px solid #c62828;
+  white-space: pre-wrap; overflow-wrap: anywhere; max-height: 100%; overflow: auto; }
+.status.error.alone { inset: 0; border: 2px solid #c62828; }
+.status.error strong { display: block; }
+.toolbar { position: absolute; top: 0; left: 0; right: 0; display: flex; flex-wrap: wrap; gap: 2px; padding: 3px;
+  background: rgba(255, 255, 255, 0.78); }
+.toolbar[hidden] { display: none; }
+.toolbar button, .toolbar select { font: inherit; font-size: 12px; padding: 1px 6px; }
+.toolbar button:focus-visible, .toolbar select:focus-visible { outline: 2px solid #1a73e8; }
+.sr { position: absolute; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); white-space: nowrap; }
+`;
+
+export interface X3DSvgElement extends HTMLElement {
+  /** The Viewer showing the scene (null until the first scene has loaded). */
+  readonly viewer: Viewer | null;
+  /** X3D text to show instead of `src` (set by the inline `<X3D>` upgrade too). */
+  source: string | null;
+  /** Warnings of the scene shown. */
+  readonly warnings: X3DScene['warnings'];
+  /** The last load or parse error, or null. */
+  readonly error: Error | null;
+  /** Settles when the current load has finished (shown or failed). */
+  readonly ready: Promise<void>;
+}
+
+/** Makes the element class; only called where the DOM exists. */
+export function createElementClass(): CustomElementConstructor {
+  class Element extends HTMLElement implements X3DSvgElement {
+    static observedAttributes = ATTRIBUTES;
+    private shadow: ShadowRoot | null = null;
+    private stage!: HTMLDivElement;
+    private status!: HTMLDivElement;
+    private bar!: HTMLDivElement;
+    private live!: HTMLDivElement;
+    private current: Viewer | null = null;
+    private scene: X3DScene | null = null;
+    private text: string | null = null;
+    private failure: Error | null = null;
+    private loads = 0;
+    private abort: AbortController | null = null;
+    private observer: ResizeObserver | null = null;
+    private settled: Promise<void> = Promise.resolve();
+
+    get viewer(): Viewer | null { return this.current; }
+    get warnings(): X3DScene['warnings'] { return this.scene?.warnings ?? []; }
+    get error(): Error | null { return this.failure; }
+    get ready(): Promise<void> { return this.settled; }
+    get source(): string | null { return this.text; }
+    set source(text: string | null) {
+      this.text = text;
+      if (this.isConnected) this.reload();
+    }
+
+    connectedCallback(): void {
+      if (!this.shadow) this.build();
+      if (typeof ResizeObserver === 'function' && !this.observer) {
+        this.observer = new ResizeObserver(() => this.fit());
+        this.observer.observe(this);
+      }
+      if (!this.current && !this.scene) this.reload();
+    }
+
+    disconnectedCallback(): void {
+      this.observer?.disconnect();
+      this.observer = null;
+    }
+
+    attributeChangedCallback(name: string, old: string | null, value: string | null): void {
+      if (old === value || !this.shadow) {
+        if (name === 'width' || name === 'height') this.sizeFromAttributes();
+        return;
+      }
+      if (name === 'src') this.reload();
+      else if (name === 'width' || name === 'height') this.sizeFromAttributes();
+      else if (name === 'toolbar') this.fillToolbar();
+      else if (name === 'viewpoint') this.guard(() => this.current?.setViewpoint(viewpointOf(value) ?? 0));
+      else if (DRAWING.has(name) && this.scene) this.show(this.scene, this.label());
+    }
+
+    private build(): void {
+      const root = this.shadow = this.attachShadow({ mode: 'open' });
+      const doc = this.ownerDocument;
+      const style = doc.createElement('style');
+      style.textContent = STYLE;
+      this.stage = doc.createElement('div');
+      this.stage.className = 'stage';
+      this.stage.setAttribute('part', 'stage');
+      this.status = doc.createElement('div');
+      this.status.className = 'status';
+      this.status.hidden = true;
+      this.bar = doc.createElement('div');
+      this.bar.className = 'toolbar';
+      this.bar.setAttribute('part', 'toolbar');
+      this.bar.setAttribute('role', 'toolbar');
+      this.bar.hidden = true;
+      this.live = doc.createElement('div');
+      this.live.className = 'sr';
+      this.live.setAttribute('aria-live', 'polite');
+      root.append(style, this.stage, this.bar, this.status, this.live);
+      this.sizeFromAttributes();
+    }
+
+    /** width/height attributes (pixels) set the element's size unless CSS says otherwise. */
+    private sizeFromAttributes(): void {
+      for (const side of ['width', 'height'] as const) {
+        const v = this.getAttribute(side);
+        const px = v === null ? NaN : parseFloat(v);
+        if (px > 0 && Number.isFinite(px)) this.style.setProperty(`--x3d-svg-${side}`, /%$/.test(v!.trim()) ? v!.trim() : `${px}px`);
+        else this.style.removeProperty(`--x3d-svg-${side}`);
+      }
+    }
+
+    private size(): [number, number] {
+      const r = this.stage.getBoundingClientRect();
+      return [Math.max(1, Math.round(r.width) || 400), Math.max(1, Math.round(r.height) || 300)];
+    }
+
+    private fit(): void {
+      if (!this.current) return;
+      const [w, h] = this.size();
+      this.guard(() => this.current!.resize(w, h));
+    }
+
+    private label(): string {
+      const src = this.getAttribute('src');
+      if (this.text !== null || !src) return 'inline X3D';
+      return src.split(/[?#]/)[0]!.split('/').pop() || src;
+    }
+
+    /** Loads the scene from `source`, an inline <X3D> child, or `src`. Never throws. */
+    private reload(): void {
+      const id = ++this.loads;
+      this.abort?.abort();
+      this.abort = null;
+      const src = this.getAttribute('src');
+      const inline = this.text === null && !src ? Array.from(this.children).find((c) => c.localName === 'x3d') : undefined;
+      const name = this.label();
+      let done!: () => void;
+      this.settled = new Promise((r) => { done = r; });
+      const finish = (text: string | null, error: Error | null): void => {
+        if (id !== this.loads) return; // a newer load took over
+        if (error) this.fail(error, name);
+        else if (text !== null) this.parseAndShow(text, name);
+        done();
+      };
+      if (this.text !== null) return finish(this.text, null);
+      if (inline) {
+        this.guard(() => finish(inlineX3DText(inline), null));
+        return done();
+      }
+      if (!src) {
+        this.showStatus('No scene: give the element a src attribute or an <X3D> block.', 'error');
+        return done();
+      }
+      let url: URL;
+      try {
+        url = new URL(src, this.ownerDocument.baseURI);
+      } catch {
+        return finish(null, new Error(`Could not load ${name}: '${src}' is not a valid URL`));
+      }
+      if (url.protocol !== 'http:' && url.protocol !== 'https:' && url.protocol !== 'file:' && url.protocol !== 'blob:' && url.protocol !== 'data:') {
+        return finish(null, new Error(`Could not load ${name}: ${url.protocol} URLs are not loaded`));
+      }
+      if (!this.current) this.showStatus(`Loading ${name}…`, 'loading');
+      const abort = this.abort = typeof AbortController === 'function' ? new AbortController() : null;
+      fetch(url, abort ? { signal: abort.signal } : {})
+        .then(async (res) => {
+          if (!res.ok) throw new Error(`Could not load ${name}: the server answered ${res.status} ${res.statusText}`.trim());
+          return res.text();
+        })
+        .then((text) => finish(text, null), (e: unknown) => {
+          if ((e as Error)?.name === 'AbortError') return;
+          let error = e instanceof Error ? e : new Error(String(e));
+          if (!/^Could not load/.test(error.message)) {
+            const why = location.protocol === 'file:'
+              ? 'browsers do not let a page opened from a file load other files; serve the page over http'
+              : `the request failed (${error.message}): the network, or a server that does not allow this page to read it`;
+            error = new Error(`Could not load ${name}: ${why}`);
+          }
+          finish(null, error);
+        });
+    }
+
+    private parseAndShow(text: string, name: string): void {
+      const options = this.options();
+      if (!options) return;
+      let scene: X3DScene;
+      try {
+        // parse first, so a broken file leaves the last good picture and viewer alone
+        scene = parseX3D(text, { file: name });
+      } catch (e) {
+        return this.fail(e, name);
+      }
+      this.show(scene, name);
+    }
+
+    /** A new Viewer for the scene with the current attributes. */
+    private show(scene: X3DScene, name: string): void {
+      const options = this.options();
+      if (!options) return;
+      this.guard(() => {
+        const [width, height] = this.size();
+        const viewer = new Viewer(this.stage.ownerDocument.createElement('div'), { ...options, width, height });
+        const vp = viewpointOf(this.getAttribute('viewpoint'));
+        viewer.load(scene, { file: name, ...(vp !== undefined ? { viewpoint: vp } : {}) });
+        this.current?.destroy();
+        this.stage.replaceChildren(viewer.svg);
+        this.current = viewer;
+        this.scene = scene;
+        this.failure = null;
+        this.showStatus('', null);
+        this.fillToolbar();
+        if (scene.warnings.length) {
+          const first = scene.warnings.slice(0, 3).map((w) => `${name}:${w.line}:${w.column}: ${w.message}`).join('\n');
+          console.warn(`x3d-svg: ${scene.warnings.length} warning(s) in ${name}\n${first}${scene.warnings.length > 3 ? '\n…' : ''}`);
+        }
+        this.dispatchEvent(new CustomEvent('load', { detail: { warnings: scene.warnings } }));
+      });
+    }
+
+    /** The attributes as Viewer options; a bad value is reported like a bad file. */
+    private options(): ViewerOptions | null {
+      const o: ViewerOptions = {};
+      const shading = this.getAttribute('shading'), visibility = this.getAttribute('visibility');
+      const tessellation = this.getAttribute('tessellation'), background = this.getAttribute('background');
+      const navigation = this.getAttribute('navigation'), adaptive = this.getAttribute('adaptive');
+      try {
+        if (shading !== null) o.shading = oneOf('shading', shading, ['gouraud', 'flat'] as const);
+        if (visibility !== null) o.visibility = oneOf('visibility', visibility, ['exact', 'painter'] as const);
+        if (tessellation !== null) {
+          o.tessellation = /^\d+$/.test(tessellation) ? { segments: Number(tessellation) } as TessellationOption
+            : oneOf('tessellation', tessellation, ['auto', 'seed'] as const);
+        }
+        if (background !== null) o.background = background === 'none' ? null : background;
+        if (navigation !== null) o.navigation = oneOf('navigation', navigation.toUpperCase(), ['EXAMINE', 'WALK', 'FLY', 'LOOKAT', 'NONE']) as NavigationMode;
+        if (adaptive !== null) o.adaptive = adaptive !== 'false';
+      } catch (e) {
+        this.fail(e, this.label());
+        return null;
+      }
+      return o;
+    }
+
+    private fail(e: unknown, name: string): void {
+      const error = e instanceof Error ? e : new Error(String(e));
+      this.failure = error;
+      let text: string;
+      if (error instanceof X3DParseError) text = `${name}, line ${error.line}, column ${error.column}:\n${error.reason}`;
+      else if (error instanceof OptionError) text = `${name}: ${error.message}`;
+      else text = error.message;
+      this.showStatus(text, 'error', `Could not show ${name}`);
+      this.dispatchEvent(new CustomEvent('error', { detail: { error } }));
+    }
+
+    private showStatus(text: string, kind: 'loading' | 'error' | null, title?: string): void {
+      const s = this.status;
+      s.hidden = kind === null;
+      s.className = `status${kind ? ' ' + kind : ''}${kind === 'error' && !this.current ? ' alone' : ''}`;
+      s.setAttribute('role', kind === 'error' ? 'alert' : 'status');
+      s.setAttribute('part', kind ? `status ${kind}` : 'status');
+      s.replaceChildren();
+      if (title) {
+        const t = this.ownerDocument.createElement('strong');
+        t.textContent = title;
+        s.append(t);
+      }
+      s.append(text);
+      this.setAttribute('aria-busy', String(kind === 'loading'));
+    }
+
+    private fillToolbar(): void {
+      const bar = this.bar, v = this.current, doc = this.ownerDocument;
+      bar.replaceChildren();
+      bar.hidden = !this.hasAttribute('toolbar') || !v;
+      if (bar.hidden || !v) return;
+      bar.setAttribute('aria-label', `${v.scene?.title || this.label()}: views`);
+      const button = (label: string, title: string, act: () => void): void => {
+        const b = doc.createElement('button');
+        b.type = 'button';
+        b.textContent = label;
+        b.title = title;
+        b.addEventListener('click', () => this.guard(act));
+        bar.append(b);
+      };
+      for (const name of VIEW_NAMES) button(name[0]!.toUpperCase() + name.slice(1), `View from the ${name}`, () => v.view(name as ViewName));
+      button('Reset', 'Back to the Viewpoint (Home)', () => v.view('reset'));
+      button('Fit all', 'Show the whole scene (A)', () => v.fitAll());
+      const vps = v.viewpoints;
+      if (vps.length > 1) {
+        const select = doc.createElement('select');
+        select.setAttribute('aria-label', 'Viewpoint');
+        vps.forEach((d, i) => select.add(new Option(d, String(i), false, i === v.viewpoint)));
+        select.addEventListener('change', () => this.guard(() => {
+          v.setViewpoint(Number(select.value));
+          this.live.textContent = `Viewpoint: ${vps[Number(select.value)]}`;
+        }));
+        bar.append(select);
+      }
+      const modes = v.modes;
+      if (modes.length > 1) {
+        const select = doc.createElement('select');
+        select.setAttribute('aria-label', 'Navigation');
+        for (const m of modes) select.add(new Option(m[0] + m.slice(1).toLowerCase(), m, false, m === v.mode));
+        select.addEventListener('change', () => this.guard(() => {
+          void v.setMode(select.value as NavigationMode).catch((e: unknown) => this.fail(e, this.label()));
+          this.live.textContent = `Navigation: ${select.value.toLowerCase()}`;
+        }));
+        bar.append(select);
+      }
+    }
+
+    /** Runs `f`, showing anything it throws in place of throwing it into the page. */
+    private guard<T>(f: () => T): T | undefined {
+      try {
+        return f();
+      } catch (e) {
+        this.fail(e, this.label());
+        return undefined;
+      }
+    }
+  }
+  return Element;
+}
+
+function oneOf<T extends string>(name: string, value: string, allowed: readonly T[]): T {
+  if (!(allowed as readonly string[]).includes(value)) throw new OptionError(`${name}="${value}" is not one of ${allowed.join(', ')}`);
+  return value as T;
+}
+
+/** A viewpoint attribute: a number is an index, anything else a description or DEF. */
+function viewpointOf(v: string | null): number | string | undefined {
+  if (v === null || v === '') return undefined;
+  return /^\d+$/.test(v) ? Number(v) : v;
+}
