@@ -13,6 +13,11 @@ import { build } from 'vite';
  * Returns the chunks of the bundle of `source` (ES module text): each with
  * its file name, code, and `lazy` — true for a chunk that the page loads
  * only through a dynamic import, not when the entry runs.
+ *
+ * @param {string} root
+ * @param {string} source
+ * @param {{ name?: string, ssr?: boolean }} [options] name: the entry's file name; ssr: a Node build instead
+ * @returns {Promise<{ fileName: string, code: string, lazy: boolean }[]>}
  */
 export async function bundleForBrowser(root, source, { name = 'entry', ssr = false } = {}) {
   const entry = join(root, `${name}.js`);
@@ -23,7 +28,7 @@ export async function bundleForBrowser(root, source, { name = 'entry', ssr = fal
     logLevel: 'silent',
     publicDir: false,
     cacheDir: join(root, '.vite-cache'),
-    // ssr: a Node build with every dependency bundled, to compare against
+    // a Node build bundles every dependency too, so the two can be compared
     ...(ssr ? { ssr: { noExternal: true } } : {}),
     build: {
       write: false,
