@@ -47,10 +47,15 @@ const DOM_WRITER = 'createElementNS';         // the live-SVG writer
 
 let dir = '';
 let packed: string[] = [];
+// Under `npm test` the environment names this checkout as the project; the
+// throwaway project is its own (registry and cache settings are kept).
+const env = Object.fromEntries(Object.entries(process.env)
+  .filter(([k]) => k !== 'npm_config_local_prefix' && !/^npm_(package|lifecycle)_/.test(k)));
+
 /** Runs a command in the throwaway project; a failure carries what it printed. */
 function run(cmd: string, args: string[], input?: string): string {
   try {
-    return execFileSync(cmd, args, { cwd: dir, encoding: 'utf8', input, stdio: ['pipe', 'pipe', 'pipe'] });
+    return execFileSync(cmd, args, { cwd: dir, env, encoding: 'utf8', input, stdio: ['pipe', 'pipe', 'pipe'] });
   } catch (e) {
     const { stdout, stderr } = e as { stdout?: string; stderr?: string };
     throw new Error(`${cmd} ${args.join(' ')} failed:\n${stdout ?? ''}${stderr ?? ''}`);
