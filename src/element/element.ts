@@ -286,8 +286,8 @@ export function createElementClass(): CustomElementConstructor {
       const error = e instanceof Error ? e : new Error(String(e));
       this.failure = error;
       let text: string;
-      if (error instanceof X3DParseError) text = `${name}, line ${error.line}, column ${error.column}:\n${error.reason}`;
-      else if (error instanceof OptionError) text = `${name}: ${error.message}`;
+      if (error instanceof X3DParseError) text = `line ${error.line}, column ${error.column}: ${error.reason}`;
+      else if (error instanceof OptionError) text = error.message;
       else text = error.message;
       this.showStatus(text, 'error', `Could not show ${name}`);
       this.dispatchEvent(new CustomEvent('error', { detail: { error } }));

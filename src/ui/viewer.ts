@@ -187,7 +187,7 @@ export class Viewer {
     this.transition = null;
     this.describe(options.file);
     const types = state.navigationInfo?.type ?? ['EXAMINE', 'ANY'];
-    const first = MODES.find((m) => types.includes(m)) ?? (types.length === 0 ? 'NONE' : 'EXAMINE');
+    const first = (types.find((t) => (MODES as readonly string[]).includes(t)) as NavigationMode | undefined) ?? 'EXAMINE';
     void this.setMode(this.options.navigation ?? first);
     this.render();
     return scene;

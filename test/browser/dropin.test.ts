@@ -1,0 +1,246 @@
+// A page that uses only the script tag (dist/x3d-svg.iife.js), in Debian's
+// headless Chromium: <x3d-svg> elements and an inline <X3D> block side by
+// side, driven with the mouse, the wheel and the keyboard; broken and
+// missing scenes beside working ones; the lazily loaded WALK mode.
+import { mkdirSync } from 'node:fs';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Browser, Page } from 'playwright-core';
+import { launch, serve } from '../helpers/browser.js';
+
+const BROKEN = `<X3D>
+<Scene>
+  <Shape><Box size="1 1 1"></Shape>
+</Scene>
+</X3D>`;
+
+const WALK = `<X3D><Scene>
+  <WorldInfo title="A street to walk"/>
+  <NavigationInfo type='"WALK" "ANY"' speed="4"/>
+  <Viewpoint position="0 1.6 10"/>
+  <DirectionalLight direction="-0.3 -1 -0.5"/>
+  <Transform translation="0 -0.05 0"><Shape><Appearance><Material diffuseColor="0.4 0.6 0.3"/></Appearance><Box size="40 0.1 40"/></Shape></Transform>
+  <Transform translation="-3 1 0"><Shape><Box size="2 2 2"/></Shape></Transform>
+  <Transform translation="3 1 -4"><Shape><Sphere/></Shape></Transform>
+</Scene></X3D>`;
+
+const PAGE = `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,">
+<body style="margin:0;background:#fff">
+<x3d-svg id="seed" src="scenes/seed.x3d" toolbar width="480" height="360"><p id="fallback">A sphere, a cone, a box and a cylinder.</p></x3d-svg>
+<x3d-svg id="broken" src="broken.x3d" width="300" height="200"></x3d-svg>
+<x3d-svg id="missing" src="nowhere/missing.x3d" width="300" height="120"></x3d-svg>
+<X3D id="inline" width="320px" height="240px" toolbar>
+  <Scene>
+    <WorldInfo title="Inline box" info='"A red box and a sphere"'/>
+    <NavigationInfo transitionType='"LINEAR"' transitionTime="0.6"/>
+    <Viewpoint description="Near" position="0 0 6"/>
+    <Viewpoint description="Far" position="0 0 20"/>
+    <Shape><Box/><Appearance><Material diffuseColor="1 0 0"/></Appearance></Shape>
+    <Transform translation="2.5 0 0"><Shape><Sphere radius="0.8"/></Shape></Transform>
+  </Scene>
+</X3D>
+<x3d-svg id="walk" src="walk.x3d" width="320" height="240"></x3d-svg>
+<script src="dist/x3d-svg.iife.js"></script>
+<script>window.pageErrors = []; window.addEventListener('error', (e) => window.pageErrors.push(String(e.message)));</script>
+</body>`;
+
+let browser: Browser;
+let page: Page;
+let site: Awaited<ReturnType<typeof serve>>;
+const consoleErrors: string[] = [];
+
+/** Runs in the page: the <svg> inside an element's shadow root (or inside the <x3d-svg> of an inline block). */
+const svgOf = (id: string): Promise<string> => page.evaluate((i) => {
+  const host = document.getElementById(i)!;
+  const el = (host.localName === 'x3d-svg' ? host : host.querySelector('x3d-svg'))!;
+  return el.shadowRoot!.querySelector('svg')?.innerHTML ?? '';
+}, id);
+
+const viewerCall = <T>(id: string, body: string): Promise<T> => page.evaluate(([i, b]) => {
+  const host = document.getElementById(i!)!;
+  const el = (host.localName === 'x3d-svg' ? host : host.querySelector('x3d-svg')) as any;
+  return new Function('el', 'v', b!)(el, el.viewer);
+}, [id, body]);
+
+const frames = (n = 2): Promise<void> => page.evaluate((k) => new Promise<void>((r) => {
+  const step = (left: number): void => { if (left === 0) r(); else requestAnimationFrame(() => step(left - 1)); };
+  step(k);
+}), n);
+
+beforeAll(async () => {
+  site = await serve('.', { '/page.html': PAGE, '/broken.x3d': BROKEN, '/walk.x3d': WALK });
+  browser = await launch();
+  mkdirSync('test-output', { recursive: true });
+  page = await browser.newPage({ viewport: { width: 900, height: 900 } });
+  page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+  page.on('pageerror', (e) => consoleErrors.push(String(e)));
+  // the 404 of the missing scene is the browser's own console error; it is expected
+  await page.goto(`${site.url}/page.html`);
+  await page.waitForFunction(() => {
+    const el = document.getElementById('seed') as any;
+    return el?.viewer && el.shadowRoot.querySelectorAll('polygon').length > 50;
+  });
+  await page.waitForFunction(() => (document.getElementById('missing') as any)?.error);
+}, 60_000);
+
+afterAll(async () => {
+  await browser?.close();
+  await site?.close();
+});
+
+const unexpected = (): string[] => consoleErrors.filter((e) => !/404|Failed to load resource/.test(e));
+
+describe('the script tag alone', () => {
+  it('draws <x3d-svg src> at its attribute size and hides the fallback content', async () => {
+    const r = await page.evaluate(() => {
+      const el = document.getElementById('seed')!;
+      const box = el.getBoundingClientRect();
+      const svg = el.shadowRoot!.querySelector('svg')!;
+      return {
+        width: box.width, height: box.height, viewBox: svg.getAttribute('viewBox'),
+        fallbackShown: (document.getElementById('fallback') as HTMLElement).offsetParent !== null,
+        label: svg.getAttribute('aria-label'), desc: svg.querySelector('desc')?.textContent ?? '',
+        tabindex: svg.getAttribute('tabindex'),
+      };
+    });
+    expect([r.width, r.height]).toEqual([480, 360]);
+    expect(r.viewBox).toBe('0 0 480 360');
+    expect(r.fallbackShown).toBe(false);
+    expect(r.label).toBe('Sphere, cone, box and cylinder');
+    expect(r.tabindex).toBe('0');
+    expect(r.desc).toMatch(/Home resets/);
+  });
+
+  it('orbits on a drag, keeping the distance to the centre of rotation, with no console error', async () => {
+    const before = await svgOf('seed');
+    const d0 = await viewerCall<number>('seed', 'const p = v.camera.position, c = v.camera.centerOfRotation; return Math.hypot(p[0]-c[0], p[1]-c[1], p[2]-c[2]);');
+    const box = (await page.locator('#seed').boundingBox())!;
+    await page.mouse.move(box.x + 240, box.y + 200);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 330, box.y + 230, { steps: 8 });
+    await page.mouse.up();
+    await frames(3);
+    expect(await svgOf('seed')).not.toBe(before);
+    const d1 = await viewerCall<number>('seed', 'const p = v.camera.position, c = v.camera.centerOfRotation; return Math.hypot(p[0]-c[0], p[1]-c[1], p[2]-c[2]);');
+    expect(d1).toBeCloseTo(d0, 6);
+    expect(unexpected()).toEqual([]);
+    expect(await page.evaluate(() => (window as any).pageErrors)).toEqual([]);
+  });
+
+  it('draws full quality again once the drag ends', async () => {
+    await page.waitForFunction(() => {
+      const v = (document.getElementById('seed') as any).viewer;
+      return v.quality === 0 && !v.transitioning && v.stats.gradients > 0;
+    });
+  });
+
+  it('zooms in on the wheel', async () => {
+    const distance = 'const p = v.camera.position, c = v.camera.centerOfRotation; return Math.hypot(p[0]-c[0], p[1]-c[1], p[2]-c[2]);';
+    const d0 = await viewerCall<number>('seed', distance);
+    const box = (await page.locator('#seed').boundingBox())!;
+    await page.mouse.move(box.x + 240, box.y + 180);
+    await page.mouse.wheel(0, -300);
+    await frames(3);
+    const d1 = await viewerCall<number>('seed', distance);
+    expect(d1).toBeLessThan(d0 * 0.8);
+    expect(d1).toBeGreaterThan(0);
+  });
+
+  it('moves with the keys once focused, and Home goes back to the Viewpoint', async () => {
+    await page.locator('#seed').click({ position: { x: 240, y: 300 } });
+    expect(await page.evaluate(() => document.getElementById('seed')!.shadowRoot!.activeElement?.localName)).toBe('svg');
+    const moved = await svgOf('seed');
+    await page.keyboard.press('ArrowLeft');
+    await frames(2);
+    const left = await svgOf('seed');
+    expect(left).not.toBe(moved);
+    await page.keyboard.press('Home');
+    await page.waitForFunction(() => !(document.getElementById('seed') as any).viewer.transitioning);
+    const home = await viewerCall<number[]>('seed', 'return [...v.camera.position];');
+    expect(home[0]).toBeCloseTo(0, 6);
+    expect(home[2]).toBeCloseTo(14, 6); // seed.x3d's Viewpoint: 0 1 14
+    await page.locator('#seed').screenshot({ path: 'test-output/dropin-seed.png' });
+  });
+
+  it('shows a broken scene\'s error with its line and column while the scene beside it renders', async () => {
+    const r = await page.evaluate(() => {
+      const el = document.getElementById('broken') as any;
+      const status = el.shadowRoot.querySelector('.status');
+      return { text: status.textContent, role: status.getAttribute('role'), visible: !status.hidden, svg: !!el.shadowRoot.querySelector('svg'), error: el.error?.name };
+    });
+    expect(r.visible).toBe(true);
+    expect(r.role).toBe('alert');
+    expect(r.error).toBe('X3DParseError');
+    expect(r.text).toMatch(/^Could not show broken\.x3dline 3, column \d+: malformed XML/);
+    expect(r.svg).toBe(false);
+    expect((await svgOf('seed')).length).toBeGreaterThan(1000);
+    await page.locator('#broken').screenshot({ path: 'test-output/dropin-broken.png' });
+  });
+
+  it('says why a scene did not load', async () => {
+    const text = await page.evaluate(() => (document.getElementById('missing') as any).shadowRoot.querySelector('.status').textContent);
+    expect(text).toMatch(/Could not load missing\.x3d: the server answered 404/);
+  });
+
+  it('upgrades an inline <X3D> block in place, reading what the HTML parser did to it', async () => {
+    const r = await page.evaluate(() => {
+      const x3d = document.getElementById('inline')!;
+      const el = x3d.querySelector('x3d-svg') as any;
+      const fills = [...el.shadowRoot.querySelectorAll('polygon')].map((p: Element) => p.getAttribute('fill'));
+      return { parent: el.parentElement === x3d, shapes: el.viewer.scene.shapes.length, warnings: el.warnings.length, fills, title: el.viewer.svg.getAttribute('aria-label'), desc: el.viewer.svg.querySelector('desc').textContent };
+    });
+    expect(r.parent).toBe(true);
+    expect(r.shapes).toBe(2);
+    expect(r.warnings).toBe(0);
+    // <Box/> is not closed in HTML: the Appearance after it must still colour the box red
+    expect(r.fills.some((f: string) => /^#[c-f][0-9a-f]0{4}$/.test(f))).toBe(true);
+    expect(r.title).toBe('Inline box');
+    expect(r.desc).toMatch(/A red box and a sphere.*Viewpoints: Near, Far\./);
+  });
+
+  it('animates a Viewpoint switch from the toolbar menu', async () => {
+    const z = 'return v.camera.position[2];';
+    expect(await viewerCall<number>('inline', z)).toBeCloseTo(6, 9);
+    const select = page.locator('#inline x3d-svg').locator('select[aria-label=Viewpoint]');
+    await select.selectOption({ label: 'Far' });
+    const seen: number[] = [];
+    for (let i = 0; i < 60; i++) {
+      seen.push(await viewerCall<number>('inline', z));
+      if (!(await viewerCall<boolean>('inline', 'return v.transitioning;'))) break;
+      await frames(1);
+    }
+    expect(seen.some((s) => s > 6.5 && s < 19.5)).toBe(true); // frames between the two
+    expect(await viewerCall<number>('inline', z)).toBeCloseTo(20, 9);
+    expect(await viewerCall<number>('inline', 'return v.viewpoint;')).toBe(1);
+    expect(await page.evaluate(() => document.querySelector('#inline x3d-svg')!.shadowRoot!.querySelector('[aria-live]')!.textContent)).toBe('Viewpoint: Far');
+  });
+
+  it('walks in WALK mode, loading its code only then, and keeps the height and the up vector', async () => {
+    await page.waitForFunction(() => (document.getElementById('walk') as any).viewer?.mode === 'WALK');
+    const loaded = await page.evaluate(() => performance.getEntriesByType('resource').some((e) => e.name.endsWith('/dist/x3d-svg.travel.js')));
+    expect(loaded).toBe(true);
+    const start = await viewerCall<number[]>('walk', 'return [...v.camera.position];');
+    const box = (await page.locator('#walk').boundingBox())!;
+    await page.mouse.move(box.x + 160, box.y + 120);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 170, box.y + 40, { steps: 4 }); // up and a little right: ahead, turning right
+    await page.waitForTimeout(400);
+    await page.mouse.up();
+    await frames(2);
+    const end = await viewerCall<number[]>('walk', 'return [...v.camera.position];');
+    const up = await viewerCall<number[]>('walk', 'const u = new Float64Array(3); v.camera.up(u); return [...u];');
+    expect(end[2]).toBeLessThan(start[2]! - 0.3); // walked ahead (−z)
+    expect(end[1]).toBeCloseTo(start[1]!, 9); // same height
+    expect(up[1]).toBeCloseTo(1, 9); // level: no pitch or roll
+    expect(unexpected()).toEqual([]);
+    await page.screenshot({ path: 'test-output/dropin-page.png' });
+  });
+});
+
+describe('without the script', () => {
+  it('shows the fallback content', async () => {
+    const p = await browser.newPage();
+    await p.setContent(PAGE.replace(/<script src="dist\/x3d-svg\.iife\.js"><\/script>/, ''));
+    expect(await p.isVisible('#fallback')).toBe(true);
+    await p.close();
+  });
+});

@@ -1,0 +1,61 @@
+// @vitest-environment jsdom
+// Inline X3D as the HTML parser leaves it (lowercased names, `/>` ignored),
+// read back into the X3D document the author wrote.
+import { describe, expect, it } from 'vitest';
+import { inlineX3DText } from '../../src/element/inline.js';
+import type { ShapeNode, TransformNode, WorldInfoNode } from '../../src/x3d/graph.js';
+import { parseX3D } from '../../src/x3d/parse.js';
+
+function parseInline(html: string): ReturnType<typeof parseX3D> {
+  const host = document.createElement('div');
+  host.innerHTML = html; // the HTML parser, as on a page
+  return parseX3D(inlineX3DText(host.querySelector('x3d')!), { file: 'inline' });
+}
+
+describe('inline <X3D>', () => {
+  it('gets its node and field names back, with no case warnings', () => {
+    const scene = parseInline(`<X3D profile="Interchange" width="300px"><Scene>
+      <Transform DEF="Mover" translation="1 2 3" scaleOrientation="0 1 0 0.5">
+        <Shape><Appearance><Material diffuseColor="1 0 0" specularColor="0 0 1"></Material></Appearance><Cone bottomRadius="2"></Cone></Shape>
+      </Transform></Scene></X3D>`);
+    expect(scene.warnings).toEqual([]);
+    const t = scene.children[0] as TransformNode;
+    expect(t.nodeType).toBe('Transform');
+    expect(t.DEF).toBe('Mover');
+    expect(t.translation).toEqual([1, 2, 3]);
+    expect(t.scaleOrientation).toEqual([0, 1, 0, 0.5]);
+    const shape = t.children[0] as ShapeNode;
+    expect(shape.appearance?.material?.diffuseColor).toEqual([1, 0, 0]);
+    expect(shape.appearance?.material?.specularColor).toEqual([0, 0, 1]);
+    expect(shape.geometry?.nodeType).toBe('Cone');
+  });
+
+  it('moves what the HTML parser nested inside a self-closed leaf node back out after it', () => {
+    // in HTML, <Box/> opens a Box that the Appearance and the next Shape's siblings fall into
+    const scene = parseInline(`<X3D><Scene>
+      <Viewpoint position="0 0 8"/>
+      <Shape><Box/><Appearance><Material diffuseColor="0 1 0"/></Appearance></Shape>
+      <Shape USE="nothing-here"/>
+    </Scene></X3D>`);
+    expect(scene.children.map((c) => c.nodeType)).toEqual(['Viewpoint', 'Shape']);
+    const shape = scene.children[1] as ShapeNode;
+    expect(shape.geometry?.nodeType).toBe('Box');
+    expect(shape.appearance?.material?.diffuseColor).toEqual([0, 1, 0]);
+    // the dangling USE is still reported, with its name
+    expect(scene.warnings.map((w) => w.code)).toEqual(['unknown-use']);
+  });
+
+  it('carries quotes, ampersands and angle brackets in values through unchanged', () => {
+    const scene = parseInline(`<X3D><Scene><WorldInfo title='Tom &amp; "Jerry" <3' info='"one" "two &lt;b&gt;"'></WorldInfo></Scene></X3D>`);
+    const w = scene.children[0] as WorldInfoNode;
+    expect(w.title).toBe('Tom & "Jerry" <3');
+    expect(w.info).toEqual(['one', 'two <b>']);
+  });
+
+  it('keeps unknown elements and attributes so the parser can name them', () => {
+    const scene = parseInline(`<X3D><Scene><Shape><Sphere radius="1" wobble="3"></Sphere></Shape><Gizmo></Gizmo></Scene></X3D>`);
+    expect(scene.warnings.map((w) => [w.code, w.message.includes('wobble') || w.message.includes('gizmo')])).toEqual([
+      ['unknown-field', true], ['unknown-node', true],
+    ]);
+  });
+});

@@ -1,0 +1,210 @@
+// @vitest-environment jsdom
+// The Viewer's navigation modes and input handling, with synthetic events.
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { Frame } from '../../src/pipeline/frame.js';
+import { AdaptiveQuality, SLOW_MS } from '../../src/ui/adaptive.js';
+import { pickShape } from '../../src/ui/pick.js';
+import { Viewer } from '../../src/ui/viewer.js';
+
+const seed = readFileSync('scenes/seed.x3d', 'utf8');
+
+/** A scene with the given NavigationInfo attributes; transitions off unless asked for. */
+const scene = (nav: string): string => `<X3D><Scene>
+  <NavigationInfo transitionType='"TELEPORT"' ${nav}/>
+  <Viewpoint description="front" position="0 0 10"/>
+  <Viewpoint description="side" position="10 0 0" orientation="0 1 0 1.5708"/>
+  <Transform translation="-2 0 0"><Shape><Box/></Shape></Transform>
+  <Transform translation="2 0 0"><Shape><Sphere/></Shape></Transform>
+</Scene></X3D>`;
+
+function viewer(text: string, options = {}): Viewer {
+  const host = document.createElement('div');
+  document.body.appendChild(host);
+  const v = new Viewer(host, { width: 400, height: 300, ...options });
+  v.load(text);
+  return v;
+}
+
+function pointer(v: Viewer, type: string, x: number, y: number, id = 1, button = 0): void {
+  const e = new MouseEvent(type, { clientX: x, clientY: y, button, bubbles: true }) as unknown as PointerEvent;
+  Object.defineProperty(e, 'pointerId', { value: id });
+  v.svg.dispatchEvent(e);
+}
+
+function key(v: Viewer, type: 'keydown' | 'keyup', k: string, shift = false): void {
+  v.svg.dispatchEvent(new KeyboardEvent(type, { key: k, shiftKey: shift, bubbles: true }));
+}
+
+const position = (v: Viewer): number[] => [...v.camera.position];
+const sleep = (ms: number): Promise<void> => new Promise((r) => setTimeout(r, ms));
+
+describe('navigation modes', () => {
+  it('follow NavigationInfo type: the first listed mode, and every mode with ANY', () => {
+    expect(viewer(seed).modes).toEqual(['EXAMINE', 'WALK', 'FLY', 'LOOKAT', 'NONE']); // default "EXAMINE" "ANY"
+    const walk = viewer(scene(`type='"WALK"'`));
+    expect(walk.mode).toBe('WALK');
+    expect(walk.modes).toEqual(['WALK']);
+    const two = viewer(scene(`type='"LOOKAT" "EXAMINE"'`));
+    expect(two.mode).toBe('LOOKAT');
+    expect(two.modes).toEqual(['EXAMINE', 'LOOKAT']);
+    expect(viewer(scene(`type='"NONE"'`)).mode).toBe('NONE');
+    expect(viewer(scene(`type='"WALK"'`), { navigation: 'FLY' }).mode).toBe('FLY');
+    expect(() => viewer(seed, { navigation: 'SWIM' })).toThrow(/navigation must be one of EXAMINE, WALK, FLY, LOOKAT, NONE/);
+  });
+
+  it('NONE ignores drags, the wheel and arrow keys', () => {
+    const v = viewer(scene(`type='"NONE"'`));
+    const p0 = position(v);
+    pointer(v, 'pointerdown', 100, 100);
+    pointer(v, 'pointermove', 200, 150);
+    pointer(v, 'pointerup', 200, 150);
+    v.svg.dispatchEvent(new WheelEvent('wheel', { deltaY: 300, bubbles: true, cancelable: true }));
+    key(v, 'keydown', 'ArrowLeft');
+    expect(position(v)).toEqual(p0);
+  });
+});
+
+describe('EXAMINE input', () => {
+  it('pans with the right button: the view direction stays, the camera and centre slide', () => {
+    const v = viewer(scene(''));
+    const q = [...v.camera.orientation];
+    pointer(v, 'pointerdown', 100, 100, 1, 2);
+    pointer(v, 'pointermove', 150, 100, 1, 2);
+    pointer(v, 'pointerup', 150, 100, 1, 2);
+    expect([...v.camera.orientation]).toEqual(q);
+    expect(v.camera.position[0]).toBeLessThan(-0.5); // dragged right: the scene follows, the camera goes left
+    expect(v.camera.centerOfRotation[0]).toBeCloseTo(v.camera.position[0]!, 12);
+  });
+
+  it('zooms when two pointers spread apart, and not when they hold still', () => {
+    const v = viewer(scene(''));
+    const d = (): number => Math.hypot(...v.camera.position.map((p, i) => p - v.camera.centerOfRotation[i]!));
+    const d0 = d();
+    pointer(v, 'pointerdown', 150, 150, 1);
+    pointer(v, 'pointerdown', 250, 150, 2);
+    pointer(v, 'pointermove', 250, 150, 2);
+    expect(d()).toBeCloseTo(d0, 12);
+    pointer(v, 'pointermove', 350, 150, 2); // twice as far apart
+    pointer(v, 'pointerup', 350, 150, 2);
+    pointer(v, 'pointerup', 150, 150, 1);
+    expect(d()).toBeLessThan(d0 * 0.75);
+  });
+
+  it('turns on arrow keys, zooms on + and −, and Home, Page Down and A move between views', () => {
+    const v = viewer(scene(''));
+    const p0 = position(v);
+    key(v, 'keydown', 'ArrowLeft');
+    expect(position(v)).not.toEqual(p0);
+    key(v, 'keydown', 'Home');
+    expect(position(v)).toEqual(p0);
+    key(v, 'keydown', '+');
+    expect(v.camera.position[2]).toBeCloseTo(9, 12);
+    key(v, 'keydown', 'PageDown');
+    expect(v.viewpoint).toBe(1);
+    expect(v.camera.position[0]).toBeCloseTo(10, 9);
+    key(v, 'keydown', 'PageDown'); // wraps round
+    expect(v.viewpoint).toBe(0);
+    key(v, 'keydown', 'a');
+    const b = v.scene!.bounds();
+    expect([...v.camera.centerOfRotation]).toEqual([b[0], b[1], b[2]]);
+  });
+});
+
+describe('travelling modes', () => {
+  it('WALK: a held arrow key walks ahead at NavigationInfo speed, on the level', async () => {
+    const v = viewer(scene(`type='"WALK"' speed="5"`));
+    await v.setMode('WALK');
+    const z0 = v.camera.position[2]!;
+    key(v, 'keydown', 'ArrowUp');
+    await sleep(300);
+    key(v, 'keydown', 'ArrowUp'); // a key repeat changes nothing
+    await sleep(100);
+    key(v, 'keyup', 'ArrowUp');
+    const walked = z0 - v.camera.position[2]!;
+    // 5 m/s for about 0.4 s (frames every 16 ms; each step at most 0.1 s)
+    expect(walked).toBeGreaterThan(1);
+    expect(walked).toBeLessThan(3.5);
+    expect(v.camera.position[1]).toBe(0);
+    const z1 = v.camera.position[2];
+    await sleep(100);
+    expect(v.camera.position[2]).toBe(z1); // stopped on key up
+  });
+
+  it('LOOKAT: clicking an object turns to it and brings it close', async () => {
+    const v = viewer(scene(`type='"LOOKAT"'`));
+    await v.setMode('LOOKAT');
+    v.render();
+    // the sphere at x = 2 is right of the middle of the picture
+    const frame = (v as unknown as { renderer: { frame: Frame } }).renderer.frame;
+    const x = 200 + 2 * (150 / Math.tan(0.785398 / 2)) / 10;
+    const sphere = v.scene!.shapes.findIndex((s) => s.geometry.nodeType === 'Sphere');
+    expect(pickShape(frame, x, 150)).toBe(sphere);
+    pointer(v, 'pointerdown', x, 150);
+    pointer(v, 'pointerup', x, 150);
+    const f = new Float64Array(3);
+    v.camera.forward(f);
+    const to = [2 - v.camera.position[0]!, -v.camera.position[1]!, -v.camera.position[2]!];
+    const len = Math.hypot(...to);
+    expect((f[0]! * to[0]! + f[1]! * to[1]! + f[2]! * to[2]!) / len).toBeCloseTo(1, 9);
+    expect(len).toBeLessThan(5);
+    expect([...v.camera.centerOfRotation]).toEqual([2, 0, 0]);
+  });
+});
+
+describe('picking', () => {
+  it('finds the front-most shape under a point, and nothing on the background', () => {
+    const v = viewer(`<X3D><Scene><Viewpoint position="0 0 10"/>
+      <Shape><Box size="4 4 0.1"/></Shape>
+      <Transform translation="0 0 1"><Shape><Sphere radius="0.5"/></Shape></Transform></Scene></X3D>`);
+    v.render();
+    const frame = (v as unknown as { renderer: { frame: Frame } }).renderer.frame;
+    expect(pickShape(frame, 200, 150)).toBe(1); // the sphere, in front of the box
+    expect(pickShape(frame, 200 + 60, 150)).toBe(0); // the box beside it
+    expect(pickShape(frame, 5, 5)).toBe(-1);
+  });
+});
+
+describe('adaptive quality', () => {
+  it('coarsens after a frame that missed 30 frames per second, two levels after a very slow one', () => {
+    const a = new AdaptiveQuality(3);
+    expect(a.begin()).toBe(0);
+    expect(a.frame(16)).toBe(0);
+    expect(a.frame(33)).toBe(0); // a 30 frames-per-second frame is on time
+    expect(a.frame(SLOW_MS + 10)).toBe(1);
+    expect(a.frame(200)).toBe(3);
+    expect(a.frame(300)).toBe(3); // no coarser level
+    a.end();
+    expect(a.begin()).toBe(3); // the next motion starts where this one ended
+  });
+
+  it('starts the next motion a level finer after a motion of quick frames', () => {
+    const a = new AdaptiveQuality(3);
+    a.begin();
+    a.frame(60);
+    a.end();
+    expect(a.begin()).toBe(1);
+    for (let i = 0; i < 5; i++) a.frame(10);
+    a.end();
+    expect(a.begin()).toBe(0);
+  });
+
+  it('draft levels shade flat and then use fewer polygons; level 0 draws as before', () => {
+    const v = viewer(seed, { adaptive: false });
+    v.render();
+    const full = v.svg.innerHTML, polygons = v.stats!.polygonsIn;
+    expect(v.stats!.gradients).toBeGreaterThan(0);
+    const r = (v as unknown as { renderer: { setDraft(l: number): void } }).renderer;
+    r.setDraft(1);
+    v.render();
+    expect(v.stats!.gradients).toBe(0);
+    expect(v.quality).toBe(1);
+    r.setDraft(3);
+    v.render();
+    expect(v.stats!.polygonsIn).toBeLessThan(polygons / 2);
+    r.setDraft(0);
+    v.render();
+    expect(v.stats!.polygonsIn).toBe(polygons);
+    expect(v.svg.innerHTML).toBe(full);
+  });
+});
