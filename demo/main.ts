@@ -1,6 +1,6 @@
 // The demo page: every scene in scenes/ in one live Viewer, the original
 // translator's perspective buttons, and the counts of the last frame.
-import { Viewer, X3DParseError, type TessellationOption, type ViewName, type X3DScene } from '../src/index.js';
+import { Viewer, X3DParseError, type NavigationMode, type TessellationOption, type ViewName, type X3DScene } from '../src/index.js';
 
 const scenes = import.meta.glob('../scenes/*.x3d', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 const names = Object.keys(scenes).sort((a, b) => (a.endsWith('/seed.x3d') ? -1 : b.endsWith('/seed.x3d') ? 1 : a.localeCompare(b)));
@@ -11,6 +11,8 @@ const picker = $<HTMLSelectElement>('scene');
 const tessellation = $<HTMLSelectElement>('tessellation');
 const visibility = $<HTMLSelectElement>('visibility');
 const shading = $<HTMLSelectElement>('shading');
+const navigation = $<HTMLSelectElement>('navigation');
+const viewpoint = $<HTMLSelectElement>('viewpoint');
 const stats = $<HTMLParagraphElement>('stats');
 const messages = $<HTMLDivElement>('messages');
 
@@ -56,11 +58,20 @@ function load(): void {
   try {
     const scene = viewer.load(current.text, { file: current.file });
     showMessages(scene, null);
+    fillMenus(viewer);
   } catch (e) {
     // The viewer keeps its last good picture; say why the new one failed.
     showMessages(null, e);
   }
   report();
+}
+
+/** The navigation modes the scene allows and its Viewpoints, for the two menus. */
+function fillMenus(v: Viewer): void {
+  navigation.replaceChildren(...v.modes.map((m) => new Option(m[0] + m.slice(1).toLowerCase(), m, false, m === v.mode)));
+  const vps = v.viewpoints;
+  viewpoint.replaceChildren(...(vps.length ? vps : ['(default view)']).map((d, i) => new Option(d, String(i), false, i === v.viewpoint)));
+  viewpoint.disabled = vps.length < 2;
 }
 
 function report(): void {
@@ -70,7 +81,8 @@ function report(): void {
     + ` · ${s.shapesCulled}/${s.shapes} shapes culled · ${s.occluded} hidden behind others · ${s.drawn} drawn`
     + ` · ${s.clusters} clusters, ${s.splits} fragments split off, ${s.rebuilds} rebuilt`
     + ` · ${s.gradients} gradients (+${s.shadingPieces} pieces) · ${s.attributesWritten} attributes written`
-    + ` · ${s.computeMs.toFixed(1)} ms compute + ${s.writeMs.toFixed(1)} ms DOM`;
+    + ` · ${s.computeMs.toFixed(1)} ms compute + ${s.writeMs.toFixed(1)} ms DOM`
+    + (viewer!.quality > 0 ? ` · draft level ${viewer!.quality} while moving` : '');
 }
 
 picker.addEventListener('change', () => {
@@ -86,14 +98,25 @@ $<HTMLInputElement>('file').addEventListener('change', async (e) => {
 tessellation.addEventListener('change', build);
 visibility.addEventListener('change', build);
 shading.addEventListener('change', build);
+navigation.addEventListener('change', () => { void viewer?.setMode(navigation.value as NavigationMode); });
+viewpoint.addEventListener('change', () => viewer?.setViewpoint(Number(viewpoint.value)));
 for (const b of document.querySelectorAll<HTMLButtonElement>('[data-view]')) {
   b.addEventListener('click', () => {
-    viewer?.view(b.dataset.view as ViewName | 'reset');
-    requestAnimationFrame(() => requestAnimationFrame(report));
+    if (b.dataset.view === 'fit') viewer?.fitAll();
+    else viewer?.view(b.dataset.view as ViewName | 'reset');
   });
 }
-stage.addEventListener('pointermove', () => requestAnimationFrame(report));
-stage.addEventListener('wheel', () => requestAnimationFrame(report), { passive: true });
+// the counts follow every frame drawn, whatever moved the camera (stats are updated in place)
+let shown = -1;
+const follow = (): void => {
+  const ms = viewer?.stats?.computeMs ?? -1;
+  if (ms !== shown) {
+    shown = ms;
+    report();
+  }
+  requestAnimationFrame(follow);
+};
+requestAnimationFrame(follow);
 new ResizeObserver(() => {
   const [w, h] = size();
   viewer?.resize(w, h);

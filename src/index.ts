@@ -4,6 +4,8 @@
  *   parseX3D(text)            X3D XML → typed scene graph (+ warnings)
  *   renderToString(scene)     → a standalone SVG document
  *   new Viewer(el).load(text) → a live <svg>, re-rendered in place
+ *
+ * The <x3d-svg> element is in 'x3d-svg/element' (and the script-tag bundle).
  */
 
 export { parseX3D, X3DParseError, type ParseOptions } from './x3d/parse.js';
@@ -18,7 +20,7 @@ export type { TessellationOption } from './tessellate/detail.js';
 export type { FrameStats } from './pipeline/frame.js';
 export { SceneState, type ShapeInstance } from './scene/state.js';
 export { Camera } from './scene/camera.js';
-export { Viewer, type ViewerOptions } from './ui/viewer.js';
+export { Viewer, type ViewerOptions, type MoveOptions, type NavigationMode } from './ui/viewer.js';
 export type { ViewName } from './ui/navigate.js';
 export { Point3D } from './geometry/point.js';
 export { Polygon } from './geometry/polygon.js';

@@ -192,7 +192,7 @@ describe('the script tag alone', () => {
     expect(r.shapes).toBe(2);
     expect(r.warnings).toBe(0);
     // <Box/> is not closed in HTML: the Appearance after it must still colour the box red
-    expect(r.fills.some((f: string) => /^#[c-f][0-9a-f]0{4}$/.test(f))).toBe(true);
+    expect(r.fills.some((f: string | null) => !!f && /^#[c-f][0-9a-f]0{4}$/.test(f))).toBe(true);
     expect(r.title).toBe('Inline box');
     expect(r.desc).toMatch(/A red box and a sphere.*Viewpoints: Near, Far\./);
   });
