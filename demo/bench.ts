@@ -18,23 +18,13 @@ import { formatNumber } from '../src/svg/format.js';
 import { unitBox, unitCone, unitCylinder, unitSphere } from '../src/tessellate/primitives.js';
 import { detailOf } from '../src/tessellate/detail.js';
 import { orbit } from '../src/ui/navigate.js';
+import { spheres } from '../bench/scenes.mjs';
 
 const W = 640, H = 480;
 const timing = import.meta.glob('../scenes/timing-*.x3d', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 const seed = import.meta.glob('../scenes/seed.x3d', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 
 interface Row { label: string; text: string; tessellation: TessellationOption; seedMs: string; frames: number }
-
-/** n spheres of 16 × 8 polygons on a grid in front of the camera. */
-function spheres(n: number): string {
-  const side = Math.ceil(Math.sqrt(n));
-  let body = '';
-  for (let i = 0; i < n; i++) {
-    const x = ((i % side) - (side - 1) / 2) * (8 / side), y = (Math.floor(i / side) - (side - 1) / 2) * (8 / side);
-    body += `<Transform translation="${x.toFixed(3)} ${y.toFixed(3)} 0"><Shape><Appearance><Material diffuseColor="0.8 0.4 0.3"/></Appearance><Sphere radius="${(3 / side).toFixed(3)}"/></Shape></Transform>`;
-  }
-  return `<X3D><Scene><Viewpoint position="0 0 12"/>${body}</Scene></X3D>`;
-}
 
 const SEED_MS: Record<string, string> = { 'timing-cone.x3d': '~30–60', 'timing-spheres-10-cone.x3d': '< 1000' };
 const rows: Row[] = [

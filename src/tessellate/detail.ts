@@ -18,7 +18,11 @@ export type TessellationOption =
   /** Fixed segments around the axis (spheres get segments/2 bands). */
   | { segments: number; rings?: number; fan?: boolean };
 
-export const LEVELS: readonly number[] = [8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256];
+/**
+ * Segment counts 'auto' picks from. The coarsest ones serve objects a few
+ * pixels across and draft frames while the camera moves (Renderer.setDraft).
+ */
+export const LEVELS: readonly number[] = [4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256];
 
 /** The original translator's fixed counts (seed 000's timing table). */
 export const SEED_SPHERE: Detail = { segments: 8, rings: 8, fan: true };
@@ -59,7 +63,7 @@ export function detailOf(option: TessellationOption, kind: 'sphere' | 'round', l
   if (option === 'seed') return kind === 'sphere' ? SEED_SPHERE : SEED_ROUND;
   if (option === 'auto') {
     const n = LEVELS[level]!;
-    return { segments: n, rings: Math.max(4, n / 2), fan: false };
+    return { segments: n, rings: Math.max(n < 8 ? 2 : 4, Math.round(n / 2)), fan: false };
   }
   const n = Math.max(3, Math.floor(option.segments));
   return { segments: n, rings: Math.max(2, Math.floor(option.rings ?? n / 2)), fan: option.fan ?? false };

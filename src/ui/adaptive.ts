@@ -1,9 +1,11 @@
 /**
  * Adaptive quality while the user moves the camera. Each draft frame's
  * duration is measured from its animation frame to the next one (so it
- * includes the browser's style, layout and paint, not just our own work);
- * a frame slower than SLOW_MS (one that missed 30 frames per second) makes
- * the next one coarser by a draft level (Renderer.setDraft). When the
+ * includes the browser's style, layout and paint, not just our own work).
+ * Two frames in a row slower than SLOW_MS (they missed 30 frames per
+ * second) make the next one coarser by a draft level (Renderer.setDraft);
+ * one very slow frame (over 3 × SLOW_MS) by two. A single slow frame may be
+ * the machine's noise, and is forgiven. When the
  * motion stops the viewer draws full quality. The level reached is where
  * the next motion starts; a motion whose every frame was quick starts the
  * next one a level finer, so the choice follows the scene and the machine.
@@ -19,6 +21,7 @@ export class AdaptiveQuality {
   level = 0;
   private quick = true;
   private frames = 0;
+  private slow = 0;
 
   constructor(private readonly max: number) {}
 
@@ -26,6 +29,7 @@ export class AdaptiveQuality {
   begin(): number {
     this.quick = true;
     this.frames = 0;
+    this.slow = 0;
     return this.level;
   }
 
@@ -33,7 +37,11 @@ export class AdaptiveQuality {
   frame(ms: number): number {
     this.frames++;
     if (ms >= QUICK_MS) this.quick = false;
-    if (ms > SLOW_MS && this.level < this.max) this.level += ms > 3 * SLOW_MS && this.level + 2 <= this.max ? 2 : 1;
+    this.slow = ms > SLOW_MS ? this.slow + 1 : 0;
+    if (this.level < this.max && (ms > 3 * SLOW_MS || this.slow >= 2)) {
+      this.level = Math.min(this.max, this.level + (ms > 3 * SLOW_MS ? 2 : 1));
+      this.slow = 0;
+    }
     return this.level;
   }
 

@@ -166,12 +166,15 @@ describe('picking', () => {
 });
 
 describe('adaptive quality', () => {
-  it('coarsens after a frame that missed 30 frames per second, two levels after a very slow one', () => {
+  it('coarsens after two frames that missed 30 frames per second, two levels after a very slow one', () => {
     const a = new AdaptiveQuality(3);
     expect(a.begin()).toBe(0);
     expect(a.frame(16)).toBe(0);
     expect(a.frame(33)).toBe(0); // a 30 frames-per-second frame is on time
-    expect(a.frame(SLOW_MS + 10)).toBe(1);
+    expect(a.frame(SLOW_MS + 10)).toBe(0); // one slow frame is forgiven
+    expect(a.frame(16)).toBe(0);
+    expect(a.frame(SLOW_MS + 10)).toBe(0);
+    expect(a.frame(SLOW_MS + 10)).toBe(1); // two in a row are not
     expect(a.frame(200)).toBe(3);
     expect(a.frame(300)).toBe(3); // no coarser level
     a.end();
@@ -181,6 +184,7 @@ describe('adaptive quality', () => {
   it('starts the next motion a level finer after a motion of quick frames', () => {
     const a = new AdaptiveQuality(3);
     a.begin();
+    a.frame(60);
     a.frame(60);
     a.end();
     expect(a.begin()).toBe(1);

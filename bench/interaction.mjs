@@ -1,0 +1,107 @@
+// Adaptive quality in Debian's headless Chromium: a user-like drag (one
+// pointermove per animation frame, 3 px each) of each scene in a Viewer, with
+// adaptive quality on and off, side by side in one run. Chromium runs with its
+// normal 60 Hz frame clock, as a user's browser does; a frame is one interval
+// between animation frames while dragging, so it includes paint.
+//
+//   npm run bench:interaction [-- --write]
+import { cpus } from 'node:os';
+import { chromium } from 'playwright-core';
+import { CHROMIUM, FLAGS, serve } from '../test/helpers/browser-serve.mjs';
+import { writeResults, writeSection } from './report.mjs';
+import { spheres } from './scenes.mjs';
+import { readFileSync } from 'node:fs';
+
+const PAGE = `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,"><body style="margin:0">
+<div id="host"></div><script src="/dist/x3d-svg.iife.js"></script></body>`;
+
+const ROWS = [
+  { label: 'seed scene', text: readFileSync('scenes/seed.x3d', 'utf8') },
+  { label: 'ten spheres and a cone', text: readFileSync('scenes/timing-spheres-10-cone.x3d', 'utf8') },
+  { label: '8 spheres', text: spheres(8) },
+  { label: '78 spheres', text: spheres(78) },
+  { label: '391 spheres', text: spheres(391) },
+];
+const DRAG_MS = 3000;
+const ROUNDS = 2;
+
+const site = await serve('.', { '/page.html': PAGE });
+const browser = await chromium.launch({ executablePath: CHROMIUM, args: FLAGS });
+const version = browser.version();
+const page = await browser.newPage({ viewport: { width: 700, height: 540 } });
+page.on('pageerror', (e) => { console.error(String(e)); process.exitCode = 1; });
+await page.goto(`${site.url}/page.html`);
+
+/** Runs in the page: one drag of one scene; returns frame intervals and what was drawn. */
+async function drag(text, adaptive, ms) {
+  return page.evaluate(async ([t, a, duration]) => {
+    const host = document.getElementById('host');
+    host.replaceChildren();
+    const v = new window.X3DSVG.Viewer(host, { width: 640, height: 480, adaptive: a });
+    v.load(t);
+    const frame = () => new Promise((r) => requestAnimationFrame(r));
+    await frame(); await frame();
+    const full = { drawn: v.stats.drawn, polygons: v.stats.polygonsIn };
+    const fire = (type, x) => v.svg.dispatchEvent(new PointerEvent(type, { pointerId: 1, clientX: x, clientY: 240, bubbles: true, isPrimary: true }));
+    let x = 100;
+    fire('pointerdown', x);
+    const stamps = [];
+    let maxLevel = 0, draftDrawn = 0;
+    const start = performance.now();
+    while (performance.now() - start < duration) {
+      stamps.push(await frame());
+      x += 3;
+      fire('pointermove', x);
+      maxLevel = Math.max(maxLevel, v.quality);
+      draftDrawn = v.stats.drawn;
+    }
+    fire('pointerup', x);
+    // until a full-quality frame is on screen
+    const up = performance.now();
+    while (v.quality !== 0) await frame();
+    await frame();
+    const settle = performance.now() - up;
+    // the last draft frame and this full one show the same camera
+    const settled = { drawn: v.stats.drawn, polygons: v.stats.polygonsIn };
+    v.destroy();
+    const gaps = stamps.slice(1).map((s, i) => s - stamps[i]);
+    return { gaps, maxLevel, draftDrawn, full: settled, first: full, settle };
+  }, [text, adaptive, ms]);
+}
+
+const results = [];
+for (const row of ROWS) {
+  const best = { on: null, off: null };
+  // warm-up, then alternate on and off; keep each one's best round
+  await drag(row.text, true, 500);
+  for (let r = 0; r < ROUNDS; r++) {
+    for (const mode of r % 2 ? ['off', 'on'] : ['on', 'off']) {
+      const res = await drag(row.text, mode === 'on', DRAG_MS);
+      const mean = res.gaps.reduce((s, g) => s + g, 0) / res.gaps.length;
+      const sorted = [...res.gaps].sort((a, b) => a - b);
+      const out = { fps: 1000 / mean, p95: sorted[Math.floor(sorted.length * 0.95)], ...res };
+      delete out.gaps;
+      if (!best[mode] || out.fps > best[mode].fps) best[mode] = out;
+    }
+  }
+  results.push({ label: row.label, ...best });
+  console.error(`${row.label}: on ${best.on.fps.toFixed(1)} fps, off ${best.off.fps.toFixed(1)} fps`);
+}
+await browser.close();
+await site.close();
+
+const f1 = (x) => x.toFixed(1);
+const lines = [
+  `${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}; headless Chromium ${version} (software rendering, normal 60 Hz frame clock); 640 × 480, shipped defaults (auto tessellation, Gouraud shading, exact visibility).`,
+  `A ${DRAG_MS / 1000} s drag, one pointer move of 3 px per animation frame, with adaptive quality on and off in alternating rounds in one run (best of ${ROUNDS} rounds each). Frames/s: animation frames per second while dragging (paint included); p95: the 95th-percentile frame interval. Draft level: the coarsest level reached (1 flat shading, 2 also 4× coarser tessellation, 3 also 16× coarser). Polygons drawn are counted at the end of the drag, in the last draft frame and in the full-quality frame that follows it from the same camera. Settle: from letting go to that full-quality frame on screen.`,
+  '',
+  '| scene | polygons drawn, full quality | adaptive off: frames/s | p95 ms | adaptive on: frames/s | p95 ms | draft level reached | polygons drawn, last draft frame | settle ms |',
+  '|---|---:|---:|---:|---:|---:|---:|---:|---:|',
+  ...results.map((r) => `| ${r.label} | ${r.on.full.drawn} | ${f1(r.off.fps)} | ${f1(r.off.p95)} | ${f1(r.on.fps)} | ${f1(r.on.p95)} | ${r.on.maxLevel} | ${r.on.draftDrawn} | ${Math.round(r.on.settle)} |`),
+];
+const text = lines.join('\n');
+console.log(text);
+if (process.argv.includes('--write')) {
+  writeSection('BENCHMARKS.md', 'interaction', text);
+  writeResults('interaction', { chromium: version, results });
+}
