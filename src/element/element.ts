@@ -241,7 +241,9 @@ export function createElementClass(): CustomElementConstructor {
       if (!options) return;
       this.guard(() => {
         const [width, height] = this.size();
-        const viewer = new Viewer(this.stage.ownerDocument.createElement('div'), { ...options, width, height });
+        const viewer = new Viewer(this.stage.ownerDocument.createElement('div'), {
+          ...options, width, height, onError: (e) => this.fail(e, this.label()),
+        });
         const vp = viewpointOf(this.getAttribute('viewpoint'));
         viewer.load(scene, { file: name, ...(vp !== undefined ? { viewpoint: vp } : {}) });
         this.current?.destroy();

@@ -140,6 +140,7 @@ export function attachControls(
   keys: GlobalKeys,
   activity: (active: boolean) => void,
   toPicture: (clientX: number, clientY: number, out: Float64Array) => void,
+  report: (error: unknown) => void,
 ): () => void {
   const pointers = new Map<number, { x: number; y: number }>();
   const at = new Float64Array(2);
@@ -150,8 +151,12 @@ export function attachControls(
   const loop = (t: number): void => {
     const dt = Math.min(0.1, Math.max(0, (t - lastTick) / 1000));
     lastTick = t;
-    if (handler().tick(dt)) running = requestAnimationFrame(loop);
-    else running = 0;
+    running = 0;
+    try {
+      if (handler().tick(dt)) running = requestAnimationFrame(loop);
+    } catch (e) {
+      report(e);
+    }
   };
   const startLoop = (): void => {
     if (running || typeof requestAnimationFrame !== 'function') return;
@@ -261,10 +266,18 @@ export function attachControls(
     ['pointerdown', down], ['pointermove', move], ['pointerup', up], ['pointercancel', up],
     ['wheel', wheel], ['keydown', keydown], ['keyup', keyup], ['blur', blur], ['contextmenu', menu],
   ] as const;
-  for (const [type, fn] of on) el.addEventListener(type, fn as EventListener, type === 'wheel' ? { passive: false } : undefined);
+  // an error in navigation is reported, never thrown into the page's event loop
+  const guarded = on.map(([type, fn]) => [type, (e: Event): void => {
+    try {
+      (fn as (e: Event) => void)(e);
+    } catch (err) {
+      report(err);
+    }
+  }] as const);
+  for (const [type, fn] of guarded) el.addEventListener(type, fn, type === 'wheel' ? { passive: false } : undefined);
   (el as HTMLElement).style.touchAction = 'none';
   return () => {
-    for (const [type, fn] of on) el.removeEventListener(type, fn as EventListener);
+    for (const [type, fn] of guarded) el.removeEventListener(type, fn);
     if (running) cancelAnimationFrame(running);
   };
 }

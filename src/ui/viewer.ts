@@ -36,6 +36,11 @@ export interface ViewerOptions extends OutputOptions, Pick<ParseOptions, 'parser
   navigation?: NavigationMode;
   /** Draw coarser frames while the camera moves to keep 30 frames per second (default true). */
   adaptive?: boolean;
+  /**
+   * Hears errors that happen between calls — in an animation frame or an
+   * input event — instead of letting them reach the page (default: console.error).
+   */
+  onError?: (error: Error) => void;
 }
 
 export interface MoveOptions {
@@ -119,7 +124,7 @@ export class Viewer {
         reset: () => this.view('reset'),
         stepViewpoint: (by) => this.stepViewpoint(by),
         fitAll: () => this.fitAll(),
-      }, (active) => { if (!active) this.settle(); }, (cx, cy, out) => this.toPicture(cx, cy, out)));
+      }, (active) => { if (!active) this.settle(); }, (cx, cy, out) => this.toPicture(cx, cy, out), (e) => this.report(e)));
     }
   }
 
@@ -188,7 +193,10 @@ export class Viewer {
     this.describe(options.file);
     const types = state.navigationInfo?.type ?? ['EXAMINE', 'ANY'];
     const first = (types.find((t) => (MODES as readonly string[]).includes(t)) as NavigationMode | undefined) ?? 'EXAMINE';
-    void this.setMode(this.options.navigation ?? first);
+    this.setMode(this.options.navigation ?? first).catch((e: unknown) => {
+      this.report(e);
+      void this.setMode('EXAMINE');
+    });
     this.render();
     return scene;
   }
@@ -241,7 +249,11 @@ export class Viewer {
     if (this.pending) return;
     this.pending = requestFrame(() => {
       this.pending = 0;
-      this.render();
+      try {
+        this.render();
+      } catch (e) {
+        this.report(e);
+      }
     });
   }
 
@@ -317,6 +329,12 @@ export class Viewer {
     for (const d of this.detach) d();
     this.writer.remove();
     this.desc.remove();
+  }
+
+  private report(e: unknown): void {
+    const error = e instanceof Error ? e : new Error(String(e));
+    if (this.options.onError) this.options.onError(error);
+    else console.error(error);
   }
 
   /** Moves to `to`: at once, or animated as NavigationInfo's transitionType and transitionTime say. */

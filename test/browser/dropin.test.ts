@@ -236,6 +236,32 @@ describe('the script tag alone', () => {
   });
 });
 
+describe('layout and focus', () => {
+  it('follows its size when CSS changes it', async () => {
+    await page.evaluate(() => { document.getElementById('seed')!.style.width = '300px'; });
+    await page.waitForFunction(() => document.getElementById('seed')!.shadowRoot!.querySelector('svg')!.getAttribute('viewBox') === '0 0 300 360');
+    await page.evaluate(() => { document.getElementById('seed')!.style.width = ''; });
+    await page.waitForFunction(() => document.getElementById('seed')!.shadowRoot!.querySelector('svg')!.getAttribute('viewBox') === '0 0 480 360');
+  });
+
+  it('can be reached with Tab and shows that it has focus', async () => {
+    await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+    const outline = async (): Promise<string> => page.evaluate(() => {
+      const svg = document.getElementById('seed')!.shadowRoot!.querySelector('svg')!;
+      return getComputedStyle(svg).outlineStyle;
+    });
+    expect(await outline()).toBe('none');
+    // Tab through the page until the picture (inside the element's shadow tree) has focus
+    for (let i = 0; i < 20; i++) {
+      await page.keyboard.press('Tab');
+      const on = await page.evaluate(() => document.getElementById('seed')!.shadowRoot!.activeElement?.localName ?? null);
+      if (on === 'svg') break;
+    }
+    expect(await page.evaluate(() => document.getElementById('seed')!.shadowRoot!.activeElement?.localName)).toBe('svg');
+    expect(await outline()).toBe('solid');
+  });
+});
+
 describe('without the script', () => {
   it('shows the fallback content', async () => {
     const p = await browser.newPage();

@@ -212,3 +212,19 @@ describe('adaptive quality', () => {
     expect(v.svg.innerHTML).toBe(full);
   });
 });
+
+describe('errors between calls', () => {
+  it('go to onError, not into the page: a failing frame and a failing input handler', async () => {
+    const errors: string[] = [];
+    const v = viewer(seed, { onError: (e: Error) => errors.push(e.message) });
+    const internals = v as unknown as { renderer: { render(): boolean }; handler: { drag(): void } };
+    internals.renderer.render = () => { throw new Error('frame failed'); };
+    v.requestRender();
+    await sleep(50);
+    internals.handler.drag = () => { throw new Error('drag failed'); };
+    pointer(v, 'pointerdown', 100, 100);
+    pointer(v, 'pointermove', 160, 100);
+    pointer(v, 'pointerup', 160, 100);
+    expect(errors).toEqual(['frame failed', 'drag failed']);
+  });
+});
