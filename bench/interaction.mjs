@@ -32,8 +32,13 @@ const page = await browser.newPage({ viewport: { width: 700, height: 540 } });
 page.on('pageerror', (e) => { console.error(String(e)); process.exitCode = 1; });
 await page.goto(`${site.url}/page.html`);
 
-/** Runs in the page: one drag of one scene; returns frame intervals and what was drawn. */
-async function drag(text, adaptive, ms) {
+/**
+ * Runs in the page: a Viewer of the scene, dragged twice — a first drag
+ * (from a fresh Viewer, which has to find its draft level) and a second one
+ * (starting where the first left off, as every later drag does). Returns
+ * each drag's frame intervals and what was drawn.
+ */
+async function drags(text, adaptive, ms) {
   return page.evaluate(async ([t, a, duration]) => {
     const host = document.getElementById('host');
     host.replaceChildren();
@@ -41,51 +46,52 @@ async function drag(text, adaptive, ms) {
     v.load(t);
     const frame = () => new Promise((r) => requestAnimationFrame(r));
     await frame(); await frame();
-    const full = { drawn: v.stats.drawn, polygons: v.stats.polygonsIn };
     const fire = (type, x) => v.svg.dispatchEvent(new PointerEvent(type, { pointerId: 1, clientX: x, clientY: 240, bubbles: true, isPrimary: true }));
-    let x = 100;
-    fire('pointerdown', x);
-    const stamps = [];
-    let maxLevel = 0, draftDrawn = 0;
-    const start = performance.now();
-    while (performance.now() - start < duration) {
-      stamps.push(await frame());
-      x += 3;
-      fire('pointermove', x);
-      maxLevel = Math.max(maxLevel, v.quality);
-      draftDrawn = v.stats.drawn;
-    }
-    fire('pointerup', x);
-    // until a full-quality frame is on screen
-    const up = performance.now();
-    while (v.quality !== 0) await frame();
-    await frame();
-    const settle = performance.now() - up;
-    // the last draft frame and this full one show the same camera
-    const settled = { drawn: v.stats.drawn, polygons: v.stats.polygonsIn };
+    const one = async (length) => {
+      let x = 100;
+      fire('pointerdown', x);
+      const stamps = [];
+      let maxLevel = 0;
+      const start = performance.now();
+      while (performance.now() - start < length) {
+        stamps.push(await frame());
+        x += 3;
+        fire('pointermove', x);
+        maxLevel = Math.max(maxLevel, v.quality);
+      }
+      const draftDrawn = v.stats.drawn;
+      fire('pointerup', x);
+      // until a full-quality frame is on screen; it shows the same camera as the last draft frame
+      const up = performance.now();
+      while (v.quality !== 0) await frame();
+      await frame();
+      const settle = performance.now() - up;
+      const gaps = stamps.slice(1).map((s, i) => s - stamps[i]);
+      const mean = gaps.reduce((s, g) => s + g, 0) / gaps.length;
+      const sorted = [...gaps].sort((p, q) => p - q);
+      return { fps: 1000 / mean, p95: sorted[Math.floor(sorted.length * 0.95)], maxLevel, draftDrawn, fullDrawn: v.stats.drawn, settle };
+    };
+    const first = await one(duration);
+    await new Promise((r) => setTimeout(r, 300));
+    const later = await one(duration);
     v.destroy();
-    const gaps = stamps.slice(1).map((s, i) => s - stamps[i]);
-    return { gaps, maxLevel, draftDrawn, full: settled, first: full, settle };
+    return { first, later };
   }, [text, adaptive, ms]);
 }
 
 const results = [];
 for (const row of ROWS) {
   const best = { on: null, off: null };
-  // warm-up, then alternate on and off; keep each one's best round
-  await drag(row.text, true, 500);
+  await drags(row.text, true, 300); // warm-up
+  // alternate on and off; keep each one's round with the faster later drag
   for (let r = 0; r < ROUNDS; r++) {
     for (const mode of r % 2 ? ['off', 'on'] : ['on', 'off']) {
-      const res = await drag(row.text, mode === 'on', DRAG_MS);
-      const mean = res.gaps.reduce((s, g) => s + g, 0) / res.gaps.length;
-      const sorted = [...res.gaps].sort((a, b) => a - b);
-      const out = { fps: 1000 / mean, p95: sorted[Math.floor(sorted.length * 0.95)], ...res };
-      delete out.gaps;
-      if (!best[mode] || out.fps > best[mode].fps) best[mode] = out;
+      const res = await drags(row.text, mode === 'on', DRAG_MS);
+      if (!best[mode] || res.later.fps > best[mode].later.fps) best[mode] = res;
     }
   }
   results.push({ label: row.label, ...best });
-  console.error(`${row.label}: on ${best.on.fps.toFixed(1)} fps, off ${best.off.fps.toFixed(1)} fps`);
+  console.error(`${row.label}: on ${best.on.later.fps.toFixed(1)} fps, off ${best.off.later.fps.toFixed(1)} fps`);
 }
 await browser.close();
 await site.close();
@@ -93,11 +99,11 @@ await site.close();
 const f1 = (x) => x.toFixed(1);
 const lines = [
   `${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}; headless Chromium ${version} (software rendering, normal 60 Hz frame clock); 640 × 480, shipped defaults (auto tessellation, Gouraud shading, exact visibility).`,
-  `A ${DRAG_MS / 1000} s drag, one pointer move of 3 px per animation frame, with adaptive quality on and off in alternating rounds in one run (best of ${ROUNDS} rounds each). Frames/s: animation frames per second while dragging (paint included); p95: the 95th-percentile frame interval. Draft level: the coarsest level reached (1 flat shading, 2 also 4× coarser tessellation, 3 also 16× coarser). Polygons drawn are counted at the end of the drag, in the last draft frame and in the full-quality frame that follows it from the same camera. Settle: from letting go to that full-quality frame on screen.`,
+  `Two ${DRAG_MS / 1000} s drags of one Viewer, one pointer move of 3 px per animation frame: the first from a fresh Viewer, which has to find its draft level, and a later one, which starts where the first left off. Adaptive quality off and on in alternating rounds in one run (the better of ${ROUNDS} rounds each). Frames/s: animation frames per second while dragging (paint included); p95: the 95th-percentile frame interval. Draft level: the coarsest level reached (1 flat shading, 2 also 4× coarser tessellation, 3 also 16× coarser). Polygons drawn are counted at the end of the later drag, in the last draft frame and in the full-quality frame that follows it from the same camera. Settle: from letting go to that full-quality frame on screen.`,
   '',
-  '| scene | polygons drawn, full quality | adaptive off: frames/s | p95 ms | adaptive on: frames/s | p95 ms | draft level reached | polygons drawn, last draft frame | settle ms |',
-  '|---|---:|---:|---:|---:|---:|---:|---:|---:|',
-  ...results.map((r) => `| ${r.label} | ${r.on.full.drawn} | ${f1(r.off.fps)} | ${f1(r.off.p95)} | ${f1(r.on.fps)} | ${f1(r.on.p95)} | ${r.on.maxLevel} | ${r.on.draftDrawn} | ${Math.round(r.on.settle)} |`),
+  '| scene | polygons drawn, full quality | adaptive off: frames/s | p95 ms | adaptive on, first drag: frames/s | later drag: frames/s | p95 ms | draft level | polygons drawn, draft | settle ms |',
+  '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
+  ...results.map((r) => `| ${r.label} | ${r.on.later.fullDrawn} | ${f1(r.off.later.fps)} | ${f1(r.off.later.p95)} | ${f1(r.on.first.fps)} | ${f1(r.on.later.fps)} | ${f1(r.on.later.p95)} | ${r.on.later.maxLevel} | ${r.on.later.draftDrawn} | ${Math.round(r.on.later.settle)} |`),
 ];
 const text = lines.join('\n');
 console.log(text);
