@@ -1,15 +1,20 @@
-// The demo site: index.html (the live viewer) and conformance.html (the
-// NIST conformance gallery, which reads the scenes in ../shared/conformance).
+// The demo site: index.html (the live viewer), gallery.html (every scene in
+// scenes/, each in an <x3d-svg> element from the script-tag bundle; see
+// demo/site-plugin.ts), conformance.html (the NIST conformance gallery,
+// which reads the scenes in ../shared/conformance) and bench.html (the
+// timing table).
 // Relative URLs throughout, so the built site works from any sub-path; in
 // the browser x3d-svg parses with DOMParser, so the Node XML front end is
 // swapped for its stub as in the script-tag bundle.
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
+import { sitePlugin } from './demo/site-plugin.js';
 
 const here = (p: string): string => fileURLToPath(new URL(p, import.meta.url));
 
 export default defineConfig({
   base: './',
+  plugins: [sitePlugin(here('.'))],
   resolve: {
     alias: [{ find: /^\.\/xml-fxp\.js$/, replacement: here('./src/x3d/xml-fxp.browser.ts') }],
   },
@@ -19,7 +24,10 @@ export default defineConfig({
     outDir: 'dist-site',
     chunkSizeWarningLimit: 2000, // the gallery carries all 220 conformance scenes
     rollupOptions: {
-      input: { index: here('./index.html'), conformance: here('./conformance.html'), bench: here('./bench.html') },
+      input: {
+        index: here('./index.html'), gallery: here('./gallery.html'), conformance: here('./conformance.html'),
+        bench: here('./bench.html'),
+      },
     },
   },
 });

@@ -1,0 +1,122 @@
+// The site build's own Vite plugin, for gallery.html:
+//   - fills the page's `<!-- scenes -->` marker with one card per file in
+//     scenes/ (its name, WorldInfo title and description read from the
+//     file), so a new scene shows up without editing the page;
+//   - serves the script-tag bundles (dist/x3d-svg.iife.js, the travel chunk
+//     it loads from beside itself, and their maps) at the site's root in
+//     the dev server, and copies them and the scenes into the built site.
+// The bundles are made by `npm run build`, which must run first.
+import { existsSync, readFileSync, readdirSync } from 'node:fs';
+import { join } from 'node:path';
+import type { Plugin } from 'vite';
+
+/** The files of dist/ that a page with the script tag needs, by the name it asks for them. */
+export const BUNDLES = ['x3d-svg.iife.js', 'x3d-svg.iife.js.map', 'x3d-svg.travel.js', 'x3d-svg.travel.js.map'];
+
+/** Picture size of each scene in the gallery, in CSS pixels. */
+const WIDTH = 320;
+const HEIGHT = 240;
+
+export interface SceneInfo {
+  file: string;
+  title: string;
+  description: string;
+}
+
+const XML_ENTITIES: Record<string, string> = { amp: '&', lt: '<', gt: '>', quot: '"', apos: "'" };
+const unescapeXml = (s: string): string =>
+  s.replace(/&(#x[0-9a-f]+|#\d+|[a-z]+);/gi, (m, e: string) => {
+    if (e[0] === '#') return String.fromCodePoint(e[1] === 'x' || e[1] === 'X' ? parseInt(e.slice(2), 16) : Number(e.slice(1)));
+    return XML_ENTITIES[e] ?? m;
+  });
+const escapeHtml = (s: string): string =>
+  s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+
+/** One attribute's value in the first element of `tag` whose attributes match `where` (a cheap read, not a parse). */
+function attribute(text: string, tag: string, name: string, where?: RegExp): string {
+  for (const m of text.matchAll(new RegExp(`<${tag}\\b([^>]*)>`, 'g'))) {
+    const attrs = m[1]!;
+    if (where && !where.test(attrs)) continue;
+    const v = new RegExp(`\\b${name}\\s*=\\s*(?:"([^"]*)"|'([^']*)')`).exec(attrs);
+    if (v) return unescapeXml(v[1] ?? v[2] ?? '');
+  }
+  return '';
+}
+
+/** The scenes in `dir`, sorted: seed.x3d first, then by name. */
+export function readScenes(dir: string): SceneInfo[] {
+  return readdirSync(dir)
+    .filter((f) => f.endsWith('.x3d'))
+    .sort((a, b) => (a === 'seed.x3d' ? -1 : b === 'seed.x3d' ? 1 : a.localeCompare(b)))
+    .map((file) => {
+      const text = readFileSync(join(dir, file), 'utf8');
+      return {
+        file,
+        title: attribute(text, 'WorldInfo', 'title'),
+        description: attribute(text, 'meta', 'content', /\bname\s*=\s*["']description["']/),
+      };
+    });
+}
+
+/** A card: the element to show (kept in a template until the card nears the viewport), and its caption. */
+function card(s: SceneInfo): string {
+  const src = `./scenes/${encodeURIComponent(s.file)}`;
+  const fallback = s.description ? `<p>${escapeHtml(s.description)}</p>` : '';
+  return `<figure class="card scene" data-scene="${escapeHtml(s.file)}">
+  <div class="slot" style="width:${WIDTH}px;height:${HEIGHT}px"><template><x3d-svg src="${src}" toolbar width="${WIDTH}" height="${HEIGHT}">${fallback}</x3d-svg></template></div>
+  <figcaption><a href="${src}"><code>${escapeHtml(s.file)}</code></a>${s.title ? ` <span class="title">${escapeHtml(s.title)}</span>` : ''}${s.description ? `<br><span class="description">${escapeHtml(s.description)}</span>` : ''}</figcaption>
+</figure>`;
+}
+
+/** The gallery's body: the examples, then the timing table's scenes. */
+export function galleryHtml(scenes: readonly SceneInfo[]): string {
+  const timing = scenes.filter((s) => s.file.startsWith('timing-'));
+  const examples = scenes.filter((s) => !s.file.startsWith('timing-'));
+  const section = (id: string, heading: string, note: string, list: readonly SceneInfo[]): string => list.length === 0 ? '' : `
+<section aria-labelledby="${id}">
+<h2 id="${id}">${heading}</h2>
+<p class="note">${note}</p>
+<div class="scene-grid">
+${list.map(card).join('\n')}
+</div>
+</section>`;
+  return `<p class="count">${scenes.length} scenes.</p>`
+    + section('examples', 'Examples', 'What x3d-svg draws today: primitives, meshes, lights, intersecting shapes.', examples)
+    + section('timing', 'The timing table', 'The scenes of the original translator\'s timing table, 32 to 672 polygons at its own tessellation (here at x3d-svg\'s default one).', timing);
+}
+
+export function sitePlugin(root: string): Plugin {
+  const scenesDir = join(root, 'scenes');
+  const dist = join(root, 'dist');
+  return {
+    name: 'x3d-svg-site',
+    transformIndexHtml(html) {
+      return html.includes('<!-- scenes -->') ? html.replace('<!-- scenes -->', galleryHtml(readScenes(scenesDir))) : html;
+    },
+    configureServer(server) {
+      // the dev server answers the same URLs as the built site; /scenes/ is already the project's folder
+      server.middlewares.use((req, res, next) => {
+        const name = (req.url ?? '').split(/[?#]/)[0]!.replace(/^\//, '');
+        if (!BUNDLES.includes(name)) return next();
+        const file = join(dist, name);
+        if (!existsSync(file)) {
+          res.statusCode = 404;
+          res.end(`dist/${name} is not built yet: run npm run build`);
+          return;
+        }
+        res.setHeader('content-type', name.endsWith('.map') ? 'application/json' : 'text/javascript');
+        res.end(readFileSync(file));
+      });
+    },
+    generateBundle() {
+      for (const name of BUNDLES) {
+        const file = join(dist, name);
+        if (!existsSync(file)) this.error(`dist/${name} is missing: run npm run build before npm run build:site`);
+        this.emitFile({ type: 'asset', fileName: name, source: readFileSync(file) });
+      }
+      for (const { file } of readScenes(scenesDir)) {
+        this.emitFile({ type: 'asset', fileName: `scenes/${file}`, source: readFileSync(join(scenesDir, file)) });
+      }
+    },
+  };
+}
