@@ -1,8 +1,8 @@
 // The demo site: index.html (the live viewer), gallery.html (every scene in
 // scenes/, each in an <x3d-svg> element from the script-tag bundle; see
 // demo/site-plugin.ts), conformance.html (the NIST conformance gallery,
-// which reads the scenes in ../shared/conformance) and bench.html (the
-// timing table).
+// which reads the scenes in ../shared/conformance), bench.html (the timing
+// table) and api.html (the API reference).
 // Relative URLs throughout, so the built site works from any sub-path; in
 // the browser x3d-svg parses with DOMParser, so the Node XML front end is
 // swapped for its stub as in the script-tag bundle.
@@ -26,7 +26,7 @@ export default defineConfig({
     rollupOptions: {
       input: {
         index: here('./index.html'), gallery: here('./gallery.html'), conformance: here('./conformance.html'),
-        bench: here('./bench.html'),
+        bench: here('./bench.html'), api: here('./api.html'),
       },
     },
   },
