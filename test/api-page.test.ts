@@ -6,9 +6,9 @@
 import { readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import * as api from '../../src/index.js';
+import * as api from '../src/index.js';
 
-const read = (path: string): string => readFileSync(new URL(`../../${path}`, import.meta.url), 'utf8');
+const read = (path: string): string => readFileSync(new URL(`../${path}`, import.meta.url), 'utf8');
 const code = (path: string): string => read(path).replace(/\/\*[\s\S]*?\*\//g, '').replace(/^\s*\/\/.*$/gm, '').replace(/\s\/\/ .*$/gm, '');
 
 /** The names a module exports, read from its source: export lists, `export (type) * from`, declarations. */
@@ -73,7 +73,7 @@ describe('api.html', () => {
   it('names every public member of the Viewer and every option', () => {
     expect(missing(membersOf('src/ui/viewer.ts', 'Viewer'))).toEqual([]);
     for (const [path, name] of [
-      ['src/ui/viewer.ts', 'ViewerOptions'], ['src/options.ts', 'OutputOptions'], ['src/render.ts', 'RenderOptions'],
+      ['src/ui/viewer.ts', 'ViewerOptions'], ['src/ui/viewer.ts', 'MoveOptions'], ['src/options.ts', 'OutputOptions'], ['src/render.ts', 'RenderOptions'],
       ['src/render-to-string.ts', 'StringOptions'], ['src/x3d/parse.ts', 'ParseOptions'], ['src/pipeline/frame.ts', 'FrameStats'],
       ['src/x3d/graph.ts', 'X3DScene'], ['src/x3d/graph.ts', 'X3DWarning'],
     ] as const) {
