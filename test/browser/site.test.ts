@@ -1,8 +1,11 @@
 // The built demo site (dist-site, made by `npm run build:site`, which
-// `npm test` runs first) in headless Chromium: both pages load with no
-// console error, the viewer draws and answers its buttons, the gallery
-// renders conformance scenes beside their descriptions.
-import { mkdirSync } from 'node:fs';
+// `npm test` runs first) in headless Chromium: the pages load with no
+// console error, the viewer draws and answers its buttons, the gallery of
+// scenes/ draws every scene through the script-tag bundle, the conformance
+// gallery renders scenes beside their descriptions. And, read in Node,
+// every built page links only to files of the site, by relative URLs.
+import { existsSync, mkdirSync, readFileSync, readdirSync } from 'node:fs';
+import { dirname, join, normalize } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, Page } from 'playwright-core';
 import { launch, serve } from '../helpers/browser.js';
@@ -62,6 +65,99 @@ describe('demo site', () => {
     expect(await page.locator('#stage svg').innerHTML()).toBe(before);
     expect(errors).toEqual([]);
     await page.close();
+  });
+});
+
+describe('gallery of scenes/', () => {
+  it('has a card for every scene, and draws each, through the script tag, as it scrolls into view', async () => {
+    const { page, errors } = await open('gallery.html');
+    const files = readdirSync('scenes').filter((f) => f.endsWith('.x3d')).sort();
+    const cards = await page.$$eval('figure.scene', (els) => els.map((e) => (e as HTMLElement).dataset.scene!));
+    expect([...cards].sort()).toEqual(files);
+    expect(await page.evaluate(() => typeof (window as unknown as { X3DSVG?: { Viewer?: unknown } }).X3DSVG?.Viewer)).toBe('function');
+    // lazy: a card far below the window has no element yet
+    expect(await page.locator('figure.scene').last().locator('x3d-svg').count()).toBe(0);
+    const drawn: { file: string; error: string | null; polygons: number; toolbar: boolean }[] = [];
+    for (let i = 0; i < cards.length; i++) {
+      const card = page.locator('figure.scene').nth(i);
+      await card.scrollIntoViewIfNeeded();
+      const el = card.locator('x3d-svg');
+      await el.waitFor({ state: 'attached' });
+      drawn.push({ file: cards[i]!, ...await el.evaluate(async (x: any) => {
+        await x.ready;
+        const root = x.shadowRoot as ShadowRoot;
+        return { error: x.error?.message ?? null, polygons: root.querySelectorAll('svg polygon').length, toolbar: !root.querySelector<HTMLElement>('.toolbar')!.hidden };
+      }) });
+    }
+    expect(drawn.filter((d) => d.error !== null || d.polygons === 0 || !d.toolbar)).toEqual([]);
+    // the WALK, FLY and LOOKAT code comes from beside the bundle, in the built site
+    const first = page.locator('figure.scene x3d-svg').first();
+    await first.evaluate((x: any) => x.viewer.setMode('WALK'));
+    expect(await first.evaluate((x: any) => x.viewer.mode)).toBe('WALK');
+    expect(await page.evaluate(() => performance.getEntriesByType('resource').some((e) => e.name.endsWith('/dist-site/x3d-svg.travel.js')))).toBe(true);
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await page.screenshot({ path: 'test-output/gallery.png', fullPage: true });
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
+
+describe('API page', () => {
+  it('loads with its styles and no console error', async () => {
+    const { page, errors } = await open('api.html');
+    await page.waitForLoadState('load');
+    expect(await page.textContent('h1')).toBe('API reference');
+    // pages.css reached the page: the tables are styled
+    expect(await page.locator('#element-attributes').evaluate((t) => getComputedStyle(t).borderCollapse)).toBe('collapse');
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
+
+describe('the built pages', () => {
+  const SITE = 'dist-site';
+  const PAGES = ['index.html', 'gallery.html', 'conformance.html', 'bench.html', 'api.html'];
+  const html = (name: string): string => readFileSync(join(SITE, name), 'utf8');
+  /** The href and src values of the tags in `text` (not of markup shown as text, which is escaped). */
+  const urls = (text: string): string[] => [...text.matchAll(/<[a-z][^>]*>/gi)]
+    .flatMap((tag) => [...tag[0].matchAll(/\s(?:href|src)\s*=\s*(?:"([^"]*)"|'([^']*)')/g)].map((m) => m[1] ?? m[2]!));
+
+  it('are the five pages', () => {
+    expect(readdirSync(SITE).filter((f) => f.endsWith('.html')).sort()).toEqual([...PAGES].sort());
+  });
+
+  it('use relative URLs only, and each points at a file of the site (or an id on the page)', () => {
+    const broken: string[] = [];
+    for (const name of PAGES) {
+      const text = html(name);
+      expect(text, name).not.toMatch(/\s(?:src|href)\s*=\s*["']\//);
+      expect(urls(text).length, name).toBeGreaterThan(4);
+      for (const url of urls(text)) {
+        if (/^data:/.test(url)) continue;
+        if (/^[a-z][a-z0-9+.-]*:/i.test(url)) { broken.push(`${name}: ${url} leaves the site`); continue; }
+        const [path, hash] = url.split('#') as [string, string | undefined];
+        const file = path === '' ? join(SITE, name) : normalize(join(SITE, dirname(name), decodeURIComponent(path.split('?')[0]!)));
+        if (!file.startsWith(SITE + '/') || !existsSync(file)) broken.push(`${name}: ${url}`);
+        else if (hash && file.endsWith('.html') && !readFileSync(file, 'utf8').includes(`id="${hash}"`)) broken.push(`${name}: ${url} (no such id)`);
+      }
+    }
+    expect(broken).toEqual([]);
+  });
+
+  it('link to each other from their headers', () => {
+    for (const name of PAGES) {
+      const nav = /<header>[\s\S]*?<nav class="site"[^>]*>([\s\S]*?)<\/nav>/.exec(html(name));
+      expect(nav, name).not.toBeNull();
+      expect(urls(nav![1]!), name).toEqual(PAGES.map((p) => `./${p}`));
+    }
+  });
+
+  it('carry the script-tag bundles and every scene', () => {
+    for (const f of ['x3d-svg.iife.js', 'x3d-svg.iife.js.map', 'x3d-svg.travel.js', 'x3d-svg.travel.js.map']) {
+      expect(readFileSync(join(SITE, f)).equals(readFileSync(join('dist', f))), f).toBe(true);
+    }
+    expect(readdirSync(join(SITE, 'scenes')).sort()).toEqual(readdirSync('scenes').filter((f) => f.endsWith('.x3d')).sort());
+    expect(html('gallery.html')).toMatch(/<script\s+src="\.\/x3d-svg\.iife\.js"><\/script>/);
   });
 });
 
