@@ -33,7 +33,9 @@ const STYLE = `
 :host { display: inline-block; position: relative; box-sizing: border-box; overflow: hidden; vertical-align: top;
   width: var(--x3d-svg-width, 400px); height: var(--x3d-svg-height, 300px); contain: content; font: 13px/1.4 system-ui, sans-serif; }
 :host([hidden]) { display: none; }
-.stage, svg { display: block; width: 100%; height: 100%; }
+.frame { display: flex; flex-direction: column; width: 100%; height: 100%; }
+.stage { flex: 1 1 auto; min-height: 0; position: relative; }
+svg { display: block; width: 100%; height: 100%; }
 svg:focus { outline: none; }
 svg:focus-visible { outline: 3px solid #1a73e8; outline-offset: -3px; }
 .status { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; padding: 1em;
@@ -43,10 +45,9 @@ svg:focus-visible { outline: 3px solid #1a73e8; outline-offset: -3px; }
   white-space: pre-wrap; overflow-wrap: anywhere; max-height: 100%; overflow: auto; }
 .status.error.alone { inset: 0; border: 2px solid #c62828; }
 .status.error strong { display: block; }
-.toolbar { position: absolute; top: 0; left: 0; right: 0; display: flex; flex-wrap: wrap; gap: 2px; padding: 3px;
-  background: rgba(255, 255, 255, 0.78); }
+.toolbar { flex: none; display: flex; flex-wrap: wrap; gap: 2px; padding: 2px; background: #f2f2f2; border-bottom: 1px solid #ccc; }
 .toolbar[hidden] { display: none; }
-.toolbar button, .toolbar select { font: inherit; font-size: 12px; padding: 1px 6px; }
+.toolbar button, .toolbar select { font: inherit; font-size: 12px; line-height: 1.3; padding: 0 5px; }
 .toolbar button:focus-visible, .toolbar select:focus-visible { outline: 2px solid #1a73e8; }
 .sr { position: absolute; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); white-space: nowrap; }
 `;
@@ -96,7 +97,7 @@ export function createElementClass(): CustomElementConstructor {
       if (!this.shadow) this.build();
       if (typeof ResizeObserver === 'function' && !this.observer) {
         this.observer = new ResizeObserver(() => this.fit());
-        this.observer.observe(this);
+        this.observer.observe(this.stage);
       }
       if (!this.current && !this.scene) this.reload();
     }
@@ -137,7 +138,11 @@ export function createElementClass(): CustomElementConstructor {
       this.live = doc.createElement('div');
       this.live.className = 'sr';
       this.live.setAttribute('aria-live', 'polite');
-      root.append(style, this.stage, this.bar, this.status, this.live);
+      // the toolbar sits above the picture, never over it; the picture gets the rest
+      const frame = doc.createElement('div');
+      frame.className = 'frame';
+      frame.append(this.bar, this.stage);
+      root.append(style, frame, this.status, this.live);
       this.sizeFromAttributes();
     }
 

@@ -95,15 +95,24 @@ describe('the script tag alone', () => {
       const el = document.getElementById('seed')!;
       const box = el.getBoundingClientRect();
       const svg = el.shadowRoot!.querySelector('svg')!;
+      const bar = el.shadowRoot!.querySelector('.toolbar')!.getBoundingClientRect();
+      const pic = svg.getBoundingClientRect();
       return {
         width: box.width, height: box.height, viewBox: svg.getAttribute('viewBox'),
+        bar: [bar.top - box.top, bar.height], picture: [pic.top - box.top, pic.width, pic.height],
         fallbackShown: (document.getElementById('fallback') as HTMLElement).offsetParent !== null,
         label: svg.getAttribute('aria-label'), desc: svg.querySelector('desc')?.textContent ?? '',
         tabindex: svg.getAttribute('tabindex'),
       };
     });
     expect([r.width, r.height]).toEqual([480, 360]);
-    expect(r.viewBox).toBe('0 0 480 360');
+    // the toolbar above, the picture below it, filling the rest
+    expect(r.bar[0]).toBe(0);
+    expect(r.bar[1]).toBeGreaterThan(10);
+    expect(r.picture[0]).toBeCloseTo(r.bar[1]!, 0);
+    expect(r.picture[1]).toBe(480);
+    expect(r.picture[2]! + r.bar[1]!).toBeCloseTo(360, 0);
+    expect(r.viewBox).toBe(`0 0 480 ${Math.round(r.picture[2]!)}`);
     expect(r.fallbackShown).toBe(false);
     expect(r.label).toBe('Sphere, cone, box and cylinder');
     expect(r.tabindex).toBe('0');
@@ -239,9 +248,9 @@ describe('the script tag alone', () => {
 describe('layout and focus', () => {
   it('follows its size when CSS changes it', async () => {
     await page.evaluate(() => { document.getElementById('seed')!.style.width = '300px'; });
-    await page.waitForFunction(() => document.getElementById('seed')!.shadowRoot!.querySelector('svg')!.getAttribute('viewBox') === '0 0 300 360');
+    await page.waitForFunction(() => document.getElementById('seed')!.shadowRoot!.querySelector('svg')!.getAttribute('viewBox')!.startsWith('0 0 300 '));
     await page.evaluate(() => { document.getElementById('seed')!.style.width = ''; });
-    await page.waitForFunction(() => document.getElementById('seed')!.shadowRoot!.querySelector('svg')!.getAttribute('viewBox') === '0 0 480 360');
+    await page.waitForFunction(() => document.getElementById('seed')!.shadowRoot!.querySelector('svg')!.getAttribute('viewBox')!.startsWith('0 0 480 '));
   });
 
   it('can be reached with Tab and shows that it has focus', async () => {
