@@ -21,7 +21,8 @@ export function defineX3DSvg(): void {
     if (typeof MutationObserver === 'function') {
       new MutationObserver((records) => {
         for (const r of records) for (const n of Array.from(r.addedNodes)) {
-          if (n.nodeType === 1) upgradeInline(n as Element);
+          // pictures being drawn add SVG nodes all the time: only HTML elements can hold an <X3D>
+          if (n.nodeType === 1 && (n as Element).namespaceURI === HTML_NS) upgradeInline(n as Element);
         }
       }).observe(doc.documentElement, { childList: true, subtree: true });
     }
@@ -30,23 +31,24 @@ export function defineX3DSvg(): void {
   else start();
 }
 
-const upgraded = new WeakSet<Element>();
+const HTML_NS = 'http://www.w3.org/1999/xhtml';
+/** Marks an upgraded block, so a second copy of x3d-svg on the page (a script tag and a bundle) leaves it alone. */
+const UPGRADED = 'data-x3d-svg';
 
 /** Upgrades the inline `<X3D>` blocks in (or at) `root`. */
 export function upgradeInline(root: Element | Document): void {
-  const blocks = root instanceof Element && root.localName === 'x3d' ? [root] : Array.from(root.querySelectorAll('x3d'));
-  let n = 0;
+  const blocks = root instanceof Element && root.localName === 'x3d' ? [root] : Array.from(root.getElementsByTagName('x3d'));
   for (const x3d of blocks) {
-    n++;
     // blocks inside <x3d-svg> are its own source; XML-namespaced X3D is not HTML's to upgrade
-    if (upgraded.has(x3d) || x3d.closest(ELEMENT_NAME) || x3d.namespaceURI !== 'http://www.w3.org/1999/xhtml') continue;
-    upgraded.add(x3d);
+    if (x3d.hasAttribute(UPGRADED) || x3d.closest(ELEMENT_NAME) || x3d.namespaceURI !== HTML_NS) continue;
+    x3d.setAttribute(UPGRADED, '');
     const el = x3d.ownerDocument.createElement(ELEMENT_NAME) as HTMLElement & { source: string | null };
     for (const a of ['width', 'height', 'toolbar', 'shading', 'visibility', 'tessellation', 'background', 'navigation', 'viewpoint']) {
       const v = x3d.getAttribute(a);
       if (v !== null) el.setAttribute(a, v);
     }
-    el.setAttribute('aria-label', x3d.getAttribute('aria-label') ?? `inline X3D ${n}`);
+    const label = x3d.getAttribute('aria-label');
+    if (label !== null) el.setAttribute('aria-label', label);
     el.source = inlineX3DText(x3d);
     x3d.insertBefore(el, x3d.firstChild);
     (x3d as HTMLElement).style.display ||= 'inline-block';

@@ -82,6 +82,12 @@ export function createElementClass(): CustomElementConstructor {
     private abort: AbortController | null = null;
     private observer: ResizeObserver | null = null;
     private settled: Promise<void> = Promise.resolve();
+    /** Settles `ready` for the load under way; a newer load settles it too. */
+    private settle: (() => void) | null = null;
+    /** Waits for an inline <X3D> child the HTML parser has not reached yet. */
+    private childWatch: MutationObserver | null = null;
+    private viewpointSelect: HTMLSelectElement | null = null;
+    private modeSelect: HTMLSelectElement | null = null;
 
     get viewer(): Viewer | null { return this.current; }
     get warnings(): X3DScene['warnings'] { return this.scene?.warnings ?? []; }
@@ -99,12 +105,22 @@ export function createElementClass(): CustomElementConstructor {
         this.observer = new ResizeObserver(() => this.fit());
         this.observer.observe(this.stage);
       }
-      if (!this.current && !this.scene) this.reload();
+      if (!this.current && !this.scene && !this.abort) this.reload();
     }
 
     disconnectedCallback(): void {
       this.observer?.disconnect();
       this.observer = null;
+      this.childWatch?.disconnect();
+      this.childWatch = null;
+      // a fetch for an element no longer on the page is not needed
+      if (this.abort) {
+        this.abort.abort();
+        this.abort = null;
+        this.loads++;
+        this.settle?.();
+        this.settle = null;
+      }
     }
 
     attributeChangedCallback(name: string, old: string | null, value: string | null): void {
@@ -181,12 +197,17 @@ export function createElementClass(): CustomElementConstructor {
       const src = this.getAttribute('src');
       const inline = this.text === null && !src ? Array.from(this.children).find((c) => c.localName === 'x3d') : undefined;
       const name = this.label();
+      this.settle?.(); // the load this one replaces is over
       let done!: () => void;
       this.settled = new Promise((r) => { done = r; });
+      this.settle = done;
+      this.childWatch?.disconnect();
+      this.childWatch = null;
       const finish = (text: string | null, error: Error | null): void => {
-        if (id !== this.loads) return; // a newer load took over
+        if (id !== this.loads) return; // a newer load took over (and settled `ready`)
         if (error) this.fail(error, name);
         else if (text !== null) this.parseAndShow(text, name);
+        if (this.settle === done) this.settle = null;
         done();
       };
       if (this.text !== null) return finish(this.text, null);
@@ -195,8 +216,19 @@ export function createElementClass(): CustomElementConstructor {
         return done();
       }
       if (!src) {
-        this.showStatus('No scene: give the element a src attribute or an <X3D> block.', 'error');
-        return done();
+        if (typeof MutationObserver === 'function') {
+          // the element may be defined before the parser has read its children
+          // (a script in <head>), or a script may add them: look again when they come
+          this.childWatch = new MutationObserver(() => {
+            if (Array.from(this.children).some((c) => c.localName === 'x3d')) this.reload();
+          });
+          this.childWatch.observe(this, { childList: true });
+        }
+        if (this.ownerDocument.readyState === 'loading') {
+          this.showStatus('Loading…', 'loading');
+          return;
+        }
+        return finish(null, new Error('No scene: give the element a src attribute or an <X3D> block.'));
       }
       let url: URL;
       try {
@@ -248,6 +280,7 @@ export function createElementClass(): CustomElementConstructor {
         const [width, height] = this.size();
         const viewer = new Viewer(this.stage.ownerDocument.createElement('div'), {
           ...options, width, height, onError: (e) => this.fail(e, this.label()),
+          onChange: (what) => { if (this.current === viewer) this.changed(what); },
         });
         const vp = viewpointOf(this.getAttribute('viewpoint'));
         viewer.load(scene, { file: name, ...(vp !== undefined ? { viewpoint: vp } : {}) });
@@ -258,6 +291,9 @@ export function createElementClass(): CustomElementConstructor {
         this.failure = null;
         this.showStatus('', null);
         this.fillToolbar();
+        // without a WorldInfo title, an aria-label the author gave the element names the picture
+        const label = this.getAttribute('aria-label');
+        if (!viewer.scene?.title && label) viewer.svg.setAttribute('aria-label', label);
         if (scene.warnings.length) {
           const first = scene.warnings.slice(0, 3).map((w) => `${name}:${w.line}:${w.column}: ${w.message}`).join('\n');
           console.warn(`x3d-svg: ${scene.warnings.length} warning(s) in ${name}\n${first}${scene.warnings.length > 3 ? '\n…' : ''}`);
@@ -319,6 +355,7 @@ export function createElementClass(): CustomElementConstructor {
     private fillToolbar(): void {
       const bar = this.bar, v = this.current, doc = this.ownerDocument;
       bar.replaceChildren();
+      this.viewpointSelect = this.modeSelect = null;
       bar.hidden = !this.hasAttribute('toolbar') || !v;
       if (bar.hidden || !v) return;
       bar.setAttribute('aria-label', `${v.scene?.title || this.label()}: views`);
@@ -338,11 +375,9 @@ export function createElementClass(): CustomElementConstructor {
         const select = doc.createElement('select');
         select.setAttribute('aria-label', 'Viewpoint');
         vps.forEach((d, i) => select.add(new Option(d, String(i), false, i === v.viewpoint)));
-        select.addEventListener('change', () => this.guard(() => {
-          v.setViewpoint(Number(select.value));
-          this.live.textContent = `Viewpoint: ${vps[Number(select.value)]}`;
-        }));
+        select.addEventListener('change', () => this.guard(() => v.setViewpoint(Number(select.value))));
         bar.append(select);
+        this.viewpointSelect = select;
       }
       const modes = v.modes;
       if (modes.length > 1) {
@@ -350,10 +385,23 @@ export function createElementClass(): CustomElementConstructor {
         select.setAttribute('aria-label', 'Navigation');
         for (const m of modes) select.add(new Option(m[0] + m.slice(1).toLowerCase(), m, false, m === v.mode));
         select.addEventListener('change', () => this.guard(() => {
-          void v.setMode(select.value as NavigationMode).catch((e: unknown) => this.fail(e, this.label()));
-          this.live.textContent = `Navigation: ${select.value.toLowerCase()}`;
+          v.setMode(select.value as NavigationMode).catch((e: unknown) => this.fail(e, this.label()));
         }));
         bar.append(select);
+        this.modeSelect = select;
+      }
+    }
+
+    /** The Viewpoint or mode changed (keys, menus, calls): the menus follow, and it is announced. */
+    private changed(what: 'viewpoint' | 'mode'): void {
+      const v = this.current;
+      if (!v) return;
+      if (what === 'viewpoint') {
+        if (this.viewpointSelect && v.viewpoint >= 0) this.viewpointSelect.value = String(v.viewpoint);
+        this.live.textContent = `Viewpoint: ${v.viewpoints[v.viewpoint] ?? 'default view'}`;
+      } else {
+        if (this.modeSelect) this.modeSelect.value = v.mode;
+        this.live.textContent = `Navigation: ${v.mode.toLowerCase()}`;
       }
     }
 

@@ -41,7 +41,8 @@ function write(el: Element, out: string[], indent: string): void {
     out.push(' ', attr, '="', escape(a.value), '"');
   }
   const children = Array.from(el.children).filter((c) => c.localName !== 'x3d-svg');
-  const leaf = LEAVES.has(name);
+  // a USE node is a reference: whatever the parser put inside it came after it
+  const leaf = LEAVES.has(name) || el.hasAttribute('use');
   const inner = leaf ? [] : children;
   if (inner.length === 0) out.push('/>\n');
   else {

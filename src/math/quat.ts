@@ -170,3 +170,12 @@ export function slerp(out: Quat, a: ReadonlyQuat, b: ReadonlyQuat, t: number): Q
   out[3] = ka * a[3]! + kb * bw;
   return normalize(out, out);
 }
+
+/** The inverse rotation of a unit quaternion. */
+export function conjugate(out: Quat, a: ReadonlyQuat): Quat {
+  out[0] = -a[0]!;
+  out[1] = -a[1]!;
+  out[2] = -a[2]!;
+  out[3] = a[3]!;
+  return out;
+}

@@ -5,7 +5,9 @@
  * Two frames in a row slower than SLOW_MS (they missed 30 frames per
  * second) make the next one coarser by a draft level (Renderer.setDraft);
  * one very slow frame (over 3 × SLOW_MS) by two. A single slow frame may be
- * the machine's noise, and is forgiven. When the
+ * the machine's noise, and is forgiven; so is a single stall (over
+ * STALL_MS: a garbage collection, a file loading), which counts as one slow
+ * frame only. When the
  * motion stops the viewer draws full quality. The level reached is where
  * the next motion starts; a motion whose every frame was quick starts the
  * next one a level finer, so the choice follows the scene and the machine.
@@ -13,6 +15,8 @@
 
 /** A frame longer than this missed 30 frames per second (at 60 Hz a 33 ms frame is on time). */
 export const SLOW_MS = 40;
+/** Longer than this is a stall of the page rather than the cost of the picture. */
+export const STALL_MS = 500;
 /** Frames under this are quick: there is room for a finer level next time. */
 const QUICK_MS = 20;
 
@@ -38,8 +42,9 @@ export class AdaptiveQuality {
     this.frames++;
     if (ms >= QUICK_MS) this.quick = false;
     this.slow = ms > SLOW_MS ? this.slow + 1 : 0;
-    if (this.level < this.max && (ms > 3 * SLOW_MS || this.slow >= 2)) {
-      this.level = Math.min(this.max, this.level + (ms > 3 * SLOW_MS ? 2 : 1));
+    const verySlow = ms > 3 * SLOW_MS && ms <= STALL_MS;
+    if (this.level < this.max && (verySlow || this.slow >= 2)) {
+      this.level = Math.min(this.max, this.level + (verySlow ? 2 : 1));
       this.slow = 0;
     }
     return this.level;

@@ -47,8 +47,8 @@ export interface ModeHandler {
   click(x: number, y: number): void;
   /** Two pointers: the distance between them grew by `scale`, their midpoint moved by (dx, dy). */
   pinch(scale: number, dx: number, dy: number): void;
-  /** Wheel steps (positive: towards the user, i.e. zoom out). */
-  wheel(steps: number): void;
+  /** Wheel steps (positive: towards the user, i.e. zoom out); returns whether the mode used them. */
+  wheel(steps: number): boolean;
   /** A key went down or up; returns whether the mode used it. */
   key(key: string, down: boolean, shift: boolean): boolean;
   /** Continuous motion (held drags and keys): advance by `dt` seconds; returns whether still moving. */
@@ -93,6 +93,7 @@ export function examine(host: NavigationHost): ModeHandler {
     wheel(steps) {
       zoom(host.camera, host.camera.centerOfRotation, Math.exp(Math.max(-1, Math.min(1, steps * 0.2))));
       host.moved();
+      return true;
     },
     key(key, down, shift) {
       if (!down) return false;
@@ -115,7 +116,8 @@ export function examine(host: NavigationHost): ModeHandler {
 
 /** NONE: the user cannot move the camera. */
 export const none: ModeHandler = {
-  press() {}, drag() {}, release() {}, click() {}, pinch() {}, wheel() {},
+  press() {}, drag() {}, release() {}, click() {}, pinch() {},
+  wheel() { return false; },
   key() { return false; },
   tick() { return false; },
 };
@@ -144,6 +146,8 @@ export function attachControls(
 ): () => void {
   const pointers = new Map<number, { x: number; y: number }>();
   const at = new Float64Array(2);
+  /** The two pointers of a pinch: their distance and midpoint (reused). */
+  const pair = new Float64Array(3);
   let downX = 0, downY = 0, moved = false, pinchDistance = 0, midX = 0, midY = 0;
   let running = 0, lastTick = 0;
   const held = new Set<string>();
@@ -167,9 +171,15 @@ export function attachControls(
     toPicture(e.clientX, e.clientY, at);
     return at;
   };
-  const twoPointers = (): [number, number, number] => {
-    const [a, b] = [...pointers.values()] as [{ x: number; y: number }, { x: number; y: number }];
-    return [Math.hypot(a.x - b.x, a.y - b.y), (a.x + b.x) / 2, (a.y + b.y) / 2];
+  const twoPointers = (): Float64Array => {
+    let ax = 0, ay = 0, bx = 0, by = 0, i = 0;
+    for (const p of pointers.values()) {
+      if (i++ === 0) { ax = p.x; ay = p.y; } else { bx = p.x; by = p.y; }
+    }
+    pair[0] = Math.hypot(ax - bx, ay - by);
+    pair[1] = (ax + bx) / 2;
+    pair[2] = (ay + by) / 2;
+    return pair;
   };
 
   const down = (e: PointerEvent): void => {
@@ -181,7 +191,10 @@ export function attachControls(
     activity(true);
     if (pointers.size === 2) {
       handler().release();
-      [pinchDistance, midX, midY] = twoPointers();
+      const t = twoPointers();
+      pinchDistance = t[0]!;
+      midX = t[1]!;
+      midY = t[2]!;
       moved = true; // a pinch is never a click
     } else {
       downX = p[0]!;
@@ -200,7 +213,7 @@ export function attachControls(
     last.x = p[0]!;
     last.y = p[1]!;
     if (pointers.size === 2) {
-      const [d, mx, my] = twoPointers();
+      const t = twoPointers(), d = t[0]!, mx = t[1]!, my = t[2]!;
       handler().pinch(pinchDistance > 0 ? d / pinchDistance : 1, mx - midX, my - midY);
       pinchDistance = d;
       midX = mx;
@@ -217,8 +230,8 @@ export function attachControls(
     pointers.delete(e.pointerId);
     if (pointers.size === 1) {
       // back to one pointer: it carries on as a fresh drag
-      const [rest] = [...pointers.values()] as [{ x: number; y: number }];
-      handler().press(rest.x, rest.y, false);
+      for (const rest of pointers.values()) handler().press(rest.x, rest.y, false);
+      startLoop();
       return;
     }
     handler().release();
@@ -226,13 +239,13 @@ export function attachControls(
     activity(false);
   };
   const wheel = (e: WheelEvent): void => {
-    e.preventDefault();
-    // one notch is about 100 px (deltaMode 0) or 3 lines (deltaMode 1)
+    // one notch is about 100 px (deltaMode 0) or 3 lines (deltaMode 1); sideways swipes are the page's
     const steps = e.deltaMode === 1 ? e.deltaY / 3 : e.deltaMode === 2 ? e.deltaY : e.deltaY / 100;
-    handler().wheel(steps);
+    if (steps !== 0 && handler().wheel(steps)) e.preventDefault();
   };
   const keydown = (e: KeyboardEvent): void => {
-    if (e.altKey || e.metaKey) return;
+    // shortcuts with Ctrl, Alt or Meta (select all, copy …) stay the browser's
+    if (e.altKey || e.metaKey || e.ctrlKey) return;
     let used = true;
     switch (e.key) {
       case 'Home': keys.reset(); break;
@@ -263,7 +276,7 @@ export function attachControls(
   const menu = (e: Event): void => e.preventDefault();
 
   const on = [
-    ['pointerdown', down], ['pointermove', move], ['pointerup', up], ['pointercancel', up],
+    ['pointerdown', down], ['pointermove', move], ['pointerup', up], ['pointercancel', up], ['lostpointercapture', up],
     ['wheel', wheel], ['keydown', keydown], ['keyup', keyup], ['blur', blur], ['contextmenu', menu],
   ] as const;
   // an error in navigation is reported, never thrown into the page's event loop
@@ -275,7 +288,6 @@ export function attachControls(
     }
   }] as const);
   for (const [type, fn] of guarded) el.addEventListener(type, fn, type === 'wheel' ? { passive: false } : undefined);
-  (el as HTMLElement).style.touchAction = 'none';
   return () => {
     for (const [type, fn] of guarded) el.removeEventListener(type, fn);
     if (running) cancelAnimationFrame(running);

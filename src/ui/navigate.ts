@@ -39,10 +39,19 @@ export function orbit(camera: Camera, center: Float64Array, yaw: number, pitch: 
   if (pitch !== 0) rotateAbout(camera, center, _v[6]!, _v[7]!, _v[8]!, -pitch);
 }
 
-/** Moves the camera towards (factor < 1) or away from (factor > 1) the centre. */
+/**
+ * Moves the camera towards (factor < 1) or away from (factor > 1) the
+ * centre. A camera standing on the centre moves along its view instead, as
+ * if the centre were one unit ahead.
+ */
 export function zoom(camera: Camera, center: Float64Array, factor: number): void {
   if (!(factor > 0) || !Number.isFinite(factor)) return;
   const p = camera.position;
+  if (Math.hypot(p[0]! - center[0]!, p[1]! - center[1]!, p[2]! - center[2]!) < 1e-12) {
+    camera.forward(_v, 0);
+    for (let i = 0; i < 3; i++) p[i] = p[i]! + _v[i]! * (1 - factor);
+    return;
+  }
   for (let i = 0; i < 3; i++) p[i] = center[i]! + (p[i]! - center[i]!) * factor;
 }
 
@@ -195,16 +204,30 @@ export function ease(t: number, type: 'LINEAR' | 'ANIMATE'): number {
   return type === 'LINEAR' ? x : x * x * (3 - 2 * x);
 }
 
+const _c = quat.create();
+
 /**
- * The camera a fraction `t` of the way from `a` to `b`: positions, centres
- * and fields of view in a straight line, orientation along the shorter arc.
+ * The camera a fraction `t` of the way from `a` to `b`. Orientation turns
+ * along the shorter arc; the centre of rotation and the field of view move
+ * in a straight line; and the camera's offset from its centre is carried in
+ * its own axes, so it swings round the centre with the turn (from the front
+ * view to the back one it goes round the scene, not through it) and moves
+ * straight where the two cameras look the same way.
  */
 export function interpolate(out: Camera, a: Camera, b: Camera, t: number): Camera {
-  for (let i = 0; i < 3; i++) {
-    out.position[i] = a.position[i]! + (b.position[i]! - a.position[i]!) * t;
-    out.centerOfRotation[i] = a.centerOfRotation[i]! + (b.centerOfRotation[i]! - a.centerOfRotation[i]!) * t;
-  }
+  // each camera's offset from its centre, in its own axes: Rᵀ (p − c)
+  const pa = a.position, ca = a.centerOfRotation, pb = b.position, cb = b.centerOfRotation;
+  quat.conjugate(_c, a.orientation);
+  quat.rotateInto(_v, 0, _c, pa[0]! - ca[0]!, pa[1]! - ca[1]!, pa[2]! - ca[2]!);
+  quat.conjugate(_c, b.orientation);
+  quat.rotateInto(_v, 3, _c, pb[0]! - cb[0]!, pb[1]! - cb[1]!, pb[2]! - cb[2]!);
   quat.slerp(out.orientation, a.orientation, b.orientation, t);
+  const ox = _v[0]! + (_v[3]! - _v[0]!) * t, oy = _v[1]! + (_v[4]! - _v[1]!) * t, oz = _v[2]! + (_v[5]! - _v[2]!) * t;
+  quat.rotateInto(_v, 6, out.orientation, ox, oy, oz);
+  for (let i = 0; i < 3; i++) {
+    out.centerOfRotation[i] = ca[i]! + (cb[i]! - ca[i]!) * t;
+    out.position[i] = out.centerOfRotation[i]! + _v[6 + i]!;
+  }
   out.fieldOfView = a.fieldOfView + (b.fieldOfView - a.fieldOfView) * t;
   out.near = t < 1 ? Math.min(a.near, b.near) : b.near;
   out.worldUp.set(b.worldUp);

@@ -57,6 +57,7 @@ function traveller(host: NavigationHost, flying: boolean): ModeHandler {
     wheel(steps) {
       move(host.camera, -steps * host.speed * 0.5, 0);
       host.moved();
+      return true;
     },
     key(key, down) {
       let used = true;
@@ -121,6 +122,7 @@ export function lookAtMode(host: NavigationHost): ModeHandler {
     wheel(steps) {
       zoom(host.camera, host.camera.centerOfRotation, Math.exp(Math.max(-1, Math.min(1, steps * 0.2))));
       host.moved();
+      return true;
     },
     key() { return false; },
     tick() { return false; },

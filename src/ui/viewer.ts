@@ -41,6 +41,8 @@ export interface ViewerOptions extends OutputOptions, Pick<ParseOptions, 'parser
    * input event — instead of letting them reach the page (default: console.error).
    */
   onError?: (error: Error) => void;
+  /** Hears that the bound Viewpoint or the navigation mode changed, by whatever means (keys, menus, calls). */
+  onChange?: (what: 'viewpoint' | 'mode') => void;
 }
 
 export interface MoveOptions {
@@ -79,6 +81,11 @@ export class Viewer {
   private readonly adaptive = new AdaptiveQuality(DRAFT_LEVELS);
   private moving = false;
   private settleTimer: ReturnType<typeof setTimeout> | 0 = 0;
+  /** When the camera last moved, and when the draft frame being timed started. */
+  private lastMotion = 0;
+  private frameStart = 0;
+  /** Attributes this viewer set on the <svg>, removed again by destroy(). */
+  private readonly added = ['role', 'aria-roledescription', 'aria-label', 'tabindex'];
   /** The transition under way: from, to, the camera between, start time, duration (ms), easing. */
   private transition: { from: Camera; to: Camera; start: number; ms: number; type: 'LINEAR' | 'ANIMATE'; frame: number } | null = null;
 
@@ -193,10 +200,7 @@ export class Viewer {
     this.describe(options.file);
     const types = state.navigationInfo?.type ?? ['EXAMINE', 'ANY'];
     const first = (types.find((t) => (MODES as readonly string[]).includes(t)) as NavigationMode | undefined) ?? 'EXAMINE';
-    this.setMode(this.options.navigation ?? first).catch((e: unknown) => {
-      this.report(e);
-      void this.setMode('EXAMINE');
-    });
+    this.setMode(this.options.navigation ?? first).catch((e: unknown) => this.report(e));
     this.render();
     return scene;
   }
@@ -207,15 +211,30 @@ export class Viewer {
    */
   async setMode(mode: NavigationMode): Promise<void> {
     if (!MODES.includes(mode)) throw new OptionError(`navigation must be one of ${MODES.join(', ')} (got ${String(mode)})`);
+    const before = this.navMode;
     this.navMode = mode;
+    // NONE leaves touch scrolling to the page
+    if (this.options.interactive !== false) this.svg.style.touchAction = mode === 'NONE' ? '' : 'none';
     if (mode === 'EXAMINE') this.handler = examine(this.host);
     else if (mode === 'NONE') this.handler = none;
     else {
       this.handler = none; // until the code is here
-      const travel = this.travel ??= await loadTravel();
+      let travel: NonNullable<typeof this.travel>;
+      try {
+        travel = this.travel ??= await loadTravel();
+      } catch (e) {
+        // the mode's code could not be loaded: back to the mode before, if it needs none
+        if (this.navMode === mode) {
+          this.navMode = before === 'NONE' ? 'NONE' : 'EXAMINE';
+          this.handler = this.navMode === 'NONE' ? none : examine(this.host);
+          this.options.onChange?.('mode');
+        }
+        throw e;
+      }
       if (this.navMode !== mode) return; // switched again meanwhile
       this.handler = mode === 'WALK' ? travel.walkMode(this.host) : mode === 'FLY' ? travel.flyMode(this.host) : travel.lookAtMode(this.host);
     }
+    if (mode !== before) this.options.onChange?.('mode');
   }
 
   /** Renders now if anything changed; returns whether the SVG was recomputed. */
@@ -228,7 +247,10 @@ export class Viewer {
     if (!r || !this.state) return false;
     const t0 = now();
     if (this.transition) this.stepTransition(t0);
-    if (!r.render(this.camera, this.width, this.height)) return false;
+    if (!r.render(this.camera, this.width, this.height)) {
+      if (this.transition) this.requestRender(); // a transition runs to its end even through frames that change nothing
+      return false;
+    }
     const t1 = now();
     const frame = r.frame;
     frame.stats.attributesWritten = this.writer.write(frame, this.precision, this.background, this.state.title);
@@ -236,9 +258,8 @@ export class Viewer {
     this.lastStats = frame.stats;
     if (this.moving && this.options.adaptive !== false && typeof requestAnimationFrame === 'function') {
       // the next animation frame comes once this one is painted: its wait is the whole frame's cost
-      requestAnimationFrame(() => {
-        if (this.moving) r.setDraft(this.adaptive.frame(now() - t0));
-      });
+      this.frameStart = t0;
+      requestAnimationFrame(this.probe);
     }
     if (this.transition) this.requestRender();
     return true;
@@ -270,6 +291,7 @@ export class Viewer {
     this.bound = viewpoint;
     this.boundIndex = indexOf(this.state, viewpoint);
     this.travelTo(to, options.animate ?? true);
+    this.options.onChange?.('viewpoint');
   }
 
   /** Binds the next (by = 1) or previous (by = −1) Viewpoint, wrapping round. */
@@ -329,6 +351,8 @@ export class Viewer {
     for (const d of this.detach) d();
     this.writer.remove();
     this.desc.remove();
+    for (const a of this.added) this.svg.removeAttribute(a);
+    this.svg.style.touchAction = '';
   }
 
   private report(e: unknown): void {
@@ -342,7 +366,7 @@ export class Viewer {
     const nav = this.state?.navigationInfo;
     const type = (nav?.transitionType ?? ['LINEAR']).find((t) => t === 'LINEAR' || t === 'ANIMATE' || t === 'TELEPORT') ?? 'LINEAR';
     const seconds = nav?.transitionTime ?? 1;
-    if (!animate || type === 'TELEPORT' || !(seconds > 0) || typeof requestAnimationFrame !== 'function') {
+    if (!animate || type === 'TELEPORT' || !(seconds > 0) || typeof requestAnimationFrame !== 'function' || sameCamera(this.camera, to)) {
       this.transition = null;
       this.camera = to;
       this.requestRender();
@@ -367,14 +391,31 @@ export class Viewer {
     }
   }
 
+  /** Times the draft frame just painted (runs on the animation frame after it). */
+  private readonly probe = (): void => {
+    if (!this.moving || !this.renderer) return;
+    // a hidden page's frames wait for it to come back: that is not the scene's cost
+    if (typeof document !== 'undefined' && document.hidden) return;
+    this.renderer.setDraft(this.adaptive.frame(now() - this.frameStart));
+  };
+
+  /** The settle timer: full quality once the camera has been still for SETTLE_MS. */
+  private readonly settleCheck = (): void => {
+    this.settleTimer = 0;
+    const still = now() - this.lastMotion;
+    if (still >= SETTLE_MS) this.settle();
+    else this.settleTimer = setTimeout(this.settleCheck, SETTLE_MS - still);
+  };
+
   /** The camera is moving: draw drafts until it has been still for SETTLE_MS. */
   private motion(): void {
     const r = this.renderer;
     if (r && this.options.adaptive !== false) {
       if (!this.moving) r.setDraft(this.adaptive.begin());
       this.moving = true;
-      if (this.settleTimer) clearTimeout(this.settleTimer);
-      this.settleTimer = setTimeout(() => this.settle(), SETTLE_MS);
+      this.lastMotion = now();
+      // one timer per motion, moved on by lastMotion rather than set again for every event
+      if (!this.settleTimer) this.settleTimer = setTimeout(this.settleCheck, SETTLE_MS);
     }
     this.requestRender();
   }
@@ -412,6 +453,13 @@ export class Viewer {
     out[0] = r.width > 0 ? ((clientX - r.left) * this.width) / r.width : clientX - r.left;
     out[1] = r.height > 0 ? ((clientY - r.top) * this.height) / r.height : clientY - r.top;
   }
+}
+
+function sameCamera(a: Camera, b: Camera): boolean {
+  const x = new Float64Array(12), y = new Float64Array(12);
+  a.snapshot(x);
+  b.snapshot(y);
+  return x.every((v, i) => v === y[i]);
 }
 
 function indexOf(state: SceneState, viewpoint: number | string | undefined): number {

@@ -67,7 +67,7 @@ const frames = (n = 2): Promise<void> => page.evaluate((k) => new Promise<void>(
 }), n);
 
 beforeAll(async () => {
-  site = await serve('.', { '/page.html': PAGE, '/broken.x3d': BROKEN, '/walk.x3d': WALK });
+  site = await serve('.', { '/page.html': PAGE, '/head.html': HEAD_PAGE, '/broken.x3d': BROKEN, '/walk.x3d': WALK });
   browser = await launch();
   mkdirSync('test-output', { recursive: true });
   page = await browser.newPage({ viewport: { width: 900, height: 900 } });
@@ -271,11 +271,35 @@ describe('layout and focus', () => {
   });
 });
 
-describe('without the script', () => {
-  it('shows the fallback content', async () => {
+const HEAD_PAGE = `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,">
+<script src="dist/x3d-svg.iife.js"></script>
+<body>
+<x3d-svg id="nested" width="200" height="150"><X3D><Scene><Shape><Sphere></Sphere></Shape></Scene></X3D></x3d-svg>
+<x3d-svg id="changing" src="scenes/timing-cone.x3d" width="200" height="150"></x3d-svg>
+</body>`;
+
+describe('with the script in <head>', () => {
+  it('reads an <X3D> block inside <x3d-svg> that the parser reaches after the element is defined', async () => {
     const p = await browser.newPage();
-    await p.setContent(PAGE.replace(/<script src="dist\/x3d-svg\.iife\.js"><\/script>/, ''));
-    expect(await p.isVisible('#fallback')).toBe(true);
+    const errors: string[] = [];
+    p.on('pageerror', (e) => errors.push(String(e)));
+    await p.goto(`${site.url}/head.html`);
+    await p.waitForFunction(() => (document.getElementById('nested') as any).viewer?.scene?.shapes.length === 1);
+    expect(await p.evaluate(() => (document.getElementById('nested') as any).error)).toBeNull();
+
+    // a load replaced by a newer one still settles its `ready`, and the newer one wins
+    const r = await p.evaluate(async () => {
+      const el = document.getElementById('changing') as any;
+      await el.ready;
+      el.setAttribute('src', 'nowhere/missing.x3d');
+      const first = el.ready;
+      el.setAttribute('src', 'scenes/seed.x3d');
+      await first;
+      await el.ready;
+      return { shapes: el.viewer.scene.shapes.length, error: el.error, status: el.shadowRoot.querySelector('.status').hidden };
+    });
+    expect(r).toEqual({ shapes: 4, error: null, status: true });
+    expect(errors).toEqual([]);
     await p.close();
   });
 });

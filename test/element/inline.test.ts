@@ -34,10 +34,14 @@ describe('inline <X3D>', () => {
     // in HTML, <Box/> opens a Box that the Appearance and the next Shape's siblings fall into
     const scene = parseInline(`<X3D><Scene>
       <Viewpoint position="0 0 8"/>
-      <Shape><Box/><Appearance><Material diffuseColor="0 1 0"/></Appearance></Shape>
+      <Shape DEF="green"><Box/><Appearance><Material diffuseColor="0 1 0"/></Appearance></Shape>
+      <Shape USE="green"/>
+      <Transform translation="3 0 0"><Shape USE="green"/></Transform>
       <Shape USE="nothing-here"/>
     </Scene></X3D>`);
-    expect(scene.children.map((c) => c.nodeType)).toEqual(['Viewpoint', 'Shape']);
+    // a USE node is self-closed too: the Transform after it is its sibling, not its child
+    expect(scene.children.map((c) => c.nodeType)).toEqual(['Viewpoint', 'Shape', 'Shape', 'Transform']);
+    expect((scene.children[3] as TransformNode).children[0]).toBe(scene.children[1]);
     const shape = scene.children[1] as ShapeNode;
     expect(shape.geometry?.nodeType).toBe('Box');
     expect(shape.appearance?.material?.diffuseColor).toEqual([0, 1, 0]);

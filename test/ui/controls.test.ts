@@ -3,8 +3,11 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { Frame } from '../../src/pipeline/frame.js';
-import { AdaptiveQuality, SLOW_MS } from '../../src/ui/adaptive.js';
+import { AdaptiveQuality, SLOW_MS, STALL_MS } from '../../src/ui/adaptive.js';
 import { pickShape } from '../../src/ui/pick.js';
+import { Camera } from '../../src/scene/camera.js';
+import type { NavigationHost } from '../../src/ui/controls.js';
+import { walkMode } from '../../src/ui/travel.js';
 import { Viewer } from '../../src/ui/viewer.js';
 
 const seed = readFileSync('scenes/seed.x3d', 'utf8');
@@ -77,6 +80,74 @@ describe('EXAMINE input', () => {
     expect(v.camera.centerOfRotation[0]).toBeCloseTo(v.camera.position[0]!, 12);
   });
 
+  it('pans with Shift held, too', () => {
+    const v = viewer(scene(''));
+    const q = [...v.camera.orientation];
+    const e = (type: string, x: number): void => {
+      const ev = new MouseEvent(type, { clientX: x, clientY: 100, shiftKey: true, bubbles: true }) as unknown as PointerEvent;
+      Object.defineProperty(ev, 'pointerId', { value: 1 });
+      v.svg.dispatchEvent(ev);
+    };
+    e('pointerdown', 100);
+    e('pointermove', 150);
+    e('pointerup', 150);
+    expect([...v.camera.orientation]).toEqual(q);
+    expect(v.camera.position[0]).toBeLessThan(-0.5);
+  });
+
+  it('forgets a pointer whose capture was lost, so the next touch orbits instead of pinching', () => {
+    const v = viewer(scene(''));
+    const d = (): number => Math.hypot(...v.camera.position.map((p, i) => p - v.camera.centerOfRotation[i]!));
+    const d0 = d();
+    pointer(v, 'pointerdown', 100, 100, 1);
+    pointer(v, 'lostpointercapture', 100, 100, 1); // no pointerup ever comes
+    pointer(v, 'pointerdown', 100, 100, 2);
+    pointer(v, 'pointermove', 200, 100, 2);
+    pointer(v, 'pointerup', 200, 100, 2);
+    expect(d()).toBeCloseTo(d0, 9); // an orbit keeps the distance; a pinch would not
+    expect(v.camera.position[0]).not.toBeCloseTo(0, 3);
+  });
+
+  it('leaves the wheel, touch scrolling and Ctrl shortcuts to the page where it does not use them', () => {
+    const wheel = (v: Viewer, deltaY: number, deltaX = 0): boolean => {
+      const e = new WheelEvent('wheel', { deltaY, deltaX, bubbles: true, cancelable: true });
+      v.svg.dispatchEvent(e);
+      return e.defaultPrevented;
+    };
+    const examineV = viewer(scene(''));
+    expect(wheel(examineV, 100)).toBe(true);
+    expect(wheel(examineV, 0, 100)).toBe(false); // a sideways swipe scrolls the page
+    expect(examineV.svg.style.touchAction).toBe('none');
+    const noneV = viewer(scene(`type='"NONE"'`));
+    expect(wheel(noneV, 100)).toBe(false);
+    expect(noneV.svg.style.touchAction).toBe('');
+    const p0 = position(examineV);
+    const ctrlA = new KeyboardEvent('keydown', { key: 'a', ctrlKey: true, bubbles: true, cancelable: true });
+    examineV.svg.dispatchEvent(ctrlA);
+    expect(ctrlA.defaultPrevented).toBe(false);
+    expect(position(examineV)).toEqual(p0);
+  });
+
+  it('destroy() takes off what the viewer put on a caller\'s <svg>', () => {
+    const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+    document.body.append(svg);
+    const v = new Viewer(svg, { width: 100, height: 100 });
+    v.load(seed);
+    expect(svg.getAttribute('tabindex')).toBe('0');
+    v.destroy();
+    expect(svg.getAttribute('style') ?? '').toBe('');
+    expect(['role', 'tabindex', 'aria-label', 'aria-roledescription'].some((a) => svg.hasAttribute(a))).toBe(false);
+    expect(svg.childElementCount).toBe(0);
+  });
+
+  it('a move to where the camera already is does not start a transition', () => {
+    const v = viewer(seed); // LINEAR, 1 s transitions
+    v.view('reset');
+    expect(v.transitioning).toBe(false);
+    v.view('top');
+    expect(v.transitioning).toBe(true);
+  });
+
   it('zooms when two pointers spread apart, and not when they hold still', () => {
     const v = viewer(scene(''));
     const d = (): number => Math.hypot(...v.camera.position.map((p, i) => p - v.camera.centerOfRotation[i]!));
@@ -112,23 +183,51 @@ describe('EXAMINE input', () => {
 });
 
 describe('travelling modes', () => {
-  it('WALK: a held arrow key walks ahead at NavigationInfo speed, on the level', async () => {
+  it('WALK: a held arrow key walks ahead at NavigationInfo speed per second, on the level, until let go', () => {
+    const camera = new Camera();
+    camera.position.set([0, 1.6, 10]);
+    let moves = 0;
+    const host: NavigationHost = {
+      camera, width: 400, height: 300, speed: 5,
+      moved: () => { moves++; }, pick: () => null, travelTo: () => {},
+    };
+    const walk = walkMode(host);
+    expect(walk.key('ArrowUp', true, false)).toBe(true);
+    expect(walk.key('ArrowUp', true, false)).toBe(true); // a key repeat changes nothing
+    expect(walk.tick(0.25)).toBe(true);
+    expect(walk.tick(0.25)).toBe(true);
+    expect(camera.position[2]).toBeCloseTo(10 - 5 * 0.5, 12);
+    expect(camera.position[1]).toBe(1.6);
+    expect(walk.key('ArrowUp', false, false)).toBe(true);
+    expect(walk.tick(0.25)).toBe(false); // nothing held: the motion loop stops
+    expect(camera.position[2]).toBeCloseTo(7.5, 12);
+    expect(moves).toBe(2);
+  });
+
+  it('WALK: held keys move through the viewer\'s own loop', async () => {
     const v = viewer(scene(`type='"WALK"' speed="5"`));
     await v.setMode('WALK');
     const z0 = v.camera.position[2]!;
     key(v, 'keydown', 'ArrowUp');
-    await sleep(300);
-    key(v, 'keydown', 'ArrowUp'); // a key repeat changes nothing
     await sleep(100);
     key(v, 'keyup', 'ArrowUp');
-    const walked = z0 - v.camera.position[2]!;
-    // 5 m/s for about 0.4 s (frames every 16 ms; each step at most 0.1 s)
-    expect(walked).toBeGreaterThan(1);
-    expect(walked).toBeLessThan(3.5);
-    expect(v.camera.position[1]).toBe(0);
-    const z1 = v.camera.position[2];
-    await sleep(100);
+    const z1 = v.camera.position[2]!;
+    expect(z1).toBeLessThan(z0);
+    await sleep(60);
     expect(v.camera.position[2]).toBe(z1); // stopped on key up
+  });
+
+  it('WALK: lifting one of two fingers carries on walking with the other', async () => {
+    const v = viewer(scene(`type='"WALK"' speed="5"`));
+    await v.setMode('WALK');
+    pointer(v, 'pointerdown', 200, 150, 1);
+    pointer(v, 'pointerdown', 260, 150, 2);
+    pointer(v, 'pointerup', 260, 150, 2);
+    const z0 = v.camera.position[2]!;
+    pointer(v, 'pointermove', 200, 60, 1); // up: walk ahead
+    await sleep(100);
+    expect(v.camera.position[2]).toBeLessThan(z0);
+    pointer(v, 'pointerup', 200, 60, 1);
   });
 
   it('LOOKAT: clicking an object turns to it and brings it close', async () => {
@@ -177,6 +276,12 @@ describe('adaptive quality', () => {
     expect(a.frame(SLOW_MS + 10)).toBe(1); // two in a row are not
     expect(a.frame(200)).toBe(3);
     expect(a.frame(300)).toBe(3); // no coarser level
+    const b = new AdaptiveQuality(3);
+    b.begin();
+    expect(b.frame(STALL_MS + 500)).toBe(0); // one stall (a collection, a file loading) is forgiven
+    expect(b.frame(16)).toBe(0);
+    expect(b.frame(STALL_MS + 500)).toBe(0);
+    expect(b.frame(STALL_MS + 500)).toBe(1); // a scene that slow, frame after frame, is not
     a.end();
     expect(a.begin()).toBe(3); // the next motion starts where this one ended
   });

@@ -68,6 +68,14 @@ describe('examining', () => {
     expect([...c.position]).toEqual(p);
   });
 
+  it('zoom from a camera standing on the centre moves along the view', () => {
+    const c = new Camera();
+    c.position.set([0, 0, 0]);
+    zoom(c, c.centerOfRotation, 0.5);
+    expect(c.position[2]).toBeCloseTo(-0.5, 12);
+    expect(c.position.every(Number.isFinite)).toBe(true);
+  });
+
   it('standard views sit at the same distance on their side, looking at the centre', () => {
     const c = randomCamera(rng(9));
     const d0 = dist(c.position, c.centerOfRotation);
@@ -179,6 +187,27 @@ describe('framing and transitions', () => {
       interpolate(out, a, b, t);
       expect(Math.hypot(...out.orientation)).toBeCloseTo(1, 12);
     }
+  });
+
+  it('goes round the centre, not through it, from the front view to the back one', () => {
+    const a = new Camera(), b = new Camera(), out = new Camera();
+    standardView(b, b.centerOfRotation, 'back');
+    for (const t of [0.25, 0.5, 0.75]) {
+      interpolate(out, a, b, t);
+      expect(dist(out.position, out.centerOfRotation)).toBeCloseTo(10, 9);
+      const f = v3();
+      out.forward(f);
+      // still looking at the centre all the way
+      expect(-dot(f, out.position) / 10).toBeCloseTo(1, 9);
+    }
+  });
+
+  it('moves in a straight line between two cameras looking the same way', () => {
+    const a = new Camera(), b = new Camera(), out = new Camera();
+    b.position.set([4, 2, 10]);
+    b.centerOfRotation.set([4, 2, 0]);
+    interpolate(out, a, b, 0.5);
+    expect([...out.position]).toEqual([2, 1, 10]);
   });
 
   it('eases linearly or in and out, clamped to [0, 1]', () => {
