@@ -81,9 +81,12 @@ export class Viewer {
   private readonly adaptive = new AdaptiveQuality(DRAFT_LEVELS);
   private moving = false;
   private settleTimer: ReturnType<typeof setTimeout> | 0 = 0;
-  /** When the camera last moved, and when the draft frame being timed started. */
+  /** When the camera last moved, when the draft frame being timed started, and when the last one was on screen. */
   private lastMotion = 0;
   private frameStart = 0;
+  private lastPainted = 0;
+  /** A draft frame has been drawn and not yet timed. */
+  private inFlight = false;
   /** Attributes this viewer set on the <svg>, removed again by destroy(). */
   private readonly added = ['role', 'aria-roledescription', 'aria-label', 'tabindex'];
   /** The transition under way: from, to, the camera between, start time, duration (ms), easing. */
@@ -259,6 +262,7 @@ export class Viewer {
     if (this.moving && this.options.adaptive !== false && typeof requestAnimationFrame === 'function') {
       // the next animation frame comes once this one is painted: its wait is the whole frame's cost
       this.frameStart = t0;
+      this.inFlight = true;
       requestAnimationFrame(this.probe);
     }
     if (this.transition) this.requestRender();
@@ -393,18 +397,25 @@ export class Viewer {
 
   /** Times the draft frame just painted (runs on the animation frame after it). */
   private readonly probe = (): void => {
+    this.inFlight = false;
+    this.lastPainted = now();
     if (!this.moving || !this.renderer) return;
     // a hidden page's frames wait for it to come back: that is not the scene's cost
     if (typeof document !== 'undefined' && document.hidden) return;
     this.renderer.setDraft(this.adaptive.frame(now() - this.frameStart));
   };
 
-  /** The settle timer: full quality once the camera has been still for SETTLE_MS. */
+  /**
+   * The settle timer: full quality once the camera has been still for
+   * SETTLE_MS — counted from the later of the last move and the last frame
+   * reaching the screen, so a frame slower than SETTLE_MS is not mistaken
+   * for the motion stopping.
+   */
   private readonly settleCheck = (): void => {
     this.settleTimer = 0;
-    const still = now() - this.lastMotion;
-    if (still >= SETTLE_MS) this.settle();
-    else this.settleTimer = setTimeout(this.settleCheck, SETTLE_MS - still);
+    const still = now() - Math.max(this.lastMotion, this.lastPainted);
+    if (!this.inFlight && still >= SETTLE_MS) this.settle();
+    else this.settleTimer = setTimeout(this.settleCheck, Math.max(16, SETTLE_MS - still));
   };
 
   /** The camera is moving: draw drafts until it has been still for SETTLE_MS. */
