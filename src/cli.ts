@@ -16,6 +16,8 @@ import { renderSvg } from './render-to-string.js';
 import type { TessellationOption } from './tessellate/detail.js';
 import type { NormalWeighting } from './geometry/normals.js';
 import type { Shading, Visibility } from './render.js';
+import { LimitError } from './limits.js';
+import { decodeX3D } from './x3d/decode.js';
 import { parseX3D, X3DParseError } from './x3d/parse.js';
 
 const USAGE = `usage: x3d-svg INPUT.x3d [-o OUTPUT.svg] [options]
@@ -36,6 +38,8 @@ options:
       --normals W         mesh vertex normals: max (default), angle, area or uniform
   -p, --precision D       decimals in coordinates (default 1)
       --background C      CSS colour behind the scene, or none (default black)
+      --max-polygons N    refuse a view of more polygons than this (default 4000000)
+      --max-shapes N      refuse a scene that DEF/USE expands past N shapes (200000)
   -q, --quiet             do not print warnings
       --stats             print polygon counts and timing to standard error
   -h, --help              show this help
@@ -117,6 +121,8 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number {
         normals: { type: 'string' },
         precision: { type: 'string', short: 'p' },
         background: { type: 'string' },
+        'max-polygons': { type: 'string' },
+        'max-shapes': { type: 'string' },
         quiet: { type: 'boolean', short: 'q' },
         stats: { type: 'boolean' },
         help: { type: 'boolean', short: 'h' },
@@ -152,6 +158,8 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number {
       precision: number('precision', o.precision),
       background: o.background,
       viewpoint,
+      maxPolygons: number('max-polygons', o['max-polygons']),
+      maxShapes: number('max-shapes', o['max-shapes']),
     };
     let bytes: Buffer;
     try {
@@ -160,13 +168,7 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number {
       io.stderr(`${input}: cannot read: ${fileProblem(e)}\n`);
       return 1;
     }
-    let text: string;
-    try {
-      text = new TextDecoder('utf-8', { fatal: true }).decode(bytes);
-    } catch {
-      io.stderr(`${input}:1:1: the file is not UTF-8 text\n`);
-      return 1;
-    }
+    const text = decodeX3D(bytes, input);
     const scene = parseX3D(text, { file: input, parser: 'xml' });
     if (!o.quiet) {
       for (const w of scene.warnings) io.stderr(`${input}:${w.line}:${w.column}: warning: ${w.message}\n`);
@@ -184,6 +186,7 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number {
     }
   } catch (e) {
     if (e instanceof X3DParseError) { io.stderr(`${e.message}\n`); return 1; }
+    if (e instanceof LimitError) { io.stderr(`${input}: ${e.message}\n`); return 1; }
     if (e instanceof UsageError || e instanceof OptionError) { io.stderr(`x3d-svg: ${e.message}\n`); return 2; }
     // Anything else is a fault of ours, not of the input: say so plainly.
     io.stderr(`${input}: internal error: ${(e as Error).message ?? String(e)}\n`);

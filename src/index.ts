@@ -14,6 +14,8 @@ export type * from './x3d/graph.js';
 export type { FieldType, FieldValue } from './x3d/fields.js';
 export { renderToString, renderSvg, type StringOptions } from './render-to-string.js';
 export { OptionError, type OutputOptions } from './options.js';
+export { LimitError, DEFAULT_LIMITS, type Limits } from './limits.js';
+export { decodeX3D } from './x3d/decode.js';
 export { Renderer, cameraFor, type RenderOptions, type Shading, type Visibility } from './render.js';
 export type { NormalWeighting } from './geometry/normals.js';
 export type { TessellationOption } from './tessellate/detail.js';

@@ -4,9 +4,10 @@
  */
 
 import { NORMAL_WEIGHTINGS } from './geometry/normals.js';
+import type { Limits } from './limits.js';
 import type { RenderOptions, Visibility } from './render.js';
 
-export interface OutputOptions extends RenderOptions {
+export interface OutputOptions extends RenderOptions, Pick<Limits, 'maxShapes'> {
   /** Picture size in pixels (default 512 × 512 for string output). */
   width?: number;
   height?: number;

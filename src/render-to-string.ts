@@ -25,7 +25,7 @@ export function renderSvg(scene: X3DScene | SceneState | string, options: String
   const idPrefix = checkIdPrefix(options.idPrefix);
   const state = scene instanceof SceneState
     ? scene
-    : new SceneState(typeof scene === 'string' ? parseX3D(scene, options) : scene);
+    : new SceneState(typeof scene === 'string' ? parseX3D(scene, options) : scene, options);
   const renderer = new Renderer(state, options);
   renderer.render(cameraFor(state, options.viewpoint), width, height);
   const t0 = now();

@@ -17,6 +17,7 @@
  */
 
 import type { Mesh } from './geometry/mesh.js';
+import { LimitError, count, limitOf } from './limits.js';
 import { OptionError, checkShading, checkTessellation, checkVisibility } from './options.js';
 import { Frame } from './pipeline/frame.js';
 import { BACK_THEN_FRONT, FaceScratch, drawFragments, drawShape } from './pipeline/faces.js';
@@ -66,6 +67,8 @@ export interface RenderOptions {
    * 'angle', 'area' or 'uniform' — see BENCHMARKS.md, "Vertex normals".
    */
   normals?: NormalWeighting;
+  /** Most polygons one frame may hold before culling (default 4,000,000); more is a LimitError. */
+  maxPolygons?: number;
 }
 
 /** The coarsest draft level (see Renderer.setDraft). */
@@ -86,9 +89,10 @@ export class Renderer {
   private readonly current = new Float64Array(12);
   private lastSize = [-1, -1];
   private lastVersion = -1;
-  private readonly options: Required<RenderOptions>;
+  private readonly options: Required<Omit<RenderOptions, 'maxPolygons'>>;
+  private readonly maxPolygons: number;
   /** The options as given; `options` differs from them at draft levels above 0. */
-  private readonly full: Required<RenderOptions>;
+  private readonly full: Required<Omit<RenderOptions, 'maxPolygons'>>;
   private draftLevel = 0;
   private readonly sphereDetail: Detail[];
   private readonly roundDetail: Detail[];
@@ -117,6 +121,7 @@ export class Renderer {
       normals: options.normals ?? DEFAULT_WEIGHTING,
     };
     this.full = { ...this.options };
+    this.maxPolygons = limitOf(options, 'maxPolygons');
     this.scratch.gouraud = this.options.shading === 'gouraud';
     this.scratch.meshOrder = this.options.visibility === 'exact';
     this.scratch.overlap = this.options.seamOverlap;
@@ -188,11 +193,17 @@ export class Renderer {
     frame.stats.shapes = scene.shapes.length;
 
     // 3. shapes
+    let polygons = 0;
     for (const s of scene.shapes) {
       this.visible[s.id] = 0;
       if (!s.drawable) continue;
       const mesh = this.meshFor(s);
       if (mesh.faceCount === 0) continue;
+      if ((polygons += mesh.faceCount) > this.maxPolygons) {
+        this.lastVersion = -1; // nothing was drawn: the next call tries again
+        throw new LimitError(`the scene needs more than ${count(this.maxPolygons)} polygons in this view; the limit is maxPolygons `
+          + '(a coarser tessellation or tolerancePx lowers the count)', 'maxPolygons', this.maxPolygons);
+      }
       if (view.sphereOutside(s.bounds[0]!, s.bounds[1]!, s.bounds[2]!, s.bounds[3]!)) {
         frame.stats.shapesCulled++;
         continue;

@@ -74,7 +74,7 @@ describe('x3d-svg command', () => {
     expect(run(['scenes/seed.x3d', '-o', join(dir, 'no-such-dir', 'out.svg')]).err).toMatch(/: cannot write: no such file or directory \(ENOENT\)\n$/);
     const latin = join(dir, 'latin1.x3d');
     writeFileSync(latin, Buffer.from([0x3c, 0x58, 0x33, 0x44, 0x3e, 0xe9, 0x3c, 0x2f, 0x58, 0x33, 0x44, 0x3e]));
-    expect(run([latin]).err).toBe(`${latin}:1:1: the file is not UTF-8 text\n`);
+    expect(run([latin]).err).toBe(`${latin}:1:6: byte 0xE9 is not UTF-8 text (a file in another encoding must say so in <?xml … encoding="…"?>)\n`);
   });
 
   it('gives the seed translator\'s polygon counts with --tessellation seed', () => {

@@ -17,11 +17,13 @@
  * not run, and are hidden once the element is upgraded.
  */
 
+import { LimitError } from '../limits.js';
 import { OptionError } from '../options.js';
 import type { TessellationOption } from '../tessellate/detail.js';
 import { VIEW_NAMES, type ViewName } from '../ui/navigate.js';
 import { Viewer, type NavigationMode, type ViewerOptions } from '../ui/viewer.js';
 import type { X3DScene } from '../x3d/graph.js';
+import { decodeX3D } from '../x3d/decode.js';
 import { X3DParseError, parseX3D } from '../x3d/parse.js';
 import { inlineX3DText } from './inline.js';
 
@@ -244,10 +246,12 @@ export function createElementClass(): CustomElementConstructor {
       fetch(url, abort ? { signal: abort.signal } : {})
         .then(async (res) => {
           if (!res.ok) throw new Error(`Could not load ${name}: the server answered ${res.status} ${res.statusText}`.trim());
-          return res.text();
+          return res.arrayBuffer();
         })
+        .then((buffer) => decodeX3D(new Uint8Array(buffer), name))
         .then((text) => finish(text, null), (e: unknown) => {
           if ((e as Error)?.name === 'AbortError') return;
+          if (e instanceof X3DParseError) return finish(null, e); // bytes that are not text in their encoding
           let error = e instanceof Error ? e : new Error(String(e));
           if (!/^Could not load/.test(error.message)) {
             const why = location.protocol === 'file:'
@@ -330,7 +334,7 @@ export function createElementClass(): CustomElementConstructor {
       this.failure = error;
       let text: string;
       if (error instanceof X3DParseError) text = `line ${error.line}, column ${error.column}: ${error.reason}`;
-      else if (error instanceof OptionError) text = error.message;
+      else if (error instanceof OptionError || error instanceof LimitError) text = error.message;
       else text = error.message;
       this.showStatus(text, 'error', `Could not show ${name}`);
       this.dispatchEvent(new CustomEvent('error', { detail: { error } }));

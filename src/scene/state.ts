@@ -14,6 +14,7 @@
  * lists of the shapes that moved (of every shape when a light changed).
  */
 
+import { LimitError, count, limitOf, type Limits } from '../limits.js';
 import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
@@ -202,7 +203,17 @@ export class SceneState {
   private worldTitle = '';
   private info: string[] | null = null;
 
-  constructor(readonly scene: X3DScene) {
+  private readonly maxShapes: number;
+  /** Nodes visited while flattening, against 8 × maxShapes (empty groups USEd over and over cost time too). */
+  private visited = 0;
+
+  /**
+   * Flattens the scene. Throws LimitError when DEF/USE expands it to more
+   * than `maxShapes` shapes (a few nested groups, each USEd ten times,
+   * make billions).
+   */
+  constructor(readonly scene: X3DScene, options: Pick<Limits, 'maxShapes'> = {}) {
+    this.maxShapes = limitOf(options, 'maxShapes');
     this.walk(scene.children, [], [], 0);
     this.navigationInfo = this.navigation;
     this.title = this.worldTitle || scene.meta['title'] || '';
@@ -225,6 +236,10 @@ export class SceneState {
       (here ??= scope.slice()).push(i);
     }
     const lights = here ?? scope;
+    if ((this.visited += nodes.length) > 8 * this.maxShapes) {
+      throw new LimitError(`the scene expands to more than ${count(8 * this.maxShapes)} nodes through DEF/USE; `
+        + `the limit is maxShapes (${count(this.maxShapes)} shapes, 8 nodes each)`, 'maxShapes', this.maxShapes);
+    }
     for (const n of nodes) {
       switch (n.nodeType) {
         case 'Transform':
@@ -253,6 +268,11 @@ export class SceneState {
   }
 
   private addShape(shape: ShapeNode, geometry: GeometryNode, chain: readonly TransformNode[], scope: readonly number[]): void {
+    if (this.shapes.length >= this.maxShapes) {
+      const def = [...chain].reverse().find((t) => t.DEF)?.DEF;
+      throw new LimitError(`the scene expands to more than ${count(this.maxShapes)} shapes through DEF/USE`
+        + `${def ? ` (while placing copies under DEF '${def}')` : ''}; the limit is maxShapes`, 'maxShapes', this.maxShapes);
+    }
     this.scopes.push(scope);
     this.shapes.push({
       id: this.shapes.length,

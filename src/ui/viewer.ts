@@ -185,26 +185,35 @@ export class Viewer {
 
   /**
    * Shows a scene given as X3D text or a parsed scene. Throws X3DParseError
-   * for malformed input, leaving the previous scene and picture as they were.
+   * for malformed input, and LimitError for a scene past a limit, leaving
+   * the previous scene and picture as they were: the first frame of the new
+   * scene is computed before anything of the old one is let go.
    */
   load(source: string | X3DScene, options: { file?: string; viewpoint?: number | string } = {}): X3DScene {
     const scene = typeof source === 'string'
       ? parseX3D(source, { ...this.options, file: options.file })
       : source;
-    const state = new SceneState(scene);
+    const state = new SceneState(scene, this.options);
     const bound = options.viewpoint ?? this.options.viewpoint;
     const camera = cameraFor(state, bound);
+    const renderer = new Renderer(state, this.options);
+    const t0 = now();
+    renderer.render(camera, this.width, this.height);
+    if (this.pending) {
+      cancelFrame(this.pending);
+      this.pending = 0;
+    }
     this.state = state;
     this.bound = bound;
     this.boundIndex = indexOf(state, bound);
-    this.renderer = new Renderer(state, this.options);
+    this.renderer = renderer;
     this.camera = camera;
     this.transition = null;
     this.describe(options.file);
     const types = state.navigationInfo?.type ?? ['EXAMINE', 'ANY'];
     const first = (types.find((t) => (MODES as readonly string[]).includes(t)) as NavigationMode | undefined) ?? 'EXAMINE';
     this.setMode(this.options.navigation ?? first).catch((e: unknown) => this.report(e));
-    this.render();
+    this.write(renderer, t0);
     return scene;
   }
 
@@ -254,9 +263,15 @@ export class Viewer {
       if (this.transition) this.requestRender(); // a transition runs to its end even through frames that change nothing
       return false;
     }
+    this.write(r, t0);
+    return true;
+  }
+
+  /** Puts the renderer's frame (computed from t0 on) into the <svg>. */
+  private write(r: Renderer, t0: number): void {
     const t1 = now();
     const frame = r.frame;
-    frame.stats.attributesWritten = this.writer.write(frame, this.precision, this.background, this.state.title);
+    frame.stats.attributesWritten = this.writer.write(frame, this.precision, this.background, this.state!.title);
     frame.stats.writeMs = now() - t1;
     this.lastStats = frame.stats;
     if (this.moving && this.options.adaptive !== false && typeof requestAnimationFrame === 'function') {
@@ -266,7 +281,6 @@ export class Viewer {
       requestAnimationFrame(this.probe);
     }
     if (this.transition) this.requestRender();
-    return true;
   }
 
   /** Schedules one render on the next animation frame (several requests coalesce). */

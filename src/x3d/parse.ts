@@ -18,6 +18,7 @@ import {
 import { parseXmlWithDom } from './xml-dom.js';
 import { parseXmlWithoutDom } from './xml-fxp.js';
 import { X3DParseError, assignPositions, scanXml, type XmlElement } from './xml.js';
+import { limitOf } from '../limits.js';
 
 export { X3DParseError };
 
@@ -33,6 +34,10 @@ export interface ParseOptions {
   DOMParser?: typeof DOMParser;
   /** Deepest element nesting accepted (default 512). */
   maxDepth?: number;
+  /** Most elements in the document (default 1,000,000). */
+  maxElements?: number;
+  /** Most numbers or strings in one field (default 16,777,216). */
+  maxValues?: number;
 }
 
 /** Attributes every X3D element may carry that are not fields. */
@@ -44,6 +49,7 @@ function cloneDefault(v: FieldValue | null): unknown {
 
 class Reader {
   readonly warnings: X3DWarning[] = [];
+  constructor(private readonly maxValues: number, private readonly file: string | undefined) {}
   private readonly defs = new Map<string, X3DNode>();
   private readonly open = new Set<X3DNode>();
   private readonly unsupported = new Map<string, X3DWarning>();
@@ -204,6 +210,14 @@ class Reader {
         this.warn('bad-value', el, spec.name, `field '${name}' of <${spec.name}> takes child nodes, not text`, name);
         continue;
       }
+      // an enormous list is refused before it is split: counting is cheap, building it is not
+      if (text.length > 2 * this.maxValues && fs.type.startsWith('MF')) {
+        const values = countValues(text);
+        if (values > this.maxValues) {
+          throw new X3DParseError(`field '${name}' of <${spec.name}> holds ${values.toLocaleString('en-US')} values, more than the limit of `
+            + `${this.maxValues.toLocaleString('en-US')} (maxValues)`, el.line, el.column, this.file);
+        }
+      }
       const r = parseField(fs.type, text);
       if (!r.ok) {
         this.warn('bad-value', el, spec.name,
@@ -225,6 +239,18 @@ class Reader {
       n[name] = r.value;
     }
   }
+}
+
+/** How many values a field's text holds: runs of characters between spaces and commas. */
+function countValues(text: string): number {
+  let n = 0, inside = false;
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    const sep = c === 32 || c === 44 || c === 9 || c === 10 || c === 13;
+    if (!sep && !inside) n++;
+    inside = !sep;
+  }
+  return n;
 }
 
 function accepts(fieldKind: NodeKind | undefined, nodeKind: NodeKind): boolean {
@@ -259,9 +285,9 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
   const file = options.file;
   if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
   if (text.trim() === '') throw new X3DParseError('the document is empty', 1, 1, file);
-  const maxDepth = options.maxDepth ?? 512;
+  const maxDepth = limitOf(options, 'maxDepth');
   // One scan first: both front ends then see only input they agree on.
-  const tags = scanXml(text, maxDepth, file);
+  const tags = scanXml(text, maxDepth, file, limitOf(options, 'maxElements'));
   let root: XmlElement;
   try {
     root = readXml(text, options, maxDepth);
@@ -276,7 +302,7 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
     throw new X3DParseError(`the root element is <${root.name}>; an X3D document starts with <X3D>`,
       root.line || 1, root.column || 1, file);
   }
-  const reader = new Reader();
+  const reader = new Reader(limitOf(options, 'maxValues'), file);
   const meta: Record<string, string> = {};
   const children: ChildNode[] = [];
   let scenes = 0;

@@ -75,7 +75,7 @@ const allowedCode = (c: number): boolean =>
  * them, and expansion bombs are an old attack). Both front ends then report
  * every such error at the same place.
  */
-export function scanXml(text: string, maxDepth: number, file?: string): { offsets: number[]; names: string[] } {
+export function scanXml(text: string, maxDepth: number, file?: string, maxElements = Infinity): { offsets: number[]; names: string[] } {
   const offsets: number[] = [];
   const names: string[] = [];
   const n = text.length;
@@ -180,7 +180,8 @@ export function scanXml(text: string, maxDepth: number, file?: string): { offset
       let k = j + 1;
       while (k < n && !/[\s/>]/.test(text[k]!)) k++;
       const name = text.slice(j + 1, k);
-      if (stack.length + 1 > maxDepth) fail(j, `elements are nested deeper than ${maxDepth} levels`);
+      if (stack.length + 1 > maxDepth) fail(j, `elements are nested deeper than ${maxDepth} levels (the limit maxDepth)`);
+      if (offsets.length >= maxElements) fail(j, `the document has more than ${maxElements.toLocaleString('en-US')} elements (the limit maxElements)`);
       offsets.push(j);
       names.push(name);
       const seen = new Set<string>();

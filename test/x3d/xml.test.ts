@@ -34,10 +34,10 @@ describe('scanXml rejects, with line and column, what the front ends would treat
   };
 
   it('nesting deeper than the limit, at the tag that goes too deep, without recursion', () => {
-    expect(error('<a>\n<b><c/></b></a>', 2)).toBe('f.x3d:2:4: elements are nested deeper than 2 levels');
+    expect(error('<a>\n<b><c/></b></a>', 2)).toBe('f.x3d:2:4: elements are nested deeper than 2 levels (the limit maxDepth)');
     expect(error('<a><b/><b/></a>', 2)).toBe('no error');
     const deep = '<G>'.repeat(100_000) + '</G>'.repeat(100_000);
-    expect(error(deep)).toBe('f.x3d:1:1537: elements are nested deeper than 512 levels');
+    expect(error(deep)).toBe('f.x3d:1:1537: elements are nested deeper than 512 levels (the limit maxDepth)');
   });
 
   it('raw < and stray & in values, and undefined entities', () => {

@@ -1,0 +1,50 @@
+/**
+ * Resource limits. A renderer on the open web takes files from anyone, so
+ * what one file can make it do is bounded, and going past a bound is a
+ * clear error naming the option that raises it — never minutes of work or
+ * gigabytes of memory. Limits on the text itself (nesting, elements,
+ * values in one field) are X3DParseErrors with a line and column; limits
+ * on what the scene expands to are LimitErrors.
+ */
+
+import { OptionError } from './options.js';
+
+export interface Limits {
+  /** Deepest element nesting (default 512). */
+  maxDepth?: number;
+  /** Elements in one document (default 1,000,000). */
+  maxElements?: number;
+  /** Numbers (or strings) in one field (default 16,777,216). */
+  maxValues?: number;
+  /** Shapes the scene expands to, each USE of a group counting again (default 200,000). */
+  maxShapes?: number;
+  /** Polygons in one frame, before culling (default 4,000,000). */
+  maxPolygons?: number;
+}
+
+export const DEFAULT_LIMITS: Required<Limits> = {
+  maxDepth: 512,
+  maxElements: 1_000_000,
+  maxValues: 16_777_216,
+  maxShapes: 200_000,
+  maxPolygons: 4_000_000,
+};
+
+/** A scene that needs more than a limit allows. */
+export class LimitError extends RangeError {
+  override name = 'LimitError';
+  constructor(message: string, readonly limit: keyof Limits, readonly max: number) {
+    super(message);
+  }
+}
+
+/** A limit option: a positive integer, or the default. */
+export function limitOf(options: Limits, name: keyof Limits): number {
+  const v = options[name];
+  if (v === undefined) return DEFAULT_LIMITS[name];
+  if (!Number.isInteger(v) || v < 1) throw new OptionError(`${name} must be a positive integer (got ${String(v)})`);
+  return v;
+}
+
+/** 1234567 → "1,234,567", for messages. */
+export const count = (n: number): string => n.toLocaleString('en-US');
