@@ -269,9 +269,12 @@ export class SceneState {
 
   private addShape(shape: ShapeNode, geometry: GeometryNode, chain: readonly TransformNode[], scope: readonly number[]): void {
     if (this.shapes.length >= this.maxShapes) {
-      const def = [...chain].reverse().find((t) => t.DEF)?.DEF;
-      throw new LimitError(`the scene expands to more than ${count(this.maxShapes)} shapes through DEF/USE`
-        + `${def ? ` (while placing copies under DEF '${def}')` : ''}; the limit is maxShapes`, 'maxShapes', this.maxShapes);
+      // say which DEFs multiply: the innermost and the outermost named transform around the shape
+      const named = chain.filter((t) => t.DEF);
+      const inner = named[named.length - 1]?.DEF, outer = named[0]?.DEF;
+      const where = inner === undefined ? '' : inner === outer ? ` (copies of DEF '${inner}')` : ` (copies of DEF '${inner}' inside DEF '${outer}')`;
+      throw new LimitError(`the scene expands to more than ${count(this.maxShapes)} shapes through DEF/USE${where}; the limit is maxShapes`,
+        'maxShapes', this.maxShapes);
     }
     this.scopes.push(scope);
     this.shapes.push({
