@@ -1,0 +1,119 @@
+// Property-based tests (fast-check): random scene graphs and cameras, each
+// invariant a property of its own. Seeded, so every run checks the same
+// cases; a failure prints its seed and the shrunk case, which then goes into
+// regressions.ts. The default run checks about 1,000 cases; the full run
+// (`npm run test:properties`) about 10,500.
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { View } from '../../src/pipeline/view.js';
+import { Renderer, cameraFor, type RenderOptions } from '../../src/render.js';
+import { renderSvg } from '../../src/render-to-string.js';
+import { SceneState } from '../../src/scene/state.js';
+import { parseX3D } from '../../src/x3d/parse.js';
+import { frameIds, idDifference, zbufferIds } from '../reference/zbuffer.mjs';
+import { sceneText, tameScene, wildScene, type SceneCase } from './arbitraries.js';
+import { REGRESSIONS } from './regressions.js';
+
+const FULL = process.env['X3DSVG_PROPERTY_RUNS'] === 'full';
+const SEED = Number(process.env['X3DSVG_PROPERTY_SEED'] ?? 20261214);
+const runs = (quick: number, full: number): fc.Parameters<unknown> => ({ numRuns: FULL ? full : quick, seed: SEED });
+
+/** Every coordinate-like attribute value in an SVG document. */
+function svgNumbers(svg: string): number[] {
+  const out: number[] = [];
+  for (const m of svg.matchAll(/\s(points|x1|y1|x2|y2|width|height|viewBox)="([^"]*)"/g)) {
+    for (const t of m[2]!.split(/[\s,]+/)) if (t !== '') out.push(Number(t));
+  }
+  return out;
+}
+
+/** The frame a case gives, and the renderer that drew it. */
+function frameOf(text: string, width: number, height: number, options: RenderOptions = {}) {
+  const state = new SceneState(parseX3D(text));
+  const renderer = new Renderer(state, options);
+  const camera = cameraFor(state);
+  renderer.render(camera, width, height);
+  return { state, renderer, camera, frame: renderer.frame };
+}
+
+const W = 64, H = 48;
+/**
+ * The invariance properties compare the arithmetic, not the choice of
+ * detail, so they fix the tessellation (auto tessellation is chosen from
+ * distances, which rotating and scaling keep; determinism covers it).
+ */
+const FIXED: RenderOptions = { tessellation: { segments: 12 } };
+
+/** Two renderings of one picture agree: no wrong pixel away from an edge, and few at edges. */
+function samePicture(a: ReturnType<typeof frameOf>, b: ReturnType<typeof frameOf>): { ok: boolean; detail: string } {
+  const d = idDifference(frameIds(a.frame), frameIds(b.frame), W, H);
+  return { ok: d.interior === 0 && d.wrong <= Math.max(4, d.covered * 0.02), detail: JSON.stringify(d) };
+}
+
+describe('numerical stability (fast-check)', () => {
+  it('no exception, and every number in the SVG finite and within a viewport of the picture', () => {
+    fc.assert(fc.property(wildScene, fc.constantFrom('exact', 'painter'), fc.constantFrom('gouraud', 'flat'),
+      fc.integer({ min: 1, max: 240 }), fc.integer({ min: 1, max: 240 }), (s, visibility, shading, width, height) => {
+        const { svg } = renderSvg(sceneText(s), { width, height, visibility, shading });
+        expect(svg).not.toMatch(/NaN|Infinity/);
+        const margin = Math.max(width, height) + 1;
+        for (const v of svgNumbers(svg)) {
+          expect(Number.isFinite(v)).toBe(true);
+          expect(v).toBeGreaterThanOrEqual(-margin - 1e-9);
+          expect(v).toBeLessThanOrEqual(Math.max(width, height) + margin + 1e-9);
+        }
+      }), runs(100, 4000));
+  });
+
+  it('the same input gives the identical SVG string', () => {
+    fc.assert(fc.property(wildScene, (s) => {
+      const text = sceneText(s);
+      expect(renderSvg(text, { width: 48, height: 36 }).svg).toBe(renderSvg(text, { width: 48, height: 36 }).svg);
+    }), runs(60, 1500));
+  });
+
+  it('rotating scene and camera together gives the same picture', () => {
+    const axis = fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }),
+      fc.double({ min: 0.1, max: 1, noNaN: true }));
+    fc.assert(fc.property(tameScene, axis, fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }), (s, a, angle) => {
+      const plain = frameOf(sceneText(s), W, H, FIXED);
+      const turned = frameOf(sceneText(s, { wrap: `rotation="${a.join(' ')} ${angle}"` }), W, H, FIXED);
+      const r = samePicture(plain, turned);
+      expect(r.ok, r.detail).toBe(true);
+    }), runs(150, 2000));
+  });
+
+  it('scaling scene and camera distance together gives the same picture', () => {
+    fc.assert(fc.property(tameScene, fc.double({ min: -6, max: 6, noNaN: true }), (s, e) => {
+      const k = 10 ** e;
+      const plain = frameOf(sceneText(s), W, H, FIXED);
+      const scaled = frameOf(sceneText(s, { wrap: `scale="${k} ${k} ${k}"`, avatar: 0.25 * k }), W, H, FIXED);
+      const r = samePicture(plain, scaled);
+      expect(r.ok, r.detail).toBe(true);
+    }), runs(150, 2000));
+  });
+
+  it('exact visibility agrees with the z-buffer reference away from edges', () => {
+    fc.assert(fc.property(tameScene, (s) => {
+      const c = frameOf(sceneText(s), W, H, { seamOverlap: 0, tessellation: { segments: 12 } });
+      // a pile of intersecting shapes too costly to split is sorted by distance instead, by design
+      // (README, "Exact visibility"): such cases are not counted, and fast-check fails if they are many
+      fc.pre(c.frame.stats.clustersSorted === 0);
+      const view = new View();
+      view.setup(c.camera, W, H);
+      const d = idDifference(zbufferIds(c.state, c.renderer, view), frameIds(c.frame), W, H);
+      expect(d.interior, JSON.stringify(d)).toBe(0);
+    }), runs(150, 1000));
+  });
+});
+
+describe.runIf(REGRESSIONS.length > 0)('regressions found by the properties', () => {
+  for (const r of REGRESSIONS) {
+    it(r.name, () => {
+      const s: SceneCase = r.scene;
+      const { svg } = renderSvg(sceneText(s), { width: r.width ?? 64, height: r.height ?? 48 });
+      expect(svg).not.toMatch(/NaN|Infinity/);
+      r.check?.(svg);
+    });
+  }
+});
