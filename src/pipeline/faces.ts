@@ -74,6 +74,8 @@ const UNKNOWN_BEND = 3;
 
 /** Most strips a polygon is cut into so that one gradient per strip is close enough, and the narrowest (px). */
 const MAX_STRIPS = 128;
+/** A wedge point lies at most this many overlaps from its end (see wedgeReach). */
+const WEDGE_REACH = 8;
 const MIN_STRIP = 1;
 /** Polygon buffers: the one being cut, the strip cut off, the rest, a fan's polygon, and one spare. */
 const PIECES = 5;
@@ -927,8 +929,22 @@ function fillPiece(buf: Float64Array, m: number, alpha: number, depth: number, s
 function wedgePoint(frame: Frame, x: number, y: number, nx: number, ny: number, d: number, wx: number, wy: number): void {
   const along = nx * (wx - x) + ny * (wy - y);
   if (!(along > 1e-9)) { frame.vertex(x, y); return; }
-  const u = Math.min(1, d / along);
+  const u = wedgeReach(x, y, wx, wy, d, along);
   frame.vertex(x + u * (wx - x), y + u * (wy - y));
+}
+
+/**
+ * How far a wedge point goes from its end towards the wedge point (wx, wy)
+ * of a neighbour's edge that leaves at `along` to the pushed edge's normal:
+ * to the pushed edge (d / along), or all the way when the neighbour is
+ * thinner — and never more than WEDGE_REACH overlaps from the end. A
+ * neighbour seen nearly edge-on has an edge almost along this one, and the
+ * pushed line would meet it far away (found by the property tests: 200 px);
+ * stopping short stays on the neighbour's edge, so the strip only narrows.
+ */
+function wedgeReach(x: number, y: number, wx: number, wy: number, d: number, along: number): number {
+  const len = Math.hypot(wx - x, wy - y);
+  return Math.min(1, d / along, (WEDGE_REACH * d) / len);
 }
 
 /**
@@ -1093,7 +1109,6 @@ function narrowed(buf: Float64Array, k: number, j: number, nx: number, ny: numbe
 function reachAlong(x: number, y: number, wx: number, wy: number, nx: number, ny: number, d: number, ex: number, ey: number): number {
   const dx = wx - x, dy = wy - y, along = nx * dx + ny * dy;
   if (!(along > 1e-9)) return NaN;
-  const u = Math.min(1, d / along);
-  return u * (dx * ex + dy * ey);
+  return wedgeReach(x, y, wx, wy, d, along) * (dx * ex + dy * ey);
 }
 

@@ -38,6 +38,17 @@ export function zbufferIds(state, renderer, view, { faces = false } = {}) {
 }
 
 /**
+ * As zbufferIds, and `alt`: per pixel, another object whose surface there is
+ * as near as the nearest within a relative depth tolerance (0 where there is
+ * none). Where two surfaces coincide — z-fighting in a z-buffer — either one
+ * is a right answer.
+ */
+export function zbufferTies(state, renderer, view, tolerance = 1e-6) {
+  const { ids, alt } = zbuffer(state, renderer, view, false, null, tolerance);
+  return { ids, alt };
+}
+
+/**
  * Gouraud shading as a z-buffer draws it: each face a fan of triangles from
  * its first corner, the colours colorOf(shape, mesh, face, corner, back)
  * → [r, g, b] (0–1) interpolated linearly in screen space across each.
@@ -47,9 +58,11 @@ export function zbufferGouraud(state, renderer, view, colorOf) {
   return zbuffer(state, renderer, view, true, colorOf);
 }
 
-function zbuffer(state, renderer, view, faces, colorOf) {
+function zbuffer(state, renderer, view, faces, colorOf, tolerance = -1) {
   const { width, height } = view;
   const ids = new Int32Array(width * height);
+  // the nearest depth of any other object than the nearest, for ties
+  const ties = tolerance >= 0 ? { depth: new Float64Array(width * height), ids: new Int32Array(width * height) } : null;
   const rgb = colorOf ? new Float32Array(width * height * 3) : null;
   const depth = new Float64Array(width * height); // 1/W, larger is nearer; 0 = nothing
   const m = view.viewProjection;
@@ -98,6 +111,15 @@ function zbuffer(state, renderer, view, faces, colorOf) {
       for (let k = 1; k + 1 < poly.length; k++) {
         triangle(width, height, sx[0], sy[0], sx[k], sy[k], sx[k + 1], sy[k + 1], (i, l0, l1, l2) => {
           const d = l0 * iw[0] + l1 * iw[k] + l2 * iw[k + 1];
+          const id = faces ? faceId(s.id, f) : s.id + 1;
+          if (ties) {
+            if (d > depth[i]) {
+              if (ids[i] !== id && ids[i] !== 0) { ties.depth[i] = depth[i]; ties.ids[i] = ids[i]; }
+            } else if (id !== ids[i] && d > ties.depth[i]) {
+              ties.depth[i] = d;
+              ties.ids[i] = id;
+            }
+          }
           if (d > depth[i]) {
             depth[i] = d;
             ids[i] = faces ? faceId(s.id, f) : s.id + 1;
@@ -107,7 +129,14 @@ function zbuffer(state, renderer, view, faces, colorOf) {
       }
     }
   }
-  return { ids, rgb };
+  let alt = null;
+  if (ties) {
+    alt = new Int32Array(width * height);
+    for (let i = 0; i < alt.length; i++) {
+      if (ties.ids[i] !== 0 && depth[i] - ties.depth[i] <= tolerance * depth[i]) alt[i] = ties.ids[i];
+    }
+  }
+  return { ids, rgb, alt };
 }
 
 /** One number per (shape, face), never 0. */
@@ -156,18 +185,19 @@ function polygon(width, height, xy, a, b, put) {
 
 /**
  * Pixels where the two images show different objects, over pixels either
- * covers; `interior` counts those of them with no other object (nor
+ * covers (with `alt` from zbufferTies, showing the tied object is right too); `interior` counts those of them with no other object (nor
  * background) in the reference's 3 × 3 neighbourhood — differences that are
  * not at an edge.
+ * @param {Int32Array | null} [alt]
  */
-export function idDifference(reference, drawn, width, height) {
+export function idDifference(reference, drawn, width, height, alt = null) {
   let covered = 0, wrong = 0, interior = 0;
   for (let y = 0; y < height; y++) {
     for (let x = 0; x < width; x++) {
       const i = y * width + x, r = reference[i];
       if (r === 0 && drawn[i] === 0) continue;
       covered++;
-      if (r === drawn[i]) continue;
+      if (r === drawn[i] || (alt && alt[i] !== 0 && alt[i] === drawn[i])) continue;
       wrong++;
       let edge = false;
       for (let dy = -1; dy <= 1 && !edge; dy++) {

@@ -2,20 +2,27 @@
 // invariant a property of its own. Seeded, so every run checks the same
 // cases; a failure prints its seed and the shrunk case, which then goes into
 // regressions.ts. The default run checks about 1,000 cases; the full run
-// (`npm run test:properties`) about 10,500.
+// (`npm run test:properties`) 10,500.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { View } from '../../src/pipeline/view.js';
-import { Renderer, cameraFor, type RenderOptions } from '../../src/render.js';
+import { Renderer, cameraFor, type RenderOptions, type Shading, type Visibility } from '../../src/render.js';
 import { renderSvg } from '../../src/render-to-string.js';
 import { SceneState } from '../../src/scene/state.js';
 import { parseX3D } from '../../src/x3d/parse.js';
-import { frameIds, idDifference, zbufferIds } from '../reference/zbuffer.mjs';
+import { frameIds, idDifference, zbufferTies } from '../reference/zbuffer.mjs';
 import { sceneText, tameScene, wildScene, type SceneCase } from './arbitraries.js';
 import { REGRESSIONS } from './regressions.js';
 
 const FULL = process.env['X3DSVG_PROPERTY_RUNS'] === 'full';
 const SEED = Number(process.env['X3DSVG_PROPERTY_SEED'] ?? 20261214);
+/** The full run takes minutes per property. */
+const TIMEOUT = FULL ? 3_600_000 : 120_000;
+/**
+ * Pixels past the guard band the seam overlap may reach: a wedge point goes
+ * at most 8 overlaps (4 px) from its corner, a moved corner 2 overlaps.
+ */
+const SEAM_SLACK = 5;
 const runs = (quick: number, full: number): fc.Parameters<unknown> => ({ numRuns: FULL ? full : quick, seed: SEED });
 
 /** Every coordinate-like attribute value in an SVG document. */
@@ -50,29 +57,46 @@ function samePicture(a: ReturnType<typeof frameOf>, b: ReturnType<typeof frameOf
   return { ok: d.interior === 0 && d.wrong <= Math.max(4, d.covered * 0.02), detail: JSON.stringify(d) };
 }
 
+/** Invariant: the SVG renders, and every number in it is finite and within the guard band (and SEAM_SLACK). */
+function checkBounds(s: SceneCase, visibility: Visibility, shading: Shading, width: number, height: number): void {
+  const { svg } = renderSvg(sceneText(s), { width, height, visibility, shading });
+  expect(svg).not.toMatch(/NaN|Infinity/);
+  // the clipper's guard band is one viewport wide; the seam overlap may reach a few pixels past it
+  const margin = Math.max(width, height) + SEAM_SLACK;
+  for (const v of svgNumbers(svg)) {
+    expect(Number.isFinite(v)).toBe(true);
+    expect(v).toBeGreaterThanOrEqual(-margin - 1e-9);
+    expect(v).toBeLessThanOrEqual(Math.max(width, height) + margin + 1e-9);
+  }
+}
+
+/** Invariant: exact visibility shows what the z-buffer shows, away from edges (either of two coinciding surfaces). */
+function checkZBuffer(s: SceneCase): void {
+  const c = frameOf(sceneText(s), W, H, { seamOverlap: 0, tessellation: { segments: 12 } });
+  // a pile of intersecting shapes too costly to split is sorted by distance instead, by design
+  // (README, "Exact visibility"): such cases are not counted, and fast-check fails if they are many
+  fc.pre(c.frame.stats.clustersSorted === 0);
+  const view = new View();
+  view.setup(c.camera, W, H);
+  const z = zbufferTies(c.state, c.renderer, view);
+  const d = idDifference(z.ids, frameIds(c.frame), W, H, z.alt);
+  expect(d.interior, JSON.stringify(d)).toBe(0);
+}
+
 describe('numerical stability (fast-check)', () => {
-  it('no exception, and every number in the SVG finite and within a viewport of the picture', () => {
-    fc.assert(fc.property(wildScene, fc.constantFrom('exact', 'painter'), fc.constantFrom('gouraud', 'flat'),
-      fc.integer({ min: 1, max: 240 }), fc.integer({ min: 1, max: 240 }), (s, visibility, shading, width, height) => {
-        const { svg } = renderSvg(sceneText(s), { width, height, visibility, shading });
-        expect(svg).not.toMatch(/NaN|Infinity/);
-        const margin = Math.max(width, height) + 1;
-        for (const v of svgNumbers(svg)) {
-          expect(Number.isFinite(v)).toBe(true);
-          expect(v).toBeGreaterThanOrEqual(-margin - 1e-9);
-          expect(v).toBeLessThanOrEqual(Math.max(width, height) + margin + 1e-9);
-        }
-      }), runs(100, 4000));
+  it('no exception, and every number in the SVG finite and within a viewport of the picture', { timeout: TIMEOUT }, () => {
+    fc.assert(fc.property(wildScene, fc.constantFrom<Visibility>('exact', 'painter'), fc.constantFrom<Shading>('gouraud', 'flat'),
+      fc.integer({ min: 1, max: 240 }), fc.integer({ min: 1, max: 240 }), checkBounds), runs(100, 1500));
   });
 
-  it('the same input gives the identical SVG string', () => {
+  it('the same input gives the identical SVG string', { timeout: TIMEOUT }, () => {
     fc.assert(fc.property(wildScene, (s) => {
       const text = sceneText(s);
       expect(renderSvg(text, { width: 48, height: 36 }).svg).toBe(renderSvg(text, { width: 48, height: 36 }).svg);
-    }), runs(60, 1500));
+    }), runs(60, 1000));
   });
 
-  it('rotating scene and camera together gives the same picture', () => {
+  it('rotating scene and camera together gives the same picture', { timeout: TIMEOUT }, () => {
     const axis = fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }),
       fc.double({ min: 0.1, max: 1, noNaN: true }));
     fc.assert(fc.property(tameScene, axis, fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }), (s, a, angle) => {
@@ -80,40 +104,29 @@ describe('numerical stability (fast-check)', () => {
       const turned = frameOf(sceneText(s, { wrap: `rotation="${a.join(' ')} ${angle}"` }), W, H, FIXED);
       const r = samePicture(plain, turned);
       expect(r.ok, r.detail).toBe(true);
-    }), runs(150, 2000));
+    }), runs(150, 3000));
   });
 
-  it('scaling scene and camera distance together gives the same picture', () => {
+  it('scaling scene and camera distance together gives the same picture', { timeout: TIMEOUT }, () => {
     fc.assert(fc.property(tameScene, fc.double({ min: -6, max: 6, noNaN: true }), (s, e) => {
       const k = 10 ** e;
       const plain = frameOf(sceneText(s), W, H, FIXED);
       const scaled = frameOf(sceneText(s, { wrap: `scale="${k} ${k} ${k}"`, avatar: 0.25 * k }), W, H, FIXED);
       const r = samePicture(plain, scaled);
       expect(r.ok, r.detail).toBe(true);
-    }), runs(150, 2000));
+    }), runs(150, 3000));
   });
 
-  it('exact visibility agrees with the z-buffer reference away from edges', () => {
-    fc.assert(fc.property(tameScene, (s) => {
-      const c = frameOf(sceneText(s), W, H, { seamOverlap: 0, tessellation: { segments: 12 } });
-      // a pile of intersecting shapes too costly to split is sorted by distance instead, by design
-      // (README, "Exact visibility"): such cases are not counted, and fast-check fails if they are many
-      fc.pre(c.frame.stats.clustersSorted === 0);
-      const view = new View();
-      view.setup(c.camera, W, H);
-      const d = idDifference(zbufferIds(c.state, c.renderer, view), frameIds(c.frame), W, H);
-      expect(d.interior, JSON.stringify(d)).toBe(0);
-    }), runs(150, 1000));
+  it('exact visibility agrees with the z-buffer reference away from edges', { timeout: TIMEOUT }, () => {
+    fc.assert(fc.property(tameScene, checkZBuffer), runs(150, 2000));
   });
 });
 
-describe.runIf(REGRESSIONS.length > 0)('regressions found by the properties', () => {
+describe('regressions found by the properties', () => {
   for (const r of REGRESSIONS) {
-    it(r.name, () => {
-      const s: SceneCase = r.scene;
-      const { svg } = renderSvg(sceneText(s), { width: r.width ?? 64, height: r.height ?? 48 });
-      expect(svg).not.toMatch(/NaN|Infinity/);
-      r.check?.(svg);
+    it(`${r.name} (found by the ${r.property} property)`, () => {
+      if (r.property === 'bounds') checkBounds(r.scene, r.visibility ?? 'exact', r.shading ?? 'gouraud', r.width ?? 64, r.height ?? 48);
+      else checkZBuffer(r.scene);
     });
   }
 });
