@@ -75,7 +75,7 @@ const UNKNOWN_BEND = 3;
 /** Most strips a polygon is cut into so that one gradient per strip is close enough, and the narrowest (px). */
 const MAX_STRIPS = 128;
 /** A wedge point lies at most this many overlaps from its end (see wedgeReach). */
-const WEDGE_REACH = 8;
+const WEDGE_REACH = 32;
 const MIN_STRIP = 1;
 /** Polygon buffers: the one being cut, the strip cut off, the rest, a fan's polygon, and one spare. */
 const PIECES = 5;
@@ -941,6 +941,8 @@ function wedgePoint(frame: Frame, x: number, y: number, nx: number, ny: number, 
  * neighbour seen nearly edge-on has an edge almost along this one, and the
  * pushed line would meet it far away (found by the property tests: 200 px);
  * stopping short stays on the neighbour's edge, so the strip only narrows.
+ * 32 overlaps (16 px) leaves the sharp tips of cones and stars as they were;
+ * 8 left 25 more crack pixels on the cone (npm run bench:seams).
  */
 function wedgeReach(x: number, y: number, wx: number, wy: number, d: number, along: number): number {
   const len = Math.hypot(wx - x, wy - y);

@@ -20,9 +20,9 @@ const SEED = Number(process.env['X3DSVG_PROPERTY_SEED'] ?? 20261214);
 const TIMEOUT = FULL ? 3_600_000 : 120_000;
 /**
  * Pixels past the guard band the seam overlap may reach: a wedge point goes
- * at most 8 overlaps (4 px) from its corner, a moved corner 2 overlaps.
+ * at most 32 overlaps (16 px) from its corner, a moved corner 2 overlaps.
  */
-const SEAM_SLACK = 5;
+const SEAM_SLACK = 17;
 const runs = (quick: number, full: number): fc.Parameters<unknown> => ({ numRuns: FULL ? full : quick, seed: SEED });
 
 /** Every coordinate-like attribute value in an SVG document. */
