@@ -189,11 +189,8 @@ export class Renderer {
     view.setup(camera, width, height);
     this.setupLights(view);
     const headlight = scene.navigationInfo?.headlight ?? true;
-    frame.begin(width, height);
-    frame.stats.shapes = scene.shapes.length;
-
-    // 3. shapes
-    let polygons = 0;
+    // 3. shapes (before the frame is begun: a view past maxPolygons leaves the last frame whole)
+    let polygons = 0, culled = 0;
     for (const s of scene.shapes) {
       this.visible[s.id] = 0;
       if (!s.drawable) continue;
@@ -205,11 +202,14 @@ export class Renderer {
           + '(a coarser tessellation or tolerancePx lowers the count)', 'maxPolygons', this.maxPolygons);
       }
       if (view.sphereOutside(s.bounds[0]!, s.bounds[1]!, s.bounds[2]!, s.bounds[3]!)) {
-        frame.stats.shapesCulled++;
+        culled++;
         continue;
       }
       this.visible[s.id] = 1;
     }
+    frame.begin(width, height);
+    frame.stats.shapes = scene.shapes.length;
+    frame.stats.shapesCulled = culled;
 
     // 4–5. order, faces
     if (this.exact) this.drawExact(this.exact, headlight);

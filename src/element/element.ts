@@ -246,9 +246,9 @@ export function createElementClass(): CustomElementConstructor {
       fetch(url, abort ? { signal: abort.signal } : {})
         .then(async (res) => {
           if (!res.ok) throw new Error(`Could not load ${name}: the server answered ${res.status} ${res.statusText}`.trim());
-          return res.arrayBuffer();
+          const charset = /charset\s*=\s*"?([\w.-]+)/i.exec(res.headers.get('content-type') ?? '')?.[1];
+          return res.arrayBuffer().then((buffer) => decodeX3D(new Uint8Array(buffer), name, charset));
         })
-        .then((buffer) => decodeX3D(new Uint8Array(buffer), name))
         .then((text) => finish(text, null), (e: unknown) => {
           if ((e as Error)?.name === 'AbortError') return;
           if (e instanceof X3DParseError) return finish(null, e); // bytes that are not text in their encoding

@@ -236,9 +236,11 @@ export class SceneState {
       (here ??= scope.slice()).push(i);
     }
     const lights = here ?? scope;
-    if ((this.visited += nodes.length) > 8 * this.maxShapes) {
-      throw new LimitError(`the scene expands to more than ${count(8 * this.maxShapes)} nodes through DEF/USE; `
-        + `the limit is maxShapes (${count(this.maxShapes)} shapes, 8 nodes each)`, 'maxShapes', this.maxShapes);
+    // a lowered maxShapes still leaves room for the grouping a plain scene of that many shapes has
+    const maxVisits = Math.max(8 * this.maxShapes, 1_000_000);
+    if ((this.visited += nodes.length) > maxVisits) {
+      throw new LimitError(`the scene expands to more than ${count(maxVisits)} nodes through DEF/USE; `
+        + `the limit is maxShapes (${count(this.maxShapes)} shapes, 8 nodes each, at least 1,000,000)`, 'maxShapes', this.maxShapes);
     }
     for (const n of nodes) {
       switch (n.nodeType) {

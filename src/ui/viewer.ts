@@ -87,6 +87,8 @@ export class Viewer {
   private lastPainted = 0;
   /** A draft frame has been drawn and not yet timed. */
   private inFlight = false;
+  /** The message of the last error reported to onError, cleared by a good frame. */
+  private lastReported = '';
   /** Attributes this viewer set on the <svg>, removed again by destroy(). */
   private readonly added = ['role', 'aria-roledescription', 'aria-label', 'tabindex'];
   /** The transition under way: from, to, the camera between, start time, duration (ms), easing. */
@@ -269,6 +271,7 @@ export class Viewer {
 
   /** Puts the renderer's frame (computed from t0 on) into the <svg>. */
   private write(r: Renderer, t0: number): void {
+    this.lastReported = '';
     const t1 = now();
     const frame = r.frame;
     frame.stats.attributesWritten = this.writer.write(frame, this.precision, this.background, this.state!.title);
@@ -375,6 +378,9 @@ export class Viewer {
 
   private report(e: unknown): void {
     const error = e instanceof Error ? e : new Error(String(e));
+    // a view past a limit fails frame after frame: say so once, until a frame succeeds again
+    if (error.message === this.lastReported) return;
+    this.lastReported = error.message;
     if (this.options.onError) this.options.onError(error);
     else console.error(error);
   }

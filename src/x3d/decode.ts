@@ -17,8 +17,12 @@ const ENCODINGS = new Map([
   ['iso-8859-15', 'iso-8859-15'],
 ]);
 
-export function decodeX3D(bytes: Uint8Array, file?: string): string {
-  let encoding = 'utf-8', skip = 0;
+/**
+ * `fallback`: the encoding to assume when the file names none (e.g. the
+ * charset an HTTP server sent); otherwise UTF-8.
+ */
+export function decodeX3D(bytes: Uint8Array, file?: string, fallback?: string): string {
+  let encoding = (fallback && ENCODINGS.get(fallback.toLowerCase())) || 'utf-8', skip = 0;
   if (bytes[0] === 0xef && bytes[1] === 0xbb && bytes[2] === 0xbf) skip = 3;
   else if (bytes[0] === 0xff && bytes[1] === 0xfe) { encoding = 'utf-16le'; skip = 2; }
   else if (bytes[0] === 0xfe && bytes[1] === 0xff) { encoding = 'utf-16be'; skip = 2; }
@@ -29,7 +33,9 @@ export function decodeX3D(bytes: Uint8Array, file?: string): string {
     const head = String.fromCharCode(...bytes.subarray(0, Math.min(bytes.length, 200)));
     const m = /^<\?xml[^>]*\sencoding\s*=\s*["']([A-Za-z][\w.-]*)["']/.exec(head);
     if (m) {
-      const named = ENCODINGS.get(m[1]!.toLowerCase());
+      let named = ENCODINGS.get(m[1]!.toLowerCase());
+      // a declaration readable as ASCII cannot be UTF-16 (XML 1.0 Appendix F): a mislabelled UTF-8 file
+      if (named === 'utf-16le' || named === 'utf-16be') named = 'utf-8';
       if (!named) {
         throw new X3DParseError(`the file declares encoding="${m[1]}", which x3d-svg does not read (UTF-8, UTF-16 and ISO-8859-1 are read)`,
           1, head.indexOf(m[1]!) + 1, file);
@@ -42,7 +48,7 @@ export function decodeX3D(bytes: Uint8Array, file?: string): string {
     return new TextDecoder(encoding, { fatal: true }).decode(body);
   } catch {
     // find the first bad byte, to say where it is
-    const at = encoding === 'utf-8' ? firstBadUtf8(body) : 0;
+    const at = encoding === 'utf-8' ? firstBadUtf8(body) : encoding.startsWith('utf-16') ? firstBadUtf16(body, encoding === 'utf-16le') : 0;
     const before = new TextDecoder(encoding).decode(body.subarray(0, at));
     const line = before.split('\n').length, column = before.length - before.lastIndexOf('\n');
     const b = body[at] ?? 0;
@@ -51,6 +57,21 @@ export function decodeX3D(bytes: Uint8Array, file?: string): string {
       (encoding === 'utf-8' ? ' (a file in another encoding must say so in <?xml … encoding="…"?>)' : ''),
       line, column, file);
   }
+}
+
+/** Offset of the first byte of an unpaired surrogate, or of a last half unit. */
+function firstBadUtf16(b: Uint8Array, little: boolean): number {
+  const units = b.length >> 1;
+  for (let i = 0; i < units; i++) {
+    const u = little ? b[2 * i]! | (b[2 * i + 1]! << 8) : (b[2 * i]! << 8) | b[2 * i + 1]!;
+    if (u >= 0xd800 && u <= 0xdbff) {
+      const n = i + 1 < units ? (little ? b[2 * i + 2]! | (b[2 * i + 3]! << 8) : (b[2 * i + 2]! << 8) | b[2 * i + 3]!) : -1;
+      if (n >= 0xdc00 && n <= 0xdfff) { i++; continue; }
+      return 2 * i;
+    }
+    if (u >= 0xdc00 && u <= 0xdfff) return 2 * i;
+  }
+  return 2 * units; // an odd byte at the end
 }
 
 /** Offset of the first byte that does not continue a valid UTF-8 sequence. */

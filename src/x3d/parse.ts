@@ -211,7 +211,7 @@ class Reader {
         continue;
       }
       // an enormous list is refused before it is split: counting is cheap, building it is not
-      if (text.length > 2 * this.maxValues && fs.type.startsWith('MF')) {
+      if (text.length > 2 * this.maxValues && fs.type.startsWith('MF') && fs.type !== 'MFString') {
         const values = countValues(text);
         if (values > this.maxValues) {
           throw new X3DParseError(`field '${name}' of <${spec.name}> holds ${values.toLocaleString('en-US')} values, more than the limit of `
@@ -241,12 +241,18 @@ class Reader {
   }
 }
 
-/** How many values a field's text holds: runs of characters between spaces and commas. */
+/**
+ * How many values a field's text holds: runs of characters between commas
+ * and white space — every character JavaScript's \s matches, as the
+ * tokenizer that splits the field afterwards (fields.ts) uses.
+ */
 function countValues(text: string): number {
   let n = 0, inside = false;
   for (let i = 0; i < text.length; i++) {
     const c = text.charCodeAt(i);
-    const sep = c === 32 || c === 44 || c === 9 || c === 10 || c === 13;
+    const sep = c === 44 || (c <= 32 ? c === 32 || (c >= 9 && c <= 13)
+      : c === 0xa0 || c === 0x1680 || (c >= 0x2000 && c <= 0x200a) || c === 0x2028 || c === 0x2029
+        || c === 0x202f || c === 0x205f || c === 0x3000 || c === 0xfeff);
     if (!sep && !inside) n++;
     inside = !sep;
   }

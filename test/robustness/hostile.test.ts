@@ -2,7 +2,7 @@
 // Hostile and broken input, one fixture each, with the exact error or
 // warning it must give. Small fixtures are files in fixtures/; the large
 // ones (a bomb has to be big to be one) are made here.
-import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
@@ -94,6 +94,10 @@ describe('bombs and limits', () => {
     expect(bothError(text, { file: 'big.x3d', maxValues: 100_000 })).toBe(
       "big.x3d:1:55: field 'point' of <Coordinate> holds 100,001 values, more than the limit of 100,000 (maxValues)");
     // under the limit it is read, and judged as usual: 100,001 numbers are not x y z triples
+    // any white space the tokenizer splits on counts, not just spaces and commas
+    const nbsp = `<X3D><Scene><Shape><IndexedFaceSet coordIndex="0 1 2"><Coordinate point="${'1\u00a0'.repeat(100_001)}"/></IndexedFaceSet></Shape></Scene></X3D>`;
+    expect(parseError(nbsp, { file: 'big.x3d', maxValues: 100_000 })).toBe(
+      "big.x3d:1:55: field 'point' of <Coordinate> holds 100,001 values, more than the limit of 100,000 (maxValues)");
     expect(parseX3D(text, { maxValues: 300_003 }).warnings[0]!.message).toBe(
       "field 'point' of <Coordinate>: expected a multiple of 3 numbers, found 100001 (MFVec3f); the default (empty) is used");
   });
@@ -122,9 +126,15 @@ describe('bombs and limits', () => {
       'maxShapes', 200_000));
   });
 
+  it('a lowered maxShapes still lets a plain scene of that many shapes through, however it is grouped', () => {
+    const nested = `<X3D><Scene>${'<Group>'.repeat(8)}${'<Shape><Box/></Shape>'.repeat(10)}${'</Group>'.repeat(8)}</Scene></X3D>`;
+    expect(renderToString(nested, { maxShapes: 10 })).toContain('<polygon');
+    expect(() => renderToString(nested, { maxShapes: 9 })).toThrow('the scene expands to more than 9 shapes through DEF/USE; the limit is maxShapes');
+  });
+
   it('the same bomb of empty groups stops too: nodes visited count', () => {
     expect(() => renderToString(useBomb(9, 10, '', 'Group'))).toThrow(
-      'the scene expands to more than 1,600,000 nodes through DEF/USE; the limit is maxShapes (200,000 shapes, 8 nodes each)');
+      'the scene expands to more than 1,600,000 nodes through DEF/USE; the limit is maxShapes (200,000 shapes, 8 nodes each, at least 1,000,000)');
   });
 
   it('a polygon budget, with a message that says what lowers the count', () => {
@@ -154,6 +164,15 @@ describe('bytes that are not text', () => {
     expect(decodeX3D(utf16)).toBe('<X3D><Scene/></X3D>');
     const bom = new Uint8Array([0xef, 0xbb, 0xbf, ...bytes('<X3D/>')]);
     expect(decodeX3D(bom)).toBe('<X3D/>');
+    // UTF-16 with a mark: a lone surrogate and a half unit at the end, at their places
+    const le = (t: string): number[] => [...t].flatMap((c) => [c.charCodeAt(0), 0]);
+    expect(() => decodeX3D(new Uint8Array([0xff, 0xfe, ...le('<X3D>\n<'), 0x00, 0xd8, ...le('/X3D>')]), 'u.x3d')).toThrow(
+      'u.x3d:2:2: byte 0x00 is not UTF-16LE text');
+    expect(() => decodeX3D(new Uint8Array([0xff, 0xfe, ...le('<X3D/>'), 0x0a]), 'u.x3d')).toThrow('u.x3d:1:7: byte 0x0A is not UTF-16LE text');
+    // a declaration of UTF-16 readable as ASCII is a mislabelled UTF-8 file (XML 1.0 Appendix F)
+    expect(decodeX3D(bytes('<?xml version="1.0" encoding="UTF-16"?><X3D/>'))).toBe('<?xml version="1.0" encoding="UTF-16"?><X3D/>');
+    // with no declaration, the charset a server sent
+    expect(decodeX3D(bytes('<X3D><Scene><WorldInfo title="caf\xe9"/></Scene></X3D>'), 'h.x3d', 'ISO-8859-1')).toContain('café');
     expect(() => decodeX3D(bytes('<?xml version="1.0" encoding="EBCDIC-US"?><X3D/>'), 'e.x3d')).toThrow(
       'e.x3d:1:31: the file declares encoding="EBCDIC-US", which x3d-svg does not read (UTF-8, UTF-16 and ISO-8859-1 are read)');
   });
@@ -163,6 +182,7 @@ describe('text that reaches the picture or the page', () => {
   const hostile = fixture('injection.x3d');
 
   it('is escaped in the SVG: no element, attribute or URL of the author\'s own', () => {
+    // only the title reaches the SVG; the rest must not start to, unescaped
     const svg = renderToString(hostile);
     const doc = new DOMParser().parseFromString(svg, 'image/svg+xml');
     expect(doc.querySelector('parsererror')).toBeNull();
@@ -209,6 +229,24 @@ describe('nothing lost', () => {
     expect(main([bomb, '-o', out, '--max-shapes', '1000'], { stdout: () => {}, stderr: (t) => err.push(t) })).toBe(1);
     expect(err.join('')).toBe(`${bomb}: the scene expands to more than 1,000 shapes through DEF/USE (copies of DEF 'g0' inside DEF 'g3'); the limit is maxShapes\n`);
     expect(readFileSync(out, 'utf8')).toBe('the last good picture');
+    // and when the write itself fails, no partial file is left beside it
+    const ok = join(dir, 'seed.x3d');
+    writeFileSync(ok, readFileSync('scenes/seed.x3d'));
+    expect(main([ok, '-o', join(dir, 'missing-dir', 'out.svg')], { stdout: () => {}, stderr: () => {} })).toBe(1);
+    expect(readdirSync(dir).sort()).toEqual(['bomb.x3d', 'out.svg', 'seed.x3d']);
+  });
+
+  it('a view that goes past maxPolygons later keeps its last frame whole, and says so once', () => {
+    const errors: string[] = [];
+    const host = document.createElement('div');
+    document.body.append(host);
+    const v = new Viewer(host, { width: 200, height: 150, maxPolygons: 3000, onError: (e) => errors.push(e.message) });
+    v.load(`<X3D><Scene><Viewpoint position="0 0 40"/>${'<Shape><Sphere/></Shape>'.repeat(12)}</Scene></X3D>`);
+    const far = v.svg.innerHTML;
+    v.zoom(0.05); // close up: auto tessellation needs many more polygons
+    expect(() => v.render()).toThrow(LimitError);
+    expect(v.svg.innerHTML).toBe(far);
+    expect((v as unknown as { renderer: { frame: { count: number } } }).renderer.frame.count).toBeGreaterThan(0);
   });
 
   it('a Viewer whose new scene is past a limit keeps the last good picture', () => {

@@ -1,7 +1,7 @@
 // Property-based tests (fast-check): random scene graphs and cameras, each
 // invariant a property of its own. Seeded, so every run checks the same
 // cases; a failure prints its seed and the shrunk case, which then goes into
-// regressions.ts. The default run checks about 1,000 cases; the full run
+// regressions.ts. The default run checks 610 cases; the full run
 // (`npm run test:properties`) 10,500.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
@@ -25,13 +25,15 @@ const TIMEOUT = FULL ? 3_600_000 : 120_000;
 const SEAM_SLACK = 17;
 const runs = (quick: number, full: number): fc.Parameters<unknown> => ({ numRuns: FULL ? full : quick, seed: SEED });
 
-/** Every coordinate-like attribute value in an SVG document. */
-function svgNumbers(svg: string): number[] {
-  const out: number[] = [];
-  for (const m of svg.matchAll(/\s(points|x1|y1|x2|y2|width|height|viewBox)="([^"]*)"/g)) {
-    for (const t of m[2]!.split(/[\s,]+/)) if (t !== '') out.push(Number(t));
+/** The SVG's coordinates, by axis: polygon points and gradient ends. */
+function svgCoordinates(svg: string): { x: number[]; y: number[] } {
+  const x: number[] = [], y: number[] = [];
+  for (const m of svg.matchAll(/\s(points|x1|y1|x2|y2)="([^"]*)"/g)) {
+    const nums = m[2]!.split(/[\s,]+/).filter((t) => t !== '').map(Number);
+    if (m[1] === 'points') nums.forEach((v, i) => (i % 2 ? y : x).push(v));
+    else (m[1]!.startsWith('x') ? x : y).push(...nums);
   }
-  return out;
+  return { x, y };
 }
 
 /** The frame a case gives, and the renderer that drew it. */
@@ -61,21 +63,25 @@ function samePicture(a: ReturnType<typeof frameOf>, b: ReturnType<typeof frameOf
 function checkBounds(s: SceneCase, visibility: Visibility, shading: Shading, width: number, height: number): void {
   const { svg } = renderSvg(sceneText(s), { width, height, visibility, shading });
   expect(svg).not.toMatch(/NaN|Infinity/);
-  // the clipper's guard band is one viewport wide; the seam overlap may reach a few pixels past it
+  // the clipper's guard band reaches max(width, height) past each edge; the seam overlap a few pixels more
   const margin = Math.max(width, height) + SEAM_SLACK;
-  for (const v of svgNumbers(svg)) {
-    expect(Number.isFinite(v)).toBe(true);
-    expect(v).toBeGreaterThanOrEqual(-margin - 1e-9);
-    expect(v).toBeLessThanOrEqual(Math.max(width, height) + margin + 1e-9);
+  const { x, y } = svgCoordinates(svg);
+  for (const [values, side] of [[x, width], [y, height]] as const) {
+    for (const v of values) {
+      expect(Number.isFinite(v)).toBe(true);
+      expect(v).toBeGreaterThanOrEqual(-margin - 1e-9);
+      expect(v).toBeLessThanOrEqual(side + margin + 1e-9);
+    }
   }
 }
 
 /** Invariant: exact visibility shows what the z-buffer shows, away from edges (either of two coinciding surfaces). */
-function checkZBuffer(s: SceneCase): void {
+function checkZBuffer(s: SceneCase, inProperty = true): void {
   const c = frameOf(sceneText(s), W, H, { seamOverlap: 0, tessellation: { segments: 12 } });
   // a pile of intersecting shapes too costly to split is sorted by distance instead, by design
   // (README, "Exact visibility"): such cases are not counted, and fast-check fails if they are many
-  fc.pre(c.frame.stats.clustersSorted === 0);
+  if (inProperty) fc.pre(c.frame.stats.clustersSorted === 0);
+  else expect(c.frame.stats.clustersSorted).toBe(0);
   const view = new View();
   view.setup(c.camera, W, H);
   const z = zbufferTies(c.state, c.renderer, view);
@@ -118,7 +124,7 @@ describe('numerical stability (fast-check)', () => {
   });
 
   it('exact visibility agrees with the z-buffer reference away from edges', { timeout: TIMEOUT }, () => {
-    fc.assert(fc.property(tameScene, checkZBuffer), runs(150, 2000));
+    fc.assert(fc.property(tameScene, (s) => checkZBuffer(s)), runs(150, 2000));
   });
 });
 
@@ -126,7 +132,7 @@ describe('regressions found by the properties', () => {
   for (const r of REGRESSIONS) {
     it(`${r.name} (found by the ${r.property} property)`, () => {
       if (r.property === 'bounds') checkBounds(r.scene, r.visibility ?? 'exact', r.shading ?? 'gouraud', r.width ?? 64, r.height ?? 48);
-      else checkZBuffer(r.scene);
+      else checkZBuffer(r.scene, false);
     });
   }
 });
