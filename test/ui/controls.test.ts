@@ -41,6 +41,12 @@ function key(v: Viewer, type: 'keydown' | 'keyup', k: string, shift = false): vo
 
 const position = (v: Viewer): number[] => [...v.camera.position];
 const sleep = (ms: number): Promise<void> => new Promise((r) => setTimeout(r, ms));
+/** Waits until `cond` holds (checked every frame or so), failing after two seconds. */
+async function until(cond: () => boolean): Promise<void> {
+  for (const t0 = Date.now(); !cond(); await sleep(16)) {
+    if (Date.now() - t0 > 2000) throw new Error('timed out waiting');
+  }
+}
 
 describe('navigation modes', () => {
   it('follow NavigationInfo type: the first listed mode, and every mode with ANY', () => {
@@ -209,10 +215,9 @@ describe('travelling modes', () => {
     await v.setMode('WALK');
     const z0 = v.camera.position[2]!;
     key(v, 'keydown', 'ArrowUp');
-    await sleep(100);
+    await until(() => v.camera.position[2]! < z0 - 0.1);
     key(v, 'keyup', 'ArrowUp');
     const z1 = v.camera.position[2]!;
-    expect(z1).toBeLessThan(z0);
     await sleep(60);
     expect(v.camera.position[2]).toBe(z1); // stopped on key up
   });
@@ -225,8 +230,7 @@ describe('travelling modes', () => {
     pointer(v, 'pointerup', 260, 150, 2);
     const z0 = v.camera.position[2]!;
     pointer(v, 'pointermove', 200, 60, 1); // up: walk ahead
-    await sleep(100);
-    expect(v.camera.position[2]).toBeLessThan(z0);
+    await until(() => v.camera.position[2]! < z0 - 0.1);
     pointer(v, 'pointerup', 200, 60, 1);
   });
 
