@@ -102,22 +102,12 @@ const PITCH_MARGIN = Math.PI / 180;
  */
 export function turn(camera: Camera, yaw: number, pitch: number): void {
   const u = camera.worldUp;
-  camera.forward(_v, 0);
+  const cos = horizontal(camera);
+  let hx = _h[0]!, hy = _h[1]!, hz = _h[2]!;
   // angle between forward and up, after the pitch, kept inside (margin, π − margin)
-  const cos = Math.max(-1, Math.min(1, _v[0]! * u[0]! + _v[1]! * u[1]! + _v[2]! * u[2]!));
-  const from = Math.acos(cos);
+  const from = Math.acos(Math.max(-1, Math.min(1, cos)));
   const to = Math.max(PITCH_MARGIN, Math.min(Math.PI - PITCH_MARGIN, from - pitch));
   // forward = cos(to)·up + sin(to)·h, with h the horizontal part of forward (turned by yaw)
-  let hx = _v[0]! - cos * u[0]!, hy = _v[1]! - cos * u[1]!, hz = _v[2]! - cos * u[2]!;
-  let len = Math.hypot(hx, hy, hz);
-  if (len < 1e-12) {
-    // looking straight along up: take the camera's up axis, turned, as the horizontal
-    camera.up(_v, 3);
-    const k = -Math.sign(cos) || 1;
-    hx = _v[3]! * k; hy = _v[4]! * k; hz = _v[5]! * k;
-    len = Math.hypot(hx, hy, hz) || 1;
-  }
-  hx /= len; hy /= len; hz /= len;
   if (yaw !== 0) {
     quat.fromAxisAngle(_q, u[0]!, u[1]!, u[2]!, yaw);
     quat.rotateInto(_v, 3, _q, hx, hy, hz);
@@ -125,6 +115,33 @@ export function turn(camera: Camera, yaw: number, pitch: number): void {
   }
   const c = Math.cos(to), s = Math.sin(to);
   quat.lookRotation(camera.orientation, c * u[0]! + s * hx, c * u[1]! + s * hy, c * u[2]! + s * hz, u[0]!, u[1]!, u[2]!);
+}
+
+const _h = new Float64Array(3);
+
+/**
+ * The view direction's part at right angles to worldUp, as a unit vector
+ * into _h; returns the cosine between the view and worldUp. Looking
+ * straight along up there is none: the way the top of the picture points
+ * (looking down) or its bottom (looking up) stands in, as for a person
+ * tilting their head.
+ */
+function horizontal(camera: Camera): number {
+  const u = camera.worldUp;
+  camera.forward(_v, 0);
+  const d = _v[0]! * u[0]! + _v[1]! * u[1]! + _v[2]! * u[2]!;
+  let x = _v[0]! - d * u[0]!, y = _v[1]! - d * u[1]!, z = _v[2]! - d * u[2]!;
+  let len = Math.hypot(x, y, z);
+  if (len < 1e-12) {
+    camera.up(_v, 0);
+    const k = -Math.sign(d) || 1;
+    x = _v[0]! * k; y = _v[1]! * k; z = _v[2]! * k;
+    len = Math.hypot(x, y, z) || 1;
+  }
+  _h[0] = x / len;
+  _h[1] = y / len;
+  _h[2] = z / len;
+  return d;
 }
 
 /** Removes any roll: the same view direction, with the camera's up as close to worldUp as it can be. */
@@ -139,18 +156,8 @@ export function level(camera: Camera): void {
  */
 export function walk(camera: Camera, ahead: number, aside: number): void {
   const u = camera.worldUp;
-  camera.forward(_v, 0);
-  const d = _v[0]! * u[0]! + _v[1]! * u[1]! + _v[2]! * u[2]!;
-  let fx = _v[0]! - d * u[0]!, fy = _v[1]! - d * u[1]!, fz = _v[2]! - d * u[2]!;
-  let len = Math.hypot(fx, fy, fz);
-  if (len < 1e-12) {
-    // looking straight down or up: walk the way the top of the picture points
-    camera.up(_v, 0);
-    const k = -Math.sign(d) || 1;
-    fx = _v[0]! * k; fy = _v[1]! * k; fz = _v[2]! * k;
-    len = Math.hypot(fx, fy, fz) || 1;
-  }
-  fx /= len; fy /= len; fz /= len;
+  horizontal(camera);
+  const fx = _h[0]!, fy = _h[1]!, fz = _h[2]!;
   // right = forward × up
   const rx = fy * u[2]! - fz * u[1]!, ry = fz * u[0]! - fx * u[2]!, rz = fx * u[1]! - fy * u[0]!;
   const p = camera.position;
