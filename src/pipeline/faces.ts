@@ -468,18 +468,20 @@ function wedges(
       if (w >= 0) { p[o + 11] = xy[w * 2]!; p[o + 12] = xy[w * 2 + 1]!; }
     }
   }
-  limitUnwedged(n, p, mesh.faceStart[f]!, nb, t, 0);
+  limitReach(n, p, mesh.faceStart[f]!, nb, t, 0);
 }
 
 /**
- * A pushed edge without wedge points at both ends moves its corners
- * instead (writePiece): it reaches no further under the neighbour than
- * reachUnder allows.
+ * A pushed edge reaches no further under the neighbour than reachUnder
+ * allows. Without wedge points at both ends it moves its corners instead
+ * (writePiece); with them, the neighbour's own edges close the strip at its
+ * ends but not across: a neighbour seen nearly edge-on, thinner than the
+ * overlap, would be reached past.
  */
-function limitUnwedged(n: number, p: Float64Array, corner0: number, nb: Int32Array, t: FaceScratch, base: number): void {
+function limitReach(n: number, p: Float64Array, corner0: number, nb: Int32Array, t: FaceScratch, base: number): void {
   for (let k = 0; k < n; k++) {
-    const o = k * STRIDE, q = (k + 1 < n ? k + 1 : 0) * STRIDE;
-    if (!(p[o + 6]! > 0) || (p[o + 11] === p[o + 11] && p[q + 9] === p[q + 9])) continue;
+    const o = k * STRIDE;
+    if (!(p[o + 6]! > 0)) continue;
     const g = nb[corner0 + k];
     if (g !== undefined && g >= 0) p[o + 6] = Math.min(p[o + 6]!, reachUnder(g, p[o + 6]!, t, base));
   }
@@ -511,10 +513,10 @@ function fragmentWedges(mesh: Mesh, f: number, n: number, a: number, bsp: Cluste
       p[o + 10 + side * 2] = (mm[1]! * x + mm[5]! * y + mm[9]! * z + mm[13]!) / W;
     }
   }
-  // a face edge pushed without wedge points at both ends reaches only as far as reachUnder allows
+  // a pushed face edge reaches only as far as reachUnder allows (limitReach)
   for (let k = 0; k < n; k++) {
-    const o = k * STRIDE, q = (k + 1 < n ? k + 1 : 0) * STRIDE, e = bsp.edges[a + k]!;
-    if (e < 0 || !(p[o + 6]! > 0) || (p[o + 11] === p[o + 11] && p[q + 9] === p[q + 9])) continue;
+    const o = k * STRIDE, e = bsp.edges[a + k]!;
+    if (e < 0 || !(p[o + 6]! > 0)) continue;
     p[o + 6] = reachUnder(mesh.neighbors[c0 + e]!, p[o + 6]!, t, base);
   }
 }
@@ -657,10 +659,38 @@ function faceThickness(mesh: Mesh, solid: boolean, t: FaceScratch, faces: number
       if (l > longest) longest = l;
       px = x; py = y;
     }
-    const h = Math.abs(area) / Math.sqrt(longest);
+    let h = Math.abs(area) / Math.sqrt(longest);
+    // Past four corners the height over the longest edge can be far more
+    // than the width (a disc's edges are short): measure the width itself.
+    if (b - a > 4 && h === h) h = Math.min(h, width(idx, a, b, xy));
     // a vertex behind the near plane (NaN) or a degenerate face: no limit
     out[faces + f] = h === h && longest > 0 ? h : Infinity;
   }
+}
+
+/**
+ * The width on screen of the polygon of corners idx[a..b) (xy: x y per
+ * vertex): the least, over its edges, of the farthest corner from the
+ * edge's line — exact for a convex polygon, less for one that is not.
+ */
+function width(idx: Uint32Array, a: number, b: number, xy: Float64Array): number {
+  let least = Infinity;
+  let v = idx[b - 1]!;
+  let px = xy[v * 2]!, py = xy[v * 2 + 1]!;
+  for (let k = a; k < b; k++) {
+    v = idx[k]!;
+    const x = xy[v * 2]!, y = xy[v * 2 + 1]!, dx = x - px, dy = y - py, l = Math.hypot(dx, dy);
+    if (l > 0) {
+      let far = 0;
+      for (let j = a; j < b; j++) {
+        const w = idx[j]!, d = Math.abs((xy[w * 2]! - px) * dy - (xy[w * 2 + 1]! - py) * dx) / l;
+        if (d > far) far = d;
+      }
+      if (far < least) least = far;
+    }
+    px = x; py = y;
+  }
+  return least;
 }
 
 /**

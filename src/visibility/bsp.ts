@@ -9,20 +9,28 @@
  * its faces lie on the boundary of a convex body, so they need no order
  * among themselves — the back-facing ones first, then the front-facing
  * ones, is right from every eye position. A node is only needed where two
- * pieces meet, and the tree stops as soon as a cell holds one piece. Each
- * splitter is chosen among the planes of the cell's faces by the work it
- * leaves: faces it cuts plus faces that stay in a cell with more than one
- * piece (weighing the two alike kept the fewest fragments on random scenes
- * of intersecting primitives, against cuts weighted 1/2 to 8). A face cut by a splitter becomes two fragments that keep their
- * face's identity (shape, face), so they are shaded as the face and drawn
- * without the edge between them.
+ * pieces meet, and the tree stops as soon as a cell holds one piece. A
+ * face cut by a splitter becomes two fragments that keep their face's
+ * identity (shape, face), so they are shaded as the face and drawn without
+ * the edge between them.
  *
  * One more free order: when every other piece of a cell lies inside the
  * convex body of one piece Y (tested on Y's whole tessellated object), the
  * cell needs no plane at all — Y's back-facing faces, then the rest, then
  * Y's front-facing faces, since any ray meets Y's front before and its back
- * after everything inside. A shape poking into another is cut where it
- * pokes out, and what is left inside is such a nest.
+ * after everything inside.
+ *
+ * The splitters make such nests: a cell is peeled into one of its pieces,
+ * Y, by cutting off what pokes out of Y's object with Y's own face planes,
+ * deepest poke first, until the rest nests in Y. What is cut off lies in
+ * front of Y's plane, where Y is not, and is usually one piece. Y is the
+ * piece that costs fewest cuts. A small shape poking into a large one is
+ * then cut a few times by the large one's planes, instead of the large
+ * one's faces being cut along every plane of the small one: on the
+ * visibility benchmark's grids of intersecting primitives this kept
+ * 1.7–2.1× the faces where choosing each splitter by a score of the work
+ * it leaves kept 2.1–2.6× (that score remains the fallback, past peeling's
+ * work budget).
  *
  * Classification uses a tolerance `eps` relative to the cluster's size: a
  * vertex within eps of a plane is on it, and faces on a splitter's plane
@@ -62,6 +70,23 @@ interface Piece {
   readonly frags: Fragment[];
   /** The whole object the piece is part of: its world face planes (a b c d each). */
   readonly hull: Hull;
+  /** A ball around the piece's vertices: centre x y z, radius. */
+  readonly ball: Float64Array;
+}
+
+function piece(frags: Fragment[], hull: Hull): Piece {
+  let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
+  for (const g of frags) {
+    const p = g.pts;
+    for (let k = 0; k < p.length; k += 3) {
+      const x = p[k]!, y = p[k + 1]!, z = p[k + 2]!;
+      if (x < x0) x0 = x; if (x > x1) x1 = x;
+      if (y < y0) y0 = y; if (y > y1) y1 = y;
+      if (z < z0) z0 = z; if (z > z1) z1 = z;
+    }
+  }
+  const ball = Float64Array.of((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2, Math.hypot(x1 - x0, y1 - y0, z1 - z0) / 2);
+  return { frags, hull, ball };
 }
 
 const FRONT = 1, BACK = 2, SPLIT = 3, ON = 0;
@@ -70,6 +95,15 @@ let work = 0;
 let budgetLeft = Infinity;
 /** Splitter planes of the build in progress (ClusterBsp.cutPlanes). */
 let cuts: number[] = [];
+/** Vertex coordinates read by peeling so far in this build, and the most it may read. */
+let peelWork = 0;
+let peelBudget = 0;
+/**
+ * Vertex coordinates peeling may read per face of the cluster (the worst
+ * grid cluster of the visibility benchmark reads about 2,000): past it, the
+ * build goes on with the sampled choice alone.
+ */
+const PEEL_PER_FACE = 20_000;
 const OVER_BUDGET = new Error('over the work budget');
 /**
  * The build's work budget, in vertex coordinates read: the worst cluster of
@@ -167,13 +201,13 @@ export class ClusterBsp {
       if (m.mesh.convex) {
         const planes = new Float64Array(frags.length * 4);
         frags.forEach((g, i) => { planes[i * 4] = g.a; planes[i * 4 + 1] = g.b; planes[i * 4 + 2] = g.c; planes[i * 4 + 3] = g.d; });
-        pieces.push({ frags, hull: { planes, hint: 0 } });
+        pieces.push(piece(frags, { planes, hint: 0 }));
       } else {
         // A mesh that is not convex: each face is a piece of its own, whose
         // "object" is the half-space behind its plane (what lies there is
         // drawn before the face when the face is seen from the front, after
         // it from the back — the nest order, right for one face too).
-        for (const g of frags) pieces.push({ frags: [g], hull: { planes: Float64Array.of(g.a, g.b, g.c, g.d), hint: 0 } });
+        for (const g of frags) pieces.push(piece([g], { planes: Float64Array.of(g.a, g.b, g.c, g.d), hint: 0 }));
       }
       solid.set(m.shape.id, m.shape.geometry.solid);
       bases.set(m.shape.id, facesIn);
@@ -182,7 +216,7 @@ export class ClusterBsp {
       facesIn += m.mesh.faceCount;
     }
     const nodes: { kind: number; plane: number[] | null; front: number; back: number; frags: Fragment[] }[] = [];
-    const build = (cell: Piece[], depth: number): number => {
+    const build = (cell: Piece[], depth: number, plan: Peel | null): number => {
       const index = nodes.length;
       const leaf = (): number => {
         nodes.push({ kind: LEAF, plane: null, front: -1, back: -1, frags: cell.flatMap((p) => p.frags) });
@@ -192,32 +226,20 @@ export class ClusterBsp {
       const outer = nestOuter(cell, eps);
       if (outer >= 0) {
         nodes.push({ kind: NEST, plane: null, front: -1, back: -1, frags: cell[outer]!.frags });
-        nodes[index]!.front = build(cell.filter((_, i) => i !== outer), depth + 1);
+        nodes[index]!.front = build(cell.filter((_, i) => i !== outer), depth + 1, null);
         return index;
       }
-      // Null when every face plane has every other piece behind it: the
-      // pieces coincide (coplanar duplicates) and are drawn in a fixed order.
-      const plane = chooseSplitter(cell, eps);
-      if (!plane) return leaf();
-      const on: Fragment[] = [], fronts: Piece[] = [], backs: Piece[] = [];
+      const peel = choose(cell, eps, plan);
+      if (!peel) return leaf();
+      const plane = peel.plane;
       // the splitter facing each side, for the edges it cuts (Fragment.edges)
       const cut = cuts.length / 4;
       cuts.push(plane[0]!, plane[1]!, plane[2]!, plane[3]!, -plane[0]!, -plane[1]!, -plane[2]!, -plane[3]!);
-      for (const p of cell) {
-        const f: Fragment[] = [], b: Fragment[] = [];
-        for (const g of p.frags) {
-          const side = classify(g, plane, eps);
-          if (side === ON) on.push(g);
-          else if (side === FRONT) f.push(g);
-          else if (side === BACK) b.push(g);
-          else splitInto(g, plane, cut, eps, f, b);
-        }
-        if (f.length > 0) fronts.push({ frags: f, hull: p.hull });
-        if (b.length > 0) backs.push({ frags: b, hull: p.hull });
-      }
+      const { on, fronts, backs } = divide(cell, plane, cut, eps);
       nodes.push({ kind: PLANE, plane, front: -1, back: -1, frags: on });
-      const front = fronts.length > 0 ? build(fronts, depth + 1) : -1;
-      const back = backs.length > 0 ? build(backs, depth + 1) : -1;
+      // what was cut off lies outside Y: a fresh start; behind lies Y, still to be peeled
+      const front = fronts.length > 0 ? build(fronts, depth + 1, null) : -1;
+      const back = backs.length > 0 ? build(backs, depth + 1, peel.hull ? peel : null) : -1;
       nodes[index]!.front = front;
       nodes[index]!.back = back;
       return index;
@@ -227,7 +249,9 @@ export class ClusterBsp {
     if (pieces.length > 0) {
       try {
         budgetLeft = limit;
-        build(pieces, 0);
+        peelWork = 0;
+        peelBudget = PEEL_PER_FACE * facesIn;
+        build(pieces, 0, null);
       } catch (e) {
         if (e !== OVER_BUDGET) throw e;
         sorted = true;
@@ -539,6 +563,117 @@ function chooseSplitter(cell: Piece[], eps: number): number[] | null {
     }
   }
   return null;
+}
+
+/** The faces on a plane, and the pieces in front of and behind it (cut edges named after splitter `cut`). */
+function divide(cell: Piece[], plane: number[], cut: number, eps: number): { on: Fragment[]; fronts: Piece[]; backs: Piece[] } {
+  const on: Fragment[] = [], fronts: Piece[] = [], backs: Piece[] = [];
+  for (const p of cell) {
+    const f: Fragment[] = [], b: Fragment[] = [];
+    for (const g of p.frags) {
+      const side = classify(g, plane, eps);
+      if (side === ON) on.push(g);
+      else if (side === FRONT) f.push(g);
+      else if (side === BACK) b.push(g);
+      else splitInto(g, plane, cut, eps, f, b);
+    }
+    // a piece the plane leaves whole keeps its ball
+    if (f.length > 0) fronts.push(b.length === 0 && f.length === p.frags.length ? p : piece(f, p.hull));
+    if (b.length > 0) backs.push(f.length === 0 && b.length === p.frags.length ? p : piece(b, p.hull));
+  }
+  return { on, fronts, backs };
+}
+
+/**
+ * The splitter of a cell that needs one, as a peeling step (its `hull` null
+ * when the plane is not one): peeling while it is within its budget, else
+ * the sampled score. Null when no plane separates the pieces — they
+ * coincide (coplanar duplicates) and are drawn in a fixed order.
+ */
+function choose(cell: Piece[], eps: number, plan: Peel | null): Peel | null {
+  const peel = peelWork < peelBudget ? peeling(cell, eps, plan) : null;
+  if (peel) return peel;
+  const plane = chooseSplitter(cell, eps);
+  return plane ? { hull: null, planes: null, plane, cost: 0 } : null;
+}
+
+/** A peeling in progress: the object the others are made to nest in, and those of its planes they may still poke out of. */
+interface Peel {
+  readonly hull: Hull | null;
+  readonly planes: Int32Array | null;
+  /** The splitter this cell gets. */
+  readonly plane: number[];
+  /** Faces the needed planes cut, summed: what choosing Y is judged by. */
+  readonly cost: number;
+}
+
+/**
+ * Peeling: the cell's pieces are made to nest in one of them, Y, by cutting
+ * off what pokes out of Y's object with Y's own planes. What is cut off
+ * lies in front of the plane, Y behind it; the back side carries the
+ * peeling on (`plan`), with only the planes the others still poke out of —
+ * a plane nothing pokes out of is never needed further down, as the pieces
+ * there only shrink. Y is the piece whose peeling cuts fewest faces (summed
+ * over the planes it needs); each cell's plane is the one the others poke
+ * out of deepest, which cuts off most of them at once. A plane with some
+ * piece wholly in front of it cuts nothing and is taken at once. Null when
+ * no piece's planes cut the others (they are nested, or coincide).
+ */
+function peeling(cell: Piece[], eps: number, plan: Peel | null): Peel | null {
+  const y = plan ? cell.findIndex((p) => p.hull === plan.hull) : -1;
+  if (y >= 0) {
+    const p = peelOne(cell, y, plan!.planes, eps, Infinity);
+    if (p) return p;
+  }
+  let best: Peel | null = null;
+  for (let k = 0; k < cell.length; k++) {
+    const p = peelOne(cell, k, null, eps, best ? best.cost : Infinity);
+    if (p && (!best || p.cost < best.cost)) best = p;
+    if (best && best.cost === 0) break;
+  }
+  return best;
+}
+
+/**
+ * Peeling the cell into piece y through the given planes of its object (all
+ * of them when null): the planes still needed, the deepest of them, and the
+ * faces they cut; null when none is needed, or when the count passes
+ * `bound`.
+ */
+function peelOne(cell: Piece[], y: number, only: Int32Array | null, eps: number, bound: number): Peel | null {
+  const hull = cell[y]!.hull, planes = hull.planes, count = only ? only.length : planes.length / 4;
+  const needed: number[] = [];
+  let cost = 0, deepest = -1, depth = eps;
+  for (let i = 0; i < count; i++) {
+    const j = only ? only[i]! : i;
+    const q = j * 4, a = planes[q]!, b = planes[q + 1]!, c = planes[q + 2]!, d = planes[q + 3]!;
+    let out = 0;
+    for (let x = 0; x < cell.length; x++) {
+      if (x === y) continue;
+      const other = cell[x]!, ball = other.ball;
+      const s = a * ball[0]! + b * ball[1]! + c * ball[2]! - d;
+      if (s < -ball[3]! - eps) continue;
+      if (s > ball[3]! + eps) return { hull, planes: null, plane: [a, b, c, d], cost: 0 };
+      for (const g of other.frags) {
+        const p = g.pts;
+        peelWork += p.length;
+        let front = false, back = false;
+        for (let k = 0; k < p.length; k += 3) {
+          const t = a * p[k]! + b * p[k + 1]! + c * p[k + 2]! - d;
+          if (t > eps) { front = true; if (t > out) out = t; } else if (t < -eps) back = true;
+        }
+        if (front && back) cost++;
+      }
+    }
+    if (cost >= bound) return null;
+    if (out > eps) {
+      needed.push(j);
+      if (out > depth) { depth = out; deepest = j; }
+    }
+  }
+  if (deepest < 0) return null;
+  const q = deepest * 4;
+  return { hull, planes: Int32Array.from(needed), plane: [planes[q]!, planes[q + 1]!, planes[q + 2]!, planes[q + 3]!], cost };
 }
 
 /** True when the plane has some piece's faces (all of them checked) on each side. */

@@ -72,19 +72,24 @@ describe('exact visibility against a z-buffer', () => {
     for (const name of ['golf', 'interlocking-bars', 'pierced-box']) {
       const state = new SceneState(parseXml(readFileSync(`scenes/${name}.x3d`, 'utf8')));
       const centre = state.bounds().slice(0, 3);
-      const wrong = { exact: 0, painter: 0 };
-      let covered = 0;
-      for (const mode of ['exact', 'painter'] as const) {
-        const r = new Renderer(state, { visibility: mode });
+      // 'exact' is the order alone; 'output' the default picture, whose seam
+      // overlap may move an edge by a fraction of a pixel (bench:seams)
+      const wrong = { exact: 0, output: 0, painter: 0 };
+      let covered = 0, interior = 0;
+      for (const mode of ['exact', 'output', 'painter'] as const) {
+        const r = new Renderer(state, mode === 'output' ? {} : { visibility: mode, seamOverlap: 0 });
         const camera = cameraFor(state);
         for (let k = 0; k < 8; k++) {
           orbit(camera, centre, 0.8, k % 2 === 0 ? 0.5 : -0.7);
           const d = difference(state, r, camera, 160, 120);
           wrong[mode] += d.wrong;
           if (mode === 'exact') covered += d.covered;
+          if (mode !== 'painter') interior += d.interior;
         }
       }
       expect(wrong.exact / covered, name).toBeLessThanOrEqual(0.001);
+      expect(wrong.output / covered, name).toBeLessThanOrEqual(0.002);
+      expect(interior, name).toBe(0);
       expect(wrong.painter / covered, name).toBeGreaterThan(0.002);
     }
   });
