@@ -18,6 +18,7 @@ import { frameIds, idDifference, zbufferIds } from '../test/reference/zbuffer.mj
 import { writeResults, writeSection } from './report.mjs';
 
 const STEPS = Number(process.env.STEPS ?? 60);
+const WARM_UP = 20;
 const now = () => performance.now();
 const median = (a) => { const s = [...a].sort((x, y) => x - y); return s[Math.floor(s.length / 2)]; };
 const shape = (t, g, c) => `<Transform ${t}><Shape><Appearance><Material diffuseColor="${c}"/></Appearance>${g}</Shape></Transform>`;
@@ -74,37 +75,50 @@ function measure(name, text, tessellation) {
   // build: the whole structure from scratch, for the meshes of this view
   const meshes = exact.meshes;
   const builds = [];
-  let x = null;
   for (let k = 0; k < 5; k++) {
-    x = new ExactVisibility();
+    const fresh = new ExactVisibility();
     const t0 = now();
-    x.prepare(scene, meshes);
+    fresh.prepare(scene, meshes);
     builds.push(now() - t0);
   }
-  const visible = new Uint8Array(scene.shapes.length).fill(1);
+  // Each order is timed on its own renderer's structures, right after that
+  // renderer drew the same camera (its data as warm as the pipeline leaves
+  // it), then once more straight after ("repeated": everything in cache).
+  const x = exact.exact;
   const view = new View();
-  const traverse = [], sort = [], computeExact = [], computePainter = [];
-  for (let k = 0; k < STEPS; k++) {
-    for (const c of cams) orbit(c, centre, (2 * Math.PI) / STEPS, 0.002);
-    exact.render(cams[0], 800, 600);
-    painter.render(cams[1], 800, 600);
-    computeExact.push(exact.frame.stats.computeMs);
-    computePainter.push(painter.frame.stats.computeMs);
-    view.setup(cams[0], 800, 600);
-    let t0 = now();
-    x.traverse(view, visible);
+  const traverseOnce = () => {
+    x.traverse(view, exact.visible);
     for (let i = 0; i < x.count; i++) {
       const c = x.itemCluster(x.order[i]);
       if (c >= 0) x.clusterOrder(c, view);
     }
-    traverse.push(now() - t0);
-    t0 = now();
+  };
+  const traverse = [], again = [], sort = [], sortAgain = [], computeExact = [], computePainter = [];
+  // the first WARM_UP steps are not timed: compiled code, not its tiers, is measured
+  for (let k = -WARM_UP; k < STEPS; k++) {
+    for (const c of cams) orbit(c, centre, (2 * Math.PI) / STEPS, 0.002);
+    exact.render(cams[0], 800, 600);
+    view.setup(cams[0], 800, 600);
+    let t0 = now();
+    traverseOnce();
+    const t1 = now();
+    traverseOnce();
+    const t2 = now();
+    painter.render(cams[1], 800, 600);
+    const t3 = now();
     paintersOrder(painter.frame);
-    sort.push(now() - t0);
+    const t4 = now();
+    paintersOrder(painter.frame);
+    const t5 = now();
+    if (k < 0) continue;
+    computeExact.push(exact.frame.stats.computeMs);
+    computePainter.push(painter.frame.stats.computeMs);
+    traverse.push(t1 - t0); again.push(t2 - t1); sort.push(t4 - t3); sortAgain.push(t5 - t4);
   }
   return {
     name, shapes: scene.shapes.length, faces, fragments, clusters: exact.frame.stats.clusters, sorted: exact.frame.stats.clustersSorted,
-    buildMs: median(builds), traverseMs: median(traverse), sortMs: median(sort), sortedPolygons: painter.frame.count,
+    buildMs: median(builds), traverseMs: median(traverse), traverseAgainMs: median(again), sortMs: median(sort), sortAgainMs: median(sortAgain),
+    sortedPolygons: painter.frame.count,
     exactMs: median(computeExact), painterMs: median(computePainter),
   };
 }
@@ -140,9 +154,9 @@ for (const [groups, seg] of [[8, 16], [60, 20], [150, 32], [300, 32]]) rows.push
 
 const fmt = (v, d = 2) => v.toFixed(d);
 const table = [
-  '| scene | shapes | polygons | fragments (×) | clusters | build ms | traverse ms | painter sort ms | compute ms exact | compute ms painter |',
-  '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
-  ...rows.map((r) => `| ${r.name} | ${r.shapes} | ${r.faces} | ${r.fragments} (${fmt(r.fragments / r.faces)}) | ${r.clusters}${r.sorted ? ` (${r.sorted} sorted)` : ''} | ${fmt(r.buildMs, 1)} | ${fmt(r.traverseMs, 3)} | ${fmt(r.sortMs, 3)} | ${fmt(r.exactMs)} | ${fmt(r.painterMs)} |`),
+  '| scene | shapes | polygons | fragments (×) | clusters | build ms | traverse ms: after its render / repeated | painter sort ms: after its render / repeated | traverse ÷ sort | compute ms exact | compute ms painter |',
+  '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
+  ...rows.map((r) => `| ${r.name} | ${r.shapes} | ${r.faces} | ${r.fragments} (${fmt(r.fragments / r.faces)}) | ${r.clusters}${r.sorted ? ` (${r.sorted} sorted)` : ''} | ${fmt(r.buildMs, 1)} | ${fmt(r.traverseMs, 3)} / ${fmt(r.traverseAgainMs, 3)} | ${fmt(r.sortMs, 3)} / ${fmt(r.sortAgainMs, 3)} | ${fmt(r.traverseMs / r.sortMs)} / ${fmt(r.traverseAgainMs / r.sortAgainMs)} | ${fmt(r.exactMs)} | ${fmt(r.painterMs)} |`),
 ];
 const fixed = accuracy({ segments: 12 }), auto = accuracy('auto');
 const pct = (t) => `${(100 * t[1] / t[0]).toFixed(3)} %`;
@@ -155,8 +169,10 @@ const acc = [
 const machine = `${cpus().length} × ${cpus()[0]?.model ?? 'unknown CPU'}, Node ${process.versions.node}`;
 const body = [
   `Machine: ${machine}. 800 × 600 px, ${STEPS} camera changes around each scene; medians. `
-  + '"traverse" is the exact order for one camera change (tree of separating planes and the clusters\' BSPs); '
-  + '"painter sort" sorts the same scene\'s polygons by centre depth; "compute" is the whole camera change up to ordered, shaded screen polygons. '
+  + `after ${WARM_UP} untimed camera changes. `
+  + '"traverse" is the exact order for one camera change (tree of separating planes and the clusters\' BSPs; back faces are culled by the drawing, in both modes); '
+  + '"painter sort" sorts the same scene\'s front-facing, on-screen polygons by centre depth. Each is timed on its own renderer right after that renderer drew the camera, then once more straight after (repeated). '
+  + '"compute" is the whole camera change up to ordered, shaded screen polygons. '
   + '"build" is the structure from scratch (done when the scene loads or changes, not per camera change).',
   '',
   ...table,

@@ -118,6 +118,8 @@ export class FaceScratch {
   pinned = new Int32Array(256);
   /** Per face of the cluster being drawn: the order position of its first fragment (ClusterBsp.faceBase). */
   firstDrawn = new Int32Array(256);
+  /** Per fragment drawn by drawFragments, in its order: 1 when it faces away from the eye. */
+  fragmentBack = new Uint8Array(256);
   /** Overlap of the edges between pieces of the polygon being drawn (fan triangles, shading cuts). */
   inner = 0;
   /** Per vertex of the current shape: colour seen from the front and from the back (r g b each), and when it was computed. */
@@ -303,7 +305,8 @@ export function drawShape(
  * order given: world-space vertices to (X, Y, W), then as any face. Each
  * fragment is shaded as the face it came from — flat in the face's colour,
  * or with the colour field of the whole face — so the pieces of one face
- * meet without a visible edge.
+ * meet without a visible edge. Back faces of solid shapes are culled here
+ * (ids is compacted in place).
  */
 export function drawFragments(
   bsp: ClusterBsp, ids: Uint32Array, from: number, to: number, shapes: readonly ShapeInstance[],
@@ -311,6 +314,20 @@ export function drawFragments(
 ): void {
   const pos = bsp.positions, start = bsp.start, planes = bsp.planes, edges = bsp.edges;
   const ex = view.eye[0]!, ey = view.eye[1]!, ez = view.eye[2]!;
+  // Back faces of solid shapes out (the order leaves them in, ClusterBsp.traverse),
+  // each fragment's side noted for the drawing below.
+  if (t.fragmentBack.length < to) t.fragmentBack = new Uint8Array(to * 2);
+  const behind = t.fragmentBack, solid = bsp.solid;
+  let kept = from;
+  for (let i = from; i < to; i++) {
+    const g = ids[i]!, q = g * 4;
+    const back = !(planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez - planes[q + 3]! > 0);
+    if (back && solid[g] === 1) continue;
+    behind[kept] = back ? 1 : 0;
+    ids[kept++] = g;
+  }
+  frame.stats.culledBackface += to - kept;
+  to = kept;
   let current = -1;
   if (t.overlap > 0) {
     // the seams need each member's face sides, thicknesses and outline, and
@@ -348,8 +365,7 @@ export function drawFragments(
       any |= codes[k]!;
     }
     if ((all & REJECT) !== 0) { frame.stats.culledFrustum++; continue; }
-    const q = g * 4;
-    const back = !(planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez - planes[q + 3]! > 0);
+    const back = behind[i] === 1;
     // Edge tags (see the header). A cut by the BSP joins another piece of
     // the same face: the piece on the far side of the splitter is drawn
     // first and reaches under the other. A face's own edge reaches under

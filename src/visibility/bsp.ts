@@ -114,6 +114,8 @@ const OVER_BUDGET = new Error('over the work budget');
 const BUDGET_PER_FACE = 30_000, BUDGET_FLOOR = 1e6, BUDGET_CAP = 1e8;
 /** Node kinds: a splitting plane, a leaf, a nest (own fragments around one child), and the sorted fallback. */
 export const PLANE = 0, LEAF = 1, NEST = 2, SORTED = 3;
+/** The flag beside a node's kind, and the values per node record (ClusterBsp.nodes). */
+const TWO_SIDED = 4, NODE_STRIDE = 5;
 
 /** Beyond this depth a cell is drawn as it is (only degenerate input gets there). */
 const MAX_DEPTH = 400;
@@ -159,15 +161,15 @@ export class ClusterBsp {
   readonly vertexSlots: number;
   /** Per fragment: where its shape's vertices start among the cluster's. */
   readonly vertexBase: Int32Array;
-  /** Nodes: plane (leaves have none), children (−1 for none), own fragments [first, last). */
+  /** Node planes, a b c d each (leaves and nests have none). */
   readonly nodePlane: Float64Array;
-  readonly front: Int32Array;
-  readonly back: Int32Array;
-  readonly kind: Uint8Array;
-  /** 1 when a node's own fragments include a shape drawn two-sided (solid FALSE). */
-  readonly twoSided: Uint8Array;
-  readonly first: Uint32Array;
-  readonly last: Uint32Array;
+  /**
+   * Nodes, NODE_STRIDE values each, together so a traversal reads one
+   * record per node: kind, plus TWO_SIDED when the node's own fragments
+   * include a shape drawn two-sided (solid FALSE); front and back children
+   * (−1 for none); own fragments [first, last).
+   */
+  readonly nodes: Int32Array;
   /** Faces given, and fragments after splitting. */
   readonly facesIn: number;
   readonly fragments: number;
@@ -298,22 +300,17 @@ export class ClusterBsp {
     });
     const nn = nodes.length;
     this.nodePlane = new Float64Array(nn * 4);
-    this.front = new Int32Array(nn);
-    this.back = new Int32Array(nn);
-    this.kind = new Uint8Array(nn);
-    this.twoSided = new Uint8Array(nn);
-    this.first = new Uint32Array(nn);
-    this.last = new Uint32Array(nn);
+    this.nodes = new Int32Array(nn * NODE_STRIDE);
     let k = 0;
     nodes.forEach((n, i) => {
       if (n.plane) this.nodePlane.set(n.plane, i * 4);
-      this.kind[i] = n.kind;
-      this.twoSided[i] = n.frags.some((g) => !solid.get(g.shape)) ? 1 : 0;
-      this.front[i] = n.front;
-      this.back[i] = n.back;
-      this.first[i] = k;
+      const r = i * NODE_STRIDE;
+      this.nodes[r] = n.kind | (n.frags.some((g) => !solid.get(g.shape)) ? TWO_SIDED : 0);
+      this.nodes[r + 1] = n.front;
+      this.nodes[r + 2] = n.back;
+      this.nodes[r + 3] = k;
       k += n.frags.length;
-      this.last[i] = k;
+      this.nodes[r + 4] = k;
     });
     this.centroids = new Float64Array(sorted ? all.length * 3 : 0);
     if (sorted) {
@@ -334,15 +331,19 @@ export class ClusterBsp {
 
   /**
    * Appends the fragments to draw, back to front as seen from `eye`, to
-   * out[count..] and returns the new count. Back faces of solid shapes are
-   * left out; within a node the back-facing fragments come first.
+   * out[count..] and returns the new count: the order alone. Where a node
+   * holds only shapes drawn one-sided (solid), its fragments are appended
+   * as they are, back faces too — culling them is the drawing's work, as in
+   * painter's order, and costs the same there (drawFragments tests each
+   * fragment once). Where a node holds a two-sided shape, its back-facing
+   * fragments come first, then the front-facing ones, and solid shapes'
+   * back faces are left out.
    */
   traverse(eye: Float64Array, out: Uint32Array, count: number, stack: Int32Array): number {
-    if (this.kind.length === 0) return count;
+    if (this.nodes.length === 0) return count;
     if (this.sorted) return this.farToNear(eye, out, count);
     const ex = eye[0]!, ey = eye[1]!, ez = eye[2]!;
-    const planes = this.planes, solid = this.solid, kind = this.kind, first = this.first, last = this.last;
-    const front = this.front, back = this.back, np = this.nodePlane, twoSided = this.twoSided;
+    const planes = this.planes, solid = this.solid, nd = this.nodes, np = this.nodePlane;
     // The stack holds nodes to visit (≥ 0) and runs of a node's own
     // fragments that are due: −1 − (2·node + pass), pass 0 the back-facing
     // ones and pass 1 the front-facing ones.
@@ -351,38 +352,54 @@ export class ClusterBsp {
     while (top > 0) {
       const ref = stack[--top]!;
       if (ref >= 0) {
-        const k = kind[ref]!;
+        const r = ref * NODE_STRIDE, flags = nd[r]!, k = flags & 3;
         // the back-facing pass only where back faces are drawn at all
-        const own0 = -1 - 2 * ref, own1 = own0 - 1, both = twoSided[ref] === 1;
+        const own0 = -1 - 2 * ref, own1 = own0 - 1, both = (flags & TWO_SIDED) !== 0;
         if (k === LEAF) {
-          stack[top++] = own1;
-          if (both) stack[top++] = own0;
+          if (!both) {
+            // one-sided: the run as it is, now (nothing else comes between)
+            for (let g = nd[r + 3]!, end = nd[r + 4]!; g < end; g++) out[count++] = g;
+          } else {
+            stack[top++] = own1;
+            stack[top++] = own0;
+          }
         } else if (k === NEST) {
           // outer back faces, what is inside, outer front faces
           stack[top++] = own1;
-          stack[top++] = front[ref]!;
+          stack[top++] = nd[r + 1]!;
           if (both) stack[top++] = own0;
         } else {
           const p = ref * 4;
           const inFront = np[p]! * ex + np[p + 1]! * ey + np[p + 2]! * ez - np[p + 3]! > 0;
-          const near = inFront ? front[ref]! : back[ref]!;
-          const far = inFront ? back[ref]! : front[ref]!;
+          const near = inFront ? nd[r + 1]! : nd[r + 2]!;
+          const far = inFront ? nd[r + 2]! : nd[r + 1]!;
           if (near >= 0) stack[top++] = near;
-          stack[top++] = own1;
-          if (both) stack[top++] = own0;
-          if (far >= 0) stack[top++] = far;
+          const f = far * NODE_STRIDE;
+          if (!both && (far < 0 || nd[f] === LEAF)) {
+            // The usual step of a peeling: a one-sided node whose far side
+            // is nothing or a one-sided leaf. Both runs now, as they would
+            // be popped next.
+            if (far >= 0) for (let g = nd[f + 3]!, end = nd[f + 4]!; g < end; g++) out[count++] = g;
+            for (let g = nd[r + 3]!, end = nd[r + 4]!; g < end; g++) out[count++] = g;
+          } else {
+            stack[top++] = own1;
+            if (both) stack[top++] = own0;
+            if (far >= 0) stack[top++] = far;
+          }
         }
         continue;
       }
-      const code = -1 - ref, node = code >> 1;
-      const end = last[node]!;
-      if ((code & 1) === 1) {
-        for (let g = first[node]!; g < end; g++) {
+      const code = -1 - ref, r = (code >> 1) * NODE_STRIDE;
+      const end = nd[r + 4]!;
+      if ((nd[r]! & TWO_SIDED) === 0) {
+        for (let g = nd[r + 3]!; g < end; g++) out[count++] = g;
+      } else if ((code & 1) === 1) {
+        for (let g = nd[r + 3]!; g < end; g++) {
           const q = g * 4;
           if (planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez > planes[q + 3]!) out[count++] = g;
         }
       } else {
-        for (let g = first[node]!; g < end; g++) {
+        for (let g = nd[r + 3]!; g < end; g++) {
           const q = g * 4;
           if (solid[g] === 0 && !(planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez > planes[q + 3]!)) out[count++] = g;
         }
@@ -415,7 +432,7 @@ export class ClusterBsp {
 
   /** Deepest stack traverse() can need. */
   get stackSize(): number {
-    return this.kind.length * 4 + 4;
+    return (this.nodes.length / NODE_STRIDE) * 4 + 4;
   }
 }
 
@@ -586,12 +603,17 @@ function divide(cell: Piece[], plane: number[], cut: number, eps: number): { on:
 
 /**
  * The splitter of a cell that needs one, as a peeling step (its `hull` null
- * when the plane is not one): peeling while it is within its budget, else
- * the sampled score. Null when no plane separates the pieces — they
- * coincide (coplanar duplicates) and are drawn in a fixed order.
+ * when the plane is not one): peeling while it is within its budget and
+ * the cell is mostly bodies, else the sampled score. Null when no plane
+ * separates the pieces — they coincide (coplanar duplicates) and are drawn
+ * in a fixed order.
  */
 function choose(cell: Piece[], eps: number, plan: Peel | null): Peel | null {
-  const peel = peelWork < peelBudget ? peeling(cell, eps, plan) : null;
+  // Peeling is for a few bodies; the faces of a mesh that is not convex,
+  // each a piece with a half-space for its object, are left to the score.
+  let faces = 0;
+  for (const p of cell) if (p.hull.planes.length === 4) faces++;
+  const peel = peelWork < peelBudget && 2 * faces <= cell.length ? peeling(cell, eps, plan) : null;
   if (peel) return peel;
   const plane = chooseSplitter(cell, eps);
   return plane ? { hull: null, planes: null, plane, cost: 0 } : null;
@@ -615,9 +637,10 @@ interface Peel {
  * a plane nothing pokes out of is never needed further down, as the pieces
  * there only shrink. Y is the piece whose peeling cuts fewest faces (summed
  * over the planes it needs); each cell's plane is the one the others poke
- * out of deepest, which cuts off most of them at once. A plane with some
- * piece wholly in front of it cuts nothing and is taken at once. Null when
- * no piece's planes cut the others (they are nested, or coincide).
+ * out of deepest, which cuts off most of them at once. Between two pieces,
+ * a plane with the other wholly in front of it cuts nothing and is taken
+ * at once. Null when no piece's planes cut the others (they are nested,
+ * or coincide).
  */
 function peeling(cell: Piece[], eps: number, plan: Peel | null): Peel | null {
   const y = plan ? cell.findIndex((p) => p.hull === plan.hull) : -1;
@@ -653,7 +676,12 @@ function peelOne(cell: Piece[], y: number, only: Int32Array | null, eps: number,
       const other = cell[x]!, ball = other.ball;
       const s = a * ball[0]! + b * ball[1]! + c * ball[2]! - d;
       if (s < -ball[3]! - eps) continue;
-      if (s > ball[3]! + eps) return { hull, planes: null, plane: [a, b, c, d], cost: 0 };
+      if (s > ball[3]! + eps) {
+        // wholly in front: cut off without a cut (and with one other piece, a free cut)
+        if (cell.length === 2) return { hull, planes: null, plane: [a, b, c, d], cost: 0 };
+        if (s - ball[3]! > out) out = s - ball[3]!;
+        continue;
+      }
       for (const g of other.frags) {
         const p = g.pts;
         peelWork += p.length;

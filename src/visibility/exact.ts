@@ -80,6 +80,10 @@ export class ExactVisibility {
   private nodeBack = new Int32Array(0);
   private nodeBounds = new Float64Array(0);
   private items: Item[] = [];
+  /** The items as flat arrays, for traverse(): shape (−1 for a cluster), cluster (−1 for a shape), bounding sphere x y z r. */
+  private itemShapes = new Int32Array(0);
+  private itemClusters = new Int32Array(0);
+  private itemBounds = new Float64Array(0);
   private root = 0;
   private builtVersion = -1;
   private stack = new Int32Array(64);
@@ -139,32 +143,33 @@ export class ExactVisibility {
     if (this.items.length === 0) return;
     if (this.order.length < this.items.length) this.order = new Int32Array(this.items.length * 2);
     const eye = view.eye, ex = eye[0]!, ey = eye[1]!, ez = eye[2]!;
-    const np = this.nodePlane, nb = this.nodeBounds, stack = this.stack;
+    const np = this.nodePlane, nb = this.nodeBounds, stack = this.stack, itemShapes = this.itemShapes, ib = this.itemBounds;
+    const fronts = this.nodeFront, backs = this.nodeBack, order = this.order;
     let top = 0;
     stack[top++] = this.root;
     while (top > 0) {
       const ref = stack[--top]!;
       if (ref < 0) {
-        const item = -1 - ref, it = this.items[item]!, b = it.bounds;
-        const shown = it.shape >= 0 ? visible[it.shape] === 1 : !view.sphereOutside(b[0]!, b[1]!, b[2]!, b[3]!);
-        if (shown) this.order[this.count++] = item;
+        const item = -1 - ref, shape = itemShapes[item]!, q = item * 4;
+        const shown = shape >= 0 ? visible[shape] === 1 : !view.sphereOutside(ib[q]!, ib[q + 1]!, ib[q + 2]!, ib[q + 3]!);
+        if (shown) order[this.count++] = item;
         continue;
       }
       const q = ref * 4;
       if (view.sphereOutside(nb[q]!, nb[q + 1]!, nb[q + 2]!, nb[q + 3]!)) continue;
       const inFront = np[q]! * ex + np[q + 1]! * ey + np[q + 2]! * ez - np[q + 3]! > 0;
       // pushed near side first, so the far side is popped (drawn) first
-      stack[top++] = inFront ? this.nodeFront[ref]! : this.nodeBack[ref]!;
-      stack[top++] = inFront ? this.nodeBack[ref]! : this.nodeFront[ref]!;
+      stack[top++] = inFront ? fronts[ref]! : backs[ref]!;
+      stack[top++] = inFront ? backs[ref]! : fronts[ref]!;
     }
   }
 
   itemShape(item: number): number {
-    return this.items[item]!.shape;
+    return this.itemShapes[item]!;
   }
 
   itemCluster(item: number): number {
-    return this.items[item]!.cluster;
+    return this.itemClusters[item]!;
   }
 
   /** Fills `fragments` with a cluster's fragments in draw order; returns how many. */
@@ -303,6 +308,10 @@ export class ExactVisibility {
     this.nodeBack = Int32Array.from(backs);
     this.nodeBounds = Float64Array.from(bounds);
     this.stack = new Int32Array(2 * (fronts.length + 2));
+    this.itemShapes = Int32Array.from(this.items, (it) => it.shape);
+    this.itemClusters = Int32Array.from(this.items, (it) => it.cluster);
+    this.itemBounds = new Float64Array(this.items.length * 4);
+    this.items.forEach((it, k) => this.itemBounds.set(it.bounds, k * 4));
     this.itemBox = new Float64Array(this.items.length * 6);
     const slot = new Int32Array(scene.shapes.length).fill(-1);
     shapes.forEach((s, i) => { slot[s.id] = i; });

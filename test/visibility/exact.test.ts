@@ -3,6 +3,7 @@
 // different object, at pixel centres, from the same tessellation and camera.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import type { Mesh } from '../../src/geometry/mesh.js';
 import * as quat from '../../src/math/quat.js';
 import { View } from '../../src/pipeline/view.js';
 import { Renderer, cameraFor } from '../../src/render.js';
@@ -144,7 +145,7 @@ describe('the structure', () => {
     expect(() => new Renderer(state, { visibility: 'zbuffer' as 'exact' })).toThrow(/visibility must be 'exact' or 'painter' \(got "zbuffer"\)/);
   });
 
-  it('splits only clusters of intersecting shapes, and keeps fragments within 2× on random scenes', () => {
+  it('splits only clusters of intersecting shapes, and keeps fragments well within 2× on random scenes', () => {
     let faces = 0, fragments = 0;
     for (let seed = 1; seed <= 100; seed++) {
       const { state, camera } = randomCase(seed);
@@ -154,12 +155,65 @@ describe('the structure', () => {
       faces += r.frame.stats.polygonsIn - r.frame.stats.splits;
     }
     expect(fragments).toBeGreaterThan(faces);
-    expect(fragments / faces).toBeLessThanOrEqual(2);
+    // peeling keeps about 1.42× here (the score it replaced kept 1.65×)
+    expect(fragments / faces).toBeLessThanOrEqual(1.6);
     // apart shapes are never split
     const apart = new SceneState(parseXml(readFileSync('scenes/many-spheres.x3d', 'utf8')));
     const r = new Renderer(apart, { visibility: 'exact' });
     r.render(cameraFor(apart), 256, 256);
     expect(r.frame.stats).toMatchObject({ clusters: 0, splits: 0 });
+  });
+
+  it('peels a small shape out of a large one it pokes into, leaving the large one uncut', () => {
+    const state = new SceneState(parseXml(x3d(
+      '<Shape><Appearance><Material/></Appearance><Sphere/></Shape>'
+      + '<Transform translation="0.95 0.1 0" rotation="0.3 0.8 0.5 0.7"><Shape><Appearance><Material/></Appearance><Box size="0.5 0.4 0.3"/></Shape></Transform>',
+    )));
+    const r = new Renderer(state, { visibility: 'exact', tessellation: { segments: 24 } });
+    r.render(cameraFor(state), 64, 64);
+    const meshes = (r as unknown as { meshes: Mesh[] }).meshes;
+    const members = state.shapes.map((shape) => ({ shape, mesh: meshes[shape.id]! }));
+    const bsp = new ClusterBsp(members, 1e-9);
+    const sphere = members[0]!.mesh.faceCount;
+    let ofSphere = 0, ofBox = 0;
+    for (let g = 0; g < bsp.fragments; g++) (bsp.shape[g] === members[0]!.shape.id ? ofSphere++ : ofBox++);
+    // the box is cut where it pokes out; the sphere's faces stay whole
+    expect(ofSphere).toBe(sphere);
+    expect(ofBox).toBeGreaterThan(6);
+    expect(bsp.fragments).toBeLessThan(1.2 * bsp.facesIn);
+    // and the order is right from all around (eye outside both, and inside the sphere)
+    for (const [x, y, z] of [[3, 0.5, 0.2], [-2, 1, 2], [0.2, 0.1, 0.1], [1.6, 0.2, 0.1], [0, -3, 0.5]] as const) {
+      const camera = new Camera();
+      camera.position.set([x, y, z]);
+      quat.lookRotation(camera.orientation, 0.9 - x, 0.1 - y, -z, 0, 1, 0);
+      camera.near = 0.01;
+      const d = difference(state, new Renderer(state, { visibility: 'exact', tessellation: { segments: 24 }, seamOverlap: 0 }), camera, 96, 96);
+      expect(d.wrong, `eye ${x} ${y} ${z}`).toBe(0);
+    }
+  });
+
+  it('orders every fragment of a one-sided cluster once, leaving back faces to the drawing', () => {
+    const state = new SceneState(parseXml(x3d(
+      '<Shape><Appearance><Material/></Appearance><Sphere/></Shape>'
+      + '<Transform rotation="1 0 0 0.6"><Shape><Appearance><Material/></Appearance><Cylinder radius="0.4" height="3"/></Shape></Transform>'
+      + '<Transform translation="0.8 0 0"><Shape><Appearance><Material/></Appearance><Box/></Shape></Transform>',
+    )));
+    const camera = cameraFor(state);
+    const r = new Renderer(state, { visibility: 'exact', tessellation: { segments: 12 } });
+    r.render(camera, 64, 64);
+    const meshes = (r as unknown as { meshes: Mesh[] }).meshes;
+    const members = state.shapes.map((shape) => ({ shape, mesh: meshes[shape.id]! }));
+    const bsp = new ClusterBsp(members, 1e-9);
+    expect(Array.from(bsp.solid).every((v) => v === 1)).toBe(true);
+    const out = new Uint32Array(bsp.fragments);
+    const n = bsp.traverse(camera.position, out, 0, new Int32Array(bsp.stackSize));
+    expect(n).toBe(bsp.fragments);
+    expect(new Set(out).size).toBe(bsp.fragments);
+    // the drawing culls the back faces: every fragment is counted once, drawn
+    // (with the pieces shading added) or culled
+    const s = r.frame.stats;
+    expect(s.polygonsIn).toBe(s.culledBackface + s.culledFrustum + s.culledOccluded + s.drawn - s.shadingPieces);
+    expect(s.culledBackface).toBeGreaterThan(0);
   });
 
   it('rebuilds only the cluster a changed Transform touches, and nothing when nothing changed', () => {
