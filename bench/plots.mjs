@@ -102,9 +102,16 @@ console.log('wrote bench/plots/time-vs-error.svg and bench/plots/frame-vs-polygo
     })(),
     (() => {
       const pct = (t) => (100 * t[1] / t[0]).toFixed(t[1] === 0 ? 0 : 3);
-      const apart = vis.rows.filter((r) => r.clusters === 0), dense = vis.rows.filter((r) => r.name.includes('groups'));
-      const speed = (rs) => range(rs.map((r) => r.sortMs / r.traverseMs));
-      return `- **Exact visibility**: against a z-buffer on 300 random scenes of intersecting primitives, ${pct(vis.accuracy.auto.exact)} % of pixels show the wrong object (painter's order: ${pct(vis.accuracy.auto.painter)} %). Per camera change, walking the structure is ${speed(apart)}× faster than painter's sort on shapes that do not touch (target: no slower — met), but ${range(dense.map((r) => r.traverseMs / r.sortMs))}× slower on grids where every shape intersects others (not met there); splitting adds ${range(dense.map((r) => r.fragments / r.faces), 2)}× fragments on those grids (target ≤ 2×).`;
+      const ratio = (r) => r.traverseMs / r.sortMs, again = (r) => r.traverseAgainMs / r.sortAgainMs;
+      const slower = vis.rows.filter((r) => ratio(r) > 1);
+      const over = vis.rows.filter((r) => r.fragments / r.faces > 2);
+      const rnd = vis.accuracy.auto;
+      const x = (r) => `${r.name} ${(r.fragments / r.faces).toFixed(2)}×`;
+      return `- **Exact visibility**: against a z-buffer on 300 random scenes of intersecting primitives, ${pct(rnd.exact)} % of pixels show the wrong object (painter's order: ${pct(rnd.painter)} %). `
+        + `Per camera change, walking the structure takes ${range(vis.rows.map(ratio), 2)}× the time of painter's sort, each timed after its own render (${range(vis.rows.map(again), 2)}× repeated), from 18 to 100k polygons `
+        + `(target: no slower — ${slower.length === 0 ? 'met' : `not met for ${slower.map((r) => r.name).join(', ')}`}). `
+        + `Splitting leaves the random scenes ${(rnd.fragments / rnd.faces).toFixed(2)}× their faces (worst scene ${rnd.worst.toFixed(2)}×) and ${vis.rows.filter((r) => r.clusters > 0 && r.fragments / r.faces <= 2).map(x).join(', ')} `
+        + `(target ≤ 2× — ${over.length === 0 ? 'met' : `not met for ${over.map(x).join(', ')}`}; the pierced box needs about 2.6× by geometry alone).`;
     })(),
     (() => {
       const range2 = (xs, d = 1) => `${Math.min(...xs).toFixed(d)}–${Math.max(...xs).toFixed(d)}`;

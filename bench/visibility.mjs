@@ -124,7 +124,7 @@ function measure(name, text, tessellation) {
 }
 
 function accuracy(tessellation) {
-  const total = { exact: [0, 0, 0], painter: [0, 0, 0] };
+  const total = { exact: [0, 0, 0], painter: [0, 0, 0], faces: 0, fragments: 0, worst: 1 };
   for (let seed = 1; seed <= 300; seed++) {
     const state = new SceneState(parseX3D(randomScene(seed), { parser: 'xml' }));
     const c = randomCamera(seed);
@@ -140,6 +140,11 @@ function accuracy(tessellation) {
       view.setup(camera, 128, 128);
       const d = idDifference(zbufferIds(state, r, view), frameIds(r.frame), 128, 128);
       total[mode][0] += d.covered; total[mode][1] += d.wrong; total[mode][2] += d.interior;
+      if (mode === 'exact') {
+        const st = r.frame.stats, faces = st.polygonsIn - st.splits;
+        total.faces += faces; total.fragments += st.polygonsIn;
+        total.worst = Math.max(total.worst, st.polygonsIn / faces);
+      }
     }
   }
   return total;
@@ -161,10 +166,10 @@ const table = [
 const fixed = accuracy({ segments: 12 }), auto = accuracy('auto');
 const pct = (t) => `${(100 * t[1] / t[0]).toFixed(3)} %`;
 const acc = [
-  '| tessellation | pixels covered | exact: wrong | exact: wrong away from edges | painter: wrong |',
-  '|---|---:|---:|---:|---:|',
-  `| 12 segments | ${fixed.exact[0]} | ${pct(fixed.exact)} | ${fixed.exact[2]} | ${pct(fixed.painter)} |`,
-  `| auto | ${auto.exact[0]} | ${pct(auto.exact)} | ${auto.exact[2]} | ${pct(auto.painter)} |`,
+  '| tessellation | pixels covered | exact: wrong | exact: wrong away from edges | painter: wrong | fragments: all scenes (worst scene) |',
+  '|---|---:|---:|---:|---:|---:|',
+  ...[['12 segments', fixed], ['auto', auto]].map(([name, t]) =>
+    `| ${name} | ${t.exact[0]} | ${pct(t.exact)} | ${t.exact[2]} | ${pct(t.painter)} | ${fmt(t.fragments / t.faces)}× (${fmt(t.worst)}×) |`),
 ];
 const machine = `${cpus().length} × ${cpus()[0]?.model ?? 'unknown CPU'}, Node ${process.versions.node}`;
 const body = [

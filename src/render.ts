@@ -279,8 +279,8 @@ export class Renderer {
       const n = x.clusterOrder(c, view);
       unseen -= bsp.fragments;
       stats.polygonsIn += bsp.fragments;
-      stats.culledBackface += bsp.fragments - n;
-      drawFragments(bsp, x.fragments, 0, n, shapes, meshes, view, this.lights, headlight, frame, this.scratch);
+      const kept = drawFragments(bsp, x.fragments, 0, n, shapes, meshes, view, this.lights, headlight, frame, this.scratch);
+      stats.culledBackface += bsp.fragments - kept;
     }
     stats.polygonsIn += unseen;
     stats.culledFrustum += unseen;

@@ -118,7 +118,8 @@ export class FaceScratch {
   pinned = new Int32Array(256);
   /** Per face of the cluster being drawn: the order position of its first fragment (ClusterBsp.faceBase). */
   firstDrawn = new Int32Array(256);
-  /** Per fragment drawn by drawFragments, in its order: 1 when it faces away from the eye. */
+  /** The fragments drawFragments draws, in order, and for each 1 when it faces away from the eye. */
+  fragmentIds = new Uint32Array(256);
   fragmentBack = new Uint8Array(256);
   /** Overlap of the edges between pieces of the polygon being drawn (fan triangles, shading cuts). */
   inner = 0;
@@ -305,33 +306,39 @@ export function drawShape(
  * order given: world-space vertices to (X, Y, W), then as any face. Each
  * fragment is shaded as the face it came from — flat in the face's colour,
  * or with the colour field of the whole face — so the pieces of one face
- * meet without a visible edge. Back faces of solid shapes are culled here
- * (ids is compacted in place).
+ * meet without a visible edge. `runs[from..to)` is the order as runs of
+ * fragments (ClusterBsp.traverse). Back faces of solid shapes are culled
+ * here; returns how many fragments are left.
  */
 export function drawFragments(
-  bsp: ClusterBsp, ids: Uint32Array, from: number, to: number, shapes: readonly ShapeInstance[],
+  bsp: ClusterBsp, runs: Uint32Array, from: number, to: number, shapes: readonly ShapeInstance[],
   meshes: readonly (Mesh | null)[], view: View, lights: LightSet, headlight: boolean, frame: Frame, t: FaceScratch,
-): void {
+): number {
   const pos = bsp.positions, start = bsp.start, planes = bsp.planes, edges = bsp.edges;
   const ex = view.eye[0]!, ey = view.eye[1]!, ez = view.eye[2]!;
-  // Back faces of solid shapes out (the order leaves them in, ClusterBsp.traverse),
-  // each fragment's side noted for the drawing below.
-  if (t.fragmentBack.length < to) t.fragmentBack = new Uint8Array(to * 2);
-  const behind = t.fragmentBack, solid = bsp.solid;
-  let kept = from;
-  for (let i = from; i < to; i++) {
-    const g = ids[i]!, q = g * 4;
-    const back = !(planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez - planes[q + 3]! > 0);
-    if (back && solid[g] === 1) continue;
-    behind[kept] = back ? 1 : 0;
-    ids[kept++] = g;
+  // The fragments in order, less the back faces of solid shapes (the order
+  // leaves them in), each one's side noted for the drawing below.
+  if (t.fragmentIds.length < bsp.fragments) {
+    t.fragmentIds = new Uint32Array(bsp.fragments * 2);
+    t.fragmentBack = new Uint8Array(bsp.fragments * 2);
   }
-  frame.stats.culledBackface += to - kept;
+  const ids = t.fragmentIds, behind = t.fragmentBack, solid = bsp.solid;
+  let kept = 0;
+  for (let r = from; r < to; r += 2) {
+    for (let g = runs[r]!, end = runs[r + 1]!; g < end; g++) {
+      const q = g * 4;
+      const back = !(planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez - planes[q + 3]! > 0);
+      if (back && solid[g] === 1) continue;
+      behind[kept] = back ? 1 : 0;
+      ids[kept++] = g;
+    }
+  }
+  from = 0;
   to = kept;
   let current = -1;
   if (t.overlap > 0) {
     // the seams need each member's face sides, thicknesses and outline, and
-    // where each face's last piece is drawn in this order
+    // where each face's first piece is drawn in this order
     t.reserveSurface(bsp.faceSlots, bsp.vertexSlots);
     for (let m = 0; m < bsp.memberShapes.length; m++) {
       const s = shapes[bsp.memberShapes[m]!]!, mesh = meshes[s.id]!;
@@ -410,6 +417,7 @@ export function drawFragments(
     }
     emitFace(s, mesh, f, back, n, any, view, lights, headlight, frame, t);
   }
+  return kept;
 }
 
 /**
@@ -450,9 +458,9 @@ function fragmentColors(
 /**
  * How far an edge reaches under face g (at slot `base + g`): the overlap,
  * but no more than half g's thickness when g has an outline edge, so a
- * sliver at the outline is never reached past. Elsewhere reaching past a
- * sliver only reaches into the surface beyond it, and at an outline
- * corner the wedge points close the overlap along g's own edge.
+ * sliver at the outline is never reached past, whether or not wedge
+ * points close the overlap's ends along g's own edges. Elsewhere reaching
+ * past a sliver only reaches into the surface beyond it.
  */
 function reachUnder(g: number, overlap: number, t: FaceScratch, base: number): number {
   return t.rim[base + g] === t.pinStamp ? Math.min(overlap, t.thickness[base + g]! / 2) : overlap;
@@ -653,7 +661,9 @@ function outlineBends(mesh: Mesh, solid: boolean, t: FaceScratch, faces: number,
 
 /**
  * Each face's thickness on screen, in pixels: twice its projected area over
- * its longest projected edge (a polygon's height across that edge). An
+ * its longest projected edge (a polygon's height across that edge), or for
+ * a face of more than four corners that may be thin, its width (a disc
+ * seen edge-on has short edges, so the height over one says little). An
  * edge reaches at most half its neighbour's thickness under it, so a
  * sliver at an outline is never reached past. Faces with a vertex behind
  * the near plane get no limit (their cut pieces are large).
@@ -664,7 +674,7 @@ function faceThickness(mesh: Mesh, solid: boolean, t: FaceScratch, faces: number
     // only a drawn face is reached under
     if (solid && side[faces + f]! < 0) continue;
     const a = starts[f]!, b = starts[f + 1]!;
-    let area = 0, longest = 0;
+    let area = 0, longest = 0, perimeter = 0;
     let v = idx[b - 1]!;
     let px = xy[v * 2]!, py = xy[v * 2 + 1]!;
     for (let k = a; k < b; k++) {
@@ -673,12 +683,14 @@ function faceThickness(mesh: Mesh, solid: boolean, t: FaceScratch, faces: number
       area += px * y - x * py;
       const l = (x - px) * (x - px) + (y - py) * (y - py);
       if (l > longest) longest = l;
+      perimeter += Math.sqrt(l);
       px = x; py = y;
     }
     let h = Math.abs(area) / Math.sqrt(longest);
-    // Past four corners the height over the longest edge can be far more
-    // than the width (a disc's edges are short): measure the width itself.
-    if (b - a > 4 && h === h) h = Math.min(h, width(idx, a, b, xy));
+    // A convex polygon is at least area / diameter wide, and its diameter is
+    // at most half its perimeter (area here is twice the area): only a face
+    // that may be thinner than the reach is measured.
+    if (b - a > 4 && h === h && Math.abs(area) / perimeter < 2 * t.overlap) h = Math.min(h, width(idx, a, b, xy));
     // a vertex behind the near plane (NaN) or a degenerate face: no limit
     out[faces + f] = h === h && longest > 0 ? h : Infinity;
   }
@@ -687,24 +699,28 @@ function faceThickness(mesh: Mesh, solid: boolean, t: FaceScratch, faces: number
 /**
  * The width on screen of the polygon of corners idx[a..b) (xy: x y per
  * vertex): the least, over its edges, of the farthest corner from the
- * edge's line — exact for a convex polygon, less for one that is not.
+ * edge's line, found by rotating calipers (the farthest corner moves on
+ * round the polygon as the edge does). Exact for a convex polygon; for one
+ * that is not, the calipers can stop at a nearer corner, so less.
  */
 function width(idx: Uint32Array, a: number, b: number, xy: Float64Array): number {
-  let least = Infinity;
-  let v = idx[b - 1]!;
-  let px = xy[v * 2]!, py = xy[v * 2 + 1]!;
-  for (let k = a; k < b; k++) {
-    v = idx[k]!;
-    const x = xy[v * 2]!, y = xy[v * 2 + 1]!, dx = x - px, dy = y - py, l = Math.hypot(dx, dy);
-    if (l > 0) {
-      let far = 0;
-      for (let j = a; j < b; j++) {
-        const w = idx[j]!, d = Math.abs((xy[w * 2]! - px) * dy - (xy[w * 2 + 1]! - py) * dx) / l;
-        if (d > far) far = d;
-      }
-      if (far < least) least = far;
+  const n = b - a;
+  let least = Infinity, j = 1, steps = 0;
+  for (let i = 0; i < n; i++) {
+    const p = idx[a + i]! * 2, q = idx[a + ((i + 1) % n)]! * 2;
+    const x0 = xy[p]!, y0 = xy[p + 1]!, dx = xy[q]! - x0, dy = xy[q + 1]! - y0, l = Math.hypot(dx, dy);
+    if (!(l > 0)) continue;
+    if (j < i + 1) j = i + 1;
+    let w = idx[a + (j % n)]! * 2;
+    // twice the triangle's area: the distance from the edge's line times l
+    let d = Math.abs((xy[w]! - x0) * dy - (xy[w + 1]! - y0) * dx);
+    while (steps < 2 * n) {
+      w = idx[a + ((j + 1) % n)]! * 2;
+      const e = Math.abs((xy[w]! - x0) * dy - (xy[w + 1]! - y0) * dx);
+      if (e < d) break;
+      d = e; j++; steps++;
     }
-    px = x; py = y;
+    if (d / l < least) least = d / l;
   }
   return least;
 }

@@ -29,8 +29,9 @@
  * one's faces being cut along every plane of the small one: on the
  * visibility benchmark's grids of intersecting primitives this kept
  * 1.7–2.1× the faces where choosing each splitter by a score of the work
- * it leaves kept 2.1–2.6× (that score remains the fallback, past peeling's
- * work budget).
+ * it leaves kept 2.1–2.6×. That score still chooses where peeling does not
+ * fit: cells mostly of single faces of meshes that are not convex, and
+ * past peeling's work budget.
  *
  * Classification uses a tolerance `eps` relative to the cluster's size: a
  * vertex within eps of a plane is on it, and faces on a splitter's plane
@@ -99,11 +100,12 @@ let cuts: number[] = [];
 let peelWork = 0;
 let peelBudget = 0;
 /**
- * Vertex coordinates peeling may read per face of the cluster (the worst
- * grid cluster of the visibility benchmark reads about 2,000): past it, the
- * build goes on with the sampled choice alone.
+ * Vertex coordinates peeling may read per face of the cluster, and in all
+ * (about half a second on the benchmark machine): past that the build goes
+ * on with the sampled choice alone, so peeling never makes a cluster fall
+ * back to the sorted order.
  */
-const PEEL_PER_FACE = 20_000;
+const PEEL_PER_FACE = 20_000, PEEL_CAP = 5e7;
 const OVER_BUDGET = new Error('over the work budget');
 /**
  * The build's work budget, in vertex coordinates read: the worst cluster of
@@ -174,7 +176,9 @@ export class ClusterBsp {
   readonly facesIn: number;
   readonly fragments: number;
   readonly buildMs: number;
+  /** Vertex coordinates the build read under its work budget, and those peeling read under its own. */
   readonly work: number;
+  readonly peelWork: number;
 
   /**
    * True when building went over the work budget: the cluster's faces are
@@ -192,6 +196,7 @@ export class ClusterBsp {
   constructor(members: readonly BspMember[], eps: number, budget?: number) {
     const t0 = typeof performance !== 'undefined' ? performance.now() : Date.now();
     work = 0;
+    peelWork = 0;
     cuts = [];
     const pieces: Piece[] = [];
     const solid = new Map<number, boolean>();
@@ -231,13 +236,22 @@ export class ClusterBsp {
         nodes[index]!.front = build(cell.filter((_, i) => i !== outer), depth + 1, null);
         return index;
       }
-      const peel = choose(cell, eps, plan);
+      let peel = choose(cell, eps, plan);
       if (!peel) return leaf();
-      const plane = peel.plane;
       // the splitter facing each side, for the edges it cuts (Fragment.edges)
       const cut = cuts.length / 4;
+      let { on, fronts, backs } = divide(cell, peel.plane, cut, eps);
+      if (peel.hull && on.length === 0 && (fronts.length === 0 || backs.length === 0)) {
+        // A peeling plane that left the cell whole: a face bent out of its
+        // own plane by more than eps (meshes pass as convex within a looser
+        // tolerance) can poke out in front. The score decides this cell.
+        const plane = chooseSplitter(cell, eps);
+        if (!plane) return leaf();
+        peel = { hull: null, planes: null, plane, cost: 0 };
+        ({ on, fronts, backs } = divide(cell, plane, cut, eps));
+      }
+      const plane = peel.plane;
       cuts.push(plane[0]!, plane[1]!, plane[2]!, plane[3]!, -plane[0]!, -plane[1]!, -plane[2]!, -plane[3]!);
-      const { on, fronts, backs } = divide(cell, plane, cut, eps);
       nodes.push({ kind: PLANE, plane, front: -1, back: -1, frags: on });
       // what was cut off lies outside Y: a fresh start; behind lies Y, still to be peeled
       const front = fronts.length > 0 ? build(fronts, depth + 1, null) : -1;
@@ -251,8 +265,7 @@ export class ClusterBsp {
     if (pieces.length > 0) {
       try {
         budgetLeft = limit;
-        peelWork = 0;
-        peelBudget = PEEL_PER_FACE * facesIn;
+        peelBudget = Math.min(PEEL_CAP, PEEL_PER_FACE * facesIn);
         build(pieces, 0, null);
       } catch (e) {
         if (e !== OVER_BUDGET) throw e;
@@ -326,12 +339,15 @@ export class ClusterBsp {
     this.facesIn = facesIn;
     this.fragments = all.length;
     this.work = work;
+    this.peelWork = peelWork;
     this.buildMs = (typeof performance !== 'undefined' ? performance.now() : Date.now()) - t0;
   }
 
   /**
    * Appends the fragments to draw, back to front as seen from `eye`, to
-   * out[count..] and returns the new count: the order alone. Where a node
+   * out[count..] as runs — pairs of fragment indices [first, last), a run
+   * that continues the one before merged into it (out needs room for two
+   * values per fragment) — and returns the new count: the order alone. Where a node
    * holds only shapes drawn one-sided (solid), its fragments are appended
    * as they are, back faces too — culling them is the drawing's work, as in
    * painter's order, and costs the same there (drawFragments tests each
@@ -340,13 +356,14 @@ export class ClusterBsp {
    * back faces are left out.
    */
   traverse(eye: Float64Array, out: Uint32Array, count: number, stack: Int32Array): number {
+    const start = count;
     if (this.nodes.length === 0) return count;
     if (this.sorted) return this.farToNear(eye, out, count);
     const ex = eye[0]!, ey = eye[1]!, ez = eye[2]!;
     const planes = this.planes, solid = this.solid, nd = this.nodes, np = this.nodePlane;
     // The stack holds nodes to visit (≥ 0) and runs of a node's own
     // fragments that are due: −1 − (2·node + pass), pass 0 the back-facing
-    // ones and pass 1 the front-facing ones.
+    // ones and pass 1 the front-facing ones (of a one-sided node: all).
     let top = 0;
     stack[top++] = 0;
     while (top > 0) {
@@ -358,7 +375,7 @@ export class ClusterBsp {
         if (k === LEAF) {
           if (!both) {
             // one-sided: the run as it is, now (nothing else comes between)
-            for (let g = nd[r + 3]!, end = nd[r + 4]!; g < end; g++) out[count++] = g;
+            count = run(out, start, count, nd[r + 3]!, nd[r + 4]!);
           } else {
             stack[top++] = own1;
             stack[top++] = own0;
@@ -379,8 +396,8 @@ export class ClusterBsp {
             // The usual step of a peeling: a one-sided node whose far side
             // is nothing or a one-sided leaf. Both runs now, as they would
             // be popped next.
-            if (far >= 0) for (let g = nd[f + 3]!, end = nd[f + 4]!; g < end; g++) out[count++] = g;
-            for (let g = nd[r + 3]!, end = nd[r + 4]!; g < end; g++) out[count++] = g;
+            if (far >= 0) count = run(out, start, count, nd[f + 3]!, nd[f + 4]!);
+            count = run(out, start, count, nd[r + 3]!, nd[r + 4]!);
           } else {
             stack[top++] = own1;
             if (both) stack[top++] = own0;
@@ -392,16 +409,16 @@ export class ClusterBsp {
       const code = -1 - ref, r = (code >> 1) * NODE_STRIDE;
       const end = nd[r + 4]!;
       if ((nd[r]! & TWO_SIDED) === 0) {
-        for (let g = nd[r + 3]!; g < end; g++) out[count++] = g;
+        count = run(out, start, count, nd[r + 3]!, end);
       } else if ((code & 1) === 1) {
         for (let g = nd[r + 3]!; g < end; g++) {
           const q = g * 4;
-          if (planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez > planes[q + 3]!) out[count++] = g;
+          if (planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez > planes[q + 3]!) count = run(out, start, count, g, g + 1);
         }
       } else {
         for (let g = nd[r + 3]!; g < end; g++) {
           const q = g * 4;
-          if (solid[g] === 0 && !(planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez > planes[q + 3]!)) out[count++] = g;
+          if (solid[g] === 0 && !(planes[q]! * ex + planes[q + 1]! * ey + planes[q + 2]! * ez > planes[q + 3]!)) count = run(out, start, count, g, g + 1);
         }
       }
     }
@@ -426,7 +443,10 @@ export class ClusterBsp {
       picked[m++] = g;
     }
     farthestFirst(distances, m, ranked);
-    for (let i = 0; i < m; i++) out[count++] = picked[ranked[i]!]!;
+    for (let i = 0; i < m; i++) {
+      const g = picked[ranked[i]!]!;
+      count = run(out, count, count, g, g + 1);
+    }
     return count;
   }
 
@@ -434,6 +454,18 @@ export class ClusterBsp {
   get stackSize(): number {
     return (this.nodes.length / NODE_STRIDE) * 4 + 4;
   }
+}
+
+/** Appends the run [first, last) to out[start..count) (see traverse), merged into the last one when it continues it; returns the new count. */
+function run(out: Uint32Array, start: number, count: number, first: number, last: number): number {
+  if (first >= last) return count;
+  if (count > start && out[count - 1] === first) {
+    out[count - 1] = last;
+    return count;
+  }
+  out[count] = first;
+  out[count + 1] = last;
+  return count + 2;
 }
 
 /** Scratch for the sorted fallback. */
@@ -609,8 +641,9 @@ function divide(cell: Piece[], plane: number[], cut: number, eps: number): { on:
  * in a fixed order.
  */
 function choose(cell: Piece[], eps: number, plan: Peel | null): Peel | null {
-  // Peeling is for a few bodies; the faces of a mesh that is not convex,
-  // each a piece with a half-space for its object, are left to the score.
+  // Peeling is for bodies; where most pieces are single faces (of meshes
+  // that are not convex, each with a half-space for its object), the
+  // score decides.
   let faces = 0;
   for (const p of cell) if (p.hull.planes.length === 4) faces++;
   const peel = peelWork < peelBudget && 2 * faces <= cell.length ? peeling(cell, eps, plan) : null;
@@ -649,7 +682,7 @@ function peeling(cell: Piece[], eps: number, plan: Peel | null): Peel | null {
     if (p) return p;
   }
   let best: Peel | null = null;
-  for (let k = 0; k < cell.length; k++) {
+  for (let k = 0; k < cell.length && peelWork <= peelBudget; k++) {
     const p = peelOne(cell, k, null, eps, best ? best.cost : Infinity);
     if (p && (!best || p.cost < best.cost)) best = p;
     if (best && best.cost === 0) break;
@@ -693,7 +726,8 @@ function peelOne(cell: Piece[], y: number, only: Int32Array | null, eps: number,
         if (front && back) cost++;
       }
     }
-    if (cost >= bound) return null;
+    // past the bound, or past peeling's budget (checked per plane: one call can be long)
+    if (cost >= bound || peelWork > peelBudget) return null;
     if (out > eps) {
       needed.push(j);
       if (out > depth) { depth = out; deepest = j; }

@@ -172,10 +172,10 @@ export class ExactVisibility {
     return this.itemClusters[item]!;
   }
 
-  /** Fills `fragments` with a cluster's fragments in draw order; returns how many. */
+  /** Fills `fragments` with a cluster's fragments in draw order, as runs (ClusterBsp.traverse); returns the values written. */
   clusterOrder(cluster: number, view: View): number {
     const bsp = this.clusters[cluster]!.bsp!;
-    if (this.fragments.length < bsp.fragments) this.fragments = new Uint32Array(bsp.fragments * 2);
+    if (this.fragments.length < bsp.fragments * 2) this.fragments = new Uint32Array(bsp.fragments * 4);
     if (this.fragmentStack.length < bsp.stackSize) this.fragmentStack = new Int32Array(bsp.stackSize);
     return bsp.traverse(view.eye, this.fragments, 0, this.fragmentStack);
   }

@@ -24,6 +24,15 @@ function difference(state: SceneState, r: Renderer, camera: Camera, w: number, h
   return idDifference(zbufferIds(state, r, view), frameIds(r.frame), w, h);
 }
 
+/** A cluster's order for an eye, one fragment index per entry (traverse gives runs). */
+function expand(bsp: ClusterBsp, eye: Float64Array): number[] {
+  const runs = new Uint32Array(bsp.fragments * 2);
+  const count = bsp.traverse(eye, runs, 0, new Int32Array(bsp.stackSize));
+  const out: number[] = [];
+  for (let r = 0; r < count; r += 2) for (let g = runs[r]!; g < runs[r + 1]!; g++) out.push(g);
+  return out;
+}
+
 function randomCase(seed: number): { state: SceneState; camera: Camera } {
   const state = new SceneState(parseXml(randomScene(seed)));
   const c = randomCamera(seed);
@@ -205,9 +214,13 @@ describe('the structure', () => {
     const members = state.shapes.map((shape) => ({ shape, mesh: meshes[shape.id]! }));
     const bsp = new ClusterBsp(members, 1e-9);
     expect(Array.from(bsp.solid).every((v) => v === 1)).toBe(true);
-    const out = new Uint32Array(bsp.fragments);
-    const n = bsp.traverse(camera.position, out, 0, new Int32Array(bsp.stackSize));
-    expect(n).toBe(bsp.fragments);
+    const runs = new Uint32Array(bsp.fragments * 2);
+    const count = bsp.traverse(camera.position, runs, 0, new Int32Array(bsp.stackSize));
+    // runs, fewer than the fragments, and none continuing the one before (they are merged)
+    expect(count).toBeLessThan(bsp.fragments);
+    for (let r = 2; r < count; r += 2) expect(runs[r]).not.toBe(runs[r - 1]);
+    const out = expand(bsp, camera.position);
+    expect(out.length).toBe(bsp.fragments);
     expect(new Set(out).size).toBe(bsp.fragments);
     // the drawing culls the back faces: every fragment is counted once, drawn
     // (with the pieces shading added) or culled
@@ -317,8 +330,8 @@ describe('the work budget', () => {
     expect(bsp.sorted).toBe(true);
     expect(bsp.fragments).toBe(bsp.facesIn);
     const eye = new Float64Array([0.3, 0.4, 6]);
-    const out = new Uint32Array(bsp.fragments);
-    const n = bsp.traverse(eye, out, 0, new Int32Array(bsp.stackSize));
+    const out = expand(bsp, eye);
+    const n = out.length;
     // every front face once, by decreasing distance of its centre
     let front = 0;
     for (let g = 0; g < bsp.fragments; g++) {
@@ -345,6 +358,7 @@ describe('the work budget', () => {
     r.render(camera, 120, 120);
     const bsp = (r as unknown as { exact: { clusters: { bsp: ClusterBsp; dead: boolean }[] } }).exact.clusters.find((c) => !c.dead)!.bsp;
     expect(bsp.work).toBeLessThan(1e8 + 1e5); // stops within one face of the cap
+    expect(bsp.peelWork).toBeLessThan(5e7 + 1e6); // and peeling within one plane of its own
     expect(r.frame.stats.clusters).toBe(1);
     expect(r.frame.stats.drawn).toBeGreaterThan(100);
     expect(r.frame.stats.clustersSorted).toBe(bsp.sorted ? 1 : 0);
