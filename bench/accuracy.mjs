@@ -52,19 +52,35 @@ const scenes = SCENES.map((file) => {
   return { file, state, refs: VIEWS.map((v) => raycast(state, cameraAt(state, v), W, H, { samples: SAMPLES, meshOf: (s) => meshes.meshOf(s.id) })) };
 });
 
-function run(config) {
-  const per = [];
-  for (const { file, state, refs } of scenes) {
-    const r = new Renderer(state, config.options);
-    // time: median compute per camera change along an orbit
-    const cam = cameraFor(state);
-    const times = [];
+/**
+ * Compute time per camera change for every configuration, per scene: the
+ * median along an orbit. The configurations take turns camera change by
+ * camera change, so the shared machine's slow spells fall on all of them
+ * alike rather than on whichever was running.
+ */
+function timeAll(configs) {
+  const perScene = configs.map(() => []);
+  for (const { state } of scenes) {
+    const renderers = configs.map((c) => new Renderer(state, c.options));
+    const cams = configs.map(() => cameraFor(state));
+    const times = configs.map(() => []);
     for (let i = 0; i < STEPS + 10; i++) {
-      orbit(cam, cam.centerOfRotation, (2 * Math.PI) / STEPS, 0);
-      const t0 = performance.now();
-      r.render(cam, W, H);
-      if (i >= 10) times.push(performance.now() - t0);
+      configs.forEach((_, k) => {
+        orbit(cams[k], cams[k].centerOfRotation, (2 * Math.PI) / STEPS, 0);
+        const t0 = performance.now();
+        renderers[k].render(cams[k], W, H);
+        if (i >= 10) times[k].push(performance.now() - t0);
+      });
     }
+    configs.forEach((_, k) => perScene[k].push(median(times[k])));
+  }
+  return perScene;
+}
+
+function run(config, times) {
+  const per = [];
+  scenes.forEach(({ file, state, refs }, n) => {
+    const r = new Renderer(state, config.options);
     const metrics = VIEWS.map((v, k) => {
       r.render(cameraAt(state, v), W, H);
       // the output as shipped: default precision (1 decimal) for the picture and its object IDs
@@ -72,15 +88,16 @@ function run(config) {
       const m = compare(refs[k], drawn, rasterize(idSvg(r.frame, 1)), rasterize(coverageSvg(r.frame, 1)));
       return { ...m, polygons: r.frame.stats.polygonsIn };
     });
-    per.push({ file, ms: median(times), ...Object.fromEntries(['imageError', 'wrongObject', 'wrongInterior', 'silhouettePx', 'meanColor', 'p99Color', 'polygons'].map((k) => [k, mean(metrics.map((m) => m[k]))])) });
-  }
+    per.push({ file, ms: times[n], ...Object.fromEntries(['imageError', 'wrongObject', 'wrongInterior', 'silhouettePx', 'meanColor', 'p99Color', 'polygons'].map((k) => [k, mean(metrics.map((m) => m[k]))])) });
+  });
   const agg = (k) => mean(per.map((p) => p[k]));
   return { ...config, per, ms: agg('ms'), imageError: agg('imageError'), wrongObject: agg('wrongObject'), wrongInterior: agg('wrongInterior'), silhouettePx: agg('silhouettePx'), meanColor: agg('meanColor'), p99Color: agg('p99Color'), polygons: agg('polygons') };
 }
 
 // warm up the JIT on every configuration, then measure
-for (const c of CONFIGS) run(c);
-const results = CONFIGS.map(run);
+timeAll(CONFIGS);
+const timed = timeAll(CONFIGS);
+const results = CONFIGS.map((c, k) => run(c, timed[k]));
 for (const a of results) {
   a.front = !results.some((b) => b !== a && b.ms <= a.ms && b.imageError <= a.imageError && (b.ms < a.ms || b.imageError < a.imageError));
 }
