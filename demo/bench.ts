@@ -207,6 +207,15 @@ function three(state: SceneState, row: Row, path: Camera[]): Method {
 }
 
 /**
+ * Blocks per method for a row: more where frames are short, so a slow spell
+ * of the machine is less likely to cover every block of one method, and the
+ * whole run stays within a quarter of an hour.
+ */
+function blocksFor(row: Row): number {
+  return row.frames >= 120 ? 15 : row.frames >= 40 ? 9 : 5;
+}
+
+/**
  * Runs the methods in alternating blocks (A B C A B C …, one orbit each) so
  * that the machine's drift hits all of them alike; a method's figure is the
  * best of its blocks' mean frame times. The first block of each is a warm-up.
@@ -295,7 +304,7 @@ async function run(): Promise<void> {
     const state = new SceneState(parseX3D(row.text));
     const path = cameraPath(state, row.frames);
     const a = ours(state, row, path, FLAT), b = three(state, row, path), c = floor(state, row, path), d = ours(state, row, path, {});
-    const [frame, threeFrame, floorFrame, shippedFrame] = await sideBySide([a, b, c, d], row.frames, 5);
+    const [frame, threeFrame, floorFrame, shippedFrame] = await sideBySide([a, b, c, d], row.frames, blocksFor(row));
     const r = { label: row.label, seedMs: row.seedMs, ...(a.stats!() as { polygons: number; drawn: number; compute: number; dom: number }),
       frame: frame!, threeTriangles: b.stats!().triangles!, threeFrame: threeFrame!, floorFrame: floorFrame!,
       shippedDrawn: d.stats!().drawn!, shippedFrame: shippedFrame! };
