@@ -212,6 +212,9 @@ function three(state: SceneState, row: Row, path: Camera[]): Method {
  * whole run stays within a quarter of an hour.
  */
 function blocksFor(row: Row): number {
+  // `?blocks=N` sets it for every row (a quick look, or a test)
+  const given = Number(new URLSearchParams(location.search).get('blocks'));
+  if (Number.isInteger(given) && given >= 1) return given;
   return row.frames >= 120 ? 15 : row.frames >= 40 ? 9 : 5;
 }
 

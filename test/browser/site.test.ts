@@ -206,7 +206,7 @@ describe('the built pages', () => {
 
 describe('benchmark page', () => {
   it('runs a row of the timing table, all three ways, and reports finite figures', async () => {
-    const { page, errors } = await open('bench.html?auto&rows=cone');
+    const { page, errors } = await open('bench.html?auto&rows=cone&blocks=1');
     await page.waitForFunction(() => (window as unknown as { __results?: unknown }).__results, null, { timeout: 60_000 });
     const { rows } = await page.evaluate(() => (window as unknown as { __results: { rows: Record<string, number>[] } }).__results);
     expect(rows).toHaveLength(1);
