@@ -145,8 +145,13 @@ describe('x3d-svg.iife.js in Chromium', () => {
           if (worker) inWorker = v.inWorker;
           v.orbit(0.5, 0.1);
           v.render();
-          // the worker's frame comes back on a later task
-          for (let k = 0; k < 30; k++) await frame();
+          // the worker's frame comes back on a later task: wait until none is
+          // on its way (up to 10 s at 60 Hz; a loaded machine can take a while)
+          for (let k = 0; k < 600; k++) {
+            await frame();
+            if (k >= 2 && !(v as any).remote?.busy) break;
+          }
+          await frame();
           // each viewer's gradients have ids of their own: compare the pictures without them
           pictures[`${worker}/${style}`] = host.querySelector('svg')!.innerHTML.replace(/x3dsvg[\w.-]*?-g/g, 'ID');
           v.destroy();
@@ -176,7 +181,12 @@ describe('x3d-svg.iife.js in Chromium', () => {
         v.load(text);
         v.orbit(0.7, 0.2);
         v.render();
-        for (let k = 0; k < 30; k++) await frame();
+        // until no frame is on its way (see above)
+        for (let k = 0; k < 600; k++) {
+          await frame();
+          if (k >= 2 && !(v as any).remote?.busy) break;
+        }
+        await frame();
         out.push([...host.querySelectorAll('polygon:not([display])')].map((p) => `${p.getAttribute('points')} ${p.getAttribute('fill')}`.replace(/x3dsvg[\w.-]*?-g/g, 'ID')).sort());
         v.destroy();
         host.remove();
