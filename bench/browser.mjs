@@ -46,14 +46,16 @@ await browser.close();
 await site.close();
 
 const f = (x) => x.toFixed(2);
+/** A ratio turn by turn: median (quartiles). */
+const q = (r) => `${f(r.median)} (${f(r.low)}–${f(r.high)})`;
 const lines = [
   `${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}; headless Chromium ${version} (software rendering, frame-rate limit off); 640 × 480.`,
-  'Per camera change along a scripted orbit, each frame waiting for the next animation frame (so style, layout and paint count). The four ways run in alternating blocks of one orbit each, side by side in one run; each figure is the best block mean after a warm-up block (15 blocks per way up to 1k polygons, 9 at 10k, 5 at 50k and 100k). x3d-svg is timed flat-shaded without seam overlap — the same work as three.js SVGRenderer and the raw-DOM floor — and once more as shipped (Gouraud gradients, seam overlap: last two columns). Compute and DOM are x3d-svg\'s own split of its flat frame, from its fastest block.',
+  'Per camera change along a scripted orbit, each frame waiting for the next animation frame (so style, layout and paint count). The four ways take turns of one orbit each, side by side in one run (forward, then backward: x3d-svg, the floor, three.js, as shipped, then the reverse), after a warm-up turn each: 40 turns per way of a 40-frame orbit up to 1k polygons, 15 of 20 frames at 10k, 7 of 10 at 50k, 6 of 8 at 100k. Frame and DOM times are medians over turns of each turn\'s mean; a ratio is the median of the two ways\' ratios turn by turn, with the quartiles in brackets, so that a slow spell of the machine lands on both sides of it. x3d-svg is timed flat-shaded without seam overlap — the same work as three.js SVGRenderer and the raw-DOM floor — and once more as shipped (Gouraud gradients, seam overlap: last two columns). Compute and DOM are x3d-svg\'s own split of its flat frame; the floor\'s DOM is its own JavaScript (comparing and setting the precomputed attribute texts).',
   'x3d-svg uses the rows\' own tessellation and exact visibility (its default); three.js SVGRenderer (precision 1 decimal as ours, its default 0.5 px overdraw) gets the same meshes as triangles and the same camera path; the raw-DOM floor writes the same precomputed polygon texts, and only those that changed.',
   '',
-  '| scene | polygons (drawn) | seed 2003 ms | x3d-svg compute ms | DOM ms | frame ms | three.js triangles | three.js frame ms | raw-DOM frame ms | three.js ÷ x3d-svg | x3d-svg ÷ floor | as shipped: drawn | as shipped: frame ms |',
-  '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
-  ...rows.map((r) => `| ${r.label} | ${r.polygons} (${r.drawn}) | ${r.seedMs} | ${f(r.compute)} | ${f(r.dom)} | ${f(r.frame)} | ${r.threeTriangles} | ${f(r.threeFrame)} | ${f(r.floorFrame)} | ${f(r.threeFrame / r.frame)} | ${f(r.frame / r.floorFrame)} | ${r.shippedDrawn} | ${f(r.shippedFrame)} |`),
+  '| scene | polygons (drawn) | seed 2003 ms | x3d-svg compute ms | DOM ms | frame ms | three.js triangles | three.js frame ms | raw-DOM floor: DOM ms | frame ms | three.js ÷ x3d-svg | x3d-svg ÷ floor | as shipped: drawn | as shipped: frame ms |',
+  '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
+  ...rows.map((r) => `| ${r.label} | ${r.polygons} (${r.drawn}) | ${r.seedMs} | ${f(r.compute)} | ${f(r.dom)} | ${f(r.frame)} | ${r.threeTriangles} | ${f(r.threeFrame)} | ${f(r.floorDom)} | ${f(r.floorFrame)} | ${q(r.threeRatio)} | ${q(r.floorRatio)} | ${r.shippedDrawn} | ${f(r.shippedFrame)} |`),
   '',
   `JS heap, each after a full garbage collection (DevTools protocol), along an orbit of the seed scene: ${memory.after10} bytes after 10 camera changes, ${memory.after1000} after 1000, ${memory.after10000} after 10,000.`,
 ];

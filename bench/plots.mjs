@@ -83,7 +83,8 @@ console.log('wrote bench/plots/time-vs-error.svg and bench/plots/frame-vs-polygo
   const small = rows.filter((r) => r.polygons <= 1100);
   const row = (label) => rows.find((r) => r.label === label);
   const range = (xs, d = 1) => `${Math.min(...xs).toFixed(d)}–${Math.max(...xs).toFixed(d)}`;
-  const ratio = (r) => r.threeFrame / r.frame, floor = (r) => r.frame / r.floorFrame;
+  // ratios are medians of the turn-by-turn ratios (bench/browser.mjs)
+  const ratio = (r) => r.threeRatio.median, floor = (r) => r.floorRatio.median;
   const def = acc.find((r) => r.isDefault);
   const k10 = row('10k');
   const seedMax = Math.max(...seedRows.map((r) => r.frame));
@@ -91,7 +92,7 @@ console.log('wrote bench/plots/time-vs-error.svg and bench/plots/frame-vs-polygo
   const lines = [
     `- **The original translator's timing table** (32 to 672 polygons, its tessellation): a whole camera change — compute, DOM update and paint — takes ${range(seedRows.map((r) => r.frame))} ms (target: one 60 Hz frame, 16.7 ms — ${seedMax <= 16.7 ? 'met' : 'not met'}). The original took ~30–60 ms for 32 polygons and up to a second for 672, on a 2003 PC.`,
     `- **Against three.js's SVGRenderer**, same meshes and camera path, both flat-shaded: ${range(seedRows.map(ratio), 2)}× the speed per frame across the table, ${ratio(k10).toFixed(2)}× at 10k polygons, ${range(rows.filter((r) => r.polygons >= 45000).map(ratio), 2)}× at 50k–100k. Target: 3× at ~10k with exact visibility on (x3d-svg's default; three.js only sorts) — ${ratio(k10) >= 3 ? 'met in this run' : 'not met in this run'}.`,
-    `- **Against the raw-DOM floor** (writing and painting the same precomputed polygons): ${range(small.map(floor), 2)}× up to 1k polygons (below 1: the measurement's noise), ${range(big.map(floor), 2)}× from 10k to 100k. Target: within 1.3× at every size — ${floorMax <= 1.3 ? 'met' : 'not met yet'}.`,
+    `- **Against the raw-DOM floor** (writing and painting the same precomputed polygons; medians of ratios taken turn by turn): ${range(small.map(floor), 2)}× up to 1k polygons, ${range(big.map(floor), 2)}× from 10k to 100k. Target: within 1.3× at every size — ${floorMax <= 1.3 ? 'met' : 'not met yet'}.`,
     `- **Memory**: JS heap after 10, 1000 and 10,000 camera changes of the seed scene (after a full garbage collection): ${(br.memory.after10 / 1e6).toFixed(3)}, ${(br.memory.after1000 / 1e6).toFixed(3)} and ${(br.memory.after10000 / 1e6).toFixed(3)} MB — the caches fill during the first changes (coordinate texts, one per position the picture has used), then the heap ${Math.abs(br.memory.after10000 - br.memory.after1000) < 0.01 * br.memory.after1000 ? 'stays flat' : 'keeps changing'}.`,
     `- **Accuracy**: the default tessellation keeps outlines ${def.silhouettePx.toFixed(2)} px from the exact ones on average (analytic reference, nine scenes with meshes and point and spot lights among them, three views each) and ${def.front ? 'sits on' : 'is off'} the Pareto front of compute time against image error. (The analytic reference lights every pixel; Gouraud shading, the default, interpolates between vertices.)`,
     (() => {

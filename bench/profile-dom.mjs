@@ -3,9 +3,11 @@
 // self time by function. Shows how much of the DOM update is the browser's
 // own setAttribute work (which any SVG renderer pays) and how much is ours.
 //
-//   npm run bench:profile
+//   npm run bench:profile [-- --flat]   (--flat: as the timing table's x3d-svg column, flat shading, no seam overlap)
 import { chromium } from 'playwright-core';
 import { CHROMIUM, FLAGS, UNTHROTTLED, serve } from '../test/helpers/browser-serve.mjs';
+
+const FLAT = process.argv.includes('--flat');
 
 // 78 spheres of 16 × 8 polygons: the 10k row of the timing table
 const n = 78, side = Math.ceil(Math.sqrt(n));
@@ -20,10 +22,10 @@ const site = await serve('.', { '/profile.html': '<!doctype html><link rel="icon
 const browser = await chromium.launch({ executablePath: CHROMIUM, args: [...FLAGS, ...UNTHROTTLED] });
 const page = await browser.newPage();
 await page.goto(`${site.url}/profile.html`);
-await page.evaluate((text) => {
-  window.viewer = new X3DSVG.Viewer(document.getElementById('host'), { width: 640, height: 480, tessellation: { segments: 16 } });
+await page.evaluate(([text, options]) => {
+  window.viewer = new X3DSVG.Viewer(document.getElementById('host'), { width: 640, height: 480, tessellation: { segments: 16 }, ...options });
   window.viewer.load(text);
-}, scene);
+}, [scene, FLAT ? { shading: 'flat', seamOverlap: 0 } : {}]);
 const orbit = (frames) => page.evaluate(async (k) => {
   let write = 0, compute = 0;
   for (let i = 0; i < k; i++) {
@@ -53,7 +55,7 @@ for (let i = 0; i < profile.samples.length; i++) {
   const key = f.url ? `${f.functionName || '(anonymous)'} (${f.url.split('/').pop()})` : f.functionName || '(anonymous)';
   self.set(key, (self.get(key) ?? 0) + (profile.timeDeltas[i] ?? 0));
 }
-console.log(`${FRAMES} camera changes of a ${n}-sphere, 9,984-polygon scene at 640 × 480; Chromium ${browser.version()}`);
+console.log(`${FRAMES} camera changes of a ${n}-sphere, 9,984-polygon scene at 640 × 480${FLAT ? ', flat shading, no seam overlap' : ''}; Chromium ${browser.version()}`);
 console.log(`x3d-svg's own figures per frame: compute ${times.compute.toFixed(2)} ms, DOM update ${times.write.toFixed(2)} ms`);
 console.log('self time per frame, by function (the bundle is minified, so our functions show short names):');
 for (const [name, us] of [...self].sort((a, b) => b[1] - a[1]).slice(0, 12)) {

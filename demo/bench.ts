@@ -8,7 +8,11 @@
 //                floor for any renderer that draws SVG polygons
 // A frame is timed from the start of its work to the next animation frame,
 // so it includes style, layout and paint (run Chromium without its frame-rate
-// limit to measure below 16.7 ms). Results go to window.__results.
+// limit to measure below 16.7 ms). The ways take turns, one orbit each, many
+// times over; a way's frame time is the median of its orbits' mean frame
+// times, and a ratio of two ways is the median of their ratios turn by turn,
+// so that a slow spell of a shared machine falls on both sides of each ratio.
+// Results go to window.__results.
 import * as THREE from 'three';
 import { SVGRenderer } from 'three/examples/jsm/renderers/SVGRenderer.js';
 import { Renderer, SceneState, cameraFor, parseX3D, type Camera, type RenderOptions, type TessellationOption } from '../src/index.js';
@@ -24,18 +28,19 @@ const W = 640, H = 480;
 const timing = import.meta.glob('../scenes/timing-*.x3d', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 const seed = import.meta.glob('../scenes/seed.x3d', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 
-interface Row { label: string; text: string; tessellation: TessellationOption; seedMs: string; frames: number }
+/** A row of the table: its scene, and the frames of one orbit and the orbits (turns) per way. */
+interface Row { label: string; text: string; tessellation: TessellationOption; seedMs: string; frames: number; turns: number }
 
 const SEED_MS: Record<string, string> = { 'timing-cone.x3d': '~30–60', 'timing-spheres-10-cone.x3d': '< 1000' };
 const rows: Row[] = [
   ...Object.keys(timing).sort().map((path) => {
     const name = path.replace(/^.*\//, '');
-    return { label: name.replace(/^timing-|\.x3d$/g, ''), text: timing[path]!, tessellation: 'seed' as const, seedMs: SEED_MS[name] ?? '—', frames: 120 };
+    return { label: name.replace(/^timing-|\.x3d$/g, ''), text: timing[path]!, tessellation: 'seed' as const, seedMs: SEED_MS[name] ?? '—', frames: 40, turns: 40 };
   }),
-  { label: '1k', text: spheres(8), tessellation: { segments: 16 }, seedMs: '', frames: 120 },
-  { label: '10k', text: spheres(78), tessellation: { segments: 16 }, seedMs: '', frames: 40 },
-  { label: '50k', text: spheres(391), tessellation: { segments: 16 }, seedMs: '', frames: 12 },
-  { label: '100k', text: spheres(782), tessellation: { segments: 16 }, seedMs: '', frames: 8 },
+  { label: '1k', text: spheres(8), tessellation: { segments: 16 }, seedMs: '', frames: 40, turns: 40 },
+  { label: '10k', text: spheres(78), tessellation: { segments: 16 }, seedMs: '', frames: 20, turns: 15 },
+  { label: '50k', text: spheres(391), tessellation: { segments: 16 }, seedMs: '', frames: 10, turns: 7 },
+  { label: '100k', text: spheres(782), tessellation: { segments: 16 }, seedMs: '', frames: 8, turns: 6 },
 ];
 // 'cone', 'spheres-01' … sort the cone first, the combined scene last
 rows.sort((a, b) => order(a.label) - order(b.label));
@@ -49,8 +54,19 @@ function order(label: string): number {
 const stage = document.getElementById('stage')!;
 const statusEl = document.getElementById('status')!;
 const nextFrame = (): Promise<number> => new Promise((r) => requestAnimationFrame(r));
-// Mean, not median: the page's clock ticks in 0.1 ms, and a mean over many frames resolves below that.
+// Within an orbit a mean, not a median: the page's clock ticks in 0.1 ms, and a
+// mean over many frames resolves below that. Across orbits a median.
 const mean = (a: number[]): number => a.reduce((s, x) => s + x, 0) / a.length;
+function quantile(a: number[], q: number): number {
+  const s = [...a].sort((x, y) => x - y), at = q * (s.length - 1), i = Math.floor(at);
+  return i + 1 < s.length ? s[i]! + (s[i + 1]! - s[i]!) * (at - i) : s[i]!;
+}
+const median = (a: number[]): number => quantile(a, 0.5);
+/** Ratios a[t] ÷ b[t] turn by turn: their median and quartiles. */
+function paired(a: number[], b: number[]): { median: number; low: number; high: number } {
+  const r = a.map((x, t) => x / b[t]!);
+  return { median: median(r), low: quantile(r, 0.25), high: quantile(r, 0.75) };
+}
 
 function cameraPath(state: SceneState, frames: number): Camera[] {
   const c = cameraFor(state);
@@ -64,48 +80,59 @@ function cameraPath(state: SceneState, frames: number): Camera[] {
 
 /**
  * One way of drawing: a frame function that does all of a camera change's
- * work; `block()` starts a new block of frames (for per-block figures).
+ * work; `block()` starts a new turn of frames (for per-turn figures).
  */
 interface Method { el: Element; frame: (i: number) => void; block?: () => void; stats?: () => Record<string, number> }
+
+/** Times parts of a frame's work, turn by turn: the median over turns of each turn's mean, the warm-up turn left out. */
+class Split<K extends string> {
+  private now: Record<string, number[]> = {};
+  private turns: Record<string, number>[] = [];
+  constructor(private readonly keys: K[]) { this.block(); }
+  add(key: K, ms: number): void { this.now[key]!.push(ms); }
+  block(): void {
+    if (this.now[this.keys[0]!]?.length) this.turns.push(Object.fromEntries(this.keys.map((k) => [k, mean(this.now[k]!)])));
+    this.now = Object.fromEntries(this.keys.map((k) => [k, []]));
+  }
+  medians(): Record<K, number> {
+    this.block();
+    const timed = this.turns.length > 1 ? this.turns.slice(1) : this.turns;
+    return Object.fromEntries(this.keys.map((k) => [k, median(timed.map((t) => t[k]!))])) as Record<K, number>;
+  }
+}
 
 function ours(state: SceneState, row: Row, path: Camera[], options: RenderOptions): Method {
   const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
   const renderer = new Renderer(state, { ...options, tessellation: row.tessellation });
   const writer = new SvgDomWriter(svg);
-  let compute: number[] = [], dom: number[] = [];
-  const blocks: { compute: number; dom: number }[] = [];
+  const split = new Split(['compute', 'dom', 'writes']);
   let polygons = 0, drawn = 0;
-  const close = (): void => {
-    if (compute.length) blocks.push({ compute: mean(compute), dom: mean(dom) });
-    compute = [];
-    dom = [];
-  };
   return {
     el: svg,
-    block: close,
+    block: () => split.block(),
     frame(i) {
       const t0 = performance.now();
       renderer.render(path[i]!, W, H);
       const t1 = performance.now();
-      writer.write(renderer.frame, 1, '#000000', '');
-      compute.push(t1 - t0);
-      dom.push(performance.now() - t1);
+      split.add('writes', writer.write(renderer.frame, 1, '#000000', ''));
+      split.add('compute', t1 - t0);
+      split.add('dom', performance.now() - t1);
       polygons = renderer.frame.stats.polygonsIn;
       drawn = renderer.frame.stats.drawn;
     },
-    // the split of the block with the fastest compute + DOM (the warm-up block is block 0)
-    stats: () => {
-      close();
-      const best = blocks.slice(1).reduce((a, b) => (b.compute + b.dom < a.compute + a.dom ? b : a));
-      return { polygons, drawn, compute: best.compute, dom: best.dom };
-    },
+    stats: () => ({ polygons, drawn, ...split.medians() }),
   };
 }
 
-/** The same polygons, precomputed per frame: only attribute writes and paint remain. */
+/**
+ * The same polygons, precomputed per frame: only attribute writes and paint
+ * remain. Each turn writes copies of the texts made before it starts: a text
+ * the page has given to the DOM before is taken up far faster the next time
+ * (`npm run bench:dom-writes`), and a live renderer's texts are all new.
+ */
 function floor(state: SceneState, row: Row, path: Camera[]): Method {
   const renderer = new Renderer(state, { ...FLAT, tessellation: row.tessellation });
-  const frames = path.map((cam) => {
+  const made = path.map((cam) => {
     renderer.render(cam, W, H);
     const f = renderer.frame, points: string[] = [], fills: string[] = [];
     for (let i = 0; i < f.count; i++) {
@@ -130,23 +157,33 @@ function floor(state: SceneState, row: Row, path: Camera[]): Method {
   // As little work as possible: an attribute is written only when its text
   // changes, and a spare element is hidden once.
   const pool: SVGPolygonElement[] = [], points: string[] = [], fills: string[] = [], hidden: boolean[] = [];
+  const split = new Split(['dom', 'writes']);
+  // new copies (split and joined: flat strings the DOM has not seen)
+  const copies = (): typeof made => made.map((f) => ({ points: f.points.map((t) => t.split(',').join(',')), fills: f.fills }));
+  let frames = copies();
   return {
     el: svg,
+    block: () => { split.block(); frames = copies(); },
+    stats: () => split.medians(),
     frame(i) {
+      const t0 = performance.now();
       const f = frames[i]!;
       while (pool.length < f.points.length) {
         pool.push(group.appendChild(document.createElementNS('http://www.w3.org/2000/svg', 'polygon')));
         points.push(''); fills.push(''); hidden.push(false);
       }
+      let writes = 0;
       for (let k = 0; k < f.points.length; k++) {
         const el = pool[k]!;
-        if (hidden[k]) { el.removeAttribute('display'); hidden[k] = false; }
-        if (points[k] !== f.points[k]) { el.setAttribute('points', f.points[k]!); points[k] = f.points[k]!; }
-        if (fills[k] !== f.fills[k]) { el.setAttribute('fill', f.fills[k]!); fills[k] = f.fills[k]!; }
+        if (hidden[k]) { el.removeAttribute('display'); hidden[k] = false; writes++; }
+        if (points[k] !== f.points[k]) { el.setAttribute('points', f.points[k]!); points[k] = f.points[k]!; writes++; }
+        if (fills[k] !== f.fills[k]) { el.setAttribute('fill', f.fills[k]!); fills[k] = f.fills[k]!; writes++; }
       }
       for (let k = f.points.length; k < pool.length; k++) {
-        if (!hidden[k]) { pool[k]!.setAttribute('display', 'none'); hidden[k] = true; }
+        if (!hidden[k]) { pool[k]!.setAttribute('display', 'none'); hidden[k] = true; writes++; }
       }
+      split.add('writes', writes);
+      split.add('dom', performance.now() - t0);
     },
   };
 }
@@ -206,28 +243,24 @@ function three(state: SceneState, row: Row, path: Camera[]): Method {
   };
 }
 
-/**
- * Blocks per method for a row: more where frames are short, so a slow spell
- * of the machine is less likely to cover every block of one method, and the
- * whole run stays within a quarter of an hour.
- */
-function blocksFor(row: Row): number {
-  // `?blocks=N` sets it for every row (a quick look, or a test)
-  const given = Number(new URLSearchParams(location.search).get('blocks'));
-  if (Number.isInteger(given) && given >= 1) return given;
-  return row.frames >= 120 ? 15 : row.frames >= 40 ? 9 : 5;
+/** Turns per way for a row; `?turns=N` sets it for every row (a quick look, or a test). */
+function turnsFor(row: Row): number {
+  const given = Number(new URLSearchParams(location.search).get('turns'));
+  return Number.isInteger(given) && given >= 1 ? given : row.turns;
 }
 
 /**
- * Runs the methods in alternating blocks (A B C A B C …, one orbit each) so
- * that the machine's drift hits all of them alike; a method's figure is the
- * best of its blocks' mean frame times. The first block of each is a warm-up.
+ * Runs the ways in turns of one orbit each, so that the machine's drift hits
+ * all of them alike: A B C D, then D C B A, and so on, which also cancels a
+ * steady drift between neighbours. Returns each way's mean frame time turn by
+ * turn; a warm-up turn of each comes first and is not returned.
  */
-async function sideBySide(methods: Method[], frames: number, blocks: number): Promise<number[]> {
-  const best = methods.map(() => Infinity);
+async function sideBySide(methods: Method[], frames: number, turns: number): Promise<number[][]> {
+  const means: number[][] = methods.map(() => []);
   for (const m of methods) { stage.append(m.el); (m.el as HTMLElement).style.display = 'none'; }
-  for (let b = 0; b <= blocks; b++) {
-    for (let k = 0; k < methods.length; k++) {
+  for (let t = 0; t <= turns; t++) {
+    for (let j = 0; j < methods.length; j++) {
+      const k = t % 2 === 0 ? j : methods.length - 1 - j;
       const m = methods[k]!;
       (m.el as HTMLElement).style.display = '';
       m.block?.();
@@ -238,12 +271,14 @@ async function sideBySide(methods: Method[], frames: number, blocks: number): Pr
         await nextFrame();
       }
       const perFrame = (performance.now() - t0) / frames;
-      if (b > 0) best[k] = Math.min(best[k]!, perFrame);
+      // for traces (DevTools timeline): which way drew when
+      performance.measure(`way ${k} turn ${t}`, { start: t0, end: t0 + perFrame * frames });
+      if (t > 0) means[k]!.push(perFrame);
       (m.el as HTMLElement).style.display = 'none';
     }
   }
   stage.replaceChildren();
-  return best;
+  return means;
 }
 
 /** Camera changes of the seed scene for the heap measurement, driven from outside (bench/browser.mjs). */
@@ -294,7 +329,7 @@ const FLAT: RenderOptions = { shading: 'flat', seamOverlap: 0 };
 async function run(): Promise<void> {
   const table = document.getElementById('results') as HTMLTableElement;
   table.innerHTML = '<tr><th>scene</th><th>polygons (drawn)</th><th>seed 2003 ms</th><th>x3d-svg compute ms</th><th>DOM ms</th><th>frame ms</th>'
-    + '<th>three.js triangles</th><th>three.js frame ms</th><th>raw DOM frame ms</th><th>× three.js</th><th>× floor</th>'
+    + '<th>three.js triangles</th><th>three.js frame ms</th><th>raw DOM: DOM ms</th><th>frame ms</th><th>three.js ÷ x3d-svg</th><th>x3d-svg ÷ floor</th>'
     + '<th>as shipped: polygons drawn</th><th>as shipped: frame ms</th></tr>';
   // memory first, before the rows leave their objects around (skipped when measured from outside)
   statusEl.textContent = 'measuring memory…';
@@ -307,14 +342,18 @@ async function run(): Promise<void> {
     const state = new SceneState(parseX3D(row.text));
     const path = cameraPath(state, row.frames);
     const a = ours(state, row, path, FLAT), b = three(state, row, path), c = floor(state, row, path), d = ours(state, row, path, {});
-    const [frame, threeFrame, floorFrame, shippedFrame] = await sideBySide([a, b, c, d], row.frames, blocksFor(row));
+    // x3d-svg next to the floor, the pair the closest ratio is taken of
+    const [ourTurns, floorTurns, threeTurns, shippedTurns] = await sideBySide([a, c, b, d], row.frames, turnsFor(row));
     const r = { label: row.label, seedMs: row.seedMs, ...(a.stats!() as { polygons: number; drawn: number; compute: number; dom: number }),
-      frame: frame!, threeTriangles: b.stats!().triangles!, threeFrame: threeFrame!, floorFrame: floorFrame!,
-      shippedDrawn: d.stats!().drawn!, shippedFrame: shippedFrame! };
+      frame: median(ourTurns!), threeTriangles: b.stats!().triangles!, threeFrame: median(threeTurns!), floorFrame: median(floorTurns!),
+      floorDom: c.stats!().dom!, writes: a.stats!().writes!, floorWrites: c.stats!().writes!, shippedDrawn: d.stats!().drawn!, shippedFrame: median(shippedTurns!),
+      // ratios turn by turn: median and quartiles
+      threeRatio: paired(threeTurns!, ourTurns!), floorRatio: paired(ourTurns!, floorTurns!),
+      turns: { ours: ourTurns!, three: threeTurns!, floor: floorTurns!, shipped: shippedTurns! } };
     results.push(r);
     const tr = table.insertRow();
-    for (const cell of [r.label, `${r.polygons} (${r.drawn})`, r.seedMs, f2(r.compute), f2(r.dom), f2(r.frame), r.threeTriangles, f2(r.threeFrame), f2(r.floorFrame),
-      f2(r.threeFrame / r.frame), f2(r.frame / r.floorFrame), r.shippedDrawn, f2(r.shippedFrame)]) tr.insertCell().textContent = String(cell);
+    for (const cell of [r.label, `${r.polygons} (${r.drawn})`, r.seedMs, f2(r.compute), f2(r.dom), f2(r.frame), r.threeTriangles, f2(r.threeFrame), f2(r.floorDom), f2(r.floorFrame),
+      f2(r.threeRatio.median), f2(r.floorRatio.median), r.shippedDrawn, f2(r.shippedFrame)]) tr.insertCell().textContent = String(cell);
   }
   statusEl.textContent = memory ? `done; JS heap after 10 camera changes ${(memory.after10 / 1048576).toFixed(2)} MiB, after 1000 ${(memory.after1000 / 1048576).toFixed(2)} MiB` : 'done';
   (window as unknown as { __results: unknown }).__results = { rows: results, memory, userAgent: navigator.userAgent };

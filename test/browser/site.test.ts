@@ -206,14 +206,23 @@ describe('the built pages', () => {
 
 describe('benchmark page', () => {
   it('runs a row of the timing table, all three ways, and reports finite figures', async () => {
-    const { page, errors } = await open('bench.html?auto&rows=cone&blocks=1');
+    const { page, errors } = await open('bench.html?auto&rows=cone&turns=1');
     await page.waitForFunction(() => (window as unknown as { __results?: unknown }).__results, null, { timeout: 60_000 });
-    const { rows } = await page.evaluate(() => (window as unknown as { __results: { rows: Record<string, number>[] } }).__results);
+    type Ratio = { median: number; low: number; high: number };
+    const { rows } = await page.evaluate(() => (window as unknown as { __results: { rows: Record<string, unknown>[] } }).__results);
     expect(rows).toHaveLength(1);
-    expect(rows[0]!.polygons).toBe(32);
-    for (const k of ['frame', 'threeFrame', 'floorFrame', 'compute', 'dom']) {
-      expect(Number.isFinite(rows[0]![k]) && rows[0]![k]! >= 0).toBe(true);
+    const row = rows[0]!;
+    expect(row.polygons).toBe(32);
+    for (const k of ['frame', 'threeFrame', 'floorFrame', 'shippedFrame', 'compute', 'dom', 'floorDom']) {
+      expect(Number.isFinite(row[k]) && (row[k] as number) >= 0, k).toBe(true);
     }
+    // one timed turn per way: each ratio is that turn's, and x3d-svg and the floor made the same DOM writes
+    const turns = row.turns as Record<string, number[]>;
+    for (const k of ['ours', 'three', 'floor', 'shipped']) expect(turns[k], k).toHaveLength(1);
+    expect((row.floorRatio as Ratio).median).toBeCloseTo(turns.ours![0]! / turns.floor![0]!, 9);
+    expect((row.threeRatio as Ratio).median).toBeCloseTo(turns.three![0]! / turns.ours![0]!, 9);
+    expect(row.writes).toBeGreaterThan(0);
+    expect(row.writes).toBe(row.floorWrites);
     expect(errors).toEqual([]);
     await page.close();
   });
