@@ -20,6 +20,7 @@ const browser = await chromium.launch({ executablePath: CHROMIUM, args: ARGS });
 const version = browser.version();
 const page = await browser.newPage({ viewport: { width: 1000, height: 900 } });
 page.on('pageerror', (e) => { console.error(String(e)); process.exitCode = 1; });
+page.on('console', (m) => { if (m.text().startsWith('bench: ')) console.error(m.text()); });
 const only = process.argv.find((a) => a.startsWith('--rows='));
 
 // JS heap after 10 and after 1000 camera changes, read through the DevTools
@@ -40,7 +41,7 @@ const after10000 = await heapNow();
 const memory = { after10, after1000, after10000 };
 
 await page.goto(`${site.url}/bench.html?auto&noheap${only ? `&rows=${only.slice(7)}` : ''}`);
-await page.waitForFunction(() => window.__results, null, { timeout: 30 * 60_000, polling: 1000 });
+await page.waitForFunction(() => window.__results, null, { timeout: 80 * 60_000, polling: 1000 });
 const { rows } = await page.evaluate(() => window.__results);
 await browser.close();
 await site.close();
@@ -50,7 +51,7 @@ const f = (x) => x.toFixed(2);
 const q = (r) => `${f(r.median)} (${f(r.low)}–${f(r.high)})`;
 const lines = [
   `${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}; headless Chromium ${version} (software rendering, frame-rate limit off); 640 × 480.`,
-  'Per camera change along a scripted orbit, each frame waiting for the next animation frame (so style, layout and paint count). The four ways take turns of one orbit each, side by side in one run (forward, then backward: x3d-svg, the floor, three.js, as shipped, then the reverse), after a warm-up turn each: 40 turns per way of a 40-frame orbit up to 1k polygons, 15 of 20 frames at 10k, 7 of 10 at 50k, 6 of 8 at 100k. Frame and DOM times are medians over turns of each turn\'s mean; a ratio is the median of the two ways\' ratios turn by turn, with the quartiles in brackets, so that a slow spell of the machine lands on both sides of it. x3d-svg is timed flat-shaded without seam overlap — the same work as three.js SVGRenderer and the raw-DOM floor — and once more as shipped (Gouraud gradients, seam overlap: last two columns). Compute and DOM are x3d-svg\'s own split of its flat frame; the floor\'s DOM is its own JavaScript (comparing and setting the precomputed attribute texts).',
+  'Per camera change along a scripted orbit, each frame waiting for the next animation frame (so style, layout and paint count). The four ways take turns of one orbit each, side by side in one run (forward, then backward: x3d-svg, the floor, three.js, as shipped, then the reverse), after a warm-up turn each: 30 turns per way of a 30-frame orbit up to 1k polygons, 11 of 20 frames at 10k, 5 of 10 at 50k, 4 of 8 at 100k. Frame and DOM times are medians over turns of each turn\'s mean; a ratio is the median of the two ways\' ratios turn by turn, with the quartiles in brackets, so that a slow spell of the machine lands on both sides of it. x3d-svg is timed flat-shaded without seam overlap — the same work as three.js SVGRenderer and the raw-DOM floor — and once more as shipped (Gouraud gradients, seam overlap: last two columns). Compute and DOM are x3d-svg\'s own split of its flat frame; the floor\'s DOM is its own JavaScript (comparing and setting the precomputed attribute texts).',
   'x3d-svg uses the rows\' own tessellation and exact visibility (its default); three.js SVGRenderer (precision 1 decimal as ours, its default 0.5 px overdraw) gets the same meshes as triangles and the same camera path; the raw-DOM floor writes the same precomputed polygon texts, and only those that changed.',
   '',
   '| scene | polygons (drawn) | seed 2003 ms | x3d-svg compute ms | DOM ms | frame ms | three.js triangles | three.js frame ms | raw-DOM floor: DOM ms | frame ms | three.js ÷ x3d-svg | x3d-svg ÷ floor | as shipped: drawn | as shipped: frame ms |',

@@ -1,11 +1,12 @@
 // The timing table in a real browser. For each row, the same scripted orbit
-// of camera changes is drawn three ways, in alternating blocks in this page:
+// of camera changes is drawn three ways (x3d-svg twice), taking turns in this page:
 //   x3d-svg      compute (Renderer) + in-place DOM update (SvgDomWriter) + paint,
 //                flat shaded without seam overlap (the same work as the two
 //                below), and once more as shipped (Gouraud gradients, seams)
 //   three.js     SVGRenderer on the same meshes (triangulated) and camera path
 //   raw DOM      the same polygons precomputed: only setAttribute + paint — the
-//                floor for any renderer that draws SVG polygons
+//                floor for any renderer that draws SVG polygons (its texts
+//                new to the page each turn, as a live renderer's are)
 // A frame is timed from the start of its work to the next animation frame,
 // so it includes style, layout and paint (run Chromium without its frame-rate
 // limit to measure below 16.7 ms). The ways take turns, one orbit each, many
@@ -35,12 +36,12 @@ const SEED_MS: Record<string, string> = { 'timing-cone.x3d': '~30–60', 'timing
 const rows: Row[] = [
   ...Object.keys(timing).sort().map((path) => {
     const name = path.replace(/^.*\//, '');
-    return { label: name.replace(/^timing-|\.x3d$/g, ''), text: timing[path]!, tessellation: 'seed' as const, seedMs: SEED_MS[name] ?? '—', frames: 40, turns: 40 };
+    return { label: name.replace(/^timing-|\.x3d$/g, ''), text: timing[path]!, tessellation: 'seed' as const, seedMs: SEED_MS[name] ?? '—', frames: 30, turns: 30 };
   }),
-  { label: '1k', text: spheres(8), tessellation: { segments: 16 }, seedMs: '', frames: 40, turns: 40 },
-  { label: '10k', text: spheres(78), tessellation: { segments: 16 }, seedMs: '', frames: 20, turns: 15 },
-  { label: '50k', text: spheres(391), tessellation: { segments: 16 }, seedMs: '', frames: 10, turns: 7 },
-  { label: '100k', text: spheres(782), tessellation: { segments: 16 }, seedMs: '', frames: 8, turns: 6 },
+  { label: '1k', text: spheres(8), tessellation: { segments: 16 }, seedMs: '', frames: 30, turns: 30 },
+  { label: '10k', text: spheres(78), tessellation: { segments: 16 }, seedMs: '', frames: 20, turns: 11 },
+  { label: '50k', text: spheres(391), tessellation: { segments: 16 }, seedMs: '', frames: 10, turns: 5 },
+  { label: '100k', text: spheres(782), tessellation: { segments: 16 }, seedMs: '', frames: 8, turns: 4 },
 ];
 // 'cone', 'spheres-01' … sort the cone first, the combined scene last
 rows.sort((a, b) => order(a.label) - order(b.label));
@@ -84,7 +85,7 @@ function cameraPath(state: SceneState, frames: number): Camera[] {
  */
 interface Method { el: Element; frame: (i: number) => void; block?: () => void; stats?: () => Record<string, number> }
 
-/** Times parts of a frame's work, turn by turn: the median over turns of each turn's mean, the warm-up turn left out. */
+/** Figures of each frame (times, counts of writes), turn by turn: the median over turns of each turn's mean, the warm-up turn left out. */
 class Split<K extends string> {
   private now: Record<string, number[]> = {};
   private turns: Record<string, number>[] = [];
@@ -351,6 +352,7 @@ async function run(): Promise<void> {
       threeRatio: paired(threeTurns!, ourTurns!), floorRatio: paired(ourTurns!, floorTurns!),
       turns: { ours: ourTurns!, three: threeTurns!, floor: floorTurns!, shipped: shippedTurns! } };
     results.push(r);
+    console.log(`bench: ${row.label} done, ${f2(r.frame)} ms a frame, ${f2(r.floorRatio.median)}× the floor`);
     const tr = table.insertRow();
     for (const cell of [r.label, `${r.polygons} (${r.drawn})`, r.seedMs, f2(r.compute), f2(r.dom), f2(r.frame), r.threeTriangles, f2(r.threeFrame), f2(r.floorDom), f2(r.floorFrame),
       f2(r.threeRatio.median), f2(r.floorRatio.median), r.shippedDrawn, f2(r.shippedFrame)]) tr.insertCell().textContent = String(cell);
