@@ -5,7 +5,9 @@
 //   seen before: the same string objects were written in an earlier frame
 //     (what a benchmark replaying precomputed frames gets, not a live renderer);
 //   new, flat:   texts made before the frame but never given to the DOM;
-//   built:       texts built in the frame from looked-up coordinate texts, as x3d-svg does.
+//   built:       texts built in the frame from looked-up coordinate texts, as x3d-svg does
+//                (t = x + ',' + y, then t += ' ' + x + ',' + y per corner);
+//   built, template per corner: the same texts built as t = `${t} ${x},${y}`.
 // Style, layout and paint are not in these figures (they follow the frame).
 //
 //   node bench/dom-writes.mjs [--write]
@@ -21,7 +23,7 @@ await page.goto(`${site.url}/writes.html`);
 const N = 5000, FRAMES = 20, ROUNDS = 15;
 const result = await page.evaluate(async ({ N, FRAMES, ROUNDS }) => {
   const NS = 'http://www.w3.org/2000/svg';
-  const ways = ['seen before', 'new, flat', 'built'];
+  const ways = ['seen before', 'new, flat', 'built', 'built, template per corner'];
   const sets = ways.map(() => {
     const svg = document.body.appendChild(document.createElementNS(NS, 'svg'));
     svg.setAttribute('width', '640'); svg.setAttribute('height', '480');
@@ -46,6 +48,11 @@ const result = await page.evaluate(async ({ N, FRAMES, ROUNDS }) => {
     for (let a = 2; a < 8; a += 2) s += ' ' + text(c[i * 8 + a]) + ',' + text(c[i * 8 + a + 1]);
     return s;
   };
+  const template = (c, i) => {
+    let s = `${text(c[i * 8])},${text(c[i * 8 + 1])}`;
+    for (let a = 2; a < 8; a += 2) s = `${s} ${text(c[i * 8 + a])},${text(c[i * 8 + a + 1])}`;
+    return s;
+  };
   const seen = frames.map((c) => Array.from({ length: N }, (_, i) => build(c, i).split(',').join(',')));
   const fresh = () => seen.map((f) => f.map((s) => s.split(',').join(',')));
   let next = fresh();
@@ -59,7 +66,8 @@ const result = await page.evaluate(async ({ N, FRAMES, ROUNDS }) => {
         const t0 = performance.now();
         if (w === 0) { const p = seen[f]; for (let i = 0; i < N; i++) els[i].setAttribute('points', p[i]); }
         else if (w === 1) { const p = next[f]; for (let i = 0; i < N; i++) els[i].setAttribute('points', p[i]); }
-        else { const c = frames[f]; for (let i = 0; i < N; i++) els[i].setAttribute('points', build(c, i)); }
+        else if (w === 2) { const c = frames[f]; for (let i = 0; i < N; i++) els[i].setAttribute('points', build(c, i)); }
+        else { const c = frames[f]; for (let i = 0; i < N; i++) els[i].setAttribute('points', template(c, i)); }
         spent[w] += performance.now() - t0;
       }
       await nextFrame();
