@@ -126,8 +126,9 @@ export class SvgDomWriter {
       let changed = !samePrecision || i >= this.count || oldStart[i + 1]! - oldStart[i]! !== k - keyStart[i]!;
       for (let a = keyStart[i]!, b = oldStart[i]!; !changed && a < k; a++, b++) changed = keys[a] !== old[b];
       if (changed) {
-        let text = texts.text(keys[keyStart[i]!]!) + ',' + texts.text(keys[keyStart[i]! + 1]!);
-        for (let a = keyStart[i]! + 2; a < k; a += 2) text += ' ' + texts.text(keys[a]!) + ',' + texts.text(keys[a + 1]!);
+        // one template literal per corner: Chromium takes the text up faster than one built by += (bench:dom-writes)
+        let text = `${texts.text(keys[keyStart[i]!]!)},${texts.text(keys[keyStart[i]! + 1]!)}`;
+        for (let a = keyStart[i]! + 2; a < k; a += 2) text = `${text} ${texts.text(keys[a]!)},${texts.text(keys[a + 1]!)}`;
         el.setAttribute('points', text);
         written++;
       }
