@@ -1,11 +1,14 @@
 // The timing table in a real browser. For each row, the same scripted orbit
 // of camera changes is drawn three ways (x3d-svg twice), taking turns in this page:
 //   x3d-svg      compute (Renderer) + in-place DOM update (SvgDomWriter) + paint,
-//                flat shaded without seam overlap (the same work as the two
-//                below), and once more as shipped (Gouraud gradients, seams)
+//                flat shaded without seam overlap (the same picture as the two
+//                below), and once more as shipped (Gouraud gradients, seams);
+//                polygons of one fill that may be painted in any order among
+//                themselves share one <path> (pipeline/batch.ts)
 //   three.js     SVGRenderer on the same meshes (triangulated) and camera path
-//   raw DOM      the same polygons precomputed: only setAttribute + paint — the
-//                floor for any renderer that draws SVG polygons (its texts
+//   raw DOM      the same polygons precomputed, one <polygon> each: only
+//                setAttribute + paint — the floor for any renderer that draws
+//                an element per polygon, as three.js does (its texts
 //                new to the page each turn, as a live renderer's are)
 // A frame is timed from the start of its work to the next animation frame,
 // so it includes style, layout and paint (run Chromium without its frame-rate
@@ -107,7 +110,7 @@ function ours(state: SceneState, row: Row, path: Camera[], options: RenderOption
   const renderer = new Renderer(state, { ...options, tessellation: row.tessellation });
   const writer = new SvgDomWriter(svg);
   const split = new Split(['compute', 'dom', 'writes']);
-  let polygons = 0, drawn = 0;
+  let polygons = 0, drawn = 0, elements = 0;
   return {
     el: svg,
     block: () => split.block(),
@@ -120,8 +123,9 @@ function ours(state: SceneState, row: Row, path: Camera[], options: RenderOption
       split.add('dom', performance.now() - t1);
       polygons = renderer.frame.stats.polygonsIn;
       drawn = renderer.frame.stats.drawn;
+      elements = writer.elements;
     },
-    stats: () => ({ polygons, drawn, ...split.medians() }),
+    stats: () => ({ polygons, drawn, elements, ...split.medians() }),
   };
 }
 
@@ -329,9 +333,9 @@ const FLAT: RenderOptions = { shading: 'flat', seamOverlap: 0 };
 
 async function run(): Promise<void> {
   const table = document.getElementById('results') as HTMLTableElement;
-  table.innerHTML = '<tr><th>scene</th><th>polygons (drawn)</th><th>seed 2003 ms</th><th>x3d-svg compute ms</th><th>DOM ms</th><th>frame ms</th>'
+  table.innerHTML = '<tr><th>scene</th><th>polygons (drawn)</th><th>x3d-svg elements</th><th>seed 2003 ms</th><th>x3d-svg compute ms</th><th>DOM ms</th><th>frame ms</th>'
     + '<th>three.js triangles</th><th>three.js frame ms</th><th>raw DOM: DOM ms</th><th>frame ms</th><th>three.js ÷ x3d-svg</th><th>x3d-svg ÷ floor</th>'
-    + '<th>as shipped: polygons drawn</th><th>as shipped: frame ms</th></tr>';
+    + '<th>as shipped: polygons drawn (elements)</th><th>as shipped: frame ms</th></tr>';
   // memory first, before the rows leave their objects around (skipped when measured from outside)
   statusEl.textContent = 'measuring memory…';
   const memory = new URLSearchParams(location.search).has('noheap') ? null : await heap();
@@ -345,17 +349,17 @@ async function run(): Promise<void> {
     const a = ours(state, row, path, FLAT), b = three(state, row, path), c = floor(state, row, path), d = ours(state, row, path, {});
     // x3d-svg next to the floor, the pair the closest ratio is taken of
     const [ourTurns, floorTurns, threeTurns, shippedTurns] = await sideBySide([a, c, b, d], row.frames, turnsFor(row));
-    const r = { label: row.label, seedMs: row.seedMs, ...(a.stats!() as { polygons: number; drawn: number; compute: number; dom: number }),
+    const r = { label: row.label, seedMs: row.seedMs, ...(a.stats!() as { polygons: number; drawn: number; elements: number; compute: number; dom: number }),
       frame: median(ourTurns!), threeTriangles: b.stats!().triangles!, threeFrame: median(threeTurns!), floorFrame: median(floorTurns!),
-      floorDom: c.stats!().dom!, writes: a.stats!().writes!, floorWrites: c.stats!().writes!, shippedDrawn: d.stats!().drawn!, shippedFrame: median(shippedTurns!),
+      floorDom: c.stats!().dom!, writes: a.stats!().writes!, floorWrites: c.stats!().writes!, shippedDrawn: d.stats!().drawn!, shippedElements: d.stats!().elements!, shippedFrame: median(shippedTurns!),
       // ratios turn by turn: median and quartiles
       threeRatio: paired(threeTurns!, ourTurns!), floorRatio: paired(ourTurns!, floorTurns!),
       turns: { ours: ourTurns!, three: threeTurns!, floor: floorTurns!, shipped: shippedTurns! } };
     results.push(r);
     console.log(`bench: ${row.label} done, ${f2(r.frame)} ms a frame, ${f2(r.floorRatio.median)}× the floor`);
     const tr = table.insertRow();
-    for (const cell of [r.label, `${r.polygons} (${r.drawn})`, r.seedMs, f2(r.compute), f2(r.dom), f2(r.frame), r.threeTriangles, f2(r.threeFrame), f2(r.floorDom), f2(r.floorFrame),
-      f2(r.threeRatio.median), f2(r.floorRatio.median), r.shippedDrawn, f2(r.shippedFrame)]) tr.insertCell().textContent = String(cell);
+    for (const cell of [r.label, `${r.polygons} (${r.drawn})`, r.elements, r.seedMs, f2(r.compute), f2(r.dom), f2(r.frame), r.threeTriangles, f2(r.threeFrame), f2(r.floorDom), f2(r.floorFrame),
+      f2(r.threeRatio.median), f2(r.floorRatio.median), `${r.shippedDrawn} (${r.shippedElements})`, f2(r.shippedFrame)]) tr.insertCell().textContent = String(cell);
   }
   statusEl.textContent = memory ? `done; JS heap after 10 camera changes ${(memory.after10 / 1048576).toFixed(2)} MiB, after 1000 ${(memory.after1000 / 1048576).toFixed(2)} MiB` : 'done';
   (window as unknown as { __results: unknown }).__results = { rows: results, memory, userAgent: navigator.userAgent };

@@ -83,7 +83,7 @@ function report(): void {
   const s = viewer?.stats, st = viewer?.styleStats;
   if (!s) return;
   stats.textContent = `${s.polygonsIn} polygons in · ${s.culledBackface} back-facing · ${s.culledFrustum} off-screen`
-    + ` · ${s.shapesCulled}/${s.shapes} shapes culled · ${s.occluded} hidden behind others · ${s.drawn} drawn`
+    + ` · ${s.shapesCulled}/${s.shapes} shapes culled · ${s.occluded} hidden behind others · ${s.drawn} drawn${s.elements > 0 ? ` in ${s.elements} elements` : ''}`
     + ` · ${s.clusters} clusters, ${s.splits} fragments split off, ${s.rebuilds} rebuilt`
     + ` · ${s.gradients} gradients (+${s.shadingPieces} pieces)${s.hatches > 0 ? ` · ${s.hatches} hatched` : ''} · ${s.attributesWritten} attributes written`
     + ` · ${s.computeMs.toFixed(1)} ms compute + ${s.writeMs.toFixed(1)} ms DOM`

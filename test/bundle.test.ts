@@ -1,6 +1,7 @@
 // @vitest-environment jsdom
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { livePolygons } from './helpers/svg.js';
 
 // The single-file browser build (made by `npm run build`, which `npm test` runs first).
 describe('dist/x3d-svg.iife.js', () => {
@@ -19,7 +20,7 @@ describe('dist/x3d-svg.iife.js', () => {
     document.body.append(host);
     const viewer = new api.Viewer(host, { width: 320, height: 240 });
     viewer.load(readFileSync('scenes/seed.x3d', 'utf8'));
-    expect(host.querySelectorAll('svg polygon').length).toBeGreaterThan(50);
+    expect(livePolygons(host).length).toBeGreaterThan(50);
     const svg = api.renderToString(readFileSync('scenes/timing-cone.x3d', 'utf8'));
     expect(svg).toContain('<polygon');
   });

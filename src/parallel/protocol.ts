@@ -73,6 +73,7 @@ export interface PackedFrame {
   shape: Int32Array<ArrayBuffer>;
   face: Int32Array<ArrayBuffer>;
   order: Uint32Array<ArrayBuffer>;
+  group: Int32Array<ArrayBuffer>;
   stats: FrameStats;
 }
 
@@ -84,10 +85,10 @@ export function packFrame(f: Frame): { packed: PackedFrame; transfer: ArrayBuffe
     xy: f.xy.slice(0, v * 2), start: f.start.slice(0, n + 1), color: f.color.slice(0, n), paint: f.paint.slice(0, n),
     pattern: f.pattern.slice(0, n), patternStyle: f.patternStyle.slice(0, f.patterns), patternColor: f.patternColor.slice(0, f.patterns),
     gradient: f.gradient.slice(0, n * 4), stops: f.stops.slice(0, n * 2), alpha: f.alpha.slice(0, n), depth: f.depth.slice(0, n),
-    shape: f.shape.slice(0, n), face: f.face.slice(0, n), order: f.order.slice(0, n), stats: { ...f.stats },
+    shape: f.shape.slice(0, n), face: f.face.slice(0, n), order: f.order.slice(0, n), group: f.group.slice(0, n), stats: { ...f.stats },
   };
   const transfer = [packed.xy, packed.start, packed.color, packed.paint, packed.pattern, packed.patternStyle, packed.patternColor,
-    packed.gradient, packed.stops, packed.alpha, packed.depth, packed.shape, packed.face, packed.order].map((a) => a.buffer as ArrayBuffer);
+    packed.gradient, packed.stops, packed.alpha, packed.depth, packed.shape, packed.face, packed.order, packed.group].map((a) => a.buffer as ArrayBuffer);
   return { packed, transfer };
 }
 
@@ -114,6 +115,7 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
   into.shape = cap(into.shape, n, (k) => new Int32Array(k));
   into.face = cap(into.face, n, (k) => new Int32Array(k));
   into.order = cap(into.order, n, (k) => new Uint32Array(k));
+  into.group = cap(into.group, n, (k) => new Int32Array(k));
   into.width = parts[0]!.width;
   into.height = parts[0]!.height;
   into.patterns = 0;
@@ -139,6 +141,8 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
     into.depth.set(p.depth, q);
     into.shape.set(p.shape, q);
     into.face.set(p.face, q);
+    // a group number is the frame index of the group's first polygon: moved with it, it stays the group's own
+    for (let i = 0; i < p.count; i++) into.group[q + i] = p.group[i]! < 0 ? -1 : q + p.group[i]!;
     for (const k of Object.keys(stats) as (keyof FrameStats)[]) {
       // the groups work side by side: the frame took as long as the slowest; counts add up
       stats[k] = k === 'computeMs' || k === 'writeMs' ? Math.max(stats[k], p.stats[k]) : stats[k] + p.stats[k];
@@ -186,6 +190,7 @@ export function unpackFrame(p: PackedFrame, into = new Frame()): Frame {
   into.shape = p.shape;
   into.face = p.face;
   into.order = p.order;
+  into.group = p.group;
   Object.assign(into.stats, p.stats);
   return into;
 }

@@ -262,7 +262,11 @@ export function drawShape(
   // Back-then-front order needs two passes only when back faces are drawn.
   const passes = order === BACK_THEN_FRONT && !solid ? 2 : 1;
 
+  // Back-then-front order is given for convex shapes: the faces of one pass
+  // cannot overlap one another, unless they reach under their neighbours.
+  const grouped = order === BACK_THEN_FRONT && !seams;
   for (let pass = 0; pass < passes; pass++) {
+    if (grouped) frame.beginGroup();
     for (let f = 0; f < mesh.faceCount; f++) {
       const back = side[f]! < 0;
       if (passes === 2 && back !== (pass === 0)) continue;
@@ -299,6 +303,7 @@ export function drawShape(
       emitFace(s, mesh, f, back, b - a, any, view, lights, headlight, frame, t);
     }
   }
+  if (grouped) frame.endGroup();
 }
 
 /**

@@ -39,6 +39,8 @@ export interface FrameStats {
   occluded: number;
   /** Attributes the DOM writer changed (0 for string output). */
   attributesWritten: number;
+  /** Elements the DOM writer drew the polygons with, one per batch (pipeline/batch.ts; 0 for string output, which writes one per polygon). */
+  elements: number;
   /** Time spent from scene update to draw order, and writing the output, in ms. */
   computeMs: number;
   writeMs: number;
@@ -47,11 +49,12 @@ export interface FrameStats {
 export function emptyStats(): FrameStats {
   return {
     shapes: 0, shapesCulled: 0, polygonsIn: 0, culledBackface: 0, culledFrustum: 0, culledOccluded: 0, clipped: 0, gradients: 0, shadingPieces: 0,
-    hatches: 0, drawn: 0, clusters: 0, splits: 0, clustersSorted: 0, rebuilds: 0, occluded: 0, attributesWritten: 0, computeMs: 0, writeMs: 0,
+    hatches: 0, drawn: 0, clusters: 0, splits: 0, clustersSorted: 0, rebuilds: 0, occluded: 0, attributesWritten: 0, elements: 0, computeMs: 0, writeMs: 0,
   };
 }
 
-function grow<T extends Float64Array | Float32Array | Uint32Array | Int32Array | Uint8Array>(a: T, need: number): T {
+/** `a`, or a copy of it at least `need` long (by doubling). */
+export function grow<T extends Float64Array | Float32Array | Uint32Array | Int32Array | Uint8Array>(a: T, need: number): T {
   if (need <= a.length) return a;
   let n = a.length || 16;
   while (n < need) n *= 2;
@@ -90,6 +93,14 @@ export class Frame {
   face = new Int32Array(256);
   /** Draw order after the visibility stage: polygon indices, back to front. */
   order = new Uint32Array(256);
+  /**
+   * Per polygon: a group number, or −1. Polygons next to each other in the
+   * draw order with the same group number do not overlap one another on
+   * screen (the faces of a convex body that face one way), so they may be
+   * painted in any order among themselves (pipeline/batch.ts).
+   */
+  group = new Int32Array(256);
+  private currentGroup = -1;
   readonly stats: FrameStats = emptyStats();
   private vertices = 0;
 
@@ -99,11 +110,12 @@ export class Frame {
     this.count = 0;
     this.vertices = 0;
     this.patterns = 0;
+    this.currentGroup = -1;
     this.start[0] = 0;
     const s = this.stats;
     s.shapes = s.shapesCulled = s.polygonsIn = s.culledBackface = s.culledFrustum = s.culledOccluded = s.clipped = 0;
     s.gradients = s.shadingPieces = s.hatches = 0;
-    s.drawn = s.attributesWritten = 0;
+    s.drawn = s.attributesWritten = s.elements = 0;
     s.clusters = s.splits = s.clustersSorted = s.rebuilds = s.occluded = 0;
     s.computeMs = s.writeMs = 0;
   }
@@ -135,6 +147,7 @@ export class Frame {
       this.shape = grow(this.shape, n);
       this.face = grow(this.face, n);
       this.order = grow(this.order, n);
+      this.group = grow(this.group, n);
     }
     this.color[p] = color;
     this.paint[p] = 0;
@@ -142,6 +155,7 @@ export class Frame {
     this.depth[p] = depth;
     this.shape[p] = shape;
     this.face[p] = face;
+    this.group[p] = this.currentGroup;
     this.start[p + 1] = this.vertices;
     this.count = p + 1;
   }
@@ -192,6 +206,19 @@ export class Frame {
     this.vertices += n;
     this.polygon(this.patternColor[k]!, this.alpha[p]!, this.depth[p]!, this.shape[p]!, this.face[p]!);
     this.patternLast(k);
+  }
+
+  /**
+   * The polygons closed from now until endGroup() form a group: faces of
+   * one convex body that all face the eye, or all face away, drawn with
+   * nothing reaching under a neighbour.
+   */
+  beginGroup(): void {
+    this.currentGroup = this.count;
+  }
+
+  endGroup(): void {
+    this.currentGroup = -1;
   }
 
   /** Drops vertices written since the last polygon (a polygon clipped away). */

@@ -1,15 +1,19 @@
 /**
- * Writes frames into one live <svg>, in place. Polygon elements form a pool
- * reused in draw order: element i shows the i-th polygon back to front.
- * Each element's last written attribute values are remembered, and an
- * attribute is set only when its text changes, so a frame that moves only
- * part of the picture touches only that part of the DOM. Elements are
- * created only when a frame has more polygons than any frame before it;
- * spare ones are hidden, not removed.
+ * Writes frames into one live <svg>, in place. The frame's polygons are
+ * gathered into batches (pipeline/batch.ts: polygons of one fill that may
+ * be painted in any order among themselves), and each batch is one <path>,
+ * a subpath per polygon. Path elements form a pool reused in paint order:
+ * element i shows the i-th batch back to front. Each element's last
+ * written attribute values are remembered, and an attribute is set only
+ * when its text changes, so a frame that moves only part of the picture
+ * touches only that part of the DOM. Elements are created only when a
+ * frame has more batches than any frame before it; spare ones are hidden,
+ * not removed.
  *
  * Gradient fills (Gouraud shading) are pooled the same way: slot i owns at
  * most one <linearGradient>, made the first time slot i needs one and
- * then only updated, and the polygon's fill points at it. Hatch patterns
+ * then only updated, and the batch's fill points at it (a gradient-filled
+ * polygon is a batch of its own). Hatch patterns
  * (FillProperties) follow the frame's list of them: <pattern> k shows the
  * frame's pattern k, made when first needed, updated when the style or
  * colour at k changes, removed when the frame has fewer. Ids carry a
@@ -17,6 +21,7 @@
  */
 
 import type { Frame } from '../pipeline/frame.js';
+import { Batches } from '../pipeline/batch.js';
 import { SvgChrome } from './chrome.js';
 import { CoordinateTexts, HATCH_TILE, POW10, hatchPath, hatchTransform, hexColor, opacityText } from './format.js';
 
@@ -48,7 +53,8 @@ export class SvgDomWriter {
   private readonly patternPaths: SVGPathElement[] = [];
   private readonly patternStyles: number[] = [];
   private readonly patternColors: number[] = [];
-  private readonly pool: SVGPolygonElement[] = [];
+  private readonly pool: SVGPathElement[] = [];
+  private readonly batches = new Batches();
   private hidden: boolean[] = [];
   /** Per pool slot: fill as 0xRRGGBB, GRADIENT_FILL or PATTERN_FILL − k (−1: none yet), and opacity in thousandths (−1: none yet). */
   private colors = new Float64Array(0);
@@ -82,19 +88,23 @@ export class SvgDomWriter {
     written += this.chrome.write(frame.width, frame.height, background, title);
 
     written += this.writePatterns(frame);
-    const n = frame.count, order = frame.order;
+    // polygons that share a fill and may be painted in any order among themselves share an element
+    const batches = this.batches;
+    batches.build(frame);
+    const n = batches.count, first = batches.start, members = batches.members;
     const doc = this.svg.ownerDocument;
     while (this.pool.length < n) {
-      const el = doc.createElementNS(SVG_NS, 'polygon') as SVGPolygonElement;
+      const el = doc.createElementNS(SVG_NS, 'path') as SVGPathElement;
       this.group.appendChild(el);
       this.pool.push(el);
       this.hidden.push(false);
     }
     if (this.colors.length < this.pool.length) this.growSlots(this.pool.length);
 
-    // This frame's rounded coordinates, slot by slot in draw order. Comparing
-    // them as numbers with the last frame's finds what changed without
-    // building a string for anything that did not.
+    // This frame's rounded coordinates, slot by slot in paint order, each
+    // polygon's led by its corner count. Comparing them as numbers with the
+    // last frame's finds what changed without building a string for
+    // anything that did not.
     const scale = POW10[precision]!;
     if (!this.texts || this.texts.scale !== scale || frame.width !== this.textsWidth || frame.height !== this.textsHeight) {
       // the clipper keeps coordinates within one viewport of each edge
@@ -105,8 +115,8 @@ export class SvgDomWriter {
     }
     const texts = this.texts;
     const xy = frame.xy, start = frame.start;
-    // draw order is a permutation of the frame's polygons: their vertices, all of them
-    const total = start[n]! * 2;
+    // the batches hold every polygon of the frame once: their vertices, and a count each
+    const total = start[frame.count]! * 2 + frame.count;
     if (this.keys.length < total) this.keys = new Float64Array(total * 2);
     if (this.keyStart.length < n + 1) this.keyStart = new Uint32Array((n + 1) * 2);
     const keys = this.keys, keyStart = this.keyStart, old = this.oldKeys, oldStart = this.oldKeyStart;
@@ -115,9 +125,13 @@ export class SvgDomWriter {
     if (!samePrecision) this.gradientKeys.fill(NaN);
     let k = 0;
     for (let i = 0; i < n; i++) {
-      const p = order[i]!, el = this.pool[i]!;
+      const el = this.pool[i]!;
       keyStart[i] = k;
-      for (let v = start[p]! * 2, e = start[p + 1]! * 2; v < e; v++) keys[k++] = Math.round(xy[v]! * scale);
+      for (let m = first[i]!, e = first[i + 1]!; m < e; m++) {
+        const q = members[m]!;
+        keys[k++] = start[q + 1]! - start[q]!;
+        for (let v = start[q]! * 2, w = start[q + 1]! * 2; v < w; v++) keys[k++] = Math.round(xy[v]! * scale);
+      }
       if (this.hidden[i]) {
         el.removeAttribute('display');
         this.hidden[i] = false;
@@ -127,11 +141,18 @@ export class SvgDomWriter {
       for (let a = keyStart[i]!, b = oldStart[i]!; !changed && a < k; a++, b++) changed = keys[a] !== old[b];
       if (changed) {
         // one template literal per corner: Chromium takes the text up faster than one built by += (bench:dom-writes)
-        let text = `${texts.text(keys[keyStart[i]!]!)},${texts.text(keys[keyStart[i]! + 1]!)}`;
-        for (let a = keyStart[i]! + 2; a < k; a += 2) text = `${text} ${texts.text(keys[a]!)},${texts.text(keys[a + 1]!)}`;
-        el.setAttribute('points', text);
+        let text = '';
+        for (let a = keyStart[i]!; a < k;) {
+          const e = a + 1 + keys[a]! * 2;
+          text = `${text}M${texts.text(keys[a + 1]!)},${texts.text(keys[a + 2]!)}`;
+          for (a += 3; a < e; a += 2) text = `${text} ${texts.text(keys[a]!)},${texts.text(keys[a + 1]!)}`;
+          text = `${text}Z`;
+        }
+        el.setAttribute('d', text);
         written++;
       }
+      // a batch's fill is that of each of its polygons; a gradient's batch is its polygon alone
+      const p = members[first[i]!]!;
       const paint = frame.paint[p]!;
       if (paint === 1) {
         written += this.writeGradient(i, frame, p, scale, texts);
@@ -282,6 +303,11 @@ export class SvgDomWriter {
     stops.set(this.stopColors);
     this.gradientKeys = keys;
     this.stopColors = stops;
+  }
+
+  /** Elements the last frame drew its polygons with (its batches). */
+  get elements(): number {
+    return this.count;
   }
 
   /** Elements in the pool (for tests and stats). */

@@ -466,8 +466,10 @@ export class Viewer {
     this.lastReported = '';
     const t1 = now();
     const w = this.writer;
-    if (w instanceof SvgDomWriter) frame.stats.attributesWritten = w.write(frame, this.precision, this.background, this.state!.title);
-    else {
+    if (w instanceof SvgDomWriter) {
+      frame.stats.attributesWritten = w.write(frame, this.precision, this.background, this.state!.title);
+      frame.stats.elements = w.elements;
+    } else {
       // the style's strokes and regions count as writing: they are made from the frame for the page
       const s = styled();
       if (!s) return; // drawn when the style's code is here (styleReady)

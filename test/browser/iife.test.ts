@@ -40,15 +40,18 @@ describe('x3d-svg.iife.js in Chromium', () => {
       const viewer = new api.Viewer(document.getElementById('host'), { width: 640, height: 480 });
       (window as any).viewer = viewer;
       const scene = viewer.load(text, { file: 'seed.x3d' });
-      const polygons = [...document.querySelectorAll('#host polygon')];
-      return { warnings: scene.warnings.length, drawn: viewer.stats.drawn, elements: polygons.length };
+      // a path per batch, a subpath per polygon
+      const paths = [...document.querySelectorAll('#host svg > g > path')].filter((p) => p.getAttribute('display') !== 'none');
+      const subpaths = paths.reduce((n, p) => n + p.getAttribute('d')!.split('M').length - 1, 0);
+      return { warnings: scene.warnings.length, drawn: viewer.stats.drawn, polygons: subpaths, elements: paths.length, batches: viewer.stats.elements };
     });
     expect(result.warnings).toBe(0);
     expect(result.drawn).toBeGreaterThan(50);
-    expect(result.elements).toBe(result.drawn);
+    expect(result.polygons).toBe(result.drawn);
+    expect(result.elements).toBe(result.batches);
 
     const before = await page.evaluate(() => document.querySelector('#host svg')!.innerHTML);
-    const first = await page.evaluate(() => document.querySelector('#host polygon'));
+    const first = await page.evaluate(() => document.querySelector('#host svg > g > path'));
     expect(first).not.toBeNull();
     const box = (await page.locator('#host svg').boundingBox())!;
     await page.mouse.move(box.x + 300, box.y + 240);
@@ -187,7 +190,8 @@ describe('x3d-svg.iife.js in Chromium', () => {
           if (k >= 2 && !(v as any).remote?.busy) break;
         }
         await frame();
-        out.push([...host.querySelectorAll('polygon:not([display])')].map((p) => `${p.getAttribute('points')} ${p.getAttribute('fill')}`.replace(/x3dsvg[\w.-]*?-g/g, 'ID')).sort());
+        out.push([...host.querySelectorAll('svg > g > path')].filter((p) => p.getAttribute('display') !== 'none')
+          .flatMap((p) => p.getAttribute('d')!.split('Z').filter((d) => d).map((d) => `${d} ${p.getAttribute('fill')}`.replace(/x3dsvg[\w.-]*?-g/g, 'ID'))).sort());
         v.destroy();
         host.remove();
       }

@@ -39,13 +39,14 @@ async function open(path: string): Promise<{ page: Page; errors: string[] }> {
 describe('demo site', () => {
   it('shows the seed scene, and the perspective buttons change the picture', async () => {
     const { page, errors } = await open('index.html');
-    await page.waitForSelector('#stage svg polygon');
+    await page.waitForSelector('#stage svg > g > path');
     expect(await page.inputValue('#scene')).toMatch(/seed\.x3d$/);
     const front = await page.locator('#stage svg').innerHTML();
     await page.click('[data-view=top]');
     await page.waitForFunction((before) => document.querySelector('#stage svg')!.innerHTML !== before, front);
     await page.click('[data-view=reset]');
-    await page.waitForFunction(() => document.querySelectorAll('#stage svg polygon:not([display])').length > 50);
+    await page.waitForFunction(() => [...document.querySelectorAll('#stage svg > g > path')].filter((p) => p.getAttribute('display') !== 'none')
+      .reduce((n, p) => n + p.getAttribute('d')!.split('M').length - 1, 0) > 50);
     expect(await page.textContent('#stats')).toMatch(/\d+ polygons in/);
     await page.screenshot({ path: 'test-output/demo.png' });
     expect(errors).toEqual([]);
@@ -54,7 +55,7 @@ describe('demo site', () => {
 
   it('switches scenes with the picker and shows warnings and errors in place', async () => {
     const { page, errors } = await open('index.html');
-    await page.waitForSelector('#stage svg polygon');
+    await page.waitForSelector('#stage svg > g > path');
     await page.selectOption('#scene', { label: 'timing-spheres-10.x3d' });
     await page.waitForFunction(() => /\d+ polygons in/.test(document.getElementById('stats')!.textContent ?? ''));
     expect(await page.locator('.messages .error').count()).toBe(0);
@@ -87,7 +88,7 @@ describe('gallery of scenes/', () => {
       drawn.push({ file: cards[i]!, ...await el.evaluate(async (x: any) => {
         await x.ready;
         const root = x.shadowRoot as ShadowRoot;
-        return { error: x.error?.message ?? null, polygons: root.querySelectorAll('svg polygon').length, toolbar: !root.querySelector<HTMLElement>('.toolbar')!.hidden };
+        return { error: x.error?.message ?? null, polygons: x.viewer?.stats?.drawn ?? 0, toolbar: !root.querySelector<HTMLElement>('.toolbar')!.hidden };
       }) });
     }
     expect(drawn.filter((d) => d.error !== null || d.polygons === 0 || !d.toolbar)).toEqual([]);
@@ -120,7 +121,8 @@ describe('drawing styles page', () => {
         ...await el.evaluate(async (x: any) => {
           await x.ready;
           const root = x.shadowRoot as ShadowRoot;
-          return { polygons: root.querySelectorAll('svg polygon').length, paths: root.querySelectorAll('svg > g > path').length, error: x.error?.message ?? null };
+          // the shaded style's batches count as elements; the other styles' paths do not
+          return { polygons: x.viewer.stats?.elements ?? 0, paths: root.querySelectorAll('svg > g > path').length, error: x.error?.message ?? null };
         }),
       });
     }
@@ -216,13 +218,15 @@ describe('benchmark page', () => {
     for (const k of ['frame', 'threeFrame', 'floorFrame', 'shippedFrame', 'compute', 'dom', 'floorDom']) {
       expect(Number.isFinite(row[k]) && (row[k] as number) >= 0, k).toBe(true);
     }
-    // one timed turn per way: each ratio is that turn's, and x3d-svg and the floor made the same DOM writes
+    // one timed turn per way: each ratio is that turn's; x3d-svg writes no more than the floor, which writes an element per polygon
     const turns = row.turns as Record<string, number[]>;
     for (const k of ['ours', 'three', 'floor', 'shipped']) expect(turns[k], k).toHaveLength(1);
     expect((row.floorRatio as Ratio).median).toBeCloseTo(turns.ours![0]! / turns.floor![0]!, 9);
     expect((row.threeRatio as Ratio).median).toBeCloseTo(turns.three![0]! / turns.ours![0]!, 9);
     expect(row.writes).toBeGreaterThan(0);
-    expect(row.writes).toBe(row.floorWrites);
+    expect(row.writes).toBeLessThanOrEqual(row.floorWrites as number);
+    expect(row.elements).toBeGreaterThan(0);
+    expect(row.elements).toBeLessThanOrEqual(row.drawn as number);
     expect(errors).toEqual([]);
     await page.close();
   });

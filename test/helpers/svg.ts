@@ -32,3 +32,24 @@ export function rgb(fill: string): [number, number, number] {
   const v = parseInt(fill.slice(1), 16);
   return [(v >> 16) & 255, (v >> 8) & 255, v & 255];
 }
+
+/**
+ * The polygons a live picture paints, in paint order: each visible <path>
+ * of the picture's group is a batch (pipeline/batch.ts), a subpath per
+ * polygon, its corners written as the string writer writes `points`.
+ */
+export function livePolygons(root: ParentNode): { points: string; fill: string; opacity: string }[] {
+  const out: { points: string; fill: string; opacity: string }[] = [];
+  for (const el of liveElements(root)) {
+    const fill = el.getAttribute('fill') ?? '', opacity = el.getAttribute('fill-opacity') ?? '';
+    for (const sub of (el.getAttribute('d') ?? '').split('Z')) {
+      if (sub !== '') out.push({ points: sub.replace(/^M/, ''), fill, opacity });
+    }
+  }
+  return out;
+}
+
+/** The visible elements of a live picture: one per batch. */
+export function liveElements(root: ParentNode): Element[] {
+  return [...root.querySelectorAll('svg > g > path')].filter((el) => el.getAttribute('display') !== 'none');
+}

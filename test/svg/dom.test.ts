@@ -6,6 +6,7 @@ import { SceneState } from '../../src/scene/state.js';
 import { SvgDomWriter } from '../../src/svg/dom.js';
 import { orbit } from '../../src/ui/navigate.js';
 import { parseXml, x3d } from '../helpers/parse.js';
+import { liveElements, livePolygons } from '../helpers/svg.js';
 
 const SCENE = x3d(`<Shape><Appearance><Material/></Appearance><Sphere/></Shape>
 <Transform translation="3 0 0"><Shape><Appearance><Material diffuseColor="1 0 0" transparency="0.5"/></Appearance><Box/></Shape></Transform>`);
@@ -31,10 +32,21 @@ describe('SvgDomWriter', () => {
       const stops = [...g.querySelectorAll('stop')].map((s) => `${s.getAttribute('offset')}:${s.getAttribute('stop-color')}`);
       return ['x1', 'y1', 'x2', 'y2'].map((a) => g.getAttribute(a)).join(',') + g.getAttribute('gradientUnits') + stops.join(',');
     };
-    const pick = (root: Element | Document): string[] => [...root.querySelectorAll('polygon')]
-      .filter((p) => p.getAttribute('display') !== 'none')
-      .map((p) => `${p.getAttribute('points')}|${paint(root, p.getAttribute('fill')!)}|${p.getAttribute('fill-opacity') ?? ''}`);
+    // the same polygons with the same paints (the order where it matters is pipeline/batch.ts's to keep: test/pipeline/batch.test.ts)
+    const pick = (root: Element | Document): string[] => (root instanceof Document
+      ? [...root.querySelectorAll('polygon')].map((p) => ({ points: p.getAttribute('points')!, fill: p.getAttribute('fill')!, opacity: p.getAttribute('fill-opacity') ?? '' }))
+      : livePolygons(root))
+      .map((p) => `${p.points}|${paint(root, p.fill)}|${p.opacity}`).sort();
     expect(pick(svg)).toEqual(pick(fromString));
+    expect(liveElements(svg)).toHaveLength(writer.elements);
+    // flat-shaded, polygons of one fill share a path: fewer elements than polygons, the same polygons
+    const flat = new SvgDomWriter(document.createElementNS('http://www.w3.org/2000/svg', 'svg'));
+    const flatRenderer = new Renderer(scene, { shading: 'flat', seamOverlap: 0 });
+    flatRenderer.render(cameraFor(scene), 512, 512);
+    flat.write(flatRenderer.frame, 1, '#000000', '');
+    expect(flat.elements * 3).toBeLessThan(flatRenderer.frame.count);
+    const flatString = new DOMParser().parseFromString(renderToString(parseXml(SCENE), { shading: 'flat', seamOverlap: 0 }), 'image/svg+xml');
+    expect(pick(flat.svg)).toEqual(pick(flatString));
     expect(pick(svg).length).toBeGreaterThan(10);
     // both kinds of fill are there, and every gradient a polygon names exists
     expect(pick(svg).some((p) => p.includes('userSpaceOnUse'))).toBe(true);
@@ -47,7 +59,7 @@ describe('SvgDomWriter', () => {
     renderer.render(camera, 512, 512);
     const first = writer.write(renderer.frame, 1, '#000000', '');
     expect(first).toBeGreaterThan(0);
-    const elements = [...svg.querySelectorAll('polygon')];
+    const elements = [...svg.querySelectorAll('svg > g > path')];
     const gradients = [...svg.querySelectorAll('linearGradient')];
     expect(gradients.length).toBeGreaterThan(10);
     // the same frame again: nothing to write
@@ -58,11 +70,11 @@ describe('SvgDomWriter', () => {
     const poolBefore = writer.poolSize;
     const second = writer.write(renderer.frame, 1, '#000000', '');
     expect(second).toBeGreaterThan(0);
-    const after = [...svg.querySelectorAll('polygon')];
+    const after = [...svg.querySelectorAll('svg > g > path')];
     for (let i = 0; i < elements.length; i++) expect(after[i]).toBe(elements[i]);
-    expect(writer.poolSize).toBe(Math.max(poolBefore, renderer.frame.count));
+    expect(writer.poolSize).toBe(Math.max(poolBefore, writer.elements));
     expect(after).toHaveLength(writer.poolSize);
-    // gradients too: the same elements, at most one per polygon slot, ids unique to this writer
+    // gradients too: the same elements, at most one per slot, ids unique to this writer
     const gradientsAfter = [...svg.querySelectorAll('linearGradient')];
     for (let i = 0; i < gradients.length; i++) expect(gradientsAfter[i]).toBe(gradients[i]);
     expect(gradientsAfter.length).toBeLessThanOrEqual(writer.poolSize);
@@ -73,36 +85,38 @@ describe('SvgDomWriter', () => {
   for (const shading of ['flat', 'gouraud'] as const) {
     it(`writes only the attributes that changed when one shape changes colour (${shading})`, () => {
       const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
-      const scene = new SceneState(parseXml(x3d(`<Transform DEF="left" translation="-2 0 0"><Shape><Appearance><Material DEF="paint"/></Appearance><Sphere/></Shape></Transform>
-        <Transform translation="2 0 0"><Shape><Appearance><Material/></Appearance><Sphere/></Shape></Transform>`)));
+      // the sphere that changes is nearer, so drawn after the other; of another colour, so their polygons share no batch
+      const scene = new SceneState(parseXml(x3d(`<Transform DEF="left" translation="-2 0 0.5"><Shape><Appearance><Material DEF="paint"/></Appearance><Sphere/></Shape></Transform>
+        <Transform translation="2 0 0"><Shape><Appearance><Material diffuseColor="0.2 0.4 1"/></Appearance><Sphere/></Shape></Transform>`)));
       const writer = new SvgDomWriter(svg), renderer = new Renderer(scene, { shading }), camera = cameraFor(scene);
       renderer.render(camera, 512, 512);
       writer.write(renderer.frame, 1, '#000000', '');
-      const total = renderer.frame.count;
-      const right = [...svg.querySelectorAll('polygon')].filter((p) => Number(p.getAttribute('points')!.split(',')[0]) > 256);
-      expect(right.length).toBeGreaterThan(20);
-      const rightPoints = right.map((p) => p.getAttribute('points'));
-      // every attribute that can carry colour: fills, stop colours; and the gradients' geometry
-      const colours = (): string[] => [...svg.querySelectorAll('polygon, stop')]
-        .map((e) => e.getAttribute(e.tagName === 'stop' ? 'stop-color' : 'fill')!);
-      const vectors = (): string[] => [...svg.querySelectorAll('linearGradient')]
-        .map((g) => ['x1', 'y1', 'x2', 'y2'].map((a) => g.getAttribute(a)).join(' '));
-      const before = colours(), vectorsBefore = vectors();
+      // every attribute of every element, by element and name
+      const snapshot = (): Map<string, string> => {
+        const out = new Map<string, string>();
+        [...svg.querySelectorAll('*')].forEach((e, i) => { for (const a of e.attributes) out.set(`${i} ${e.tagName} ${a.name}`, a.value); });
+        return out;
+      };
+      const onRight = (): Element[] => liveElements(svg)
+        .filter((p) => p.getAttribute('d')!.split('M').slice(1).every((sub) => Number(sub.split(',')[0]) > 256));
+      const right = onRight();
+      expect(right.length).toBeGreaterThan(3);
+      const rightBefore = right.map((p) => `${p.getAttribute('d')} ${p.getAttribute('fill')}`);
+      const before = snapshot();
       // repaint the left sphere: same polygons in the same order, only colours change
       const paint = scene.shapes[0]!.shape.appearance!.material!;
       scene.setField(paint, 'diffuseColor', '1 0 0');
       renderer.render(camera, 512, 512);
       const written = writer.write(renderer.frame, 1, '#000000', '');
-      const after = colours();
-      const changed = after.filter((f, i) => f !== before[i]).length;
-      // every left-sphere polygon the light reaches changes colour (the unlit rim stays black)
-      expect(changed).toBeGreaterThan((total - right.length) * 0.9);
-      // gradients are made once per slot: a polygon turning from flat to gradient makes one
-      // (three elements, whose stop colours count as changed above) and sets its four coordinates
-      const made = (after.length - before.length) / 2;
-      expect(written).toBe(changed + 7 * made);
-      expect(right.map((p) => p.getAttribute('points'))).toEqual(rightPoints);
-      expect(vectors().slice(0, vectorsBefore.length)).toEqual(vectorsBefore);
+      const after = snapshot();
+      let changed = 0;
+      for (const [k, v] of after) if (before.get(k) !== v) changed++;
+      for (const k of before.keys()) if (!after.has(k)) changed++;
+      // each write changed an attribute, and only the left sphere's changed
+      expect(written).toBeGreaterThan(0);
+      expect(written).toBe(changed);
+      expect(right.map((p) => `${p.getAttribute('d')} ${p.getAttribute('fill')}`)).toEqual(rightBefore);
+      expect(onRight()).toEqual(right);
     });
   }
 
@@ -111,18 +125,19 @@ describe('SvgDomWriter', () => {
     const camera = cameraFor(scene);
     renderer.render(camera, 512, 512);
     writer.write(renderer.frame, 1, '#000000', '');
-    const full = renderer.frame.count;
+    const full = writer.elements;
     // look away from the scene: nothing drawn, everything hidden, nothing removed
     camera.position.set([0, 0, -10]);
     renderer.render(camera, 512, 512);
     writer.write(renderer.frame, 1, '#000000', '');
     expect(renderer.frame.count).toBe(0);
-    expect(svg.querySelectorAll('polygon').length).toBe(full);
-    expect(svg.querySelectorAll('polygon[display="none"]').length).toBe(full);
+    expect(writer.elements).toBe(0);
+    expect(svg.querySelectorAll('svg > g > path').length).toBe(full);
+    expect(svg.querySelectorAll('svg > g > path[display="none"]').length).toBe(full);
     camera.position.set([0, 0, 10]);
     renderer.render(camera, 512, 512);
     writer.write(renderer.frame, 1, '#000000', '');
-    expect(svg.querySelectorAll('polygon:not([display])').length).toBe(full);
+    expect(liveElements(svg).length).toBe(full);
   });
 });
 
@@ -165,9 +180,10 @@ describe('hatch patterns in place', () => {
     }
     return attrs(el, ['x1', 'y1', 'x2', 'y2', 'gradientUnits']) + [...el.querySelectorAll('stop')].map((s) => attrs(s, ['offset', 'stop-color'])).join(',');
   };
-  const picture = (root: Element | Document): string[] => [...root.querySelectorAll('polygon')]
-    .filter((p) => p.getAttribute('display') !== 'none')
-    .map((p) => `${p.getAttribute('points')}|${paint(root, p.getAttribute('fill')!)}|${p.getAttribute('fill-opacity') ?? ''}`);
+  const picture = (root: Element | Document): string[] => (root instanceof Document
+    ? [...root.querySelectorAll('polygon')].map((p) => ({ points: p.getAttribute('points')!, fill: p.getAttribute('fill')!, opacity: p.getAttribute('fill-opacity') ?? '' }))
+    : livePolygons(root))
+    .map((p) => `${p.points}|${paint(root, p.fill)}|${p.opacity}`).sort();
 
   function setup(): { svg: SVGSVGElement; writer: SvgDomWriter; renderer: Renderer; scene: SceneState } {
     const svg = document.createElementNS(NS, 'svg');
@@ -193,7 +209,7 @@ describe('hatch patterns in place', () => {
     renderer.render(camera, 512, 512);
     writer.write(renderer.frame, 1, '#000000', '');
     const patterns = [...svg.querySelectorAll('pattern')];
-    const polygons = [...svg.querySelectorAll('polygon')];
+    const polygons = [...svg.querySelectorAll('svg > g > path')];
     const leftPattern = patterns.find((p) => p.querySelector('path')!.getAttribute('stroke') === '#ff0000')!;
     expect(leftPattern.getAttribute('patternTransform')).toBe('rotate(-45)');
     expect(writer.write(renderer.frame, 1, '#000000', '')).toBe(0);
@@ -208,22 +224,22 @@ describe('hatch patterns in place', () => {
     expect(leftPattern.querySelector('path')!.getAttribute('stroke')).toBe('#00ff00');
     const fromString = (): Document => new DOMParser().parseFromString(renderToString(scene), 'image/svg+xml');
     expect(picture(svg)).toEqual(picture(fromString()));
-    // no hatching: the patterns go, the polygons stay in the pool
+    // no hatching: the patterns go, the path elements stay in the pool
     scene.setField(left, 'hatched', false);
     scene.setField(right, 'filled', true);
     scene.setField(right, 'hatched', false);
     renderer.render(camera, 512, 512);
     writer.write(renderer.frame, 1, '#000000', '');
     expect(svg.querySelectorAll('pattern')).toHaveLength(0);
-    expect([...svg.querySelectorAll('polygon:not([display])')].filter((e) => e.getAttribute('fill')!.includes(`${writer.idPrefix}h`))).toEqual([]);
+    expect(liveElements(svg).filter((e) => e.getAttribute('fill')!.includes(`${writer.idPrefix}h`))).toEqual([]);
     expect(picture(svg)).toEqual(picture(fromString()));
-    // and back: made again under the same ids, reusing the polygon elements
+    // and back: made again under the same ids, reusing the path elements
     scene.setField(left, 'hatched', true);
     renderer.render(camera, 512, 512);
     writer.write(renderer.frame, 1, '#000000', '');
     expect([...svg.querySelectorAll('pattern')].map((p) => p.id)).toEqual([`${writer.idPrefix}h0`]);
     expect(picture(svg)).toEqual(picture(fromString()));
-    const after = [...svg.querySelectorAll('polygon')];
+    const after = [...svg.querySelectorAll('svg > g > path')];
     for (let i = 0; i < polygons.length; i++) expect(after[i]).toBe(polygons[i]);
   });
 });

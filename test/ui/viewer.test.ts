@@ -3,6 +3,7 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { Viewer } from '../../src/ui/viewer.js';
 import { X3DParseError } from '../../src/x3d/parse.js';
+import { liveElements, livePolygons } from '../helpers/svg.js';
 
 const seed = readFileSync('scenes/seed.x3d', 'utf8');
 
@@ -12,9 +13,8 @@ function viewer(): Viewer {
   return new Viewer(host, { width: 400, height: 300 });
 }
 
-/** What is on screen: the visible polygons in order (hidden pool elements left out). */
-const picture = (v: Viewer): string => [...v.svg.querySelectorAll('polygon:not([display])')]
-  .map((p) => `${p.getAttribute('points')} ${p.getAttribute('fill')}`).join('\n');
+/** What is on screen: the visible polygons in paint order (hidden pool elements left out). */
+const picture = (v: Viewer): string => livePolygons(v.svg).map((p) => `${p.points} ${p.fill}`).join('\n');
 
 describe('Viewer', () => {
   it('loads a scene into a live <svg> with the WorldInfo title', () => {
@@ -24,7 +24,9 @@ describe('Viewer', () => {
     expect(v.svg.getAttribute('viewBox')).toBe('0 0 400 300');
     expect(v.svg.querySelector('title')?.textContent).toBe('Sphere, cone, box and cylinder');
     expect(v.stats?.drawn).toBeGreaterThan(50);
-    expect(v.stats?.drawn).toBe(v.svg.querySelectorAll('polygon:not([display])').length);
+    expect(v.stats?.drawn).toBe(livePolygons(v.svg).length);
+    expect(v.stats?.elements).toBe(liveElements(v.svg).length);
+    expect(v.stats!.elements).toBeGreaterThan(0);
   });
 
   it('keeps the last good picture when a new scene fails to load', () => {
@@ -103,7 +105,6 @@ describe('Viewer in the regions and pen-and-ink styles', () => {
       const v = styled(style);
       v.load(seed);
       await v.styleReady;
-      expect(v.svg.querySelectorAll('polygon').length).toBe(0);
       const paths = [...v.svg.querySelectorAll('g > path')].map((p) => p.getAttribute('d')).filter((d) => d);
       const expected = [...renderToString(seed, { style, width: 320, height: 240 }).matchAll(/<path d="([^"]*)"/g)].map((m) => m[1]);
       expect(paths).toEqual(expected);

@@ -1,0 +1,143 @@
+import { describe, expect, it } from 'vitest';
+import { Batches } from '../../src/pipeline/batch.js';
+import { Frame } from '../../src/pipeline/frame.js';
+import { Renderer, cameraFor, type RenderOptions } from '../../src/render.js';
+import { SceneState } from '../../src/scene/state.js';
+import { orbit } from '../../src/ui/navigate.js';
+import { parseXml, x3d } from '../helpers/parse.js';
+
+const W = 160, H = 120;
+
+/** What a polygon paints with: its fill kind and colour or pattern, and opacity; a gradient is its polygon's own. */
+function paintOf(f: Frame, p: number): string {
+  const a = f.alpha[p]! >= 1 ? 1000 : Math.round(f.alpha[p]! * 1000);
+  if (f.paint[p] === 1) return `g${p}`;
+  return f.paint[p] === 2 ? `h${f.pattern[p]}/${a}` : `c${f.color[p]}/${a}`;
+}
+
+function inside(f: Frame, p: number, x: number, y: number): boolean {
+  let odd = false;
+  const a = f.start[p]!, b = f.start[p + 1]!;
+  for (let i = a, j = b - 1; i < b; j = i++) {
+    const xi = f.xy[i * 2]!, yi = f.xy[i * 2 + 1]!, xj = f.xy[j * 2]!, yj = f.xy[j * 2 + 1]!;
+    if ((yi > y) !== (yj > y) && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) odd = !odd;
+  }
+  return odd;
+}
+
+/**
+ * Per sample (a pixel centre), the sequence of paints laid over it when the
+ * polygons are painted in `sequence`, hashed: equal hashes everywhere mean
+ * the two orders paint the same picture, translucency included.
+ */
+function layers(f: Frame, sequence: ArrayLike<number>, ids: Map<string, number>): Int32Array {
+  const out = new Int32Array(W * H);
+  for (let k = 0; k < sequence.length; k++) {
+    const p = sequence[k]!, key = paintOf(f, p);
+    if (!ids.has(key)) ids.set(key, ids.size + 1);
+    const id = ids.get(key)!;
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    for (let v = f.start[p]!; v < f.start[p + 1]!; v++) {
+      x0 = Math.min(x0, f.xy[v * 2]!); x1 = Math.max(x1, f.xy[v * 2]!);
+      y0 = Math.min(y0, f.xy[v * 2 + 1]!); y1 = Math.max(y1, f.xy[v * 2 + 1]!);
+    }
+    for (let y = Math.max(0, Math.floor(y0)); y <= Math.min(H - 1, Math.ceil(y1)); y++) {
+      for (let x = Math.max(0, Math.floor(x0)); x <= Math.min(W - 1, Math.ceil(x1)); x++) {
+        if (inside(f, p, x + 0.5, y + 0.5)) out[y * W + x] = (Math.imul(out[y * W + x]!, 31) + id) | 0;
+      }
+    }
+  }
+  return out;
+}
+
+/** Renders the scene along a short orbit and checks each frame's batches against its draw order. */
+function check(scene: string, options: RenderOptions = {}): { polygons: number; batches: number } {
+  const state = new SceneState(parseXml(x3d(scene)));
+  const renderer = new Renderer(state, options);
+  const camera = cameraFor(state);
+  const batches = new Batches();
+  let polygons = 0, made = 0;
+  for (let step = 0; step < 4; step++) {
+    renderer.render(camera, W, H);
+    const f = renderer.frame;
+    batches.build(f);
+    // every polygon once, each batch one paint
+    const seen = new Uint8Array(f.count);
+    for (let b = 0; b < batches.count; b++) {
+      const a = batches.start[b]!, e = batches.start[b + 1]!;
+      expect(e).toBeGreaterThan(a);
+      for (let m = a; m < e; m++) {
+        seen[batches.members[m]!]!++;
+        expect(paintOf(f, batches.members[m]!)).toBe(paintOf(f, batches.members[a]!));
+      }
+    }
+    expect(batches.start[batches.count]).toBe(f.count);
+    expect([...seen].every((s) => s === 1)).toBe(true);
+    // the same picture, sample by sample
+    const ids = new Map<string, number>();
+    const drawn = layers(f, f.order.subarray(0, f.count), ids);
+    const batched = layers(f, batches.members.subarray(0, f.count), ids);
+    let differ = 0;
+    for (let i = 0; i < drawn.length; i++) if (drawn[i] !== batched[i]) differ++;
+    expect(differ).toBe(0);
+    polygons += f.count;
+    made += batches.count;
+    orbit(camera, camera.centerOfRotation, 0.6, 0.2);
+  }
+  return { polygons, batches: made };
+}
+
+function grid(n: number, shape: (i: number) => string, spacing = 2.2): string {
+  let out = '';
+  for (let i = 0; i < n; i++) {
+    const x = ((i % 4) - 1.5) * spacing, y = (Math.floor(i / 4) - 1.5) * spacing;
+    out += `<Transform translation="${x} ${y} 0">${shape(i)}</Transform>`;
+  }
+  return out;
+}
+
+const FLAT: RenderOptions = { shading: 'flat', seamOverlap: 0, tessellation: { segments: 12 } };
+
+describe('Batches', () => {
+  it('draws a grid of flat spheres in many times fewer elements than polygons, painting the same picture', () => {
+    const r = check(grid(16, () => '<Shape><Appearance><Material diffuseColor="0.8 0.4 0.3"/></Appearance><Sphere/></Shape>'), FLAT);
+    expect(r.polygons).toBeGreaterThan(1000);
+    expect(r.batches * 5).toBeLessThan(r.polygons);
+  });
+
+  it('keeps the order of overlapping polygons: intersecting shapes (a BSP), translucency, hatching, open shapes', () => {
+    const scene = `
+      <Shape><Appearance><Material diffuseColor="0.2 0.6 1"/></Appearance><Box size="2 2 2"/></Shape>
+      <Transform rotation="0.3 1 0.2 0.7"><Shape><Appearance><Material diffuseColor="1 0.3 0.2"/></Appearance><Box size="3 0.6 0.6"/></Shape></Transform>
+      <Transform translation="0.8 0.5 1"><Shape><Appearance><Material diffuseColor="1 1 0" transparency="0.5"/></Appearance><Sphere radius="0.7"/></Shape></Transform>
+      <Transform translation="-1.5 -1 0.5"><Shape><Appearance><Material diffuseColor="0.5 0.5 0.5"/><FillProperties hatchStyle="5" hatchColor="0 0 0"/></Appearance><Cylinder solid="false" radius="0.6" height="1.5"/></Shape></Transform>
+      <Transform translation="1.5 -1.2 -1"><Shape><Appearance><Material diffuseColor="0.3 1 0.3"/></Appearance><Cone bottom="false" bottomRadius="0.8" height="1.6"/></Shape></Transform>`;
+    for (const options of [FLAT, { ...FLAT, visibility: 'painter' as const }, { tessellation: { segments: 12 } }, { visibility: 'painter' as const, tessellation: { segments: 12 } }]) {
+      const r = check(scene, options);
+      expect(r.batches).toBeLessThanOrEqual(r.polygons);
+    }
+  });
+
+  it('keeps a mesh that is not convex in order (an L-shaped IndexedFaceSet, folded over itself from some views)', () => {
+    const points = '0 0 0 2 0 0 2 0.5 0 0.5 0.5 0 0.5 2 0 0 2 0 0 0 1 2 0 1 2 0.5 1 0.5 0.5 1 0.5 2 1 0 2 1';
+    const faces = '0 5 4 3 2 1 -1 6 7 8 9 10 11 -1 0 1 7 6 -1 1 2 8 7 -1 2 3 9 8 -1 3 4 10 9 -1 4 5 11 10 -1 5 0 6 11 -1';
+    const shape = (i: number) => `<Shape><Appearance><Material diffuseColor="${i % 2} 0.5 ${1 - (i % 2)}"/></Appearance>`
+      + `<IndexedFaceSet solid="false" coordIndex="${faces}"><Coordinate point="${points}"/></IndexedFaceSet></Shape>`;
+    check(grid(8, shape, 1.6), FLAT);
+    check(grid(8, shape, 1.6), { ...FLAT, visibility: 'painter' });
+  });
+
+  it('places nothing overlapping on one level: shapes crowded together still paint the same picture', () => {
+    // spheres closer than their size: their boxes share cells, and none may join a batch across another
+    check(grid(16, (i) => `<Shape><Appearance><Material diffuseColor="${(i % 3) / 2} 0.5 0.5"/></Appearance><Sphere radius="1.1"/></Shape>`, 1.4), FLAT);
+  });
+
+  it('gives an empty frame no batches', () => {
+    const f = new Frame();
+    f.begin(W, H);
+    const b = new Batches();
+    b.build(f);
+    expect(b.count).toBe(0);
+    expect(b.start[0]).toBe(0);
+  });
+});
