@@ -16,7 +16,8 @@
  * own, so such a polygon is a batch alone.
  *
  * "May overlap" is judged by the cells of a grid over the picture that the
- * polygons' bounding boxes touch, which never misses an overlap: each cell
+ * pixels the polygons' bounding boxes touch (anti-aliasing paints a pixel
+ * an outline passes through), which never misses an overlap: each cell
  * remembers the latest batch over it. Besides, a run of polygons the frame
  * marks as one group (Frame.group: the faces of a convex body that face
  * one way, which cannot overlap one another) is judged against what came
@@ -54,6 +55,7 @@ export class Batches {
   private tableAlpha = new Int32Array(512);
   private tableBatch = new Int32Array(512);
   private tableStamp = new Uint32Array(512);
+  private tableShift = 23;
   private stamp = 0;
 
   /** Gathers frame's polygons, in frame.order, into batches. */
@@ -74,13 +76,14 @@ export class Batches {
       this.tableAlpha = new Int32Array(size);
       this.tableBatch = new Int32Array(size);
       this.tableStamp = new Uint32Array(size);
+      this.tableShift = 32 - Math.log2(size);
       this.stamp = 0;
     }
     if (++this.stamp >= 0xffffffff) {
       this.tableStamp.fill(0);
       this.stamp = 1;
     }
-    const mask = size - 1, stamp = this.stamp;
+    const mask = size - 1, shift = this.tableShift, stamp = this.stamp;
     const tf = this.tableFill, ta = this.tableAlpha, tn = this.tableBatch, ts = this.tableStamp;
 
     const longer = Math.max(frame.width, frame.height, 1);
@@ -98,39 +101,43 @@ export class Batches {
       // what each may overlap of the polygons before the unit
       for (let u = i; u < j; u++) {
         const p = order[u]!;
-        let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+        let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity, sum = 0;
         for (let v = start[p]! * 2, e = start[p + 1]! * 2; v < e; v += 2) {
           const x = xy[v]!, y = xy[v + 1]!;
+          sum += x + y;
           if (x < x0) x0 = x;
           if (x > x1) x1 = x;
           if (y < y0) y0 = y;
           if (y > y1) y1 = y;
         }
-        // the cells the box touches, clamped to the grid (the guard band lies beyond it); a box of NaNs takes the whole grid
-        const c0 = x0 / cell, c1 = x1 / cell, r0 = y0 / cell, r1 = y1 / cell;
-        const a = c0 >= 0 ? Math.min(gx - 1, Math.floor(c0)) : 0, b = c1 < gx ? Math.max(0, Math.floor(c1)) : gx - 1;
-        const c = r0 >= 0 ? Math.min(gy - 1, Math.floor(r0)) : 0, d = r1 < gy ? Math.max(0, Math.floor(r1)) : gy - 1;
+        // the cells of the pixels the box touches, clamped to the grid (the guard band lies beyond it)
+        const c0 = Math.floor(x0) / cell, c1 = (Math.ceil(x1) - 1e-6) / cell, r0 = Math.floor(y0) / cell, r1 = (Math.ceil(y1) - 1e-6) / cell;
+        // a corner that is not a finite number spoils the path it is in: such a polygon is a batch alone, over the whole grid
+        const finite = sum - sum === 0;
+        const a = c0 >= 0 && finite ? Math.min(gx - 1, Math.floor(c0)) : 0, b = c1 < gx && finite ? Math.max(0, Math.floor(c1)) : gx - 1;
+        const c = r0 >= 0 && finite ? Math.min(gy - 1, Math.floor(r0)) : 0, d = r1 < gy && finite ? Math.max(0, Math.floor(r1)) : gy - 1;
         const o = u * 4;
         rects[o] = a; rects[o + 1] = c; rects[o + 2] = b; rects[o + 3] = d;
         let top = 0;
         for (let r = c; r <= d; r++) {
           for (let q = r * gx + a, e = r * gx + b; q <= e; q++) if (cells[q]! > top) top = cells[q]!;
         }
-        bound[u] = top;
+        bound[u] = finite ? top : -1;
       }
       // a batch for each: the latest of its paint if that comes late enough, else a new one
       for (let u = i; u < j; u++) {
         const p = order[u]!, kind = paint[p]!;
-        let low = bound[u]!;
-        // hatching over the face just before it in the run
-        if (kind === 2 && u > i && paint[order[u - 1]!] !== 2) low = Math.max(low, batchOf[u - 1]! + 1);
-        if (kind === 1) {
+        if (kind === 1 || bound[u]! < 0) {
           batchOf[u] = made++;
           continue;
         }
+        let low = bound[u]!;
+        // hatching over the face just before it in the run
+        if (kind === 2 && u > i && paint[order[u - 1]!] !== 2) low = Math.max(low, batchOf[u - 1]! + 1);
         const fill = kind === 2 ? 0x1000000 + pattern[p]! : color[p]!;
         const a = alpha[p]! >= 1 ? 1000 : Math.round(alpha[p]! * 1000);
-        for (let h = (Math.imul(fill, 0x9e3779b1) ^ Math.imul(a, 0x85ebca6b)) >>> 0; ; h++) {
+        // the hash's high bits: colours such as 0xRR0000 differ in none of the low ones
+        for (let h = (Math.imul(fill ^ Math.imul(a, 0x85ebca6b), 0x9e3779b1) >>> shift); ; h++) {
           const s = h & mask;
           if (ts[s] !== stamp) {
             ts[s] = stamp; tf[s] = fill; ta[s] = a; tn[s] = made;

@@ -263,8 +263,10 @@ export function drawShape(
   const passes = order === BACK_THEN_FRONT && !solid ? 2 : 1;
 
   // Back-then-front order is given for convex shapes: the faces of one pass
-  // cannot overlap one another, unless they reach under their neighbours.
-  const grouped = order === BACK_THEN_FRONT && !seams;
+  // of a primitive cannot overlap one another, unless they reach under their
+  // neighbours. (A mesh may pass as convex and still overlap itself: a flat
+  // one with faces over faces.)
+  const grouped = order === BACK_THEN_FRONT && !seams && s.kind !== 'mesh';
   for (let pass = 0; pass < passes; pass++) {
     if (grouped) frame.beginGroup();
     for (let f = 0; f < mesh.faceCount; f++) {

@@ -144,6 +144,7 @@ export class SvgDomWriter {
         let text = '';
         for (let a = keyStart[i]!; a < k;) {
           const e = a + 1 + keys[a]! * 2;
+          if (e === a + 1) { a = e; continue; } // no corners, no subpath
           text = `${text}M${texts.text(keys[a + 1]!)},${texts.text(keys[a + 2]!)}`;
           for (a += 3; a < e; a += 2) text = `${text} ${texts.text(keys[a]!)},${texts.text(keys[a + 1]!)}`;
           text = `${text}Z`;

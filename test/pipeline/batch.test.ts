@@ -1,12 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import { Batches } from '../../src/pipeline/batch.js';
 import { Frame } from '../../src/pipeline/frame.js';
+import { mergeFrames, packFrame } from '../../src/parallel/protocol.js';
 import { Renderer, cameraFor, type RenderOptions } from '../../src/render.js';
 import { SceneState } from '../../src/scene/state.js';
 import { orbit } from '../../src/ui/navigate.js';
 import { parseXml, x3d } from '../helpers/parse.js';
 
-const W = 160, H = 120;
+let W = 160, H = 120;
 
 /** What a polygon paints with: its fill kind and colour or pattern, and opacity; a gradient is its polygon's own. */
 function paintOf(f: Frame, p: number): string {
@@ -28,11 +29,15 @@ function inside(f: Frame, p: number, x: number, y: number): boolean {
 /**
  * Per sample (a pixel centre), the sequence of paints laid over it when the
  * polygons are painted in `sequence`, hashed: equal hashes everywhere mean
- * the two orders paint the same picture, translucency included.
+ * the two orders paint the same picture, translucency included. With
+ * `batches`, also counts the samples one batch covers twice (one path: a
+ * translucent fill would be laid once, and opposite windings cancel).
  */
-function layers(f: Frame, sequence: ArrayLike<number>, ids: Map<string, number>): Int32Array {
-  const out = new Int32Array(W * H);
-  for (let k = 0; k < sequence.length; k++) {
+function layers(f: Frame, sequence: ArrayLike<number>, ids: Map<string, number>, batches?: Batches): { out: Int32Array; twice: number } {
+  const out = new Int32Array(W * H), last = new Int32Array(W * H).fill(-1);
+  let twice = 0;
+  for (let k = 0, b = 0; k < sequence.length; k++) {
+    while (batches && k >= batches.start[b + 1]!) b++;
     const p = sequence[k]!, key = paintOf(f, p);
     if (!ids.has(key)) ids.set(key, ids.size + 1);
     const id = ids.get(key)!;
@@ -43,11 +48,37 @@ function layers(f: Frame, sequence: ArrayLike<number>, ids: Map<string, number>)
     }
     for (let y = Math.max(0, Math.floor(y0)); y <= Math.min(H - 1, Math.ceil(y1)); y++) {
       for (let x = Math.max(0, Math.floor(x0)); x <= Math.min(W - 1, Math.ceil(x1)); x++) {
-        if (inside(f, p, x + 0.5, y + 0.5)) out[y * W + x] = (Math.imul(out[y * W + x]!, 31) + id) | 0;
+        if (!inside(f, p, x + 0.5, y + 0.5)) continue;
+        out[y * W + x] = (Math.imul(out[y * W + x]!, 31) + id) | 0;
+        if (batches && last[y * W + x] === b) twice++;
+        last[y * W + x] = b;
       }
     }
   }
-  return out;
+  return { out, twice };
+}
+
+/** Checks one frame's batches: every polygon once, one paint each, the same picture, no sample twice in a batch. */
+function checkFrame(f: Frame, batches: Batches): void {
+  batches.build(f);
+  const seen = new Uint8Array(f.count);
+  for (let b = 0; b < batches.count; b++) {
+    const a = batches.start[b]!, e = batches.start[b + 1]!;
+    expect(e).toBeGreaterThan(a);
+    for (let m = a; m < e; m++) {
+      seen[batches.members[m]!]!++;
+      expect(paintOf(f, batches.members[m]!)).toBe(paintOf(f, batches.members[a]!));
+    }
+  }
+  expect(batches.start[batches.count]).toBe(f.count);
+  expect([...seen].every((s) => s === 1)).toBe(true);
+  const ids = new Map<string, number>();
+  const drawn = layers(f, f.order.subarray(0, f.count), ids).out;
+  const batched = layers(f, batches.members.subarray(0, f.count), ids, batches);
+  let differ = 0;
+  for (let i = 0; i < drawn.length; i++) if (drawn[i] !== batched.out[i]) differ++;
+  expect(differ).toBe(0);
+  expect(batched.twice).toBe(0);
 }
 
 /** Renders the scene along a short orbit and checks each frame's batches against its draw order. */
@@ -60,26 +91,7 @@ function check(scene: string, options: RenderOptions = {}): { polygons: number; 
   for (let step = 0; step < 4; step++) {
     renderer.render(camera, W, H);
     const f = renderer.frame;
-    batches.build(f);
-    // every polygon once, each batch one paint
-    const seen = new Uint8Array(f.count);
-    for (let b = 0; b < batches.count; b++) {
-      const a = batches.start[b]!, e = batches.start[b + 1]!;
-      expect(e).toBeGreaterThan(a);
-      for (let m = a; m < e; m++) {
-        seen[batches.members[m]!]!++;
-        expect(paintOf(f, batches.members[m]!)).toBe(paintOf(f, batches.members[a]!));
-      }
-    }
-    expect(batches.start[batches.count]).toBe(f.count);
-    expect([...seen].every((s) => s === 1)).toBe(true);
-    // the same picture, sample by sample
-    const ids = new Map<string, number>();
-    const drawn = layers(f, f.order.subarray(0, f.count), ids);
-    const batched = layers(f, batches.members.subarray(0, f.count), ids);
-    let differ = 0;
-    for (let i = 0; i < drawn.length; i++) if (drawn[i] !== batched[i]) differ++;
-    expect(differ).toBe(0);
+    checkFrame(f, batches);
     polygons += f.count;
     made += batches.count;
     orbit(camera, camera.centerOfRotation, 0.6, 0.2);
@@ -114,7 +126,7 @@ describe('Batches', () => {
       <Transform translation="1.5 -1.2 -1"><Shape><Appearance><Material diffuseColor="0.3 1 0.3"/></Appearance><Cone bottom="false" bottomRadius="0.8" height="1.6"/></Shape></Transform>`;
     for (const options of [FLAT, { ...FLAT, visibility: 'painter' as const }, { tessellation: { segments: 12 } }, { visibility: 'painter' as const, tessellation: { segments: 12 } }]) {
       const r = check(scene, options);
-      expect(r.batches).toBeLessThanOrEqual(r.polygons);
+      expect(r.polygons).toBeGreaterThan(100);
     }
   });
 
@@ -130,6 +142,72 @@ describe('Batches', () => {
   it('places nothing overlapping on one level: shapes crowded together still paint the same picture', () => {
     // spheres closer than their size: their boxes share cells, and none may join a batch across another
     check(grid(16, (i) => `<Shape><Appearance><Material diffuseColor="${(i % 3) / 2} 0.5 0.5"/></Appearance><Sphere radius="1.1"/></Shape>`, 1.4), FLAT);
+  });
+
+  it('keeps a flat mesh with faces over faces in order (convex by its points, yet overlapping itself)', () => {
+    // three overlapping squares in one plane, red, blue, red, and two translucent ones of one colour
+    const sq = (x: number, y: number, z: number): string => `${x} ${y} ${z} ${x + 2} ${y} ${z} ${x + 2} ${y + 2} ${z} ${x} ${y + 2} ${z}`;
+    const points = [sq(-2, -1, 0), sq(-1, -1.5, 0), sq(0, -1, 0), sq(-2, 1, 0), sq(-1, 1.5, 0)].join(' ');
+    const faces = [0, 1, 2, 3, 4].map((k) => `${k * 4} ${k * 4 + 1} ${k * 4 + 2} ${k * 4 + 3} -1`).join(' ');
+    const shape = `<Shape><Appearance><Material/></Appearance><IndexedFaceSet colorPerVertex="false" colorIndex="0 1 0 2 2" coordIndex="${faces}">`
+      + `<Coordinate point="${points}"/><ColorRGBA color="1 0 0 1 0 0 1 1 0 1 0 0.5"/></IndexedFaceSet></Shape>`;
+    check(shape, FLAT);
+    check(shape, { ...FLAT, visibility: 'painter' });
+  });
+
+  it('paints the same picture where the grid cells are not whole pixels', () => {
+    W = 333; H = 250;
+    try {
+      check(grid(16, (i) => `<Shape><Appearance><Material diffuseColor="${(i % 3) / 2} 0.5 0.5"/></Appearance><Sphere radius="0.9"/></Shape>`, 1.9), FLAT);
+    } finally {
+      W = 160; H = 120;
+    }
+  });
+
+  it('puts a polygon with a corner that is not a number in a batch of its own, ordered against everything', () => {
+    const f = new Frame();
+    f.begin(W, H);
+    const square = (x: number, y: number, bad = false): void => {
+      f.reserve(4);
+      f.vertex(x, y); f.vertex(x + 10, y); f.vertex(x + 10, bad ? NaN : y + 10); f.vertex(x, y + 10);
+      f.polygon(0xff0000, 1, 1, 0, 0);
+    };
+    square(10, 10); square(40, 10, true); square(70, 10); square(100, 10);
+    for (let i = 0; i < f.count; i++) f.order[i] = i;
+    const b = new Batches();
+    b.build(f);
+    // the first alone (before the bad one), the bad one alone, the last two together
+    expect([...b.start.subarray(0, b.count + 1)]).toEqual([0, 1, 2, 4]);
+    expect([...b.members.subarray(0, 4)]).toEqual([0, 1, 2, 3]);
+  });
+
+  it('keeps object groups merged from workers apart: their group numbers stay their own', () => {
+    const scene = grid(8, (i) => `<Shape><Appearance><Material diffuseColor="0.8 0.4 0.3"/></Appearance><${i % 2 ? 'Box' : 'Sphere'}/></Shape>`, 2.5);
+    const state = new SceneState(parseXml(x3d(scene)));
+    const camera = cameraFor(state);
+    orbit(camera, camera.centerOfRotation, 0.4, 0.3);
+    const parts = [0, 1].map((k) => {
+      const r = new Renderer(state, FLAT);
+      r.render(camera, W, H);
+      // this worker's half of the shapes: leave out the other's
+      const f = r.frame, keep = [...Array(f.count).keys()].filter((p) => f.shape[p]! % 2 === k);
+      const g = new Frame();
+      g.begin(W, H);
+      for (const p of keep) {
+        g.reserve(f.start[p + 1]! - f.start[p]!);
+        for (let v = f.start[p]!; v < f.start[p + 1]!; v++) g.vertex(f.xy[v * 2]!, f.xy[v * 2 + 1]!);
+        g.polygon(f.color[p]!, f.alpha[p]!, f.depth[p]!, f.shape[p]!, f.face[p]!);
+        g.group[g.count - 1] = f.group[p]! < 0 ? -1 : f.group[p]! - f.group[keep[0]!]!;
+      }
+      for (let i = 0; i < g.count; i++) g.order[i] = i;
+      return packFrame(g).packed;
+    });
+    // both parts number their first group 0: merged, the numbers must differ
+    expect(parts[0]!.group[0]).toBe(0);
+    expect(parts[1]!.group[0]).toBe(0);
+    const merged = mergeFrames(parts, new Frame());
+    expect(merged.group[parts[0]!.count]).not.toBe(merged.group[0]);
+    checkFrame(merged, new Batches());
   });
 
   it('gives an empty frame no batches', () => {
