@@ -31,7 +31,7 @@
 import { grow, type Frame } from './frame.js';
 
 /** Grid cells across the picture's longer side, and the smallest cell in pixels. */
-const GRID = 64;
+const GRID = 128;
 const MIN_CELL_PX = 4;
 
 export class Batches {

@@ -139,7 +139,7 @@ describe('Batches', () => {
     check(grid(8, shape, 1.6), { ...FLAT, visibility: 'painter' });
   });
 
-  it('places nothing overlapping on one level: shapes crowded together still paint the same picture', () => {
+  it('lets nothing join a batch across an overlap: shapes crowded together still paint the same picture', () => {
     // spheres closer than their size: their boxes share cells, and none may join a batch across another
     check(grid(16, (i) => `<Shape><Appearance><Material diffuseColor="${(i % 3) / 2} 0.5 0.5"/></Appearance><Sphere radius="1.1"/></Shape>`, 1.4), FLAT);
   });
@@ -156,7 +156,7 @@ describe('Batches', () => {
   });
 
   it('paints the same picture where the grid cells are not whole pixels', () => {
-    W = 333; H = 250;
+    W = 700; H = 500; // cells of 700 / 128 px
     try {
       check(grid(16, (i) => `<Shape><Appearance><Material diffuseColor="${(i % 3) / 2} 0.5 0.5"/></Appearance><Sphere radius="0.9"/></Shape>`, 1.9), FLAT);
     } finally {
