@@ -5,9 +5,10 @@
 //   seen before: the same string objects were written in an earlier frame
 //     (what a benchmark replaying precomputed frames gets, not a live renderer);
 //   new, flat:   texts made before the frame but never given to the DOM;
-//   built:       texts built in the frame from looked-up coordinate texts, as x3d-svg does
+//   built:       texts built in the frame from looked-up coordinate texts
 //                (t = x + ',' + y, then t += ' ' + x + ',' + y per corner);
-//   built, template per corner: the same texts built as t = `${t} ${x},${y}`.
+//   built, template per corner: the same texts built as t = `${t} ${x},${y}`,
+//                as x3d-svg builds them.
 // Style, layout and paint are not in these figures (they follow the frame).
 //
 //   node bench/dom-writes.mjs [--write]

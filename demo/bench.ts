@@ -349,7 +349,7 @@ async function run(): Promise<void> {
     const a = ours(state, row, path, FLAT), b = three(state, row, path), c = floor(state, row, path), d = ours(state, row, path, {});
     // x3d-svg next to the floor, the pair the closest ratio is taken of
     const [ourTurns, floorTurns, threeTurns, shippedTurns] = await sideBySide([a, c, b, d], row.frames, turnsFor(row));
-    const r = { label: row.label, seedMs: row.seedMs, ...(a.stats!() as { polygons: number; drawn: number; elements: number; compute: number; dom: number }),
+    const r = { label: row.label, seedMs: row.seedMs, framesPerTurn: row.frames, ...(a.stats!() as { polygons: number; drawn: number; elements: number; compute: number; dom: number }),
       frame: median(ourTurns!), threeTriangles: b.stats!().triangles!, threeFrame: median(threeTurns!), floorFrame: median(floorTurns!),
       floorDom: c.stats!().dom!, writes: a.stats!().writes!, floorWrites: c.stats!().writes!, shippedDrawn: d.stats!().drawn!, shippedElements: d.stats!().elements!, shippedFrame: median(shippedTurns!),
       // ratios turn by turn: median and quartiles
