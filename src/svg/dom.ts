@@ -2,8 +2,10 @@
  * Writes frames into one live <svg>, in place. The frame's polygons are
  * gathered into batches (pipeline/batch.ts: polygons of one fill that may
  * be painted in any order among themselves), and each batch is one <path>,
- * a subpath per polygon. Path elements form a pool reused in paint order:
- * element i shows the i-th batch back to front. Each element's last
+ * a subpath per polygon, or a <polygon> when it holds one polygon. The
+ * elements form a pool reused in paint order: element i shows the i-th
+ * batch back to front (and is swapped for one of the other kind when the
+ * batch at i changes between one polygon and several). Each element's last
  * written attribute values are remembered, and an attribute is set only
  * when its text changes, so a frame that moves only part of the picture
  * touches only that part of the DOM. Elements are created only when a
@@ -53,12 +55,17 @@ export class SvgDomWriter {
   private readonly patternPaths: SVGPathElement[] = [];
   private readonly patternStyles: number[] = [];
   private readonly patternColors: number[] = [];
-  private readonly pool: SVGPathElement[] = [];
+  /** Per slot: its element, a <polygon> for a batch of one polygon or a <path>, and the slot's element of the other kind once made. */
+  private readonly pool: (SVGPolygonElement | SVGPathElement)[] = [];
+  private readonly others: (SVGPolygonElement | SVGPathElement | null)[] = [];
   private readonly batches = new Batches();
   private hidden: boolean[] = [];
   /** Per pool slot: fill as 0xRRGGBB, GRADIENT_FILL or PATTERN_FILL − k (−1: none yet), and opacity in thousandths (−1: none yet). */
   private colors = new Float64Array(0);
   private alphas = new Float64Array(0);
+  /** The same for the slot's element of the other kind. */
+  private otherColors = new Float64Array(0);
+  private otherAlphas = new Float64Array(0);
   /** Rounded coordinates of this and the last frame, slot by slot. */
   private keys = new Float64Array(1024);
   private keyStart = new Uint32Array(257);
@@ -94,9 +101,10 @@ export class SvgDomWriter {
     const n = batches.count, first = batches.start, members = batches.members;
     const doc = this.svg.ownerDocument;
     while (this.pool.length < n) {
-      const el = doc.createElementNS(SVG_NS, 'path') as SVGPathElement;
+      const el = doc.createElementNS(SVG_NS, 'polygon') as SVGPolygonElement;
       this.group.appendChild(el);
       this.pool.push(el);
+      this.others.push(null);
       this.hidden.push(false);
     }
     if (this.colors.length < this.pool.length) this.growSlots(this.pool.length);
@@ -125,7 +133,25 @@ export class SvgDomWriter {
     if (!samePrecision) this.gradientKeys.fill(NaN);
     let k = 0;
     for (let i = 0; i < n; i++) {
-      const el = this.pool[i]!;
+      // A batch of one is a <polygon>: Chromium parses a path's d as a style
+      // property, which costs a style recalculation per path changed.
+      const single = first[i + 1]! - first[i]! === 1;
+      let el = this.pool[i]!, swapped = false;
+      if ((el.localName === 'polygon') !== single) {
+        const other = this.others[i] ?? (doc.createElementNS(SVG_NS, single ? 'polygon' : 'path') as SVGPolygonElement | SVGPathElement);
+        if (!this.hidden[i]) other.removeAttribute('display');
+        el.replaceWith(other);
+        this.others[i] = el;
+        this.pool[i] = el = other;
+        // each element keeps the fill and opacity it last showed; its corners are written again
+        const c = this.colors[i]!, a = this.alphas[i]!;
+        this.colors[i] = this.otherColors[i]!;
+        this.alphas[i] = this.otherAlphas[i]!;
+        this.otherColors[i] = c;
+        this.otherAlphas[i] = a;
+        swapped = true;
+        written++;
+      }
       keyStart[i] = k;
       for (let m = first[i]!, e = first[i + 1]!; m < e; m++) {
         const q = members[m]!;
@@ -137,10 +163,16 @@ export class SvgDomWriter {
         this.hidden[i] = false;
         written++;
       }
-      let changed = !samePrecision || i >= this.count || oldStart[i + 1]! - oldStart[i]! !== k - keyStart[i]!;
+      let changed = swapped || !samePrecision || i >= this.count || oldStart[i + 1]! - oldStart[i]! !== k - keyStart[i]!;
       for (let a = keyStart[i]!, b = oldStart[i]!; !changed && a < k; a++, b++) changed = keys[a] !== old[b];
-      if (changed) {
+      if (changed && single) {
         // one template literal per corner: Chromium takes the text up faster than one built by += (bench:dom-writes)
+        const a = keyStart[i]! + 1;
+        let text = k > a ? `${texts.text(keys[a]!)},${texts.text(keys[a + 1]!)}` : '';
+        for (let c = a + 2; c < k; c += 2) text = `${text} ${texts.text(keys[c]!)},${texts.text(keys[c + 1]!)}`;
+        el.setAttribute('points', text);
+        written++;
+      } else if (changed) {
         let text = '';
         for (let a = keyStart[i]!; a < k;) {
           const e = a + 1 + keys[a]! * 2;
@@ -293,11 +325,15 @@ export class SvgDomWriter {
   }
 
   private growSlots(n: number): void {
-    const colors = new Float64Array(n * 2).fill(-1), alphas = new Float64Array(n * 2).fill(-1);
-    colors.set(this.colors);
-    alphas.set(this.alphas);
-    this.colors = colors;
-    this.alphas = alphas;
+    const grown = (a: Float64Array<ArrayBuffer>): Float64Array<ArrayBuffer> => {
+      const b = new Float64Array(n * 2).fill(-1);
+      b.set(a);
+      return b;
+    };
+    this.colors = grown(this.colors);
+    this.alphas = grown(this.alphas);
+    this.otherColors = grown(this.otherColors);
+    this.otherAlphas = grown(this.otherAlphas);
     // NaN never equals a key, so a new slot's gradient is written in full
     const keys = new Float64Array(n * 8).fill(NaN), stops = new Float64Array(n * 4).fill(-1);
     keys.set(this.gradientKeys);

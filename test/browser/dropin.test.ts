@@ -77,7 +77,7 @@ beforeAll(async () => {
   await page.goto(`${site.url}/page.html`);
   await page.waitForFunction(() => {
     const el = document.getElementById('seed') as any;
-    return el?.viewer && el.viewer.stats?.drawn > 50 && el.shadowRoot.querySelectorAll('svg > g > path').length > 0;
+    return el?.viewer && el.viewer.stats?.drawn > 50 && el.shadowRoot.querySelectorAll('svg > g > path, svg > g > polygon').length > 0;
   });
   await page.waitForFunction(() => (document.getElementById('missing') as any)?.error);
 }, 60_000);
@@ -194,7 +194,7 @@ describe('the script tag alone', () => {
     const r = await page.evaluate(() => {
       const x3d = document.getElementById('inline')!;
       const el = x3d.querySelector('x3d-svg') as any;
-      const fills = [...el.shadowRoot.querySelectorAll('svg > g > path')].map((p: Element) => p.getAttribute('fill'));
+      const fills = [...el.shadowRoot.querySelectorAll('svg > g > path, svg > g > polygon')].map((p: Element) => p.getAttribute('fill'));
       return { parent: el.parentElement === x3d, shapes: el.viewer.scene.shapes.length, warnings: el.warnings.length, fills, title: el.viewer.svg.getAttribute('aria-label'), desc: el.viewer.svg.querySelector('desc').textContent };
     });
     expect(r.parent).toBe(true);

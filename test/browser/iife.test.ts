@@ -40,9 +40,9 @@ describe('x3d-svg.iife.js in Chromium', () => {
       const viewer = new api.Viewer(document.getElementById('host'), { width: 640, height: 480 });
       (window as any).viewer = viewer;
       const scene = viewer.load(text, { file: 'seed.x3d' });
-      // a path per batch, a subpath per polygon
-      const paths = [...document.querySelectorAll('#host svg > g > path')].filter((p) => p.getAttribute('display') !== 'none');
-      const subpaths = paths.reduce((n, p) => n + p.getAttribute('d')!.split('M').length - 1, 0);
+      // an element per batch: a polygon, or a path with a subpath per polygon
+      const paths = [...document.querySelectorAll('#host svg > g > path, #host svg > g > polygon')].filter((p) => p.getAttribute('display') !== 'none');
+      const subpaths = paths.reduce((n, p) => n + (p.localName === 'polygon' ? 1 : p.getAttribute('d')!.split('M').length - 1), 0);
       return { warnings: scene.warnings.length, drawn: viewer.stats.drawn, polygons: subpaths, elements: paths.length, batches: viewer.stats.elements };
     });
     expect(result.warnings).toBe(0);
@@ -51,7 +51,7 @@ describe('x3d-svg.iife.js in Chromium', () => {
     expect(result.elements).toBe(result.batches);
 
     const before = await page.evaluate(() => document.querySelector('#host svg')!.innerHTML);
-    const first = await page.evaluate(() => document.querySelector('#host svg > g > path'));
+    const first = await page.evaluate(() => document.querySelector('#host svg > g > path, #host svg > g > polygon'));
     expect(first).not.toBeNull();
     const box = (await page.locator('#host svg').boundingBox())!;
     await page.mouse.move(box.x + 300, box.y + 240);
@@ -190,8 +190,9 @@ describe('x3d-svg.iife.js in Chromium', () => {
           if (k >= 2 && !(v as any).remote?.busy) break;
         }
         await frame();
-        out.push([...host.querySelectorAll('svg > g > path')].filter((p) => p.getAttribute('display') !== 'none')
-          .flatMap((p) => p.getAttribute('d')!.split('Z').filter((d) => d).map((d) => `${d} ${p.getAttribute('fill')}`.replace(/x3dsvg[\w.-]*?-g/g, 'ID'))).sort());
+        out.push([...host.querySelectorAll('svg > g > path, svg > g > polygon')].filter((p) => p.getAttribute('display') !== 'none')
+          .flatMap((p) => (p.localName === 'polygon' ? [p.getAttribute('points')!] : p.getAttribute('d')!.split('Z').filter((d) => d).map((d) => d.slice(1)))
+            .map((points) => `${points} ${p.getAttribute('fill')}`.replace(/x3dsvg[\w.-]*?-g/g, 'ID'))).sort());
         v.destroy();
         host.remove();
       }

@@ -34,14 +34,19 @@ export function rgb(fill: string): [number, number, number] {
 }
 
 /**
- * The polygons a live picture paints, in paint order: each visible <path>
- * of the picture's group is a batch (pipeline/batch.ts), a subpath per
- * polygon, its corners written as the string writer writes `points`.
+ * The polygons a live picture paints, in paint order: each visible element
+ * of the picture's group is a batch (pipeline/batch.ts), a <polygon> or a
+ * <path> with a subpath per polygon, its corners written as the string
+ * writer writes `points`.
  */
 export function livePolygons(root: ParentNode): { points: string; fill: string; opacity: string }[] {
   const out: { points: string; fill: string; opacity: string }[] = [];
   for (const el of liveElements(root)) {
     const fill = el.getAttribute('fill') ?? '', opacity = el.getAttribute('fill-opacity') ?? '';
+    if (el.localName === 'polygon') {
+      out.push({ points: el.getAttribute('points') ?? '', fill, opacity });
+      continue;
+    }
     for (const sub of (el.getAttribute('d') ?? '').split('Z')) {
       if (sub !== '') out.push({ points: sub.replace(/^M/, ''), fill, opacity });
     }
@@ -51,5 +56,5 @@ export function livePolygons(root: ParentNode): { points: string; fill: string; 
 
 /** The visible elements of a live picture: one per batch. */
 export function liveElements(root: ParentNode): Element[] {
-  return [...root.querySelectorAll('svg > g > path')].filter((el) => el.getAttribute('display') !== 'none');
+  return [...root.querySelectorAll('svg > g > path, svg > g > polygon')].filter((el) => el.getAttribute('display') !== 'none');
 }

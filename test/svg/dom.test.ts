@@ -59,7 +59,7 @@ describe('SvgDomWriter', () => {
     renderer.render(camera, 512, 512);
     const first = writer.write(renderer.frame, 1, '#000000', '');
     expect(first).toBeGreaterThan(0);
-    const elements = [...svg.querySelectorAll('svg > g > path')];
+    const elements = [...svg.querySelectorAll('svg > g > *')];
     const gradients = [...svg.querySelectorAll('linearGradient')];
     expect(gradients.length).toBeGreaterThan(10);
     // the same frame again: nothing to write
@@ -70,8 +70,13 @@ describe('SvgDomWriter', () => {
     const poolBefore = writer.poolSize;
     const second = writer.write(renderer.frame, 1, '#000000', '');
     expect(second).toBeGreaterThan(0);
-    const after = [...svg.querySelectorAll('svg > g > path')];
-    for (let i = 0; i < elements.length; i++) expect(after[i]).toBe(elements[i]);
+    const after = [...svg.querySelectorAll('svg > g > *')];
+    // a slot keeps its element while its batch stays one polygon (a <polygon>) or several (a <path>)
+    let kept = 0;
+    for (let i = 0; i < elements.length; i++) {
+      if (after[i]!.localName === elements[i]!.localName) { expect(after[i]).toBe(elements[i]); kept++; }
+    }
+    expect(kept).toBeGreaterThan(elements.length * 0.9);
     expect(writer.poolSize).toBe(Math.max(poolBefore, writer.elements));
     expect(after).toHaveLength(writer.poolSize);
     // gradients too: the same elements, at most one per slot, ids unique to this writer
@@ -97,11 +102,12 @@ describe('SvgDomWriter', () => {
         [...svg.querySelectorAll('*')].forEach((e, i) => { for (const a of e.attributes) out.set(`${i} ${e.tagName} ${a.name}`, a.value); });
         return out;
       };
+      const corners = (p: Element): string => p.getAttribute(p.localName === 'polygon' ? 'points' : 'd')!;
       const onRight = (): Element[] => liveElements(svg)
-        .filter((p) => p.getAttribute('d')!.split('M').slice(1).every((sub) => Number(sub.split(',')[0]) > 256));
+        .filter((p) => corners(p).replace(/^M/, '').split(/M/).every((sub) => Number(sub.split(',')[0]) > 256));
       const right = onRight();
       expect(right.length).toBeGreaterThan(3);
-      const rightBefore = right.map((p) => `${p.getAttribute('d')} ${p.getAttribute('fill')}`);
+      const rightBefore = right.map((p) => `${corners(p)} ${p.getAttribute('fill')}`);
       const before = snapshot();
       // repaint the left sphere: same polygons in the same order, only colours change
       const paint = scene.shapes[0]!.shape.appearance!.material!;
@@ -115,10 +121,32 @@ describe('SvgDomWriter', () => {
       // each write changed an attribute, and only the left sphere's changed
       expect(written).toBeGreaterThan(0);
       expect(written).toBe(changed);
-      expect(right.map((p) => `${p.getAttribute('d')} ${p.getAttribute('fill')}`)).toEqual(rightBefore);
+      expect(right.map((p) => `${corners(p)} ${p.getAttribute('fill')}`)).toEqual(rightBefore);
       expect(onRight()).toEqual(right);
     });
   }
+
+  it('swaps a slot between <polygon> and <path> as its batch goes from one polygon to several, the picture right each time', () => {
+    const { svg, writer, scene } = setup();
+    const camera = cameraFor(scene);
+    const flat = new Renderer(scene, { shading: 'flat', seamOverlap: 0 }), smooth = new Renderer(scene);
+    const picture = (root: ParentNode): string[] => livePolygons(root).map((p) => `${p.points}|${p.fill.startsWith('url(') ? 'gradient' : p.fill}|${p.opacity}`).sort();
+    const expected = (options: object): string[] => [...new DOMParser().parseFromString(renderToString(scene, options), 'image/svg+xml').querySelectorAll('polygon')]
+      .map((p) => `${p.getAttribute('points')}|${p.getAttribute('fill')!.startsWith('url(') ? 'gradient' : p.getAttribute('fill')}|${p.getAttribute('fill-opacity') ?? ''}`).sort();
+    const kinds = new Set<string>();
+    for (let round = 0; round < 3; round++) {
+      for (const [renderer, options] of [[flat, { shading: 'flat', seamOverlap: 0 }], [smooth, {}]] as const) {
+        renderer.render(camera, 512, 512);
+        writer.write(renderer.frame, 1, '#000000', '');
+        expect(picture(svg)).toEqual(expected(options));
+        for (const el of liveElements(svg)) kinds.add(el.localName);
+        // a polygon never carries a path's corners, nor a path a polygon's
+        for (const el of liveElements(svg)) expect(el.hasAttribute(el.localName === 'polygon' ? 'points' : 'd')).toBe(true);
+      }
+    }
+    expect([...kinds].sort()).toEqual(['path', 'polygon']);
+    expect(svg.querySelectorAll('svg > g > *')).toHaveLength(writer.poolSize);
+  });
 
   it('hides spare elements when a frame has fewer polygons, and shows them again', () => {
     const { svg, writer, renderer, scene } = setup();
@@ -132,8 +160,8 @@ describe('SvgDomWriter', () => {
     writer.write(renderer.frame, 1, '#000000', '');
     expect(renderer.frame.count).toBe(0);
     expect(writer.elements).toBe(0);
-    expect(svg.querySelectorAll('svg > g > path').length).toBe(full);
-    expect(svg.querySelectorAll('svg > g > path[display="none"]').length).toBe(full);
+    expect(svg.querySelectorAll('svg > g > *').length).toBe(full);
+    expect(svg.querySelectorAll('svg > g > *[display="none"]').length).toBe(full);
     camera.position.set([0, 0, 10]);
     renderer.render(camera, 512, 512);
     writer.write(renderer.frame, 1, '#000000', '');
@@ -209,7 +237,7 @@ describe('hatch patterns in place', () => {
     renderer.render(camera, 512, 512);
     writer.write(renderer.frame, 1, '#000000', '');
     const patterns = [...svg.querySelectorAll('pattern')];
-    const polygons = [...svg.querySelectorAll('svg > g > path')];
+    const polygons = [...svg.querySelectorAll('svg > g > *')];
     const leftPattern = patterns.find((p) => p.querySelector('path')!.getAttribute('stroke') === '#ff0000')!;
     expect(leftPattern.getAttribute('patternTransform')).toBe('rotate(-45)');
     expect(writer.write(renderer.frame, 1, '#000000', '')).toBe(0);
@@ -239,7 +267,8 @@ describe('hatch patterns in place', () => {
     writer.write(renderer.frame, 1, '#000000', '');
     expect([...svg.querySelectorAll('pattern')].map((p) => p.id)).toEqual([`${writer.idPrefix}h0`]);
     expect(picture(svg)).toEqual(picture(fromString()));
-    const after = [...svg.querySelectorAll('svg > g > path')];
-    for (let i = 0; i < polygons.length; i++) expect(after[i]).toBe(polygons[i]);
+    const after = [...svg.querySelectorAll('svg > g > *')];
+    for (let i = 0; i < polygons.length; i++) if (after[i]!.localName === polygons[i]!.localName) expect(after[i]).toBe(polygons[i]);
+    expect(after.length).toBe(writer.poolSize);
   });
 });
