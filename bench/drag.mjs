@@ -38,6 +38,11 @@ export async function dragInPage([text, options, duration]) {
   v.load(text);
   const frame = () => new Promise((r) => requestAnimationFrame(r));
   await frame(); await frame();
+  // the first picture first (from a worker, with a drawing style's code to load, it can take a while)
+  for (const t0 = performance.now(); !v.stats;) {
+    if (performance.now() - t0 > 60_000) throw new Error('no picture within a minute');
+    await frame();
+  }
   const fire = (type, x) => v.svg.dispatchEvent(new PointerEvent(type, { pointerId: 1, clientX: x, clientY: 240, bubbles: true, isPrimary: true }));
   const one = async (length) => {
     let x = 100;
