@@ -9,6 +9,11 @@
  * numbers for warnings.
  */
 
+import { separatesValues } from './fields.js';
+
+/** The limits a document's text can go past (../limits.ts). */
+export type LimitName = 'maxBytes' | 'maxDepth' | 'maxElements' | 'maxValues' | 'maxShapes' | 'maxPolygons';
+
 export interface XmlElement {
   readonly name: string;
   /** Attributes in document order, values already entity-decoded and normalized. */
@@ -25,13 +30,16 @@ export class X3DParseError extends Error {
   readonly file: string | undefined;
   /** The message without the file:line:column prefix. */
   readonly reason: string;
-  constructor(reason: string, line: number, column: number, file?: string) {
+  /** The limit the text went past, when that is the error (maxDepth, maxElements, maxValues, maxPolygons). */
+  readonly limit: LimitName | undefined;
+  constructor(reason: string, line: number, column: number, file?: string, limit?: LimitName) {
     super(`${file ?? '<input>'}:${line}:${column}: ${reason}`);
     this.name = 'X3DParseError';
     this.reason = reason;
     this.line = line;
     this.column = column;
     this.file = file;
+    this.limit = limit;
   }
 }
 
@@ -56,44 +64,107 @@ export class LineIndex {
 
 const isNameStart = (c: number): boolean =>
   (c >= 65 && c <= 90) || (c >= 97 && c <= 122) || c === 95 || c === 58 || c > 127;
-
+/** XML white space (S, XML 1.0 §2.3). */
+const isSpace = (c: number): boolean => c === 32 || c === 9 || c === 10 || c === 13;
+/** Ends a tag or attribute name: white space, '/', '>' or '='. */
+const endsName = (c: number): boolean => c <= 32 ? isSpace(c) : c === 47 || c === 62 || c === 61;
 const REFERENCE = /&(?:#([0-9]+)|#x([0-9a-fA-F]+)|amp|lt|gt|quot|apos);/y;
 // Characters XML 1.0 (§2.2) does not allow anywhere, even as references.
-const FORBIDDEN = /[\u0000-\u0008\u000B\u000C\u000E-\u001F\uFFFE\uFFFF]/;
+const FORBIDDEN = /[\u0000-\u0008\u000B\u000C\u000E-\u001F\uFFFE\uFFFF]/g;
 const allowedCode = (c: number): boolean =>
   c === 0x9 || c === 0xa || c === 0xd || (c >= 0x20 && c <= 0xd7ff) || (c >= 0xe000 && c <= 0xfffd) || (c >= 0x10000 && c <= 0x10ffff);
+
+/** Limits the scan enforces (parse.ts passes the resolved ones). */
+export interface ScanLimits {
+  maxDepth: number;
+  maxElements: number;
+  /** Most values (runs between commas and white space) in one attribute. */
+  maxValues: number;
+}
+
+/** What the scan found: every start tag's offset and name, in document order. */
+export interface StartTags {
+  offsets: number[];
+  names: string[];
+}
+
+/** Characters the scan's searches passed over, for the test that the scan stays linear. */
+export interface ScanWork {
+  searched: number;
+}
+
+const ENTITY_REFUSED = 'entity declarations are not supported: X3D files do not need them, and expanding them can be abused';
+const DECLARATIONS: readonly (readonly [string, string])[] = [
+  ['<!ENTITY', ENTITY_REFUSED],
+  ['<!ATTLIST', 'attribute-list declarations (<!ATTLIST>) are not supported: X3D files do not need them, and their defaults would give elements attributes the file does not show'],
+  ['<!ELEMENT', 'element declarations (<!ELEMENT>) are not supported: X3D files do not need them'],
+  ['<!NOTATION', 'notation declarations (<!NOTATION>) are not supported: X3D files do not need them'],
+];
+/** PubidChar (XML 1.0 [13]), less the quote that closes the literal. */
+const PUBID = /^[\x20\x0d\x0a a-zA-Z0-9\-'()+,./:=?;!*#@$_%]*$/;
 
 /**
  * One pass over the text before either XML front end sees it: records every
  * start tag (offset and name, in document order), and rejects — with line
  * and column — what the two front ends would otherwise treat differently or
  * what no X3D file needs: nesting deeper than `maxDepth` (an error, not a
- * stack overflow), end tags that do not match, anything after the root
- * element, unclosed comments, CDATA, tags and attribute values, repeated
- * attributes, a raw '<' or a stray '&' in a value, characters XML forbids,
- * prefixes with no namespace, and entity declarations (the DOM would expand
- * them, and expansion bombs are an old attack). Both front ends then report
- * every such error at the same place.
+ * stack overflow), more than `maxElements` elements (or four times as many
+ * attributes), an attribute of more than `maxValues` values (counted here,
+ * before a front end copies it), end tags that do not match, anything after
+ * the root element, unclosed comments, CDATA, tags and attribute values,
+ * repeated attributes, a raw '<' or a stray '&' in a value, characters XML
+ * forbids, prefixes with no namespace, and a DOCTYPE whose internal subset
+ * declares anything (read by XML's own grammar for comments, processing
+ * instructions and quoted literals: the DOM would apply the declarations —
+ * entities, which expand, and attribute defaults — and fast-xml-parser
+ * would not). Both front ends then report every such error at the same
+ * place.
+ *
+ * Linear in the text: every search for the next '&', ']]>', '<' or
+ * forbidden character remembers what it found, so no stretch of text is
+ * searched twice (`work` counts what the searches pass over).
  */
-export function scanXml(text: string, maxDepth: number, file?: string, maxElements = Infinity): { offsets: number[]; names: string[] } {
+export function scanXml(text: string, limits: ScanLimits, file?: string, work?: ScanWork): StartTags {
+  const { maxDepth, maxElements, maxValues } = limits;
   const offsets: number[] = [];
   const names: string[] = [];
   const n = text.length;
+  const maxAttributes = 4 * maxElements;
+  let attributes = 0;
   let lines: LineIndex | null = null;
-  const fail = (at: number, reason: string): never => {
+  const fail = (at: number, reason: string, limit?: LimitName): never => {
     lines ??= new LineIndex(text);
-    throw new X3DParseError(reason, lines.line(at), lines.column(at), file);
+    throw new X3DParseError(reason, lines.line(at), lines.column(at), file, limit);
   };
   const where = (at: number): string => {
     lines ??= new LineIndex(text);
     return `line ${lines.line(at)}, column ${lines.column(at)}`;
   };
+  // The next place of each needle at or after the last search's start; the
+  // scan only ever searches forward, so a place found stays right until passed.
+  let ampAt = -1, cdataEndAt = -1, ltAt = -1, forbiddenAt = -1;
+  const search = (needle: string, from: number): number => {
+    const at = text.indexOf(needle, from);
+    if (work) work.searched += (at < 0 ? n : at) - from;
+    return at < 0 ? n : at;
+  };
+  const nextAmp = (from: number): number => (ampAt >= from ? ampAt : (ampAt = search('&', from)));
+  const nextCdataEnd = (from: number): number => (cdataEndAt >= from ? cdataEndAt : (cdataEndAt = search(']]>', from)));
+  const nextLt = (from: number): number => (ltAt >= from ? ltAt : (ltAt = search('<', from)));
+  const nextForbidden = (from: number): number => {
+    if (forbiddenAt >= from) return forbiddenAt;
+    FORBIDDEN.lastIndex = from;
+    const m = FORBIDDEN.exec(text);
+    forbiddenAt = m ? m.index : n;
+    if (work) work.searched += forbiddenAt - from;
+    return forbiddenAt;
+  };
   const checkChars = (from: number, to: number): void => {
-    const m = FORBIDDEN.exec(text.slice(from, to));
-    if (m) fail(from + m.index, `malformed XML: character U+${m[0].charCodeAt(0).toString(16).toUpperCase().padStart(4, '0')} is not allowed in XML`);
+    const at = nextForbidden(from);
+    if (at < to) fail(at, `malformed XML: character U+${text.charCodeAt(at).toString(16).toUpperCase().padStart(4, '0')} is not allowed in XML`);
   };
   const checkReferences = (from: number, to: number): void => {
-    for (let k = text.indexOf('&', from); k >= 0 && k < to; k = text.indexOf('&', k + 1)) {
+    for (let k = nextAmp(from); k < to; k = nextAmp(k + 1)) {
       REFERENCE.lastIndex = k;
       const m = REFERENCE.exec(text);
       if (!m) {
@@ -110,11 +181,93 @@ export function scanXml(text: string, maxDepth: number, file?: string, maxElemen
   const checkText = (from: number, to: number): void => {
     checkReferences(from, to);
     checkChars(from, to);
-    const cd = text.indexOf(']]>', from);
-    if (cd >= 0 && cd < to) fail(cd, "malformed XML: ']]>' is not allowed in text");
+    const cd = nextCdataEnd(from);
+    if (cd < to) fail(cd, "malformed XML: ']]>' is not allowed in text");
     if (stack.length === 0 && /\S/.test(text.slice(from, to))) {
       fail(from + text.slice(from, to).search(/\S/), rootSeen ? 'malformed XML: text after the root element' : 'malformed XML: text before the root element');
     }
+  };
+  const skipSpace = (k: number): number => {
+    while (k < n && isSpace(text.charCodeAt(k))) k++;
+    return k;
+  };
+  /** How many values the text from..to holds (only counted when it is long enough to hold too many). */
+  const tooManyValues = (from: number, to: number): number => {
+    if (to - from < 2 * maxValues - 1) return 0;
+    let count = 0, inside = false;
+    for (let i = from; i < to; i++) {
+      const sep = separatesValues(text.charCodeAt(i));
+      if (!sep && !inside) count++;
+      inside = !sep;
+    }
+    return count > maxValues ? count : 0;
+  };
+  // A quoted literal of the DOCTYPE starting at k; returns the offset after it.
+  const literal = (k: number, pubid: boolean): number => {
+    const q = text[k];
+    if (q !== '"' && q !== "'") fail(k, 'malformed XML: the DOCTYPE expects a quoted literal here');
+    const e = text.indexOf(q!, k + 1);
+    if (e < 0) fail(k, 'malformed XML: a quoted string in the DOCTYPE is never closed');
+    if (pubid && !PUBID.test(text.slice(k + 1, e))) fail(k, 'malformed XML: a public identifier holds a character it may not');
+    checkChars(k + 1, e);
+    return e + 1;
+  };
+  // The DOCTYPE (XML 1.0 [28]): its name, external identifier and internal
+  // subset, which may hold comments, processing instructions and white space.
+  let doctypeSeen = false;
+  const doctype = (j: number): number => {
+    if (!text.startsWith('<!DOCTYPE', j)) fail(j, "malformed XML: '<!' must start a comment, a CDATA section or the DOCTYPE");
+    if (doctypeSeen) fail(j, 'malformed XML: a second DOCTYPE');
+    doctypeSeen = true;
+    let k = j + 9;
+    if (!isSpace(text.charCodeAt(k))) fail(k, 'malformed XML: the DOCTYPE needs white space and the root element\'s name');
+    k = skipSpace(k);
+    if (!isNameStart(text.charCodeAt(k))) fail(k, 'malformed XML: the DOCTYPE needs the root element\'s name');
+    while (k < n && !endsName(text.charCodeAt(k)) && text[k] !== '[') k++;
+    let s = skipSpace(k);
+    if (s > k && (text.startsWith('SYSTEM', s) || text.startsWith('PUBLIC', s))) {
+      const pub = text.startsWith('PUBLIC', s);
+      k = s + 6;
+      if (!isSpace(text.charCodeAt(k))) fail(k, 'malformed XML: white space must follow SYSTEM or PUBLIC');
+      k = skipSpace(k);
+      if (pub) {
+        k = literal(k, true);
+        if (!isSpace(text.charCodeAt(k))) fail(k, 'malformed XML: a PUBLIC identifier needs a system literal after white space');
+        k = skipSpace(k);
+      }
+      k = literal(k, false);
+      s = skipSpace(k);
+    }
+    k = s;
+    if (text[k] === '[') {
+      for (k++; ;) {
+        k = skipSpace(k);
+        if (k >= n) fail(j, "malformed XML: the DOCTYPE's internal subset is never closed (])");
+        if (text[k] === ']') { k++; break; }
+        if (text.startsWith('<!--', k)) {
+          const e = text.indexOf('-->', k + 4);
+          if (e < 0) fail(k, 'malformed XML: a comment is never closed (-->)');
+          const dd = text.indexOf('--', k + 4);
+          if (dd < e) fail(dd, "malformed XML: '--' is not allowed inside a comment");
+          checkChars(k, e);
+          k = e + 3;
+          continue;
+        }
+        if (text.startsWith('<?', k)) {
+          const e = text.indexOf('?>', k + 2);
+          if (e < 0) fail(k, 'malformed XML: a processing instruction is never closed (?>)');
+          checkChars(k, e);
+          k = e + 2;
+          continue;
+        }
+        for (const [start, why] of DECLARATIONS) if (text.startsWith(start, k)) fail(k, why);
+        if (text[k] === '%') fail(k, 'parameter-entity references (%name;) are not supported: they would bring in declarations from elsewhere');
+        fail(k, "malformed XML: the DOCTYPE's internal subset may hold only declarations, comments and processing instructions");
+      }
+      k = skipSpace(k);
+    }
+    if (text[k] !== '>') fail(k, k >= n ? 'malformed XML: a declaration is never closed (>)' : "malformed XML: the DOCTYPE should end here (>)");
+    return k + 1;
   };
   // open elements: names, where their start tags are, and the prefixes they declare
   const stack: string[] = [];
@@ -123,14 +276,14 @@ export function scanXml(text: string, maxDepth: number, file?: string, maxElemen
   let rootSeen = false;
   let i = 0;
   for (;;) {
-    const j = text.indexOf('<', i);
-    checkText(i, j < 0 ? n : j);
-    if (j < 0) break;
+    const j = nextLt(i);
+    checkText(i, j);
+    if (j >= n) break;
     if (text.startsWith('<!--', j)) {
       const e = text.indexOf('-->', j + 4);
       if (e < 0) fail(j, 'malformed XML: a comment is never closed (-->)');
       const dd = text.indexOf('--', j + 4);
-      if (dd >= 0 && dd < e) fail(dd, "malformed XML: '--' is not allowed inside a comment");
+      if (dd < e) fail(dd, "malformed XML: '--' is not allowed inside a comment");
       checkChars(j, e);
       i = e + 3;
     } else if (text.startsWith('<![CDATA[', j)) {
@@ -142,29 +295,11 @@ export function scanXml(text: string, maxDepth: number, file?: string, maxElemen
     } else if (text.startsWith('<?', j)) {
       const e = text.indexOf('?>', j + 2);
       if (e < 0) fail(j, 'malformed XML: a processing instruction is never closed (?>)');
+      checkChars(j, e);
       i = e + 2;
     } else if (text.startsWith('<!', j)) {
-      // DOCTYPE: quoted strings and an internal subset [ … ] may hold '>'
       if (rootSeen || stack.length > 0) fail(j, 'malformed XML: a declaration inside or after the root element');
-      let k = j + 2, bracket = 0;
-      while (k < n) {
-        const c = text[k]!;
-        if (c === '"' || c === "'") {
-          const e = text.indexOf(c, k + 1);
-          if (e < 0) fail(k, 'malformed XML: a quoted string in the DOCTYPE is never closed');
-          k = e + 1;
-          continue;
-        }
-        if (c === '<' && text.startsWith('<!ENTITY', k)) {
-          fail(k, 'entity declarations are not supported: X3D files do not need them, and expanding them can be abused');
-        }
-        if (c === '[') bracket++;
-        else if (c === ']') bracket--;
-        else if (c === '>' && bracket <= 0) break;
-        k++;
-      }
-      if (k >= n) fail(j, 'malformed XML: a declaration is never closed (>)');
-      i = k + 1;
+      i = doctype(j);
     } else if (text.charCodeAt(j + 1) === 47) { // '</'
       const e = text.indexOf('>', j + 2);
       if (e < 0) fail(j, 'malformed XML: an end tag is never closed (>)');
@@ -178,42 +313,55 @@ export function scanXml(text: string, maxDepth: number, file?: string, maxElemen
     } else if (isNameStart(text.charCodeAt(j + 1))) {
       if (rootSeen && stack.length === 0) fail(j, 'malformed XML: a second root element');
       let k = j + 1;
-      while (k < n && !/[\s/>]/.test(text[k]!)) k++;
+      while (k < n && !endsName(text.charCodeAt(k))) k++;
       const name = text.slice(j + 1, k);
-      if (stack.length + 1 > maxDepth) fail(j, `elements are nested deeper than ${maxDepth} levels (the limit maxDepth)`);
-      if (offsets.length >= maxElements) fail(j, `the document has more than ${maxElements.toLocaleString('en-US')} elements (the limit maxElements)`);
+      if (stack.length + 1 > maxDepth) fail(j, `elements are nested deeper than ${maxDepth} levels (the limit maxDepth)`, 'maxDepth');
+      if (offsets.length >= maxElements) fail(j, `the document has more than ${maxElements.toLocaleString('en-US')} elements (the limit maxElements)`, 'maxElements');
       offsets.push(j);
       names.push(name);
       const seen = new Set<string>();
       const prefixes = new Set<string>();
       const attrsAt: number[] = [];
-      while (k < n && text[k] !== '>') {
-        const c = text[k]!;
-        if (c === '"' || c === "'") {
-          const e = text.indexOf(c, k + 1);
-          if (e < 0) fail(k, 'malformed XML: an attribute value is never closed');
-          const lt = text.indexOf('<', k + 1);
-          if (lt >= 0 && lt < e) fail(lt, "malformed XML: '<' is not allowed in an attribute value (write &lt;)");
-          checkReferences(k + 1, e);
-          checkChars(k + 1, e);
-          k = e + 1;
-          continue;
+      for (;;) {
+        const s = k;
+        k = skipSpace(k);
+        if (k >= n) fail(j, 'malformed XML: a start tag is never closed (>)');
+        const c = text.charCodeAt(k);
+        if (c === 62 || (c === 47 && text.charCodeAt(k + 1) === 62)) break; // '>' or '/>'
+        if (c === 60) fail(j, 'malformed XML: a start tag is never closed (>)');
+        if (!isNameStart(c)) fail(k, `malformed XML: '${text[k]}' is not allowed in a start tag`);
+        if (s === k) fail(k, 'malformed XML: attributes must be separated by white space');
+        let e = k;
+        while (e < n && !endsName(text.charCodeAt(e))) e++;
+        const attr = text.slice(k, e);
+        if (seen.has(attr)) fail(k, `malformed XML: attribute '${attr}' is repeated`);
+        if (++attributes > maxAttributes) {
+          fail(k, `the document has more than ${maxAttributes.toLocaleString('en-US')} attributes (4 for each element the limit maxElements allows)`, 'maxElements');
         }
-        if (c === '<') fail(k, 'malformed XML: a start tag is never closed (>)');
-        if (isNameStart(text.charCodeAt(k))) {
-          let e = k;
-          while (e < n && !/[\s=/>]/.test(text[e]!)) e++;
-          const attr = text.slice(k, e);
-          if (seen.has(attr)) fail(k, `malformed XML: attribute '${attr}' is repeated`);
-          seen.add(attr);
-          attrsAt.push(k);
-          if (attr.startsWith('xmlns:')) prefixes.add(attr.slice(6));
-          k = e;
-          continue;
+        seen.add(attr);
+        attrsAt.push(k);
+        if (attr.startsWith('xmlns:')) prefixes.add(attr.slice(6));
+        const at = k;
+        k = skipSpace(e);
+        if (text[k] !== '=') fail(at, `malformed XML: attribute '${attr}' has no value (write ${attr}="…")`);
+        k = skipSpace(k + 1);
+        const q = text[k];
+        if (q !== '"' && q !== "'") fail(k >= n ? j : k, k >= n ? 'malformed XML: a start tag is never closed (>)' : `malformed XML: the value of attribute '${attr}' must be quoted`);
+        const end = text.indexOf(q!, k + 1);
+        if (end < 0) fail(k, 'malformed XML: an attribute value is never closed');
+        const lt = nextLt(k + 1);
+        if (lt < end) fail(lt, "malformed XML: '<' is not allowed in an attribute value (write &lt;)");
+        checkReferences(k + 1, end);
+        checkChars(k + 1, end);
+        const values = tooManyValues(k + 1, end);
+        if (values > 0) {
+          fail(at, `attribute '${attr}' of <${name}> holds ${values.toLocaleString('en-US')} values, more than the limit of `
+            + `${maxValues.toLocaleString('en-US')} (maxValues)`, 'maxValues');
         }
-        k++;
+        k = end + 1;
       }
-      if (k >= n) fail(j, 'malformed XML: a start tag is never closed (>)');
+      const selfClosing = text.charCodeAt(k) === 47;
+      if (selfClosing) k++;
       // prefixes must be declared here or on an ancestor (xml: is always bound)
       const known = (p: string): boolean => p === 'xml' || p === 'xmlns' || prefixes.has(p) || bound.some((b) => b.has(p));
       const colon = name.indexOf(':');
@@ -225,7 +373,7 @@ export function scanXml(text: string, maxDepth: number, file?: string, maxElemen
         a2++;
       }
       rootSeen = true;
-      if (text.charCodeAt(k - 1) !== 47) { // not '/>': the element stays open
+      if (!selfClosing) { // the element stays open
         stack.push(name);
         openAt.push(j);
         bound.push(prefixes);
@@ -241,13 +389,13 @@ export function scanXml(text: string, maxDepth: number, file?: string, maxElemen
 }
 
 /** Offsets and names of all start tags, in document order. */
-export function scanStartTags(text: string): { offsets: number[]; names: string[] } {
-  return scanXml(text, Infinity);
+export function scanStartTags(text: string): StartTags {
+  return scanXml(text, { maxDepth: Infinity, maxElements: Infinity, maxValues: Infinity });
 }
 
 /** Gives each element of the tree its start-tag position (pre-order walk). */
 export function assignPositions(
-  root: XmlElement, text: string, tags: { offsets: number[]; names: string[] } = scanStartTags(text),
+  root: XmlElement, text: string, tags: StartTags = scanStartTags(text),
 ): void {
   const { offsets, names } = tags;
   const lines = new LineIndex(text);
