@@ -9,7 +9,11 @@
 
 import { OptionError } from './options.js';
 
+import type { LimitName } from './x3d/xml.js';
+
 export interface Limits {
+  /** Bytes of one file (characters of a document given as text; default 128 MiB), checked while it is read. */
+  maxBytes?: number;
   /** Deepest element nesting (default 512). */
   maxDepth?: number;
   /** Elements in one document (default 1,000,000). */
@@ -18,22 +22,23 @@ export interface Limits {
   maxValues?: number;
   /** Shapes the scene expands to, each USE of a group counting again (default 200,000). */
   maxShapes?: number;
-  /** Polygons in one frame, before culling (default 4,000,000). */
+  /** Polygons in one frame, before culling (default 1,000,000); what meshes declare is counted before they are built. */
   maxPolygons?: number;
 }
 
 export const DEFAULT_LIMITS: Required<Limits> = {
+  maxBytes: 128 * 1024 * 1024,
   maxDepth: 512,
   maxElements: 1_000_000,
   maxValues: 16_777_216,
   maxShapes: 200_000,
-  maxPolygons: 4_000_000,
+  maxPolygons: 1_000_000,
 };
 
 /** A scene that needs more than a limit allows. */
 export class LimitError extends RangeError {
   override name = 'LimitError';
-  constructor(message: string, readonly limit: keyof Limits, readonly max: number) {
+  constructor(message: string, readonly limit: LimitName, readonly max: number) {
     super(message);
   }
 }

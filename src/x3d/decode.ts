@@ -6,6 +6,8 @@
  * never a silent U+FFFD in a DEF name or a number.
  */
 
+import { LimitError, count, limitOf, type Limits } from '../limits.js';
+import { formatOfBytes } from './sniff.js';
 import { X3DParseError } from './xml.js';
 
 /** Encodings X3D files are found in, by the names XML declarations give them. */
@@ -19,9 +21,14 @@ const ENCODINGS = new Map([
 
 /**
  * `fallback`: the encoding to assume when the file names none (e.g. the
- * charset an HTTP server sent); otherwise UTF-8.
+ * charset an HTTP server sent); otherwise UTF-8. More bytes than
+ * `maxBytes` is a LimitError; a compressed or binary file an X3DParseError
+ * naming its format.
  */
-export function decodeX3D(bytes: Uint8Array, file?: string, fallback?: string): string {
+export function decodeX3D(bytes: Uint8Array, file?: string, fallback?: string, limits: Pick<Limits, 'maxBytes'> = {}): string {
+  checkBytes(bytes.length, limitOf(limits, 'maxBytes'));
+  const other = formatOfBytes(bytes);
+  if (other) throw new X3DParseError(other, 1, 1, file);
   let encoding = (fallback && ENCODINGS.get(fallback.toLowerCase())) || 'utf-8', skip = 0;
   if (bytes[0] === 0xef && bytes[1] === 0xbb && bytes[2] === 0xbf) skip = 3;
   else if (bytes[0] === 0xff && bytes[1] === 0xfe) { encoding = 'utf-16le'; skip = 2; }
@@ -56,6 +63,13 @@ export function decodeX3D(bytes: Uint8Array, file?: string, fallback?: string): 
       `byte 0x${b.toString(16).toUpperCase().padStart(2, '0')} is not ${encoding === 'utf-8' ? 'UTF-8' : encoding.toUpperCase()} text` +
       (encoding === 'utf-8' ? ' (a file in another encoding must say so in <?xml … encoding="…"?>)' : ''),
       line, column, file);
+  }
+}
+
+/** Throws the maxBytes LimitError when `length` bytes are more than the limit. */
+export function checkBytes(length: number, maxBytes: number): void {
+  if (length > maxBytes) {
+    throw new LimitError(`the file is more than ${count(maxBytes)} bytes long (the limit maxBytes)`, 'maxBytes', maxBytes);
   }
 }
 

@@ -17,7 +17,9 @@ export type FieldType =
 
 export type FieldValue = boolean | number | string | number[] | string[] | boolean[];
 
-export type ParseResult = { ok: true; value: FieldValue } | { ok: false; reason: string };
+export type ParseResult =
+  | { ok: true; value: FieldValue; /** Entries only: the first token that is not a valid integer, and how many. */ bad?: string; badCount?: number }
+  | { ok: false; reason: string };
 
 /** How many numbers make one value of a numeric field type (0: not numeric). */
 const TUPLE: Partial<Record<FieldType, number>> = {
@@ -35,24 +37,68 @@ export function isMulti(type: FieldType): boolean {
   return type.charCodeAt(0) === 77; // 'M'
 }
 
-/** Splits on XML whitespace and commas, dropping empty pieces. */
+/**
+ * Separates the values of a field: a comma or white space — every
+ * character JavaScript's \s matches, so U+00A0 and the other spaces too
+ * (the scan that counts values, ./xml.ts, uses the same test).
+ */
+export const separatesValues = (c: number): boolean => c === 44 || (c <= 32 ? c === 32 || (c >= 9 && c <= 13)
+  : c === 0xa0 || c === 0x1680 || (c >= 0x2000 && c <= 0x200a) || c === 0x2028 || c === 0x2029
+    || c === 0x202f || c === 0x205f || c === 0x3000 || c === 0xfeff);
+
+/** Splits on white space and commas, dropping empty pieces. */
 function tokens(text: string): string[] {
   const out: string[] = [];
-  const re = /[^\s,]+/g;
-  let m: RegExpExecArray | null;
-  while ((m = re.exec(text)) !== null) out.push(m[0]);
+  for (let i = 0, n = text.length; i < n;) {
+    while (i < n && separatesValues(text.charCodeAt(i))) i++;
+    const a = i;
+    while (i < n && !separatesValues(text.charCodeAt(i))) i++;
+    if (i > a) out.push(text.slice(a, i));
+  }
   return out;
 }
 
 // A decimal or hex number as X3D allows (no NaN, no Infinity words).
 const NUMBER = /^[+-]?(?:\d+\.?\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?|0[xX][0-9a-fA-F]+)$/;
+const HEX = /^[+-]?0[xX]/;
 
 function parseNumber(tok: string, integer: boolean): number | null {
   if (!NUMBER.test(tok)) return null;
-  const v = /^[+-]?0[xX]/.test(tok) ? parseInt(tok, 16) : Number(tok);
+  const v = HEX.test(tok) ? parseInt(tok, 16) : Number(tok);
   if (!Number.isFinite(v)) return null;
   if (integer && (!Number.isInteger(v) || v < -2147483648 || v > 2147483647)) return null;
   return v;
+}
+
+/**
+ * The numbers of a numeric field, read straight from the text (no list of
+ * token strings, which for a field of millions of values would cost far
+ * more than the numbers). Strict: the first token that is not a number of
+ * the type is returned instead. Entries: a token that is not a number is
+ * NaN, and a number outside the type's range or not whole is kept as it
+ * is, for the node to judge entry by entry (index lists: ./indices.ts);
+ * `bad` then counts them and names the first.
+ */
+function numbers(text: string, integer: boolean, entries: boolean): { nums: number[]; bad: string | null; badCount: number } {
+  const nums: number[] = [];
+  let bad: string | null = null, badCount = 0;
+  for (let i = 0, n = text.length; i < n;) {
+    while (i < n && separatesValues(text.charCodeAt(i))) i++;
+    const a = i;
+    while (i < n && !separatesValues(text.charCodeAt(i))) i++;
+    if (i === a) break;
+    const tok = text.slice(a, i);
+    let v = parseNumber(tok, integer);
+    if (v === null) {
+      if (!entries) return { nums, bad: tok, badCount: 1 };
+      const loose = NUMBER.test(tok) ? (HEX.test(tok) ? parseInt(tok, 16) : Number(tok)) : NaN;
+      v = Number.isFinite(loose) ? loose : NaN;
+      bad ??= tok;
+      badCount++;
+    }
+    nums.push(v);
+  }
+  return { nums, bad, badCount };
 }
 
 function parseBool(tok: string): boolean | null {
@@ -90,7 +136,12 @@ function parseMFString(text: string): ParseResult {
   return { ok: true, value: out };
 }
 
-export function parseField(type: FieldType, text: string): ParseResult {
+/**
+ * `entries`: an MFInt32 index list, whose entries are judged one by one by
+ * the node that holds it — an entry that is not an int32 does not cost the
+ * whole list (see numbers()).
+ */
+export function parseField(type: FieldType, text: string, entries = false): ParseResult {
   switch (type) {
     case 'SFString':
       return { ok: true, value: text };
@@ -117,15 +168,8 @@ export function parseField(type: FieldType, text: string): ParseResult {
     default: {
       const n = TUPLE[type]!;
       const integer = type === 'SFInt32' || type === 'MFInt32';
-      const toks = tokens(text);
-      const nums: number[] = new Array(toks.length);
-      for (let i = 0; i < toks.length; i++) {
-        const v = parseNumber(toks[i]!, integer);
-        if (v === null) {
-          return { ok: false, reason: `"${toks[i]}" is not ${integer ? 'an integer' : 'a finite number'}` };
-        }
-        nums[i] = v;
-      }
+      const { nums, bad, badCount } = numbers(text, integer, entries && type === 'MFInt32');
+      if (bad !== null && !entries) return { ok: false, reason: `"${bad}" is not ${integer ? 'an integer' : 'a finite number'}` };
       if (!isMulti(type)) {
         if (nums.length !== n) {
           return { ok: false, reason: `expected ${n} number${n > 1 ? 's' : ''}, found ${nums.length}` };
@@ -135,7 +179,7 @@ export function parseField(type: FieldType, text: string): ParseResult {
       if (nums.length % n !== 0) {
         return { ok: false, reason: `expected a multiple of ${n} numbers, found ${nums.length}` };
       }
-      return { ok: true, value: nums };
+      return bad === null ? { ok: true, value: nums } : { ok: true, value: nums, bad, badCount };
     }
   }
 }

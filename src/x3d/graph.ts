@@ -281,6 +281,8 @@ export type WarningCode =
   | 'bad-value'
   | 'out-of-range'
   | 'duplicate-def'
+  | 'costly-faces'        // faces of so many corners that cutting them all exactly costs too much: some are fanned
+  | 'more-warnings'       // the file gave more warnings than are kept (parse.ts, MAX_WARNINGS): how many more
   | 'unknown-use'
   | 'use-cycle'
   | 'bad-index'           // an index outside its list, or an index list too short

@@ -57,6 +57,12 @@ export interface ResolvedFaces {
   readonly normal: Uint32Array | null;
 }
 
+/**
+ * How much cutting faces into triangles one node may cost: the sum of its
+ * cut faces' corners squared (earcut's worst case; about a second).
+ */
+export const CUT_BUDGET = 1e8;
+
 const MESH_TYPES = new Set(['IndexedFaceSet', 'IndexedTriangleSet', 'TriangleSet', 'ElevationGrid']);
 
 export function isMeshGeometry(n: X3DNode): n is MeshGeometryNode {
@@ -74,22 +80,40 @@ interface Attribute {
   readonly what: string;
 }
 
-/** Collects corners face by face, and what went wrong along the way. */
+/**
+ * Collects corners face by face into arrays sized from the node's own lists
+ * (no array grows per corner), and what went wrong along the way. A
+ * collector that only counts (`keep` false: the parser's check) stores
+ * nothing.
+ */
 class Faces {
-  readonly starts: number[] = [0];
-  readonly coord: number[] = [];
-  readonly color: number[] = [];
-  readonly normal: number[] = [];
+  readonly starts: Uint32Array;
+  readonly coord: Uint32Array;
+  readonly color: Uint32Array;
+  readonly normal: Uint32Array;
+  faces = 0;
+  corners = 0;
   badCoord = 0;
+  /** Faces with an entry that is not a point index at all (negative, not whole, not a number), and the first such entry. */
+  badEntry = 0;
+  firstBadEntry = 0;
   degenerate = 0;
   badColor = 0;
   badNormal = 0;
+  private readonly ring: number[] = [];
+  private readonly sources: number[] = [];
 
   constructor(
     readonly positions: Float64Array,
     readonly colorAttr: Attribute | null,
     readonly normalAttr: Attribute | null,
-  ) {}
+    maxCorners: number, maxFaces: number, readonly keep = true,
+  ) {
+    this.starts = new Uint32Array(keep ? maxFaces + 1 : 1);
+    this.coord = new Uint32Array(keep ? maxCorners : 0);
+    this.color = new Uint32Array(keep ? maxCorners : 0);
+    this.normal = new Uint32Array(keep ? maxCorners : 0);
+  }
 
   /**
    * Adds face number `ordinal` whose corners are points `pts` taken from
@@ -99,14 +123,21 @@ class Faces {
     vertexColor: (k: number, p: number) => number, vertexNormal: (k: number, p: number) => number): void {
     const nPts = this.positions.length / 3;
     for (const p of pts) {
+      if (!(p >= 0 && Number.isInteger(p))) {
+        if (this.badEntry++ === 0) this.firstBadEntry = p;
+        return;
+      }
+    }
+    for (const p of pts) {
       if (p >= nPts) {
         this.badCoord++;
         return;
       }
     }
     // Merge repeated consecutive corners (including last = first).
-    const corners: number[] = [];
-    const sources: number[] = [];
+    const corners = this.ring, sources = this.sources;
+    corners.length = 0;
+    sources.length = 0;
     for (let i = 0; i < pts.length; i++) {
       const p = pts[i]!;
       if (corners.length > 0 && corners[corners.length - 1] === p) continue;
@@ -128,14 +159,19 @@ class Faces {
     if (faceColor < 0) this.badColor++;
     if (faceNormal < 0) this.badNormal++;
     for (let i = 0; i < corners.length; i++) {
-      this.coord.push(corners[i]!);
       let c = faceColor, nn = faceNormal;
       if (ca?.perVertex && (c = pick(ca, ordinal, sources[i]!, corners[i]!, vertexColor)) < 0) this.badColor++;
       if (na?.perVertex && (nn = pick(na, ordinal, sources[i]!, corners[i]!, vertexNormal)) < 0) this.badNormal++;
-      this.color.push(c);
-      this.normal.push(nn);
+      if (this.keep) {
+        const k = this.corners + i;
+        this.coord[k] = corners[i]!;
+        this.color[k] = c;
+        this.normal[k] = nn;
+      }
     }
-    this.starts.push(this.coord.length);
+    this.corners += corners.length;
+    this.faces++;
+    if (this.keep) this.starts[this.faces] = this.corners;
   }
 }
 
@@ -148,7 +184,7 @@ function pick(a: Attribute, ordinal: number, k: number, p: number,
   let i: number;
   if (a.perVertex) i = byVertex(k, p);
   else i = a.index.length > 0 ? (ordinal < a.index.length ? a.index[ordinal]! : -1) : ordinal;
-  return i >= 0 && i < a.list.length / a.stride ? i : -1;
+  return i >= 0 && Number.isInteger(i) && i < a.list.length / a.stride ? i : -1;
 }
 
 /** True when the polygon's Newell vector (twice its area) is not negligible against its edges. */
@@ -217,6 +253,15 @@ function finish(n: MeshGeometryNode, f: Faces, issues: NodeIssue[] | undefined, 
   const colorAttr = f.colorAttr, normalAttr = f.normalAttr;
   if (issues) {
     const t = n.nodeType;
+    if (f.badEntry > 0) {
+      const v = f.firstBadEntry, shown = Number.isNaN(v) ? 'an entry that is not a number' : String(v);
+      issues.push({
+        code: 'bad-index', field: coordField, count: f.badEntry,
+        message: `<${t}>: ${f.badEntry} face${f.badEntry > 1 ? 's use' : ' uses'} an entry of ${coordField} that is not a point index `
+          + `(the first: ${shown}; ${coordField === 'coordIndex' ? 'only −1, which ends a face, may be negative' : 'indices are whole numbers from 0'}); `
+          + `${f.badEntry > 1 ? 'they are' : 'it is'} skipped`,
+      });
+    }
     if (f.badCoord > 0) {
       issues.push({
         code: 'bad-index', field: coordField, count: f.badCoord,
@@ -236,14 +281,15 @@ function finish(n: MeshGeometryNode, f: Faces, issues: NodeIssue[] | undefined, 
   }
   const useColor = colorAttr !== null && f.badColor === 0;
   const useNormal = normalAttr !== null && f.badNormal === 0;
+  if (!f.keep) return EMPTY;
   return {
     positions: f.positions,
-    faceStart: Uint32Array.from(f.starts),
-    coord: Uint32Array.from(f.coord),
+    faceStart: f.starts.subarray(0, f.faces + 1),
+    coord: f.coord.subarray(0, f.corners),
     colors: useColor ? triples(colorAttr.list, colorAttr.stride) : null,
-    color: useColor ? Uint32Array.from(f.color) : null,
+    color: useColor ? f.color.subarray(0, f.corners) : null,
     normals: useNormal ? triples(normalAttr.list, 3) : null,
-    normal: useNormal ? Uint32Array.from(f.normal) : null,
+    normal: useNormal ? f.normal.subarray(0, f.corners) : null,
   };
 }
 
@@ -251,21 +297,27 @@ function finish(n: MeshGeometryNode, f: Faces, issues: NodeIssue[] | undefined, 
 const through = (index: readonly number[]) => (k: number): number => (k < index.length ? index[k]! : -1);
 const byPoint = (_k: number, p: number): number => p;
 
+const EMPTY: ResolvedFaces = {
+  positions: new Float64Array(0), faceStart: new Uint32Array(1), coord: new Uint32Array(0),
+  colors: null, color: null, normals: null, normal: null,
+};
+
 function resolveIndexedFaceSet(n: Extract<MeshGeometryNode, { nodeType: 'IndexedFaceSet' }>,
-  issues?: NodeIssue[]): ResolvedFaces {
+  issues: NodeIssue[] | undefined, keep: boolean): ResolvedFaces {
   const positions = Float64Array.from(n.coord?.point ?? []);
   const colorAttr = colorAttribute(n, n.colorIndex, 'colorIndex');
   const normalAttr = normalAttribute(n, n.normalIndex, 'normalIndex');
-  const f = new Faces(positions, colorAttr, normalAttr);
+  // every face has a corner, so neither corners nor faces outnumber the entries
+  const ci = n.coordIndex;
+  const f = new Faces(positions, colorAttr, normalAttr, ci.length, ci.length, keep);
   const vColor = n.colorIndex.length > 0 ? through(n.colorIndex) : byPoint;
   const vNormal = n.normalIndex.length > 0 ? through(n.normalIndex) : byPoint;
-  const ci = n.coordIndex;
   let ordinal = 0;
   const pts: number[] = [];
   const src: number[] = [];
   for (let k = 0; k <= ci.length; k++) {
     const v = k < ci.length ? ci[k]! : -1;
-    if (v >= 0) {
+    if (v !== -1) { // −1 ends a face; any other entry is a corner (one that is not a point index spoils its face)
       pts.push(v);
       src.push(k);
       continue;
@@ -279,7 +331,7 @@ function resolveIndexedFaceSet(n: Extract<MeshGeometryNode, { nodeType: 'Indexed
 }
 
 function resolveTriangles(n: Extract<MeshGeometryNode, { nodeType: 'IndexedTriangleSet' | 'TriangleSet' }>,
-  issues?: NodeIssue[]): ResolvedFaces {
+  issues: NodeIssue[] | undefined, keep: boolean): ResolvedFaces {
   const positions = Float64Array.from(n.coord?.point ?? []);
   const indexed = n.nodeType === 'IndexedTriangleSet';
   const corners = indexed ? n.index.length : positions.length / 3;
@@ -294,7 +346,7 @@ function resolveTriangles(n: Extract<MeshGeometryNode, { nodeType: 'IndexedTrian
     });
   }
   // Colours and normals per vertex follow the point (11.4); there is no colorIndex.
-  const f = new Faces(positions, colorAttribute(n, [], ''), normalAttribute(n, [], ''));
+  const f = new Faces(positions, colorAttribute(n, [], ''), normalAttribute(n, [], ''), triangles * 3, triangles, keep);
   const pts = [0, 0, 0], src = [0, 0, 0];
   for (let t = 0; t < triangles; t++) {
     for (let c = 0; c < 3; c++) {
@@ -315,7 +367,7 @@ function resolveTriangles(n: Extract<MeshGeometryNode, { nodeType: 'IndexedTrian
  * triangles.
  */
 function resolveElevationGrid(n: Extract<MeshGeometryNode, { nodeType: 'ElevationGrid' }>,
-  issues?: NodeIssue[]): ResolvedFaces {
+  issues: NodeIssue[] | undefined, keep: boolean): ResolvedFaces {
   const xd = n.xDimension, zd = n.zDimension;
   const count = xd * zd;
   if (issues && n.height.length !== count) {
@@ -337,7 +389,8 @@ function resolveElevationGrid(n: Extract<MeshGeometryNode, { nodeType: 'Elevatio
       }
     }
   }
-  const f = new Faces(positions, colorAttribute(n, [], ''), normalAttribute(n, [], ''));
+  const cellCount = cells ? (xd - 1) * (zd - 1) : 0;
+  const f = new Faces(positions, colorAttribute(n, [], ''), normalAttribute(n, [], ''), cellCount * 6, cellCount * 2, keep);
   if (cells) {
     const tri = [0, 0, 0];
     for (let j = 0; j + 1 < zd; j++) {
@@ -359,11 +412,41 @@ function resolveElevationGrid(n: Extract<MeshGeometryNode, { nodeType: 'Elevatio
  * skipped or ignored is also reported there (once per kind, with a count).
  */
 export function resolveFaces(n: MeshGeometryNode, issues?: NodeIssue[]): ResolvedFaces {
+  return resolve(n, issues, true);
+}
+
+function resolve(n: MeshGeometryNode, issues: NodeIssue[] | undefined, keep: boolean): ResolvedFaces {
   switch (n.nodeType) {
-    case 'IndexedFaceSet': return resolveIndexedFaceSet(n, issues);
+    case 'IndexedFaceSet': return resolveIndexedFaceSet(n, issues, keep);
     case 'IndexedTriangleSet':
-    case 'TriangleSet': return resolveTriangles(n, issues);
-    case 'ElevationGrid': return resolveElevationGrid(n, issues);
+    case 'TriangleSet': return resolveTriangles(n, issues, keep);
+    case 'ElevationGrid': return resolveElevationGrid(n, issues, keep);
+  }
+}
+
+/**
+ * The polygons a mesh geometry node declares, from its sizes alone: an
+ * ElevationGrid's two triangles per cell, an IndexedFaceSet's faces (its
+ * runs of coordIndex; a face that is not convex is cut into more), the
+ * triangles of the triangle sets. Cheap, so limits are checked from it
+ * before anything is built.
+ */
+export function declaredPolygons(n: MeshGeometryNode): number {
+  switch (n.nodeType) {
+    case 'ElevationGrid': {
+      const xd = n.xDimension, zd = n.zDimension;
+      return xd >= 2 && zd >= 2 ? 2 * (xd - 1) * (zd - 1) : 0;
+    }
+    case 'IndexedFaceSet': {
+      const ci = n.coordIndex;
+      let faces = 0, open = false;
+      for (let k = 0; k < ci.length; k++) {
+        if (ci[k] === -1) { if (open) faces++; open = false; } else open = true;
+      }
+      return faces + (open ? 1 : 0);
+    }
+    case 'IndexedTriangleSet': return Math.floor(n.index.length / 3);
+    case 'TriangleSet': return Math.floor((n.coord?.point.length ?? 0) / 9);
   }
 }
 
@@ -371,7 +454,24 @@ export function resolveFaces(n: MeshGeometryNode, issues?: NodeIssue[]): Resolve
 export function checkMeshGeometry(n: X3DNode): NodeIssue[] {
   if (!isMeshGeometry(n)) return [];
   const issues: NodeIssue[] = [];
-  resolveFaces(n, issues);
+  resolve(n, issues, false);
+  if (n.nodeType === 'IndexedFaceSet') {
+    // faces of more than three corners may need cutting; the sum of their squares bounds what that costs
+    let cost = 0, largest = 0, run = 0;
+    for (let k = 0; k <= n.coordIndex.length; k++) {
+      if (k < n.coordIndex.length && n.coordIndex[k] !== -1) { run++; continue; }
+      if (run > 3) cost += run * run;
+      largest = Math.max(largest, run);
+      run = 0;
+    }
+    if (cost > CUT_BUDGET) {
+      issues.push({
+        code: 'costly-faces', field: 'coordIndex',
+        message: `<IndexedFaceSet>: its faces have too many corners to all be cut into triangles exactly (the largest has `
+          + `${largest.toLocaleString('en-US')}); past a budget, a face that is not convex is drawn as a fan of triangles, which may overlap`,
+      });
+    }
+  }
   if (n.color?.nodeType === 'ColorRGBA' && n.color.color.length > 0) {
     issues.push({
       code: 'unsupported-field', field: 'color',

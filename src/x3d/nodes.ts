@@ -25,6 +25,12 @@ export interface FieldSpec {
   readonly accepts?: NodeKind;
   /** The field is read but does not yet change the picture: warn when an author sets it. */
   readonly unsupported?: true;
+  /**
+   * An index list whose entries the node judges one by one (./indices.ts):
+   * an entry that is not a valid index spoils only the face that uses it,
+   * not the whole list, so the field has no range of its own.
+   */
+  readonly entries?: true;
 }
 
 export interface NodeSpec {
@@ -49,7 +55,6 @@ const BBOX_SIZE: Range = { min: -1, max: Infinity };
  * clamps to π/2.
  */
 const SPOT_ANGLE: Range = { min: 0, max: 1.5708, minOpen: true };
-const INDEX: Range = { min: -1, max: Infinity };
 const NON_NEGATIVE_INDEX: Range = { min: 0, max: Infinity };
 const ANY: Range = { min: -Infinity, max: Infinity };
 const UNIT_VECTOR: Range = { min: -1, max: 1 };
@@ -65,6 +70,7 @@ const nodes = (name: string, accepts: NodeKind): FieldSpec => ({
 });
 
 const metadata = node('metadata', 'metadata');
+const entries = (name: string): FieldSpec => ({ name, type: 'MFInt32', value: [], entries: true });
 const unsupported = (fs: FieldSpec): FieldSpec => ({ ...fs, unsupported: true });
 /** The node fields and flags all mesh geometry shares (11.2.3, 13.2). */
 const meshNodes = [
@@ -184,19 +190,19 @@ const TABLE: readonly NodeSpec[] = [
   {
     name: 'IndexedFaceSet', kind: 'geometry', containerField: 'geometry', check, fields: [
       metadata, ...meshNodes, node('coord', 'coordinate'), ...meshFlags,
-      f('colorIndex', 'MFInt32', [], INDEX),
+      entries('colorIndex'),
       f('convex', 'SFBool', true),
-      f('coordIndex', 'MFInt32', [], INDEX),
+      entries('coordIndex'),
       f('creaseAngle', 'SFFloat', 0, NON_NEGATIVE),
-      f('normalIndex', 'MFInt32', [], INDEX),
-      unsupported(f('texCoordIndex', 'MFInt32', [], INDEX)),
+      entries('normalIndex'),
+      unsupported(entries('texCoordIndex')),
     ],
   },
   // 11.4 (IndexedTriangleSet)
   {
     name: 'IndexedTriangleSet', kind: 'geometry', containerField: 'geometry', check, fields: [
       metadata, ...meshNodes, node('coord', 'coordinate'), ...meshFlags,
-      f('index', 'MFInt32', [], NON_NEGATIVE_INDEX),
+      entries('index'),
     ],
   },
   // 11.4 (TriangleSet)

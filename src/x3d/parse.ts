@@ -9,7 +9,7 @@
  * dangling USE — becomes a warning and the rest of the scene survives.
  */
 
-import { outOfRange, parseField, rangeText, tupleSize, type FieldValue } from './fields.js';
+import { outOfRange, parseField, rangeText, separatesValues, tupleSize, type FieldValue } from './fields.js';
 import type { ChildNode, WarningCode, X3DNode, X3DScene, X3DWarning } from './graph.js';
 import {
   NODE_SPECS, OTHER_X3D_NODES, STATEMENTS, fieldNameIgnoringCase, fieldSpec, nodeNameIgnoringCase,
@@ -18,11 +18,13 @@ import {
 import { parseXmlWithDom } from './xml-dom.js';
 import { parseXmlWithoutDom } from './xml-fxp.js';
 import { X3DParseError, assignPositions, scanXml, type XmlElement } from './xml.js';
-import { limitOf } from '../limits.js';
+import { LimitError, count, limitOf, type Limits } from '../limits.js';
+import { declaredPolygons, isMeshGeometry } from './indices.js';
+import { formatOfText } from './sniff.js';
 
 export { X3DParseError };
 
-export interface ParseOptions {
+export interface ParseOptions extends Pick<Limits, 'maxBytes' | 'maxDepth' | 'maxElements' | 'maxValues' | 'maxPolygons'> {
   /** Source name for messages (file name or URL). */
   file?: string;
   /**
@@ -32,13 +34,10 @@ export interface ParseOptions {
   parser?: 'auto' | 'dom' | 'xml';
   /** A DOMParser class to use instead of the global one (e.g. jsdom's). */
   DOMParser?: typeof DOMParser;
-  /** Deepest element nesting accepted (default 512). */
-  maxDepth?: number;
-  /** Most elements in the document (default 1,000,000). */
-  maxElements?: number;
-  /** Most numbers or strings in one field (default 16,777,216). */
-  maxValues?: number;
 }
+
+/** Warnings kept per file; past them one more says how many were left out. */
+export const MAX_WARNINGS = 1000;
 
 /** Attributes every X3D element may carry that are not fields. */
 const NON_FIELDS = new Set(['DEF', 'USE', 'containerField', 'class', 'id', 'style']);
@@ -49,16 +48,26 @@ function cloneDefault(v: FieldValue | null): unknown {
 
 class Reader {
   readonly warnings: X3DWarning[] = [];
-  constructor(private readonly maxValues: number, private readonly file: string | undefined) {}
+  /** Warnings past MAX_WARNINGS, counted and not kept (a file of a million bad attributes costs no million objects). */
+  dropped = 0;
+  constructor(private readonly maxValues: number, private readonly maxPolygons: number, private readonly file: string | undefined) {}
   private readonly defs = new Map<string, X3DNode>();
   private readonly open = new Set<X3DNode>();
   private readonly unsupported = new Map<string, X3DWarning>();
 
   warn(code: WarningCode, el: XmlElement, node: string, message: string, field?: string): void {
+    if (this.full()) return;
     const w: X3DWarning = field === undefined
       ? { code, message, node, line: el.line, column: el.column }
       : { code, message, node, field, line: el.line, column: el.column };
     this.warnings.push(w);
+  }
+
+  /** True (and the warning counted) when MAX_WARNINGS are kept already. */
+  full(): boolean {
+    if (this.warnings.length < MAX_WARNINGS) return false;
+    this.dropped++;
+    return true;
   }
 
   /** One warning per unsupported node type, with a running count. */
@@ -68,6 +77,7 @@ class Reader {
       prior.count = (prior.count ?? 1) + 1;
       return;
     }
+    if (this.full()) return;
     const code: WarningCode = what === 'element' ? 'unknown-node' : 'unsupported-node';
     const message = what === 'element'
       ? `<${el.name}> is not an X3D node; it is skipped`
@@ -152,8 +162,18 @@ class Reader {
     this.open.add(node);
     this.readChildren(el, node, type, null);
     this.open.delete(node);
+    if (isMeshGeometry(node)) {
+      // refused from its sizes, before its faces are resolved (a 93-byte grid can declare billions)
+      const polygons = declaredPolygons(node);
+      if (polygons > this.maxPolygons) {
+        const grid = node.nodeType === 'ElevationGrid' ? ` (xDimension ${count(node.xDimension)} × zDimension ${count(node.zDimension)})` : '';
+        throw new X3DParseError(`<${type}> declares ${count(polygons)} polygons${grid}, `
+          + `more than the limit of ${count(this.maxPolygons)} (maxPolygons)`, el.line, el.column, this.file, 'maxPolygons');
+      }
+    }
     if (spec.check) {
       for (const issue of spec.check(node)) {
+        if (this.full()) break;
         const w: X3DWarning = { code: issue.code, message: issue.message, node: type, field: issue.field,
           line: el.line, column: el.column };
         if (issue.count !== undefined) w.count = issue.count;
@@ -214,15 +234,20 @@ class Reader {
       if (text.length > 2 * this.maxValues && fs.type.startsWith('MF') && fs.type !== 'MFString') {
         const values = countValues(text);
         if (values > this.maxValues) {
-          throw new X3DParseError(`field '${name}' of <${spec.name}> holds ${values.toLocaleString('en-US')} values, more than the limit of `
-            + `${this.maxValues.toLocaleString('en-US')} (maxValues)`, el.line, el.column, this.file);
+          throw new X3DParseError(`attribute '${rawName}' of <${spec.name}> holds ${values.toLocaleString('en-US')} values, more than the limit of `
+            + `${this.maxValues.toLocaleString('en-US')} (maxValues)`, el.line, el.column, this.file, 'maxValues');
         }
       }
-      const r = parseField(fs.type, text);
+      const r = parseField(fs.type, text, fs.entries === true);
       if (!r.ok) {
         this.warn('bad-value', el, spec.name,
           `field '${name}' of <${spec.name}>: ${r.reason} (${fs.type}); the default ${show(fs.value)} is used`, name);
         continue;
+      }
+      if (r.bad !== undefined) {
+        const more = r.badCount! > 1 ? ` (and ${count(r.badCount! - 1)} more entr${r.badCount! > 2 ? 'ies' : 'y'} like it)` : '';
+        this.warn('bad-value', el, spec.name,
+          `field '${name}' of <${spec.name}>: "${r.bad.slice(0, 40)}" is not an integer${more}; what uses such an entry is skipped`, name);
       }
       if (fs.range) {
         const bad = outOfRange(r.value, fs.range, tupleSize(fs.type));
@@ -241,18 +266,11 @@ class Reader {
   }
 }
 
-/**
- * How many values a field's text holds: runs of characters between commas
- * and white space — every character JavaScript's \s matches, as the
- * tokenizer that splits the field afterwards (fields.ts) uses.
- */
+/** How many values a field's text holds: runs between commas and white space, as fields.ts splits them. */
 function countValues(text: string): number {
   let n = 0, inside = false;
   for (let i = 0; i < text.length; i++) {
-    const c = text.charCodeAt(i);
-    const sep = c === 44 || (c <= 32 ? c === 32 || (c >= 9 && c <= 13)
-      : c === 0xa0 || c === 0x1680 || (c >= 0x2000 && c <= 0x200a) || c === 0x2028 || c === 0x2029
-        || c === 0x202f || c === 0x205f || c === 0x3000 || c === 0xfeff);
+    const sep = separatesValues(text.charCodeAt(i));
     if (!sep && !inside) n++;
     inside = !sep;
   }
@@ -289,11 +307,18 @@ function readXml(text: string, options: ParseOptions, maxDepth: number): XmlElem
  */
 export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
   const file = options.file;
+  const maxBytes = limitOf(options, 'maxBytes');
+  if (text.length > maxBytes) {
+    throw new LimitError(`the document is ${count(text.length)} characters long, more than the limit of ${count(maxBytes)} (maxBytes)`,
+      'maxBytes', maxBytes);
+  }
   if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
   if (text.trim() === '') throw new X3DParseError('the document is empty', 1, 1, file);
+  const other = formatOfText(text);
+  if (other) throw new X3DParseError(other, 1, 1, file);
   const maxDepth = limitOf(options, 'maxDepth');
   // One scan first: both front ends then see only input they agree on.
-  const tags = scanXml(text, maxDepth, file, limitOf(options, 'maxElements'));
+  const tags = scanXml(text, { maxDepth, maxElements: limitOf(options, 'maxElements'), maxValues: limitOf(options, 'maxValues') }, file);
   let root: XmlElement;
   try {
     root = readXml(text, options, maxDepth);
@@ -308,7 +333,7 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
     throw new X3DParseError(`the root element is <${root.name}>; an X3D document starts with <X3D>`,
       root.line || 1, root.column || 1, file);
   }
-  const reader = new Reader(limitOf(options, 'maxValues'), file);
+  const reader = new Reader(limitOf(options, 'maxValues'), limitOf(options, 'maxPolygons'), file);
   const meta: Record<string, string> = {};
   const children: ChildNode[] = [];
   let scenes = 0;
@@ -331,6 +356,12 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
     } else {
       reader.warn('misplaced-node', el, el.name, `<${el.name}> cannot be a child of <X3D>; it is ignored`);
     }
+  }
+  if (reader.dropped > 0) {
+    reader.warnings.push({
+      code: 'more-warnings', node: 'X3D', line: root.line, column: root.column, count: reader.dropped,
+      message: `${count(reader.dropped)} more warning${reader.dropped > 1 ? 's are' : ' is'} not listed (the first ${count(MAX_WARNINGS)} are)`,
+    });
   }
   const scene: X3DScene = {
     profile: attr(root, 'profile') ?? '',

@@ -92,12 +92,12 @@ describe('bombs and limits', () => {
     expect(DEFAULT_LIMITS.maxValues).toBe(2 ** 24);
     const text = `<X3D><Scene><Shape><IndexedFaceSet coordIndex="0 1 2"><Coordinate point="${'0.5, '.repeat(100_001)}"/></IndexedFaceSet></Shape></Scene></X3D>`;
     expect(bothError(text, { file: 'big.x3d', maxValues: 100_000 })).toBe(
-      "big.x3d:1:55: field 'point' of <Coordinate> holds 100,001 values, more than the limit of 100,000 (maxValues)");
+      "big.x3d:1:67: attribute 'point' of <Coordinate> holds 100,001 values, more than the limit of 100,000 (maxValues)");
     // under the limit it is read, and judged as usual: 100,001 numbers are not x y z triples
     // any white space the tokenizer splits on counts, not just spaces and commas
     const nbsp = `<X3D><Scene><Shape><IndexedFaceSet coordIndex="0 1 2"><Coordinate point="${'1\u00a0'.repeat(100_001)}"/></IndexedFaceSet></Shape></Scene></X3D>`;
     expect(parseError(nbsp, { file: 'big.x3d', maxValues: 100_000 })).toBe(
-      "big.x3d:1:55: field 'point' of <Coordinate> holds 100,001 values, more than the limit of 100,000 (maxValues)");
+      "big.x3d:1:67: attribute 'point' of <Coordinate> holds 100,001 values, more than the limit of 100,000 (maxValues)");
     expect(parseX3D(text, { maxValues: 300_003 }).warnings[0]!.message).toBe(
       "field 'point' of <Coordinate>: expected a multiple of 3 numbers, found 100001 (MFVec3f); the default (empty) is used");
   });
@@ -220,19 +220,19 @@ describe('nothing lost', () => {
   const dir = mkdtempSync(join(tmpdir(), 'x3d-svg-robust-'));
   afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
-  it('the command leaves an existing output file alone when the input is past a limit', () => {
+  it('the command leaves an existing output file alone when the input is past a limit', async () => {
     const out = join(dir, 'out.svg');
     writeFileSync(out, 'the last good picture');
     const bomb = join(dir, 'bomb.x3d');
     writeFileSync(bomb, useBomb(8, 10, '<Shape><Box/></Shape>'));
     const err: string[] = [];
-    expect(main([bomb, '-o', out, '--max-shapes', '1000'], { stdout: () => {}, stderr: (t) => err.push(t) })).toBe(1);
-    expect(err.join('')).toBe(`${bomb}: the scene expands to more than 1,000 shapes through DEF/USE (copies of DEF 'g0' inside DEF 'g3'); the limit is maxShapes\n`);
+    expect(await main([bomb, '-o', out, '--max-shapes', '1000'], { stdout: () => {}, stderr: (t) => err.push(t) })).toBe(1);
+    expect(err.join('')).toBe(`${bomb}: the scene expands to more than 1,000 shapes through DEF/USE (copies of DEF 'g0' inside DEF 'g3'); the limit is maxShapes (--max-shapes raises it)\n`);
     expect(readFileSync(out, 'utf8')).toBe('the last good picture');
     // and when the write itself fails, no partial file is left beside it
     const ok = join(dir, 'seed.x3d');
     writeFileSync(ok, readFileSync('scenes/seed.x3d'));
-    expect(main([ok, '-o', join(dir, 'missing-dir', 'out.svg')], { stdout: () => {}, stderr: () => {} })).toBe(1);
+    expect(await main([ok, '-o', join(dir, 'missing-dir', 'out.svg')], { stdout: () => {}, stderr: () => {} })).toBe(1);
     expect(readdirSync(dir).sort()).toEqual(['bomb.x3d', 'out.svg', 'seed.x3d']);
   });
 
