@@ -17,7 +17,7 @@ export function renderOptionsFor<T extends RenderOptions>(style: Style | undefin
   return style === undefined || style === 'shaded' ? o : { ...o, shading: 'flat', seamOverlap: 0 };
 }
 
-export interface OutputOptions extends RenderOptions, Pick<Limits, 'maxShapes'> {
+export interface OutputOptions extends RenderOptions, Limits {
   /** Picture size in pixels (default 512 × 512 for string output). */
   width?: number;
   height?: number;

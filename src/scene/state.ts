@@ -12,6 +12,15 @@
  * Matrices are cached: `setField` on a Transform marks it changed, and the
  * next `update()` recomputes only the instances below it, and the light
  * lists of the shapes that moved (of every shape when a light changed).
+ *
+ * What DEF/USE shares stays shared: each Transform instance (one per path)
+ * keeps one world matrix, computed from its parent's, so a shape costs a
+ * matrix however deep it sits; a USE'd Shape's resolved material, fill and
+ * line properties, and a USE'd mesh's points and bounds, are one object for
+ * all its instances. Limits are checked as the scene is flattened, before
+ * anything is built for it: shapes (maxShapes), nodes visited, nesting
+ * (maxDepth) and the polygons its meshes declare, times their instances
+ * (maxPolygons).
  */
 
 import { LimitError, count, limitOf, type Limits } from '../limits.js';
@@ -22,7 +31,7 @@ import type {
   ChildNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, ShapeNode, TransformNode,
   ViewpointNode, X3DNode, X3DScene,
 } from '../x3d/graph.js';
-import { isMeshGeometry } from '../x3d/indices.js';
+import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
 import { DRAWN_HATCH_STYLES } from '../x3d/nodes.js';
 import { geometryPoints } from '../tessellate/faceset.js';
 import { transformMatrix } from './transform.js';
@@ -74,8 +83,8 @@ export interface ShapeInstance {
   readonly shape: ShapeNode;
   readonly geometry: GeometryNode;
   readonly kind: PrimitiveKind;
-  /** Transforms from the root down to the shape. */
-  readonly chain: readonly TransformNode[];
+  /** The Transform instance the shape sits in (SceneState.transforms), or −1 for none. */
+  readonly parent: number;
   /** World matrix times the primitive's size: maps the unit mesh to world space. */
   readonly object: mat4.Mat4;
   readonly inverse: mat4.Mat4;
@@ -106,7 +115,8 @@ export interface ShapeInstance {
 
 export interface LightInstance {
   readonly node: LightNode;
-  readonly chain: readonly TransformNode[];
+  /** The Transform instance it sits in, or −1. */
+  readonly parent: number;
   /** Unit direction the light travels, world space (DirectionalLight, SpotLight; 0 0 0 for a PointLight). */
   readonly direction: Float64Array;
   /** World location (PointLight, SpotLight; 0 0 0 for a DirectionalLight). */
@@ -126,7 +136,8 @@ const isLight = (n: ChildNode): n is LightNode =>
 
 export interface ViewpointInstance {
   readonly node: ViewpointNode;
-  readonly chain: readonly TransformNode[];
+  /** The Transform instance it sits in, or −1. */
+  readonly parent: number;
   /** The Viewpoint's parent coordinate system. */
   readonly world: mat4.Mat4;
 }
@@ -147,21 +158,42 @@ function sameMatrix(a: mat4.ReadonlyMat4, b: mat4.ReadonlyMat4): boolean {
 /** A Transform's local matrix, computed once and again only after the Transform changed. */
 interface LocalMatrix { matrix: mat4.Mat4; stale: boolean }
 
-function chainMatrix(out: mat4.Mat4, chain: readonly TransformNode[], cache: Map<TransformNode, LocalMatrix>): mat4.Mat4 {
-  mat4.identity(out);
-  for (const t of chain) {
-    let local = cache.get(t);
-    if (!local) {
-      local = { matrix: transformMatrix(mat4.create(), t), stale: false };
-      cache.set(t, local);
-    } else if (local.stale) {
-      transformMatrix(local.matrix, t);
-      local.stale = false;
-    }
-    mat4.multiply(out, out, local.matrix);
-  }
-  return out;
+/** One instance of a Transform (one per path to it): its node, the instance it sits in, its world matrix. */
+export interface TransformInstance {
+  readonly node: TransformNode;
+  /** The enclosing Transform instance, or −1; always one made before this one. */
+  readonly parent: number;
+  readonly world: mat4.Mat4;
 }
+
+/** What one Shape node resolves to, shared by all its instances. */
+interface ResolvedLook {
+  readonly material: ResolvedMaterial;
+  readonly fill: ResolvedFill;
+  readonly line: ResolvedLine;
+}
+
+/** What one mesh geometry node's points are, shared by all its instances (ShapeInstance.hull). */
+interface MeshPoints {
+  points: Float64Array;
+  readonly bounds: Float64Array;
+}
+
+/** A Transform's local matrix, from the cache while the Transform is unchanged. */
+function localMatrix(t: TransformNode, cache: Map<TransformNode, LocalMatrix>): mat4.Mat4 {
+  let local = cache.get(t);
+  if (!local) {
+    local = { matrix: transformMatrix(mat4.create(), t), stale: false };
+    cache.set(t, local);
+  } else if (local.stale) {
+    transformMatrix(local.matrix, t);
+    local.stale = false;
+  }
+  return local.matrix;
+}
+
+/** hullBounds of a primitive (it has no points). */
+const NO_POINTS = new Float64Array(4);
 
 function kindOf(g: GeometryNode): PrimitiveKind {
   switch (g.nodeType) {
@@ -239,54 +271,73 @@ export class SceneState {
   readonly shapes: ShapeInstance[] = [];
   readonly lights: LightInstance[] = [];
   readonly viewpoints: ViewpointInstance[] = [];
+  /** Transform instances in the order they were met, each after the one it sits in. */
+  readonly transforms: TransformInstance[] = [];
   readonly navigationInfo: NavigationInfoNode | null;
   readonly title: string;
   /** The first WorldInfo's info strings. */
   readonly worldInfo: readonly string[];
+  /** Polygons the scene's meshes declare, each mesh once per instance (primitives, whose count depends on the view, not included). */
+  readonly meshPolygons: number;
   /** Increments on every change that can alter the picture. */
   version = 0;
   /** Increments whenever some shape's placementVersion does. */
   placementVersion = 0;
 
   private readonly locals = new Map<TransformNode, LocalMatrix>();
+  /** Per Transform instance: 1 when the current refresh recomputed its world matrix. */
+  private moved = new Uint8Array(0);
   /** Per shape (by id): the lights declared beside it or beside an ancestor, global or not, outermost first. */
   private readonly scopes: (readonly number[])[] = [];
   /** Shapes placed again by the current refresh (reused). */
-  private readonly moved: ShapeInstance[] = [];
+  private readonly placed: ShapeInstance[] = [];
   /** How many lights are PointLights or SpotLights. */
   private positional = 0;
   private readonly changed = new Set<X3DNode>();
   private navigation: NavigationInfoNode | null = null;
   private worldTitle = '';
   private info: string[] | null = null;
+  private readonly looks = new Map<ShapeNode, ResolvedLook>();
+  private readonly points = new Map<GeometryNode, MeshPoints>();
 
   private readonly maxShapes: number;
+  private readonly maxDepth: number;
+  private readonly maxPolygons: number;
   /** Nodes visited while flattening, against 8 × maxShapes (empty groups USEd over and over cost time too). */
   private visited = 0;
+  private polygons = 0;
+  /** Per mesh geometry node: its declared polygons and its instances so far. */
+  private readonly meshUses = new Map<GeometryNode, { polygons: number; uses: number }>();
 
   /**
-   * Flattens the scene. Throws LimitError when DEF/USE expands it to more
-   * than `maxShapes` shapes (a few nested groups, each USEd ten times,
-   * make billions).
+   * Flattens the scene. Throws LimitError when DEF/USE expands it past a
+   * limit: more than `maxShapes` shapes (a few nested groups, each USEd ten
+   * times, make billions), nesting deeper than `maxDepth`, or meshes that
+   * declare more than `maxPolygons` polygons in all.
    */
-  constructor(readonly scene: X3DScene, options: Pick<Limits, 'maxShapes'> = {}) {
+  constructor(readonly scene: X3DScene, options: Pick<Limits, 'maxShapes' | 'maxDepth' | 'maxPolygons'> = {}) {
     this.maxShapes = limitOf(options, 'maxShapes');
-    this.walk(scene.children, [], [], 0);
+    this.maxDepth = limitOf(options, 'maxDepth');
+    this.maxPolygons = limitOf(options, 'maxPolygons');
+    this.walk(scene.children, -1, [], 0);
+    this.meshPolygons = this.polygons;
+    this.meshUses.clear();
     this.navigationInfo = this.navigation;
     this.title = this.worldTitle || scene.meta['title'] || '';
     this.worldInfo = this.info ?? [];
     this.refresh(true);
   }
 
-  private walk(
-    nodes: readonly ChildNode[], chain: readonly TransformNode[], scope: readonly number[], depth: number,
-  ): void {
-    if (depth > 1000) return; // graphs built by hand could loop; parsed ones cannot
+  private walk(nodes: readonly ChildNode[], parent: number, scope: readonly number[], depth: number): void {
+    if (depth > this.maxDepth) {
+      throw new LimitError(`the scene nests deeper than ${count(this.maxDepth)} levels through DEF/USE${this.named(parent)}; the limit is maxDepth`,
+        'maxDepth', this.maxDepth);
+    }
     let here: number[] | null = null;
     for (const n of nodes) {
       if (!isLight(n)) continue;
       const i = this.lights.push({
-        node: n, chain, direction: new Float64Array(3), location: new Float64Array(3), radius: Infinity,
+        node: n, parent, direction: new Float64Array(3), location: new Float64Array(3), radius: Infinity,
       }) - 1;
       if (n.nodeType !== 'DirectionalLight') this.positional++;
       // global or not, kept in scope: `global` is read when the lists are made, so it may change
@@ -301,17 +352,19 @@ export class SceneState {
     }
     for (const n of nodes) {
       switch (n.nodeType) {
-        case 'Transform':
-          this.walk(n.children, [...chain, n], lights, depth + 1);
+        case 'Transform': {
+          const t = this.transforms.push({ node: n, parent, world: mat4.create() }) - 1;
+          this.walk(n.children, t, lights, depth + 1);
           break;
+        }
         case 'Group':
-          this.walk(n.children, chain, lights, depth + 1);
+          this.walk(n.children, parent, lights, depth + 1);
           break;
         case 'Shape':
-          if (n.geometry) this.addShape(n, n.geometry, chain, lights);
+          if (n.geometry) this.addShape(n, n.geometry, parent, lights);
           break;
         case 'Viewpoint':
-          this.viewpoints.push({ node: n, chain, world: mat4.create() });
+          this.viewpoints.push({ node: n, parent, world: mat4.create() });
           break;
         case 'NavigationInfo':
           this.navigation ??= n;
@@ -326,14 +379,49 @@ export class SceneState {
     }
   }
 
-  private addShape(shape: ShapeNode, geometry: GeometryNode, chain: readonly TransformNode[], scope: readonly number[]): void {
+  /** " (copies of DEF 'a' inside DEF 'b')": the innermost and outermost named Transforms around an instance. */
+  private named(parent: number): string {
+    let inner: string | undefined, outer: string | undefined;
+    for (let t = parent; t >= 0; t = this.transforms[t]!.parent) {
+      const def = this.transforms[t]!.node.DEF;
+      if (def === undefined) continue;
+      inner ??= def;
+      outer = def;
+    }
+    return inner === undefined ? '' : inner === outer ? ` (copies of DEF '${inner}')` : ` (copies of DEF '${inner}' inside DEF '${outer}')`;
+  }
+
+  private addShape(shape: ShapeNode, geometry: GeometryNode, parent: number, scope: readonly number[]): void {
     if (this.shapes.length >= this.maxShapes) {
-      // say which DEFs multiply: the innermost and the outermost named transform around the shape
-      const named = chain.filter((t) => t.DEF);
-      const inner = named[named.length - 1]?.DEF, outer = named[0]?.DEF;
-      const where = inner === undefined ? '' : inner === outer ? ` (copies of DEF '${inner}')` : ` (copies of DEF '${inner}' inside DEF '${outer}')`;
-      throw new LimitError(`the scene expands to more than ${count(this.maxShapes)} shapes through DEF/USE${where}; the limit is maxShapes`,
+      throw new LimitError(`the scene expands to more than ${count(this.maxShapes)} shapes through DEF/USE${this.named(parent)}; the limit is maxShapes`,
         'maxShapes', this.maxShapes);
+    }
+    if (isMeshGeometry(geometry)) {
+      let use = this.meshUses.get(geometry);
+      if (!use) this.meshUses.set(geometry, (use = { polygons: declaredPolygons(geometry), uses: 0 }));
+      use.uses++;
+      if ((this.polygons += use.polygons) > this.maxPolygons) {
+        const g = geometry;
+        throw new LimitError(`the scene's meshes declare more than ${count(this.maxPolygons)} polygons${this.named(parent)}, `
+          + `${count(use.uses)} of them instances of the <${g.nodeType}>${g.DEF ? ` DEF '${g.DEF}'` : ''} at line ${g.line} `
+          + `(${count(use.polygons)} polygons each); the limit is maxPolygons`, 'maxPolygons', this.maxPolygons);
+      }
+    }
+    let look = this.looks.get(shape);
+    if (!look) {
+      look = {
+        material: {
+          lit: false, diffuse: new Float64Array(3), emissive: new Float64Array(3), specular: new Float64Array(3),
+          ambientIntensity: 0, shininess: 0, transparency: 0,
+        },
+        fill: { filled: true, hatched: false, hatchColor: new Float64Array(3), hatchStyle: 1, given: false },
+        line: { applied: false, linetype: 1, widthScale: 1, given: false },
+      };
+      this.looks.set(shape, look);
+    }
+    let points: MeshPoints | undefined;
+    if (isMeshGeometry(geometry) && !(points = this.points.get(geometry))) {
+      this.points.set(geometry, (points = { points: new Float64Array(0), bounds: new Float64Array(4) }));
     }
     this.scopes.push(scope);
     this.shapes.push({
@@ -341,22 +429,19 @@ export class SceneState {
       shape,
       geometry,
       kind: kindOf(geometry),
-      chain,
+      parent,
       object: mat4.create(),
       inverse: mat4.create(),
       normal: mat4.create(),
       drawable: false,
       bounds: new Float64Array(4),
       roundRadius: 0,
-      material: {
-        lit: false, diffuse: new Float64Array(3), emissive: new Float64Array(3), specular: new Float64Array(3),
-        ambientIntensity: 0, shininess: 0, transparency: 0,
-      },
-      fill: { filled: true, hatched: false, hatchColor: new Float64Array(3), hatchStyle: 1, given: false },
-      line: { applied: false, linetype: 1, widthScale: 1, given: false },
+      material: look.material,
+      fill: look.fill,
+      line: look.line,
       lights: [],
       hull: null,
-      hullBounds: new Float64Array(4),
+      hullBounds: points?.bounds ?? NO_POINTS,
       geometryVersion: 0,
       placementVersion: 0,
     });
@@ -386,10 +471,10 @@ export class SceneState {
     return true;
   }
 
-  private touches(chain: readonly TransformNode[], a: X3DNode, b?: X3DNode | null): boolean {
+  /** The instance's transform moved in this refresh, or a or b (or b's mesh data) changed. */
+  private touches(parent: number, a: X3DNode, b?: X3DNode | null): boolean {
     const changed = this.changed;
-    for (const t of chain) if (changed.has(t)) return true;
-    return changed.has(a) || (!!b && changed.has(b)) || (!!b && this.meshDataChanged(b));
+    return (parent >= 0 && this.moved[parent] === 1) || changed.has(a) || (!!b && changed.has(b)) || (!!b && this.meshDataChanged(b));
   }
 
   /** The shape's Appearance or a node in it changed. */
@@ -410,7 +495,7 @@ export class SceneState {
 
   /** World matrices and bounds of one shape. */
   private place(s: ShapeInstance): void {
-    chainMatrix(_m, s.chain, this.locals);
+    if (s.parent >= 0) _m.set(this.transforms[s.parent]!.world); else mat4.identity(_m);
     const scale = sizeScale(_s, s.geometry);
     s.drawable = false;
     if (!scale) return;
@@ -433,21 +518,40 @@ export class SceneState {
   }
 
   private refresh(all: boolean): void {
+    // Transform instances, parents first: one matrix product each, and only where something above changed.
+    const transforms = this.transforms, changed = this.changed;
+    if (this.moved.length < transforms.length) this.moved = new Uint8Array(transforms.length);
     const moved = this.moved;
-    moved.length = 0;
+    for (let i = 0; i < transforms.length; i++) {
+      const t = transforms[i]!;
+      const up = t.parent >= 0 && moved[t.parent] === 1;
+      moved[i] = all || up || changed.has(t.node) ? 1 : 0;
+      if (moved[i] === 0) continue;
+      const local = localMatrix(t.node, this.locals);
+      if (t.parent >= 0) mat4.multiply(t.world, transforms[t.parent]!.world, local);
+      else t.world.set(local);
+    }
+    // What Shape nodes and mesh geometry resolve to, once per node however many instances share it.
+    for (const [shape, look] of this.looks) {
+      if (!all && !changed.has(shape) && !this.appearanceChanged(shape)) continue;
+      resolveMaterial(look.material, shape);
+      resolveFill(look.fill, shape);
+      resolveLine(look.line, shape);
+    }
+    for (const [g, p] of this.points) {
+      if (!all && !changed.has(g) && !this.meshDataChanged(g)) continue;
+      p.points = geometryPoints(g as MeshGeometryNode);
+      pointsBounds(p.points, p.bounds);
+    }
+    const placed = this.placed;
+    placed.length = 0;
     for (const s of this.shapes) {
-      if (!all && !this.touches(s.chain, s.shape, s.geometry) && !this.appearanceChanged(s.shape)) continue;
-      moved.push(s);
-      resolveMaterial(s.material, s.shape);
-      resolveFill(s.fill, s.shape);
-      resolveLine(s.line, s.shape);
-      const geometry = all || this.changed.has(s.geometry) || this.meshDataChanged(s.geometry);
+      if (!all && !this.touches(s.parent, s.shape, s.geometry) && !this.appearanceChanged(s.shape)) continue;
+      placed.push(s);
+      const geometry = all || changed.has(s.geometry) || this.meshDataChanged(s.geometry);
       if (geometry) {
         s.geometryVersion++; // its fields (side, top, solid, points …) may have changed
-        if (s.kind === 'mesh') {
-          s.hull = geometryPoints(s.geometry as MeshGeometryNode);
-          pointsBounds(s.hull, s.hullBounds);
-        }
+        if (s.kind === 'mesh') s.hull = this.points.get(s.geometry)!.points;
       }
       _old.set(s.object);
       const wasDrawable = s.drawable;
@@ -459,9 +563,9 @@ export class SceneState {
     }
     let lightChanged = all;
     for (const l of this.lights) {
-      if (!all && !this.touches(l.chain, l.node)) continue;
+      if (!all && !this.touches(l.parent, l.node)) continue;
       lightChanged = true;
-      chainMatrix(_m, l.chain, this.locals);
+      if (l.parent >= 0) _m.set(transforms[l.parent]!.world); else mat4.identity(_m);
       const n = l.node;
       if (n.nodeType !== 'PointLight') {
         const [dx, dy, dz] = n.direction;
@@ -476,11 +580,11 @@ export class SceneState {
       }
     }
     if (lightChanged) for (const s of this.shapes) this.relist(s);
-    else if (this.positional > 0) for (const s of moved) this.relist(s);
-    moved.length = 0;
+    else if (this.positional > 0) for (const s of placed) this.relist(s);
+    placed.length = 0;
     for (const v of this.viewpoints) {
-      if (!all && !this.touches(v.chain, v.node)) continue;
-      chainMatrix(v.world, v.chain, this.locals);
+      if (!all && !this.touches(v.parent, v.node)) continue;
+      if (v.parent >= 0) v.world.set(transforms[v.parent]!.world); else mat4.identity(v.world);
     }
   }
 
