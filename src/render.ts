@@ -67,7 +67,7 @@ export interface RenderOptions {
    * 'angle', 'area' or 'uniform' — see BENCHMARKS.md, "Vertex normals".
    */
   normals?: NormalWeighting;
-  /** Most polygons one frame may hold before culling (default 4,000,000); more is a LimitError. */
+  /** Most polygons one frame may hold before culling (default 1,000,000); more is a LimitError. */
   maxPolygons?: number;
 }
 
@@ -219,6 +219,11 @@ export class Renderer {
     // 4–5. order, faces
     if (this.exact) this.drawExact(this.exact, headlight);
     else this.drawPainter(headlight);
+    if (this.exact?.fallback) {
+      // the scene's order cost more than the budget to build: one sorted whole
+      frame.stats.clusters = 1;
+      frame.stats.clustersSorted = 1;
+    }
     frame.stats.drawn = frame.count;
     frame.stats.computeMs = now() - t0;
     return true;
@@ -248,6 +253,10 @@ export class Renderer {
     const frame = this.frame, stats = frame.stats, meshes = this.meshes, shapes = this.scene.shapes;
     const view = this.view;
     x.prepare(this.scene, meshes);
+    if (x.fallback) {
+      this.drawPainter(headlight);
+      return;
+    }
     x.traverse(view, this.visible);
     stats.occluded = this.occlusion.run(x, view, shapes, meshes, this.visible);
     const hidden = this.occlusion.hidden;
@@ -276,10 +285,10 @@ export class Renderer {
         continue;
       }
       const c = x.itemCluster(item), bsp = x.clusters[c]!.bsp!;
-      const n = x.clusterOrder(c, view);
+      const n = x.clusterOrder(c, view, shapes);
       unseen -= bsp.fragments;
       stats.polygonsIn += bsp.fragments;
-      const kept = drawFragments(bsp, x.fragments, 0, n, shapes, meshes, view, this.lights, headlight, frame, this.scratch);
+      const kept = drawFragments(bsp, x.instanceOf(c, shapes), x.fragments, 0, n, shapes, meshes, view, this.lights, headlight, frame, this.scratch);
       stats.culledBackface += bsp.fragments - kept;
     }
     stats.polygonsIn += unseen;

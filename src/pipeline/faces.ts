@@ -315,14 +315,21 @@ export function drawShape(
  * or with the colour field of the whole face — so the pieces of one face
  * meet without a visible edge. `runs[from..to)` is the order as runs of
  * fragments (ClusterBsp.traverse). Back faces of solid shapes are culled
- * here; returns how many fragments are left.
+ * here; returns how many fragments are left. A BSP built in its mesh's own
+ * space (shared by the mesh's instances) is drawn for `instance`: its
+ * planes are tested against the eye in the instance's coordinates, and its
+ * fragments are carried to the screen by the instance's matrix.
  */
 export function drawFragments(
-  bsp: ClusterBsp, runs: Uint32Array, from: number, to: number, shapes: readonly ShapeInstance[],
+  bsp: ClusterBsp, instance: ShapeInstance | null, runs: Uint32Array, from: number, to: number, shapes: readonly ShapeInstance[],
   meshes: readonly (Mesh | null)[], view: View, lights: LightSet, headlight: boolean, frame: Frame, t: FaceScratch,
 ): number {
   const pos = bsp.positions, start = bsp.start, planes = bsp.planes, edges = bsp.edges;
-  const ex = view.eye[0]!, ey = view.eye[1]!, ez = view.eye[2]!;
+  const local = bsp.objectSpace && instance !== null;
+  if (local) mat4.transformPointInto(t.eye, 0, instance.inverse, view.eye[0]!, view.eye[1]!, view.eye[2]!);
+  const ex = local ? t.eye[0]! : view.eye[0]!, ey = local ? t.eye[1]! : view.eye[1]!, ez = local ? t.eye[2]! : view.eye[2]!;
+  const shapeOf = (g: number): ShapeInstance => (local ? instance : shapes[bsp.shape[g]!]!);
+  const memberOf = (m: number): ShapeInstance => (local ? instance : shapes[bsp.memberShapes[m]!]!);
   // The fragments in order, less the back faces of solid shapes (the order
   // leaves them in), each one's side noted for the drawing below.
   if (t.fragmentIds.length < bsp.fragments) {
@@ -348,7 +355,7 @@ export function drawFragments(
     // where each face's first piece is drawn in this order
     t.reserveSurface(bsp.faceSlots, bsp.vertexSlots);
     for (let m = 0; m < bsp.memberShapes.length; m++) {
-      const s = shapes[bsp.memberShapes[m]!]!, mesh = meshes[s.id]!;
+      const s = memberOf(m), mesh = meshes[s.id]!;
       t.reserve(mesh.vertexCount, mesh.maxFaceVertices);
       toClip(mat4.multiply(t.matrix, view.viewProjection, s.object), mesh.positions, 0, mesh.vertexCount, t.clip, 3, t.codes, view);
       surface(s, mesh, s.geometry.solid, view, t.clip, t, bsp.memberFaceBase[m]!, bsp.memberVertexBase[m]!);
@@ -360,19 +367,19 @@ export function drawFragments(
   for (let i = from; i < to; i++) {
     const g = ids[i]!;
     const a = start[g]!, n = start[g + 1]! - a;
-    const s = shapes[bsp.shape[g]!]!, mesh = meshes[s.id]!, f = bsp.face[g]!;
+    const s = shapeOf(g), mesh = meshes[s.id]!, f = bsp.face[g]!;
     if (!shows(s)) { frame.stats.polygonsIn--; continue; }
     t.reserve(Math.max(n, mesh.vertexCount), Math.max(n, mesh.maxFaceVertices));
     if (s.id !== current) {
       // a new shape: its matrix, its eye, fresh vertex colours
       current = s.id;
       mat4.multiply(t.matrix, view.viewProjection, s.object);
-      mat4.transformPointInto(t.eye, 0, s.inverse, ex, ey, ez);
+      mat4.transformPointInto(t.eye, 0, s.inverse, view.eye[0]!, view.eye[1]!, view.eye[2]!);
       t.nextStamp();
       beginFill(s, t);
     }
     const codes = t.codes, p = t.clipper.points;
-    toClip(view.viewProjection, pos, a, n, p, STRIDE, codes, view);
+    toClip(local ? t.matrix : view.viewProjection, pos, a, n, p, STRIDE, codes, view);
     let all = 0xffff, any = 0;
     for (let k = 0; k < n; k++) {
       all &= codes[k]!;
@@ -419,7 +426,7 @@ export function drawFragments(
       // The face reaches behind the eye and has no field on screen: colour
       // the fragment's own vertices from the face's, in the face's plane,
       // and shade it as a polygon of its own (cut at the near plane if it must be).
-      fragmentColors(s, mesh, f, back, pos, a, n, p, view, lights, headlight, t);
+      fragmentColors(s, mesh, f, back, pos, a, n, p, view, lights, headlight, t, local);
       t.srcN = -1;
     }
     emitFace(s, mesh, f, back, n, any, view, lights, headlight, frame, t);
@@ -428,14 +435,15 @@ export function drawFragments(
 }
 
 /**
- * The colours at fragment vertices a … a + n − 1 (world positions in pos)
- * into the clipper points p: each the face's vertex colours blended by its
- * barycentric weights in the fan triangle (0, k, k + 1) of face f holding
- * it (the nearest, for a point just outside all).
+ * The colours at fragment vertices a … a + n − 1 (world positions in pos,
+ * or object positions when `local`) into the clipper points p: each the
+ * face's vertex colours blended by its barycentric weights in the fan
+ * triangle (0, k, k + 1) of face f holding it (the nearest, for a point
+ * just outside all).
  */
 function fragmentColors(
   s: ShapeInstance, mesh: Mesh, f: number, back: boolean, pos: Float64Array, a: number, n: number, p: Float64Array,
-  view: View, lights: LightSet, headlight: boolean, t: FaceScratch,
+  view: View, lights: LightSet, headlight: boolean, t: FaceScratch, local: boolean,
 ): void {
   const c0 = mesh.faceStart[f]!, m = mesh.faceStart[f + 1]! - c0, idx = mesh.indices, mp = mesh.positions;
   const inv = s.inverse, w = t.world;
@@ -443,7 +451,7 @@ function fragmentColors(
   const pl = mesh.facePlanes, ax = Math.abs(pl[f * 4]!), ay = Math.abs(pl[f * 4 + 1]!), az = Math.abs(pl[f * 4 + 2]!);
   const u = ax >= ay && ax >= az ? 1 : 0, v = ax >= ay && ax >= az ? 2 : ay >= az ? 2 : 1;
   for (let k = 0; k < n; k++) {
-    mat4.transformPointInto(w, 0, inv, pos[(a + k) * 3]!, pos[(a + k) * 3 + 1]!, pos[(a + k) * 3 + 2]!);
+    if (local) { w[0] = pos[(a + k) * 3]!; w[1] = pos[(a + k) * 3 + 1]!; w[2] = pos[(a + k) * 3 + 2]!; } else mat4.transformPointInto(w, 0, inv, pos[(a + k) * 3]!, pos[(a + k) * 3 + 1]!, pos[(a + k) * 3 + 2]!);
     const px = w[u]!, py = w[v]!;
     let best = -Infinity, b0 = 1, b1 = 0, b2 = 0, tri = 1;
     for (let j = 1; j + 1 < m; j++) {

@@ -131,6 +131,25 @@ export interface BspMember {
   readonly mesh: Mesh;
 }
 
+/** What a build may cost, and in which space it works. */
+export interface BspBuildOptions {
+  /**
+   * Most vertex coordinates the build may read (splitting and peeling
+   * together) before it gives up and keeps the faces sorted (default: in
+   * proportion to the faces, capped; see BUDGET_PER_FACE).
+   */
+  budget?: number;
+  /**
+   * Build in the member's own space, from its mesh as it is: one shape,
+   * whose BSP then serves every instance of its mesh, each traversed with
+   * the eye in its own coordinates (an affine map keeps which side of a
+   * plane a point is on).
+   */
+  objectSpace?: boolean;
+}
+
+const IDENTITY = mat4.create();
+
 export class ClusterBsp {
   /** Fragments: vertices (x y z), start offsets, plane, origin, and whether back faces are culled. */
   readonly positions: Float64Array;
@@ -186,15 +205,16 @@ export class ClusterBsp {
    * centre-distance sort, right in most views, not in all).
    */
   readonly sorted: boolean;
+  /** Built in its one member's own coordinates (BspBuildOptions.objectSpace): positions, planes and cuts are object space. */
+  readonly objectSpace: boolean;
   /** Fragment centroids, for the sorted fallback only. */
   private readonly centroids: Float64Array;
 
-  /**
-   * `budget`: most vertex coordinates the build may read before it gives up
-   * (default: in proportion to the faces, capped; see BUDGET_PER_FACE).
-   */
-  constructor(members: readonly BspMember[], eps: number, budget?: number) {
+  constructor(members: readonly BspMember[], eps: number, options: BspBuildOptions = {}) {
     const t0 = typeof performance !== 'undefined' ? performance.now() : Date.now();
+    const objectSpace = options.objectSpace === true;
+    if (objectSpace && members.length !== 1) throw new Error('an object-space BSP has one member');
+    this.objectSpace = objectSpace;
     work = 0;
     peelWork = 0;
     cuts = [];
@@ -203,8 +223,23 @@ export class ClusterBsp {
     const bases = new Map<number, number>(), vertexBases = new Map<number, number>();
     let verticesIn = 0;
     let facesIn = 0;
+    // Where the faces of each member go among the cluster's, and what a build would cost at the least.
+    let least = 0;
     for (const m of members) {
-      const frags = worldFaces(m.shape, m.mesh);
+      solid.set(m.shape.id, m.shape.geometry.solid);
+      bases.set(m.shape.id, facesIn);
+      vertexBases.set(m.shape.id, verticesIn);
+      verticesIn += m.mesh.vertexCount;
+      facesIn += m.mesh.faceCount;
+      // a mesh that is not convex is a piece per face: every level of the tree reads them all
+      if (!m.mesh.convex) least += 3 * m.mesh.indices.length * Math.log2(m.mesh.faceCount + 1);
+    }
+    const given = options.budget ?? Infinity;
+    const limit = Math.min(given, BUDGET_CAP, Math.max(BUDGET_FLOOR, BUDGET_PER_FACE * facesIn));
+    // a build that cannot fit its budget is not begun: the faces go straight to the sorted order
+    const hopeless = limit <= 0 || least > limit;
+    for (const m of hopeless ? [] : members) {
+      const frags = worldFaces(m.shape, m.mesh, objectSpace);
       if (m.mesh.convex) {
         const planes = new Float64Array(frags.length * 4);
         frags.forEach((g, i) => { planes[i * 4] = g.a; planes[i * 4 + 1] = g.b; planes[i * 4 + 2] = g.c; planes[i * 4 + 3] = g.d; });
@@ -216,11 +251,6 @@ export class ClusterBsp {
         // it from the back — the nest order, right for one face too).
         for (const g of frags) pieces.push(piece([g], { planes: Float64Array.of(g.a, g.b, g.c, g.d), hint: 0 }));
       }
-      solid.set(m.shape.id, m.shape.geometry.solid);
-      bases.set(m.shape.id, facesIn);
-      vertexBases.set(m.shape.id, verticesIn);
-      verticesIn += m.mesh.vertexCount;
-      facesIn += m.mesh.faceCount;
     }
     const nodes: { kind: number; plane: number[] | null; front: number; back: number; frags: Fragment[] }[] = [];
     const build = (cell: Piece[], depth: number, plan: Peel | null): number => {
@@ -260,12 +290,14 @@ export class ClusterBsp {
       nodes[index]!.back = back;
       return index;
     };
-    const limit = budget ?? Math.min(BUDGET_CAP, Math.max(BUDGET_FLOOR, BUDGET_PER_FACE * facesIn));
-    let sorted = false;
-    if (pieces.length > 0) {
+    let sorted = hopeless;
+    if (hopeless) nodes.push({ kind: SORTED, plane: null, front: -1, back: -1, frags: [] });
+    else if (pieces.length > 0) {
       try {
-        budgetLeft = limit;
-        peelBudget = Math.min(PEEL_CAP, PEEL_PER_FACE * facesIn);
+        // peeling reads from its own budget, and both from what the caller allows
+        const peel = Math.min(PEEL_CAP, PEEL_PER_FACE * facesIn, Math.max(0, given / 2));
+        budgetLeft = Math.min(limit, given - peel);
+        peelBudget = peel;
         build(pieces, 0, null);
       } catch (e) {
         if (e !== OVER_BUDGET) throw e;
@@ -279,38 +311,25 @@ export class ClusterBsp {
     cuts = [];
 
     // Freeze into flat arrays: fragments in node order, each node's own run.
-    const all: Fragment[] = [];
-    let vertices = 0;
-    for (const n of nodes) for (const g of n.frags) { all.push(g); vertices += g.pts.length / 3; }
-    this.positions = new Float64Array(vertices * 3);
-    this.edges = new Int32Array(vertices);
-    this.corners = new Int32Array(vertices);
-    this.start = new Uint32Array(all.length + 1);
-    this.planes = new Float64Array(all.length * 4);
-    this.shape = new Int32Array(all.length);
-    this.faceBase = new Int32Array(all.length);
-    this.vertexBase = new Int32Array(all.length);
+    const layout: Layout = { solid, bases, vertexBases };
+    const f = hopeless ? meshFaceArrays(members, objectSpace, layout) : fragmentArrays(nodes, layout, sorted);
+    this.positions = f.positions;
+    this.edges = f.edges;
+    this.corners = f.corners;
+    this.start = f.start;
+    this.planes = f.planes;
+    this.shape = f.shape;
+    this.face = f.face;
+    this.solid = f.solid;
+    this.faceBase = f.faceBase;
+    this.vertexBase = f.vertexBase;
+    this.centroids = f.centroids;
     this.faceSlots = facesIn;
     this.vertexSlots = verticesIn;
     this.memberShapes = Int32Array.from(members, (m) => m.shape.id);
     this.memberFaceBase = Int32Array.from(members, (m) => bases.get(m.shape.id)!);
     this.memberVertexBase = Int32Array.from(members, (m) => vertexBases.get(m.shape.id)!);
-    this.face = new Int32Array(all.length);
-    this.solid = new Uint8Array(all.length);
-    let v = 0;
-    all.forEach((g, i) => {
-      this.positions.set(g.pts, v * 3);
-      this.edges.set(g.edges, v);
-      this.corners.set(g.corners, v);
-      v += g.pts.length / 3;
-      this.start[i + 1] = v;
-      this.planes[i * 4] = g.a; this.planes[i * 4 + 1] = g.b; this.planes[i * 4 + 2] = g.c; this.planes[i * 4 + 3] = g.d;
-      this.shape[i] = g.shape;
-      this.face[i] = g.face;
-      this.solid[i] = solid.get(g.shape) ? 1 : 0;
-      this.faceBase[i] = bases.get(g.shape)!;
-      this.vertexBase[i] = vertexBases.get(g.shape)!;
-    });
+    const all = f.start.length - 1;
     const nn = nodes.length;
     this.nodePlane = new Float64Array(nn * 4);
     this.nodes = new Int32Array(nn * NODE_STRIDE);
@@ -318,26 +337,16 @@ export class ClusterBsp {
     nodes.forEach((n, i) => {
       if (n.plane) this.nodePlane.set(n.plane, i * 4);
       const r = i * NODE_STRIDE;
-      this.nodes[r] = n.kind | (n.frags.some((g) => !solid.get(g.shape)) ? TWO_SIDED : 0);
+      const twoSided = hopeless ? members.some((m) => !m.shape.geometry.solid) : n.frags.some((g) => !solid.get(g.shape));
+      this.nodes[r] = n.kind | (twoSided ? TWO_SIDED : 0);
       this.nodes[r + 1] = n.front;
       this.nodes[r + 2] = n.back;
       this.nodes[r + 3] = k;
-      k += n.frags.length;
+      k += hopeless ? all : n.frags.length;
       this.nodes[r + 4] = k;
     });
-    this.centroids = new Float64Array(sorted ? all.length * 3 : 0);
-    if (sorted) {
-      all.forEach((g, i) => {
-        const n = g.pts.length / 3;
-        let x = 0, y = 0, z = 0;
-        for (let k = 0; k < g.pts.length; k += 3) { x += g.pts[k]!; y += g.pts[k + 1]!; z += g.pts[k + 2]!; }
-        this.centroids[i * 3] = x / n;
-        this.centroids[i * 3 + 1] = y / n;
-        this.centroids[i * 3 + 2] = z / n;
-      });
-    }
     this.facesIn = facesIn;
-    this.fragments = all.length;
+    this.fragments = all;
     this.work = work;
     this.peelWork = peelWork;
     this.buildMs = (typeof performance !== 'undefined' ? performance.now() : Date.now()) - t0;
@@ -456,6 +465,107 @@ export class ClusterBsp {
   }
 }
 
+/** Where each member's faces and vertices go among the cluster's, and which members are drawn one-sided. */
+interface Layout {
+  readonly solid: Map<number, boolean>;
+  readonly bases: Map<number, number>;
+  readonly vertexBases: Map<number, number>;
+}
+
+/** The fragments of a cluster as flat arrays (the ClusterBsp fields of the same names). */
+interface FaceArrays {
+  positions: Float64Array; edges: Int32Array; corners: Int32Array; start: Uint32Array; planes: Float64Array;
+  shape: Int32Array; face: Int32Array; solid: Uint8Array; faceBase: Int32Array; vertexBase: Int32Array;
+  /** Fragment centroids, for the sorted order only (else empty). */
+  centroids: Float64Array;
+}
+
+function faceArrays(fragments: number, vertices: number, sorted: boolean): FaceArrays {
+  return {
+    positions: new Float64Array(vertices * 3), edges: new Int32Array(vertices), corners: new Int32Array(vertices),
+    start: new Uint32Array(fragments + 1), planes: new Float64Array(fragments * 4), shape: new Int32Array(fragments),
+    face: new Int32Array(fragments), solid: new Uint8Array(fragments), faceBase: new Int32Array(fragments),
+    vertexBase: new Int32Array(fragments), centroids: new Float64Array(sorted ? fragments * 3 : 0),
+  };
+}
+
+/** Centroid of fragment i (vertices start[i] … start[i + 1] − 1) into out.centroids. */
+function centroidOf(out: FaceArrays, i: number): void {
+  const a = out.start[i]!, b = out.start[i + 1]!, p = out.positions;
+  let x = 0, y = 0, z = 0;
+  for (let v = a; v < b; v++) { x += p[v * 3]!; y += p[v * 3 + 1]!; z += p[v * 3 + 2]!; }
+  const n = b - a || 1;
+  out.centroids[i * 3] = x / n;
+  out.centroids[i * 3 + 1] = y / n;
+  out.centroids[i * 3 + 2] = z / n;
+}
+
+/** The built nodes' fragments, in node order. */
+function fragmentArrays(nodes: readonly { frags: Fragment[] }[], layout: Layout, sorted: boolean): FaceArrays {
+  let count = 0, vertices = 0;
+  for (const n of nodes) for (const g of n.frags) { count++; vertices += g.pts.length / 3; }
+  const out = faceArrays(count, vertices, sorted);
+  let v = 0, i = 0;
+  for (const n of nodes) {
+    for (const g of n.frags) {
+      out.positions.set(g.pts, v * 3);
+      out.edges.set(g.edges, v);
+      out.corners.set(g.corners, v);
+      v += g.pts.length / 3;
+      out.start[i + 1] = v;
+      out.planes[i * 4] = g.a; out.planes[i * 4 + 1] = g.b; out.planes[i * 4 + 2] = g.c; out.planes[i * 4 + 3] = g.d;
+      out.shape[i] = g.shape;
+      out.face[i] = g.face;
+      out.solid[i] = layout.solid.get(g.shape) ? 1 : 0;
+      out.faceBase[i] = layout.bases.get(g.shape)!;
+      out.vertexBase[i] = layout.vertexBases.get(g.shape)!;
+      if (sorted) centroidOf(out, i);
+      i++;
+    }
+  }
+  return out;
+}
+
+/**
+ * The members' faces whole, straight from their meshes into flat arrays,
+ * as worldFaces would make them: the sorted order of a build never begun
+ * makes no object per face.
+ */
+function meshFaceArrays(members: readonly BspMember[], objectSpace: boolean, layout: Layout): FaceArrays {
+  let count = 0, vertices = 0;
+  for (const m of members) { count += m.mesh.faceCount; vertices += m.mesh.indices.length; }
+  const out = faceArrays(count, vertices, true);
+  const n = new Float64Array(3);
+  let v = 0, i = 0;
+  for (const { shape: s, mesh } of members) {
+    const m = objectSpace ? IDENTITY : s.object, nm = objectSpace ? IDENTITY : s.normal;
+    const pos = mesh.positions, starts = mesh.faceStart, idx = mesh.indices, planes = mesh.facePlanes;
+    const solid = layout.solid.get(s.id) ? 1 : 0, base = layout.bases.get(s.id)!, vbase = layout.vertexBases.get(s.id)!;
+    for (let f = 0; f < mesh.faceCount; f++) {
+      const first = v;
+      for (let k = starts[f]!; k < starts[f + 1]!; k++, v++) {
+        const w = idx[k]! * 3;
+        mat4.transformPointInto(out.positions, v * 3, m, pos[w]!, pos[w + 1]!, pos[w + 2]!);
+        out.edges[v] = out.corners[v] = k - starts[f]!;
+      }
+      out.start[i + 1] = v;
+      mat4.transformDirectionInto(n, 0, nm, planes[f * 4]!, planes[f * 4 + 1]!, planes[f * 4 + 2]!);
+      const l = Math.hypot(n[0]!, n[1]!, n[2]!) || 1, p = out.positions;
+      const a = n[0]! / l, b = n[1]! / l, c = n[2]! / l;
+      out.planes[i * 4] = a; out.planes[i * 4 + 1] = b; out.planes[i * 4 + 2] = c;
+      out.planes[i * 4 + 3] = a * p[first * 3]! + b * p[first * 3 + 1]! + c * p[first * 3 + 2]!;
+      out.shape[i] = s.id;
+      out.face[i] = f;
+      out.solid[i] = solid;
+      out.faceBase[i] = base;
+      out.vertexBase[i] = vbase;
+      centroidOf(out, i);
+      i++;
+    }
+  }
+  return out;
+}
+
 /** Appends the run [first, last) to out[start..count) (see traverse), merged into the last one when it continues it; returns the new count. */
 function run(out: Uint32Array, start: number, count: number, first: number, last: number): number {
   if (first >= last) return count;
@@ -473,9 +583,9 @@ let distances = new Float64Array(256);
 let picked = new Uint32Array(256);
 let ranked = new Uint32Array(256);
 
-/** The mesh's faces as world-space fragments. */
-function worldFaces(s: ShapeInstance, mesh: Mesh): Fragment[] {
-  const m = s.object, nm = s.normal;
+/** The mesh's faces as world-space fragments (or in the mesh's own space). */
+function worldFaces(s: ShapeInstance, mesh: Mesh, objectSpace: boolean): Fragment[] {
+  const m = objectSpace ? IDENTITY : s.object, nm = objectSpace ? IDENTITY : s.normal;
   const pos = mesh.positions, starts = mesh.faceStart, idx = mesh.indices, planes = mesh.facePlanes;
   const world = new Float64Array(mesh.vertexCount * 3);
   for (let v = 0; v < mesh.vertexCount; v++) {

@@ -27,18 +27,38 @@
  * 'auto' tessellation a zoom can do that, and the rebuild then happens in
  * that frame (its work budget bounds it). Materials, lights and viewpoints
  * rebuild nothing.
+ *
+ * Sharing and budgets: a cluster of one shape (a mesh that is not convex)
+ * gets its BSP from its mesh, built once in the mesh's own coordinates and
+ * traversed from each instance's eye, so a mesh USEd a thousand times is
+ * split once. And one work budget bounds everything a prepare() builds —
+ * the sweep, the separating planes, the tree of free cuts and every
+ * cluster's BSP — so no scene costs more than a second or two of loading
+ * however many shapes or clusters it has: a cluster built after the
+ * budget is spent is kept sorted, and a scene whose tree alone passes it
+ * (a hundred thousand shapes stacked in one place) is drawn in painter's
+ * order (`fallback`).
  */
 
 import type { Mesh } from '../geometry/mesh.js';
+import * as mat4 from '../math/mat4.js';
 import { sphereAround, type SceneState, type ShapeInstance } from '../scene/state.js';
 import type { View } from '../pipeline/view.js';
 import { ClusterBsp } from './bsp.js';
-import { separate, support } from './support.js';
+import { separate, support, supportCost, type SeparateWork } from './support.js';
 
 /** Classification tolerance, relative to the size and distance from the origin of what is classified. */
 const EPS = 1e-9;
 /** Stored pair planes tried per tree node, beside the three axes. */
 const PAIR_DIRECTIONS = 16;
+/**
+ * The work one prepare() may do, in the units of the BSP build's budget
+ * (vertex coordinates read; a support point read counts three): about two
+ * seconds, twice what one cluster alone may cost (bsp.ts, BUDGET_CAP).
+ */
+export const SCENE_BUDGET = 2e8;
+/** Thrown inside buildTree when the budget is spent; caught in prepare(). */
+const OVER_BUDGET = new Error('over the scene budget');
 
 export interface Cluster {
   /** Shape ids, ascending. */
@@ -65,11 +85,25 @@ export interface ExactStats {
   sorted: number;
   /** Cluster BSPs and free-cut trees built in the last prepare(). */
   rebuilds: number;
+  /** Work the last prepare() did, against the budget. */
+  work: number;
 }
 
 export class ExactVisibility {
   clusters: Cluster[] = [];
-  readonly stats: ExactStats = { clusters: 0, fragments: 0, splits: 0, sorted: 0, rebuilds: 0 };
+  readonly stats: ExactStats = { clusters: 0, fragments: 0, splits: 0, sorted: 0, rebuilds: 0, work: 0 };
+  /**
+   * The tree of free cuts went over the budget: the structure is empty and
+   * the scene is drawn in painter's order until the shapes move again.
+   */
+  fallback = false;
+  /** What is left of the budget in the prepare() under way. */
+  private left = 0;
+  /** Object-space BSPs of meshes that are clusters of their own, shared by every instance of the mesh. */
+  private readonly meshBsps = new WeakMap<Mesh, ClusterBsp>();
+
+  /** `budget`: the work one prepare() may do (default SCENE_BUDGET). */
+  constructor(private readonly budget: number = SCENE_BUDGET) {}
   /** World box of each item: min x, max x, min y, max y, min z, max z. */
   itemBox = new Float64Array(0);
   /** Per shape id: the cluster it belongs to, or −1. */
@@ -100,10 +134,18 @@ export class ExactVisibility {
    */
   prepare(scene: SceneState, meshes: readonly (Mesh | null)[]): void {
     this.stats.rebuilds = 0;
+    this.left = this.budget;
     if (scene.placementVersion !== this.builtVersion) {
-      this.buildTree(scene, meshes);
       this.builtVersion = scene.placementVersion;
       this.stats.rebuilds++;
+      try {
+        this.fallback = false;
+        this.buildTree(scene, meshes);
+      } catch (e) {
+        if (e !== OVER_BUDGET) throw e;
+        this.fallback = true;
+        this.clear(scene);
+      }
     }
     let splits = 0, fragments = 0, sorted = 0;
     let clusters = 0;
@@ -116,11 +158,9 @@ export class ExactVisibility {
         stale = c.meshes[i] !== meshes[s.id] || c.versions[i] !== s.placementVersion;
       }
       if (stale) {
-        const members = c.members.map((id) => ({ shape: scene.shapes[id]!, mesh: meshes[id]! }));
-        c.bsp = new ClusterBsp(members, EPS * (c.bounds[3]! + Math.hypot(c.bounds[0]!, c.bounds[1]!, c.bounds[2]!)));
+        c.bsp = this.bspOf(c, scene, meshes);
         c.meshes = c.members.map((id) => meshes[id] ?? null);
         c.versions = c.members.map((id) => scene.shapes[id]!.placementVersion);
-        this.stats.rebuilds++;
       }
       splits += c.bsp!.fragments - c.bsp!.facesIn;
       fragments += c.bsp!.fragments;
@@ -130,6 +170,54 @@ export class ExactVisibility {
     this.stats.splits = splits;
     this.stats.fragments = fragments;
     this.stats.clusters = clusters;
+    this.stats.work = this.budget - this.left;
+  }
+
+  /**
+   * A cluster's BSP within what is left of the budget: a mesh alone shares
+   * the one of its mesh (object space), anything else is built in world
+   * space.
+   */
+  private bspOf(c: Cluster, scene: SceneState, meshes: readonly (Mesh | null)[]): ClusterBsp {
+    if (c.members.length === 1) {
+      const s = scene.shapes[c.members[0]!]!, mesh = meshes[s.id]!;
+      const shared = this.meshBsps.get(mesh);
+      // a shared BSP that had to be sorted for want of budget is tried again when there is more
+      if (shared && (!shared.sorted || this.left <= 0)) return shared;
+      const h = s.hullBounds;
+      const bsp = this.charge(new ClusterBsp([{ shape: s, mesh }], EPS * (h[3]! + Math.hypot(h[0]!, h[1]!, h[2]!)),
+        { budget: Math.max(0, this.left), objectSpace: true }));
+      this.meshBsps.set(mesh, bsp);
+      return bsp;
+    }
+    const members = c.members.map((id) => ({ shape: scene.shapes[id]!, mesh: meshes[id]! }));
+    return this.charge(new ClusterBsp(members, EPS * (c.bounds[3]! + Math.hypot(c.bounds[0]!, c.bounds[1]!, c.bounds[2]!)),
+      { budget: Math.max(0, this.left) }));
+  }
+
+  private charge(bsp: ClusterBsp): ClusterBsp {
+    this.left -= bsp.work + bsp.peelWork;
+    this.stats.rebuilds++;
+    return bsp;
+  }
+
+  /** Counts work against the budget; past it, the tree's build stops. */
+  private spend(work: number): void {
+    if ((this.left -= work) < 0) throw OVER_BUDGET;
+  }
+
+  /** No structure at all (the painter's-order fallback). */
+  private clear(scene: SceneState): void {
+    this.clusters = [];
+    this.items = [];
+    this.previous.clear();
+    this.root = 0;
+    this.itemShapes = new Int32Array(0);
+    this.itemClusters = new Int32Array(0);
+    this.itemBounds = new Float64Array(0);
+    this.itemBox = new Float64Array(0);
+    this.clusterOf = new Int32Array(scene.shapes.length).fill(-1);
+    this.count = 0;
   }
 
   /**
@@ -172,13 +260,31 @@ export class ExactVisibility {
     return this.itemClusters[item]!;
   }
 
-  /** Fills `fragments` with a cluster's fragments in draw order, as runs (ClusterBsp.traverse); returns the values written. */
-  clusterOrder(cluster: number, view: View): number {
-    const bsp = this.clusters[cluster]!.bsp!;
+  /**
+   * Fills `fragments` with a cluster's fragments in draw order, as runs
+   * (ClusterBsp.traverse); returns the values written. An object-space BSP
+   * is traversed from the eye in its instance's coordinates.
+   */
+  clusterOrder(cluster: number, view: View, shapes: readonly ShapeInstance[]): number {
+    const c = this.clusters[cluster]!, bsp = c.bsp!;
     if (this.fragments.length < bsp.fragments * 2) this.fragments = new Uint32Array(bsp.fragments * 4);
     if (this.fragmentStack.length < bsp.stackSize) this.fragmentStack = new Int32Array(bsp.stackSize);
-    return bsp.traverse(view.eye, this.fragments, 0, this.fragmentStack);
+    let eye = view.eye;
+    if (bsp.objectSpace) {
+      const e = view.eye;
+      mat4.transformPointInto(this.eye, 0, shapes[c.members[0]!]!.inverse, e[0]!, e[1]!, e[2]!);
+      eye = this.eye;
+    }
+    return bsp.traverse(eye, this.fragments, 0, this.fragmentStack);
   }
+
+  /** The shape an object-space cluster BSP is drawn for (its one member), or null for a world-space one. */
+  instanceOf(cluster: number, shapes: readonly ShapeInstance[]): ShapeInstance | null {
+    const c = this.clusters[cluster]!;
+    return c.bsp!.objectSpace ? shapes[c.members[0]!]! : null;
+  }
+
+  private readonly eye = new Float64Array(3);
 
   private buildTree(scene: SceneState, meshes: readonly (Mesh | null)[]): void {
     const shapes = scene.shapes.filter((s) => s.drawable && (meshes[s.id]?.faceCount ?? 0) > 0);
@@ -189,7 +295,11 @@ export class ExactVisibility {
     //    ones join a cluster, the others keep the plane that separates them.
     const n = shapes.length;
     const box = new Float64Array(n * 6);
+    // a support point read costs three coordinates, as the BSP's budget counts them
+    const cost = shapes.map((s) => 3 * supportCost(s));
+    const work: SeparateWork = { supports: 0 };
     shapes.forEach((s, i) => {
+      this.spend(6 * cost[i]!);
       box[i * 6] = -support(s, -1, 0, 0); box[i * 6 + 1] = support(s, 1, 0, 0);
       box[i * 6 + 2] = -support(s, 0, -1, 0); box[i * 6 + 3] = support(s, 0, 1, 0);
       box[i * 6 + 4] = -support(s, 0, 0, -1); box[i * 6 + 5] = support(s, 0, 0, 1);
@@ -204,13 +314,19 @@ export class ExactVisibility {
     const plane = new Float64Array(4);
     for (let u = 0; u < n; u++) {
       const i = byX[u]!;
+      let swept = 0;
       for (let v = u + 1; v < n; v++) {
         const j = byX[v]!;
+        // a pile of boxes that all overlap makes this quadratic: the budget stops it
+        if ((++swept & 1023) === 0) this.spend(1024);
         if (box[j * 6]! > box[i * 6 + 1]! + eps) break;
         if (box[j * 6 + 2]! > box[i * 6 + 3]! + eps || box[i * 6 + 2]! > box[j * 6 + 3]! + eps) continue;
         if (box[j * 6 + 4]! > box[i * 6 + 5]! + eps || box[i * 6 + 4]! > box[j * 6 + 5]! + eps) continue;
         if (find(i) === find(j)) continue;
-        if (separate(shapes[i]!, shapes[j]!, eps, plane)) pairDirs.push({ a: i, b: j, n: plane.slice(0, 3) });
+        work.supports = 0;
+        const apart = separate(shapes[i]!, shapes[j]!, eps, plane, work);
+        this.spend((work.supports * (cost[i]! + cost[j]!)) / 2);
+        if (apart) pairDirs.push({ a: i, b: j, n: plane.slice(0, 3) });
         else parent[find(i)] = find(j);
       }
     }
@@ -250,6 +366,7 @@ export class ExactVisibility {
     const interval = (item: number, x: number, y: number, z: number): void => {
       let a = Infinity, b = -Infinity;
       for (const s of shapesOf[item]!) {
+        this.spend(6 * supportCost(s));
         a = Math.min(a, -support(s, -x, -y, -z));
         b = Math.max(b, support(s, x, y, z));
       }

@@ -95,11 +95,18 @@ export function support(b: Body, nx: number, ny: number, nz: number, out?: Float
   return nx * x + ny * y + nz * z;
 }
 
+/** What one support() of the body costs, in points read: a mesh reads all its points. */
+export const supportCost = (b: Body): number => (b.kind === 'mesh' ? (b.hull?.length ?? 0) / 3 + 1 : 1);
+
+/** Support calls made by separate() (its cost is this times the bodies' supportCost). */
+export interface SeparateWork { supports: number }
+
 /**
  * If a plane with unit normal n has `a` wholly behind it and `b` wholly in
  * front (up to eps), returns the plane's offset d (n·x = d); otherwise NaN.
  */
-function gapAlong(a: Body, b: Body, nx: number, ny: number, nz: number, eps: number): number {
+function gapAlong(a: Body, b: Body, nx: number, ny: number, nz: number, eps: number, work: SeparateWork | undefined): number {
+  if (work) work.supports += 2;
   const hiA = support(a, nx, ny, nz);
   const loB = -support(b, -nx, -ny, -nz);
   return hiA <= loB + eps ? (hiA + loB) / 2 : NaN;
@@ -114,7 +121,7 @@ const pb = new Float64Array(3);
  * normal and offset into out (nx ny nz d, `a` behind, `b` in front) and
  * returns true.
  */
-export function separate(a: Body, b: Body, eps: number, out: Float64Array): boolean {
+export function separate(a: Body, b: Body, eps: number, out: Float64Array, work?: SeparateWork): boolean {
   const ma = a.object, mb = b.object, na = a.normal, nb = b.normal;
   let k = 0;
   const add = (x: number, y: number, z: number): void => {
@@ -137,7 +144,7 @@ export function separate(a: Body, b: Body, eps: number, out: Float64Array): bool
   }
   for (let i = 0; i < k; i++) {
     const x = dirs[i * 3]!, y = dirs[i * 3 + 1]!, z = dirs[i * 3 + 2]!;
-    if (tryPlane(a, b, x, y, z, eps, out)) return true;
+    if (tryPlane(a, b, x, y, z, eps, out, work)) return true;
   }
   // Gilbert's iteration: v tends to the point of D = B − A nearest the
   // origin; the direction v separates as soon as all of D lies beyond it.
@@ -145,8 +152,9 @@ export function separate(a: Body, b: Body, eps: number, out: Float64Array): bool
   for (let it = 0; it < 64; it++) {
     const vl = Math.hypot(vx, vy, vz);
     if (!(vl > eps)) return false;
-    if (tryPlane(a, b, vx / vl, vy / vl, vz / vl, eps, out)) return true;
+    if (tryPlane(a, b, vx / vl, vy / vl, vz / vl, eps, out, work)) return true;
     // w: the point of D farthest against v
+    if (work) work.supports += 2;
     support(b, -vx, -vy, -vz, pb);
     support(a, vx, vy, vz, pa);
     const wx = pb[0]! - pa[0]!, wy = pb[1]! - pa[1]!, wz = pb[2]! - pa[2]!;
@@ -160,10 +168,10 @@ export function separate(a: Body, b: Body, eps: number, out: Float64Array): bool
   return false;
 }
 
-function tryPlane(a: Body, b: Body, x: number, y: number, z: number, eps: number, out: Float64Array): boolean {
-  let d = gapAlong(a, b, x, y, z, eps);
+function tryPlane(a: Body, b: Body, x: number, y: number, z: number, eps: number, out: Float64Array, work: SeparateWork | undefined): boolean {
+  let d = gapAlong(a, b, x, y, z, eps, work);
   if (d === d) { out[0] = x; out[1] = y; out[2] = z; out[3] = d; return true; }
-  d = gapAlong(a, b, -x, -y, -z, eps);
+  d = gapAlong(a, b, -x, -y, -z, eps, work);
   if (d === d) { out[0] = -x; out[1] = -y; out[2] = -z; out[3] = d; return true; }
   return false;
 }

@@ -326,7 +326,7 @@ describe('the work budget', () => {
 
   it('keeps a cluster too costly to split whole, drawn farthest face first', () => {
     const { members } = spheres(2, 16);
-    const bsp = new ClusterBsp(members, 1e-9, 5000);
+    const bsp = new ClusterBsp(members, 1e-9, { budget: 5000 });
     expect(bsp.sorted).toBe(true);
     expect(bsp.fragments).toBe(bsp.facesIn);
     const eye = new Float64Array([0.3, 0.4, 6]);
