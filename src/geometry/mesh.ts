@@ -178,42 +178,82 @@ export class MeshBuilder {
   }
 }
 
-/** The face across each edge and whether it shares the edge's vertices (Mesh.neighbors, Mesh.sharedEdges); an edge of more than two faces pairs the first two. */
+const bits = new Float64Array(1);
+const words = new Uint32Array(bits.buffer);
+/** A hash of one number's bits (−0 as 0, so equal numbers hash alike). */
+export function hashOf(x: number): number {
+  bits[0] = x + 0;
+  return Math.imul(words[0]! ^ Math.imul(words[1]!, 0x9e3779b1), 0x85ebca6b);
+}
+
+/** A power of two at least twice n: an open-addressing table's size, kept at most half full. */
+export const tableSize = (n: number): number => 2 ** Math.ceil(Math.log2(Math.max(2, 2 * n)));
+
+/**
+ * The face across each edge and whether it shares the edge's vertices
+ * (Mesh.neighbors, Mesh.sharedEdges); an edge of more than two faces pairs
+ * the first two. Positions and edges are found in open-addressing hash
+ * tables over typed arrays: linear in the corners, with no object or
+ * string per vertex.
+ */
 export function neighborsOf(
   positions: Float64Array, faceStart: Uint32Array, indices: Uint32Array,
 ): { neighbors: Int32Array; shared: Uint8Array; places: Uint32Array } {
   // one number per distinct position, so edges are keyed by where they run, not by vertex
-  const ids = new Map<string, number>();
-  const place = new Uint32Array(positions.length / 3);
-  for (let v = 0; v < place.length; v++) {
-    const key = positions[v * 3] + ',' + positions[v * 3 + 1] + ',' + positions[v * 3 + 2];
-    let id = ids.get(key);
-    if (id === undefined) ids.set(key, (id = ids.size));
-    place[v] = id;
+  const vertices = positions.length / 3;
+  const place = new Uint32Array(vertices);
+  const firstAt = new Int32Array(tableSize(vertices)).fill(-1), mask = firstAt.length - 1;
+  let places = 0;
+  for (let v = 0; v < vertices; v++) {
+    const x = positions[v * 3]!, y = positions[v * 3 + 1]!, z = positions[v * 3 + 2]!;
+    let h = (hashOf(x) ^ Math.imul(hashOf(y), 0x27d4eb2f) ^ Math.imul(hashOf(z), 0x165667b1)) & mask;
+    for (;;) {
+      const w = firstAt[h]!;
+      if (w < 0) {
+        firstAt[h] = v;
+        place[v] = places++;
+        break;
+      }
+      if (positions[w * 3] === x && positions[w * 3 + 1] === y && positions[w * 3 + 2] === z) {
+        place[v] = place[w]!;
+        break;
+      }
+      h = (h + 1) & mask;
+    }
   }
-  const open = new Map<number, number>();
-  const out = new Int32Array(indices.length).fill(-1);
-  const shared = new Uint8Array(indices.length);
-  const faceOf = new Uint32Array(indices.length);
-  const faces = faceStart.length - 1, span = ids.size;
+  // edges by their two places: the corner that opened each, until a second face closes it
+  const corners = indices.length;
+  const edgeP = new Int32Array(tableSize(corners)).fill(-1), edgeQ = new Int32Array(edgeP.length);
+  const edgeCorner = new Int32Array(edgeP.length), edgeMask = edgeP.length - 1;
+  const out = new Int32Array(corners).fill(-1);
+  const shared = new Uint8Array(corners);
+  const faceOf = new Uint32Array(corners);
+  const faces = faceStart.length - 1;
   for (let f = 0; f < faces; f++) {
     const a = faceStart[f]!, b = faceStart[f + 1]!;
     for (let k = a; k < b; k++) {
       faceOf[k] = f;
-      const p = place[indices[k]!]!, q = place[indices[k + 1 < b ? k + 1 : a]!]!;
-      if (p === q) continue;
       const next = k + 1 < b ? k + 1 : a;
-      const key = p < q ? p * span + q : q * span + p;
-      const other = open.get(key);
-      if (other === undefined) open.set(key, k);
-      else if (other >= 0) {
-        out[k] = faceOf[other]!;
-        out[other] = f;
-        open.set(key, -1);
-        // the other face runs the edge the other way: its corner is our next vertex
-        const g = faceOf[other]!, after = other + 1 < faceStart[g + 1]! ? other + 1 : faceStart[g]!;
-        if (indices[other] === indices[next] && indices[after] === indices[k]) shared[k] = shared[other] = 1;
+      let p = place[indices[k]!]!, q = place[indices[next]!]!;
+      if (p === q) continue;
+      if (p > q) { const t = p; p = q; q = t; }
+      let h = Math.imul(p, 0x9e3779b1) ^ Math.imul(q, 0x85ebca6b);
+      h = (h ^ (h >>> 15)) & edgeMask;
+      while (edgeP[h]! >= 0 && (edgeP[h] !== p || edgeQ[h] !== q)) h = (h + 1) & edgeMask;
+      if (edgeP[h]! < 0) {
+        edgeP[h] = p;
+        edgeQ[h] = q;
+        edgeCorner[h] = k;
+        continue;
       }
+      const other = edgeCorner[h]!;
+      if (other < 0) continue; // a third face on the edge
+      out[k] = faceOf[other]!;
+      out[other] = f;
+      edgeCorner[h] = -1;
+      // the other face runs the edge the other way: its corner is our next vertex
+      const g = faceOf[other]!, after = other + 1 < faceStart[g + 1]! ? other + 1 : faceStart[g]!;
+      if (indices[other] === indices[next] && indices[after] === indices[k]) shared[k] = shared[other] = 1;
     }
   }
   return { neighbors: out, shared, places: place };

@@ -55,6 +55,14 @@ export function facetNormals(positions: Float64Array, faceStart: Uint32Array, in
 }
 
 /**
+ * How many corner pairs the crease test may compare in one mesh: a vertex
+ * where d corners meet compares d² of them, and a fan of a million
+ * triangles round one point would compare 10¹². A vertex that would pass
+ * what is left takes its faces' own normals (facets) instead.
+ */
+const CREASE_BUDGET = 1e8;
+
+/**
  * One unit normal per face corner (3 numbers per entry of `indices`).
  * `faceStart` has one entry per face plus a final one (= indices.length);
  * faces are counter-clockwise seen from the side the normals point to.
@@ -129,9 +137,15 @@ export function vertexNormals(
 
   const smooth = creaseAngle >= Math.PI;
   const minCos = Math.cos(creaseAngle) - 1e-12;
+  let budget = CREASE_BUDGET;
   for (let v = 0; v < pointCount; v++) {
     const a = first[v]!, b = first[v + 1]!;
     if (a === b) continue;
+    if (!smooth && (b - a) * (b - a) > budget) {
+      for (let i = a; i < b; i++) store(out, corners[i]!, 0, 0, 0, fn, cornerFace[corners[i]!]!);
+      continue;
+    }
+    if (!smooth) budget -= (b - a) * (b - a);
     if (smooth) {
       let sx = 0, sy = 0, sz = 0;
       for (let i = a; i < b; i++) {

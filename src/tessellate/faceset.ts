@@ -12,7 +12,13 @@
  *   earcut in the plane its Newell normal is most nearly perpendicular to.
  *   (The spec leaves non-convex faces under convex TRUE undefined; cutting
  *   them costs nothing for correct files.) A face earcut cannot cut (it
- *   crosses itself) is kept whole.
+ *   crosses itself) is cut as a fan. Earcut's time grows with the square
+ *   of a face's corners where many of them are reflex (a 100,000-corner
+ *   star takes seconds), so a node's faces are cut exactly while the sum
+ *   of their corners squared stays within CUT_BUDGET, and past it as fans
+ *   (right for convex faces, overlapping for others); the parser warns of
+ *   a node whose faces could pass it (../x3d/indices.ts). A convex face of
+ *   more than MAX_CORNERS corners is cut as a fan too.
  * - Normals: a Normal node's vectors with normalIndex / normalPerVertex
  *   (13.3.6); without one, generated (../geometry/normals.ts) with the
  *   node's creaseAngle, or creaseAngle 0 (facets) when normalPerVertex is
@@ -27,10 +33,10 @@
  */
 
 import earcut from 'earcut';
-import { MeshBuilder, type Mesh } from '../geometry/mesh.js';
+import { MeshBuilder, hashOf, tableSize, type Mesh } from '../geometry/mesh.js';
 import { vertexNormals, type NormalWeighting } from '../geometry/normals.js';
 import type { MeshGeometryNode } from '../x3d/graph.js';
-import { resolveFaces, type ResolvedFaces } from '../x3d/indices.js';
+import { CUT_BUDGET, resolveFaces, type ResolvedFaces } from '../x3d/indices.js';
 
 export type { NormalWeighting };
 
@@ -123,11 +129,12 @@ function buildMesh(node: MeshGeometryNode, weighting: NormalWeighting): Mesh {
   }
   const colors = r.colors, color = r.color;
 
-  // Weld corners into vertices: a chain of vertices per point, matched on normal and colour.
+  // Weld corners into vertices: one per (point, normal, colour), found in an
+  // open-addressing table (a chain per point would grow with the corners
+  // meeting there: a fan of a million facets round one point).
   const b = new MeshBuilder();
-  const pointCount = positions.length / 3;
-  const head = new Int32Array(pointCount).fill(-1);
-  const next = new Int32Array(cornerCount);
+  const slots = new Int32Array(tableSize(cornerCount)).fill(-1), mask = slots.length - 1;
+  const vp = new Uint32Array(cornerCount);
   const vn = new Float64Array(cornerCount * 3);
   const vc = new Float64Array(colors ? cornerCount * 3 : 0);
   const vertexOf = new Uint32Array(cornerCount);
@@ -137,14 +144,19 @@ function buildMesh(node: MeshGeometryNode, weighting: NormalWeighting): Mesh {
     const nx = cn[k * 3]!, ny = cn[k * 3 + 1]!, nz = cn[k * 3 + 2]!;
     const ci = colors ? color![k]! * 3 : 0;
     const cr = colors ? colors[ci]! : 0, cg = colors ? colors[ci + 1]! : 0, cb = colors ? colors[ci + 2]! : 0;
-    let v = head[p]!;
-    while (v >= 0) {
-      if (vn[v * 3] === nx && vn[v * 3 + 1] === ny && vn[v * 3 + 2] === nz
-        && (!colors || (vc[v * 3] === cr && vc[v * 3 + 1] === cg && vc[v * 3 + 2] === cb))) break;
-      v = next[v]!;
+    let h = Math.imul(p, 0x9e3779b1) ^ hashOf(nx) ^ Math.imul(hashOf(ny), 0x27d4eb2f) ^ Math.imul(hashOf(nz), 0x165667b1);
+    if (colors) h ^= Math.imul(hashOf(cr) ^ Math.imul(hashOf(cg), 0x27d4eb2f) ^ Math.imul(hashOf(cb), 0x165667b1), 0x85ebca6b);
+    h = (h ^ (h >>> 16)) & mask;
+    let v: number;
+    for (;;) {
+      v = slots[h]!;
+      if (v < 0 || (vp[v] === p && vn[v * 3] === nx && vn[v * 3 + 1] === ny && vn[v * 3 + 2] === nz
+        && (!colors || (vc[v * 3] === cr && vc[v * 3 + 1] === cg && vc[v * 3 + 2] === cb)))) break;
+      h = (h + 1) & mask;
     }
     if (v < 0) {
-      v = vertexCount++;
+      v = slots[h] = vertexCount++;
+      vp[v] = p;
       vn[v * 3] = nx; vn[v * 3 + 1] = ny; vn[v * 3 + 2] = nz;
       const x = positions[p * 3]!, y = positions[p * 3 + 1]!, z = positions[p * 3 + 2]!;
       if (colors) {
@@ -153,24 +165,27 @@ function buildMesh(node: MeshGeometryNode, weighting: NormalWeighting): Mesh {
       } else {
         b.vertex(x, y, z, nx, ny, nz);
       }
-      next[v] = head[p]!;
-      head[p] = v;
     }
     vertexOf[k] = v;
   }
 
   const keepConvex = node.nodeType !== 'IndexedFaceSet' || node.convex;
+  let budget = CUT_BUDGET;
   const ring: number[] = [];
   const flat: number[] = [];
   for (let f = 0; f + 1 < faceStart.length; f++) {
     const s = faceStart[f]!, e = faceStart[f + 1]!;
     ring.length = 0;
     for (let k = s; k < e; k++) ring.push(vertexOf[k]!);
-    if (e - s === 3 || (keepConvex && planarConvex(positions, coord, s, e))) {
-      b.face(ring);
+    const n = e - s;
+    if (n === 3 || (keepConvex && planarConvex(positions, coord, s, e))) {
+      // a convex face of very many corners becomes a fan, so no polygon the renderer gets has more than MAX_CORNERS
+      if (n <= MAX_CORNERS) b.face(ring);
+      else fan(ring, b);
       continue;
     }
-    triangulate(positions, coord, s, e, ring, flat, b);
+    if ((budget -= n * n) < 0) fan(ring, b);
+    else triangulate(positions, coord, s, e, ring, flat, b);
   }
   return b.build();
 }
@@ -232,6 +247,18 @@ function planarConvex(pos: Float64Array, coord: Uint32Array, s: number, e: numbe
   return Math.abs(turn - 2 * Math.PI) < 1e-6;
 }
 
+/**
+ * Most corners of one polygon of a mesh: the renderer sizes its scratch
+ * buffers for the largest face, so a convex face of a million corners in
+ * a file would cost a gigabyte of them.
+ */
+export const MAX_CORNERS = 256;
+
+/** A fan of triangles from the first corner (mesh vertices in `ring`). */
+function fan(ring: readonly number[], b: MeshBuilder): void {
+  for (let k = 1; k + 1 < ring.length; k++) b.face([ring[0]!, ring[k]!, ring[k + 1]!]);
+}
+
 /** Cuts corners s..e−1 (mesh vertices in `ring`) into triangles with earcut. */
 function triangulate(pos: Float64Array, coord: Uint32Array, s: number, e: number,
   ring: number[], flat: number[], b: MeshBuilder): void {
@@ -249,7 +276,7 @@ function triangulate(pos: Float64Array, coord: Uint32Array, s: number, e: number
   if (tris.length === 0) {
     // earcut found no triangulation (a face that crosses itself): a fan, so
     // every face the renderer gets is a triangle or convex
-    for (let k = 1; k + 1 < ring.length; k++) b.face([ring[0]!, ring[k]!, ring[k + 1]!]);
+    fan(ring, b);
     return;
   }
   // Earcut's triangles may wind either way: orient each like the face.
@@ -272,7 +299,9 @@ function triangulate(pos: Float64Array, coord: Uint32Array, s: number, e: number
  */
 export function geometryPoints(node: MeshGeometryNode): Float64Array {
   if (node.nodeType === 'ElevationGrid') {
+    // a grid of fewer than two points either way has no faces, and so no points to place
     const nx = Math.max(0, Math.floor(node.xDimension)), nz = Math.max(0, Math.floor(node.zDimension));
+    if (nx < 2 || nz < 2) return new Float64Array(0);
     const out = new Float64Array(nx * nz * 3);
     for (let j = 0; j < nz; j++) {
       for (let i = 0; i < nx; i++) {
