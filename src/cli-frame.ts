@@ -7,8 +7,8 @@
  * cost one parse per thread, not one per view.
  */
 
-import { readFileSync } from 'node:fs';
-import { LimitError } from './limits.js';
+import { readLimited } from './cli-files.js';
+import { LimitError, limitOf, type Limits } from './limits.js';
 import { OptionError } from './options.js';
 import { cameraFor } from './render.js';
 import { renderSvg, renderSvgFrom, type StringOptions } from './render-to-string.js';
@@ -156,15 +156,16 @@ export class FrameRenderer {
 
 /** Reads, decodes and parses a file, and checks what holds for all its views (limits, the Viewpoint). */
 function read(file: string, options: StringOptions): Loaded {
-  let bytes: Buffer;
+  let bytes: Uint8Array;
   try {
-    bytes = readFileSync(file);
+    bytes = readLimited(file, limitOf(options, 'maxBytes'));
   } catch (e) {
+    if (!(e as NodeJS.ErrnoException).code) return { error: problem(file, e), warnings: [] };
     return { error: `${file}: cannot read: ${fileProblem(e)}`, warnings: [] };
   }
   let warnings: string[] = [];
   try {
-    const scene = parseX3D(decodeX3D(bytes, file), { file, parser: 'xml' });
+    const scene = parseX3D(decodeX3D(bytes, file, undefined, options), { file, parser: 'xml', ...limitsOf(options) });
     warnings = scene.warnings.map((w) => `${file}:${w.line}:${w.column}: warning: ${w.message}`);
     const state = new SceneState(scene, options);
     return { state, camera: cameraFor(state, options.viewpoint), warnings };
@@ -173,11 +174,28 @@ function read(file: string, options: StringOptions): Loaded {
   }
 }
 
-/** A failure as the single-file command words it, against `label`. */
-function problem(label: string, e: unknown): string {
-  if (e instanceof X3DParseError) return e.message;
+/** The limits among a run's options, to hand to the parser. */
+export function limitsOf(o: Limits): Limits {
+  const out: Limits = {};
+  for (const k of ['maxBytes', 'maxDepth', 'maxElements', 'maxValues', 'maxShapes', 'maxPolygons'] as const) {
+    if (o[k] !== undefined) out[k] = o[k];
+  }
+  return out;
+}
+
+/** The command-line flag that raises each limit. */
+const FLAGS: Record<string, string> = {
+  maxBytes: '--max-bytes', maxDepth: '--max-depth', maxElements: '--max-elements', maxValues: '--max-values',
+  maxShapes: '--max-shapes', maxPolygons: '--max-polygons',
+};
+
+/** A failure as the command words it, against `label`; a limit's message says which flag raises it. */
+export function problem(label: string, e: unknown): string {
+  const raise = (limit: string | undefined): string => (limit && FLAGS[limit] ? ` (${FLAGS[limit]} raises it)` : '');
+  if (e instanceof X3DParseError) return e.message + raise(e.limit);
+  if (e instanceof LimitError) return `${label}: ${e.message}${raise(e.limit)}`;
   // a Viewpoint missing from this file is a fault of the file here, not of the command line
-  if (e instanceof LimitError || e instanceof OptionError) return `${label}: ${e.message}`;
+  if (e instanceof OptionError) return `${label}: ${e.message}`;
   // anything else is a fault of ours, not of the input: say so plainly
   return `${label}: internal error: ${(e as Error)?.message ?? String(e)}`;
 }

@@ -2,9 +2,12 @@
  * Batch runs of the command: many files (`x3d-svg scenes/*.x3d -d out/`)
  * or many views of each (`--turntable N`), one frame per task. Nothing
  * passes between frames, so they are split the coarse way: whole frames
- * to threads — the command's own and, with -j N, N − 1 worker threads
+ * to threads — at -j 1 the command's own, with -j N, N worker threads
  * (cli-worker.ts) — each taking the next frame when it finishes one, all
- * drawing with the same FrameRenderer (cli-frame.ts).
+ * drawing with the same FrameRenderer (cli-frame.ts). With workers the
+ * command's own thread only hands out frames and writes pictures, so a
+ * slow file holds up the one worker drawing it and nothing else: the
+ * others go on taking frames.
  *
  * Each picture is written as it arrives, atomically (a temporary file
  * beside it, then a rename), so a failed or interrupted run leaves no
@@ -14,24 +17,12 @@
  * summary line ends the run.
  */
 
-import { existsSync, renameSync, unlinkSync, writeFileSync } from 'node:fs';
+import { existsSync } from 'node:fs';
 import { constants } from 'node:os';
-import { basename, dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { Worker } from 'node:worker_threads';
+import { writeAtomic } from './cli-files.js';
 import { FrameRenderer, fileProblem, frameLabel, type FrameResult, type FrameSettings, type FrameTask } from './cli-frame.js';
-
-/** Writes `text` (or its UTF-8 bytes) to `path` atomically: a temporary file, then a rename. */
-export function writeAtomic(path: string, text: string | Uint8Array): void {
-  const tmp = join(dirname(path), `.${basename(path)}.${process.pid}.tmp`);
-  try {
-    writeFileSync(tmp, text);
-    renameSync(tmp, path);
-  } catch (e) {
-    try { unlinkSync(tmp); } catch { /* it was never created */ }
-    throw e;
-  }
-}
 
 export interface BatchIO {
   stderr: (text: string) => void;
@@ -47,7 +38,7 @@ export interface Batch {
   outputs: string[];
   /** How many input files the tasks come from. */
   files: number;
-  /** Threads to draw with: the command's own, and jobs − 1 workers. */
+  /** Threads to draw with: at 1 the command's own, else this many workers. */
   jobs: number;
   settings: FrameSettings;
   quiet: boolean;
@@ -110,25 +101,22 @@ class Queue {
 const immediate = (): Promise<void> => new Promise((resolve) => setImmediate(resolve));
 
 /**
- * `batch.jobs` threads draw: this one and jobs − 1 workers, so that at -j 1
- * there are no workers at all and the frames start at once while the
- * workers load. Each takes the next frame from the queue as it finishes
- * one. This thread yields between its frames, to take the workers'
- * pictures and to let a signal stop the run.
+ * At -j 1 this thread draws every frame, yielding between them to let a
+ * signal stop the run. At -j N, N workers draw, each taking the next frame
+ * from the queue as it finishes one, while this thread only hands frames
+ * out and writes pictures; frames no worker is left to draw (none could
+ * start, or the last died) are drawn here.
  */
 async function draw(batch: Batch, report: Report, stop: Stop): Promise<void> {
   const queue = new Queue(batch.tasks);
   const pool = batch.jobs > 1 ? new Pool(batch, queue, report, stop) : null;
-  const renderer = new FrameRenderer(batch.settings);
-  for (;;) {
+  if (pool) await pool.idle();
+  if (!stop.signal && !queue.empty) {
+    const renderer = new FrameRenderer(batch.settings);
     for (let task = queue.take(); task && !stop.signal; task = queue.take()) {
       report.accept(task, renderer.render(task));
       await immediate();
     }
-    if (!pool) break;
-    await pool.idle();
-    // frames a dead worker gave back with no worker left to take them are drawn here
-    if (stop.signal || queue.empty) break;
   }
   await pool?.close();
 }
@@ -144,10 +132,11 @@ interface Slot {
 }
 
 /**
- * A worker holds this many frames: the one it draws, and the next, at
- * hand while this thread is busy with a frame of its own.
+ * A worker holds one frame at a time: one queued behind a slow frame would
+ * wait for it, while another worker could have drawn it. (This thread
+ * draws nothing while there are workers, so it answers at once.)
  */
-const DEPTH = 2;
+const DEPTH = 1;
 
 /**
  * The worker threads. A worker that dies drawing a frame fails that frame
@@ -164,7 +153,7 @@ class Pool {
   private startProblem = false;
 
   constructor(private readonly batch: Batch, private readonly queue: Queue, private readonly report: Report, private readonly stop: Stop) {
-    for (let i = 1; i < batch.jobs; i++) this.spawn();
+    for (let i = 0; i < batch.jobs; i++) this.spawn();
     stop.onStop = () => {
       for (const slot of [...this.slots]) this.retire(slot);
       this.outstanding = 0;

@@ -12,21 +12,22 @@
  * reported and skipped while the rest are drawn.
  */
 
-import { mkdirSync, readFileSync } from 'node:fs';
-import { availableParallelism } from 'node:os';
+import { readFileSync } from 'node:fs';
+import { availableParallelism, constants } from 'node:os';
 import { join, parse } from 'node:path';
 import { parseArgs } from 'node:util';
-import { fileProblem, statsLines, type FrameSettings, type FrameTask } from './cli-frame.js';
-import { runBatch, writeAtomic } from './cli-pool.js';
+import { Interrupted, fileIdentity, makeDirectory, readLimited, writeInterruptible } from './cli-files.js';
+import { fileProblem, limitsOf, problem, statsLines, type FrameSettings, type FrameTask } from './cli-frame.js';
+import { runBatch } from './cli-pool.js';
 import { OptionError } from './options.js';
 import { renderSvg, type StringOptions } from './render-to-string.js';
 import type { TessellationOption } from './tessellate/detail.js';
 import type { NormalWeighting } from './geometry/normals.js';
 import type { Shading, Visibility } from './render.js';
 import type { Style } from './illustrate/style.js';
-import { LimitError } from './limits.js';
+import { limitOf } from './limits.js';
 import { decodeX3D } from './x3d/decode.js';
-import { parseX3D, X3DParseError } from './x3d/parse.js';
+import { parseX3D } from './x3d/parse.js';
 
 const USAGE = `usage: x3d-svg INPUT.x3d [-o OUTPUT.svg] [options]
        x3d-svg INPUT.x3d... -d DIR [--turntable N] [-j N] [options]
@@ -41,8 +42,8 @@ options:
   -d, --output-dir DIR    write DIR/NAME.svg for each input (DIR is created)
       --turntable N       N views of each scene turning about the vertical,
                           view k at k*360/N degrees (needs -d)
-  -j, --jobs N            threads that draw with -d: this one and N-1 worker
-                          threads (default: one per core; 1: no workers)
+  -j, --jobs N            worker threads that draw with -d (default: one per
+                          core; 1: no workers, this thread draws)
       --width PX          picture width in pixels (default 512)
       --height PX         picture height in pixels (default 512)
   -v, --viewpoint N|TEXT  Viewpoint by number (0 = first) or description
@@ -58,8 +59,12 @@ options:
   -p, --precision D       decimals in coordinates (default 1)
       --background C      CSS colour behind the scene, or none (default black;
                           white for regions and pen-and-ink)
-      --max-polygons N    refuse a view of more polygons than this (default 4000000)
+      --max-polygons N    refuse a view of more polygons than this (default 1000000)
       --max-shapes N      refuse a scene that DEF/USE expands past N shapes (200000)
+      --max-bytes N       refuse a file larger than N bytes (default 134217728)
+      --max-values N      refuse a field of more than N values (default 16777216)
+      --max-elements N    refuse a file of more than N elements (default 1000000)
+      --max-depth N       refuse elements nested deeper than N (default 512)
   -q, --quiet             do not print warnings
       --stats             print polygon counts and timing to standard error
   -h, --help              show this help
@@ -82,12 +87,29 @@ const defaultIO: CliIO = {
   get columns() { return process.stderr.columns || 80; },
 };
 
+/**
+ * A reader that stops reading (`x3d-svg scene.x3d | head -c 100`) ends the
+ * command quietly, as Unix tools end on SIGPIPE (status 128 + 13), not with
+ * a stack trace.
+ */
+function endQuietlyOnClosedPipes(): void {
+  for (const stream of [process.stdout, process.stderr]) {
+    stream.on('error', (e: NodeJS.ErrnoException) => {
+      if (e.code === 'EPIPE') process.exit(128 + constants.signals.SIGPIPE);
+      throw e;
+    });
+  }
+}
+
 class UsageError extends Error {}
+
+/** A decimal number as a flag value: digits, a point, an exponent; not hex, not white space, not Infinity. */
+const DECIMAL = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
 
 function number(name: string, v: string | undefined): number | undefined {
   if (v === undefined) return undefined;
   const n = Number(v);
-  if (v.trim() === '' || !Number.isFinite(n)) throw new UsageError(`--${name} expects a number, got '${v}'`);
+  if (!DECIMAL.test(v) || !Number.isFinite(n)) throw new UsageError(`--${name} expects a number, got '${v}'`);
   return n;
 }
 
@@ -95,7 +117,7 @@ function tessellation(v: string | undefined): TessellationOption | undefined {
   if (v === undefined || v === 'auto') return v === undefined ? undefined : 'auto';
   if (v === 'seed') return 'seed';
   const n = Number(v);
-  if (!Number.isInteger(n) || n < 3 || n > 1024) {
+  if (!/^\d+$/.test(v) || n < 3 || n > 1024) {
     throw new UsageError(`--tessellation expects auto, seed or a whole number of segments 3–1024, got '${v}'`);
   }
   return { segments: n };
@@ -105,7 +127,7 @@ function tessellation(v: string | undefined): TessellationOption | undefined {
 function whole(name: string, v: string | undefined, what: string, least: number, most: number): number | undefined {
   if (v === undefined) return undefined;
   const n = Number(v);
-  if (v.trim() === '' || !Number.isInteger(n) || n < least || n > most) {
+  if (!/^\d+$/.test(v) || n < least || n > most) {
     throw new UsageError(`--${name} expects a whole number of ${what} ${least}–${most}, got '${v}'`);
   }
   return n;
@@ -114,12 +136,15 @@ function whole(name: string, v: string | undefined, what: string, least: number,
 /** Most turntable views, and most threads: far past any use, short of an accident. */
 const MAX_VIEWS = 100_000, MAX_JOBS = 1024;
 
+/** A limit flag's value: a whole number from 1 (the library checks its own range again). */
+const limit = (name: string, v: string | undefined): number | undefined => whole(name, v, 'items', 1, Number.MAX_SAFE_INTEGER);
+
 /**
- * Runs the command; returns the exit code (0 ok, 1 bad input, 2 bad usage).
- * One input without -d is drawn here and now; a batch (-d) runs on worker
- * threads, so its code comes as a promise.
+ * Runs the command; resolves to the exit code (0 ok, 1 bad input, 2 bad
+ * usage, 128 + n when stopped by signal n).
  */
-export function main(argv: readonly string[], io: CliIO = defaultIO): number | Promise<number> {
+export async function main(argv: readonly string[], io: CliIO = defaultIO): Promise<number> {
+  if (io === defaultIO) endQuietlyOnClosedPipes();
   let args;
   try {
     args = parseArgs({
@@ -145,6 +170,10 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number | P
         background: { type: 'string' },
         'max-polygons': { type: 'string' },
         'max-shapes': { type: 'string' },
+        'max-bytes': { type: 'string' },
+        'max-values': { type: 'string' },
+        'max-elements': { type: 'string' },
+        'max-depth': { type: 'string' },
         quiet: { type: 'boolean', short: 'q' },
         stats: { type: 'boolean' },
         help: { type: 'boolean', short: 'h' },
@@ -196,8 +225,12 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number | P
       precision: number('precision', o.precision),
       background: o.background,
       viewpoint,
-      maxPolygons: number('max-polygons', o['max-polygons']),
-      maxShapes: number('max-shapes', o['max-shapes']),
+      maxPolygons: limit('max-polygons', o['max-polygons']),
+      maxShapes: limit('max-shapes', o['max-shapes']),
+      maxBytes: limit('max-bytes', o['max-bytes']),
+      maxValues: limit('max-values', o['max-values']),
+      maxElements: limit('max-elements', o['max-elements']),
+      maxDepth: limit('max-depth', o['max-depth']),
     };
     jobs = whole('jobs', o.jobs, 'threads', 1, MAX_JOBS);
     views = whole('turntable', o.turntable, 'views', 1, MAX_VIEWS);
@@ -209,18 +242,23 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number | P
     return batch(inputs, dir, { options, stats: o.stats === true }, { jobs, views, quiet: o.quiet === true }, io);
   }
   const input = inputs[0]!;
+  const output = o.output === undefined || o.output === '-' ? null : o.output;
+  if (output !== null && fileIdentity(input) !== null && fileIdentity(input) === fileIdentity(output)) {
+    return usage(io, `${output} is the input file itself: give another output name`);
+  }
 
   let svg: string;
   try {
-    let bytes: Buffer;
+    let bytes: Uint8Array;
     try {
-      bytes = readFileSync(input);
+      bytes = readLimited(input, limitOf(options, 'maxBytes'));
     } catch (e) {
+      if (!(e as NodeJS.ErrnoException).code) throw e;
       io.stderr(`${input}: cannot read: ${fileProblem(e)}\n`);
       return 1;
     }
-    const text = decodeX3D(bytes, input);
-    const scene = parseX3D(text, { file: input, parser: 'xml' });
+    const text = decodeX3D(bytes, input, undefined, options);
+    const scene = parseX3D(text, { file: input, parser: 'xml', ...limitsOf(options) });
     if (!o.quiet) {
       for (const w of scene.warnings) io.stderr(`${input}:${w.line}:${w.column}: warning: ${w.message}\n`);
     }
@@ -228,22 +266,23 @@ export function main(argv: readonly string[], io: CliIO = defaultIO): number | P
     svg = out.svg;
     if (o.stats) for (const line of statsLines(input, out)) io.stderr(`${line}\n`);
   } catch (e) {
-    if (e instanceof X3DParseError) { io.stderr(`${e.message}\n`); return 1; }
-    if (e instanceof LimitError) { io.stderr(`${input}: ${e.message}\n`); return 1; }
     if (e instanceof UsageError || e instanceof OptionError) { io.stderr(`x3d-svg: ${e.message}\n`); return 2; }
-    // Anything else is a fault of ours, not of the input: say so plainly.
-    io.stderr(`${input}: internal error: ${(e as Error).message ?? String(e)}\n`);
+    io.stderr(`${problem(input, e)}\n`);
     return 1;
   }
 
-  if (o.output === undefined || o.output === '-') {
+  if (output === null) {
     io.stdout(svg);
     return 0;
   }
   try {
-    writeAtomic(o.output, svg);
+    await writeInterruptible(output, svg, io.stderr);
   } catch (e) {
-    io.stderr(`${o.output}: cannot write: ${fileProblem(e)}\n`);
+    if (e instanceof Interrupted) {
+      io.stderr(`x3d-svg: interrupted by ${e.signal}; ${output} was not written\n`);
+      return 128 + (constants.signals[e.signal] ?? 0);
+    }
+    io.stderr(`${output}: cannot write: ${fileProblem(e)}\n`);
     return 1;
   }
   return 0;
@@ -262,6 +301,11 @@ function batch(
   inputs: readonly string[], dir: string, settings: FrameSettings,
   flags: { jobs: number | undefined; views: number | undefined; quiet: boolean }, io: CliIO,
 ): number | Promise<number> {
+  const identities = new Map<string, string>();
+  for (const file of inputs) {
+    const id = fileIdentity(file);
+    if (id !== null) identities.set(id, file);
+  }
   // An empty scene tries every option, so that a bad value is a usage error
   // here, not one failure per file. Only the Viewpoint depends on the file.
   try {
@@ -279,13 +323,15 @@ function batch(
       const out = join(dir, views > 0 ? `${name}-${String(view).padStart(digits, '0')}.svg` : `${name}.svg`);
       const other = from.get(out);
       if (other !== undefined) return usage(io, `${other} and ${file} would both be written to ${out}`);
+      const id = fileIdentity(out), input = id === null ? undefined : identities.get(id);
+      if (input !== undefined) return usage(io, `${out} would be written over the input file ${input}`);
       from.set(out, file);
       tasks.push({ id: tasks.length, file, view, views });
       outputs.push(out);
     }
   }
   try {
-    mkdirSync(dir, { recursive: true });
+    makeDirectory(dir);
   } catch (e) {
     io.stderr(`${dir}: cannot make the directory: ${fileProblem(e)}\n`);
     return 1;

@@ -58,9 +58,9 @@ function summary(err: string): { frames: number; files: number; threads: number;
   return { frames: Number(m[1]), files: Number(m[2]), threads: Number(m[3]), failed: Number(m[5] ?? 0), ...(m[4] !== undefined ? { byWorkers: Number(m[4]) } : {}) };
 }
 
-const single = (args: string[]): string => {
+const single = async (args: string[]): Promise<string> => {
   let out = '';
-  const code = main(args, { stdout: (t) => { out += t; }, stderr: () => {} });
+  const code = await main(args, { stdout: (t) => { out += t; }, stderr: () => {} });
   expect(code).toBe(0);
   return out;
 };
@@ -82,7 +82,7 @@ describe('x3d-svg on many files (-d)', () => {
     // nothing for the bad ones, no temporary files, and each picture the single-file command's
     expect(readdirSync(out).sort()).toEqual(['golf.svg', 'seed.svg', 'warn.svg']);
     for (const f of [seed, warn, golf]) {
-      expect(readFileSync(join(out, f.slice(root.length + 1).replace('.x3d', '.svg')), 'utf8')).toBe(single([f]));
+      expect(readFileSync(join(out, f.slice(root.length + 1).replace('.x3d', '.svg')), 'utf8')).toBe(await single([f]));
     }
   });
 
@@ -92,7 +92,7 @@ describe('x3d-svg on many files (-d)', () => {
     expect((await run([seed, golf, warn, ...flags, '-d', a, '-j', '1'])).code).toBe(0);
     expect((await run([seed, golf, warn, ...flags, '-d', b, '-j', '2'])).code).toBe(0);
     expect(pictures(b)).toEqual(pictures(a));
-    expect(pictures(a)['golf.svg']).toBe(single([golf, ...flags]));
+    expect(pictures(a)['golf.svg']).toBe(await single([golf, ...flags]));
     expect(pictures(a)['seed.svg']).toMatch(/^<svg [^>]*width="320" height="200"/);
   });
 
@@ -104,7 +104,7 @@ describe('x3d-svg on many files (-d)', () => {
     expect(r.code).toBe(1);
     expect(r.err).toMatch(new RegExp(`^${escape(join(out, 'golf.svg'))}: cannot write: `, 'm'));
     expect(readFileSync(join(out, 'bad.svg'), 'utf8')).toBe('previous picture');
-    expect(readFileSync(join(out, 'seed.svg'), 'utf8')).toBe(single([seed]));
+    expect(readFileSync(join(out, 'seed.svg'), 'utf8')).toBe(await single([seed]));
     expect(readdirSync(out).sort()).toEqual(['bad.svg', 'golf.svg', 'seed.svg']);
     expect(summary(r.err).failed).toBe(2);
   });
@@ -136,7 +136,7 @@ describe('x3d-svg --turntable', () => {
     const views = pictures(a);
     expect(Object.keys(views)).toEqual(['seed-0.svg', 'seed-1.svg', 'seed-2.svg', 'seed-3.svg', 'seed-4.svg', 'seed-5.svg', 'seed-6.svg', 'seed-7.svg']);
     expect(pictures(b)).toEqual(views);
-    expect(views['seed-0.svg']).toBe(single([seed]));
+    expect(views['seed-0.svg']).toBe(await single([seed]));
     expect(new Set(Object.values(views)).size).toBe(8);
   });
 

@@ -1,0 +1,157 @@
+/**
+ * The command's files: reading an input with a byte limit, making the
+ * output directory, telling whether an output is an input, and writing a
+ * picture so that nothing partial is ever left — not by a failed write,
+ * not by Ctrl-C or SIGTERM in the middle of one.
+ */
+
+import { closeSync, fstatSync, mkdirSync, openSync, readSync, renameSync, statSync, unlinkSync, writeFileSync } from 'node:fs';
+import { open } from 'node:fs/promises';
+import { basename, dirname, join, resolve } from 'node:path';
+import { checkBytes } from './x3d/decode.js';
+
+/** A read that asks for more than maxBytes stops at the first byte past it. */
+const CHUNK = 1 << 20;
+
+/**
+ * The bytes of a file, a pipe or a device, read until its end or until
+ * more than `maxBytes` have come (a LimitError: `/dev/zero` or an endless
+ * pipe stop there, at once, instead of filling the memory). A regular file
+ * larger than the limit is refused from its size before anything is read.
+ */
+export function readLimited(path: string, maxBytes: number): Uint8Array {
+  const fd = openSync(path, 'r');
+  try {
+    const st = fstatSync(fd);
+    if (st.isDirectory()) throw Object.assign(new Error('it is a directory'), { code: 'EISDIR' });
+    if (st.isFile()) checkBytes(st.size, maxBytes);
+    const chunks: Uint8Array[] = [];
+    let total = 0;
+    for (;;) {
+      const buffer = new Uint8Array(Math.min(CHUNK, maxBytes - total + 1));
+      const n = readSync(fd, buffer, 0, buffer.length, null);
+      if (n === 0) break;
+      total += n;
+      checkBytes(total, maxBytes);
+      chunks.push(n === buffer.length ? buffer : buffer.subarray(0, n));
+    }
+    if (chunks.length === 1) return chunks[0]!;
+    const out = new Uint8Array(total);
+    let at = 0;
+    for (const c of chunks) { out.set(c, at); at += c.length; }
+    return out;
+  } finally {
+    closeSync(fd);
+  }
+}
+
+/**
+ * Makes a directory and the missing ones above it, one at a time, so that
+ * any failure is an error at once (a recursive mkdir under /proc can go on
+ * failing quietly forever). A part of the path that exists and is not a
+ * directory is an ENOTDIR error.
+ */
+export function makeDirectory(dir: string): void {
+  const missing: string[] = [];
+  for (let d = resolve(dir); ; d = dirname(d)) {
+    let st;
+    try {
+      st = statSync(d);
+    } catch (e) {
+      if ((e as NodeJS.ErrnoException).code !== 'ENOENT' || dirname(d) === d) throw e;
+      missing.push(d);
+      continue;
+    }
+    if (!st.isDirectory()) throw Object.assign(new Error(`${d} is not a directory`), { code: 'ENOTDIR' });
+    break;
+  }
+  for (let i = missing.length - 1; i >= 0; i--) {
+    try {
+      mkdirSync(missing[i]!);
+    } catch (e) {
+      // made meanwhile by someone else is fine; anything else is not
+      if ((e as NodeJS.ErrnoException).code !== 'EEXIST' || !statSync(missing[i]!).isDirectory()) throw e;
+    }
+  }
+}
+
+/** The identity of a file that exists (device and inode, so links count as the same file), or null. */
+export function fileIdentity(path: string): string | null {
+  try {
+    const st = statSync(path);
+    return `${st.dev}:${st.ino}`;
+  } catch {
+    return null;
+  }
+}
+
+/** The temporary file a picture is written to before it is renamed into place. */
+function tempFor(path: string): string {
+  return join(dirname(path), `.${basename(path)}.${process.pid}.tmp`);
+}
+
+/** Writes `text` (or its UTF-8 bytes) to `path` atomically: a temporary file, then a rename. */
+export function writeAtomic(path: string, text: string | Uint8Array): void {
+  const tmp = tempFor(path);
+  try {
+    writeFileSync(tmp, text);
+    renameSync(tmp, path);
+  } catch (e) {
+    try { unlinkSync(tmp); } catch { /* it was never created */ }
+    throw e;
+  }
+}
+
+/** Thrown by writeInterruptible when a signal stopped it; nothing was left behind. */
+export class Interrupted extends Error {
+  constructor(readonly signal: NodeJS.Signals) {
+    super(`interrupted by ${signal}`);
+  }
+}
+
+/**
+ * writeAtomic for one large picture, in chunks, giving way between them so
+ * that SIGINT or SIGTERM are heard mid-write: the temporary file is then
+ * removed and Interrupted thrown, and the output is as it was.
+ *
+ * For the tests only: X3DSVG_TEST_STALL=1 stops after the first chunk until
+ * a signal comes, saying so on standard error, so a test can interrupt a
+ * write at a known point.
+ */
+export async function writeInterruptible(path: string, text: string, stderr: (t: string) => void): Promise<void> {
+  const tmp = tempFor(path);
+  let signal: NodeJS.Signals | null = null;
+  let wake: (() => void) | null = null;
+  const onSignal = (s: NodeJS.Signals): void => {
+    signal ??= s;
+    wake?.();
+  };
+  process.on('SIGINT', onSignal);
+  process.on('SIGTERM', onSignal);
+  let made = false;
+  try {
+    const bytes = new TextEncoder().encode(text);
+    const file = await open(tmp, 'w');
+    made = true;
+    try {
+      for (let at = 0; at < bytes.length || at === 0; at += CHUNK) {
+        await file.write(bytes, at, Math.min(CHUNK, bytes.length - at));
+        if (at === 0 && process.env.X3DSVG_TEST_STALL === '1') {
+          stderr('x3d-svg: stalled for a test\n');
+          await new Promise<void>((r) => { wake = r; if (signal) r(); });
+        }
+        if (signal) throw new Interrupted(signal);
+        if (bytes.length === 0) break;
+      }
+    } finally {
+      await file.close();
+    }
+    renameSync(tmp, path);
+  } catch (e) {
+    if (made) try { unlinkSync(tmp); } catch { /* gone already */ }
+    throw e;
+  } finally {
+    process.off('SIGINT', onSignal);
+    process.off('SIGTERM', onSignal);
+  }
+}
