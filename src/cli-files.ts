@@ -138,7 +138,9 @@ export async function writeInterruptible(path: string, text: string, stderr: (t:
         await file.write(bytes, at, Math.min(CHUNK, bytes.length - at));
         if (at === 0 && process.env.X3DSVG_TEST_STALL === '1') {
           stderr('x3d-svg: stalled for a test\n');
+          const alive = setInterval(() => {}, 1000); // a pending promise alone does not keep Node running
           await new Promise<void>((r) => { wake = r; if (signal) r(); });
+          clearInterval(alive);
         }
         if (signal) throw new Interrupted(signal);
         if (bytes.length === 0) break;

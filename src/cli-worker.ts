@@ -13,6 +13,7 @@
  * another worker.
  */
 
+import { existsSync } from 'node:fs';
 import { basename } from 'node:path';
 import { parentPort, workerData } from 'node:worker_threads';
 import { FrameRenderer, type FrameSettings, type FrameTask } from './cli-frame.js';
@@ -26,14 +27,21 @@ const encoder = new TextEncoder();
 /**
  * For the tests only: X3DSVG_WORKER_FAULT=crash:NAME (an uncaught
  * exception) or exit:NAME (the thread ends) when a frame of the file named
- * NAME comes in, to show that a worker that dies costs its frame and no more.
+ * NAME comes in, to show that a worker that dies costs its frame and no
+ * more; stall:NAME keeps the thread busy on it until the file named by
+ * X3DSVG_WORKER_RELEASE exists, to show that a slow file holds up nothing else.
  */
-const fault = /^(crash|exit):(.+)$/.exec(process.env.X3DSVG_WORKER_FAULT ?? '');
+const fault = /^(crash|exit|stall):(.+)$/.exec(process.env.X3DSVG_WORKER_FAULT ?? '');
 
 port.on('message', (task: FrameTask) => {
   if (fault && basename(task.file) === fault[2]) {
     if (fault[1] === 'exit') process.exit(3);
-    throw new Error(`fault injected for ${fault[2]}`);
+    if (fault[1] === 'stall') {
+      const wait = new Int32Array(new SharedArrayBuffer(4));
+      while (!existsSync(process.env.X3DSVG_WORKER_RELEASE ?? '')) Atomics.wait(wait, 0, 0, 20);
+    } else {
+      throw new Error(`fault injected for ${fault[2]}`);
+    }
   }
   const result = renderer.render(task);
   // The picture goes as UTF-8 bytes, moved rather than copied: the command's

@@ -17,13 +17,13 @@
  * not run, and are hidden once the element is upgraded.
  */
 
-import { LimitError } from '../limits.js';
+import { DEFAULT_LIMITS, LimitError } from '../limits.js';
 import { OptionError } from '../options.js';
 import type { TessellationOption } from '../tessellate/detail.js';
 import { VIEW_NAMES, type ViewName } from '../ui/navigate.js';
 import { Viewer, type NavigationMode, type ViewerOptions } from '../ui/viewer.js';
 import type { X3DScene } from '../x3d/graph.js';
-import { decodeX3D } from '../x3d/decode.js';
+import { checkBytes, decodeX3D } from '../x3d/decode.js';
 import { X3DParseError, parseX3D } from '../x3d/parse.js';
 import { inlineX3DText } from './inline.js';
 
@@ -268,11 +268,12 @@ export function createElementClass(): CustomElementConstructor {
         .then(async (res) => {
           if (!res.ok) throw new Error(`Could not load ${name}: the server answered ${res.status} ${res.statusText}`.trim());
           const charset = /charset\s*=\s*"?([\w.-]+)/i.exec(res.headers.get('content-type') ?? '')?.[1];
-          return res.arrayBuffer().then((buffer) => decodeX3D(new Uint8Array(buffer), name, charset));
+          return decodeX3D(await readBody(res, DEFAULT_LIMITS.maxBytes, abort), name, charset);
         })
         .then((text) => finish(text, null), (e: unknown) => {
           if ((e as Error)?.name === 'AbortError') return;
-          if (e instanceof X3DParseError) return finish(null, e); // bytes that are not text in their encoding
+          // bytes that are not text in their encoding, a format not read, a file past maxBytes
+          if (e instanceof X3DParseError || e instanceof LimitError) return finish(null, e);
           let error = e instanceof Error ? e : new Error(String(e));
           if (!/^Could not load/.test(error.message)) {
             const why = location.protocol === 'file:'
@@ -473,6 +474,40 @@ function oneOf<T extends string>(name: string, value: string, allowed: readonly 
 }
 
 /** A viewpoint attribute: a number is an index, anything else a description or DEF. */
+/**
+ * A response's body, read as it streams in and given up (the request
+ * aborted) as soon as it passes `maxBytes`: a server that sends without end
+ * costs a few chunks, not the page's memory. A Content-Length past the
+ * limit is refused before anything is read.
+ */
+async function readBody(res: Response, maxBytes: number, abort: AbortController | null): Promise<Uint8Array> {
+  const declared = Number(res.headers.get('content-length'));
+  if (declared > 0) checkBytes(declared, maxBytes);
+  const reader = res.body?.getReader?.();
+  if (!reader) {
+    const bytes = new Uint8Array(await res.arrayBuffer());
+    checkBytes(bytes.length, maxBytes);
+    return bytes;
+  }
+  const chunks: Uint8Array[] = [];
+  let total = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    total += value.length;
+    if (total > maxBytes) {
+      abort?.abort();
+      reader.cancel().catch(() => {});
+      checkBytes(total, maxBytes);
+    }
+    chunks.push(value);
+  }
+  const out = new Uint8Array(total);
+  let at = 0;
+  for (const c of chunks) { out.set(c, at); at += c.length; }
+  return out;
+}
+
 function viewpointOf(v: string | null): number | string | undefined {
   if (v === null || v === '') return undefined;
   return /^\d+$/.test(v) ? Number(v) : v;

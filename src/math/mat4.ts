@@ -26,18 +26,26 @@ export function copy(out: Mat4, a: ReadonlyMat4): Mat4 {
 
 /** out = a · b (apply b first, then a). */
 export function multiply(out: Mat4, a: ReadonlyMat4, b: ReadonlyMat4): Mat4 {
-  const a00 = a[0]!, a01 = a[1]!, a02 = a[2]!, a03 = a[3]!;
-  const a10 = a[4]!, a11 = a[5]!, a12 = a[6]!, a13 = a[7]!;
-  const a20 = a[8]!, a21 = a[9]!, a22 = a[10]!, a23 = a[11]!;
-  const a30 = a[12]!, a31 = a[13]!, a32 = a[14]!, a33 = a[15]!;
+  multiplyAt(out, 0, a, 0, b);
+  return out;
+}
+
+/**
+ * The matrices at offsets of flat arrays of them: out[o … o + 15] =
+ * a[ao … ao + 15] · b. `out` may be `a` (a is read first), not `b`.
+ */
+export function multiplyAt(out: Float64Array, o: number, a: ArrayLike<number>, ao: number, b: ReadonlyMat4): void {
+  const a00 = a[ao]!, a01 = a[ao + 1]!, a02 = a[ao + 2]!, a03 = a[ao + 3]!;
+  const a10 = a[ao + 4]!, a11 = a[ao + 5]!, a12 = a[ao + 6]!, a13 = a[ao + 7]!;
+  const a20 = a[ao + 8]!, a21 = a[ao + 9]!, a22 = a[ao + 10]!, a23 = a[ao + 11]!;
+  const a30 = a[ao + 12]!, a31 = a[ao + 13]!, a32 = a[ao + 14]!, a33 = a[ao + 15]!;
   for (let c = 0; c < 4; c++) {
     const b0 = b[c * 4]!, b1 = b[c * 4 + 1]!, b2 = b[c * 4 + 2]!, b3 = b[c * 4 + 3]!;
-    out[c * 4] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
-    out[c * 4 + 1] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
-    out[c * 4 + 2] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
-    out[c * 4 + 3] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
+    out[o + c * 4] = a00 * b0 + a10 * b1 + a20 * b2 + a30 * b3;
+    out[o + c * 4 + 1] = a01 * b0 + a11 * b1 + a21 * b2 + a31 * b3;
+    out[o + c * 4 + 2] = a02 * b0 + a12 * b1 + a22 * b2 + a32 * b3;
+    out[o + c * 4 + 3] = a03 * b0 + a13 * b1 + a23 * b2 + a33 * b3;
   }
-  return out;
 }
 
 export function fromTranslation(out: Mat4, x: number, y: number, z: number): Mat4 {

@@ -83,7 +83,7 @@ export interface ShapeInstance {
   readonly shape: ShapeNode;
   readonly geometry: GeometryNode;
   readonly kind: PrimitiveKind;
-  /** The Transform instance the shape sits in (SceneState.transforms), or −1 for none. */
+  /** The Transform instance the shape sits in (see SceneState.transformNodes), or −1 for none. */
   readonly parent: number;
   /** World matrix times the primitive's size: maps the unit mesh to world space. */
   readonly object: mat4.Mat4;
@@ -157,14 +157,6 @@ function sameMatrix(a: mat4.ReadonlyMat4, b: mat4.ReadonlyMat4): boolean {
 
 /** A Transform's local matrix, computed once and again only after the Transform changed. */
 interface LocalMatrix { matrix: mat4.Mat4; stale: boolean }
-
-/** One instance of a Transform (one per path to it): its node, the instance it sits in, its world matrix. */
-export interface TransformInstance {
-  readonly node: TransformNode;
-  /** The enclosing Transform instance, or −1; always one made before this one. */
-  readonly parent: number;
-  readonly world: mat4.Mat4;
-}
 
 /** What one Shape node resolves to, shared by all its instances. */
 interface ResolvedLook {
@@ -271,8 +263,14 @@ export class SceneState {
   readonly shapes: ShapeInstance[] = [];
   readonly lights: LightInstance[] = [];
   readonly viewpoints: ViewpointInstance[] = [];
-  /** Transform instances in the order they were met, each after the one it sits in. */
-  readonly transforms: TransformInstance[] = [];
+  /**
+   * Transform instances (one per path to a Transform) in the order they
+   * were met, each after the one it sits in: their nodes, the instance each
+   * sits in (−1 for none), and their world matrices, 16 numbers each.
+   */
+  readonly transformNodes: TransformNode[] = [];
+  transformParents = new Int32Array(64);
+  worlds = new Float64Array(64 * 16);
   readonly navigationInfo: NavigationInfoNode | null;
   readonly title: string;
   /** The first WorldInfo's info strings. */
@@ -353,7 +351,15 @@ export class SceneState {
     for (const n of nodes) {
       switch (n.nodeType) {
         case 'Transform': {
-          const t = this.transforms.push({ node: n, parent, world: mat4.create() }) - 1;
+          const t = this.transformNodes.push(n) - 1;
+          if (t >= this.transformParents.length) {
+            const parents = new Int32Array(t * 2), worlds = new Float64Array(t * 32);
+            parents.set(this.transformParents);
+            worlds.set(this.worlds);
+            this.transformParents = parents;
+            this.worlds = worlds;
+          }
+          this.transformParents[t] = parent;
           this.walk(n.children, t, lights, depth + 1);
           break;
         }
@@ -382,8 +388,8 @@ export class SceneState {
   /** " (copies of DEF 'a' inside DEF 'b')": the innermost and outermost named Transforms around an instance. */
   private named(parent: number): string {
     let inner: string | undefined, outer: string | undefined;
-    for (let t = parent; t >= 0; t = this.transforms[t]!.parent) {
-      const def = this.transforms[t]!.node.DEF;
+    for (let t = parent; t >= 0; t = this.transformParents[t]!) {
+      const def = this.transformNodes[t]!.DEF;
       if (def === undefined) continue;
       inner ??= def;
       outer = def;
@@ -493,9 +499,17 @@ export class SceneState {
     return (!!coord && changed.has(coord)) || (!!g.color && changed.has(g.color)) || (!!g.normal && changed.has(g.normal));
   }
 
+  /** The world matrix of Transform instance t (the identity for −1) into out. */
+  private worldOf(out: mat4.Mat4, t: number): mat4.Mat4 {
+    if (t < 0) return mat4.identity(out);
+    const w = this.worlds;
+    for (let k = 0; k < 16; k++) out[k] = w[t * 16 + k]!;
+    return out;
+  }
+
   /** World matrices and bounds of one shape. */
   private place(s: ShapeInstance): void {
-    if (s.parent >= 0) _m.set(this.transforms[s.parent]!.world); else mat4.identity(_m);
+    this.worldOf(_m, s.parent);
     const scale = sizeScale(_s, s.geometry);
     s.drawable = false;
     if (!scale) return;
@@ -519,17 +533,16 @@ export class SceneState {
 
   private refresh(all: boolean): void {
     // Transform instances, parents first: one matrix product each, and only where something above changed.
-    const transforms = this.transforms, changed = this.changed;
-    if (this.moved.length < transforms.length) this.moved = new Uint8Array(transforms.length);
+    const nodes = this.transformNodes, parents = this.transformParents, worlds = this.worlds, changed = this.changed;
+    if (this.moved.length < nodes.length) this.moved = new Uint8Array(nodes.length);
     const moved = this.moved;
-    for (let i = 0; i < transforms.length; i++) {
-      const t = transforms[i]!;
-      const up = t.parent >= 0 && moved[t.parent] === 1;
-      moved[i] = all || up || changed.has(t.node) ? 1 : 0;
+    for (let i = 0; i < nodes.length; i++) {
+      const parent = parents[i]!;
+      moved[i] = all || (parent >= 0 && moved[parent] === 1) || changed.has(nodes[i]!) ? 1 : 0;
       if (moved[i] === 0) continue;
-      const local = localMatrix(t.node, this.locals);
-      if (t.parent >= 0) mat4.multiply(t.world, transforms[t.parent]!.world, local);
-      else t.world.set(local);
+      const local = localMatrix(nodes[i]!, this.locals);
+      if (parent >= 0) mat4.multiplyAt(worlds, i * 16, worlds, parent * 16, local);
+      else worlds.set(local, i * 16);
     }
     // What Shape nodes and mesh geometry resolve to, once per node however many instances share it.
     for (const [shape, look] of this.looks) {
@@ -565,7 +578,7 @@ export class SceneState {
     for (const l of this.lights) {
       if (!all && !this.touches(l.parent, l.node)) continue;
       lightChanged = true;
-      if (l.parent >= 0) _m.set(transforms[l.parent]!.world); else mat4.identity(_m);
+      this.worldOf(_m, l.parent);
       const n = l.node;
       if (n.nodeType !== 'PointLight') {
         const [dx, dy, dz] = n.direction;
@@ -584,7 +597,7 @@ export class SceneState {
     placed.length = 0;
     for (const v of this.viewpoints) {
       if (!all && !this.touches(v.parent, v.node)) continue;
-      if (v.parent >= 0) v.world.set(transforms[v.parent]!.world); else mat4.identity(v.world);
+      this.worldOf(v.world, v.parent);
     }
   }
 

@@ -207,6 +207,8 @@ export class ClusterBsp {
   readonly sorted: boolean;
   /** Built in its one member's own coordinates (BspBuildOptions.objectSpace): positions, planes and cuts are object space. */
   readonly objectSpace: boolean;
+  /** Sorted because the caller's budget was smaller than the build's own: more budget might build it. */
+  readonly starved: boolean;
   /** Fragment centroids, for the sorted fallback only. */
   private readonly centroids: Float64Array;
 
@@ -291,6 +293,7 @@ export class ClusterBsp {
       return index;
     };
     let sorted = hopeless;
+    const ownLimit = Math.min(BUDGET_CAP, Math.max(BUDGET_FLOOR, BUDGET_PER_FACE * facesIn));
     if (hopeless) nodes.push({ kind: SORTED, plane: null, front: -1, back: -1, frags: [] });
     else if (pieces.length > 0) {
       try {
@@ -307,6 +310,7 @@ export class ClusterBsp {
       }
     }
     this.sorted = sorted;
+    this.starved = sorted && given < ownLimit;
     this.cutPlanes = Float64Array.from(cuts);
     cuts = [];
 

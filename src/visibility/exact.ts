@@ -182,8 +182,8 @@ export class ExactVisibility {
     if (c.members.length === 1) {
       const s = scene.shapes[c.members[0]!]!, mesh = meshes[s.id]!;
       const shared = this.meshBsps.get(mesh);
-      // a shared BSP that had to be sorted for want of budget is tried again when there is more
-      if (shared && (!shared.sorted || this.left <= 0)) return shared;
+      // a shared BSP that had to be sorted for want of the scene's budget is tried again when there is budget left
+      if (shared && (!shared.starved || this.left <= 0)) return shared;
       const h = s.hullBounds;
       const bsp = this.charge(new ClusterBsp([{ shape: s, mesh }], EPS * (h[3]! + Math.hypot(h[0]!, h[1]!, h[2]!)),
         { budget: Math.max(0, this.left), objectSpace: true }));
@@ -318,7 +318,7 @@ export class ExactVisibility {
       for (let v = u + 1; v < n; v++) {
         const j = byX[v]!;
         // a pile of boxes that all overlap makes this quadratic: the budget stops it
-        if ((++swept & 1023) === 0) this.spend(1024);
+        if ((++swept & 1023) === 0) this.spend(2048); // an iteration costs about two coordinates read
         if (box[j * 6]! > box[i * 6 + 1]! + eps) break;
         if (box[j * 6 + 2]! > box[i * 6 + 3]! + eps || box[i * 6 + 2]! > box[j * 6 + 3]! + eps) continue;
         if (box[j * 6 + 4]! > box[i * 6 + 5]! + eps || box[i * 6 + 4]! > box[j * 6 + 5]! + eps) continue;

@@ -62,9 +62,38 @@ function tokens(text: string): string[] {
 const NUMBER = /^[+-]?(?:\d+\.?\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?|0[xX][0-9a-fA-F]+)$/;
 const HEX = /^[+-]?0[xX]/;
 
+/**
+ * Whether a token is a plain decimal number — [+-] digits [. digits] [e [+-] digits],
+ * or .digits — checked by its characters (the regular expression's job,
+ * done in a loop: a field can hold millions of tokens). Hexadecimal
+ * tokens take the regular expression.
+ */
+function isDecimal(tok: string): boolean {
+  const n = tok.length;
+  let i = 0, c = tok.charCodeAt(0);
+  if (c === 43 || c === 45) c = tok.charCodeAt(++i);
+  let digits = 0;
+  while (c >= 48 && c <= 57) { digits++; c = tok.charCodeAt(++i); }
+  if (c === 46) {
+    c = tok.charCodeAt(++i);
+    while (c >= 48 && c <= 57) { digits++; c = tok.charCodeAt(++i); }
+  }
+  if (digits === 0) return false;
+  if (c === 101 || c === 69) {
+    c = tok.charCodeAt(++i);
+    if (c === 43 || c === 45) c = tok.charCodeAt(++i);
+    let e = 0;
+    while (c >= 48 && c <= 57) { e++; c = tok.charCodeAt(++i); }
+    if (e === 0) return false;
+  }
+  return i === n;
+}
+
 function parseNumber(tok: string, integer: boolean): number | null {
-  if (!NUMBER.test(tok)) return null;
-  const v = HEX.test(tok) ? parseInt(tok, 16) : Number(tok);
+  let v: number;
+  if (isDecimal(tok)) v = Number(tok);
+  else if (NUMBER.test(tok)) v = HEX.test(tok) ? parseInt(tok, 16) : Number(tok);
+  else return null;
   if (!Number.isFinite(v)) return null;
   if (integer && (!Number.isInteger(v) || v < -2147483648 || v > 2147483647)) return null;
   return v;

@@ -17,7 +17,7 @@ import {
 } from './nodes.js';
 import { parseXmlWithDom } from './xml-dom.js';
 import { parseXmlWithoutDom } from './xml-fxp.js';
-import { X3DParseError, assignPositions, scanXml, type XmlElement } from './xml.js';
+import { X3DParseError, assignPositions, blankMarkup, scanXml, type XmlElement } from './xml.js';
 import { LimitError, count, limitOf, type Limits } from '../limits.js';
 import { declaredPolygons, isMeshGeometry } from './indices.js';
 import { formatOfText } from './sniff.js';
@@ -291,14 +291,14 @@ function show(v: FieldValue | null): string {
   return JSON.stringify(v);
 }
 
-function readXml(text: string, options: ParseOptions, maxDepth: number): XmlElement {
+function readXml(text: string, options: ParseOptions, maxDepth: number, blanks: readonly number[]): XmlElement {
   const mode = options.parser ?? 'auto';
   const Dom = options.DOMParser ?? (typeof DOMParser === 'undefined' ? undefined : DOMParser);
   if (mode === 'dom' || (mode === 'auto' && Dom)) {
     if (!Dom) throw new Error("parseX3D: parser 'dom' needs a DOMParser (pass options.DOMParser)");
     return parseXmlWithDom(text, options.file, maxDepth, Dom);
   }
-  return parseXmlWithoutDom(text, options.file, maxDepth);
+  return parseXmlWithoutDom(blankMarkup(text, blanks), options.file, maxDepth);
 }
 
 /**
@@ -321,7 +321,7 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
   const tags = scanXml(text, { maxDepth, maxElements: limitOf(options, 'maxElements'), maxValues: limitOf(options, 'maxValues') }, file);
   let root: XmlElement;
   try {
-    root = readXml(text, options, maxDepth);
+    root = readXml(text, options, maxDepth, tags.blanks);
   } catch (e) {
     if (e instanceof X3DParseError && e.line === 0) {
       throw new X3DParseError(e.reason, 1, 1, file);

@@ -1,10 +1,12 @@
 /**
  * XML front end for places without a DOM (Node, workers): fast-xml-parser.
- * Its validator gives the line and column of malformed input; its
- * order-preserving output is folded into the shared `XmlElement` tree.
+ * Its order-preserving output is folded into the shared `XmlElement` tree.
+ * The scan before it (./xml.ts) has checked that the text is well-formed,
+ * so the library's own validator is not run: on a field of millions of
+ * values it took seconds and gigabytes the parse itself does not.
  */
 
-import { XMLParser, XMLValidator } from 'fast-xml-parser';
+import { XMLParser } from 'fast-xml-parser';
 import { X3DParseError, normalizeAttribute, type XmlElement } from './xml.js';
 
 const OPTIONS = {
@@ -17,7 +19,7 @@ const OPTIONS = {
   processEntities: false, // decoded by normalizeAttribute, like a DOM would
   ignoreDeclaration: true,
   ignorePiTags: true,
-  trimValues: true,
+  trimValues: false, // an attribute keeps its spaces, as in a DOM
 } as const;
 
 const parsers = new Map<number, XMLParser>();
@@ -57,11 +59,6 @@ function convert(item: Ordered, depth: number, maxDepth: number): XmlElement | n
 }
 
 export function parseXmlWithoutDom(text: string, file: string | undefined, maxDepth: number): XmlElement {
-  const check = XMLValidator.validate(text, { allowBooleanAttributes: false });
-  if (check !== true) {
-    const { msg, line, col } = check.err;
-    throw new X3DParseError(`malformed XML: ${msg}`, line, col, file);
-  }
   let doc: Ordered[];
   try {
     doc = parserFor(maxDepth).parse(text) as Ordered[];

@@ -62,8 +62,16 @@ export class LineIndex {
   }
 }
 
+/** NameStartChar (XML 1.0 fifth edition, [4]); a surrogate stands for the characters past U+FFFF, which all are. */
 const isNameStart = (c: number): boolean =>
-  (c >= 65 && c <= 90) || (c >= 97 && c <= 122) || c === 95 || c === 58 || c > 127;
+  (c >= 97 && c <= 122) || (c >= 65 && c <= 90) || c === 95 || c === 58
+  || (c >= 0xc0 && (c <= 0xd6 || (c >= 0xd8 && c <= 0xf6) || (c >= 0xf8 && c <= 0x2ff) || (c >= 0x370 && c <= 0x37d)
+    || (c >= 0x37f && c <= 0x1fff) || c === 0x200c || c === 0x200d || (c >= 0x2070 && c <= 0x218f) || (c >= 0x2c00 && c <= 0x2fef)
+    || (c >= 0x3001 && c <= 0xd7ff) || (c >= 0xd800 && c <= 0xdb7f) || (c >= 0xdc00 && c <= 0xdfff)
+    || (c >= 0xf900 && c <= 0xfdcf) || (c >= 0xfdf0 && c <= 0xfffd)));
+/** NameChar ([4a]). */
+const isNameChar = (c: number): boolean =>
+  isNameStart(c) || (c >= 48 && c <= 57) || c === 45 || c === 46 || c === 0xb7 || (c >= 0x300 && c <= 0x36f) || c === 0x203f || c === 0x2040;
 /** XML white space (S, XML 1.0 §2.3). */
 const isSpace = (c: number): boolean => c === 32 || c === 9 || c === 10 || c === 13;
 /** Ends a tag or attribute name: white space, '/', '>' or '='. */
@@ -86,6 +94,31 @@ export interface ScanLimits {
 export interface StartTags {
   offsets: number[];
   names: string[];
+  /**
+   * The DOCTYPE, comments, processing instructions and CDATA sections, as
+   * [start, end) pairs: markup that holds no element or attribute, which
+   * fast-xml-parser need not see (it misreads a quote in a processing
+   * instruction, for one) — see blankMarkup.
+   */
+  blanks: number[];
+}
+
+/**
+ * The text with the scan's blanks replaced by spaces (line ends kept):
+ * what fast-xml-parser reads, the same elements and attributes at the same
+ * places, and none of the markup it could misread.
+ */
+export function blankMarkup(text: string, blanks: readonly number[]): string {
+  if (blanks.length === 0) return text;
+  const parts: string[] = [];
+  let at = 0;
+  for (let i = 0; i < blanks.length; i += 2) {
+    const a = blanks[i]!, b = blanks[i + 1]!;
+    parts.push(text.slice(at, a), text.slice(a, b).replace(/[^\n]/g, ' '));
+    at = b;
+  }
+  parts.push(text.slice(at));
+  return parts.join('');
 }
 
 /** Characters the scan's searches passed over, for the test that the scan stays linear. */
@@ -94,6 +127,7 @@ export interface ScanWork {
 }
 
 const ENTITY_REFUSED = 'entity declarations are not supported: X3D files do not need them, and expanding them can be abused';
+const SUBSET_REFUSED = "a DOCTYPE with an internal subset is not supported (X3D files do not need one): only white space may stand between its brackets";
 const DECLARATIONS: readonly (readonly [string, string])[] = [
   ['<!ENTITY', ENTITY_REFUSED],
   ['<!ATTLIST', 'attribute-list declarations (<!ATTLIST>) are not supported: X3D files do not need them, and their defaults would give elements attributes the file does not show'],
@@ -113,12 +147,16 @@ const PUBID = /^[\x20\x0d\x0a a-zA-Z0-9\-'()+,./:=?;!*#@$_%]*$/;
  * before a front end copies it), end tags that do not match, anything after
  * the root element, unclosed comments, CDATA, tags and attribute values,
  * repeated attributes, a raw '<' or a stray '&' in a value, characters XML
- * forbids, prefixes with no namespace, and a DOCTYPE whose internal subset
- * declares anything (read by XML's own grammar for comments, processing
- * instructions and quoted literals: the DOM would apply the declarations —
- * entities, which expand, and attribute defaults — and fast-xml-parser
- * would not). Both front ends then report every such error at the same
- * place.
+ * forbids, names XML or its namespaces do not allow, and a DOCTYPE with
+ * an internal subset. No X3D file needs one, and what it declares would
+ * change what the file means — entities, which expand, and attribute
+ * defaults — in the DOM and not in fast-xml-parser; parsers even disagree
+ * about where a subset ends (jsdom's takes a quote in a processing
+ * instruction there for the start of a string). So only white space may
+ * stand between its brackets; the subset is still read by XML's grammar
+ * for comments, processing instructions and declarations, to name the
+ * first declaration it holds. Both front ends then report every such
+ * error at the same place.
  *
  * Linear in the text: every search for the next '&', ']]>', '<' or
  * forbidden character remembers what it found, so no stretch of text is
@@ -128,6 +166,7 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
   const { maxDepth, maxElements, maxValues } = limits;
   const offsets: number[] = [];
   const names: string[] = [];
+  const blanks: number[] = [];
   const n = text.length;
   const maxAttributes = 4 * maxElements;
   let attributes = 0;
@@ -202,6 +241,27 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
     }
     return count > maxValues ? count : 0;
   };
+  // A processing instruction <?target …?> from j to the '?>' at e: its target a name, and
+  // 'xml' (any case) only as the declaration at the very start of the file.
+  const checkPi = (j: number, e: number): void => {
+    let k = j + 2;
+    if (!isNameStart(text.charCodeAt(k))) fail(k, 'malformed XML: a processing instruction needs a target name');
+    while (k < e && isNameChar(text.charCodeAt(k)) && text.charCodeAt(k) !== 58) k++;
+    // Namespaces in XML (§6): no colon in a target
+    if (k < e && !isSpace(text.charCodeAt(k))) fail(k, `malformed XML: '${text[k]}' is not allowed in a processing instruction's target`);
+    if (text.slice(j + 2, k).toLowerCase() === 'xml') {
+      if (j !== 0) fail(j, 'malformed XML: the XML declaration (<?xml …?>) must come first in the file');
+      if (!/^<\?xml\s+version\s*=\s*["']1\.\d+["']/.test(text.slice(0, e))) fail(j, 'malformed XML: the XML declaration must begin with its version (<?xml version="1.0" …?>)');
+    }
+    checkChars(j, e);
+  };
+  // A qualified name (Namespaces in XML, [7]): at most one colon, with a name on either side.
+  const checkQName = (name: string, at: number, what: string): void => {
+    const c = name.indexOf(':');
+    if (c >= 0 && (c === 0 || c === name.length - 1 || name.indexOf(':', c + 1) >= 0 || !isNameStart(name.charCodeAt(c + 1)))) {
+      fail(at, `malformed XML: '${name}' is not a ${what} name a namespace can have (prefix:name)`);
+    }
+  };
   // A quoted literal of the DOCTYPE starting at k; returns the offset after it.
   const literal = (k: number, pubid: boolean): number => {
     const q = text[k];
@@ -209,6 +269,8 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
     const e = text.indexOf(q!, k + 1);
     if (e < 0) fail(k, 'malformed XML: a quoted string in the DOCTYPE is never closed');
     if (pubid && !PUBID.test(text.slice(k + 1, e))) fail(k, 'malformed XML: a public identifier holds a character it may not');
+    // XML allows them in a system literal, but Chromium's parser does not, and no DTD's address needs them
+    if (!pubid && /[<>&;]/.test(text.slice(k + 1, e))) fail(k, "malformed XML: a system literal holds one of < > & ;");
     checkChars(k + 1, e);
     return e + 1;
   };
@@ -223,7 +285,7 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
     if (!isSpace(text.charCodeAt(k))) fail(k, 'malformed XML: the DOCTYPE needs white space and the root element\'s name');
     k = skipSpace(k);
     if (!isNameStart(text.charCodeAt(k))) fail(k, 'malformed XML: the DOCTYPE needs the root element\'s name');
-    while (k < n && !endsName(text.charCodeAt(k)) && text[k] !== '[') k++;
+    while (k < n && isNameChar(text.charCodeAt(k))) k++;
     let s = skipSpace(k);
     if (s > k && (text.startsWith('SYSTEM', s) || text.startsWith('PUBLIC', s))) {
       const pub = text.startsWith('PUBLIC', s);
@@ -240,10 +302,16 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
     }
     k = s;
     if (text[k] === '[') {
+      let held = -1; // the first comment or processing instruction in the subset
       for (k++; ;) {
         k = skipSpace(k);
         if (k >= n) fail(j, "malformed XML: the DOCTYPE's internal subset is never closed (])");
-        if (text[k] === ']') { k++; break; }
+        if (text[k] === ']') {
+          if (held >= 0) fail(held, SUBSET_REFUSED);
+          k++;
+          break;
+        }
+        if (held < 0 && (text.startsWith('<!--', k) || text.startsWith('<?', k))) held = k;
         if (text.startsWith('<!--', k)) {
           const e = text.indexOf('-->', k + 4);
           if (e < 0) fail(k, 'malformed XML: a comment is never closed (-->)');
@@ -256,7 +324,7 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
         if (text.startsWith('<?', k)) {
           const e = text.indexOf('?>', k + 2);
           if (e < 0) fail(k, 'malformed XML: a processing instruction is never closed (?>)');
-          checkChars(k, e);
+          checkPi(k, e);
           k = e + 2;
           continue;
         }
@@ -268,6 +336,42 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
     }
     if (text[k] !== '>') fail(k, k >= n ? 'malformed XML: a declaration is never closed (>)' : "malformed XML: the DOCTYPE should end here (>)");
     return k + 1;
+  };
+  // The current element's attribute names, by their place in the text, and an
+  // open-addressing table of them for finding one repeated (a Set of strings
+  // cost seconds on an element of millions of attributes).
+  const attrStarts: number[] = [], attrEnds: number[] = [];
+  let slots = new Int32Array(32), slotStamps = new Uint32Array(32), elementStamp = 0;
+  const sameName = (a: number, b: number): boolean => {
+    const la = attrEnds[a]! - attrStarts[a]!;
+    if (la !== attrEnds[b]! - attrStarts[b]!) return false;
+    for (let i = 0; i < la; i++) if (text.charCodeAt(attrStarts[a]! + i) !== text.charCodeAt(attrStarts[b]! + i)) return false;
+    return true;
+  };
+  const hashes: number[] = [];
+  const place = (a: number, hash: number): boolean => {
+    const mask = slots.length - 1;
+    let i = (hash ^ (hash >>> 16)) & mask;
+    while (slotStamps[i] === elementStamp) {
+      if (sameName(slots[i]!, a)) return false;
+      i = (i + 1) & mask;
+    }
+    slotStamps[i] = elementStamp;
+    slots[i] = a;
+    return true;
+  };
+  /** Notes attribute name text[k, e) of the current element; false when it has been given already. */
+  const addAttribute = (k: number, e: number, hash: number): boolean => {
+    const a = attrStarts.length;
+    attrStarts.push(k);
+    attrEnds.push(e);
+    hashes[a] = hash;
+    if (2 * (a + 1) > slots.length) {
+      slots = new Int32Array(slots.length * 2);
+      slotStamps = new Uint32Array(slots.length);
+      for (let b = 0; b < a; b++) place(b, hashes[b]!);
+    }
+    return place(a, hash);
   };
   // open elements: names, where their start tags are, and the prefixes they declare
   const stack: string[] = [];
@@ -286,20 +390,24 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
       if (dd < e) fail(dd, "malformed XML: '--' is not allowed inside a comment");
       checkChars(j, e);
       i = e + 3;
+      blanks.push(j, i);
     } else if (text.startsWith('<![CDATA[', j)) {
       const e = text.indexOf(']]>', j + 9);
       if (e < 0) fail(j, 'malformed XML: a CDATA section is never closed (]]>)');
       if (stack.length === 0) fail(j, 'malformed XML: a CDATA section outside the root element');
       checkChars(j, e);
       i = e + 3;
+      blanks.push(j, i);
     } else if (text.startsWith('<?', j)) {
       const e = text.indexOf('?>', j + 2);
       if (e < 0) fail(j, 'malformed XML: a processing instruction is never closed (?>)');
-      checkChars(j, e);
+      checkPi(j, e);
       i = e + 2;
+      blanks.push(j, i); // the XML declaration too: fast-xml-parser needs nothing from it
     } else if (text.startsWith('<!', j)) {
       if (rootSeen || stack.length > 0) fail(j, 'malformed XML: a declaration inside or after the root element');
       i = doctype(j);
+      blanks.push(j, i);
     } else if (text.charCodeAt(j + 1) === 47) { // '</'
       const e = text.indexOf('>', j + 2);
       if (e < 0) fail(j, 'malformed XML: an end tag is never closed (>)');
@@ -313,15 +421,19 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
     } else if (isNameStart(text.charCodeAt(j + 1))) {
       if (rootSeen && stack.length === 0) fail(j, 'malformed XML: a second root element');
       let k = j + 1;
-      while (k < n && !endsName(text.charCodeAt(k))) k++;
+      while (k < n && !endsName(text.charCodeAt(k))) {
+        if (!isNameChar(text.charCodeAt(k))) fail(k, `malformed XML: '${text[k]}' is not allowed in an element name`);
+        k++;
+      }
       const name = text.slice(j + 1, k);
+      checkQName(name, j, 'element');
       if (stack.length + 1 > maxDepth) fail(j, `elements are nested deeper than ${maxDepth} levels (the limit maxDepth)`, 'maxDepth');
       if (offsets.length >= maxElements) fail(j, `the document has more than ${maxElements.toLocaleString('en-US')} elements (the limit maxElements)`, 'maxElements');
       offsets.push(j);
       names.push(name);
-      const seen = new Set<string>();
       const prefixes = new Set<string>();
-      const attrsAt: number[] = [];
+      attrStarts.length = attrEnds.length = 0;
+      if (++elementStamp === 0xffffffff) { slotStamps.fill(0); elementStamp = 1; }
       for (;;) {
         const s = k;
         k = skipSpace(k);
@@ -331,15 +443,19 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
         if (c === 60) fail(j, 'malformed XML: a start tag is never closed (>)');
         if (!isNameStart(c)) fail(k, `malformed XML: '${text[k]}' is not allowed in a start tag`);
         if (s === k) fail(k, 'malformed XML: attributes must be separated by white space');
-        let e = k;
-        while (e < n && !endsName(text.charCodeAt(e))) e++;
+        let e = k, hash = 0x811c9dc5;
+        while (e < n && !endsName(text.charCodeAt(e))) {
+          const ch = text.charCodeAt(e);
+          if (!isNameChar(ch)) fail(e, `malformed XML: '${text[e]}' is not allowed in an attribute name`);
+          hash = Math.imul(hash ^ ch, 0x01000193);
+          e++;
+        }
         const attr = text.slice(k, e);
-        if (seen.has(attr)) fail(k, `malformed XML: attribute '${attr}' is repeated`);
+        checkQName(attr, k, 'attribute');
         if (++attributes > maxAttributes) {
           fail(k, `the document has more than ${maxAttributes.toLocaleString('en-US')} attributes (4 for each element the limit maxElements allows)`, 'maxElements');
         }
-        seen.add(attr);
-        attrsAt.push(k);
+        if (!addAttribute(k, e, hash)) fail(k, `malformed XML: attribute '${attr}' is repeated`);
         if (attr.startsWith('xmlns:')) prefixes.add(attr.slice(6));
         const at = k;
         k = skipSpace(e);
@@ -353,6 +469,15 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
         if (lt < end) fail(lt, "malformed XML: '<' is not allowed in an attribute value (write &lt;)");
         checkReferences(k + 1, end);
         checkChars(k + 1, end);
+        if (attr.startsWith('xmlns:')) {
+          // Namespaces in XML (§3): a prefix is bound to a name, never to nothing; xmlns and xml are reserved
+          const prefix = attr.slice(6);
+          if (end === k + 1) fail(at, `malformed XML: the prefix '${prefix}' cannot be bound to an empty namespace name`);
+          if (/\s/.test(text.slice(k + 1, end))) fail(at, `malformed XML: the namespace name of '${prefix}' is a URI, which holds no white space`);
+          if (prefix === 'xmlns' || (prefix === 'xml' && text.slice(k + 1, end) !== 'http://www.w3.org/XML/1998/namespace')) {
+            fail(at, `malformed XML: the prefix '${prefix}' is reserved`);
+          }
+        }
         const values = tooManyValues(k + 1, end);
         if (values > 0) {
           fail(at, `attribute '${attr}' of <${name}> holds ${values.toLocaleString('en-US')} values, more than the limit of `
@@ -366,11 +491,9 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
       const known = (p: string): boolean => p === 'xml' || p === 'xmlns' || prefixes.has(p) || bound.some((b) => b.has(p));
       const colon = name.indexOf(':');
       if (colon > 0 && !known(name.slice(0, colon))) fail(j, `malformed XML: the prefix '${name.slice(0, colon)}' of <${name}> has no namespace`);
-      let a2 = 0;
-      for (const attr of seen) {
-        const c2 = attr.indexOf(':');
-        if (c2 > 0 && !known(attr.slice(0, c2))) fail(attrsAt[a2]!, `malformed XML: the prefix '${attr.slice(0, c2)}' of attribute '${attr}' has no namespace`);
-        a2++;
+      for (let a = 0; a < attrStarts.length; a++) {
+        const attr = text.slice(attrStarts[a]!, attrEnds[a]!), c2 = attr.indexOf(':');
+        if (c2 > 0 && !known(attr.slice(0, c2))) fail(attrStarts[a]!, `malformed XML: the prefix '${attr.slice(0, c2)}' of attribute '${attr}' has no namespace`);
       }
       rootSeen = true;
       if (!selfClosing) { // the element stays open
@@ -385,7 +508,7 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
   }
   if (stack.length > 0) fail(openAt[openAt.length - 1]!, `malformed XML: <${stack[stack.length - 1]}> is never closed`);
   if (!rootSeen) fail(0, 'malformed XML: there is no root element');
-  return { offsets, names };
+  return { offsets, names, blanks };
 }
 
 /** Offsets and names of all start tags, in document order. */

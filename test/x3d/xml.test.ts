@@ -4,13 +4,14 @@ import { LineIndex, X3DParseError, normalizeAttribute, scanStartTags, scanXml, t
 describe('scanStartTags', () => {
   it('finds start tags and skips comments, CDATA, declarations and end tags', () => {
     const text = `<?xml version="1.0"?>
-<!DOCTYPE X3D PUBLIC "ISO//Web3D//DTD X3D 3.3//EN" "http://www.web3d.org/specifications/x3d-3.3.dtd" [ <!-- <Fake/> --> <?pi <Fake/> ?> ]>
+<!DOCTYPE X3D PUBLIC "ISO//Web3D//DTD X3D 3.3//EN" "http://www.web3d.org/specifications/x3d-3.3.dtd" >
+<!-- <Fake/> --> <?pi <Fake/> ?>
 <X3D a="x > y"><!-- <Box/> --><Scene>
 <![CDATA[ <Sphere/> ]]><Shape/></Scene></X3D>`;
     const { offsets, names } = scanStartTags(text);
     expect(names).toEqual(['X3D', 'Scene', 'Shape']);
     const lines = new LineIndex(text);
-    expect(offsets.map((o) => [lines.line(o), lines.column(o)])).toEqual([[3, 1], [3, 31], [4, 24]]);
+    expect(offsets.map((o) => [lines.line(o), lines.column(o)])).toEqual([[4, 1], [4, 31], [5, 24]]);
   });
 });
 
@@ -76,7 +77,13 @@ describe('the DOCTYPE, read by its grammar', () => {
     expect(error(`<!DOCTYPE X3D SYSTEM 'x3d-4.0.dtd'>\n${X3D}`)).toBe('no error');
     expect(error(`<!DOCTYPE X3D>${X3D}`)).toBe('no error');
     expect(error(`<!DOCTYPE X3D [ ]>${X3D}`)).toBe('no error');
-    expect(error(`<!DOCTYPE X3D [ <!-- "a ' quote ]> --> <?note ' "]> ?> ]>${X3D}`)).toBe('no error');
+    expect(error(`<!DOCTYPE X3D [\n\t]>${X3D}`)).toBe('no error');
+  });
+
+  it('refuses an internal subset that holds anything, even comments and processing instructions alone', () => {
+    expect(error(`<!DOCTYPE X3D [ <!-- "a ' quote ]> --> <?note ' "]> ?> ]>${X3D}`)).toBe(
+      'f.x3d:1:17: a DOCTYPE with an internal subset is not supported (X3D files do not need one): only white space may stand between its brackets');
+    expect(error(`<!DOCTYPE X3D [<?pi ?'>'?>]>${X3D}`)).toMatch(/^f\.x3d:1:16: a DOCTYPE with an internal subset is not supported/);
   });
 
   it('a quote in a comment does not hide the declarations after it', () => {
@@ -95,6 +102,8 @@ describe('the DOCTYPE, read by its grammar', () => {
     expect(error(`<!DOCTYPE X3D [<!NOTATION n SYSTEM "x">]>${X3D}`)).toMatch(/^f\.x3d:1:16: notation declarations/);
     expect(error(`<!DOCTYPE X3D [ %ext; ]>${X3D}`)).toMatch(/^f\.x3d:1:17: parameter-entity references/);
     expect(error(`<!DOCTYPE X3D [ <!entity a "b"> ]>${X3D}`)).toMatch(/^f\.x3d:1:17: malformed XML: the DOCTYPE's internal subset may hold only/);
+    // a declaration after comments is named, wherever it is
+    expect(error(`<!DOCTYPE X3D [ <!-- a --> <?b c?> <!ENTITY t "x"> ]>${X3D}`)).toMatch(/^f\.x3d:1:36: entity declarations/);
   });
 
   it('malformed DOCTYPEs, at their place', () => {

@@ -1,0 +1,19 @@
+// Types of bombs.mjs, for the tests.
+export function random(seed: number): () => number;
+export function lumpyMesh(segments: number, rings: number, seed?: number, def?: string): string;
+export function useTree(leaf: string, levels: number, copies: number | number[], group?: string): string;
+export function grid(xd: number, zd: number, heights?: boolean, seed?: number): string;
+export function pointList(values: number): string;
+export function starFace(corners: number): string;
+export function fan(faces: number): string;
+export function siblings(n: number, tag?: string): string;
+export function manyAttributes(n: number): string;
+export function useChain(depth: number): string;
+export interface Bomb {
+  name: string;
+  cls: number;
+  limit: string | null;
+  heavy?: boolean;
+  make: () => string;
+}
+export const BOMBS: Bomb[];

@@ -1,0 +1,146 @@
+// Hostile files made on demand: small texts that declare, repeat or nest
+// their way to enormous work, and large ones just past (or just under) a
+// limit. Shared by the robustness tests (test/robustness/limits.test.ts),
+// which run the small ones and scaled-down limits, and the benchmark
+// (bench/hostile.mjs), which times every one at the default limits and
+// measures its peak memory.
+
+/** mulberry32: a seeded generator, so every run makes the same files. */
+export function random(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+/**
+ * A lumpy closed mesh as an IndexedFaceSet: a sphere of `segments` × `rings`
+ * whose every point is moved in or out at random, so every face has its own
+ * normal (a scanned or modelled object, not a grid of identical faces).
+ * 2 × segments × (rings − 1) triangles.
+ */
+export function lumpyMesh(segments, rings, seed = 1, def = 'mesh') {
+  const r = random(seed), points = [], index = [];
+  points.push('0 1 0');
+  for (let j = 1; j < rings; j++) {
+    const phi = (Math.PI * j) / rings;
+    for (let i = 0; i < segments; i++) {
+      const theta = (2 * Math.PI * i) / segments, rad = 0.8 + 0.4 * r();
+      points.push(`${(rad * Math.sin(phi) * Math.cos(theta)).toFixed(4)} ${(rad * Math.cos(phi)).toFixed(4)} ${(rad * Math.sin(phi) * Math.sin(theta)).toFixed(4)}`);
+    }
+  }
+  points.push('0 -1 0');
+  const at = (j, i) => 1 + (j - 1) * segments + (i % segments), south = points.length - 1;
+  for (let i = 0; i < segments; i++) index.push(`0 ${at(1, i + 1)} ${at(1, i)} -1`);
+  for (let j = 1; j + 1 < rings; j++) {
+    for (let i = 0; i < segments; i++) {
+      index.push(`${at(j, i)} ${at(j, i + 1)} ${at(j + 1, i + 1)} -1`, `${at(j, i)} ${at(j + 1, i + 1)} ${at(j + 1, i)} -1`);
+    }
+  }
+  for (let i = 0; i < segments; i++) index.push(`${south} ${at(rings - 1, i)} ${at(rings - 1, i + 1)} -1`);
+  return `<Shape DEF="${def}"><Appearance><Material diffuseColor="0.8 0.6 0.4"/></Appearance>`
+    + `<IndexedFaceSet creaseAngle="1" coordIndex="${index.join(' ')}"><Coordinate point="${points.join(', ')}"/></IndexedFaceSet></Shape>`;
+}
+
+/** `levels` nested groups, each holding `copies` USEs of the one below (an array: copies per level); `leaf` at the bottom. */
+export function useTree(leaf, levels, copies, group = 'Transform') {
+  const per = Array.isArray(copies) ? copies : Array.from({ length: levels }, () => copies);
+  let body = `<${group} DEF="g0">${leaf}</${group}>`;
+  for (let l = 1; l <= levels; l++) {
+    const uses = Array.from({ length: per[l - 1] }, (_, k) => `<Transform translation="${(k % 10) * 3} ${Math.floor(k / 10) * 3} ${l}"><${group} USE="g${l - 1}"/></Transform>`);
+    body += `<${group} DEF="g${l}">${uses.join('')}</${group}>`;
+  }
+  return `<X3D><Scene><Viewpoint position="15 15 80"/>${body}</Scene></X3D>`;
+}
+
+/** An ElevationGrid of xd × zd points, with heights or without. */
+export function grid(xd, zd, heights = false, seed = 1) {
+  let h = '';
+  if (heights) {
+    const r = random(seed), values = new Array(xd * zd);
+    for (let i = 0; i < values.length; i++) values[i] = (r() * 0.5).toFixed(2);
+    h = ` height="${values.join(' ')}"`;
+  }
+  return `<X3D><Scene><Viewpoint position="${xd / 2} ${Math.max(xd, zd)} ${zd * 1.5}" orientation="1 0 0 -0.6"/>`
+    + `<Shape><Appearance><Material/></Appearance><ElevationGrid xDimension="${xd}" zDimension="${zd}"${h}/></Shape></Scene></X3D>`;
+}
+
+/** A Coordinate of `values` numbers (a multiple of 3), under one triangle. */
+export function pointList(values) {
+  const point = '0.5 '.repeat(values);
+  return `<X3D><Scene><Shape><IndexedFaceSet coordIndex="0 1 2"><Coordinate point="${point}"/></IndexedFaceSet></Shape></Scene></X3D>`;
+}
+
+/** One face of `corners` corners on a star (every other corner reflex): earcut's worst case grows with the square. */
+export function starFace(corners) {
+  const points = [];
+  for (let i = 0; i < corners; i++) {
+    const a = (2 * Math.PI * i) / corners, rad = i % 2 ? 1 : 0.5;
+    points.push(`${(rad * Math.cos(a)).toFixed(6)} ${(rad * Math.sin(a)).toFixed(6)} 0`);
+  }
+  const index = Array.from({ length: corners }, (_, i) => i).join(' ');
+  return `<X3D><Scene><Shape><IndexedFaceSet convex="false" solid="false" coordIndex="${index} -1"><Coordinate point="${points.join(' ')}"/></IndexedFaceSet></Shape></Scene></X3D>`;
+}
+
+/** `faces` triangles that all meet at one point: a fan whose crease test compares faces² corner pairs. */
+export function fan(faces) {
+  const points = ['0 0 0'], index = [];
+  for (let i = 0; i <= faces; i++) {
+    const a = (2 * Math.PI * i) / faces;
+    points.push(`${Math.cos(a).toFixed(6)} ${Math.sin(a).toFixed(6)} ${(0.3 * Math.sin(7 * a)).toFixed(6)}`);
+  }
+  for (let i = 1; i <= faces; i++) index.push(`0 ${i} ${i + 1} -1`);
+  return `<X3D><Scene><Shape><IndexedFaceSet creaseAngle="0.5" solid="false" coordIndex="${index.join(' ')}"><Coordinate point="${points.join(' ')}"/></IndexedFaceSet></Shape></Scene></X3D>`;
+}
+
+/** `n` sibling elements of `tag`. */
+export function siblings(n, tag = '<Group/>') {
+  return `<X3D><Scene>${tag.repeat(n)}</Scene></X3D>`;
+}
+
+/** One element with `n` attributes. */
+export function manyAttributes(n) {
+  const a = [];
+  for (let i = 0; i < n; i++) a.push(`a${i}="1"`);
+  return `<X3D><Scene><Group ${a.join(' ')}/></Scene></X3D>`;
+}
+
+/** Instances nested `depth` deep through single USEs of a Transform each, around a box. */
+export function useChain(depth) {
+  let body = '<Transform DEF="c0"><Shape><Box/></Shape></Transform>';
+  for (let d = 1; d <= depth; d++) body += `<Transform DEF="c${d}"><Transform USE="c${d - 1}"/></Transform>`;
+  return `<X3D><Scene>${body}</Scene></X3D>`;
+}
+
+/**
+ * The benchmark's hostile files at the default limits: each with the
+ * limit it must stop at (null: it is within every limit and is drawn), and
+ * its issue class (1 declared sizes, 2 DEF/USE, 3 tags, 6 bytes, 7 indices).
+ */
+export const BOMBS = [
+  { name: 'grid 3000 × 3000, no heights (93 bytes)', cls: 1, limit: 'maxPolygons', make: () => grid(3000, 3000) },
+  { name: 'grid 10⁹ × 10⁹', cls: 1, limit: 'maxPolygons', make: () => grid(1e9, 1e9) },
+  { name: 'grid 2 × 10⁹', cls: 1, limit: 'maxPolygons', make: () => grid(2, 1e9) },
+  { name: 'grid 10⁹ × 1 (no faces)', cls: 1, limit: null, make: () => grid(1e9, 1) },
+  { name: 'grid 1500 × 1500 with heights', cls: 1, limit: 'maxPolygons', make: () => grid(1500, 1500, true) },
+  { name: 'grid 708 × 708 with heights (999,698 triangles)', cls: 1, limit: null, heavy: true, make: () => grid(708, 708, true) },
+  { name: 'a 100 MB point list', cls: 1, limit: 'maxValues', make: () => pointList(25_000_002) },
+  { name: 'a point list of 16,777,215 values', cls: 1, limit: null, heavy: true, make: () => pointList(16_777_215) },
+  { name: 'one star face of 100,000 corners', cls: 1, limit: null, make: () => starFace(100_000) },
+  { name: 'a fan of 999,000 triangles round one point', cls: 1, limit: null, heavy: true, make: () => fan(999_000) },
+  { name: '2,000-triangle mesh × 1,111 USEs', cls: 2, limit: 'maxPolygons', make: () => useTree(lumpyMesh(32, 32), 3, 10) },
+  { name: '2,000-triangle mesh × 111,111 USEs', cls: 2, limit: 'maxPolygons', make: () => useTree(lumpyMesh(32, 32), 5, 10) },
+  { name: '2,000-triangle mesh × 445 USEs', cls: 2, limit: null, heavy: true, make: () => useTree(lumpyMesh(32, 32), 3, [4, 10, 10]) },
+  { name: '100,000 boxes in one place', cls: 2, limit: null, heavy: true, make: () => useTree('<Shape><Box/></Shape>', 5, 10, 'Group') },
+  { name: 'a USE chain 1,000 deep', cls: 2, limit: 'maxDepth', make: () => useChain(1000) },
+  { name: '10⁹ empty groups through USE', cls: 2, limit: 'maxShapes', make: () => useTree('', 9, 10, 'Group') },
+  { name: '999,000 sibling <Group/>', cls: 3, limit: null, make: () => siblings(999_000) },
+  { name: '1,000,001 sibling <Group/>', cls: 3, limit: 'maxElements', make: () => siblings(1_000_001) },
+  { name: 'one element of 5,000,000 attributes', cls: 3, limit: 'maxElements', make: () => manyAttributes(5_000_000) },
+  { name: '500,000 elements of unknown fields', cls: 3, limit: null, make: () => siblings(500_000, '<Group a="1" b="2"/>') },
+  { name: 'a file of 129 MiB', cls: 6, limit: 'maxBytes', make: () => `<X3D><Scene>${' '.repeat(129 * 1024 * 1024)}</Scene></X3D>` },
+];
