@@ -207,8 +207,13 @@ export class ClusterBsp {
   readonly sorted: boolean;
   /** Built in its one member's own coordinates (BspBuildOptions.objectSpace): positions, planes and cuts are object space. */
   readonly objectSpace: boolean;
-  /** Sorted because the caller's budget was smaller than the build's own: more budget might build it. */
+  /**
+   * Built with less than its own budgets, because the caller had no more
+   * to give: a build with more might come out otherwise (sorted or not).
+   */
   readonly starved: boolean;
+  /** The budget the caller gave (Infinity for none). */
+  readonly budget: number;
   /** Fragment centroids, for the sorted fallback only. */
   private readonly centroids: Float64Array;
 
@@ -293,13 +298,17 @@ export class ClusterBsp {
       return index;
     };
     let sorted = hopeless;
+    // Its own budgets, splitting and peeling; when the caller allows less than
+    // both, the two share what it allows, and the build is marked starved (a
+    // later build with more would not be the same).
     const ownLimit = Math.min(BUDGET_CAP, Math.max(BUDGET_FLOOR, BUDGET_PER_FACE * facesIn));
+    const ownPeel = Math.min(PEEL_CAP, PEEL_PER_FACE * facesIn);
+    const short = given < ownLimit + ownPeel;
     if (hopeless) nodes.push({ kind: SORTED, plane: null, front: -1, back: -1, frags: [] });
     else if (pieces.length > 0) {
       try {
-        // peeling reads from its own budget, and both from what the caller allows
-        const peel = Math.min(PEEL_CAP, PEEL_PER_FACE * facesIn, Math.max(0, given / 2));
-        budgetLeft = Math.min(limit, given - peel);
+        const peel = short ? Math.min(ownPeel, Math.max(0, given / 2)) : ownPeel;
+        budgetLeft = short ? Math.min(ownLimit, given - peel) : ownLimit;
         peelBudget = peel;
         build(pieces, 0, null);
       } catch (e) {
@@ -310,7 +319,8 @@ export class ClusterBsp {
       }
     }
     this.sorted = sorted;
-    this.starved = sorted && given < ownLimit;
+    this.starved = short && (!hopeless || least <= ownLimit);
+    this.budget = given;
     this.cutPlanes = Float64Array.from(cuts);
     cuts = [];
 

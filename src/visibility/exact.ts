@@ -53,10 +53,14 @@ const EPS = 1e-9;
 const PAIR_DIRECTIONS = 16;
 /**
  * The work one prepare() may do, in the units of the BSP build's budget
- * (vertex coordinates read; a support point read counts three): about two
- * seconds, twice what one cluster alone may cost (bsp.ts, BUDGET_CAP).
+ * (vertex coordinates read; a support point read counts three): about four
+ * seconds on the benchmark machine, a third more than the visibility
+ * benchmark's largest scene needs at 32 segments (BENCHMARKS.md). Of it the
+ * tree of free cuts may take a fifth: a sane scene's tree costs far less,
+ * and a pile of shapes all overlapping one another is quadratic to sweep.
  */
-export const SCENE_BUDGET = 2e8;
+export const SCENE_BUDGET = 1e9;
+const TREE_SHARE = 0.2;
 /** Thrown inside buildTree when the budget is spent; caught in prepare(). */
 const OVER_BUDGET = new Error('over the scene budget');
 
@@ -97,8 +101,9 @@ export class ExactVisibility {
    * the scene is drawn in painter's order until the shapes move again.
    */
   fallback = false;
-  /** What is left of the budget in the prepare() under way. */
+  /** What is left of the budget in the prepare() under way, and what it has spent. */
   private left = 0;
+  private spent = 0;
   /** Object-space BSPs of meshes that are clusters of their own, shared by every instance of the mesh. */
   private readonly meshBsps = new WeakMap<Mesh, ClusterBsp>();
 
@@ -135,6 +140,7 @@ export class ExactVisibility {
   prepare(scene: SceneState, meshes: readonly (Mesh | null)[]): void {
     this.stats.rebuilds = 0;
     this.left = this.budget;
+    this.spent = 0;
     if (scene.placementVersion !== this.builtVersion) {
       this.builtVersion = scene.placementVersion;
       this.stats.rebuilds++;
@@ -147,21 +153,33 @@ export class ExactVisibility {
         this.clear(scene);
       }
     }
+    // The clusters to build, smallest first, each within what is left: the
+    // many cheap ones are all built, and only the costliest can find the
+    // budget spent — they are kept sorted for this frame and built in a
+    // later one (a zoom that changes many clusters' tessellation at once
+    // spreads their rebuilding over frames).
+    const stale: Cluster[] = [];
+    for (const c of this.clusters) {
+      if (c.dead) continue;
+      let old = !c.bsp || c.bsp.starved;
+      for (let i = 0; i < c.members.length && !old; i++) {
+        const s = scene.shapes[c.members[i]!]!;
+        old = c.meshes[i] !== meshes[s.id] || c.versions[i] !== s.placementVersion;
+      }
+      if (old) stale.push(c);
+    }
+    const faces = (c: Cluster): number => c.members.reduce((n, id) => n + (meshes[id]?.faceCount ?? 0), 0);
+    if (stale.length > 1) stale.sort((a, b) => faces(a) - faces(b));
+    for (const c of stale) {
+      c.bsp = this.bspOf(c, scene, meshes, Math.max(0, this.left));
+      c.meshes = c.members.map((id) => meshes[id] ?? null);
+      c.versions = c.members.map((id) => scene.shapes[id]!.placementVersion);
+    }
     let splits = 0, fragments = 0, sorted = 0;
     let clusters = 0;
     for (const c of this.clusters) {
       if (c.dead) continue;
       clusters++;
-      let stale = !c.bsp;
-      for (let i = 0; i < c.members.length && !stale; i++) {
-        const s = scene.shapes[c.members[i]!]!;
-        stale = c.meshes[i] !== meshes[s.id] || c.versions[i] !== s.placementVersion;
-      }
-      if (stale) {
-        c.bsp = this.bspOf(c, scene, meshes);
-        c.meshes = c.members.map((id) => meshes[id] ?? null);
-        c.versions = c.members.map((id) => scene.shapes[id]!.placementVersion);
-      }
       splits += c.bsp!.fragments - c.bsp!.facesIn;
       fragments += c.bsp!.fragments;
       if (c.bsp!.sorted) sorted++;
@@ -170,40 +188,41 @@ export class ExactVisibility {
     this.stats.splits = splits;
     this.stats.fragments = fragments;
     this.stats.clusters = clusters;
-    this.stats.work = this.budget - this.left;
+    this.stats.work = this.spent;
   }
 
   /**
-   * A cluster's BSP within what is left of the budget: a mesh alone shares
-   * the one of its mesh (object space), anything else is built in world
-   * space.
+   * A cluster's BSP within `budget`: a mesh alone shares the one of its
+   * mesh (object space), anything else is built in world space.
    */
-  private bspOf(c: Cluster, scene: SceneState, meshes: readonly (Mesh | null)[]): ClusterBsp {
+  private bspOf(c: Cluster, scene: SceneState, meshes: readonly (Mesh | null)[], budget: number): ClusterBsp {
     if (c.members.length === 1) {
       const s = scene.shapes[c.members[0]!]!, mesh = meshes[s.id]!;
       const shared = this.meshBsps.get(mesh);
-      // a shared BSP that had to be sorted for want of the scene's budget is tried again when there is budget left
-      if (shared && (!shared.starved || this.left <= 0)) return shared;
+      // a shared BSP that had to be sorted for want of budget is tried again when there is more
+      if (shared && (!shared.starved || budget <= shared.budget)) return shared;
       const h = s.hullBounds;
       const bsp = this.charge(new ClusterBsp([{ shape: s, mesh }], EPS * (h[3]! + Math.hypot(h[0]!, h[1]!, h[2]!)),
-        { budget: Math.max(0, this.left), objectSpace: true }));
+        { budget, objectSpace: true }));
       this.meshBsps.set(mesh, bsp);
       return bsp;
     }
     const members = c.members.map((id) => ({ shape: scene.shapes[id]!, mesh: meshes[id]! }));
-    return this.charge(new ClusterBsp(members, EPS * (c.bounds[3]! + Math.hypot(c.bounds[0]!, c.bounds[1]!, c.bounds[2]!)),
-      { budget: Math.max(0, this.left) }));
+    return this.charge(new ClusterBsp(members, EPS * (c.bounds[3]! + Math.hypot(c.bounds[0]!, c.bounds[1]!, c.bounds[2]!)), { budget }));
   }
 
   private charge(bsp: ClusterBsp): ClusterBsp {
     this.left -= bsp.work + bsp.peelWork;
+    this.spent += bsp.work + bsp.peelWork;
     this.stats.rebuilds++;
     return bsp;
   }
 
-  /** Counts work against the budget; past it, the tree's build stops. */
+  /** Counts the tree's work against the budget; past its share, the tree's build stops. */
   private spend(work: number): void {
-    if ((this.left -= work) < 0) throw OVER_BUDGET;
+    this.spent += work;
+    this.left -= work;
+    if (this.spent > TREE_SHARE * this.budget) throw OVER_BUDGET;
   }
 
   /** No structure at all (the painter's-order fallback). */
@@ -318,7 +337,7 @@ export class ExactVisibility {
       for (let v = u + 1; v < n; v++) {
         const j = byX[v]!;
         // a pile of boxes that all overlap makes this quadratic: the budget stops it
-        if ((++swept & 1023) === 0) this.spend(2048); // an iteration costs about two coordinates read
+        if ((++swept & 1023) === 0) this.spend(4096); // an iteration costs about four coordinates read
         if (box[j * 6]! > box[i * 6 + 1]! + eps) break;
         if (box[j * 6 + 2]! > box[i * 6 + 3]! + eps || box[i * 6 + 2]! > box[j * 6 + 3]! + eps) continue;
         if (box[j * 6 + 4]! > box[i * 6 + 5]! + eps || box[i * 6 + 4]! > box[j * 6 + 5]! + eps) continue;
