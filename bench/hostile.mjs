@@ -84,6 +84,7 @@ async function inPage(site, name) {
       const message = await done;
       return { s: (performance.now() - t0) / 1000, message };
     }, name).catch((e) => ({ s: null, message: `the page failed: ${e.message.split('\n')[0]}` }));
+    chromiumVersion = browser.version();
     return { ...r, rssMB: rendererPeakMB(server.process().pid) };
   } finally {
     await browser.close();
@@ -91,6 +92,7 @@ async function inPage(site, name) {
   }
 }
 
+let chromiumVersion = '';
 const rows = [];
 const site = page ? await serve(dir, {
   '/hostile.html': `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,"><body>
@@ -159,8 +161,9 @@ const table = [
   ...rows.map((r) => `| ${r.name} | ${r.bytes.toLocaleString('en-US')} | ${r.limit ?? 'drawn'} | ${r.cli.s.toFixed(2)} | ${mb(r.cli.rssMB)} | `
     + `${r.web?.s?.toFixed(2) ?? '—'} | ${mb(r.web?.rssMB)} | ${(r.cli.message || '').replace(/^.*?: (?=[a-z<])/, '').replace(/\|/g, '\\|').slice(0, 160)} |`),
 ];
+const machine = `${cpus().length} × ${cpus()[0]?.model?.trim() ?? 'CPU'}, Node ${process.version}${site ? `, headless Chromium ${chromiumVersion}` : ''}`;
 const body = [
-  `${cpus().length} × ${cpus()[0]?.model ?? 'CPU'}, Node ${process.version}${site ? ', headless Chromium (Debian)' : ''}. `
+  `${machine}. `
     + 'The command draws each file in a process of its own (`x3d-svg FILE -o OUT -q`); its peak is the process\'s maximum resident set. '
     + 'The page is a fresh headless Chromium with one `<x3d-svg src>`, timed from setting `src` to the element\'s `load` or `error` event; its peak is the renderer process\'s. '
     + '`npm run bench:hostile -- --write`.',
@@ -175,5 +178,6 @@ const body = [
 ].join('\n');
 if (write) {
   writeSection('BENCHMARKS.md', 'hostile', body);
+  writeSection('README.md', 'hostile-headline', `${summary.join('').trim()} (${machine}.)`);
   writeResults('hostile', { rows, growth });
 }

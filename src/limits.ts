@@ -1,14 +1,16 @@
 /**
  * Resource limits. A renderer on the open web takes files from anyone, so
  * what one file can make it do is bounded, and going past a bound is a
- * clear error naming the option that raises it — never minutes of work or
- * gigabytes of memory. Limits on the text itself (nesting, elements,
- * values in one field) are X3DParseErrors with a line and column; limits
- * on what the scene expands to are LimitErrors.
+ * clear error naming the option that raises it. Each is checked from the
+ * sizes the file declares, before the work and the memory it bounds: a
+ * file past one stops within seconds, and within them all a file costs at
+ * most what the pipeline spends on a million polygons (BENCHMARKS.md,
+ * "Hostile input"). Limits on the text itself (nesting, elements, values in
+ * one field, polygons a mesh declares) are X3DParseErrors with a line and
+ * column; the others (bytes, what the scene expands to) are LimitErrors.
  */
 
 import { OptionError } from './options.js';
-
 import type { LimitName } from './x3d/xml.js';
 
 export interface Limits {

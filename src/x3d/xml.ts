@@ -262,6 +262,21 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
       fail(at, `malformed XML: '${name}' is not a ${what} name a namespace can have (prefix:name)`);
     }
   };
+  // A comment, and a processing instruction, starting at j; each returns the offset after it.
+  const comment = (j: number): number => {
+    const e = text.indexOf('-->', j + 4);
+    if (e < 0) fail(j, 'malformed XML: a comment is never closed (-->)');
+    const dd = text.indexOf('--', j + 4);
+    if (dd < e) fail(dd, "malformed XML: '--' is not allowed inside a comment");
+    checkChars(j, e);
+    return e + 3;
+  };
+  const instruction = (j: number): number => {
+    const e = text.indexOf('?>', j + 2);
+    if (e < 0) fail(j, 'malformed XML: a processing instruction is never closed (?>)');
+    checkPi(j, e);
+    return e + 2;
+  };
   // A quoted literal of the DOCTYPE starting at k; returns the offset after it.
   const literal = (k: number, pubid: boolean): number => {
     const q = text[k];
@@ -312,22 +327,8 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
           break;
         }
         if (held < 0 && (text.startsWith('<!--', k) || text.startsWith('<?', k))) held = k;
-        if (text.startsWith('<!--', k)) {
-          const e = text.indexOf('-->', k + 4);
-          if (e < 0) fail(k, 'malformed XML: a comment is never closed (-->)');
-          const dd = text.indexOf('--', k + 4);
-          if (dd < e) fail(dd, "malformed XML: '--' is not allowed inside a comment");
-          checkChars(k, e);
-          k = e + 3;
-          continue;
-        }
-        if (text.startsWith('<?', k)) {
-          const e = text.indexOf('?>', k + 2);
-          if (e < 0) fail(k, 'malformed XML: a processing instruction is never closed (?>)');
-          checkPi(k, e);
-          k = e + 2;
-          continue;
-        }
+        if (text.startsWith('<!--', k)) { k = comment(k); continue; }
+        if (text.startsWith('<?', k)) { k = instruction(k); continue; }
         for (const [start, why] of DECLARATIONS) if (text.startsWith(start, k)) fail(k, why);
         if (text[k] === '%') fail(k, 'parameter-entity references (%name;) are not supported: they would bring in declarations from elsewhere');
         fail(k, "malformed XML: the DOCTYPE's internal subset may hold only declarations, comments and processing instructions");
@@ -384,12 +385,7 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
     checkText(i, j);
     if (j >= n) break;
     if (text.startsWith('<!--', j)) {
-      const e = text.indexOf('-->', j + 4);
-      if (e < 0) fail(j, 'malformed XML: a comment is never closed (-->)');
-      const dd = text.indexOf('--', j + 4);
-      if (dd < e) fail(dd, "malformed XML: '--' is not allowed inside a comment");
-      checkChars(j, e);
-      i = e + 3;
+      i = comment(j);
       blanks.push(j, i);
     } else if (text.startsWith('<![CDATA[', j)) {
       const e = text.indexOf(']]>', j + 9);
@@ -399,10 +395,7 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
       i = e + 3;
       blanks.push(j, i);
     } else if (text.startsWith('<?', j)) {
-      const e = text.indexOf('?>', j + 2);
-      if (e < 0) fail(j, 'malformed XML: a processing instruction is never closed (?>)');
-      checkPi(j, e);
-      i = e + 2;
+      i = instruction(j);
       blanks.push(j, i); // the XML declaration too: fast-xml-parser needs nothing from it
     } else if (text.startsWith('<!', j)) {
       if (rootSeen || stack.length > 0) fail(j, 'malformed XML: a declaration inside or after the root element');

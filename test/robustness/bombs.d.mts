@@ -1,5 +1,4 @@
 // Types of bombs.mjs, for the tests.
-export function random(seed: number): () => number;
 export function lumpyMesh(segments: number, rings: number, seed?: number, def?: string): string;
 export function useTree(leaf: string, levels: number, copies: number | number[], group?: string): string;
 export function grid(xd: number, zd: number, heights?: boolean, seed?: number): string;

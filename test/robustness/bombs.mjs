@@ -5,17 +5,7 @@
 // (bench/hostile.mjs), which times every one at the default limits and
 // measures its peak memory.
 
-/** mulberry32: a seeded generator, so every run makes the same files. */
-export function random(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+import { rng as random } from '../reference/random-scenes.mjs';
 
 /**
  * A lumpy closed mesh as an IndexedFaceSet: a sphere of `segments` × `rings`
