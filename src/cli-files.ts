@@ -85,6 +85,20 @@ export function fileIdentity(path: string): string | null {
   }
 }
 
+/**
+ * A path that names something other than a regular file or a directory —
+ * a device (/dev/null, /dev/stdout), a FIFO, a socket — which is written
+ * to as it is: a temporary file renamed over it would replace it.
+ */
+function isSpecial(path: string): boolean {
+  try {
+    const st = statSync(path);
+    return !st.isFile() && !st.isDirectory();
+  } catch {
+    return false;
+  }
+}
+
 /** The temporary file a picture is written to before it is renamed into place. */
 function tempFor(path: string): string {
   return join(dirname(path), `.${basename(path)}.${process.pid}.tmp`);
@@ -92,6 +106,10 @@ function tempFor(path: string): string {
 
 /** Writes `text` (or its UTF-8 bytes) to `path` atomically: a temporary file, then a rename. */
 export function writeAtomic(path: string, text: string | Uint8Array): void {
+  if (isSpecial(path)) {
+    writeFileSync(path, text);
+    return;
+  }
   const tmp = tempFor(path);
   try {
     writeFileSync(tmp, text);
@@ -119,7 +137,9 @@ export class Interrupted extends Error {
  * write at a known point.
  */
 export async function writeInterruptible(path: string, text: string, stderr: (t: string) => void): Promise<void> {
-  const tmp = tempFor(path);
+  // a device or FIFO is written to itself; anything else through a temporary file renamed into place
+  const special = isSpecial(path);
+  const tmp = special ? path : tempFor(path);
   let signal: NodeJS.Signals | null = null;
   let wake: (() => void) | null = null;
   const onSignal = (s: NodeJS.Signals): void => {
@@ -148,9 +168,9 @@ export async function writeInterruptible(path: string, text: string, stderr: (t:
     } finally {
       await file.close();
     }
-    renameSync(tmp, path);
+    if (!special) renameSync(tmp, path);
   } catch (e) {
-    if (made) try { unlinkSync(tmp); } catch { /* gone already */ }
+    if (made && !special) try { unlinkSync(tmp); } catch { /* gone already */ }
     throw e;
   } finally {
     process.off('SIGINT', onSignal);

@@ -177,7 +177,7 @@ function read(file: string, options: StringOptions): Loaded {
 /** The limits among a run's options, to hand to the parser. */
 export function limitsOf(o: Limits): Limits {
   const out: Limits = {};
-  for (const k of ['maxBytes', 'maxDepth', 'maxElements', 'maxValues', 'maxShapes', 'maxPolygons'] as const) {
+  for (const k of ['maxBytes', 'maxDepth', 'maxElements', 'maxValues', 'maxShapes', 'maxLights', 'maxPolygons'] as const) {
     if (o[k] !== undefined) out[k] = o[k];
   }
   return out;
@@ -186,7 +186,7 @@ export function limitsOf(o: Limits): Limits {
 /** The command-line flag that raises each limit. */
 const FLAGS: Record<string, string> = {
   maxBytes: '--max-bytes', maxDepth: '--max-depth', maxElements: '--max-elements', maxValues: '--max-values',
-  maxShapes: '--max-shapes', maxPolygons: '--max-polygons',
+  maxShapes: '--max-shapes', maxLights: '--max-lights', maxPolygons: '--max-polygons',
 };
 
 /** A failure as the command words it, against `label`; a limit's message says which flag raises it. */

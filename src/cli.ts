@@ -61,6 +61,7 @@ options:
                           white for regions and pen-and-ink)
       --max-polygons N    refuse a view of more polygons than this (default 1000000)
       --max-shapes N      refuse a scene that DEF/USE expands past N shapes (200000)
+      --max-lights N      refuse a scene that DEF/USE expands past N lights (1024)
       --max-bytes N       refuse a file larger than N bytes (default 134217728)
       --max-values N      refuse a field of more than N values (default 16777216)
       --max-elements N    refuse a file of more than N elements (default 1000000)
@@ -170,6 +171,7 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
         background: { type: 'string' },
         'max-polygons': { type: 'string' },
         'max-shapes': { type: 'string' },
+        'max-lights': { type: 'string' },
         'max-bytes': { type: 'string' },
         'max-values': { type: 'string' },
         'max-elements': { type: 'string' },
@@ -227,6 +229,7 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
       viewpoint,
       maxPolygons: limit('max-polygons', o['max-polygons']),
       maxShapes: limit('max-shapes', o['max-shapes']),
+      maxLights: limit('max-lights', o['max-lights']),
       maxBytes: limit('max-bytes', o['max-bytes']),
       maxValues: limit('max-values', o['max-values']),
       maxElements: limit('max-elements', o['max-elements']),

@@ -24,6 +24,8 @@ export interface Limits {
   maxValues?: number;
   /** Shapes the scene expands to, each USE of a group counting again (default 200,000). */
   maxShapes?: number;
+  /** Lights the scene expands to, each USE counting again (default 1,024): every light is looked at for every shape. */
+  maxLights?: number;
   /** Polygons in one frame, before culling (default 1,000,000); what meshes declare is counted before they are built. */
   maxPolygons?: number;
 }
@@ -34,6 +36,7 @@ export const DEFAULT_LIMITS: Required<Limits> = {
   maxElements: 1_000_000,
   maxValues: 16_777_216,
   maxShapes: 200_000,
+  maxLights: 1024,
   maxPolygons: 1_000_000,
 };
 

@@ -180,10 +180,28 @@ export class MeshBuilder {
 
 const bits = new Float64Array(1);
 const words = new Uint32Array(bits.buffer);
-/** A hash of one number's bits (−0 as 0, so equal numbers hash alike). */
+/**
+ * Mixes a 32-bit hash so that every bit of it reaches the low bits a table
+ * keeps (MurmurHash3's finalizer): products alone leave numbers with few
+ * significant bits — powers of two — all in one slot.
+ */
+export function mix32(h: number): number {
+  h = Math.imul(h ^ (h >>> 16), 0x85ebca6b);
+  h = Math.imul(h ^ (h >>> 13), 0xc2b2ae35);
+  return h ^ (h >>> 16);
+}
+
+/**
+ * Where the hashes of this process start: chosen at random, so no file can
+ * be made of numbers that all land in one slot (what they hash to does not
+ * change any result, only where a table keeps them).
+ */
+const SEED = (Math.random() * 0x100000000) | 0;
+
+/** A hash of one number's bits (−0 as 0, so equal numbers hash alike), mixed. */
 export function hashOf(x: number): number {
   bits[0] = x + 0;
-  return Math.imul(words[0]! ^ Math.imul(words[1]!, 0x9e3779b1), 0x85ebca6b);
+  return mix32(words[0]! ^ mix32(words[1]! ^ SEED));
 }
 
 /** A power of two at least twice n: an open-addressing table's size, kept at most half full. */
@@ -206,7 +224,7 @@ export function neighborsOf(
   let places = 0;
   for (let v = 0; v < vertices; v++) {
     const x = positions[v * 3]!, y = positions[v * 3 + 1]!, z = positions[v * 3 + 2]!;
-    let h = (hashOf(x) ^ Math.imul(hashOf(y), 0x27d4eb2f) ^ Math.imul(hashOf(z), 0x165667b1)) & mask;
+    let h = mix32(hashOf(x) ^ Math.imul(hashOf(y), 0x27d4eb2f) ^ Math.imul(hashOf(z), 0x165667b1)) & mask;
     for (;;) {
       const w = firstAt[h]!;
       if (w < 0) {
@@ -237,8 +255,7 @@ export function neighborsOf(
       let p = place[indices[k]!]!, q = place[indices[next]!]!;
       if (p === q) continue;
       if (p > q) { const t = p; p = q; q = t; }
-      let h = Math.imul(p, 0x9e3779b1) ^ Math.imul(q, 0x85ebca6b);
-      h = (h ^ (h >>> 15)) & edgeMask;
+      let h = mix32(Math.imul(p ^ SEED, 0x9e3779b1) ^ q) & edgeMask;
       while (edgeP[h]! >= 0 && (edgeP[h] !== p || edgeQ[h] !== q)) h = (h + 1) & edgeMask;
       if (edgeP[h]! < 0) {
         edgeP[h] = p;

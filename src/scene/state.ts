@@ -184,6 +184,13 @@ function localMatrix(t: TransformNode, cache: Map<TransformNode, LocalMatrix>): 
   return local.matrix;
 }
 
+/**
+ * Most lights one shape is lit by, in the order relist() takes them: the
+ * spec asks a browser for at least eight (ISO/IEC 19775-1 17.2.1), and a
+ * list per shape as long as the scene's lights would cost shapes × lights.
+ */
+export const MAX_SHAPE_LIGHTS = 64;
+
 /** hullBounds of a primitive (it has no points). */
 const NO_POINTS = new Float64Array(4);
 
@@ -299,6 +306,7 @@ export class SceneState {
   private readonly points = new Map<GeometryNode, MeshPoints>();
 
   private readonly maxShapes: number;
+  private readonly maxLights: number;
   private readonly maxDepth: number;
   private readonly maxPolygons: number;
   /** Nodes visited while flattening, against 8 × maxShapes (empty groups USEd over and over cost time too). */
@@ -313,8 +321,9 @@ export class SceneState {
    * times, make billions), nesting deeper than `maxDepth`, or meshes that
    * declare more than `maxPolygons` polygons in all.
    */
-  constructor(readonly scene: X3DScene, options: Pick<Limits, 'maxShapes' | 'maxDepth' | 'maxPolygons'> = {}) {
+  constructor(readonly scene: X3DScene, options: Pick<Limits, 'maxShapes' | 'maxLights' | 'maxDepth' | 'maxPolygons'> = {}) {
     this.maxShapes = limitOf(options, 'maxShapes');
+    this.maxLights = limitOf(options, 'maxLights');
     this.maxDepth = limitOf(options, 'maxDepth');
     this.maxPolygons = limitOf(options, 'maxPolygons');
     this.walk(scene.children, -1, [], 0);
@@ -334,6 +343,10 @@ export class SceneState {
     let here: number[] | null = null;
     for (const n of nodes) {
       if (!isLight(n)) continue;
+      if (this.lights.length >= this.maxLights) {
+        throw new LimitError(`the scene expands to more than ${count(this.maxLights)} lights through DEF/USE${this.named(parent)}; the limit is maxLights`,
+          'maxLights', this.maxLights);
+      }
       const i = this.lights.push({
         node: n, parent, direction: new Float64Array(3), location: new Float64Array(3), radius: Infinity,
       }) - 1;
@@ -610,8 +623,13 @@ export class SceneState {
   private relist(s: ShapeInstance): void {
     const list = s.lights, lights = this.lights, scope = this.scopes[s.id]!;
     list.length = 0;
-    for (const j of scope) if (!lights[j]!.node.global && reaches(lights[j]!, s.bounds)) list.push(j);
-    for (let j = 0; j < lights.length; j++) if (lights[j]!.node.global && reaches(lights[j]!, s.bounds)) list.push(j);
+    for (const j of scope) {
+      if (list.length >= MAX_SHAPE_LIGHTS) return;
+      if (!lights[j]!.node.global && reaches(lights[j]!, s.bounds)) list.push(j);
+    }
+    for (let j = 0; j < lights.length && list.length < MAX_SHAPE_LIGHTS; j++) {
+      if (lights[j]!.node.global && reaches(lights[j]!, s.bounds)) list.push(j);
+    }
   }
 
   /** World bounding sphere of everything drawable: x y z r (r = 0 when empty). */

@@ -33,7 +33,7 @@
  */
 
 import earcut from 'earcut';
-import { MeshBuilder, hashOf, tableSize, type Mesh } from '../geometry/mesh.js';
+import { MeshBuilder, hashOf, mix32, tableSize, type Mesh } from '../geometry/mesh.js';
 import { vertexNormals, type NormalWeighting } from '../geometry/normals.js';
 import type { MeshGeometryNode } from '../x3d/graph.js';
 import { CUT_BUDGET, resolveFaces, type ResolvedFaces } from '../x3d/indices.js';
@@ -144,9 +144,9 @@ function buildMesh(node: MeshGeometryNode, weighting: NormalWeighting): Mesh {
     const nx = cn[k * 3]!, ny = cn[k * 3 + 1]!, nz = cn[k * 3 + 2]!;
     const ci = colors ? color![k]! * 3 : 0;
     const cr = colors ? colors[ci]! : 0, cg = colors ? colors[ci + 1]! : 0, cb = colors ? colors[ci + 2]! : 0;
-    let h = Math.imul(p, 0x9e3779b1) ^ hashOf(nx) ^ Math.imul(hashOf(ny), 0x27d4eb2f) ^ Math.imul(hashOf(nz), 0x165667b1);
+    let h = hashOf(p) ^ hashOf(nx) ^ Math.imul(hashOf(ny), 0x27d4eb2f) ^ Math.imul(hashOf(nz), 0x165667b1);
     if (colors) h ^= Math.imul(hashOf(cr) ^ Math.imul(hashOf(cg), 0x27d4eb2f) ^ Math.imul(hashOf(cb), 0x165667b1), 0x85ebca6b);
-    h = (h ^ (h >>> 16)) & mask;
+    h = mix32(h) & mask;
     let v: number;
     for (;;) {
       v = slots[h]!;

@@ -30,6 +30,9 @@ export function decodeX3D(bytes: Uint8Array, file?: string, fallback?: string, l
   const other = formatOfBytes(bytes);
   if (other) throw new X3DParseError(other, 1, 1, file);
   let encoding = (fallback && ENCODINGS.get(fallback.toLowerCase())) || 'utf-8', skip = 0;
+  if ((bytes[0] === 0xff && bytes[1] === 0xfe && bytes[2] === 0 && bytes[3] === 0) || (bytes[0] === 0 && bytes[1] === 0 && bytes[2] === 0xfe && bytes[3] === 0xff)) {
+    throw new X3DParseError('the file is in UTF-32 (its byte order mark says so), which x3d-svg does not read (UTF-8, UTF-16 and ISO-8859-1 are read)', 1, 1, file);
+  }
   if (bytes[0] === 0xef && bytes[1] === 0xbb && bytes[2] === 0xbf) skip = 3;
   else if (bytes[0] === 0xff && bytes[1] === 0xfe) { encoding = 'utf-16le'; skip = 2; }
   else if (bytes[0] === 0xfe && bytes[1] === 0xff) { encoding = 'utf-16be'; skip = 2; }

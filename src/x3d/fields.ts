@@ -58,9 +58,9 @@ function tokens(text: string): string[] {
   return out;
 }
 
-// A decimal or hex number as X3D allows (no NaN, no Infinity words).
-const NUMBER = /^[+-]?(?:\d+\.?\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?|0[xX][0-9a-fA-F]+)$/;
-const HEX = /^[+-]?0[xX]/;
+// A hexadecimal integer as X3D allows (decimals are told by isDecimal; no NaN, no Infinity words).
+// Each part can match only one way, so a long run of digits cannot make it backtrack.
+const HEX = /^[+-]?0[xX][0-9a-fA-F]+$/;
 
 /**
  * Whether a token is a plain decimal number — [+-] digits [. digits] [e [+-] digits],
@@ -89,11 +89,24 @@ function isDecimal(tok: string): boolean {
   return i === n;
 }
 
+/** A token's value as X3D reads it (decimal or hexadecimal), or NaN when it is not a number. */
+function valueOf(tok: string): number {
+  return isDecimal(tok) ? Number(tok) : HEX.test(tok) ? parseInt(tok, 16) : NaN;
+}
+
+/**
+ * Largest magnitude of a 32-bit float: the single-precision field types
+ * (ISO/IEC 19775-1 5.3: SFFloat, SFVec3f, SFColor …) hold nothing beyond it,
+ * and a value past it (1e308) would overflow the pipeline's arithmetic.
+ */
+const FLOAT32_MAX = 3.4028234663852886e38;
+const SINGLE: ReadonlySet<FieldType> = new Set<FieldType>([
+  'SFFloat', 'MFFloat', 'SFVec2f', 'MFVec2f', 'SFVec3f', 'MFVec3f', 'SFRotation', 'MFRotation',
+  'SFColor', 'MFColor', 'SFColorRGBA', 'MFColorRGBA',
+]);
+
 function parseNumber(tok: string, integer: boolean): number | null {
-  let v: number;
-  if (isDecimal(tok)) v = Number(tok);
-  else if (NUMBER.test(tok)) v = HEX.test(tok) ? parseInt(tok, 16) : Number(tok);
-  else return null;
+  const v = valueOf(tok);
   if (!Number.isFinite(v)) return null;
   if (integer && (!Number.isInteger(v) || v < -2147483648 || v > 2147483647)) return null;
   return v;
@@ -120,7 +133,7 @@ function numbers(text: string, integer: boolean, entries: boolean): { nums: numb
     let v = parseNumber(tok, integer);
     if (v === null) {
       if (!entries) return { nums, bad: tok, badCount: 1 };
-      const loose = NUMBER.test(tok) ? (HEX.test(tok) ? parseInt(tok, 16) : Number(tok)) : NaN;
+      const loose = valueOf(tok);
       v = Number.isFinite(loose) ? loose : NaN;
       bad ??= tok;
       badCount++;
@@ -199,6 +212,9 @@ export function parseField(type: FieldType, text: string, entries = false): Pars
       const integer = type === 'SFInt32' || type === 'MFInt32';
       const { nums, bad, badCount } = numbers(text, integer, entries && type === 'MFInt32');
       if (bad !== null && !entries) return { ok: false, reason: `"${bad}" is not ${integer ? 'an integer' : 'a finite number'}` };
+      if (SINGLE.has(type)) {
+        for (const v of nums) if (Math.abs(v) > FLOAT32_MAX) return { ok: false, reason: `${v} is beyond what a 32-bit float holds (±3.4e38)` };
+      }
       if (!isMulti(type)) {
         if (nums.length !== n) {
           return { ok: false, reason: `expected ${n} number${n > 1 ? 's' : ''}, found ${nums.length}` };

@@ -20,6 +20,7 @@ const OPTIONS = {
   ignoreDeclaration: true,
   ignorePiTags: true,
   trimValues: false, // an attribute keeps its spaces, as in a DOM
+  jPath: false, // no path string rebuilt per tag (its length is depth × names: quadratic on deep, long-named nesting)
 } as const;
 
 const parsers = new Map<number, XMLParser>();

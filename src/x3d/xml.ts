@@ -12,7 +12,7 @@
 import { separatesValues } from './fields.js';
 
 /** The limits a document's text can go past (../limits.ts). */
-export type LimitName = 'maxBytes' | 'maxDepth' | 'maxElements' | 'maxValues' | 'maxShapes' | 'maxPolygons';
+export type LimitName = 'maxBytes' | 'maxDepth' | 'maxElements' | 'maxValues' | 'maxShapes' | 'maxLights' | 'maxPolygons';
 
 export interface XmlElement {
   readonly name: string;
@@ -77,8 +77,8 @@ const isSpace = (c: number): boolean => c === 32 || c === 9 || c === 10 || c ===
 /** Ends a tag or attribute name: white space, '/', '>' or '='. */
 const endsName = (c: number): boolean => c <= 32 ? isSpace(c) : c === 47 || c === 62 || c === 61;
 const REFERENCE = /&(?:#([0-9]+)|#x([0-9a-fA-F]+)|amp|lt|gt|quot|apos);/y;
-// Characters XML 1.0 (§2.2) does not allow anywhere, even as references.
-const FORBIDDEN = /[\u0000-\u0008\u000B\u000C\u000E-\u001F\uFFFE\uFFFF]/g;
+// Characters XML 1.0 (§2.2) does not allow anywhere, even as references, and a surrogate of no pair.
+const FORBIDDEN = /[\u0000-\u0008\u000B\u000C\u000E-\u001F\uFFFE\uFFFF]|[\uD800-\uDBFF](?![\uDC00-\uDFFF])|(?<![\uD800-\uDBFF])[\uDC00-\uDFFF]/g;
 const allowedCode = (c: number): boolean =>
   c === 0x9 || c === 0xa || c === 0xd || (c >= 0x20 && c <= 0xd7ff) || (c >= 0xe000 && c <= 0xfffd) || (c >= 0x10000 && c <= 0x10ffff);
 
@@ -126,6 +126,9 @@ export interface ScanWork {
   searched: number;
 }
 
+/** Where attribute names' hashes start: at random, so no file can be made of names that all share a slot. */
+const HASH_SEED = (Math.random() * 0x100000000) | 0;
+
 const ENTITY_REFUSED = 'entity declarations are not supported: X3D files do not need them, and expanding them can be abused';
 const SUBSET_REFUSED = "a DOCTYPE with an internal subset is not supported (X3D files do not need one): only white space may stand between its brackets";
 const DECLARATIONS: readonly (readonly [string, string])[] = [
@@ -134,6 +137,15 @@ const DECLARATIONS: readonly (readonly [string, string])[] = [
   ['<!ELEMENT', 'element declarations (<!ELEMENT>) are not supported: X3D files do not need them'],
   ['<!NOTATION', 'notation declarations (<!NOTATION>) are not supported: X3D files do not need them'],
 ];
+/** XMLDecl (XML 1.0 [23]–[32], [80]): version, then an optional encoding and standalone, in that order. */
+const XML_DECLARATION = /^<\?xml[ \t\r\n]+version[ \t\r\n]*=[ \t\r\n]*(["'])1\.[0-9]+\1(?:[ \t\r\n]+encoding[ \t\r\n]*=[ \t\r\n]*(["'])[A-Za-z][A-Za-z0-9._-]*\2)?(?:[ \t\r\n]+standalone[ \t\r\n]*=[ \t\r\n]*(["'])(?:yes|no)\3)?[ \t\r\n]*\?>$/;
+/**
+ * Names fast-xml-parser refuses or renames (they name properties of every
+ * JavaScript object): refused here too, so both front ends read the same
+ * tree. No X3D node or field is named so.
+ */
+const OBJECT_PROPERTIES = new Set(['__proto__', 'constructor', 'prototype', 'hasOwnProperty', 'toString', 'valueOf',
+  '__defineGetter__', '__defineSetter__', '__lookupGetter__', '__lookupSetter__']);
 /** PubidChar (XML 1.0 [13]), less the quote that closes the literal. */
 const PUBID = /^[\x20\x0d\x0a a-zA-Z0-9\-'()+,./:=?;!*#@$_%]*$/;
 
@@ -222,8 +234,11 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
     checkChars(from, to);
     const cd = nextCdataEnd(from);
     if (cd < to) fail(cd, "malformed XML: ']]>' is not allowed in text");
-    if (stack.length === 0 && /\S/.test(text.slice(from, to))) {
-      fail(from + text.slice(from, to).search(/\S/), rootSeen ? 'malformed XML: text after the root element' : 'malformed XML: text before the root element');
+    if (stack.length === 0) {
+      // outside the root only XML's white space may stand (not U+00A0, not a byte order mark)
+      for (let k = from; k < to; k++) {
+        if (!isSpace(text.charCodeAt(k))) fail(k, rootSeen ? 'malformed XML: text after the root element' : 'malformed XML: text before the root element');
+      }
     }
   };
   const skipSpace = (k: number): number => {
@@ -251,12 +266,15 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
     if (k < e && !isSpace(text.charCodeAt(k))) fail(k, `malformed XML: '${text[k]}' is not allowed in a processing instruction's target`);
     if (text.slice(j + 2, k).toLowerCase() === 'xml') {
       if (j !== 0) fail(j, 'malformed XML: the XML declaration (<?xml …?>) must come first in the file');
-      if (!/^<\?xml\s+version\s*=\s*["']1\.\d+["']/.test(text.slice(0, e))) fail(j, 'malformed XML: the XML declaration must begin with its version (<?xml version="1.0" …?>)');
+      if (!XML_DECLARATION.test(text.slice(0, e + 2))) {
+        fail(j, 'malformed XML: the XML declaration is not <?xml version="1.x" encoding="…" standalone="yes|no"?> (its version first, each part once, in that order)');
+      }
     }
     checkChars(j, e);
   };
   // A qualified name (Namespaces in XML, [7]): at most one colon, with a name on either side.
   const checkQName = (name: string, at: number, what: string): void => {
+    if (OBJECT_PROPERTIES.has(name)) fail(at, `'${name}' cannot be an ${what} name here: it names a property of every JavaScript object`);
     const c = name.indexOf(':');
     if (c >= 0 && (c === 0 || c === name.length - 1 || name.indexOf(':', c + 1) >= 0 || !isNameStart(name.charCodeAt(c + 1)))) {
       fail(at, `malformed XML: '${name}' is not a ${what} name a namespace can have (prefix:name)`);
@@ -352,6 +370,9 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
   const hashes: number[] = [];
   const place = (a: number, hash: number): boolean => {
     const mask = slots.length - 1;
+    // MurmurHash3's finalizer: every bit of the name's hash reaches the slot
+    hash = Math.imul(hash ^ (hash >>> 16), 0x85ebca6b);
+    hash = Math.imul(hash ^ (hash >>> 13), 0xc2b2ae35);
     let i = (hash ^ (hash >>> 16)) & mask;
     while (slotStamps[i] === elementStamp) {
       if (sameName(slots[i]!, a)) return false;
@@ -374,10 +395,36 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
     }
     return place(a, hash);
   };
-  // open elements: names, where their start tags are, and the prefixes they declare
+  // open elements: names, where their start tags are, and the namespaces they declare
   const stack: string[] = [];
   const openAt: number[] = [];
-  const bound: Set<string>[] = [];
+  const declared: [string, string][][] = [];
+  // Namespaces in scope: each prefix's names, innermost last (xml is always bound, Namespaces in XML §3).
+  const XML_NAMESPACE = 'http://www.w3.org/XML/1998/namespace', XMLNS_NAMESPACE = 'http://www.w3.org/2000/xmlns/';
+  const scope = new Map<string, string[]>([['xml', [XML_NAMESPACE]]]);
+  const namespaceOf = (prefix: string): string | undefined => {
+    const names = scope.get(prefix);
+    return names && names.length > 0 ? names[names.length - 1] : undefined;
+  };
+  const bind = (d: readonly [string, string][]): void => {
+    for (const [prefix, uri] of d) {
+      let names = scope.get(prefix);
+      if (!names) scope.set(prefix, (names = []));
+      names.push(uri);
+    }
+  };
+  const unbind = (d: readonly [string, string][]): void => { for (const [prefix] of d) scope.get(prefix)!.pop(); };
+  const expanded = new Map<string, string>();
+  /** A declaration xmlns="…" or xmlns:p="…", checked by Namespaces in XML §3: what it binds. */
+  const namespaceDeclaration = (attr: string, uri: string, at: number): [string, string] => {
+    const prefix = attr === 'xmlns' ? '' : attr.slice(6), what = prefix === '' ? 'the default namespace' : `the prefix '${prefix}'`;
+    if (prefix !== '' && uri === '') fail(at, `malformed XML: ${what} cannot be bound to an empty namespace name`);
+    if (/[\s\u00a0]/.test(uri)) fail(at, `malformed XML: the namespace name of ${what} is a URI, which holds no white space`);
+    if (prefix === 'xmlns' || uri === XMLNS_NAMESPACE || (prefix === 'xml') !== (uri === XML_NAMESPACE)) {
+      fail(at, `malformed XML: ${what} and the namespace '${uri}' are reserved to each other or to XML itself`);
+    }
+    return [prefix, uri];
+  };
   let rootSeen = false;
   let i = 0;
   for (;;) {
@@ -402,14 +449,18 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
       i = doctype(j);
       blanks.push(j, i);
     } else if (text.charCodeAt(j + 1) === 47) { // '</'
-      const e = text.indexOf('>', j + 2);
-      if (e < 0) fail(j, 'malformed XML: an end tag is never closed (>)');
-      const name = text.slice(j + 2, e).trim();
+      // '</' Name S? '>' (XML 1.0 [42])
+      let e = j + 2;
+      while (e < n && isNameChar(text.charCodeAt(e))) e++;
+      const name = text.slice(j + 2, e);
+      e = skipSpace(e);
+      if (e >= n) fail(j, 'malformed XML: an end tag is never closed (>)');
+      if (text.charCodeAt(e) !== 62 || name === '') fail(j, `malformed XML: an end tag holds its element's name and nothing else (</${stack[stack.length - 1] ?? 'name'}>)`);
       const open = stack.pop();
       const at = openAt.pop();
-      bound.pop();
       if (open === undefined) fail(j, `malformed XML: </${name}> closes nothing`);
       if (open !== name) fail(j, `malformed XML: </${name}> does not close <${open}> (opened at ${where(at!)})`);
+      unbind(declared.pop()!);
       i = e + 1;
     } else if (isNameStart(text.charCodeAt(j + 1))) {
       if (rootSeen && stack.length === 0) fail(j, 'malformed XML: a second root element');
@@ -424,7 +475,7 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
       if (offsets.length >= maxElements) fail(j, `the document has more than ${maxElements.toLocaleString('en-US')} elements (the limit maxElements)`, 'maxElements');
       offsets.push(j);
       names.push(name);
-      const prefixes = new Set<string>();
+      const declares: [string, string][] = []; // the namespaces this tag declares: prefix ('' the default) and name
       attrStarts.length = attrEnds.length = 0;
       if (++elementStamp === 0xffffffff) { slotStamps.fill(0); elementStamp = 1; }
       for (;;) {
@@ -436,7 +487,7 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
         if (c === 60) fail(j, 'malformed XML: a start tag is never closed (>)');
         if (!isNameStart(c)) fail(k, `malformed XML: '${text[k]}' is not allowed in a start tag`);
         if (s === k) fail(k, 'malformed XML: attributes must be separated by white space');
-        let e = k, hash = 0x811c9dc5;
+        let e = k, hash = HASH_SEED;
         while (e < n && !endsName(text.charCodeAt(e))) {
           const ch = text.charCodeAt(e);
           if (!isNameChar(ch)) fail(e, `malformed XML: '${text[e]}' is not allowed in an attribute name`);
@@ -449,7 +500,6 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
           fail(k, `the document has more than ${maxAttributes.toLocaleString('en-US')} attributes (4 for each element the limit maxElements allows)`, 'maxElements');
         }
         if (!addAttribute(k, e, hash)) fail(k, `malformed XML: attribute '${attr}' is repeated`);
-        if (attr.startsWith('xmlns:')) prefixes.add(attr.slice(6));
         const at = k;
         k = skipSpace(e);
         if (text[k] !== '=') fail(at, `malformed XML: attribute '${attr}' has no value (write ${attr}="…")`);
@@ -462,15 +512,7 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
         if (lt < end) fail(lt, "malformed XML: '<' is not allowed in an attribute value (write &lt;)");
         checkReferences(k + 1, end);
         checkChars(k + 1, end);
-        if (attr.startsWith('xmlns:')) {
-          // Namespaces in XML (§3): a prefix is bound to a name, never to nothing; xmlns and xml are reserved
-          const prefix = attr.slice(6);
-          if (end === k + 1) fail(at, `malformed XML: the prefix '${prefix}' cannot be bound to an empty namespace name`);
-          if (/\s/.test(text.slice(k + 1, end))) fail(at, `malformed XML: the namespace name of '${prefix}' is a URI, which holds no white space`);
-          if (prefix === 'xmlns' || (prefix === 'xml' && text.slice(k + 1, end) !== 'http://www.w3.org/XML/1998/namespace')) {
-            fail(at, `malformed XML: the prefix '${prefix}' is reserved`);
-          }
-        }
+        if (attr === 'xmlns' || attr.startsWith('xmlns:')) declares.push(namespaceDeclaration(attr, text.slice(k + 1, end), at));
         const values = tooManyValues(k + 1, end);
         if (values > 0) {
           fail(at, `attribute '${attr}' of <${name}> holds ${values.toLocaleString('en-US')} values, more than the limit of `
@@ -481,18 +523,31 @@ export function scanXml(text: string, limits: ScanLimits, file?: string, work?: 
       const selfClosing = text.charCodeAt(k) === 47;
       if (selfClosing) k++;
       // prefixes must be declared here or on an ancestor (xml: is always bound)
-      const known = (p: string): boolean => p === 'xml' || p === 'xmlns' || prefixes.has(p) || bound.some((b) => b.has(p));
+      bind(declares);
       const colon = name.indexOf(':');
-      if (colon > 0 && !known(name.slice(0, colon))) fail(j, `malformed XML: the prefix '${name.slice(0, colon)}' of <${name}> has no namespace`);
+      if (colon > 0) {
+        const prefix = name.slice(0, colon);
+        if (prefix === 'xmlns') fail(j, `malformed XML: <${name}>: the prefix xmlns is for namespace declarations, not elements`);
+        if (namespaceOf(prefix) === undefined) fail(j, `malformed XML: the prefix '${prefix}' of <${name}> has no namespace`);
+      }
+      expanded.clear();
       for (let a = 0; a < attrStarts.length; a++) {
         const attr = text.slice(attrStarts[a]!, attrEnds[a]!), c2 = attr.indexOf(':');
-        if (c2 > 0 && !known(attr.slice(0, c2))) fail(attrStarts[a]!, `malformed XML: the prefix '${attr.slice(0, c2)}' of attribute '${attr}' has no namespace`);
+        if (c2 <= 0 || attr.startsWith('xmlns:')) continue;
+        const prefix = attr.slice(0, c2), uri = namespaceOf(prefix);
+        if (uri === undefined) fail(attrStarts[a]!, `malformed XML: the prefix '${prefix}' of attribute '${attr}' has no namespace`);
+        // Namespaces in XML (§6.3): no two attributes of a tag with the same namespace and local name
+        const key = `${uri}\u0000${attr.slice(c2 + 1)}`, other = expanded.get(key);
+        if (other !== undefined) fail(attrStarts[a]!, `malformed XML: attributes '${other}' and '${attr}' are the same attribute (their prefixes name one namespace)`);
+        expanded.set(key, attr);
       }
       rootSeen = true;
-      if (!selfClosing) { // the element stays open
+      if (selfClosing) {
+        unbind(declares);
+      } else { // the element stays open
         stack.push(name);
         openAt.push(j);
-        bound.push(prefixes);
+        declared.push(declares);
       }
       i = k + 1;
     } else {

@@ -6,7 +6,7 @@
 // small and the size it declares is not (the benchmark, npm run
 // bench:hostile, times every case at the defaults and measures its memory).
 import { spawn, spawnSync } from 'node:child_process';
-import { createWriteStream, existsSync, linkSync, mkdtempSync, readFileSync, readdirSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
+import { createReadStream, createWriteStream, existsSync, linkSync, mkdtempSync, readFileSync, readdirSync, rmSync, symlinkSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
@@ -204,6 +204,93 @@ describe('class 2: DEF/USE shares, and what it multiplies is counted before it i
     tight.render(camera, 200, 150);
     expect(tight.frame.stats).toMatchObject({ clusters: 1, clustersSorted: 1 });
     expect(tight.frame.stats.drawn).toBeGreaterThan(0);
+  });
+});
+
+describe('found by review: more that a small file could multiply', () => {
+  /** `levels` levels of ten USEs of a group of ten `leaf`s. */
+  const tens = (p: string, leaf: string, levels: number): string => {
+    let b = `<Group DEF="${p}0">${leaf.repeat(10)}</Group>`;
+    for (let l = 1; l <= levels; l++) b += `<Group DEF="${p}${l}">${`<Group USE="${p}${l - 1}"/>`.repeat(10)}</Group>`;
+    return b;
+  };
+
+  it('lights multiplied by USE are counted (maxLights), and a shape is lit by at most 64', () => {
+    // 10⁵ lights and 10⁴ shapes in 2.8 kB: every light was looked at, and listed, for every shape
+    const text = scene(tens('L', '<DirectionalLight global="true"/>', 4) + tens('S', '<Shape><Box/></Shape>', 3));
+    expect(() => new SceneState(parseX3D(text))).toThrow(new LimitError(
+      'the scene expands to more than 1,024 lights through DEF/USE; the limit is maxLights', 'maxLights', 1024));
+    const some = new SceneState(parseX3D(scene(tens('L', '<DirectionalLight global="true"/>', 1) + '<Shape><Box/></Shape>')));
+    expect(some.lights).toHaveLength(110);
+    expect(some.shapes[0]!.lights).toHaveLength(64);
+    expect(() => new SceneState(parseX3D(scene(tens('L', '<PointLight/>', 1))), { maxLights: 100 })).toThrow(/more than 100 lights/);
+  });
+
+  it('a long run of digits in a number is read in time linear in it', () => {
+    const token = `${'1'.repeat(30000)}x`;
+    const r = parseX3D(scene(`<Shape><IndexedFaceSet coordIndex="${Array(33).fill(token).join(' ')}"><Coordinate point="0 0 0 1 0 0 0 1 0"/></IndexedFaceSet></Shape>`
+      + `<Shape><Sphere radius="${'9'.repeat(30000)}."/></Shape>`), { parser: 'xml' });
+    expect(r.warnings.map((w) => w.code)).toEqual(['bad-value', 'bad-index', 'bad-value']);
+  });
+
+  it('a number past a 32-bit float in a single-precision field is refused, so nothing downstream overflows', () => {
+    const s = parseX3D(scene('<Viewpoint position="1e308 1e308 1e308"/><Shape><Sphere radius="1e39"/></Shape>'));
+    expect(s.warnings.map((w) => w.message)).toEqual([
+      "field 'position' of <Viewpoint>: 1e+308 is beyond what a 32-bit float holds (±3.4e38) (SFVec3f); the default \"0 0 10\" is used",
+      "field 'radius' of <Sphere>: 1e+39 is beyond what a 32-bit float holds (±3.4e38) (SFFloat); the default 1 is used",
+    ]);
+    expect(renderToString(scene('<Viewpoint position="3e38 3e38 3e38"/><Shape><Sphere radius="1e38"/></Shape>'))).not.toMatch(/NaN|Infinity/);
+  });
+
+  it('deep nesting of long names costs fast-xml-parser no path string per element', () => {
+    const n = 'A'.repeat(1000);
+    const s = parseX3D(`<X3D><Scene>${`<${n}>`.repeat(500)}${'<G/>'.repeat(20000)}${`</${n}>`.repeat(500)}</Scene></X3D>`, { parser: 'xml' });
+    expect(s.warnings[0]).toMatchObject({ code: 'unknown-node', count: 500 });
+  });
+
+  it('coordinates with few significant bits (powers of two) do not all land in one slot of the mesh\'s tables', () => {
+    // 64 × 64 points at multiples of 2^30, a few significant bits each: before the hashes were mixed, they shared a handful of slots
+    const at = (i: number): number => i * 2 ** 30;
+    const points: string[] = [], index: string[] = [];
+    for (let j = 0; j < 64; j++) for (let i = 0; i < 64; i++) points.push(`${at(i)} ${at(j)} 0`);
+    for (let j = 0; j + 1 < 64; j++) {
+      for (let i = 0; i + 1 < 64; i++) {
+        const v = j * 64 + i;
+        index.push(`${v} ${v + 1} ${v + 65} -1 ${v} ${v + 65} ${v + 64} -1`);
+      }
+    }
+    const node = (parseX3D(scene(`<Shape><IndexedFaceSet solid="false" coordIndex="${index.join(' ')}"><Coordinate point="${points.join(' ')}"/></IndexedFaceSet></Shape>`))
+      .children[0] as ShapeNode).geometry as IndexedFaceSetNode;
+    const mesh = meshOfGeometry(node);
+    // the tables found what they should: each point one place, and every inner edge its two faces
+    expect(new Set(mesh.places).size).toBe(64 * 64);
+    const inner = 63 * 62 * 2 + 63 * 63; // horizontal and vertical inner edges, and each cell's diagonal
+    expect(mesh.neighbors.filter((g) => g >= 0).length).toBe(2 * inner);
+  });
+
+  it('the front ends agree where they used to differ', () => {
+    for (const [text, message] of [
+      ['<X3D><Scene></ Scene></X3D>', /^f\.x3d:1:13: malformed XML: an end tag holds its element's name and nothing else/],
+      ['<X3D><Scene></Scene\u00a0></X3D>', /^f\.x3d:1:13: malformed XML: an end tag holds its element's name and nothing else/],
+      ['<X3D><Scene/></X3D>\u00a0', /^f\.x3d:1:20: malformed XML: text after the root element$/],
+      ['\u2028<X3D/>', /^f\.x3d:1:1: malformed XML: text before the root element$/],
+      ['\ufeff\ufeff<X3D/>', /^f\.x3d:1:1: malformed XML: text before the root element$/],
+      ['<X3D xmlns:a="u" xmlns:b="u" a:x="1" b:x="2"/>', /attributes 'a:x' and 'b:x' are the same attribute/],
+      ['<X3D xmlns:a="http://www.w3.org/2000/xmlns/"/>', /are reserved/],
+      ['<X3D xmlns:a="http://www.w3.org/XML/1998/namespace"/>', /are reserved/],
+      ['<X3D xmlns="http://www.w3.org/XML/1998/namespace"/>', /are reserved/],
+      ['<X3D><xmlns:foo/></X3D>', /the prefix xmlns is for namespace declarations, not elements/],
+      ['<?xml version="1.0" standalone="maybe"?><X3D/>', /the XML declaration is not/],
+      ['<?xml version="1.0"encoding="UTF-8"?><X3D/>', /the XML declaration is not/],
+      ['<?xml version="1.0" standalone="yes" encoding="UTF-8"?><X3D/>', /the XML declaration is not/],
+      ['<X3D><WorldInfo title="\ud83d"/></X3D>', /character U\+D83D is not allowed in XML/],
+      ['<X3D><Scene><toString/></Scene></X3D>', /'toString' cannot be an element name here/],
+      ['<X3D><Scene><Group constructor="1"/></Scene></X3D>', /'constructor' cannot be an attribute name here/],
+    ] as const) {
+      expect(refusal(text), JSON.stringify(text)).toMatch(message);
+    }
+    // and what is well-formed still passes both
+    expect(refusal('<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n<X3D xmlns:a="urn:x" a:x="1"><Scene></Scene \n></X3D>\n')).toBeNull();
   });
 });
 
@@ -430,6 +517,29 @@ describe('the command line', () => {
     writeFileSync(release, '');
     expect((await done).code).toBe(0);
     expect(existsSync(join(out, 'slow.svg'))).toBe(true);
+  });
+
+  it('writes to a device or a FIFO as it is, never renaming a file over it', async () => {
+    expect((await run(['scenes/timing-cone.x3d', '-o', '/dev/null'])).code).toBe(0);
+    const fifo = join(dir, 'picture.fifo');
+    spawnSync('mkfifo', [fifo]);
+    const child = bin(['scenes/timing-cone.x3d', '-o', fifo]);
+    const read = new Promise<string>((ok) => {
+      let text = '';
+      const r = createReadStream(fifo, 'utf8');
+      r.on('data', (d) => { text += d; });
+      r.on('end', () => ok(text));
+    });
+    const [r, text] = await Promise.all([ended(child), read]);
+    expect(r.code).toBe(0);
+    expect(text).toMatch(/^<svg[\s\S]*<\/svg>\n?$/);
+    expect(spawnSync('test', ['-p', fifo]).status).toBe(0); // still a FIFO
+  });
+
+  it('a file in UTF-32 is named as one', async () => {
+    const f = join(dir, 'u32.x3d');
+    writeFileSync(f, Buffer.from([0xff, 0xfe, 0, 0, 0x3c, 0, 0, 0]));
+    expect((await run([f])).err).toBe(`${f}:1:1: the file is in UTF-32 (its byte order mark says so), which x3d-svg does not read (UTF-8, UTF-16 and ISO-8859-1 are read)\n`);
   });
 
   it('runs a limit error through bin/ with exit 1 and no output file', () => {

@@ -48,13 +48,18 @@ const doctype = fc.oneof(
   { weight: 1, arbitrary: pick('<!doctype X3D>', '<!DOCTYPE>', '<!DOCTYPE X3D [', '<!DOCTYPE X3D junk>') },
 );
 
-const name = mostly(pick('Group', 'Shape', 'WorldInfo', 'Transform', '_a', 'a-b', 'a.b', 'a1', 'é', 'ä·b'),
-  pick('x3d:Box', '1a', 'a%b', '×', '-a', 'a:b:c', ':a'));
-const attrName = mostly(pick('title', 'info', 'DEF', 'a', 'xml:lang', '_b', 'c-d', 'é', 'xmlns:x3d'), pick('p:q', '2e', 'f%g', 'a:'));
+const name = mostly(pick('Group', 'Shape', 'WorldInfo', 'Transform', '_a', 'a-b', 'a.b', 'a1', 'é', 'ä·b', 'x3d:Box'),
+  pick('y:Box', '1a', 'a%b', '×', '-a', 'a:b:c', ':a', 'xmlns:a', 'toString', '__proto__', 'constructor'));
+const attrName = mostly(pick('title', 'info', 'DEF', 'a', 'xml:lang', '_b', 'c-d', 'é', 'xmlns:x3d', 'x3d:a', 'xmlns:y', 'y:a', 'xmlns'),
+  pick('p:q', '2e', 'f%g', 'a:', 'valueOf', 'hasOwnProperty', 'xmlns:xmlns', 'xmlns:xml'));
 const valueChars = ['a', ' ', '&amp;', '&lt;', '&#65;', '&#x42;', '>', '"', "'", '\t', '\n', ']]>', '/'];
 const badValueChars = ['&t;', '&', '<', '&#0;'];
-const attribute = fc.tuple(attrName, pick('"', "'"), mostly(tricky(valueChars), tricky([...valueChars, ...badValueChars])), pick(' ', ' ', '\n', ''))
-  .map(([n, q, v, s]) => `${s}${n}=${q}${v.split(q).join('')}${q}`);
+const namespace = pick('u', 'urn:x3d', 'http://www.w3.org/XML/1998/namespace', 'http://www.w3.org/2000/xmlns/', '', 'a b');
+const attribute = fc.oneof(
+  { weight: 4, arbitrary: fc.tuple(attrName, pick('"', "'"), mostly(tricky(valueChars), tricky([...valueChars, ...badValueChars])), pick(' ', ' ', '\n', ''))
+    .map(([n, q, v, s]) => `${s}${n}=${q}${n.startsWith('xmlns') ? 'u' : v.split(q).join('')}${q}`) },
+  { weight: 1, arbitrary: fc.tuple(pick('xmlns:x3d', 'xmlns:y', 'xmlns'), namespace).map(([n, u]) => ` ${n}="${u}"`) },
+);
 const text = mostly(tricky(['x', ' ', '&amp;', '>', '\n', ']', '<![CDATA[ < & ]]>']), tricky(['&t;', '&', ']]>', 'x']));
 
 type Tree = { name: string; attributes: string[]; children: (Tree | string)[] };
@@ -68,17 +73,23 @@ const tree: fc.Arbitrary<Tree> = fc.letrec((tie) => ({
   }),
 })).node as fc.Arbitrary<Tree>;
 
+/** End tags mostly as they must be, now and then with white space where XML allows it or does not. */
+const endings = ['', '', '', '', '', ' ', '\n', '\u00a0'];
+let ending = 0;
 function write(t: Tree | string): string {
   if (typeof t === 'string') return t;
   const open = `<${t.name}${t.attributes.map((a) => (/^\s/.test(a) ? a : ` ${a}`)).join('')}`;
-  return t.children.length === 0 ? `${open}/>` : `${open}>${t.children.map(write).join('')}</${t.name}>`;
+  const close = endings[ending++ % endings.length]!;
+  return t.children.length === 0 ? `${open}/>` : `${open}>${t.children.map(write).join('')}</${t.name}${close}>`;
 }
 
 /** A whole document: an optional declaration, prolog comments and PIs, a DOCTYPE, the root and what may follow it. */
 export const xmlDocument: fc.Arbitrary<string> = fc.tuple(
-  mostly(pick('', '<?xml version="1.0" encoding="UTF-8"?>\n'), pick(' <?xml version="1.0"?>', '<?xml encoding="UTF-8"?>')),
+  mostly(pick('', '<?xml version="1.0" encoding="UTF-8"?>\n', "<?xml version='1.1' standalone='no'?>"),
+    pick(' <?xml version="1.0"?>', '<?xml encoding="UTF-8"?>', '<?xml version="1.0" standalone="maybe"?>', '<?xml version="1.0"encoding="UTF-8"?>',
+      '<?xml version="1.0" standalone="yes" encoding="UTF-8"?>', '<?xml version="1.0\'?>', '<?xml version="1.0" other="x"?>', '\ufeff<X3D/>')),
   fc.array(fc.oneof(comment, pi), { maxLength: 2 }), doctype, pick('', '\n'),
-  tree.map((t) => ({ ...t, name: 'X3D' })), mostly(pick('', '\n', '<!-- after -->'), pick('text after', '<X3D/>')),
+  tree.map((t) => ({ ...t, name: 'X3D' })), mostly(pick('', '\n', '<!-- after -->'), pick('text after', '<X3D/>', '\u00a0', '\u2028', '\ufeff')),
 ).map(([decl, prolog, dt, s, root, after]) => `${decl}${prolog.join('')}${dt}${s}${write(root)}${after}`);
 
 /**
