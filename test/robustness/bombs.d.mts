@@ -8,6 +8,8 @@ export function fan(faces: number): string;
 export function siblings(n: number, tag?: string): string;
 export function manyAttributes(n: number): string;
 export function useChain(depth: number): string;
+export function tens(prefix: string, leaf: string, levels: number): string;
+export function powersGrid(n: number): string;
 export interface Bomb {
   name: string;
   cls: number;

@@ -99,6 +99,26 @@ export function manyAttributes(n) {
   return `<X3D><Scene><Group ${a.join(' ')}/></Scene></X3D>`;
 }
 
+/** `levels` levels of ten USEs of a group of ten `leaf`s: 10^(levels + 1) copies. */
+export function tens(prefix, leaf, levels) {
+  let b = `<Group DEF="${prefix}0">${leaf.repeat(10)}</Group>`;
+  for (let l = 1; l <= levels; l++) b += `<Group DEF="${prefix}${l}">${`<Group USE="${prefix}${l - 1}"/>`.repeat(10)}</Group>`;
+  return b;
+}
+
+/** A grid mesh of n × n points at multiples of 2^30: coordinates of few significant bits, which a weak hash piles into one slot. */
+export function powersGrid(n) {
+  const points = [], index = [];
+  for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) points.push(`${i * 2 ** 30} ${j * 2 ** 30} 0`);
+  for (let j = 0; j + 1 < n; j++) {
+    for (let i = 0; i + 1 < n; i++) {
+      const v = j * n + i;
+      index.push(`${v} ${v + 1} ${v + n + 1} -1 ${v} ${v + n + 1} ${v + n} -1`);
+    }
+  }
+  return `<X3D><Scene><Viewpoint position="${(n / 2) * 2 ** 30} ${(n / 2) * 2 ** 30} ${n * 2 ** 31}"/><Shape><IndexedFaceSet solid="false" coordIndex="${index.join(' ')}"><Coordinate point="${points.join(' ')}"/></IndexedFaceSet></Shape></Scene></X3D>`;
+}
+
 /** Instances nested `depth` deep through single USEs of a Transform each, around a box. */
 export function useChain(depth) {
   let body = '<Transform DEF="c0"><Shape><Box/></Shape></Transform>';
@@ -132,5 +152,9 @@ export const BOMBS = [
   { name: '1,000,001 sibling <Group/>', cls: 3, limit: 'maxElements', make: () => siblings(1_000_001) },
   { name: 'one element of 5,000,000 attributes', cls: 3, limit: 'maxElements', make: () => manyAttributes(5_000_000) },
   { name: '500,000 elements of unknown fields', cls: 3, limit: null, make: () => siblings(500_000, '<Group a="1" b="2"/>') },
+  { name: '10⁵ lights beside 10⁴ shapes through USE (2.8 kB)', cls: 2, limit: 'maxLights', make: () => `<X3D><Scene>${tens('L', '<DirectionalLight global="true"/>', 4)}${tens('S', '<Shape><Box/></Shape>', 3)}</Scene></X3D>` },
+  { name: '33 tokens of 30,000 digits', cls: 1, limit: null, make: () => `<X3D><Scene><Shape><IndexedFaceSet coordIndex="${Array(33).fill(`${'1'.repeat(30000)}x`).join(' ')}"><Coordinate point="0 0 0 1 0 0 0 1 0"/></IndexedFaceSet></Shape></Scene></X3D>` },
+  { name: '500 nested elements of 1,000-letter names around 200,000 leaves', cls: 3, limit: null, make: () => { const n = 'A'.repeat(1000); return `<X3D><Scene>${`<${n}>`.repeat(500)}${'<G/>'.repeat(200000)}${`</${n}>`.repeat(500)}</Scene></X3D>`; } },
+  { name: 'a mesh of 290 × 290 points at multiples of 2³⁰', cls: 1, limit: null, make: () => powersGrid(290) },
   { name: 'a file of 129 MiB', cls: 6, limit: 'maxBytes', make: () => `<X3D><Scene>${' '.repeat(129 * 1024 * 1024)}</Scene></X3D>` },
 ];

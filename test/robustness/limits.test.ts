@@ -23,7 +23,7 @@ import { decodeX3D } from '../../src/x3d/decode.js';
 import type { IndexedFaceSetNode, ShapeNode } from '../../src/x3d/graph.js';
 import { X3DParseError, parseX3D, type ParseOptions } from '../../src/x3d/parse.js';
 import { parseDom } from '../helpers/parse.js';
-import { fan, grid, lumpyMesh, manyAttributes, siblings, starFace, useChain, useTree } from './bombs.mjs';
+import { fan, grid, lumpyMesh, manyAttributes, powersGrid, siblings, starFace, tens, useChain, useTree } from './bombs.mjs';
 
 /** The message both front ends give (they must agree), or null. */
 function refusal(text: string, options: ParseOptions = {}): string | null {
@@ -208,13 +208,6 @@ describe('class 2: DEF/USE shares, and what it multiplies is counted before it i
 });
 
 describe('found by review: more that a small file could multiply', () => {
-  /** `levels` levels of ten USEs of a group of ten `leaf`s. */
-  const tens = (p: string, leaf: string, levels: number): string => {
-    let b = `<Group DEF="${p}0">${leaf.repeat(10)}</Group>`;
-    for (let l = 1; l <= levels; l++) b += `<Group DEF="${p}${l}">${`<Group USE="${p}${l - 1}"/>`.repeat(10)}</Group>`;
-    return b;
-  };
-
   it('lights multiplied by USE are counted (maxLights), and a shape is lit by at most 64', () => {
     // 10⁵ lights and 10⁴ shapes in 2.8 kB: every light was looked at, and listed, for every shape
     const text = scene(tens('L', '<DirectionalLight global="true"/>', 4) + tens('S', '<Shape><Box/></Shape>', 3));
@@ -250,17 +243,7 @@ describe('found by review: more that a small file could multiply', () => {
 
   it('coordinates with few significant bits (powers of two) do not all land in one slot of the mesh\'s tables', () => {
     // 64 × 64 points at multiples of 2^30, a few significant bits each: before the hashes were mixed, they shared a handful of slots
-    const at = (i: number): number => i * 2 ** 30;
-    const points: string[] = [], index: string[] = [];
-    for (let j = 0; j < 64; j++) for (let i = 0; i < 64; i++) points.push(`${at(i)} ${at(j)} 0`);
-    for (let j = 0; j + 1 < 64; j++) {
-      for (let i = 0; i + 1 < 64; i++) {
-        const v = j * 64 + i;
-        index.push(`${v} ${v + 1} ${v + 65} -1 ${v} ${v + 65} ${v + 64} -1`);
-      }
-    }
-    const node = (parseX3D(scene(`<Shape><IndexedFaceSet solid="false" coordIndex="${index.join(' ')}"><Coordinate point="${points.join(' ')}"/></IndexedFaceSet></Shape>`))
-      .children[0] as ShapeNode).geometry as IndexedFaceSetNode;
+    const node = (parseX3D(powersGrid(64)).children[1] as ShapeNode).geometry as IndexedFaceSetNode;
     const mesh = meshOfGeometry(node);
     // the tables found what they should: each point one place, and every inner edge its two faces
     expect(new Set(mesh.places).size).toBe(64 * 64);
