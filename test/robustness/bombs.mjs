@@ -152,7 +152,7 @@ export const BOMBS = [
   { name: '1,000,001 sibling <Group/>', cls: 3, limit: 'maxElements', make: () => siblings(1_000_001) },
   { name: 'one element of 5,000,000 attributes', cls: 3, limit: 'maxElements', make: () => manyAttributes(5_000_000) },
   { name: '500,000 elements of unknown fields', cls: 3, limit: null, make: () => siblings(500_000, '<Group a="1" b="2"/>') },
-  { name: '10⁵ lights beside 10⁴ shapes through USE (2.8 kB)', cls: 2, limit: 'maxLights', make: () => `<X3D><Scene>${tens('L', '<DirectionalLight global="true"/>', 4)}${tens('S', '<Shape><Box/></Shape>', 3)}</Scene></X3D>` },
+  { name: '10⁵ lights beside 10⁴ shapes through USE (2 kB)', cls: 2, limit: 'maxLights', make: () => `<X3D><Scene>${tens('L', '<DirectionalLight global="true"/>', 4)}${tens('S', '<Shape><Box/></Shape>', 3)}</Scene></X3D>` },
   { name: '33 tokens of 30,000 digits', cls: 1, limit: null, make: () => `<X3D><Scene><Shape><IndexedFaceSet coordIndex="${Array(33).fill(`${'1'.repeat(30000)}x`).join(' ')}"><Coordinate point="0 0 0 1 0 0 0 1 0"/></IndexedFaceSet></Shape></Scene></X3D>` },
   { name: '500 nested elements of 1,000-letter names around 200,000 leaves', cls: 3, limit: null, make: () => { const n = 'A'.repeat(1000); return `<X3D><Scene>${`<${n}>`.repeat(500)}${'<G/>'.repeat(200000)}${`</${n}>`.repeat(500)}</Scene></X3D>`; } },
   { name: 'a mesh of 290 × 290 points at multiples of 2³⁰', cls: 1, limit: null, make: () => powersGrid(290) },
