@@ -246,7 +246,8 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
   }
   const input = inputs[0]!;
   const output = o.output === undefined || o.output === '-' ? null : o.output;
-  if (output !== null && fileIdentity(input) !== null && fileIdentity(input) === fileIdentity(output)) {
+  const inputId = output === null ? null : fileIdentity(input);
+  if (inputId !== null && inputId === fileIdentity(output!)) {
     return usage(io, `${output} is the input file itself: give another output name`);
   }
 

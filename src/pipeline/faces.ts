@@ -328,8 +328,6 @@ export function drawFragments(
   const local = bsp.objectSpace && instance !== null;
   if (local) mat4.transformPointInto(t.eye, 0, instance.inverse, view.eye[0]!, view.eye[1]!, view.eye[2]!);
   const ex = local ? t.eye[0]! : view.eye[0]!, ey = local ? t.eye[1]! : view.eye[1]!, ez = local ? t.eye[2]! : view.eye[2]!;
-  const shapeOf = (g: number): ShapeInstance => (local ? instance : shapes[bsp.shape[g]!]!);
-  const memberOf = (m: number): ShapeInstance => (local ? instance : shapes[bsp.memberShapes[m]!]!);
   // The fragments in order, less the back faces of solid shapes (the order
   // leaves them in), each one's side noted for the drawing below.
   if (t.fragmentIds.length < bsp.fragments) {
@@ -355,7 +353,7 @@ export function drawFragments(
     // where each face's first piece is drawn in this order
     t.reserveSurface(bsp.faceSlots, bsp.vertexSlots);
     for (let m = 0; m < bsp.memberShapes.length; m++) {
-      const s = memberOf(m), mesh = meshes[s.id]!;
+      const s = local ? instance : shapes[bsp.memberShapes[m]!]!, mesh = meshes[s.id]!;
       t.reserve(mesh.vertexCount, mesh.maxFaceVertices);
       toClip(mat4.multiply(t.matrix, view.viewProjection, s.object), mesh.positions, 0, mesh.vertexCount, t.clip, 3, t.codes, view);
       surface(s, mesh, s.geometry.solid, view, t.clip, t, bsp.memberFaceBase[m]!, bsp.memberVertexBase[m]!);
@@ -367,7 +365,7 @@ export function drawFragments(
   for (let i = from; i < to; i++) {
     const g = ids[i]!;
     const a = start[g]!, n = start[g + 1]! - a;
-    const s = shapeOf(g), mesh = meshes[s.id]!, f = bsp.face[g]!;
+    const s = local ? instance : shapes[bsp.shape[g]!]!, mesh = meshes[s.id]!, f = bsp.face[g]!;
     if (!shows(s)) { frame.stats.polygonsIn--; continue; }
     t.reserve(Math.max(n, mesh.vertexCount), Math.max(n, mesh.maxFaceVertices));
     if (s.id !== current) {

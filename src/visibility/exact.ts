@@ -33,11 +33,12 @@
  * traversed from each instance's eye, so a mesh USEd a thousand times is
  * split once. And one work budget bounds everything a prepare() builds —
  * the sweep, the separating planes, the tree of free cuts and every
- * cluster's BSP — so no scene costs more than a second or two of loading
- * however many shapes or clusters it has: a cluster built after the
- * budget is spent is kept sorted, and a scene whose tree alone passes it
- * (a hundred thousand shapes stacked in one place) is drawn in painter's
- * order (`fallback`).
+ * cluster's BSP — so no frame spends more than a few seconds on them
+ * however many shapes or clusters the scene has (SCENE_BUDGET): a cluster
+ * the budget cannot cover is kept sorted for the frame and built again in
+ * a later one, and a scene whose tree alone passes its share (a hundred
+ * thousand shapes stacked in one place) is drawn in painter's order
+ * (`fallback`).
  */
 
 import type { Mesh } from '../geometry/mesh.js';
@@ -104,6 +105,8 @@ export class ExactVisibility {
   /** What is left of the budget in the prepare() under way, and what it has spent. */
   private left = 0;
   private spent = 0;
+  /** The clusters prepare() builds (reused). */
+  private readonly stale: Cluster[] = [];
   /** Object-space BSPs of meshes that are clusters of their own, shared by every instance of the mesh. */
   private readonly meshBsps = new WeakMap<Mesh, ClusterBsp>();
 
@@ -158,7 +161,8 @@ export class ExactVisibility {
     // budget spent — they are kept sorted for this frame and built in a
     // later one (a zoom that changes many clusters' tessellation at once
     // spreads their rebuilding over frames).
-    const stale: Cluster[] = [];
+    const stale = this.stale;
+    stale.length = 0;
     for (const c of this.clusters) {
       if (c.dead) continue;
       let old = !c.bsp || c.bsp.starved;
@@ -168,8 +172,10 @@ export class ExactVisibility {
       }
       if (old) stale.push(c);
     }
-    const faces = (c: Cluster): number => c.members.reduce((n, id) => n + (meshes[id]?.faceCount ?? 0), 0);
-    if (stale.length > 1) stale.sort((a, b) => faces(a) - faces(b));
+    if (stale.length > 1) {
+      const faces = (c: Cluster): number => c.members.reduce((n, id) => n + (meshes[id]?.faceCount ?? 0), 0);
+      stale.sort((a, b) => faces(a) - faces(b));
+    }
     for (const c of stale) {
       c.bsp = this.bspOf(c, scene, meshes, Math.max(0, this.left));
       c.meshes = c.members.map((id) => meshes[id] ?? null);
