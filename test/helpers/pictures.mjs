@@ -1,0 +1,68 @@
+// The pictures a refactoring must leave as they are: every scene in scenes/
+// and every fourth NIST conformance scene, drawn in each style by
+// renderToString, and in the shaded and regions styles by a Viewer into a
+// DOM, each reduced to a SHA-256 of its SVG text. Used with any build of
+// the library (the module object `x3dsvg`): scripts/picture-hashes.mjs
+// writes the hashes of one build into test/fixtures/pictures.json, and
+// test/pictures.test.ts holds the sources against them.
+import { createHash } from 'node:crypto';
+import { readFileSync, readdirSync, statSync } from 'node:fs';
+import { join } from 'node:path';
+
+export const STYLES = ['shaded', 'regions', 'pen-and-ink'];
+export const WIDTH = 240, HEIGHT = 180;
+
+/** The scene files drawn, in a fixed order: scenes/*.x3d, then every fourth conformance scene. */
+export function pictureFiles(conformance = process.env.X3D_CONFORMANCE ?? '../shared/conformance') {
+  const files = readdirSync('scenes').filter((f) => f.endsWith('.x3d')).sort().map((f) => join('scenes', f));
+  const nist = [];
+  const walk = (d) => {
+    for (const f of readdirSync(d).sort()) {
+      const p = join(d, f);
+      if (statSync(p).isDirectory()) walk(p);
+      else if (p.endsWith('.x3d')) nist.push(p);
+    }
+  };
+  try { walk(conformance); } catch { /* no conformance scenes here */ }
+  return files.concat(nist.filter((_, i) => i % 4 === 0));
+}
+
+const sha = (s) => createHash('sha256').update(s).digest('hex').slice(0, 24);
+
+/**
+ * { "file style": hash } for renderToString, and "file style dom" for a
+ * Viewer's <svg> (when `document` is given: a DOM to draw into).
+ */
+export async function pictureHashes(x3dsvg, files, document) {
+  const out = {};
+  for (const f of files) {
+    const text = readFileSync(f, 'utf8');
+    const name = f.replace(/^.*?(scenes|conformance)\//, '$1/');
+    for (const style of STYLES) {
+      let svg;
+      try {
+        svg = x3dsvg.renderToString(text, { parser: 'xml', width: WIDTH, height: HEIGHT, style });
+      } catch (e) {
+        svg = `error: ${e.message}`;
+      }
+      out[`${name} ${style}`] = sha(svg);
+      if (!document || style === 'pen-and-ink') continue;
+      const host = document.createElement('div');
+      document.body.appendChild(host);
+      let v;
+      try {
+        v = new x3dsvg.Viewer(host, { width: WIDTH, height: HEIGHT, style, adaptive: false, interactive: false, parser: 'xml' });
+        await v.styleReady;
+        v.load(text, { file: name });
+        // the live writer's ids carry a tag of the page and a count of writers
+        out[`${name} ${style} dom`] = sha(host.innerHTML.replace(/x3dsvg[a-z0-9]+-\d+-/g, 'x3dsvg-'));
+      } catch (e) {
+        out[`${name} ${style} dom`] = sha(`error: ${e.message}`);
+      } finally {
+        v?.destroy();
+        host.remove();
+      }
+    }
+  }
+  return out;
+}
