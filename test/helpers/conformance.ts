@@ -2,10 +2,11 @@
 // folder beside the checkout (../shared/conformance). CI always has them and
 // fails without them; a checkout elsewhere skips those tests and says so.
 import { existsSync } from 'node:fs';
+import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 export const CONFORMANCE_DIR = process.env.X3D_CONFORMANCE
-  ?? fileURLToPath(new URL('../../../shared/conformance', import.meta.url));
+  ?? join(dirname(fileURLToPath(import.meta.url)), '../../../shared/conformance');
 
 export const HAVE_CONFORMANCE = existsSync(CONFORMANCE_DIR);
 
