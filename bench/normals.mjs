@@ -10,7 +10,8 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import { performance } from 'node:perf_hooks';
-import { NORMAL_WEIGHTINGS, vertexNormals } from '../dist/geometry/normals.js';
+import { vertexNormals } from '../dist/geometry/normals.js';
+import { NORMAL_WEIGHTINGS } from '../dist/options.js';
 import { evenSphere, jitter, sphereError, unevenSphere } from '../test/helpers/spheres.mjs';
 import { writeSection } from './report.mjs';
 

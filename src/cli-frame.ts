@@ -8,8 +8,8 @@
  */
 
 import { readLimited } from './cli-files.js';
-import { LimitError, limitOf, type Limits } from './limits.js';
-import { OptionError } from './options.js';
+import { LimitError } from './limits.js';
+import { OptionError, limitOf, type Limits } from './options.js';
 import { cameraFor } from './render.js';
 import { renderSvg, renderSvgFrom, type StringOptions } from './render-to-string.js';
 import type { Camera } from './scene/camera.js';

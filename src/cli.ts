@@ -19,13 +19,10 @@ import { parseArgs } from 'node:util';
 import { Interrupted, fileIdentity, makeDirectory, readLimited, writeInterruptible } from './cli-files.js';
 import { fileProblem, limitsOf, problem, statsLines, type FrameSettings, type FrameTask } from './cli-frame.js';
 import { runBatch } from './cli-pool.js';
-import { OptionError } from './options.js';
+import { OptionError, limitOf, type NormalWeighting, type Shading, type TessellationOption, type Visibility } from './options.js';
 import { renderSvg, type StringOptions } from './render-to-string.js';
-import type { TessellationOption } from './tessellate/detail.js';
-import type { NormalWeighting } from './geometry/normals.js';
-import type { Shading, Visibility } from './render.js';
 import type { Style } from './illustrate/style.js';
-import { limitOf } from './limits.js';
+
 import { decodeX3D } from './x3d/decode.js';
 import { parseX3D } from './x3d/parse.js';
 

@@ -8,25 +8,26 @@
  * The <x3d-svg> element is in 'x3d-svg/element' (and the script-tag bundle).
  */
 
-export { parseX3D, X3DParseError, type ParseOptions } from './x3d/parse.js';
+export { parseX3D, X3DParseError } from './x3d/parse.js';
 export { createNode } from './x3d/create.js';
 export type * from './x3d/graph.js';
 export type { FieldType, FieldValue } from './x3d/fields.js';
-export { renderToString, renderSvg, type StringOptions } from './render-to-string.js';
-export { OptionError, type OutputOptions } from './options.js';
-export { LimitError, DEFAULT_LIMITS, type Limits } from './limits.js';
+export { renderToString, renderSvg } from './render-to-string.js';
+export {
+  OptionError, DEFAULT_LIMITS, type Limits, type OutputOptions, type StringOptions, type ParseOptions, type RenderOptions, type Shading,
+  type Visibility, type NormalWeighting, type TessellationOption, type PenOptions, type ViewerOptions, type NavigationMode, type Style,
+} from './options.js';
+export { LimitError } from './limits.js';
 export { decodeX3D } from './x3d/decode.js';
-export { Renderer, cameraFor, type RenderOptions, type Shading, type Visibility } from './render.js';
-export type { NormalWeighting } from './geometry/normals.js';
-export type { TessellationOption } from './tessellate/detail.js';
+export { Renderer, cameraFor } from './render.js';
 export type { FrameStats } from './pipeline/frame.js';
 export type { RegionMap, Region, Boundary } from './regions/map.js';
 export { drawStyle } from './illustrate/draw.js';
-export type { Style, StyleStats, Styled } from './illustrate/style.js';
-export type { PenOptions, Illustration } from './illustrate/pen.js';
+export type { StyleStats, Styled } from './illustrate/style.js';
+export type { Illustration } from './illustrate/pen.js';
 export { SceneState, type ShapeInstance } from './scene/state.js';
 export { Camera } from './scene/camera.js';
-export { Viewer, type ViewerOptions, type MoveOptions, type NavigationMode } from './ui/viewer.js';
+export { Viewer, type MoveOptions } from './ui/viewer.js';
 export type { ViewName } from './ui/navigate.js';
 export { Point3D } from './geometry/point.js';
 export { Polygon } from './geometry/polygon.js';

@@ -6,21 +6,16 @@
 import type { FrameStats } from './pipeline/frame.js';
 import { drawStyle } from './illustrate/draw.js';
 import type { StyleStats } from './illustrate/style.js';
-import {
-  checkBackground, checkIdPrefix, checkPen, checkPrecision, checkSize, checkStyle, renderOptionsFor, type OutputOptions,
-} from './options.js';
+import { checkIdPrefix, renderOptionsFor, resolveOutput, type StringOptions } from './options.js';
 import { Renderer, cameraFor } from './render.js';
 import type { Camera } from './scene/camera.js';
 import { SceneState } from './scene/state.js';
 import { layersToSvg } from './svg/layers.js';
 import { frameToSvg } from './svg/string.js';
 import type { X3DScene } from './x3d/graph.js';
-import { parseX3D, type ParseOptions } from './x3d/parse.js';
+import { parseX3D } from './x3d/parse.js';
 
-export interface StringOptions extends OutputOptions, Pick<ParseOptions, 'file' | 'parser' | 'DOMParser'> {
-  /** Prefix of the SVG's gradient and pattern ids (default: made from the picture; see svg/string.ts). */
-  idPrefix?: string;
-}
+export type { StringOptions };
 
 /**
  * Renders one SVG document; also returns the frame's counts and times (and
@@ -45,14 +40,7 @@ export function renderSvgFrom(state: SceneState, camera: Camera, options: String
 type RenderedSvg = { svg: string; stats: FrameStats; style: StyleStats | null };
 
 function checkOutput(options: StringOptions) {
-  const width = checkSize('width', options.width, 512);
-  const height = checkSize('height', options.height, 512);
-  const precision = checkPrecision(options.precision);
-  const style = checkStyle(options.style);
-  const pen = checkPen(options.pen);
-  const background = checkBackground(options.background, style === 'shaded' ? '#000000' : '#ffffff');
-  const idPrefix = checkIdPrefix(options.idPrefix);
-  return { width, height, precision, style, pen, background, idPrefix };
+  return { ...resolveOutput(options), idPrefix: checkIdPrefix(options.idPrefix) };
 }
 
 function draw(state: SceneState, camera: Camera, options: StringOptions, checked: ReturnType<typeof checkOutput>): RenderedSvg {

@@ -17,59 +17,20 @@
  */
 
 import type { Mesh } from './geometry/mesh.js';
-import { LimitError, count, limitOf } from './limits.js';
-import { OptionError, checkShading, checkTessellation, checkVisibility } from './options.js';
+import { LimitError, count } from './limits.js';
+import { OptionError, resolveRender, type RenderOptions, type ResolvedRenderOptions } from './options.js';
 import { Frame } from './pipeline/frame.js';
 import { BACK_THEN_FRONT, FaceScratch, drawFragments, drawShape } from './pipeline/faces.js';
 import { View } from './pipeline/view.js';
 import { Camera } from './scene/camera.js';
 import type { SceneState, ShapeInstance } from './scene/state.js';
 import { LightSet } from './shade/lighting.js';
-import { GOURAUD_MIN_RADIUS, GOURAUD_MIN_SEGMENTS, LEVELS, chooseLevel, detailOf, type TessellationOption } from './tessellate/detail.js';
-import { DEFAULT_WEIGHTING, meshOfGeometry, type NormalWeighting } from './tessellate/faceset.js';
+import { GOURAUD_MIN_RADIUS, GOURAUD_MIN_SEGMENTS, LEVELS, chooseLevel, detailOf } from './tessellate/detail.js';
+import { meshOfGeometry } from './tessellate/faceset.js';
 import { unitBox, unitCone, unitCylinder, unitSphere, type Detail } from './tessellate/primitives.js';
 import { ExactVisibility } from './visibility/exact.js';
 import { Occlusion } from './visibility/occlusion.js';
 import { paintersOrder } from './visibility/painter.js';
-
-export type Visibility = 'exact' | 'painter';
-export type Shading = 'gouraud' | 'flat';
-
-export interface RenderOptions {
-  /** Tessellation: 'auto' (default) by size on screen, 'seed', or fixed segments. */
-  tessellation?: TessellationOption;
-  /** Largest silhouette error allowed by 'auto' tessellation, in pixels (default 0.5). */
-  tolerancePx?: number;
-  /** Most segments 'auto' may use around a primitive (default 256). */
-  maxSegments?: number;
-  /**
-   * Hidden-surface method: 'exact' (right for intersecting objects; see
-   * visibility/exact.ts) or 'painter' (sorts polygons by centre depth).
-   */
-  visibility?: Visibility;
-  /**
-   * 'gouraud' (default): the lighting equation at each vertex, interpolated
-   * by gradients; 'flat': one colour per polygon. Where a polygon's colour
-   * does not vary visibly, Gouraud shading fills it flat too.
-   */
-  shading?: Shading;
-  /**
-   * How far, in pixels, each polygon reaches under its neighbours on the
-   * same surface, so anti-aliasing leaves no cracks between them
-   * (default 0.5; 0 turns it off). Outlines do not move.
-   */
-  seamOverlap?: number;
-  /** Largest colour error a gradient may leave, in 0–255 steps (default 1.5). */
-  shadingTolerance?: number;
-  /**
-   * How vertex normals are made for meshes that give none (IndexedFaceSet
-   * and friends, within their creaseAngle): 'max' (default; Max 1999),
-   * 'angle', 'area' or 'uniform' — see BENCHMARKS.md, "Vertex normals".
-   */
-  normals?: NormalWeighting;
-  /** Most polygons one frame may hold before culling (default 1,000,000); more is a LimitError. */
-  maxPolygons?: number;
-}
 
 /** The coarsest draft level (see Renderer.setDraft). */
 export const DRAFT_LEVELS = 3;
@@ -89,10 +50,9 @@ export class Renderer {
   private readonly current = new Float64Array(12);
   private lastSize = [-1, -1];
   private lastVersion = -1;
-  private readonly options: Required<Omit<RenderOptions, 'maxPolygons'>>;
-  private readonly maxPolygons: number;
+  private readonly options: ResolvedRenderOptions;
   /** The options as given; `options` differs from them at draft levels above 0. */
-  private readonly full: Required<Omit<RenderOptions, 'maxPolygons'>>;
+  private readonly full: ResolvedRenderOptions;
   private draftLevel = 0;
   private readonly sphereDetail: Detail[];
   private readonly roundDetail: Detail[];
@@ -107,21 +67,8 @@ export class Renderer {
   private readonly occlusion = new Occlusion();
 
   constructor(readonly scene: SceneState, options: RenderOptions = {}) {
-    checkTessellation(options);
-    checkVisibility(options.visibility);
-    checkShading(options);
-    this.options = {
-      tessellation: options.tessellation ?? 'auto',
-      tolerancePx: options.tolerancePx ?? 0.5,
-      maxSegments: options.maxSegments ?? 256,
-      visibility: options.visibility ?? 'exact',
-      shading: options.shading ?? 'gouraud',
-      seamOverlap: options.seamOverlap ?? 0.5,
-      shadingTolerance: options.shadingTolerance ?? 1.5,
-      normals: options.normals ?? DEFAULT_WEIGHTING,
-    };
+    this.options = resolveRender(options);
     this.full = { ...this.options };
-    this.maxPolygons = limitOf(options, 'maxPolygons');
     this.scratch.gouraud = this.options.shading === 'gouraud';
     this.scratch.meshOrder = this.options.visibility === 'exact';
     this.scratch.overlap = this.options.seamOverlap;
@@ -201,10 +148,10 @@ export class Renderer {
       if (!s.drawable) continue;
       const mesh = this.meshFor(s);
       if (mesh.faceCount === 0) continue;
-      if ((polygons += mesh.faceCount) > this.maxPolygons) {
+      if ((polygons += mesh.faceCount) > this.options.maxPolygons) {
         this.lastVersion = -1; // nothing was drawn: the next call tries again
-        throw new LimitError(`the scene needs more than ${count(this.maxPolygons)} polygons in this view; the limit is maxPolygons `
-          + '(a coarser tessellation or tolerancePx lowers the count)', 'maxPolygons', this.maxPolygons);
+        throw new LimitError(`the scene needs more than ${count(this.options.maxPolygons)} polygons in this view; the limit is maxPolygons `
+          + '(a coarser tessellation or tolerancePx lowers the count)', 'maxPolygons', this.options.maxPolygons);
       }
       if (view.sphereOutside(s.bounds[0]!, s.bounds[1]!, s.bounds[2]!, s.bounds[3]!)) {
         culled++;

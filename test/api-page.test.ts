@@ -73,8 +73,9 @@ describe('api.html', () => {
   it('names every public member of the Viewer and every option', () => {
     expect(missing(membersOf('src/ui/viewer.ts', 'Viewer'))).toEqual([]);
     for (const [path, name] of [
-      ['src/ui/viewer.ts', 'ViewerOptions'], ['src/ui/viewer.ts', 'MoveOptions'], ['src/options.ts', 'OutputOptions'], ['src/render.ts', 'RenderOptions'],
-      ['src/render-to-string.ts', 'StringOptions'], ['src/x3d/parse.ts', 'ParseOptions'], ['src/pipeline/frame.ts', 'FrameStats'],
+      ['src/options.ts', 'ViewerOptions'], ['src/ui/viewer.ts', 'MoveOptions'], ['src/options.ts', 'OutputOptions'], ['src/options.ts', 'RenderOptions'],
+      ['src/options.ts', 'StringOptions'], ['src/options.ts', 'ParseOptions'], ['src/options.ts', 'Limits'], ['src/options.ts', 'PenOptions'],
+      ['src/pipeline/frame.ts', 'FrameStats'],
       ['src/x3d/graph.ts', 'X3DScene'], ['src/x3d/graph.ts', 'X3DWarning'],
     ] as const) {
       const fields = fieldsOf(path, name);

@@ -17,11 +17,11 @@
  * not run, and are hidden once the element is upgraded.
  */
 
-import { DEFAULT_LIMITS, LimitError } from '../limits.js';
-import { OptionError } from '../options.js';
-import type { TessellationOption } from '../tessellate/detail.js';
+import { LimitError } from '../limits.js';
+import { DEFAULT_LIMITS, OptionError, type NavigationMode, type TessellationOption, type ViewerOptions } from '../options.js';
+
 import { VIEW_NAMES, type ViewName } from '../ui/navigate.js';
-import { Viewer, type NavigationMode, type ViewerOptions } from '../ui/viewer.js';
+import { Viewer } from '../ui/viewer.js';
 import type { X3DScene } from '../x3d/graph.js';
 import { checkBytes, decodeX3D } from '../x3d/decode.js';
 import { X3DParseError, parseX3D } from '../x3d/parse.js';

@@ -20,9 +20,11 @@
  * All work is on flat typed arrays sized once per call.
  */
 
-export type NormalWeighting = 'uniform' | 'area' | 'angle' | 'max';
+import type { NormalWeighting } from '../options.js';
 
-export const NORMAL_WEIGHTINGS: readonly NormalWeighting[] = ['uniform', 'area', 'angle', 'max'];
+export type { NormalWeighting };
+
+
 
 /**
  * Unit facet normal (Newell's method) of every face into `out` (3 per face);

@@ -34,6 +34,7 @@
  */
 
 import * as mat4 from '../math/mat4.js';
+import { DEFAULT_PEN, type PenOptions } from '../options.js';
 import type { Mesh } from '../geometry/mesh.js';
 import type { View } from '../pipeline/view.js';
 import type { SceneState, ShapeInstance } from '../scene/state.js';
@@ -43,22 +44,6 @@ import { PICTURE_EDGE, SCALE, insideRings, type Boundary, type Region, type Regi
  * Strokes reach at most max(0.95, nib·(1 + pressure)/2 + waviness) px
  * past their region: under a pixel at the defaults.
  */
-export interface PenOptions {
-  /** Nib width at full pressure, px (default 0.9). */
-  nib?: number;
-  /** Waviness: how far a stroke strays from its path, px (default 0.35). */
-  waviness?: number;
-  /** Pressure variation of the width, 0–1 (default 0.35). */
-  pressure?: number;
-  /** Outline width, px (default 1.1). */
-  outline?: number;
-  /** Extra outline width on the side away from the light, as a fraction (default 1.2). */
-  accent?: number;
-  /** Seed of the strokes' waviness and pressure (default 1). */
-  seed?: number;
-  /** Ink colour 0xRRGGBB (default black). */
-  ink?: number;
-}
 
 /** What one shape asks of the illustration (FillProperties and LineProperties, resolved). */
 export interface ShapeStyle {
@@ -168,12 +153,12 @@ export class PenScratch {
  * hold until the next illustrate() with the same scratch.
  */
 export function illustrate(map: RegionMap, boundary: Boundary, ctx: Context, o: PenOptions = {}, scratch = new PenScratch()): Illustration {
-  const nib = (o.nib ?? 0.9) * (ctx.draft ? 2 : 1);
-  const pen = new Pen(map, ctx, nib, ctx.draft ? 0 : (o.waviness ?? 0.35), ctx.draft ? 0 : (o.pressure ?? 0.35), o.seed ?? 1, scratch);
+  const nib = (o.nib ?? DEFAULT_PEN.nib) * (ctx.draft ? 2 : 1);
+  const pen = new Pen(map, ctx, nib, ctx.draft ? 0 : (o.waviness ?? DEFAULT_PEN.waviness), ctx.draft ? 0 : (o.pressure ?? DEFAULT_PEN.pressure), o.seed ?? DEFAULT_PEN.seed, scratch);
   const out = pen.out;
-  map.regions.forEach((rg, i) => pen.region(rg, i, o.ink ?? 0));
+  map.regions.forEach((rg, i) => pen.region(rg, i, o.ink ?? DEFAULT_PEN.ink));
   // see-through surfaces lie over the partition, with their own tone
-  map.overlays.forEach((rg, i) => pen.region(rg, map.regions.length + i, o.ink ?? 0));
+  map.overlays.forEach((rg, i) => pen.region(rg, map.regions.length + i, o.ink ?? DEFAULT_PEN.ink));
   outlineMap(map, boundary, ctx, out, o);
   return out;
 }
@@ -663,7 +648,7 @@ export function valueNoise(x: number, y: number, z: number, seed: number): numbe
 
 /** The faces' planes in view space (a b c d, n·p = d), per region, made when first needed. */
 function outlineMap(map: RegionMap, b: Boundary, ctx: Context, out: Illustration, o: PenOptions): void {
-  const base = (o.outline ?? 1.1) * (ctx.draft ? 1.4 : 1), accent = o.accent ?? 1.2, ink = o.ink ?? 0;
+  const base = (o.outline ?? DEFAULT_PEN.outline) * (ctx.draft ? 1.4 : 1), accent = o.accent ?? DEFAULT_PEN.accent, ink = o.ink ?? DEFAULT_PEN.ink;
   const view = ctx.view, planes = new Float64Array(map.regions.length * 4).fill(NaN);
   const light = lightOnScreen(ctx);
   const plane = (r: number): number => {

@@ -12,13 +12,13 @@
  * Viewer loads this module when a picture first needs it (ui/lazy.ts).
  */
 
-import type { Style } from '../options.js';
+import type { PenOptions, Style } from '../options.js';
 import type { Renderer } from '../render.js';
 import { RegionMap } from '../regions/map.js';
 import type { ShapeInstance } from '../scene/state.js';
 import { packRgb } from '../shade/gouraud.js';
 import { inkLayers, regionLayers, type PathLayer, type Pattern } from '../svg/layers.js';
-import { DEFAULT_STYLE, PenScratch, illustrate, type Illustration, type PenOptions, type ShapeStyle } from './pen.js';
+import { DEFAULT_STYLE, PenScratch, illustrate, type Illustration, type ShapeStyle } from './pen.js';
 
 /** Each renderer's stroke buffers, reused frame after frame. */
 const scratches = new WeakMap<Renderer, PenScratch>();

@@ -23,7 +23,8 @@
  * (maxPolygons).
  */
 
-import { LimitError, count, limitOf, type Limits } from '../limits.js';
+import { LimitError, count } from '../limits.js';
+import { limitOf, type Limits } from '../options.js';
 import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';

@@ -7,16 +7,9 @@
  * cache stays small and a slow zoom does not re-tessellate every frame.
  */
 
+import type { TessellationOption } from '../options.js';
 import type { Detail } from './primitives.js';
 
-/** How tessellation is chosen. */
-export type TessellationOption =
-  /** By on-screen size, to keep silhouettes within `tolerancePx` (default 0.5 px). */
-  | 'auto'
-  /** The original X3D-to-SVG translator's counts: a cone 32 polygons, a sphere 64. */
-  | 'seed'
-  /** Fixed segments around the axis (spheres get segments/2 bands). */
-  | { segments: number; rings?: number; fan?: boolean };
 
 /**
  * Segment counts 'auto' picks from. The coarsest ones serve objects a few

@@ -34,18 +34,18 @@
 
 import earcut from 'earcut';
 import { MeshBuilder, hashOf, mix32, tableSize, type Mesh } from '../geometry/mesh.js';
-import { vertexNormals, type NormalWeighting } from '../geometry/normals.js';
+import { vertexNormals } from '../geometry/normals.js';
+import { DEFAULT_RENDER, type NormalWeighting } from '../options.js';
 import type { MeshGeometryNode } from '../x3d/graph.js';
 import { CUT_BUDGET, resolveFaces, type ResolvedFaces } from '../x3d/indices.js';
 
-export type { NormalWeighting };
 
 /**
  * Max's weighting: exact where the vertices lie on the surface they sample,
  * evenly spaced or not, and the fastest of the four; 'angle' does better
  * only on noisy vertices (BENCHMARKS.md, "Vertex normals").
  */
-export const DEFAULT_WEIGHTING: NormalWeighting = 'max';
+export const DEFAULT_WEIGHTING: NormalWeighting = DEFAULT_RENDER.normals;
 
 interface CacheEntry {
   readonly weighting: NormalWeighting;

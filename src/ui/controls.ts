@@ -20,7 +20,9 @@
 import type { Camera } from '../scene/camera.js';
 import { orbit, pan, zoom } from './navigate.js';
 
-export type NavigationMode = 'EXAMINE' | 'WALK' | 'FLY' | 'LOOKAT' | 'NONE';
+import type { NavigationMode } from '../options.js';
+
+export type { NavigationMode };
 
 /** What a mode handler may ask of the viewer it drives. */
 export interface NavigationHost {

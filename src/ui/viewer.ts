@@ -15,9 +15,9 @@
 
 import type { FrameStats } from '../pipeline/frame.js';
 import type { StyleStats, Styled } from '../illustrate/style.js';
-import type { PenOptions } from '../illustrate/pen.js';
 import {
-  checkBackground, checkPen, checkPrecision, checkSize, checkStyle, OptionError, renderOptionsFor, type OutputOptions, type Style,
+  AUTO_WORKER_MS, NAVIGATION_MODES as MODES, checkMode, checkSize, checkViewer, renderOptionsFor, resolveOutput,
+  type NavigationMode, type PenOptions, type Style, type ViewerOptions,
 } from '../options.js';
 import { DRAFT_LEVELS, Renderer, cameraFor } from '../render.js';
 import { Camera } from '../scene/camera.js';
@@ -25,49 +25,18 @@ import { SceneState } from '../scene/state.js';
 import { SvgDomWriter } from '../svg/dom.js';
 import { PathsDomWriter } from '../svg/paths-dom.js';
 import type { X3DScene } from '../x3d/graph.js';
-import { parseX3D, type ParseOptions } from '../x3d/parse.js';
+import { parseX3D } from '../x3d/parse.js';
 import { AdaptiveQuality } from './adaptive.js';
-import { attachControls, examine, none, type ModeHandler, type NavigationHost, type NavigationMode } from './controls.js';
+import { attachControls, examine, none, type ModeHandler, type NavigationHost } from './controls.js';
 import { loadStyles, loadTravel, type StylesModule } from './lazy.js';
 import { RemoteFrames, type RemoteStyled } from '../parallel/remote.js';
 import type { Frame } from '../pipeline/frame.js';
 import { ease, fitSphere, interpolate, orbit, pan, standardView, zoom, type ViewName } from './navigate.js';
 import { pickShape } from './pick.js';
 
-export type { NavigationMode } from './controls.js';
+export type { NavigationMode, ViewerOptions };
 
-export interface ViewerOptions extends OutputOptions, Pick<ParseOptions, 'parser' | 'DOMParser'> {
-  /** Pointer, wheel and keyboard navigation (default true). */
-  interactive?: boolean;
-  /** Start in this navigation mode instead of the scene's NavigationInfo type. */
-  navigation?: NavigationMode;
-  /** Draw coarser frames while the camera moves to keep 30 frames per second (default true). */
-  adaptive?: boolean;
-  /**
-   * Hears errors that happen between calls — in an animation frame or an
-   * input event — instead of letting them reach the page (default: console.error).
-   */
-  onError?: (error: Error) => void;
-  /** Hears that the bound Viewpoint or the navigation mode changed, by whatever means (keys, menus, calls). */
-  onChange?: (what: 'viewpoint' | 'mode') => void;
-  /**
-   * Compute frames in a Web Worker, the page only writing the DOM: true,
-   * false (the default), or 'auto' — a worker when the scene's first frame
-   * took 25 ms or more to compute (style included): below that a worker did not pay on a 2-core machine. Edits made
-   * with scene.setField after loading reach the page's copy only.
-   */
-  worker?: boolean | 'auto';
-  /**
-   * With a worker: how many (default 1, the pipeline). More than one draw
-   * the shaded style as object groups — each a share of the shapes, merged
-   * back to front by centre depth, so across groups as painter's order
-   * does; the other styles need the whole scene and keep one.
-   */
-  workers?: number;
-}
-
-/** 'auto' moves drawing to a worker when a frame's compute (and style) takes at least this long, ms: below it a worker did not pay on the 2-core test machine (BENCHMARKS.md, "Parallel rendering in the browser"). */
-export const AUTO_WORKER_MS = 25;
+export { AUTO_WORKER_MS };
 
 export interface MoveOptions {
   /** Animate the change as NavigationInfo's transition says (default true). */
@@ -75,7 +44,6 @@ export interface MoveOptions {
 }
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
-const MODES: readonly NavigationMode[] = ['EXAMINE', 'WALK', 'FLY', 'LOOKAT', 'NONE'];
 /** A motion has stopped when the camera has not changed for this long. */
 const SETTLE_MS = 150;
 
@@ -145,21 +113,14 @@ export class Viewer {
   /** `target`: an <svg> to draw into, or an element to put a new <svg> in. */
   constructor(target: Element, options: ViewerOptions = {}) {
     this.options = options;
-    this.width = checkSize('width', options.width, 512);
-    this.height = checkSize('height', options.height, 512);
-    this.precision = checkPrecision(options.precision);
-    this.style = checkStyle(options.style);
-    if (options.worker !== undefined && options.worker !== true && options.worker !== false && options.worker !== 'auto') {
-      throw new OptionError(`worker must be true, false or 'auto' (got ${JSON.stringify(options.worker)})`);
-    }
-    if (options.workers !== undefined && !(Number.isInteger(options.workers) && options.workers >= 1 && options.workers <= 16)) {
-      throw new OptionError(`workers must be a whole number 1–16 (got ${String(options.workers)})`);
-    }
-    this.pen = checkPen(options.pen);
-    this.background = checkBackground(options.background, this.style === 'shaded' ? '#000000' : '#ffffff');
-    if (options.navigation !== undefined && !MODES.includes(options.navigation)) {
-      throw new OptionError(`navigation must be one of ${MODES.join(', ')} (got ${String(options.navigation)})`);
-    }
+    const out = resolveOutput(options);
+    checkViewer(options);
+    this.width = out.width;
+    this.height = out.height;
+    this.precision = out.precision;
+    this.style = out.style;
+    this.pen = out.pen;
+    this.background = out.background;
     if (target.namespaceURI === SVG_NS && target.localName === 'svg') {
       this.svg = target as SVGSVGElement;
     } else {
@@ -311,7 +272,7 @@ export class Viewer {
    * use, so the promise settles when the mode is in effect.
    */
   async setMode(mode: NavigationMode): Promise<void> {
-    if (!MODES.includes(mode)) throw new OptionError(`navigation must be one of ${MODES.join(', ')} (got ${String(mode)})`);
+    checkMode(mode);
     const before = this.navMode;
     this.navMode = mode;
     // NONE leaves touch scrolling to the page

@@ -6,7 +6,8 @@
  * never a silent U+FFFD in a DEF name or a number.
  */
 
-import { LimitError, count, limitOf, type Limits } from '../limits.js';
+import { LimitError, count } from '../limits.js';
+import { limitOf, type Limits } from '../options.js';
 import { formatOfBytes } from './sniff.js';
 import { X3DParseError } from './xml.js';
 

@@ -18,23 +18,14 @@ import {
 import { parseXmlWithDom } from './xml-dom.js';
 import { parseXmlWithoutDom } from './xml-fxp.js';
 import { X3DParseError, assignPositions, blankMarkup, scanXml, type XmlElement } from './xml.js';
-import { LimitError, count, limitOf, type Limits } from '../limits.js';
+import { LimitError, count } from '../limits.js';
+import { limitOf, type ParseOptions } from '../options.js';
 import { declaredPolygons, isMeshGeometry } from './indices.js';
 import { formatOfText } from './sniff.js';
 
 export { X3DParseError };
 
-export interface ParseOptions extends Pick<Limits, 'maxBytes' | 'maxDepth' | 'maxElements' | 'maxValues' | 'maxPolygons'> {
-  /** Source name for messages (file name or URL). */
-  file?: string;
-  /**
-   * 'dom' uses DOMParser, 'xml' uses fast-xml-parser, 'auto' (default)
-   * takes DOMParser where the platform has one.
-   */
-  parser?: 'auto' | 'dom' | 'xml';
-  /** A DOMParser class to use instead of the global one (e.g. jsdom's). */
-  DOMParser?: typeof DOMParser;
-}
+export type { ParseOptions };
 
 /** Warnings kept per file; past them one more says how many were left out. */
 export const MAX_WARNINGS = 1000;

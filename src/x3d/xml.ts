@@ -12,7 +12,7 @@
 import { separatesValues } from './fields.js';
 
 /** The limits a document's text can go past (../limits.ts). */
-export type LimitName = 'maxBytes' | 'maxDepth' | 'maxElements' | 'maxValues' | 'maxShapes' | 'maxLights' | 'maxPolygons';
+import type { LimitName } from '../options.js';
 
 export interface XmlElement {
   readonly name: string;

@@ -3,7 +3,8 @@
 // the faces on both sides. The overlap must remove them without moving the
 // outline.
 import { describe, expect, it } from 'vitest';
-import { Renderer, cameraFor, type RenderOptions } from '../../src/render.js';
+import type { RenderOptions } from '../../src/options.js';
+import { Renderer, cameraFor } from '../../src/render.js';
 import { SceneState } from '../../src/scene/state.js';
 import { frameToSvg } from '../../src/svg/string.js';
 import { parseXml, x3d } from '../helpers/parse.js';

@@ -6,7 +6,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { View } from '../../src/pipeline/view.js';
-import { Renderer, cameraFor, type RenderOptions, type Shading, type Visibility } from '../../src/render.js';
+import type { RenderOptions, Shading, Visibility } from '../../src/options.js';
+import { Renderer, cameraFor } from '../../src/render.js';
 import { renderSvg } from '../../src/render-to-string.js';
 import { SceneState } from '../../src/scene/state.js';
 import { parseX3D } from '../../src/x3d/parse.js';

@@ -1,5 +1,5 @@
 // Cases the property tests found, kept by name so they stay as they are now.
-import type { Shading, Visibility } from '../../src/render.js';
+import type { Shading, Visibility } from '../../src/options.js';
 import type { SceneCase } from './arbitraries.js';
 
 export interface Regression {
