@@ -20,7 +20,7 @@ import type { Mesh } from './geometry/mesh.js';
 import { LimitError, count } from './limits.js';
 import { OptionError, resolveRender, type RenderOptions, type ResolvedRenderOptions } from './options.js';
 import { Frame } from './pipeline/frame.js';
-import { BACK_THEN_FRONT, FaceScratch, drawFragments, drawShape } from './pipeline/faces.js';
+import { BACK_THEN_FRONT, FacePass, drawFragments, drawShape } from './faces/draw.js';
 import { View } from './pipeline/view.js';
 import { Camera } from './scene/camera.js';
 import type { SceneState, ShapeInstance } from './scene/state.js';
@@ -45,7 +45,7 @@ export class Renderer {
   readonly frame = new Frame();
   private readonly view = new View();
   private readonly lights = new LightSet();
-  private readonly scratch = new FaceScratch();
+  private readonly faces = new FacePass(this.frame);
   private readonly last = new Float64Array(12);
   private readonly current = new Float64Array(12);
   private lastSize = [-1, -1];
@@ -69,10 +69,10 @@ export class Renderer {
   constructor(readonly scene: SceneState, options: RenderOptions = {}) {
     this.options = resolveRender(options);
     this.full = { ...this.options };
-    this.scratch.gouraud = this.options.shading === 'gouraud';
-    this.scratch.meshOrder = this.options.visibility === 'exact';
-    this.scratch.overlap = this.options.seamOverlap;
-    this.scratch.tolerance = this.options.shadingTolerance / 255;
+    this.faces.gouraud = this.options.shading === 'gouraud';
+    this.faces.meshOrder = this.options.visibility === 'exact';
+    this.faces.overlap = this.options.seamOverlap;
+    this.faces.tolerance = this.options.shadingTolerance / 255;
     this.exact = this.options.visibility === 'exact' ? new ExactVisibility() : null;
     const t = this.options.tessellation;
     const levels = t === 'auto' ? LEVELS.length : 1;
@@ -94,7 +94,7 @@ export class Renderer {
     o.shading = l >= 1 ? 'flat' : f.shading;
     o.tolerancePx = f.tolerancePx * (l >= 3 ? 16 : l >= 2 ? 4 : 1);
     o.maxSegments = l >= 3 ? Math.min(32, f.maxSegments) : f.maxSegments;
-    this.scratch.gouraud = o.shading === 'gouraud';
+    this.faces.gouraud = o.shading === 'gouraud';
     this.invalidate();
   }
 
@@ -140,7 +140,7 @@ export class Renderer {
     }
     view.setup(camera, width, height);
     this.setupLights(view);
-    const headlight = scene.navigationInfo?.headlight ?? true;
+    this.faces.begin(view, this.lights, scene.navigationInfo?.headlight ?? true);
     // 3. shapes (before the frame is begun: a view past maxPolygons leaves the last frame whole)
     let polygons = 0, culled = 0;
     for (const s of scene.shapes) {
@@ -164,8 +164,8 @@ export class Renderer {
     frame.stats.shapesCulled = culled;
 
     // 4–5. order, faces
-    if (this.exact) this.drawExact(this.exact, headlight);
-    else this.drawPainter(headlight);
+    if (this.exact) this.drawExact(this.exact);
+    else this.drawPainter();
     if (this.exact?.fallback) {
       // the scene's order cost more than the budget to build: one sorted whole
       frame.stats.clusters = 1;
@@ -181,7 +181,7 @@ export class Renderer {
     return this.meshes[id] ?? null;
   }
 
-  private drawPainter(headlight: boolean): void {
+  private drawPainter(): void {
     const frame = this.frame, meshes = this.meshes;
     for (const s of this.scene.shapes) {
       const mesh = meshes[s.id];
@@ -191,17 +191,17 @@ export class Renderer {
         frame.stats.culledFrustum += mesh.faceCount;
         continue;
       }
-      drawShape(s, mesh, s.geometry.solid, this.view, this.lights, headlight, frame, this.scratch);
+      drawShape(this.faces, s, mesh, s.geometry.solid);
     }
     paintersOrder(frame);
   }
 
-  private drawExact(x: ExactVisibility, headlight: boolean): void {
+  private drawExact(x: ExactVisibility): void {
     const frame = this.frame, stats = frame.stats, meshes = this.meshes, shapes = this.scene.shapes;
     const view = this.view;
     x.prepare(this.scene, meshes);
     if (x.fallback) {
-      this.drawPainter(headlight);
+      this.drawPainter();
       return;
     }
     x.traverse(view, this.visible);
@@ -228,14 +228,14 @@ export class Renderer {
       }
       if (id >= 0) {
         const s = shapes[id]!;
-        drawShape(s, meshes[id]!, s.geometry.solid, view, this.lights, headlight, frame, this.scratch, BACK_THEN_FRONT);
+        drawShape(this.faces, s, meshes[id]!, s.geometry.solid, BACK_THEN_FRONT);
         continue;
       }
       const c = x.itemCluster(item), bsp = x.clusters[c]!.bsp!;
       const n = x.clusterOrder(c, view, shapes);
       unseen -= bsp.fragments;
       stats.polygonsIn += bsp.fragments;
-      const kept = drawFragments(bsp, x.instanceOf(c, shapes), x.fragments, 0, n, shapes, meshes, view, this.lights, headlight, frame, this.scratch);
+      const kept = drawFragments(this.faces, bsp, x.instanceOf(c, shapes), x.fragments, 0, n, shapes, meshes);
       stats.culledBackface += bsp.fragments - kept;
     }
     stats.polygonsIn += unseen;

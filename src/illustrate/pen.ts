@@ -298,9 +298,7 @@ class Pen {
     let behind = 0;
     for (let c = 0; c < n; c++) {
       const v = mesh.indices[first + c]! * 3, x = pos[v]!, y = pos[v + 1]!, z = pos[v + 2]!, o = c * 6;
-      poly[o] = m[0]! * x + m[4]! * y + m[8]! * z + m[12]!;
-      poly[o + 1] = m[1]! * x + m[5]! * y + m[9]! * z + m[13]!;
-      poly[o + 2] = m[3]! * x + m[7]! * y + m[11]! * z + m[15]!;
+      mat4.clipInto(poly, o, m, x, y, z);
       poly[o + 3] = x; poly[o + 4] = y; poly[o + 5] = z;
       if (poly[o + 2]! < view.near) behind++;
     }

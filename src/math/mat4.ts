@@ -167,6 +167,31 @@ export function transformPointInto(
   out[o + 2] = m[2]! * x + m[6]! * y + m[10]! * z + m[14]!;
 }
 
+/**
+ * Writes the clip coordinates X Y W of the point (x, y, z) under the
+ * projective map m (its rows 0, 1 and 3: the depth row is not needed).
+ */
+export function clipInto(out: Float64Array, o: number, m: ReadonlyMat4, x: number, y: number, z: number): void {
+  out[o] = m[0]! * x + m[4]! * y + m[8]! * z + m[12]!;
+  out[o + 1] = m[1]! * x + m[5]! * y + m[9]! * z + m[13]!;
+  out[o + 2] = m[3]! * x + m[7]! * y + m[11]! * z + m[15]!;
+}
+
+/**
+ * The point (x, y, z) projected by m to the screen, as gl-matrix's
+ * transformMat4 with the perspective divide: writes X/W and Y/W at o and
+ * o + 1 when W > 0, and leaves them alone otherwise (behind the eye, or
+ * NaN); returns W.
+ */
+export function projectInto(out: Float64Array, o: number, m: ReadonlyMat4, x: number, y: number, z: number): number {
+  const w = m[3]! * x + m[7]! * y + m[11]! * z + m[15]!;
+  if (w > 0) {
+    out[o] = (m[0]! * x + m[4]! * y + m[8]! * z + m[12]!) / w;
+    out[o + 1] = (m[1]! * x + m[5]! * y + m[9]! * z + m[13]!) / w;
+  }
+  return w;
+}
+
 /** Writes the upper 3×3 of m applied to the direction (x, y, z). */
 export function transformDirectionInto(
   out: Float64Array, o: number, m: ReadonlyMat4, x: number, y: number, z: number,

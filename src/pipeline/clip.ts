@@ -49,25 +49,33 @@ function inside(plane: number, X: number, Y: number, W: number, v: View): number
 const PLANES = [OUT_NEAR, GUARD_LEFT, GUARD_RIGHT, GUARD_TOP, GUARD_BOTTOM];
 
 /**
- * Values per clipped vertex: X Y W, then the vertex colour r g b (linear
- * in clip space, so a cut point gets the colour of the 3D point it lies
- * on), then a tag for the edge that starts at the vertex (seam handling,
- * pipeline/faces.ts): a cut point keeps its edge's tag when the edge goes
- * on into the picture, and gets EDGE_CUT when the edge runs along the
- * cutting plane; then how the vertex may move (pipeline/faces.ts: its
- * pin, room and wedge points; 0, unlimited and none for cut points).
+ * What the clipper clips: records of `stride` values per vertex, X Y W
+ * first; the first `linear` values are interpolated at a cut, and `cut`
+ * sets the rest of a cut point from the vertex p its edge starts at
+ * (`entering`: the edge runs on into the picture from the cut; else it
+ * leaves, and the new edge runs along the cutting plane).
  */
-export const STRIDE = 13;
-export const EDGE_CUT = 0;
+export interface ClipRecord {
+  readonly stride: number;
+  readonly linear: number;
+  cut(out: Float64Array, o: number, src: Float64Array, p: number, entering: boolean): void;
+}
 
 export class Clipper {
-  /** Input and output: STRIDE values per vertex; after clip() the result is in `points`. */
-  points = new Float64Array(64 * STRIDE);
-  private spare = new Float64Array(64 * STRIDE);
+  /** Input and output: record.stride values per vertex; after clip() the result is in `points`. */
+  points: Float64Array;
+  private spare: Float64Array;
+  private readonly stride: number;
+
+  constructor(private readonly record: ClipRecord) {
+    this.stride = record.stride;
+    this.points = new Float64Array(64 * this.stride);
+    this.spare = new Float64Array(64 * this.stride);
+  }
 
   /** Makes room for a polygon of n vertices (each plane adds at most one). */
   reserve(n: number): void {
-    const need = (n + PLANES.length) * STRIDE;
+    const need = (n + PLANES.length) * this.stride;
     if (this.points.length < need) {
       this.points = new Float64Array(need * 2);
       this.spare = new Float64Array(need * 2);
@@ -79,30 +87,28 @@ export class Clipper {
    * (bits of CUT); returns the new vertex count (0 when nothing remains).
    */
   clip(n: number, mask: number, v: View): number {
+    const stride = this.stride, linear = this.record.linear, record = this.record;
     for (let k = 0; k < PLANES.length && n > 0; k++) {
       const plane = PLANES[k]!;
       if ((mask & plane) === 0) continue;
       const src = this.points, dst = this.spare;
       let m = 0;
-      let p = (n - 1) * STRIDE;
+      let p = (n - 1) * stride;
       let pd = inside(plane, src[p]!, src[p + 1]!, src[p + 2]!, v);
       for (let i = 0; i < n; i++) {
-        const c = i * STRIDE;
+        const c = i * stride;
         const cd = inside(plane, src[c]!, src[c + 1]!, src[c + 2]!, v);
         if ((cd >= 0) !== (pd >= 0)) {
           // the edge crosses the plane: add the crossing point
-          const t = pd / (pd - cd), o = m * STRIDE;
-          for (let j = 0; j < 6; j++) dst[o + j] = src[p + j]! + t * (src[c + j]! - src[p + j]!);
+          const t = pd / (pd - cd), o = m * stride;
+          for (let j = 0; j < linear; j++) dst[o + j] = src[p + j]! + t * (src[c + j]! - src[p + j]!);
           // entering: the rest of this edge follows; leaving: the cut runs along the plane
-          dst[o + 6] = cd >= 0 ? src[p + 6]! : EDGE_CUT;
-          dst[o + 7] = 0;
-          dst[o + 8] = Infinity;
-          dst[o + 9] = dst[o + 10] = dst[o + 11] = dst[o + 12] = NaN;
+          record.cut(dst, o, src, p, cd >= 0);
           m++;
         }
         if (cd >= 0) {
-          const o = m * STRIDE;
-          for (let j = 0; j < STRIDE; j++) dst[o + j] = src[c + j]!;
+          const o = m * stride;
+          for (let j = 0; j < stride; j++) dst[o + j] = src[c + j]!;
           m++;
         }
         p = c; pd = cd;

@@ -241,6 +241,9 @@ function resolveMaterial(out: ResolvedMaterial, shape: ShapeNode): ResolvedMater
   return out;
 }
 
+/** The pattern a fill's hatching is drawn in: 7, the general-purpose section lining, is drawn as 3 (lines of positive slope). */
+export const patternStyle = (f: ResolvedFill): number => (f.hatchStyle === 7 ? 3 : f.hatchStyle);
+
 function resolveFill(out: ResolvedFill, shape: ShapeNode): ResolvedFill {
   const f = shape.appearance?.fillProperties ?? null;
   out.given = f !== null;

@@ -9,7 +9,7 @@
 import { union, type Paths64 } from '../regions/clip.js';
 import { regionAt, type Illustration } from '../illustrate/pen.js';
 import { SCALE, type Region, type RegionMap } from '../regions/map.js';
-import type { SceneState } from '../scene/state.js';
+import { patternStyle, type SceneState } from '../scene/state.js';
 import { packRgb } from '../shade/gouraud.js';
 import { CoordinateTexts, escapeXml, formatNumber, hatchPattern, hexColor, opacityText } from './format.js';
 
@@ -57,7 +57,7 @@ export function regionLayers(map: RegionMap, digits: number, scene: SceneState):
       if (f.filled) add(`${own}${rg.color}/${rg.alpha}`, hexColor(rg.color), rg.alpha, rg.rings);
       if (f.hatched) {
         const rgb = packRgb(f.hatchColor, 0);
-        const style = f.hatchStyle === 7 ? 3 : f.hatchStyle, id = patternId(style, rgb);
+        const style = patternStyle(f), id = patternId(style, rgb);
         if (!patterns.has(id)) patterns.set(id, { id, style, color: rgb });
         hatches.push([own, id, rg.alpha, rg.rings]);
       }

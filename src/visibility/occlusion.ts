@@ -34,6 +34,7 @@ export class Occlusion {
   private points = new Float64Array(512);
   /** Per position in the draw order: screen rectangles (x0 y0 x1 y1) and 0 unknown / 1 known / 2 unusable. */
   private rects = new Float64Array(256);
+  private readonly xy = new Float64Array(2);
   private rectState = new Uint8Array(64);
   private readonly matrix = mat4.create();
   private readonly candidates = new Int32Array(OCCLUDERS);
@@ -159,16 +160,14 @@ export class Occlusion {
    */
   private screenRect(x: ExactVisibility, i: number, view: View): boolean {
     if (this.rectState[i] !== 0) return this.rectState[i] === 1;
-    const item = x.order[i]!, b = x.itemBox, m = view.viewProjection, r = this.rects, q = i * 4;
+    const item = x.order[i]!, b = x.itemBox, m = view.viewProjection, r = this.rects, q = i * 4, xy = this.xy;
     r[q] = r[q + 1] = Infinity;
     r[q + 2] = r[q + 3] = -Infinity;
     this.rectState[i] = 2;
     for (let c = 0; c < 8; c++) {
       const wx = b[item * 6 + (c & 1)]!, wy = b[item * 6 + 2 + ((c >> 1) & 1)]!, wz = b[item * 6 + 4 + (c >> 2)]!;
-      const W = m[3]! * wx + m[7]! * wy + m[11]! * wz + m[15]!;
-      if (!(W > view.near)) return false;
-      const sx = (m[0]! * wx + m[4]! * wy + m[8]! * wz + m[12]!) / W;
-      const sy = (m[1]! * wx + m[5]! * wy + m[9]! * wz + m[13]!) / W;
+      if (!(mat4.projectInto(xy, 0, m, wx, wy, wz) > view.near)) return false;
+      const sx = xy[0]!, sy = xy[1]!;
       if (sx < r[q]!) r[q] = sx;
       if (sx > r[q + 2]!) r[q + 2] = sx;
       if (sy < r[q + 1]!) r[q + 1] = sy;

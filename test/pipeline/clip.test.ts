@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { CUT, Clipper, EDGE_CUT, OUT_NEAR, REJECT, STRIDE, outcode } from '../../src/pipeline/clip.js';
+import { CUT, Clipper, OUT_NEAR, REJECT, outcode } from '../../src/pipeline/clip.js';
+import { CLIP_STRIDE as STRIDE, EDGE_INSIDE as EDGE_CUT, FACE_CLIP } from '../../src/pipeline/record.js';
 import { View } from '../../src/pipeline/view.js';
 import { Camera } from '../../src/scene/camera.js';
 
@@ -22,7 +23,7 @@ function view(): View {
 describe('homogeneous clipping', () => {
   it('cuts a polygon crossing the near plane exactly at W = near', () => {
     const v = view();
-    const c = new Clipper();
+    const c = new Clipper(FACE_CLIP);
     // a triangle with one vertex behind the camera (W = −1) and two in front (W = 1)
     const tri = [50, 50, 1, 60, 50, 1, 50, 50, -1];
     load(c, tri);
@@ -37,14 +38,14 @@ describe('homogeneous clipping', () => {
 
   it('drops a polygon wholly behind the near plane', () => {
     const v = view();
-    const c = new Clipper();
+    const c = new Clipper(FACE_CLIP);
     load(c, [0, 0, 0.1, 1, 0, 0.1, 0, 1, -3]);
     expect(c.clip(3, OUT_NEAR, v)).toBe(0);
   });
 
   it('keeps every vertex inside the guard band after cutting', () => {
     const v = view();
-    const c = new Clipper();
+    const c = new Clipper(FACE_CLIP);
     // a huge triangle far beyond the left and right edges
     load(c, [-1e9, 50, 1, 1e9, -1e9, 1, 0, 1e9, 1]);
     const n = c.clip(3, CUT, v);
@@ -60,7 +61,7 @@ describe('homogeneous clipping', () => {
 
   it('carries colours to cut points linearly in clip space and tags the new edge along the plane', () => {
     const v = view();
-    const c = new Clipper();
+    const c = new Clipper(FACE_CLIP);
     // red at W = 1, blue at W = −1; edge tags 11, 12, 13 name the edges that start at each vertex
     c.points.set([50, 50, 1, 1, 0, 0, 11, 0], 0);
     c.points.set([60, 50, 1, 1, 0, 0, 12, 0], STRIDE);
