@@ -27,16 +27,22 @@
  * piece that costs fewest cuts. A small shape poking into a large one is
  * then cut a few times by the large one's planes, instead of the large
  * one's faces being cut along every plane of the small one: on the
- * visibility benchmark's grids of intersecting primitives this kept
- * 1.7–2.1× the faces where choosing each splitter by a score of the work
- * it leaves kept 2.1–2.6×. That score still chooses where peeling does not
- * fit: cells mostly of single faces of meshes that are not convex, and
- * past peeling's work budget.
+ * visibility benchmark's grids of intersecting primitives this keeps
+ * clearly fewer fragments than choosing each splitter by a score of the
+ * work it leaves (BENCHMARKS.md, "How clusters are split", has the
+ * counts). That score still chooses where peeling does not fit: cells
+ * mostly of single faces of meshes that are not convex, and past peeling's
+ * work budget.
  *
  * Classification uses a tolerance `eps` relative to the cluster's size: a
  * vertex within eps of a plane is on it, and faces on a splitter's plane
  * stay at its node, drawn between the two sides in a fixed order, so
  * coplanar faces resolve the same way in every frame.
+ *
+ * Everything a build keeps while it runs — what it has read against its
+ * budgets, the splitters and nodes made so far, scratch — is held by one
+ * Build, made for that build alone; the ClusterBsp keeps only what the
+ * build leaves, frozen into flat arrays.
  */
 
 import { fragmentArrays, meshFaceArrays, worldFaces, type BspMember, type Fragment, type Layout } from './fragments.js';
@@ -74,27 +80,18 @@ function piece(frags: Fragment[], hull: Hull): Piece {
 }
 
 const FRONT = 1, BACK = 2, SPLIT = 3, ON = 0;
-/** Vertex coordinates read while building, and the most the budget allows. */
-let work = 0;
-let budgetLeft = Infinity;
-/** Splitter planes of the build in progress (ClusterBsp.cutPlanes). */
-let cuts: number[] = [];
-/** Vertex coordinates read by peeling so far in this build, and the most it may read. */
-let peelWork = 0;
-let peelBudget = 0;
+/** What classify says instead of a side when the vertices it would read take the build past its work budget. */
+const OVER = 4;
 /**
- * Vertex coordinates peeling may read per face of the cluster, and in all
- * (about half a second on the benchmark machine): past that the build goes
- * on with the sampled choice alone, so peeling never makes a cluster fall
- * back to the sorted order.
+ * Vertex coordinates peeling may read per face of the cluster, and in all:
+ * past that the build goes on with the sampled choice alone, so peeling
+ * never makes a cluster fall back to the sorted order.
  */
 const PEEL_PER_FACE = 20_000, PEEL_CAP = 5e7;
-const OVER_BUDGET = new Error('over the work budget');
 /**
- * The build's work budget, in vertex coordinates read: the worst cluster of
- * the random test scenes reads about 11,000 per face; the cap stops any one
- * cluster after about a second on the benchmark machine (8 ns per coordinate
- * for 600k faces).
+ * The build's work budget, in vertex coordinates read: per face, well above
+ * what any cluster of the random test scenes reads; the cap bounds what any
+ * one cluster may cost, however many faces it has.
  */
 const BUDGET_PER_FACE = 30_000, BUDGET_FLOOR = 1e6, BUDGET_CAP = 1e8;
 /** Node kinds: a splitting plane, a leaf, a nest (own fragments around one child), and the sorted fallback. */
@@ -125,6 +122,21 @@ export interface BspBuildOptions {
    */
   objectSpace?: boolean;
 }
+
+/** A node while the tree is built: its plane (PLANE only), children (−1 for none) and own fragments. */
+interface TreeNode {
+  readonly kind: number;
+  readonly plane: number[] | null;
+  front: number;
+  back: number;
+  readonly frags: Fragment[];
+}
+
+function sortedNode(frags: Fragment[]): TreeNode {
+  return { kind: SORTED, plane: null, front: -1, back: -1, frags };
+}
+
+const now = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 
 
 export class ClusterBsp {
@@ -195,115 +207,24 @@ export class ClusterBsp {
   private readonly centroids: Float64Array;
 
   constructor(members: readonly BspMember[], eps: number, options: BspBuildOptions = {}) {
-    const t0 = typeof performance !== 'undefined' ? performance.now() : Date.now();
+    const t0 = now();
     const objectSpace = options.objectSpace === true;
     if (objectSpace && members.length !== 1) throw new Error('an object-space BSP has one member');
-    this.objectSpace = objectSpace;
-    work = 0;
-    peelWork = 0;
-    cuts = [];
-    const pieces: Piece[] = [];
-    const solid = new Map<number, boolean>();
-    const bases = new Map<number, number>(), vertexBases = new Map<number, number>();
-    let verticesIn = 0;
-    let facesIn = 0;
-    // Where the faces of each member go among the cluster's, and what a build would cost at the least.
-    let least = 0;
-    for (const m of members) {
-      solid.set(m.shape.id, m.shape.geometry.solid);
-      bases.set(m.shape.id, facesIn);
-      vertexBases.set(m.shape.id, verticesIn);
-      verticesIn += m.mesh.vertexCount;
-      facesIn += m.mesh.faceCount;
-      // a mesh that is not convex is a piece per face: every level of the tree reads them all
-      if (!m.mesh.convex) least += 3 * m.mesh.indices.length * Math.log2(m.mesh.faceCount + 1);
-    }
+    const census = survey(members), layout = census.layout;
     const given = options.budget ?? Infinity;
-    const limit = Math.min(given, BUDGET_CAP, Math.max(BUDGET_FLOOR, BUDGET_PER_FACE * facesIn));
+    const plan = budgets(given, census.facesIn, census.least);
+    const build = new Build(eps, plan.split, plan.peel);
     // a build that cannot fit its budget is not begun: the faces go straight to the sorted order
-    const hopeless = limit <= 0 || least > limit;
-    for (const m of hopeless ? [] : members) {
-      const frags = worldFaces(m.shape, m.mesh, objectSpace);
-      if (m.mesh.convex) {
-        const planes = new Float64Array(frags.length * 4);
-        frags.forEach((g, i) => { planes[i * 4] = g.a; planes[i * 4 + 1] = g.b; planes[i * 4 + 2] = g.c; planes[i * 4 + 3] = g.d; });
-        pieces.push(piece(frags, { planes, hint: 0 }));
-      } else {
-        // A mesh that is not convex: each face is a piece of its own, whose
-        // "object" is the half-space behind its plane (what lies there is
-        // drawn before the face when the face is seen from the front, after
-        // it from the back — the nest order, right for one face too).
-        for (const g of frags) pieces.push(piece([g], { planes: Float64Array.of(g.a, g.b, g.c, g.d), hint: 0 }));
-      }
-    }
-    const nodes: { kind: number; plane: number[] | null; front: number; back: number; frags: Fragment[] }[] = [];
-    const build = (cell: Piece[], depth: number, plan: Peel | null): number => {
-      const index = nodes.length;
-      const leaf = (): number => {
-        nodes.push({ kind: LEAF, plane: null, front: -1, back: -1, frags: cell.flatMap((p) => p.frags) });
-        return index;
-      };
-      if (cell.length <= 1 || depth >= MAX_DEPTH) return leaf();
-      const outer = nestOuter(cell, eps);
-      if (outer >= 0) {
-        nodes.push({ kind: NEST, plane: null, front: -1, back: -1, frags: cell[outer]!.frags });
-        nodes[index]!.front = build(cell.filter((_, i) => i !== outer), depth + 1, null);
-        return index;
-      }
-      let peel = choose(cell, eps, plan);
-      if (!peel) return leaf();
-      // the splitter facing each side, for the edges it cuts (Fragment.edges)
-      const cut = cuts.length / 4;
-      let { on, fronts, backs } = divide(cell, peel.plane, cut, eps);
-      if (peel.hull && on.length === 0 && (fronts.length === 0 || backs.length === 0)) {
-        // A peeling plane that left the cell whole: a face bent out of its
-        // own plane by more than eps (meshes pass as convex within a looser
-        // tolerance) can poke out in front. The score decides this cell.
-        const plane = chooseSplitter(cell, eps);
-        if (!plane) return leaf();
-        peel = { hull: null, planes: null, plane, cost: 0 };
-        ({ on, fronts, backs } = divide(cell, plane, cut, eps));
-      }
-      const plane = peel.plane;
-      cuts.push(plane[0]!, plane[1]!, plane[2]!, plane[3]!, -plane[0]!, -plane[1]!, -plane[2]!, -plane[3]!);
-      nodes.push({ kind: PLANE, plane, front: -1, back: -1, frags: on });
-      // what was cut off lies outside Y: a fresh start; behind lies Y, still to be peeled
-      const front = fronts.length > 0 ? build(fronts, depth + 1, null) : -1;
-      const back = backs.length > 0 ? build(backs, depth + 1, peel.hull ? peel : null) : -1;
-      nodes[index]!.front = front;
-      nodes[index]!.back = back;
-      return index;
-    };
-    let sorted = hopeless;
-    // Its own budgets, splitting and peeling; when the caller allows less than
-    // both, the two share what it allows, and the build is marked starved (a
-    // later build with more would not be the same).
-    const ownLimit = Math.min(BUDGET_CAP, Math.max(BUDGET_FLOOR, BUDGET_PER_FACE * facesIn));
-    const ownPeel = Math.min(PEEL_CAP, PEEL_PER_FACE * facesIn);
-    const short = given < ownLimit + ownPeel;
-    if (hopeless) nodes.push({ kind: SORTED, plane: null, front: -1, back: -1, frags: [] });
-    else if (pieces.length > 0) {
-      try {
-        const peel = short ? Math.min(ownPeel, Math.max(0, given / 2)) : ownPeel;
-        budgetLeft = short ? Math.min(ownLimit, given - peel) : ownLimit;
-        peelBudget = peel;
-        build(pieces, 0, null);
-      } catch (e) {
-        if (e !== OVER_BUDGET) throw e;
-        sorted = true;
-        nodes.length = 0;
-        nodes.push({ kind: SORTED, plane: null, front: -1, back: -1, frags: pieces.flatMap((p) => p.frags) });
-      }
-    }
+    const nodes = plan.hopeless ? [sortedNode([])] : build.run(piecesOf(members, objectSpace));
+    const sorted = plan.hopeless || build.over;
+    this.objectSpace = objectSpace;
     this.sorted = sorted;
-    this.starved = short && (!hopeless || least <= ownLimit);
+    this.starved = plan.starved;
     this.budget = given;
-    this.cutPlanes = Float64Array.from(cuts);
-    cuts = [];
+    this.cutPlanes = Float64Array.from(build.cuts);
 
     // Freeze into flat arrays: fragments in node order, each node's own run.
-    const layout: Layout = { solid, bases, vertexBases };
-    const f = hopeless ? meshFaceArrays(members, objectSpace, layout) : fragmentArrays(nodes, layout, sorted);
+    const f = plan.hopeless ? meshFaceArrays(members, objectSpace, layout) : fragmentArrays(nodes, layout, sorted);
     this.positions = f.positions;
     this.edges = f.edges;
     this.corners = f.corners;
@@ -315,32 +236,20 @@ export class ClusterBsp {
     this.faceBase = f.faceBase;
     this.vertexBase = f.vertexBase;
     this.centroids = f.centroids;
-    this.faceSlots = facesIn;
-    this.vertexSlots = verticesIn;
+    this.faceSlots = census.facesIn;
+    this.vertexSlots = census.verticesIn;
     this.memberShapes = Int32Array.from(members, (m) => m.shape.id);
-    this.memberFaceBase = Int32Array.from(members, (m) => bases.get(m.shape.id)!);
-    this.memberVertexBase = Int32Array.from(members, (m) => vertexBases.get(m.shape.id)!);
+    this.memberFaceBase = Int32Array.from(members, (m) => layout.bases.get(m.shape.id)!);
+    this.memberVertexBase = Int32Array.from(members, (m) => layout.vertexBases.get(m.shape.id)!);
     const all = f.start.length - 1;
-    const nn = nodes.length;
-    this.nodePlane = new Float64Array(nn * 4);
-    this.nodes = new Int32Array(nn * NODE_STRIDE);
-    let k = 0;
-    nodes.forEach((n, i) => {
-      if (n.plane) this.nodePlane.set(n.plane, i * 4);
-      const r = i * NODE_STRIDE;
-      const twoSided = hopeless ? members.some((m) => !m.shape.geometry.solid) : n.frags.some((g) => !solid.get(g.shape));
-      this.nodes[r] = n.kind | (twoSided ? TWO_SIDED : 0);
-      this.nodes[r + 1] = n.front;
-      this.nodes[r + 2] = n.back;
-      this.nodes[r + 3] = k;
-      k += hopeless ? all : n.frags.length;
-      this.nodes[r + 4] = k;
-    });
-    this.facesIn = facesIn;
+    const records = nodeRecords(nodes, plan.hopeless ? { all, twoSided: members.some((m) => !m.shape.geometry.solid) } : null, layout.solid);
+    this.nodePlane = records.planes;
+    this.nodes = records.nodes;
+    this.facesIn = census.facesIn;
     this.fragments = all;
-    this.work = work;
-    this.peelWork = peelWork;
-    this.buildMs = (typeof performance !== 'undefined' ? performance.now() : Date.now()) - t0;
+    this.work = build.work;
+    this.peelWork = build.peelWork;
+    this.buildMs = now() - t0;
   }
 
   /**
@@ -468,161 +377,99 @@ function run(out: Uint32Array, start: number, count: number, first: number, last
   return count + 2;
 }
 
-/** Scratch for the sorted fallback. */
+/**
+ * Scratch for the sorted fallback's traversal (farToNear). It is shared
+ * between all ClusterBsps, which is safe: it is only read within one
+ * farToNear call, and nothing that call does can start another.
+ */
 let distances = new Float64Array(256);
 let picked = new Uint32Array(256);
 let ranked = new Uint32Array(256);
 
-function classify(g: Fragment, p: number[], eps: number): number {
-  const a = p[0]!, b = p[1]!, c = p[2]!, d = p[3]!;
-  let front = false, back = false;
-  const pts = g.pts;
-  if ((work += pts.length) > budgetLeft) throw OVER_BUDGET;
-  for (let i = 0; i < pts.length; i += 3) {
-    const s = a * pts[i]! + b * pts[i + 1]! + c * pts[i + 2]! - d;
-    if (s > eps) front = true;
-    else if (s < -eps) back = true;
+/** Where each member's faces and vertices go among the cluster's, and what a build would cost at the least. */
+function survey(members: readonly BspMember[]): { layout: Layout; facesIn: number; verticesIn: number; least: number } {
+  const solid = new Map<number, boolean>();
+  const bases = new Map<number, number>(), vertexBases = new Map<number, number>();
+  let verticesIn = 0;
+  let facesIn = 0;
+  let least = 0;
+  for (const m of members) {
+    solid.set(m.shape.id, m.shape.geometry.solid);
+    bases.set(m.shape.id, facesIn);
+    vertexBases.set(m.shape.id, verticesIn);
+    verticesIn += m.mesh.vertexCount;
+    facesIn += m.mesh.faceCount;
+    // a mesh that is not convex is a piece per face: every level of the tree reads them all
+    if (!m.mesh.convex) least += 3 * m.mesh.indices.length * Math.log2(m.mesh.faceCount + 1);
   }
-  return front ? (back ? SPLIT : FRONT) : back ? BACK : ON;
-}
-
-function splitInto(g: Fragment, p: number[], cut: number, eps: number, fronts: Fragment[], backs: Fragment[]): void {
-  const a = p[0]!, b = p[1]!, c = p[2]!, d = p[3]!;
-  const pts = g.pts, edges = g.edges, made = g.corners, n = pts.length / 3;
-  const f: number[] = [], k: number[] = [], fe: number[] = [], ke: number[] = [], fc: number[] = [], kc: number[] = [];
-  // a cut edge names the splitter as seen from its own side: −1 − (plane number)
-  const onFront = -1 - cut, onBack = -2 - cut;
-  const sides: number[] = [];
-  for (let i = 0; i < n; i++) sides.push(a * pts[i * 3]! + b * pts[i * 3 + 1]! + c * pts[i * 3 + 2]! - d);
-  let px = pts[(n - 1) * 3]!, py = pts[(n - 1) * 3 + 1]!, pz = pts[(n - 1) * 3 + 2]!;
-  let ps = sides[n - 1]!, pe = edges[n - 1]!;
-  for (let i = 0; i < n; i++) {
-    const x = pts[i * 3]!, y = pts[i * 3 + 1]!, z = pts[i * 3 + 2]!;
-    const s = sides[i]!, next = sides[i + 1 < n ? i + 1 : 0]!, e = edges[i]!;
-    if ((ps > eps && s < -eps) || (ps < -eps && s > eps)) {
-      const t = ps / (ps - s);
-      const ix = px + t * (x - px), iy = py + t * (y - py), iz = pz + t * (z - pz);
-      // from the cut point the edge goes on where this vertex is, else along the splitter
-      f.push(ix, iy, iz);
-      fe.push(s > eps ? pe : onFront);
-      fc.push(-1);
-      k.push(ix, iy, iz);
-      ke.push(s < -eps ? pe : onBack);
-      kc.push(-1);
-    }
-    if (s >= -eps) { f.push(x, y, z); fe.push(s <= eps && next < -eps ? onFront : e); fc.push(made[i]!); }
-    if (s <= eps) { k.push(x, y, z); ke.push(s >= -eps && next > eps ? onBack : e); kc.push(made[i]!); }
-    px = x; py = y; pz = z; ps = s; pe = e;
-  }
-  if (f.length >= 9) fronts.push({ ...g, pts: f, edges: fe, corners: fc });
-  if (k.length >= 9) backs.push({ ...g, pts: k, edges: ke, corners: kc });
+  return { layout: { solid, bases, vertexBases }, facesIn, verticesIn, least };
 }
 
 /**
- * A piece whose object contains every vertex of the cell's other pieces, or
- * −1. Plane by plane, starting with the one that last failed for that
- * object: down a chain of cells the same plane tends to fail again, so a
- * "no" usually costs one pass over the vertices.
+ * What a build of `facesIn` faces may read, splitting and peeling, when the
+ * caller gives it `given`; whether it is begun at all (not when it cannot
+ * fit: `hopeless`); and whether it gets less than its own budgets. When the
+ * caller allows less than both of those, the two share what it allows, and
+ * the build is marked starved (a later build with more would not be the
+ * same).
  */
-function nestOuter(cell: Piece[], eps: number): number {
-  for (let o = 0; o < cell.length; o++) {
-    const hull = cell[o]!.hull, planes = hull.planes, count = planes.length / 4;
-    let all = true;
-    for (let j = 0; j < count && all; j++) {
-      const q = ((hull.hint + j) % count) * 4;
-      const a = planes[q]!, b = planes[q + 1]!, c = planes[q + 2]!, d = planes[q + 3]! + eps;
-      for (let i = 0; i < cell.length && all; i++) {
-        if (i === o) continue;
-        for (const g of cell[i]!.frags) {
-          const p = g.pts;
-          if ((work += p.length) > budgetLeft) throw OVER_BUDGET;
-          for (let k = 0; k < p.length; k += 3) {
-            if (a * p[k]! + b * p[k + 1]! + c * p[k + 2]! > d) { all = false; break; }
-          }
-          if (!all) { hull.hint = q / 4; break; }
-        }
-      }
-    }
-    if (all) return o;
-  }
-  return -1;
+function budgets(given: number, facesIn: number, least: number): { split: number; peel: number; hopeless: boolean; starved: boolean } {
+  const limit = Math.min(given, BUDGET_CAP, Math.max(BUDGET_FLOOR, BUDGET_PER_FACE * facesIn));
+  const hopeless = limit <= 0 || least > limit;
+  const ownLimit = Math.min(BUDGET_CAP, Math.max(BUDGET_FLOOR, BUDGET_PER_FACE * facesIn));
+  const ownPeel = Math.min(PEEL_CAP, PEEL_PER_FACE * facesIn);
+  const short = given < ownLimit + ownPeel;
+  const peel = short ? Math.min(ownPeel, Math.max(0, given / 2)) : ownPeel;
+  const split = short ? Math.min(ownLimit, given - peel) : ownLimit;
+  return { split, peel, hopeless, starved: short && (!hopeless || least <= ownLimit) };
 }
 
 /**
- * The splitter for a cell of two or more pieces: the one that leaves the
- * least work — each face cut, and each face left in a cell that still holds
- * several pieces, counts one — among a spread-out sample of the cell's face
- * planes and, for each piece, the plane of its object that another piece
- * was last found poking through (nestOuter's hint: the plane that cuts off
- * what stops a nest). Only when none of those has pieces on both sides are
- * the other face planes searched for one that does; null when none has:
- * then every piece lies within every other one's object, and they coincide.
+ * The pieces a cluster's build starts from: a convex member's faces make
+ * one piece, a member that is not convex one piece per face. Exported for
+ * the tests, which run a Build on them directly.
  */
-function chooseSplitter(cell: Piece[], eps: number): number[] | null {
-  const per = Math.max(1, Math.ceil(CANDIDATES / cell.length));
-  let best: number[] | null = null, bestScore = Infinity;
-  const consider = (plane: number[], hint: boolean): void => {
-    let score = workLeft(cell, plane, eps);
-    // a hint may cut off only a few faces, which the sampled score can miss
-    if (score === Infinity && hint && splitsCell(cell, plane, eps)) score = 1e15;
-    if (score < bestScore) { bestScore = score; best = plane; }
-  };
-  for (const piece of cell) {
-    const h = piece.hull.planes, q = piece.hull.hint * 4;
-    consider([h[q]!, h[q + 1]!, h[q + 2]!, h[q + 3]!], true);
-    const frags = piece.frags;
-    const stride = Math.max(1, Math.floor(frags.length / per));
-    for (let i = 0; i < frags.length; i += stride) {
-      const g = frags[i]!;
-      consider([g.a, g.b, g.c, g.d], false);
+export function piecesOf(members: readonly BspMember[], objectSpace: boolean): Piece[] {
+  const pieces: Piece[] = [];
+  for (const m of members) {
+    const frags = worldFaces(m.shape, m.mesh, objectSpace);
+    if (m.mesh.convex) {
+      const planes = new Float64Array(frags.length * 4);
+      frags.forEach((g, i) => { planes[i * 4] = g.a; planes[i * 4 + 1] = g.b; planes[i * 4 + 2] = g.c; planes[i * 4 + 3] = g.d; });
+      pieces.push(piece(frags, { planes, hint: 0 }));
+    } else {
+      // A mesh that is not convex: each face is a piece of its own, whose
+      // "object" is the half-space behind its plane (what lies there is
+      // drawn before the face when the face is seen from the front, after
+      // it from the back — the nest order, right for one face too).
+      for (const g of frags) pieces.push(piece([g], { planes: Float64Array.of(g.a, g.b, g.c, g.d), hint: 0 }));
     }
   }
-  if (best) return best;
-  for (const piece of cell) {
-    for (const g of piece.frags) {
-      const plane = [g.a, g.b, g.c, g.d];
-      if (splitsCell(cell, plane, eps)) return plane;
-    }
-  }
-  return null;
-}
-
-/** The faces on a plane, and the pieces in front of and behind it (cut edges named after splitter `cut`). */
-function divide(cell: Piece[], plane: number[], cut: number, eps: number): { on: Fragment[]; fronts: Piece[]; backs: Piece[] } {
-  const on: Fragment[] = [], fronts: Piece[] = [], backs: Piece[] = [];
-  for (const p of cell) {
-    const f: Fragment[] = [], b: Fragment[] = [];
-    for (const g of p.frags) {
-      const side = classify(g, plane, eps);
-      if (side === ON) on.push(g);
-      else if (side === FRONT) f.push(g);
-      else if (side === BACK) b.push(g);
-      else splitInto(g, plane, cut, eps, f, b);
-    }
-    // a piece the plane leaves whole keeps its ball
-    if (f.length > 0) fronts.push(b.length === 0 && f.length === p.frags.length ? p : piece(f, p.hull));
-    if (b.length > 0) backs.push(f.length === 0 && b.length === p.frags.length ? p : piece(b, p.hull));
-  }
-  return { on, fronts, backs };
+  return pieces;
 }
 
 /**
- * The splitter of a cell that needs one, as a peeling step (its `hull` null
- * when the plane is not one): peeling while it is within its budget and
- * the cell is mostly bodies, else the sampled score. Null when no plane
- * separates the pieces — they coincide (coplanar duplicates) and are drawn
- * in a fixed order.
+ * The nodes as flat records and planes (ClusterBsp.nodes, nodePlane), their
+ * own fragments numbered in node order. `whole` is for a build that was not
+ * begun: its one node holds all the cluster's faces, two-sided when any
+ * member is.
  */
-function choose(cell: Piece[], eps: number, plan: Peel | null): Peel | null {
-  // Peeling is for bodies; where most pieces are single faces (of meshes
-  // that are not convex, each with a half-space for its object), the
-  // score decides.
-  let faces = 0;
-  for (const p of cell) if (p.hull.planes.length === 4) faces++;
-  const peel = peelWork < peelBudget && 2 * faces <= cell.length ? peeling(cell, eps, plan) : null;
-  if (peel) return peel;
-  const plane = chooseSplitter(cell, eps);
-  return plane ? { hull: null, planes: null, plane, cost: 0 } : null;
+function nodeRecords(nodes: readonly TreeNode[], whole: { all: number; twoSided: boolean } | null, solid: ReadonlyMap<number, boolean>): { planes: Float64Array; nodes: Int32Array } {
+  const nn = nodes.length;
+  const planes = new Float64Array(nn * 4), records = new Int32Array(nn * NODE_STRIDE);
+  let k = 0;
+  nodes.forEach((n, i) => {
+    if (n.plane) planes.set(n.plane, i * 4);
+    const r = i * NODE_STRIDE;
+    const twoSided = whole ? whole.twoSided : n.frags.some((g) => !solid.get(g.shape));
+    records[r] = n.kind | (twoSided ? TWO_SIDED : 0);
+    records[r + 1] = n.front;
+    records[r + 2] = n.back;
+    records[r + 3] = k;
+    k += whole ? whole.all : n.frags.length;
+    records[r + 4] = k;
+  });
+  return { planes, nodes: records };
 }
 
 /** A peeling in progress: the object the others are made to nest in, and those of its planes they may still poke out of. */
@@ -636,116 +483,391 @@ interface Peel {
 }
 
 /**
- * Peeling: the cell's pieces are made to nest in one of them, Y, by cutting
- * off what pokes out of Y's object with Y's own planes. What is cut off
- * lies in front of the plane, Y behind it; the back side carries the
- * peeling on (`plan`), with only the planes the others still poke out of —
- * a plane nothing pokes out of is never needed further down, as the pieces
- * there only shrink. Y is the piece whose peeling cuts fewest faces (summed
- * over the planes it needs); each cell's plane is the one the others poke
- * out of deepest, which cuts off most of them at once. Between two pieces,
- * a plane with the other wholly in front of it cuts nothing and is taken
- * at once. Null when no piece's planes cut the others (they are nested,
- * or coincide).
+ * One build of a cluster's tree, with all it keeps while it runs: the work
+ * read against its budgets, the splitters and nodes made so far, and
+ * scratch for splitting. No two builds share any of it, so a build can be
+ * run while another is under way, and each step can be run on its own.
+ *
+ * Running out of budget is a state, not an exception. The step whose reads
+ * take `work` past the budget sets `over` and returns at once (classify
+ * answers OVER; the others whatever is at hand), and every step that called
+ * one that reads under the budget tests `over` straight after and returns
+ * too, so once it is set nothing more is read, cut or added: the build
+ * stands where the budget ran out, `work` and `cuts` included, and run()
+ * gives the sorted fallback instead of the nodes.
  */
-function peeling(cell: Piece[], eps: number, plan: Peel | null): Peel | null {
-  const y = plan ? cell.findIndex((p) => p.hull === plan.hull) : -1;
-  if (y >= 0) {
-    const p = peelOne(cell, y, plan!.planes, eps, Infinity);
-    if (p) return p;
-  }
-  let best: Peel | null = null;
-  for (let k = 0; k < cell.length && peelWork <= peelBudget; k++) {
-    const p = peelOne(cell, k, null, eps, best ? best.cost : Infinity);
-    if (p && (!best || p.cost < best.cost)) best = p;
-    if (best && best.cost === 0) break;
-  }
-  return best;
-}
+export class Build {
+  /** Vertex coordinates read under the work budget (nesting, scoring and splitting), and those peeling read under its own. */
+  work = 0;
+  peelWork = 0;
+  /** Set when `work` passed the budget: the build has stopped. */
+  over = false;
+  /** The splitters made, each twice: facing its front side, then facing its back (ClusterBsp.cutPlanes). */
+  readonly cuts: number[] = [];
+  readonly nodes: TreeNode[] = [];
+  /** Signed distances of the vertices of the fragment being split (splitInto), grown as larger ones come. */
+  private sides = new Float64Array(64);
 
-/**
- * Peeling the cell into piece y through the given planes of its object (all
- * of them when null): the planes still needed, the deepest of them, and the
- * faces they cut; null when none is needed, or when the count passes
- * `bound`.
- */
-function peelOne(cell: Piece[], y: number, only: Int32Array | null, eps: number, bound: number): Peel | null {
-  const hull = cell[y]!.hull, planes = hull.planes, count = only ? only.length : planes.length / 4;
-  const needed: number[] = [];
-  let cost = 0, deepest = -1, depth = eps;
-  for (let i = 0; i < count; i++) {
-    const j = only ? only[i]! : i;
-    const q = j * 4, a = planes[q]!, b = planes[q + 1]!, c = planes[q + 2]!, d = planes[q + 3]!;
-    let out = 0;
-    for (let x = 0; x < cell.length; x++) {
-      if (x === y) continue;
-      const other = cell[x]!, ball = other.ball;
-      const s = a * ball[0]! + b * ball[1]! + c * ball[2]! - d;
-      if (s < -ball[3]! - eps) continue;
-      if (s > ball[3]! + eps) {
-        // wholly in front: cut off without a cut (and with one other piece, a free cut)
-        if (cell.length === 2) return { hull, planes: null, plane: [a, b, c, d], cost: 0 };
-        if (s - ball[3]! > out) out = s - ball[3]!;
-        continue;
+  /**
+   * `eps`: a vertex within it of a plane is on the plane. `budget`: the
+   * most vertex coordinates nesting, scoring and splitting may read before
+   * the build stops; `peelBudget`: those peeling may read before it is
+   * left to the score.
+   */
+  constructor(private readonly eps: number, private readonly budget: number, private readonly peelBudget: number) {}
+
+  /**
+   * The tree of the pieces, root first (no nodes for no pieces), or when
+   * the build went over its budget, one SORTED node holding every piece's
+   * faces as they came.
+   */
+  run(pieces: Piece[]): TreeNode[] {
+    if (pieces.length === 0) return this.nodes;
+    this.cell(pieces, 0, null);
+    if (this.over) {
+      this.nodes.length = 0;
+      this.nodes.push(sortedNode(pieces.flatMap((p) => p.frags)));
+    }
+    return this.nodes;
+  }
+
+  /** Adds the node of a cell and those below it; returns its index (of no use once over budget). */
+  private cell(cell: Piece[], depth: number, plan: Peel | null): number {
+    const nodes = this.nodes, index = nodes.length;
+    if (cell.length <= 1 || depth >= MAX_DEPTH) return this.leaf(cell);
+    const outer = this.nestOuter(cell);
+    if (this.over) return index;
+    if (outer >= 0) {
+      nodes.push({ kind: NEST, plane: null, front: -1, back: -1, frags: cell[outer]!.frags });
+      nodes[index]!.front = this.cell(cell.filter((_, i) => i !== outer), depth + 1, null);
+      return index;
+    }
+    let peel = this.choose(cell, plan);
+    if (this.over) return index;
+    if (!peel) return this.leaf(cell);
+    // the splitter facing each side, for the edges it cuts (Fragment.edges)
+    const cut = this.cuts.length / 4;
+    let parts = this.divide(cell, peel.plane, cut);
+    if (!parts) return index;
+    if (peel.hull && parts.on.length === 0 && (parts.fronts.length === 0 || parts.backs.length === 0)) {
+      // A peeling plane that left the cell whole: a face bent out of its
+      // own plane by more than eps (meshes pass as convex within a looser
+      // tolerance) can poke out in front. The score decides this cell.
+      const plane = this.chooseSplitter(cell);
+      if (this.over) return index;
+      if (!plane) return this.leaf(cell);
+      peel = { hull: null, planes: null, plane, cost: 0 };
+      parts = this.divide(cell, plane, cut);
+      if (!parts) return index;
+    }
+    const { on, fronts, backs } = parts;
+    const plane = peel.plane;
+    this.cuts.push(plane[0]!, plane[1]!, plane[2]!, plane[3]!, -plane[0]!, -plane[1]!, -plane[2]!, -plane[3]!);
+    nodes.push({ kind: PLANE, plane, front: -1, back: -1, frags: on });
+    // what was cut off lies outside Y: a fresh start; behind lies Y, still to be peeled
+    const front = fronts.length > 0 ? this.cell(fronts, depth + 1, null) : -1;
+    if (this.over) return index;
+    const back = backs.length > 0 ? this.cell(backs, depth + 1, peel.hull ? peel : null) : -1;
+    nodes[index]!.front = front;
+    nodes[index]!.back = back;
+    return index;
+  }
+
+  /** A leaf of the cell's faces; returns its index. */
+  private leaf(cell: Piece[]): number {
+    this.nodes.push({ kind: LEAF, plane: null, front: -1, back: -1, frags: cell.flatMap((p) => p.frags) });
+    return this.nodes.length - 1;
+  }
+
+  /** The side of a plane a fragment is on, or OVER (and `over` set) when reading it takes the build past its budget. */
+  classify(g: Fragment, p: number[]): number {
+    const a = p[0]!, b = p[1]!, c = p[2]!, d = p[3]!, eps = this.eps;
+    let front = false, back = false;
+    const pts = g.pts;
+    if ((this.work += pts.length) > this.budget) {
+      this.over = true;
+      return OVER;
+    }
+    for (let i = 0; i < pts.length; i += 3) {
+      const s = a * pts[i]! + b * pts[i + 1]! + c * pts[i + 2]! - d;
+      if (s > eps) front = true;
+      else if (s < -eps) back = true;
+    }
+    return front ? (back ? SPLIT : FRONT) : back ? BACK : ON;
+  }
+
+  /** Splits a fragment the plane cuts into its parts in front and behind (cut edges named after splitter `cut`), added to `fronts` and `backs`. */
+  splitInto(g: Fragment, p: number[], cut: number, fronts: Fragment[], backs: Fragment[]): void {
+    const a = p[0]!, b = p[1]!, c = p[2]!, d = p[3]!, eps = this.eps;
+    const pts = g.pts, edges = g.edges, made = g.corners, n = pts.length / 3;
+    const f: number[] = [], k: number[] = [], fe: number[] = [], ke: number[] = [], fc: number[] = [], kc: number[] = [];
+    // a cut edge names the splitter as seen from its own side: −1 − (plane number)
+    const onFront = -1 - cut, onBack = -2 - cut;
+    let sides = this.sides;
+    if (sides.length < n) this.sides = sides = new Float64Array(2 * n);
+    for (let i = 0; i < n; i++) sides[i] = a * pts[i * 3]! + b * pts[i * 3 + 1]! + c * pts[i * 3 + 2]! - d;
+    let px = pts[(n - 1) * 3]!, py = pts[(n - 1) * 3 + 1]!, pz = pts[(n - 1) * 3 + 2]!;
+    let ps = sides[n - 1]!, pe = edges[n - 1]!;
+    for (let i = 0; i < n; i++) {
+      const x = pts[i * 3]!, y = pts[i * 3 + 1]!, z = pts[i * 3 + 2]!;
+      const s = sides[i]!, next = sides[i + 1 < n ? i + 1 : 0]!, e = edges[i]!;
+      if ((ps > eps && s < -eps) || (ps < -eps && s > eps)) {
+        const t = ps / (ps - s);
+        const ix = px + t * (x - px), iy = py + t * (y - py), iz = pz + t * (z - pz);
+        // from the cut point the edge goes on where this vertex is, else along the splitter
+        f.push(ix, iy, iz);
+        fe.push(s > eps ? pe : onFront);
+        fc.push(-1);
+        k.push(ix, iy, iz);
+        ke.push(s < -eps ? pe : onBack);
+        kc.push(-1);
       }
-      for (const g of other.frags) {
-        const p = g.pts;
-        peelWork += p.length;
-        let front = false, back = false;
-        for (let k = 0; k < p.length; k += 3) {
-          const t = a * p[k]! + b * p[k + 1]! + c * p[k + 2]! - d;
-          if (t > eps) { front = true; if (t > out) out = t; } else if (t < -eps) back = true;
+      if (s >= -eps) { f.push(x, y, z); fe.push(s <= eps && next < -eps ? onFront : e); fc.push(made[i]!); }
+      if (s <= eps) { k.push(x, y, z); ke.push(s >= -eps && next > eps ? onBack : e); kc.push(made[i]!); }
+      px = x; py = y; pz = z; ps = s; pe = e;
+    }
+    if (f.length >= 9) fronts.push({ ...g, pts: f, edges: fe, corners: fc });
+    if (k.length >= 9) backs.push({ ...g, pts: k, edges: ke, corners: kc });
+  }
+
+  /**
+   * A piece whose object contains every vertex of the cell's other pieces, or
+   * −1 (also when over budget). Plane by plane, starting with the one that
+   * last failed for that object: down a chain of cells the same plane tends
+   * to fail again, so a "no" usually costs one pass over the vertices.
+   */
+  nestOuter(cell: Piece[]): number {
+    const eps = this.eps, budget = this.budget;
+    for (let o = 0; o < cell.length; o++) {
+      const hull = cell[o]!.hull, planes = hull.planes, count = planes.length / 4;
+      let all = true;
+      for (let j = 0; j < count && all; j++) {
+        const q = ((hull.hint + j) % count) * 4;
+        const a = planes[q]!, b = planes[q + 1]!, c = planes[q + 2]!, d = planes[q + 3]! + eps;
+        for (let i = 0; i < cell.length && all; i++) {
+          if (i === o) continue;
+          for (const g of cell[i]!.frags) {
+            const p = g.pts;
+            if ((this.work += p.length) > budget) {
+              this.over = true;
+              return -1;
+            }
+            for (let k = 0; k < p.length; k += 3) {
+              if (a * p[k]! + b * p[k + 1]! + c * p[k + 2]! > d) { all = false; break; }
+            }
+            if (!all) { hull.hint = q / 4; break; }
+          }
         }
-        if (front && back) cost++;
+      }
+      if (all) return o;
+    }
+    return -1;
+  }
+
+  /**
+   * The splitter for a cell of two or more pieces: the one that leaves the
+   * least work — each face cut, and each face left in a cell that still holds
+   * several pieces, counts one — among a spread-out sample of the cell's face
+   * planes and, for each piece, the plane of its object that another piece
+   * was last found poking through (nestOuter's hint: the plane that cuts off
+   * what stops a nest). Only when none of those has pieces on both sides are
+   * the other face planes searched for one that does; null when none has:
+   * then every piece lies within every other one's object, and they coincide.
+   * Null too when over budget.
+   */
+  chooseSplitter(cell: Piece[]): number[] | null {
+    const per = Math.max(1, Math.ceil(CANDIDATES / cell.length));
+    let best: number[] | null = null, bestScore = Infinity;
+    for (const piece of cell) {
+      const h = piece.hull.planes, q = piece.hull.hint * 4;
+      const hint = [h[q]!, h[q + 1]!, h[q + 2]!, h[q + 3]!];
+      const score = this.score(cell, hint, true);
+      if (this.over) return null;
+      if (score < bestScore) { bestScore = score; best = hint; }
+      const frags = piece.frags;
+      const stride = Math.max(1, Math.floor(frags.length / per));
+      for (let i = 0; i < frags.length; i += stride) {
+        const g = frags[i]!, plane = [g.a, g.b, g.c, g.d];
+        const score = this.score(cell, plane, false);
+        if (this.over) return null;
+        if (score < bestScore) { bestScore = score; best = plane; }
       }
     }
-    // past the bound, or past peeling's budget (checked per plane: one call can be long)
-    if (cost >= bound || peelWork > peelBudget) return null;
-    if (out > eps) {
-      needed.push(j);
-      if (out > depth) { depth = out; deepest = j; }
+    if (best) return best;
+    for (const piece of cell) {
+      for (const g of piece.frags) {
+        const plane = [g.a, g.b, g.c, g.d];
+        const splits = this.splitsCell(cell, plane);
+        if (this.over) return null;
+        if (splits) return plane;
+      }
     }
+    return null;
   }
-  if (deepest < 0) return null;
-  const q = deepest * 4;
-  return { hull, planes: Int32Array.from(needed), plane: [planes[q]!, planes[q + 1]!, planes[q + 2]!, planes[q + 3]!], cost };
-}
 
-/** True when the plane has some piece's faces (all of them checked) on each side. */
-function splitsCell(cell: Piece[], plane: number[], eps: number): boolean {
-  let front = false, back = false;
-  for (const p of cell) {
-    for (const g of p.frags) {
-      const side = classify(g, plane, eps);
-      if (side === FRONT || side === SPLIT) front = true;
-      if (side === BACK || side === SPLIT) back = true;
-    }
-    if (front && back) return true;
+  /** A candidate splitter's score: workLeft's, or for a hint the sample misses that does split the cell, a poor but finite one. */
+  private score(cell: Piece[], plane: number[], hint: boolean): number {
+    const score = this.workLeft(cell, plane);
+    // a hint may cut off only a few faces, which the sampled score can miss
+    if (score === Infinity && hint && !this.over && this.splitsCell(cell, plane)) return 1e15;
+    return score;
   }
-  return false;
-}
 
-/**
- * The score of a splitter (lower is better), estimated from about
- * SCORE_SAMPLE (fewer than twice that) faces per piece; Infinity when
- * it has every piece on one side.
- */
-function workLeft(cell: Piece[], plane: number[], eps: number): number {
-  let splits = 0, frontFrags = 0, backFrags = 0, frontPieces = 0, backPieces = 0;
-  for (const p of cell) {
-    let f = 0, b = 0;
-    const frags = p.frags, stride = Math.max(1, Math.floor(frags.length / SCORE_SAMPLE));
-    for (let i = 0; i < frags.length; i += stride) {
-      const side = classify(frags[i]!, plane, eps);
-      if (side === FRONT) f += stride;
-      else if (side === BACK) b += stride;
-      else if (side === SPLIT) { splits += stride; f += stride; b += stride; }
+  /** The faces on a plane, and the pieces in front of and behind it (cut edges named after splitter `cut`); null when over budget. */
+  divide(cell: Piece[], plane: number[], cut: number): { on: Fragment[]; fronts: Piece[]; backs: Piece[] } | null {
+    const on: Fragment[] = [], fronts: Piece[] = [], backs: Piece[] = [];
+    for (const p of cell) {
+      const f: Fragment[] = [], b: Fragment[] = [];
+      for (const g of p.frags) {
+        const side = this.classify(g, plane);
+        if (side === ON) on.push(g);
+        else if (side === FRONT) f.push(g);
+        else if (side === BACK) b.push(g);
+        else if (side === OVER) return null;
+        else this.splitInto(g, plane, cut, f, b);
+      }
+      // a piece the plane leaves whole keeps its ball
+      if (f.length > 0) fronts.push(b.length === 0 && f.length === p.frags.length ? p : piece(f, p.hull));
+      if (b.length > 0) backs.push(f.length === 0 && b.length === p.frags.length ? p : piece(b, p.hull));
     }
-    frontFrags += f; backFrags += b;
-    if (f > 0) frontPieces++;
-    if (b > 0) backPieces++;
+    return { on, fronts, backs };
   }
-  const P = cell.length;
-  if ((frontPieces === 0 && backPieces === P) || (backPieces === 0 && frontPieces === P)) return Infinity;
-  return splits + (frontPieces > 1 ? frontFrags : 0) + (backPieces > 1 ? backFrags : 0);
+
+  /**
+   * The splitter of a cell that needs one, as a peeling step (its `hull` null
+   * when the plane is not one): peeling while it is within its budget and
+   * the cell is mostly bodies, else the sampled score. Null when no plane
+   * separates the pieces — they coincide (coplanar duplicates) and are drawn
+   * in a fixed order — and when over budget.
+   */
+  choose(cell: Piece[], plan: Peel | null): Peel | null {
+    // Peeling is for bodies; where most pieces are single faces (of meshes
+    // that are not convex, each with a half-space for its object), the
+    // score decides.
+    let faces = 0;
+    for (const p of cell) if (p.hull.planes.length === 4) faces++;
+    const peel = this.peelWork < this.peelBudget && 2 * faces <= cell.length ? this.peeling(cell, plan) : null;
+    if (peel) return peel;
+    const plane = this.chooseSplitter(cell);
+    return plane ? { hull: null, planes: null, plane, cost: 0 } : null;
+  }
+
+  /**
+   * Peeling: the cell's pieces are made to nest in one of them, Y, by cutting
+   * off what pokes out of Y's object with Y's own planes. What is cut off
+   * lies in front of the plane, Y behind it; the back side carries the
+   * peeling on (`plan`), with only the planes the others still poke out of —
+   * a plane nothing pokes out of is never needed further down, as the pieces
+   * there only shrink. Y is the piece whose peeling cuts fewest faces (summed
+   * over the planes it needs); each cell's plane is the one the others poke
+   * out of deepest, which cuts off most of them at once. Between two pieces,
+   * a plane with the other wholly in front of it cuts nothing and is taken
+   * at once. Null when no piece's planes cut the others (they are nested,
+   * or coincide). Peeling reads under its own budget only, so it never
+   * takes the build over.
+   */
+  peeling(cell: Piece[], plan: Peel | null): Peel | null {
+    const y = plan ? cell.findIndex((p) => p.hull === plan.hull) : -1;
+    if (y >= 0) {
+      const p = this.peelOne(cell, y, plan!.planes, Infinity);
+      if (p) return p;
+    }
+    let best: Peel | null = null;
+    for (let k = 0; k < cell.length && this.peelWork <= this.peelBudget; k++) {
+      const p = this.peelOne(cell, k, null, best ? best.cost : Infinity);
+      if (p && (!best || p.cost < best.cost)) best = p;
+      if (best && best.cost === 0) break;
+    }
+    return best;
+  }
+
+  /**
+   * Peeling the cell into piece y through the given planes of its object (all
+   * of them when null): the planes still needed, the deepest of them, and the
+   * faces they cut; null when none is needed, or when the count passes
+   * `bound`.
+   */
+  peelOne(cell: Piece[], y: number, only: Int32Array | null, bound: number): Peel | null {
+    const eps = this.eps;
+    const hull = cell[y]!.hull, planes = hull.planes, count = only ? only.length : planes.length / 4;
+    const needed: number[] = [];
+    let cost = 0, deepest = -1, depth = eps;
+    for (let i = 0; i < count; i++) {
+      const j = only ? only[i]! : i;
+      const q = j * 4, a = planes[q]!, b = planes[q + 1]!, c = planes[q + 2]!, d = planes[q + 3]!;
+      let out = 0;
+      for (let x = 0; x < cell.length; x++) {
+        if (x === y) continue;
+        const other = cell[x]!, ball = other.ball;
+        const s = a * ball[0]! + b * ball[1]! + c * ball[2]! - d;
+        if (s < -ball[3]! - eps) continue;
+        if (s > ball[3]! + eps) {
+          // wholly in front: cut off without a cut (and with one other piece, a free cut)
+          if (cell.length === 2) return { hull, planes: null, plane: [a, b, c, d], cost: 0 };
+          if (s - ball[3]! > out) out = s - ball[3]!;
+          continue;
+        }
+        for (const g of other.frags) {
+          const p = g.pts;
+          this.peelWork += p.length;
+          let front = false, back = false;
+          for (let k = 0; k < p.length; k += 3) {
+            const t = a * p[k]! + b * p[k + 1]! + c * p[k + 2]! - d;
+            if (t > eps) { front = true; if (t > out) out = t; } else if (t < -eps) back = true;
+          }
+          if (front && back) cost++;
+        }
+      }
+      // past the bound, or past peeling's budget (checked per plane: one call can be long)
+      if (cost >= bound || this.peelWork > this.peelBudget) return null;
+      if (out > eps) {
+        needed.push(j);
+        if (out > depth) { depth = out; deepest = j; }
+      }
+    }
+    if (deepest < 0) return null;
+    const q = deepest * 4;
+    return { hull, planes: Int32Array.from(needed), plane: [planes[q]!, planes[q + 1]!, planes[q + 2]!, planes[q + 3]!], cost };
+  }
+
+  /** True when the plane has some piece's faces (all of them checked) on each side; false when over budget. */
+  splitsCell(cell: Piece[], plane: number[]): boolean {
+    let front = false, back = false;
+    for (const p of cell) {
+      for (const g of p.frags) {
+        const side = this.classify(g, plane);
+        if (side === OVER) return false;
+        if (side === FRONT || side === SPLIT) front = true;
+        if (side === BACK || side === SPLIT) back = true;
+      }
+      if (front && back) return true;
+    }
+    return false;
+  }
+
+  /**
+   * The score of a splitter (lower is better), estimated from about
+   * SCORE_SAMPLE (fewer than twice that) faces per piece; Infinity when
+   * it has every piece on one side, and when over budget.
+   */
+  workLeft(cell: Piece[], plane: number[]): number {
+    let splits = 0, frontFrags = 0, backFrags = 0, frontPieces = 0, backPieces = 0;
+    for (const p of cell) {
+      let f = 0, b = 0;
+      const frags = p.frags, stride = Math.max(1, Math.floor(frags.length / SCORE_SAMPLE));
+      for (let i = 0; i < frags.length; i += stride) {
+        const side = this.classify(frags[i]!, plane);
+        if (side === FRONT) f += stride;
+        else if (side === BACK) b += stride;
+        else if (side === SPLIT) { splits += stride; f += stride; b += stride; }
+        else if (side === OVER) return Infinity;
+      }
+      frontFrags += f; backFrags += b;
+      if (f > 0) frontPieces++;
+      if (b > 0) backPieces++;
+    }
+    const P = cell.length;
+    if ((frontPieces === 0 && backPieces === P) || (backPieces === 0 && frontPieces === P)) return Infinity;
+    return splits + (frontPieces > 1 ? frontFrags : 0) + (backPieces > 1 ? backFrags : 0);
+  }
 }
