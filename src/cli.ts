@@ -19,9 +19,8 @@ import { parseArgs } from 'node:util';
 import { Interrupted, fileIdentity, makeDirectory, readLimited, writeInterruptible } from './cli-files.js';
 import { fileProblem, limitsOf, problem, statsLines, type FrameSettings, type FrameTask } from './cli-frame.js';
 import { runBatch } from './cli-pool.js';
-import { OptionError, limitOf, type NormalWeighting, type Shading, type TessellationOption, type Visibility } from './options.js';
+import { OptionError, limitOf, type NormalWeighting, type Style, type Shading, type TessellationOption, type Visibility } from './options.js';
 import { renderSvg, type StringOptions } from './render-to-string.js';
-import type { Style } from './illustrate/style.js';
 
 import { decodeX3D } from './x3d/decode.js';
 import { parseX3D } from './x3d/parse.js';

@@ -3,15 +3,15 @@
  * Works anywhere: browsers, Node, workers; no DOM needed.
  */
 
-import type { FrameStats } from './pipeline/frame.js';
-import { drawStyle } from './illustrate/draw.js';
-import type { StyleStats } from './illustrate/style.js';
+import { now } from './base/clock.js';
 import { checkIdPrefix, renderOptionsFor, resolveOutput, type StringOptions } from './options.js';
+import type { FrameStats } from './pipeline/frame.js';
 import { Renderer, cameraFor } from './render.js';
 import type { Camera } from './scene/camera.js';
 import { SceneState } from './scene/state.js';
-import { layersToSvg } from './svg/layers.js';
-import { frameToSvg } from './svg/string.js';
+import type { StyleStats } from './style/layered.js';
+import { linkedStyles } from './style/link.js';
+import { drawPicture, pictureSvg } from './style/picture.js';
 import type { X3DScene } from './x3d/graph.js';
 import { parseX3D } from './x3d/parse.js';
 
@@ -43,25 +43,17 @@ function checkOutput(options: StringOptions) {
   return { ...resolveOutput(options), idPrefix: checkIdPrefix(options.idPrefix) };
 }
 
-function draw(state: SceneState, camera: Camera, options: StringOptions, checked: ReturnType<typeof checkOutput>): RenderedSvg {
-  const { width, height, precision, style, pen, background, idPrefix } = checked;
-  const renderer = new Renderer(state, renderOptionsFor(style, options));
-  renderer.render(camera, width, height);
+function draw(state: SceneState, camera: Camera, options: StringOptions, o: ReturnType<typeof checkOutput>): RenderedSvg {
+  const renderer = new Renderer(state, renderOptionsFor(o.style, options));
+  renderer.render(camera, o.width, o.height);
   const t0 = now();
   const stats = renderer.frame.stats;
-  if (style !== 'shaded') {
-    const styled = drawStyle(renderer, style, precision, pen);
-    const svg = layersToSvg(styled.layers, width, height, background, state.title, styled.patterns);
-    stats.writeMs = now() - t0;
-    return { svg, stats, style: styled.stats };
-  }
-  const svg = frameToSvg(renderer.frame, { precision, background, title: state.title, ...(idPrefix ? { idPrefix } : {}) });
+  const picture = drawPicture(renderer, o.style, o.precision, o.pen, o.style === 'shaded' ? null : linkedStyles())!;
+  const svg = pictureSvg(picture, { precision: o.precision, background: o.background, title: state.title, idPrefix: o.idPrefix });
   stats.writeMs = now() - t0;
-  return { svg, stats, style: null };
+  return { svg, stats, style: picture.layers?.stats ?? null };
 }
 
 export function renderToString(scene: X3DScene | SceneState | string, options: StringOptions = {}): string {
   return renderSvg(scene, options).svg;
 }
-
-const now = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());

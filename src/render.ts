@@ -16,6 +16,7 @@
  * size and scene are unchanged is not recomputed at all.
  */
 
+import { now } from './base/clock.js';
 import type { Mesh } from './geometry/mesh.js';
 import { LimitError, count } from './limits.js';
 import { OptionError, resolveRender, type RenderOptions, type ResolvedRenderOptions } from './options.js';
@@ -39,7 +40,6 @@ export const DRAFT_LEVELS = 3;
 const BOX_CELL_PX = 24;
 const MAX_BOX_LEVEL = 4;
 
-const now = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 
 export class Renderer {
   readonly frame = new Frame();

@@ -1,6 +1,6 @@
 // api.html, the API reference written by hand, held against the code: every
 // export of the package (src/index.ts) and of the script-tag bundle
-// (src/iife.ts), the Viewer's public members, the option fields, the
+// (src/iife/iife.ts), the Viewer's public members, the option fields, the
 // attributes the <x3d-svg> element observes and the command's flags must be
 // named on the page, so that the page cannot quietly fall behind.
 import { readFileSync } from 'node:fs';
@@ -67,7 +67,7 @@ describe('api.html', () => {
     expect(Object.keys(api).filter((k) => !index.has(k))).toEqual([]);
     expect(index.size).toBeGreaterThan(60);
     expect(missing(index)).toEqual([]);
-    expect(missing(exportsOf('src/iife.ts'))).toEqual([]);
+    expect(missing(exportsOf('src/iife/iife.ts'))).toEqual([]);
   });
 
   it('names every public member of the Viewer and every option', () => {

@@ -90,7 +90,7 @@ describe('npm pack', () => {
     ].map((t) => t.replace(/^\.\//, ''));
     const element = ['dist/element/define.js', 'dist/element/define.d.ts'];
     for (const t of targets) if (hasElement || !element.includes(t)) expect(packed).toContain(t);
-    expect(pkg.sideEffects).toEqual(['./dist/element/define.js', './dist/iife.js', './dist/x3d-svg*.js']);
+    expect(pkg.sideEffects).toEqual(['./dist/element/define.js', './dist/iife/iife.js', './dist/x3d-svg*.js']);
   });
 
   it('ships maps that carry their sources (src/ is not packed)', () => {

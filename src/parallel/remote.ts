@@ -15,20 +15,16 @@
  * polygons merged back to front by centre depth (mergeFrames).
  */
 
-import type { StyleStats } from '../illustrate/style.js';
+import type { Layers } from '../style/layered.js';
 import type { OutputOptions } from '../options.js';
 import { Frame } from '../pipeline/frame.js';
 import type { Camera } from '../scene/camera.js';
-import type { PathLayer, Pattern } from '../svg/layers.js';
 import type { X3DScene } from '../x3d/graph.js';
 import { mergeFrames, unpackFrame, type FrameRequest, type FromWorker, type PackedFrame } from './protocol.js';
 import { spawnWorker } from './spawn.js';
 
-export interface RemoteStyled {
-  layers: PathLayer[];
-  patterns: Pattern[];
-  stats: StyleStats;
-}
+/** A layered style's drawing of a worker's frame. */
+export type RemoteStyled = Layers;
 
 export interface RemoteCallbacks {
   /** A frame to show; `askedAt` is when the oldest camera change it shows was asked for (performance.now()). */

@@ -1,7 +1,7 @@
 /**
  * Starts a drawing worker. As an ES module the worker is this package's
  * parallel/worker.js, which bundlers recognise in this form and emit as a
- * chunk; the script-tag bundle swaps this file for spawn.iife.ts.
+ * chunk; the script-tag bundle swaps this file for iife/spawn.ts.
  */
 
 export function spawnWorker(): Worker {

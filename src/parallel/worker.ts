@@ -6,11 +6,12 @@
  * frame for it; the page only writes the DOM.
  */
 
-import { drawStyle } from '../illustrate/style.js';
-import { renderOptionsFor } from '../options.js';
+import { renderOptionsFor, type PenOptions, type Style } from '../options.js';
 import { Renderer } from '../render.js';
 import { Camera } from '../scene/camera.js';
 import { SceneState } from '../scene/state.js';
+import { drawPicture } from '../style/picture.js';
+import * as styles from '../style/styles.js';
 import { packFrame, type FromWorker, type ToWorker } from './protocol.js';
 
 interface Port {
@@ -21,9 +22,9 @@ interface Port {
 /** Serves one drawing worker on `port` (the worker's global scope). */
 export function serve(port: Port): void {
   let renderer: Renderer | null = null;
-  let style: 'shaded' | 'regions' | 'pen-and-ink' = 'shaded';
+  let style: Style = 'shaded';
   let precision = 1;
-  let pen = {};
+  let pen: PenOptions = {};
   const camera = new Camera();
   port.onmessage = (e) => {
     const m = e.data;
@@ -57,7 +58,7 @@ export function serve(port: Port): void {
         port.postMessage({ type: 'frame', id: m.id, changed: false, workMs: performance.now() - t0 });
         return;
       }
-      const styled = style === 'shaded' ? undefined : drawStyle(renderer, style, precision, pen);
+      const styled = drawPicture(renderer, style, precision, pen, styles)!.layers;
       const { packed, transfer } = packFrame(renderer.frame);
       port.postMessage({
         type: 'frame', id: m.id, changed: true, frame: packed, workMs: performance.now() - t0,

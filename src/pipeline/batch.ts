@@ -28,7 +28,8 @@
  * Linear in the polygons, through typed arrays reused frame to frame.
  */
 
-import { grow, type Frame } from './frame.js';
+import { grow } from '../base/buffers.js';
+import type { Frame } from './frame.js';
 
 /** Grid cells across the picture's longer side, and the smallest cell in pixels. */
 const GRID = 128;

@@ -11,6 +11,8 @@
  * writers to define.
  */
 
+import { grow } from '../base/buffers.js';
+
 export interface FrameStats {
   /** Shapes in the scene, and those culled whole by the view frustum. */
   shapes: number;
@@ -51,16 +53,6 @@ export function emptyStats(): FrameStats {
     shapes: 0, shapesCulled: 0, polygonsIn: 0, culledBackface: 0, culledFrustum: 0, culledOccluded: 0, clipped: 0, gradients: 0, shadingPieces: 0,
     hatches: 0, drawn: 0, clusters: 0, splits: 0, clustersSorted: 0, rebuilds: 0, occluded: 0, attributesWritten: 0, elements: 0, computeMs: 0, writeMs: 0,
   };
-}
-
-/** `a`, or a copy of it at least `need` long (by doubling). */
-export function grow<T extends Float64Array | Float32Array | Uint32Array | Int32Array | Uint8Array>(a: T, need: number): T {
-  if (need <= a.length) return a;
-  let n = a.length || 16;
-  while (n < need) n *= 2;
-  const b = new (a.constructor as new (n: number) => T)(n);
-  b.set(a);
-  return b;
 }
 
 export class Frame {

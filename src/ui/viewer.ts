@@ -14,7 +14,6 @@
  */
 
 import type { FrameStats } from '../pipeline/frame.js';
-import type { StyleStats, Styled } from '../illustrate/style.js';
 import {
   AUTO_WORKER_MS, NAVIGATION_MODES as MODES, checkMode, checkSize, checkViewer, renderOptionsFor, resolveOutput,
   type NavigationMode, type PenOptions, type Style, type ViewerOptions,
@@ -22,15 +21,14 @@ import {
 import { DRAFT_LEVELS, Renderer, cameraFor } from '../render.js';
 import { Camera } from '../scene/camera.js';
 import { SceneState } from '../scene/state.js';
-import { SvgDomWriter } from '../svg/dom.js';
-import { PathsDomWriter } from '../svg/paths-dom.js';
+import type { StyleStats } from '../style/layered.js';
+import { drawPicture, pictureOf, pictureWriter, type Picture, type PictureWriter } from '../style/picture.js';
 import type { X3DScene } from '../x3d/graph.js';
 import { parseX3D } from '../x3d/parse.js';
 import { AdaptiveQuality } from './adaptive.js';
 import { attachControls, examine, none, type ModeHandler, type NavigationHost } from './controls.js';
 import { loadStyles, loadTravel, type StylesModule } from './lazy.js';
-import { RemoteFrames, type RemoteStyled } from '../parallel/remote.js';
-import type { Frame } from '../pipeline/frame.js';
+import { RemoteFrames } from '../parallel/remote.js';
 import { ease, fitSphere, interpolate, orbit, pan, standardView, zoom, type ViewName } from './navigate.js';
 import { pickShape } from './pick.js';
 
@@ -53,7 +51,7 @@ export class Viewer {
   camera = new Camera();
   private state: SceneState | null = null;
   private renderer: Renderer | null = null;
-  private readonly writer: SvgDomWriter | PathsDomWriter;
+  private readonly writer: PictureWriter;
   private readonly style: Style;
   private readonly pen: PenOptions;
   private lastStyleStats: StyleStats | null = null;
@@ -131,7 +129,7 @@ export class Viewer {
     this.svg.setAttribute('role', interactive ? 'application' : 'img');
     this.svg.setAttribute('aria-roledescription', '3D scene');
     this.svg.setAttribute('aria-label', 'X3D scene');
-    this.writer = this.style === 'shaded' ? new SvgDomWriter(this.svg) : new PathsDomWriter(this.svg);
+    this.writer = pictureWriter(this.style, this.svg);
     this.styleReady = this.style === 'shaded' ? Promise.resolve() : loadStyles().then((m) => {
       this.styles = m;
       if (this.renderer && !this.destroyed) {
@@ -246,8 +244,7 @@ export class Viewer {
     const t0 = now();
     renderer.render(camera, this.width, this.height);
     // a style's drawing can fail too: made before anything of the old scene is let go
-    const styled = this.styles && this.style !== 'shaded'
-      ? this.styles.drawStyle(renderer, this.style, this.precision, this.pen) : undefined;
+    const picture = drawPicture(renderer, this.style, this.precision, this.pen, this.styles);
     if (this.pending) {
       cancelFrame(this.pending);
       this.pending = 0;
@@ -262,8 +259,9 @@ export class Viewer {
     const types = state.navigationInfo?.type ?? ['EXAMINE', 'ANY'];
     const first = (types.find((t) => (MODES as readonly string[]).includes(t)) as NavigationMode | undefined) ?? 'EXAMINE';
     this.setMode(this.options.navigation ?? first).catch((e: unknown) => this.report(e));
-    this.write(renderer, t0, styled);
-    this.startWorker(scene, renderer.frame.stats.computeMs + (styled ? styled.stats.mapMs + styled.stats.inkMs : 0));
+    this.show(() => picture, t0);
+    const ink = picture?.layers ? picture.layers.stats.mapMs + picture.layers.stats.inkMs : 0;
+    this.startWorker(scene, renderer.frame.stats.computeMs + ink);
     return scene;
   }
 
@@ -330,7 +328,7 @@ export class Viewer {
       this.remote = new RemoteFrames(scene, this.options, this.precision, {
         onFrame: (frame, styled, askedAt, _ms, draft) => this.guarded(() => {
           this.shownDraft = draft;
-          this.writeFrame(frame, () => styled, askedAt);
+          this.show(() => pictureOf(this.style, frame, styled ?? null), askedAt);
         }),
         onError: (e) => this.report(e),
         // the worker cannot draw: the page does, from the camera it has now
@@ -414,29 +412,25 @@ export class Viewer {
     return true;
   }
 
-  /** Puts the renderer's frame (computed from t0 on) into the <svg>; `made`: the style's drawing of it, if already made. */
-  private write(r: Renderer, t0: number, made?: Styled): void {
-    this.writeFrame(r.frame, () => made ?? this.styles?.drawStyle(r, this.style as Exclude<Style, 'shaded'>, this.precision, this.pen) ?? null, t0);
+  /** Puts the renderer's frame (computed from t0 on), drawn in the style, into the <svg>. */
+  private write(r: Renderer, t0: number): void {
+    this.show(() => drawPicture(r, this.style, this.precision, this.pen, this.styles), t0);
   }
 
   /**
-   * Puts a frame into the <svg>: its polygons, or for the other styles
-   * their layers (`styled`; null while the style's code is not here yet).
+   * Puts a picture into the <svg> (`draw` makes it: null while the style's
+   * code is not here yet, and it is drawn when it is, by styleReady).
    */
-  private writeFrame(frame: Frame, styled: () => RemoteStyled | null, t0: number): void {
+  private show(draw: () => Picture | null, t0: number): void {
     this.lastReported = '';
     const t1 = now();
-    const w = this.writer;
-    if (w instanceof SvgDomWriter) {
-      frame.stats.attributesWritten = w.write(frame, this.precision, this.background, this.state!.title);
-      frame.stats.elements = w.elements;
-    } else {
-      // the style's strokes and regions count as writing: they are made from the frame for the page
-      const s = styled();
-      if (!s) return; // drawn when the style's code is here (styleReady)
-      frame.stats.attributesWritten = w.write(s.layers, frame.width, frame.height, this.background, this.state!.title, s.patterns);
-      this.lastStyleStats = s.stats;
-    }
+    // a style's strokes and regions count as writing: they are made from the frame for the page
+    const picture = draw();
+    if (!picture) return;
+    const frame = picture.frame, w = this.writer;
+    frame.stats.attributesWritten = w.write(picture, this.precision, this.background, this.state!.title);
+    if (w.elements !== null) frame.stats.elements = w.elements;
+    if (picture.layers) this.lastStyleStats = picture.layers.stats;
     frame.stats.writeMs = now() - t1;
     this.lastStats = frame.stats;
     const done = now();

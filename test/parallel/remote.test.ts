@@ -11,7 +11,7 @@ import { SceneState } from '../../src/scene/state.js';
 import { frameToSvg } from '../../src/svg/string.js';
 import { orbit } from '../../src/ui/navigate.js';
 import { parseX3D } from '../../src/x3d/parse.js';
-import { drawStyle } from '../../src/illustrate/style.js';
+import { drawStyle } from '../../src/style/styles.js';
 
 const golf = parseX3D(readFileSync('scenes/golf.x3d', 'utf8'));
 

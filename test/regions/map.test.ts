@@ -4,7 +4,7 @@ import { Clipper, FillRule, type Paths64 } from 'clipper2-ts';
 import fc from 'fast-check';
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { convexAndSolid } from '../../src/illustrate/style.js';
+import { convexAndSolid } from '../../src/style/styles.js';
 import { RegionMap, SCALE, toneOf } from '../../src/regions/map.js';
 import type { RenderOptions } from '../../src/options.js';
 import { Renderer, cameraFor } from '../../src/render.js';

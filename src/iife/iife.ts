@@ -4,7 +4,7 @@
  * for use.
  */
 
-export * from './index.js';
-export { defineX3DSvg, upgradeInline } from './element/define.js';
+export * from '../index.js';
+export { defineX3DSvg, upgradeInline } from '../element/define.js';
 /** Loads dist/x3d-svg.styles.js (the regions and pen-and-ink styles) from beside this bundle; renderToString needs it first. */
-export { loadStyles } from './ui/lazy.js';
+export { loadStyles } from '../ui/lazy.js';

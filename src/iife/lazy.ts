@@ -1,11 +1,11 @@
 /**
- * lazy.ts for the script-tag bundle, which cannot split into chunks: the
+ * ui/lazy.ts for the script-tag bundle, which cannot split into chunks: the
  * travelling modes and the regions and pen-and-ink styles are scripts of
  * their own, dist/x3d-svg.travel.js and dist/x3d-svg.styles.js, fetched from
  * beside x3d-svg.iife.js the first time a page uses them.
  */
 
-import type { StylesModule, TravelModule } from './lazy.js';
+import type { StylesModule, TravelModule } from '../ui/lazy.js';
 
 /** Where this bundle was loaded from: read while it runs, as document.currentScript is only set then. */
 const HERE = typeof document !== 'undefined' && document.currentScript && 'src' in document.currentScript

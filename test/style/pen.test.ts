@@ -2,8 +2,8 @@
 // same picture every time, and the outlines the paper asks for.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { bitReverse, coverages, valueNoise } from '../../src/illustrate/pen.js';
-import { drawStyle } from '../../src/illustrate/style.js';
+import { bitReverse, coverages, valueNoise } from '../../src/style/pen.js';
+import { drawStyle } from '../../src/style/styles.js';
 import { insideRings, SCALE, type RegionMap } from '../../src/regions/map.js';
 import { Renderer, cameraFor } from '../../src/render.js';
 import { renderSvg, renderToString } from '../../src/render-to-string.js';

@@ -3,49 +3,38 @@
  * computed frame:
  *
  *   'regions'      the planar map (regions/map.ts): every visible region
- *                  exactly once, filled flat, one path per fill
+ *                  exactly once, filled flat, one path per fill (regions.ts)
  *   'pen-and-ink'  the planar map drawn in ink strokes and outlines
- *                  (illustrate/pen.ts)
+ *                  (pen.ts, pen-and-ink.ts)
  *
  * Both need the frame flat-shaded and without seam overlap (the map is of
- * the faces as they are), which options.ts's renderOptionsFor() sets. The
- * Viewer loads this module when a picture first needs it (ui/lazy.ts).
+ * the faces as they are), which options.ts's renderOptionsFor() sets. This
+ * module and what it imports are loaded when a picture first needs them
+ * (ui/lazy.ts; x3d-svg.styles.js for the script-tag bundle); picture.ts is
+ * the stage that calls it.
  */
 
+import { now } from '../base/clock.js';
 import type { PenOptions, Style } from '../options.js';
 import type { Renderer } from '../render.js';
 import { RegionMap } from '../regions/map.js';
 import type { ShapeInstance } from '../scene/state.js';
 import { packRgb } from '../shade/gouraud.js';
-import { inkLayers, regionLayers, type PathLayer, type Pattern } from '../svg/layers.js';
+import type { Layers, StyleStats } from './layered.js';
 import { DEFAULT_STYLE, PenScratch, illustrate, type Illustration, type ShapeStyle } from './pen.js';
+import { inkLayers } from './pen-and-ink.js';
+import { regionLayers } from './regions.js';
 
 /** Each renderer's stroke buffers, reused frame after frame. */
 const scratches = new WeakMap<Renderer, PenScratch>();
 
 export type { Style } from '../options.js';
+export type { StyleStats };
 
-export interface StyleStats {
-  /** Regions in the map (and see-through ones over it), and the polygons that needed clipping against nearer ones. */
-  regions: number;
-  overlays: number;
-  clipped: number;
-  /** Pen and ink: tone strokes, outline pieces, and regions filled solid. */
-  strokes: number;
-  outlines: number;
-  solid: number;
-  /** Time for the map, and for strokes and outlines, ms. */
-  mapMs: number;
-  inkMs: number;
-}
-
-export interface Styled {
-  layers: PathLayer[];
-  /** Hatch patterns the layers use (FillProperties in the regions style). */
-  patterns: Pattern[];
+/** A layered style's drawing, with the planar map and the illustration it was made from. */
+export interface Styled extends Layers {
   map: RegionMap;
   illustration: Illustration | null;
-  stats: StyleStats;
 }
 
 /** What a shape's FillProperties and LineProperties ask of the pen (X3D 12.4.3, 12.4.5). */
@@ -67,7 +56,6 @@ export function convexAndSolid(renderer: Renderer, id: number): boolean {
   return (renderer.meshOf(id)?.convex ?? false) && renderer.scene.shapes[id]!.geometry.solid;
 }
 
-const now = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 
 /** The layers of a non-shaded style for the renderer's current frame. */
 export function drawStyle(renderer: Renderer, style: Exclude<Style, 'shaded'>, digits: number, pen: PenOptions = {}): Styled {

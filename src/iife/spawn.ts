@@ -1,5 +1,5 @@
 /**
- * spawn.ts for the script-tag bundle: the worker is dist/x3d-svg.worker.js,
+ * parallel/spawn.ts for the script-tag bundle: the worker is dist/x3d-svg.worker.js,
  * beside x3d-svg.iife.js (found from where that script was loaded). A
  * worker must come from the page's own origin, so for a bundle served from
  * elsewhere (a CDN) the worker is a one-line script of the page's that

@@ -1,0 +1,60 @@
+/**
+ * What the regions and pen-and-ink styles share: their pictures are a few
+ * path layers (svg/layers.ts) made from the frame's planar map, written as
+ * text by svg/layers.ts and into a live <svg> by svg/paths-dom.ts. The code
+ * that draws them (styles.ts) is loaded on first use; this, which writes
+ * them, is always here.
+ */
+
+import { PathsDomWriter } from '../svg/paths-dom.js';
+import { layersToSvg, type PathLayer, type Pattern } from '../svg/layers.js';
+import type { Picture, PictureText, PictureWriter } from './picture.js';
+
+export interface StyleStats {
+  /** Regions in the map (and see-through ones over it), and the polygons that needed clipping against nearer ones. */
+  regions: number;
+  overlays: number;
+  clipped: number;
+  /** Pen and ink: tone strokes, outline pieces, and regions filled solid. */
+  strokes: number;
+  outlines: number;
+  solid: number;
+  /** Time for the map, and for strokes and outlines, ms. */
+  mapMs: number;
+  inkMs: number;
+}
+
+/** A layered style's drawing of one frame. */
+export interface Layers {
+  layers: PathLayer[];
+  /** Hatch patterns the layers use (FillProperties in the regions style). */
+  patterns: Pattern[];
+  stats: StyleStats;
+}
+
+export function layeredSvg(p: Picture, o: PictureText): string {
+  const l = p.layers!;
+  return layersToSvg(l.layers, p.frame.width, p.frame.height, o.background, o.title, l.patterns);
+}
+
+/** Layers into an <svg> in place (svg/paths-dom.ts). */
+export class LayeredWriter implements PictureWriter {
+  private readonly dom: PathsDomWriter;
+  constructor(svg: SVGSVGElement) {
+    this.dom = new PathsDomWriter(svg);
+  }
+
+  write(p: Picture, _precision: number, background: string | null, title: string): number {
+    const l = p.layers!;
+    return this.dom.write(l.layers, p.frame.width, p.frame.height, background, title, l.patterns);
+  }
+
+  /** The layers are a handful of paths: not counted as the shaded style's elements are. */
+  get elements(): null {
+    return null;
+  }
+
+  remove(): void {
+    this.dom.remove();
+  }
+}
