@@ -23,7 +23,7 @@ import { Renderer, SceneState, cameraFor, parseX3D, type Camera, type RenderOpti
 import type { Mesh } from '../src/geometry/mesh.js';
 import { SvgDomWriter } from '../src/svg/dom.js';
 import { formatNumber } from '../src/svg/format.js';
-import { unitBox, unitCone, unitCylinder, unitSphere } from '../src/tessellate/primitives.js';
+import { unitBox, unitCone, unitCylinder, unitSphere } from '../src/tessellate/unit-meshes.js';
 import { detailOf } from '../src/tessellate/detail.js';
 import { orbit } from '../src/ui/navigate.js';
 import { spheres } from '../bench/scenes.mjs';

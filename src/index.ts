@@ -31,5 +31,5 @@ export { Viewer, type MoveOptions } from './ui/viewer.js';
 export type { ViewName } from './ui/navigate.js';
 export { Point3D } from './geometry/point.js';
 export { Polygon } from './geometry/polygon.js';
-export { Primitive, Box, Cone, Cylinder, Sphere, type PrimitiveDetail } from './geometry/primitive.js';
+export { Primitive, Box, Cone, Cylinder, Sphere, type PrimitiveDetail } from './tessellate/primitive.js';
 export type { Mesh } from './geometry/mesh.js';

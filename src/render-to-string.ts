@@ -9,9 +9,9 @@ import type { FrameStats } from './pipeline/frame.js';
 import { Renderer, cameraFor } from './render.js';
 import type { Camera } from './scene/camera.js';
 import { SceneState } from './scene/state.js';
-import type { StyleStats } from './style/layered.js';
+import { drawPicture, pictureSvg } from './style/draw.js';
 import { linkedStyles } from './style/link.js';
-import { drawPicture, pictureSvg } from './style/picture.js';
+import type { StyleStats } from './style/picture.js';
 import type { X3DScene } from './x3d/graph.js';
 import { parseX3D } from './x3d/parse.js';
 

@@ -18,6 +18,7 @@
 
 import { now } from './base/clock.js';
 import type { Mesh } from './geometry/mesh.js';
+import type { MeshGeometryNode, PrimitiveNode } from './x3d/graph.js';
 import { LimitError, count } from './limits.js';
 import { OptionError, resolveRender, type RenderOptions, type ResolvedRenderOptions } from './options.js';
 import { Frame } from './pipeline/frame.js';
@@ -28,7 +29,7 @@ import type { SceneState, ShapeInstance } from './scene/state.js';
 import { LightSet } from './shade/lighting.js';
 import { GOURAUD_MIN_RADIUS, GOURAUD_MIN_SEGMENTS, LEVELS, chooseLevel, detailOf } from './tessellate/detail.js';
 import { meshOfGeometry } from './tessellate/faceset.js';
-import { unitBox, unitCone, unitCylinder, unitSphere, type Detail } from './tessellate/primitives.js';
+import { unitMesh, type Detail } from './tessellate/unit-meshes.js';
 import { ExactVisibility } from './visibility/exact.js';
 import { Occlusion } from './visibility/occlusion.js';
 import { paintersOrder } from './visibility/painter.js';
@@ -304,14 +305,8 @@ export class Renderer {
     const id = s.id;
     const cached = this.meshes[id];
     if (cached && this.levels[id] === level && this.versions[id] === s.geometryVersion) return cached;
-    let mesh: Mesh;
-    switch (g.nodeType) {
-      case 'Box': mesh = unitBox(2 ** level); break;
-      case 'Sphere': mesh = unitSphere(this.sphereDetail[level]!); break;
-      case 'Cylinder': mesh = unitCylinder(this.roundDetail[level]!, g); break;
-      case 'Cone': mesh = unitCone(this.roundDetail[level]!, { side: g.side, bottom: g.bottom }); break;
-      default: mesh = meshOfGeometry(g, this.options.normals); break;
-    }
+    const mesh = s.kind === 'mesh' ? meshOfGeometry(g as MeshGeometryNode, this.options.normals)
+      : unitMesh(g as PrimitiveNode, (s.kind === 'sphere' ? this.sphereDetail : this.roundDetail)[level]!, 2 ** level);
     this.meshes[id] = mesh;
     this.levels[id] = level;
     this.versions[id] = s.geometryVersion;

@@ -6,7 +6,7 @@
  */
 
 import { OptionError } from '../options.js';
-import type { LayeredStyles } from '../style/picture.js';
+import type { LayeredStyles } from '../style/draw.js';
 
 /** The styles' code, once x3d-svg.styles.js has defined it. */
 export function linkedStyles(): LayeredStyles {

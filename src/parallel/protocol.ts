@@ -6,7 +6,7 @@
  * copied — and, for the regions and pen-and-ink styles, the style's layers.
  */
 
-import type { StyleStats } from '../style/layered.js';
+import type { StyleStats } from '../style/picture.js';
 import type { OutputOptions } from '../options.js';
 import { Frame, type FrameStats } from '../pipeline/frame.js';
 import type { PathLayer, Pattern } from '../svg/layers.js';

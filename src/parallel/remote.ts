@@ -15,7 +15,7 @@
  * polygons merged back to front by centre depth (mergeFrames).
  */
 
-import type { Layers } from '../style/layered.js';
+import type { Layers } from '../style/picture.js';
 import type { OutputOptions } from '../options.js';
 import { Frame } from '../pipeline/frame.js';
 import type { Camera } from '../scene/camera.js';

@@ -10,7 +10,7 @@ import { renderOptionsFor, type PenOptions, type Style } from '../options.js';
 import { Renderer } from '../render.js';
 import { Camera } from '../scene/camera.js';
 import { SceneState } from '../scene/state.js';
-import { drawPicture } from '../style/picture.js';
+import { drawPicture } from '../style/draw.js';
 import * as styles from '../style/styles.js';
 import { packFrame, type FromWorker, type ToWorker } from './protocol.js';
 

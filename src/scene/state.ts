@@ -29,12 +29,13 @@ import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
 import type {
-  ChildNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, ShapeNode, TransformNode,
+  ChildNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, PrimitiveNode, ShapeNode, TransformNode,
   ViewpointNode, X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
 import { DRAWN_HATCH_STYLES } from '../x3d/nodes.js';
 import { geometryPoints } from '../tessellate/faceset.js';
+import { unitScale } from '../tessellate/unit-meshes.js';
 import { transformMatrix } from './transform.js';
 
 /** 'mesh': IndexedFaceSet and the other mesh geometry, drawn as given (no size scale, no detail levels). */
@@ -150,6 +151,7 @@ const UNIT_RADIUS: Record<PrimitiveKind, number> = {
 const _m = mat4.create();
 const _s = mat4.create();
 const _old = mat4.create();
+const _unit = new Float64Array(3);
 
 function sameMatrix(a: mat4.ReadonlyMat4, b: mat4.ReadonlyMat4): boolean {
   for (let i = 0; i < 16; i++) if (a[i] !== b[i]) return false;
@@ -207,14 +209,9 @@ function kindOf(g: GeometryNode): PrimitiveKind {
 
 /** The unit mesh → primitive scale, or null when a size is not positive. */
 function sizeScale(out: mat4.Mat4, g: GeometryNode): mat4.Mat4 | null {
-  let x: number, y: number, z: number;
-  switch (g.nodeType) {
-    case 'Box': [x, y, z] = [g.size[0] / 2, g.size[1] / 2, g.size[2] / 2]; break;
-    case 'Sphere': x = y = z = g.radius; break;
-    case 'Cylinder': x = z = g.radius; y = g.height / 2; break;
-    case 'Cone': x = z = g.bottomRadius; y = g.height / 2; break;
-    default: x = y = z = 1; // mesh geometry is not scaled
-  }
+  // mesh geometry is not scaled
+  const k = kindOf(g) === 'mesh' ? _unit.fill(1) : unitScale(_unit, g as PrimitiveNode);
+  const x = k[0]!, y = k[1]!, z = k[2]!;
   if (!(x > 0 && y > 0 && z > 0)) return null;
   return mat4.fromScaling(out, x, y, z);
 }

@@ -7,30 +7,8 @@
  */
 
 import { PathsDomWriter } from '../svg/paths-dom.js';
-import { layersToSvg, type PathLayer, type Pattern } from '../svg/layers.js';
+import { layersToSvg } from '../svg/layers.js';
 import type { Picture, PictureText, PictureWriter } from './picture.js';
-
-export interface StyleStats {
-  /** Regions in the map (and see-through ones over it), and the polygons that needed clipping against nearer ones. */
-  regions: number;
-  overlays: number;
-  clipped: number;
-  /** Pen and ink: tone strokes, outline pieces, and regions filled solid. */
-  strokes: number;
-  outlines: number;
-  solid: number;
-  /** Time for the map, and for strokes and outlines, ms. */
-  mapMs: number;
-  inkMs: number;
-}
-
-/** A layered style's drawing of one frame. */
-export interface Layers {
-  layers: PathLayer[];
-  /** Hatch patterns the layers use (FillProperties in the regions style). */
-  patterns: Pattern[];
-  stats: StyleStats;
-}
 
 export function layeredSvg(p: Picture, o: PictureText): string {
   const l = p.layers!;

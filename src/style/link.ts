@@ -5,7 +5,7 @@
  * script of its own there.
  */
 
-import type { LayeredStyles } from './picture.js';
+import type { LayeredStyles } from './draw.js';
 import * as styles from './styles.js';
 
 export const drawStyle = styles.drawStyle;

@@ -1,26 +1,33 @@
 /**
- * The drawing-style stage: a computed frame becomes a picture in the chosen
- * style, and a picture becomes SVG text or the contents of a live <svg>.
- * The string renderer, the Viewer, the drawing worker and the command all
- * go through here; each style is a module of its own:
- *
- *   shaded       shaded.ts     the frame's polygons as they are
- *   regions      regions.ts    the planar map, flat, one path per fill
- *   pen-and-ink  pen.ts        the planar map in ink strokes and outlines
- *
- * The last two share their writers (layered.ts); the code that draws them
- * (styles.ts) is large and most pages never use it, so it is passed in
- * where it has been loaded (`styles`) rather than imported here.
+ * What the drawing-style stage hands on: a picture — one frame drawn in a
+ * style — and what writes pictures into a live <svg>. draw.ts is the stage.
  */
 
-import type { PenOptions, Style } from '../options.js';
+import type { Style } from '../options.js';
 import type { Frame } from '../pipeline/frame.js';
-import type { Renderer } from '../render.js';
-import { LayeredWriter, layeredSvg, type Layers } from './layered.js';
-import { ShadedWriter, drawShaded, shadedSvg } from './shaded.js';
+import type { PathLayer, Pattern } from '../svg/layers.js';
 
-/** The regions and pen-and-ink styles' drawing code (styles.ts), once loaded. */
-export type LayeredStyles = typeof import('./styles.js');
+export interface StyleStats {
+  /** Regions in the map (and see-through ones over it), and the polygons that needed clipping against nearer ones. */
+  regions: number;
+  overlays: number;
+  clipped: number;
+  /** Pen and ink: tone strokes, outline pieces, and regions filled solid. */
+  strokes: number;
+  outlines: number;
+  solid: number;
+  /** Time for the map, and for strokes and outlines, ms. */
+  mapMs: number;
+  inkMs: number;
+}
+
+/** A layered style's drawing of one frame. */
+export interface Layers {
+  layers: PathLayer[];
+  /** Hatch patterns the layers use (FillProperties in the regions style). */
+  patterns: Pattern[];
+  stats: StyleStats;
+}
 
 /** One frame drawn in a style: the frame, and for the layered styles their layers. */
 export interface Picture {
@@ -47,29 +54,3 @@ export interface PictureWriter {
   remove(): void;
 }
 
-/**
- * The renderer's current frame drawn in `style`; null when the style's
- * code is not loaded (`styles` null) for a style that needs it.
- */
-export function drawPicture(
-  renderer: Renderer, style: Style, precision: number, pen: PenOptions, styles: LayeredStyles | null,
-): Picture | null {
-  if (style === 'shaded') return drawShaded(renderer);
-  if (!styles) return null;
-  return { style, frame: renderer.frame, layers: styles.drawStyle(renderer, style, precision, pen) };
-}
-
-/** A picture made elsewhere (a worker's frame and layers). */
-export function pictureOf(style: Style, frame: Frame, layers: Layers | null): Picture {
-  return { style, frame, layers: style === 'shaded' ? null : layers };
-}
-
-/** The picture as one standalone SVG document. */
-export function pictureSvg(p: Picture, o: PictureText): string {
-  return p.style === 'shaded' ? shadedSvg(p, o) : layeredSvg(p, o);
-}
-
-/** The writer that puts pictures of `style` into `svg`. */
-export function pictureWriter(style: Style, svg: SVGSVGElement): PictureWriter {
-  return style === 'shaded' ? new ShadedWriter(svg) : new LayeredWriter(svg);
-}

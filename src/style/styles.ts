@@ -20,7 +20,7 @@ import type { Renderer } from '../render.js';
 import { RegionMap } from '../regions/map.js';
 import type { ShapeInstance } from '../scene/state.js';
 import { packRgb } from '../shade/gouraud.js';
-import type { Layers, StyleStats } from './layered.js';
+import type { Layers, StyleStats } from './picture.js';
 import { DEFAULT_STYLE, PenScratch, illustrate, type Illustration, type ShapeStyle } from './pen.js';
 import { inkLayers } from './pen-and-ink.js';
 import { regionLayers } from './regions.js';

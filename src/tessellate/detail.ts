@@ -8,7 +8,7 @@
  */
 
 import type { TessellationOption } from '../options.js';
-import type { Detail } from './primitives.js';
+import type { Detail } from './unit-meshes.js';
 
 
 /**

@@ -4,7 +4,7 @@
  * own; the script-tag bundle swaps this file for iife/lazy.ts.
  */
 
-import type { LayeredStyles } from '../style/picture.js';
+import type { LayeredStyles } from '../style/draw.js';
 
 export type TravelModule = typeof import('./travel.js');
 export type StylesModule = LayeredStyles;

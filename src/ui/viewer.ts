@@ -21,8 +21,8 @@ import {
 import { DRAFT_LEVELS, Renderer, cameraFor } from '../render.js';
 import { Camera } from '../scene/camera.js';
 import { SceneState } from '../scene/state.js';
-import type { StyleStats } from '../style/layered.js';
-import { drawPicture, pictureOf, pictureWriter, type Picture, type PictureWriter } from '../style/picture.js';
+import { drawPicture, pictureOf, pictureWriter } from '../style/draw.js';
+import type { Picture, PictureWriter, StyleStats } from '../style/picture.js';
 import type { X3DScene } from '../x3d/graph.js';
 import { parseX3D } from '../x3d/parse.js';
 import { AdaptiveQuality } from './adaptive.js';

@@ -4,7 +4,7 @@
 import { createHash } from 'node:crypto';
 import { describe, expect, it } from 'vitest';
 import { SceneState } from '../../src/scene/state.js';
-import { unitBox, unitSphere } from '../../src/tessellate/primitives.js';
+import { unitBox, unitSphere } from '../../src/tessellate/unit-meshes.js';
 import { Build, ClusterBsp, SORTED, piecesOf, type BspMember } from '../../src/visibility/bsp.js';
 import { parseXml, x3d } from '../helpers/parse.js';
 

@@ -9,7 +9,7 @@ import { View } from '../../src/pipeline/view.js';
 import { Renderer, cameraFor } from '../../src/render.js';
 import { Camera } from '../../src/scene/camera.js';
 import { SceneState } from '../../src/scene/state.js';
-import { unitBox, unitCone, unitCylinder, unitSphere } from '../../src/tessellate/primitives.js';
+import { unitBox, unitCone, unitCylinder, unitSphere } from '../../src/tessellate/unit-meshes.js';
 import { orbit } from '../../src/ui/navigate.js';
 import { ClusterBsp } from '../../src/visibility/bsp.js';
 import { separate, support } from '../../src/visibility/support.js';

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import type { Mesh } from '../../src/geometry/mesh.js';
 import { LEVELS, SEED_ROUND, SEED_SPHERE, chooseLevel, segmentsFor } from '../../src/tessellate/detail.js';
-import { unitBox, unitCone, unitCylinder, unitSphere } from '../../src/tessellate/primitives.js';
+import { unitBox, unitCone, unitCylinder, unitSphere } from '../../src/tessellate/unit-meshes.js';
 
 const ALL = { side: true, top: true, bottom: true };
 const fine = { segments: 24, rings: 12, fan: false };

@@ -8,15 +8,23 @@
 
 import { createNode } from '../x3d/create.js';
 import type { BoxNode, ConeNode, CylinderNode, PrimitiveNode, SphereNode } from '../x3d/graph.js';
-import { SEED_ROUND, SEED_SPHERE } from '../tessellate/detail.js';
-import { unitBox, unitCone, unitCylinder, unitSphere, type Detail } from '../tessellate/primitives.js';
-import { MeshBuilder, type Mesh } from './mesh.js';
-import { Polygon } from './polygon.js';
+import { MeshBuilder, type Mesh } from '../geometry/mesh.js';
+import { Polygon } from '../geometry/polygon.js';
+import { SEED_ROUND, SEED_SPHERE } from './detail.js';
+import { unitMesh, unitScale, type Detail } from './unit-meshes.js';
 
 /** 'seed' (a cone 32 polygons, a sphere 64) or segments around the axis. */
 export type PrimitiveDetail = 'seed' | { segments: number; rings?: number; fan?: boolean };
 
 const DEFAULT_DETAIL: PrimitiveDetail = { segments: 24 };
+/** A box has no segments: one quad a face. */
+const BOX_DETAIL: Detail = { segments: 4, rings: 2, fan: false };
+
+/** The node's unit mesh at a detail, carried to the node's size. */
+function sized(node: PrimitiveNode, d: Detail): Mesh {
+  const k = unitScale(new Float64Array(3), node);
+  return scaled(unitMesh(node, d), k[0]!, k[1]!, k[2]!);
+}
 
 /** Scales a unit mesh by (sx, sy, sz), keeping normals perpendicular to the surface. */
 function scaled(unit: Mesh, sx: number, sy: number, sz: number): Mesh {
@@ -84,8 +92,7 @@ export class Box extends Primitive {
     this.node = nodeOf<BoxNode>('Box', init as Partial<BoxNode>);
   }
   mesh(): Mesh {
-    const [x, y, z] = this.node.size;
-    return scaled(unitBox(), x / 2, y / 2, z / 2);
+    return sized(this.node, BOX_DETAIL);
   }
 }
 
@@ -96,8 +103,7 @@ export class Sphere extends Primitive {
     this.node = nodeOf<SphereNode>('Sphere', init as Partial<SphereNode>);
   }
   mesh(d: PrimitiveDetail = DEFAULT_DETAIL): Mesh {
-    const r = this.node.radius;
-    return scaled(unitSphere(detail(d, 'sphere')), r, r, r);
+    return sized(this.node, detail(d, 'sphere'));
   }
 }
 
@@ -108,8 +114,7 @@ export class Cylinder extends Primitive {
     this.node = nodeOf<CylinderNode>('Cylinder', init as Partial<CylinderNode>);
   }
   mesh(d: PrimitiveDetail = DEFAULT_DETAIL): Mesh {
-    const { radius: r, height: h } = this.node;
-    return scaled(unitCylinder(detail(d, 'round'), this.node), r, h / 2, r);
+    return sized(this.node, detail(d, 'round'));
   }
 }
 
@@ -120,7 +125,6 @@ export class Cone extends Primitive {
     this.node = nodeOf<ConeNode>('Cone', init as Partial<ConeNode>);
   }
   mesh(d: PrimitiveDetail = DEFAULT_DETAIL): Mesh {
-    const { bottomRadius: r, height: h } = this.node;
-    return scaled(unitCone(detail(d, 'round'), this.node), r, h / 2, r);
+    return sized(this.node, detail(d, 'round'));
   }
 }

@@ -9,6 +9,7 @@
  */
 
 import { MeshBuilder, type Mesh } from '../geometry/mesh.js';
+import type { PrimitiveNode } from '../x3d/graph.js';
 
 export interface Detail {
   /** Facets around the axis. */
@@ -173,4 +174,28 @@ export function unitCone(d: Detail, parts: Pick<Parts, 'side' | 'bottom'>): Mesh
     if (parts.bottom) cap(b, n, -1, -1, d.fan);
     return b.build({ convex: true });
   });
+}
+
+/**
+ * The unit mesh of a primitive node at a level of detail (a Box: `cells`
+ * a side); unitScale carries it to the node's size.
+ */
+export function unitMesh(g: PrimitiveNode, detail: Detail, cells = 1): Mesh {
+  switch (g.nodeType) {
+    case 'Box': return unitBox(cells);
+    case 'Sphere': return unitSphere(detail);
+    case 'Cylinder': return unitCylinder(detail, g);
+    case 'Cone': return unitCone(detail, { side: g.side, bottom: g.bottom });
+  }
+}
+
+/** The scale (x, y, z) from a primitive's unit mesh to the node's size, into out. */
+export function unitScale(out: Float64Array, g: PrimitiveNode): Float64Array {
+  switch (g.nodeType) {
+    case 'Box': out[0] = g.size[0] / 2; out[1] = g.size[1] / 2; out[2] = g.size[2] / 2; break;
+    case 'Sphere': out[0] = out[1] = out[2] = g.radius; break;
+    case 'Cylinder': out[0] = out[2] = g.radius; out[1] = g.height / 2; break;
+    case 'Cone': out[0] = out[2] = g.bottomRadius; out[1] = g.height / 2; break;
+  }
+  return out;
 }

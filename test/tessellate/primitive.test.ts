@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { Point3D } from '../../src/geometry/point.js';
-import { Box, Cone, Cylinder, Primitive, Sphere } from '../../src/geometry/primitive.js';
+import { Box, Cone, Cylinder, Primitive, Sphere } from '../../src/tessellate/primitive.js';
 
 describe('Primitive classes', () => {
   it('give the seed\'s polygon counts', () => {
