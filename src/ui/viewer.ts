@@ -18,19 +18,21 @@ import {
   AUTO_WORKER_MS, NAVIGATION_MODES as MODES, checkMode, checkSize, checkViewer, renderOptionsFor, resolveOutput,
   type NavigationMode, type PenOptions, type Style, type ViewerOptions,
 } from '../options.js';
-import { DRAFT_LEVELS, Renderer, cameraFor } from '../render.js';
+import { now } from '../base/clock.js';
+import { Renderer, cameraFor } from '../render.js';
 import { Camera } from '../scene/camera.js';
 import { SceneState } from '../scene/state.js';
 import { drawPicture, pictureOf, pictureWriter } from '../style/draw.js';
 import type { Picture, PictureWriter, StyleStats } from '../style/picture.js';
 import type { X3DScene } from '../x3d/graph.js';
 import { parseX3D } from '../x3d/parse.js';
-import { AdaptiveQuality } from './adaptive.js';
 import { attachControls, examine, none, type ModeHandler, type NavigationHost } from './controls.js';
 import { loadStyles, loadTravel, type StylesModule } from './lazy.js';
-import { RemoteFrames } from '../parallel/remote.js';
-import { ease, fitSphere, interpolate, orbit, pan, standardView, zoom, type ViewName } from './navigate.js';
+import { Motion } from './motion.js';
+import { fitSphere, orbit, pan, standardView, zoom, type ViewName } from './navigate.js';
 import { pickShape } from './pick.js';
+import { Transition, transitionFor } from './transition.js';
+import { WorkerLink } from './worker-link.js';
 
 export type { NavigationMode, ViewerOptions };
 
@@ -42,8 +44,6 @@ export interface MoveOptions {
 }
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
-/** A motion has stopped when the camera has not changed for this long. */
-const SETTLE_MS = 150;
 
 export class Viewer {
   readonly svg: SVGSVGElement;
@@ -55,16 +55,11 @@ export class Viewer {
   private readonly style: Style;
   private readonly pen: PenOptions;
   private lastStyleStats: StyleStats | null = null;
-  /** The scene as loaded, for a worker; the scene state's version the worker has. */
-  private source: X3DScene | null = null;
-  private stateVersion = -1;
   /** Pictures written so far, and when the last one was. */
   private written = 0;
-  /** The draft level of the last worker frame shown. */
-  private shownDraft = 0;
   private lastWrite = 0;
-  /** The drawing worker, when frames come from one (options.worker). */
-  private remote: RemoteFrames | null = null;
+  /** The drawing workers, when frames come from them (options.worker). */
+  private readonly workers: WorkerLink;
   private lastLatency = 0;
   /** The regions and pen-and-ink code, once loaded (see styleReady). */
   private styles: StylesModule | null = null;
@@ -92,21 +87,14 @@ export class Viewer {
   private handler: ModeHandler = none;
   private travel: Awaited<ReturnType<typeof loadTravel>> | null = null;
   private readonly host: NavigationHost;
-  private readonly adaptive = new AdaptiveQuality(DRAFT_LEVELS);
-  private moving = false;
-  private settleTimer: ReturnType<typeof setTimeout> | 0 = 0;
-  /** When the camera last moved, when the draft frame being timed started, and when the last one was on screen. */
-  private lastMotion = 0;
-  private frameStart = 0;
-  private lastPainted = 0;
-  /** A draft frame has been drawn and not yet timed. */
-  private inFlight = false;
+  /** Draft frames while the camera moves, full quality when it stops. */
+  private readonly motion: Motion;
   /** The message of the last error reported to onError, cleared by a good frame. */
   private lastReported = '';
   /** Attributes this viewer set on the <svg>, removed again by destroy(). */
   private readonly added = ['role', 'aria-roledescription', 'aria-label', 'tabindex'];
-  /** The transition under way: from, to, the camera between, start time, duration (ms), easing. */
-  private transition: { from: Camera; to: Camera; start: number; ms: number; type: 'LINEAR' | 'ANIMATE'; frame: number } | null = null;
+  /** The transition between views under way. */
+  private transition: Transition | null = null;
 
   /** `target`: an <svg> to draw into, or an element to put a new <svg> in. */
   constructor(target: Element, options: ViewerOptions = {}) {
@@ -130,18 +118,32 @@ export class Viewer {
     this.svg.setAttribute('aria-roledescription', '3D scene');
     this.svg.setAttribute('aria-label', 'X3D scene');
     this.writer = pictureWriter(this.style, this.svg);
+    const viewer = this;
+    this.motion = new Motion({
+      get renderer() { return viewer.renderer; },
+      get transitioning() { return viewer.transition !== null; },
+      requestRender: () => this.requestRender(),
+    }, options.adaptive !== false);
+    this.workers = new WorkerLink(options, this.style, this.precision, {
+      frame: (frame, styled, askedAt) => this.show(() => pictureOf(this.style, frame, styled), askedAt),
+      report: (e) => this.report(e),
+      failed: () => {
+        this.renderer?.invalidate();
+        this.requestRender();
+      },
+    });
     this.styleReady = this.style === 'shaded' ? Promise.resolve() : loadStyles().then((m) => {
       this.styles = m;
       if (this.renderer && !this.destroyed) {
         try {
-          if (this.remote) this.requestRender(); // the worker draws the style itself
+          if (this.workers.active) this.requestRender(); // the worker draws the style itself
           else {
             // the frame computed meanwhile (the newest camera) is drawn now; for 'auto', what the style
             // costs decides whether a worker takes over
             const t = now();
             this.write(this.renderer, t);
             const ink = this.lastStyleStats ? this.lastStyleStats.mapMs + this.lastStyleStats.inkMs : 0;
-            if (this.options.worker === 'auto' && this.source) this.startWorker(this.source, this.renderer.frame.stats.computeMs + ink);
+            this.workers.reconsider(this.renderer, this.renderer.frame.stats.computeMs + ink);
           }
         } catch (e) {
           this.report(e);
@@ -152,15 +154,14 @@ export class Viewer {
     this.styleReady.catch((e: unknown) => this.report(e));
     this.desc = this.svg.ownerDocument.createElementNS(SVG_NS, 'desc') as SVGDescElement;
     this.svg.insertBefore(this.desc, this.svg.firstChild?.nextSibling ?? null);
-    const viewer = this;
     this.host = {
       get camera() { return viewer.camera; },
       get width() { return viewer.width; },
       get height() { return viewer.height; },
       get speed() { return viewer.state?.navigationInfo?.speed ?? 1; },
-      moved: () => { this.transition = null; this.motion(); },
+      moved: () => { this.transition = null; this.motion.moved(); },
       pick: (x, y) => {
-        const shown = this.remote && this.remote.shown > 0 ? this.remote.frame : this.renderer?.frame;
+        const shown = this.workers.shown ?? this.renderer?.frame;
         const id = shown && this.state ? pickShape(shown, x, y) : -1;
         return id >= 0 ? this.state!.shapes[id]!.bounds : null;
       },
@@ -172,7 +173,7 @@ export class Viewer {
         reset: () => this.view('reset'),
         stepViewpoint: (by) => this.stepViewpoint(by),
         fitAll: () => this.fitAll(),
-      }, (active) => { if (!active) this.settle(); }, (cx, cy, out) => this.toPicture(cx, cy, out), (e) => this.report(e)));
+      }, (active) => { if (!active) this.motion.settle(); }, (cx, cy, out) => this.toPicture(cx, cy, out), (e) => this.report(e)));
     }
   }
 
@@ -219,7 +220,7 @@ export class Viewer {
   /** The draft level of the last frame (0: full quality). */
   get quality(): number {
     // with a worker, the level of the picture on screen (the one asked for may still be on its way)
-    return this.remote ? this.shownDraft : this.renderer?.draft ?? 0;
+    return this.workers.active ? this.workers.shownDraft : this.renderer?.draft ?? 0;
   }
 
   /** A transition between views is under way. */
@@ -261,7 +262,7 @@ export class Viewer {
     this.setMode(this.options.navigation ?? first).catch((e: unknown) => this.report(e));
     this.show(() => picture, t0);
     const ink = picture?.layers ? picture.layers.stats.mapMs + picture.layers.stats.inkMs : 0;
-    this.startWorker(scene, renderer.frame.stats.computeMs + ink);
+    this.workers.start(scene, state, renderer, renderer.frame.stats.computeMs + ink);
     return scene;
   }
 
@@ -299,7 +300,7 @@ export class Viewer {
 
   /** Whether frames are computed in a worker (options.worker). */
   get inWorker(): boolean {
-    return this.remote !== null;
+    return this.workers.active;
   }
 
   /** Time from the oldest camera change the last picture shows being asked for to the picture written, ms. */
@@ -312,77 +313,6 @@ export class Viewer {
     return this.written;
   }
 
-  /** The frames come from a worker from now on, if options.worker asks for one (for 'auto': if `cost` ms is worth it). */
-  private startWorker(scene: X3DScene, cost: number): void {
-    this.remote?.destroy();
-    this.remote = null;
-    this.source = scene;
-    const mode = this.options.worker ?? false;
-    if (mode === false || (mode === 'auto' && cost < AUTO_WORKER_MS)) return;
-    if (typeof Worker !== 'function') {
-      if (mode === true) this.report(new Error('Web Workers are not available here: frames are computed on the page'));
-      return;
-    }
-    const groups = this.style === 'shaded' ? Math.min(16, this.options.workers ?? 1) : 1;
-    try {
-      this.remote = new RemoteFrames(scene, this.options, this.precision, {
-        onFrame: (frame, styled, askedAt, _ms, draft) => this.guarded(() => {
-          this.shownDraft = draft;
-          this.show(() => pictureOf(this.style, frame, styled ?? null), askedAt);
-        }),
-        onError: (e) => this.report(e),
-        // the worker cannot draw: the page does, from the camera it has now
-        onFailed: (e) => {
-          this.remote = null;
-          this.report(e);
-          this.renderer?.invalidate();
-          this.requestRender();
-        },
-      }, groups, groups > 1 ? this.groupsOf(groups) : null);
-      this.stateVersion = this.state!.version;
-    } catch (e) {
-      this.report(e); // a worker that cannot start: the page draws
-    }
-  }
-
-  /**
-   * Object groups: shapes whose bounds overlap (which any intersecting
-   * shapes do) go to one group, so each group's visibility is whole; the
-   * groups are filled greedily, largest first, by polygons drawn.
-   */
-  private groupsOf(count: number): Int32Array {
-    const shapes = this.state!.shapes, n = shapes.length, r = this.renderer!;
-    const parent = Int32Array.from({ length: n }, (_, i) => i);
-    const find = (i: number): number => { while (parent[i] !== i) i = parent[i] = parent[parent[i]!]!; return i; };
-    const byX = shapes.map((s) => s.id).sort((a, b) => (shapes[a]!.bounds[0]! - shapes[a]!.bounds[3]!) - (shapes[b]!.bounds[0]! - shapes[b]!.bounds[3]!));
-    for (let u = 0; u < n; u++) {
-      const a = shapes[byX[u]!]!.bounds;
-      for (let w = u + 1; w < n; w++) {
-        const b = shapes[byX[w]!]!.bounds;
-        if (b[0]! - b[3]! > a[0]! + a[3]!) break;
-        if (Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!) <= a[3]! + b[3]!) parent[find(byX[u]!)] = find(byX[w]!);
-      }
-    }
-    const weight = new Map<number, number>();
-    for (const s of shapes) weight.set(find(s.id), (weight.get(find(s.id)) ?? 0) + (r.meshOf(s.id)?.faceCount ?? 1));
-    const load = new Float64Array(count), groupOfRoot = new Map<number, number>();
-    for (const [root] of [...weight].sort((x, y) => y[1] - x[1] || x[0] - y[0])) {
-      let g = 0;
-      for (let k = 1; k < count; k++) if (load[k]! < load[g]!) g = k;
-      groupOfRoot.set(root, g);
-      load[g] = load[g]! + weight.get(root)!;
-    }
-    return Int32Array.from(shapes, (s) => groupOfRoot.get(find(s.id))!);
-  }
-
-  private guarded(f: () => void): void {
-    try {
-      f();
-    } catch (e) {
-      this.report(e);
-    }
-  }
-
   /** Renders now if anything changed; returns whether the SVG was recomputed (with a worker: whether a frame was asked for). */
   render(): boolean {
     if (this.pending) {
@@ -393,14 +323,8 @@ export class Viewer {
     if (!r || !this.state) return false;
     const t0 = now();
     if (this.transition) this.stepTransition(t0);
-    if (this.remote) {
-      // edits made on the page's copy (setField) go to the worker as a new scene
-      this.state.update();
-      if (this.state.version !== this.stateVersion && this.source) {
-        this.stateVersion = this.state.version;
-        this.remote.load(this.source);
-      }
-      this.remote.request(this.camera, this.width, this.height, r.draft);
+    if (this.workers.active) {
+      this.workers.request(this.camera, this.width, this.height, r.draft);
       if (this.transition) this.requestRender();
       return true;
     }
@@ -436,16 +360,11 @@ export class Viewer {
     const done = now();
     this.lastLatency = done - t0;
     // a worker's frames overlap (the next is computed while this one is written): their cost is the time between them
-    const start = this.remote && this.lastWrite > 0 ? Math.max(this.lastWrite, t0) : t0;
+    const start = this.workers.active && this.lastWrite > 0 ? Math.max(this.lastWrite, t0) : t0;
     this.lastWrite = done;
     this.written++;
-    if (this.moving && this.options.adaptive !== false && typeof requestAnimationFrame === 'function') {
-      // the next animation frame comes once this one is painted: its wait is the whole frame's cost
-      this.frameStart = start;
-      this.inFlight = true;
-      requestAnimationFrame(this.probe);
-    }
-    if (this.transition && !this.remote) this.requestRender();
+    this.motion.written(start);
+    if (this.transition && !this.workers.active) this.requestRender();
   }
 
   /** Schedules one render on the next animation frame (several requests coalesce). */
@@ -529,10 +448,9 @@ export class Viewer {
 
   destroy(): void {
     this.destroyed = true;
-    this.remote?.destroy();
-    this.remote = null;
+    this.workers.destroy();
     if (this.pending) cancelFrame(this.pending);
-    if (this.settleTimer) clearTimeout(this.settleTimer);
+    this.motion.stop();
     this.transition = null;
     for (const d of this.detach) d();
     this.writer.remove();
@@ -552,80 +470,19 @@ export class Viewer {
 
   /** Moves to `to`: at once, or animated as NavigationInfo's transitionType and transitionTime say. */
   private travelTo(to: Camera, animate: boolean): void {
-    const nav = this.state?.navigationInfo;
-    const type = (nav?.transitionType ?? ['LINEAR']).find((t) => t === 'LINEAR' || t === 'ANIMATE' || t === 'TELEPORT') ?? 'LINEAR';
-    const seconds = nav?.transitionTime ?? 1;
-    if (!animate || type === 'TELEPORT' || !(seconds > 0) || typeof requestAnimationFrame !== 'function' || sameCamera(this.camera, to)) {
-      this.transition = null;
-      this.camera = to;
-      this.requestRender();
-      return;
-    }
-    this.transition = { from: this.camera.clone(), to, start: now(), ms: seconds * 1000, type, frame: 0 };
-    this.camera = this.camera.clone();
+    this.transition = transitionFor(this.state?.navigationInfo ?? null, this.camera, to, animate);
+    this.camera = this.transition ? this.camera.clone() : to;
     this.requestRender();
   }
 
   private stepTransition(t: number): void {
     const tr = this.transition!;
-    const k = ease((t - tr.start) / tr.ms, tr.type);
-    interpolate(this.camera, tr.from, tr.to, k);
-    tr.frame++;
-    if (k >= 1) {
+    if (tr.step(this.camera, t)) {
       this.transition = null;
       this.camera = tr.to;
-      this.settle();
+      this.motion.settle();
     } else {
-      this.motion();
-    }
-  }
-
-  /** Times the draft frame just painted (runs on the animation frame after it). */
-  private readonly probe = (): void => {
-    this.inFlight = false;
-    this.lastPainted = now();
-    if (!this.moving || !this.renderer) return;
-    // a hidden page's frames wait for it to come back: that is not the scene's cost
-    if (typeof document !== 'undefined' && document.hidden) return;
-    this.renderer.setDraft(this.adaptive.frame(now() - this.frameStart));
-  };
-
-  /**
-   * The settle timer: full quality once the camera has been still for
-   * SETTLE_MS — counted from the later of the last move and the last frame
-   * reaching the screen, so a frame slower than SETTLE_MS is not mistaken
-   * for the motion stopping.
-   */
-  private readonly settleCheck = (): void => {
-    this.settleTimer = 0;
-    const still = now() - Math.max(this.lastMotion, this.lastPainted);
-    if (!this.inFlight && still >= SETTLE_MS) this.settle();
-    else this.settleTimer = setTimeout(this.settleCheck, Math.max(16, SETTLE_MS - still));
-  };
-
-  /** The camera is moving: draw drafts until it has been still for SETTLE_MS. */
-  private motion(): void {
-    const r = this.renderer;
-    if (r && this.options.adaptive !== false) {
-      if (!this.moving) r.setDraft(this.adaptive.begin());
-      this.moving = true;
-      this.lastMotion = now();
-      // one timer per motion, moved on by lastMotion rather than set again for every event
-      if (!this.settleTimer) this.settleTimer = setTimeout(this.settleCheck, SETTLE_MS);
-    }
-    this.requestRender();
-  }
-
-  /** The motion stopped: full quality. */
-  private settle(): void {
-    if (this.settleTimer) clearTimeout(this.settleTimer);
-    this.settleTimer = 0;
-    if (this.transition) return;
-    if (this.moving) this.adaptive.end();
-    this.moving = false;
-    if (this.renderer && this.renderer.draft !== 0) {
-      this.renderer.setDraft(0);
-      this.requestRender();
+      this.motion.moved();
     }
   }
 
@@ -651,20 +508,12 @@ export class Viewer {
   }
 }
 
-function sameCamera(a: Camera, b: Camera): boolean {
-  const x = new Float64Array(12), y = new Float64Array(12);
-  a.snapshot(x);
-  b.snapshot(y);
-  return x.every((v, i) => v === y[i]);
-}
-
 function indexOf(state: SceneState, viewpoint: number | string | undefined): number {
   if (typeof viewpoint === 'number') return viewpoint;
   if (typeof viewpoint === 'string') return state.viewpoints.findIndex((v) => v.node.description === viewpoint || v.node.DEF === viewpoint);
   return state.viewpoints.length ? 0 : -1;
 }
 
-const now = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
 const requestFrame = (cb: () => void): number =>
   typeof requestAnimationFrame === 'function' ? requestAnimationFrame(cb) : (setTimeout(cb, 16) as unknown as number);
 const cancelFrame = (id: number): void => {
