@@ -22,9 +22,11 @@ describe('object groups', () => {
     const g = objectGroups(s, (id) => polygons[id]!, 2);
     const load = [0, 0];
     g.forEach((k, id) => { load[k] = load[k]! + polygons[id]!; });
-    // greedy: 100 alone, then 60 + 50 + 10 on the other side
-    expect(load.sort((a, b) => a - b)).toEqual([100, 120]);
+    // greedy, heaviest first into the lighter group: 100 | 60, then 50 beside 60, then 10 beside 100
+    expect(load).toEqual([110, 110]);
     expect(g[0]).not.toBe(g[1]);
+    expect(g[1]).toBe(g[2]);
+    expect(g[3]).toBe(g[0]);
   });
 
   it('does not join spheres that only overlap along x', () => {
