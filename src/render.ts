@@ -21,7 +21,7 @@ import type { Mesh } from './geometry/mesh.js';
 import type { MeshGeometryNode, PrimitiveNode } from './x3d/graph.js';
 import { LimitError, count } from './limits.js';
 import { OptionError, resolveRender, type RenderOptions, type ResolvedRenderOptions } from './options.js';
-import { Frame } from './pipeline/frame.js';
+import { Frame, type FrameStats } from './pipeline/frame.js';
 import { BACK_THEN_FRONT, FacePass, drawFragments, drawShape } from './faces/draw.js';
 import { View } from './pipeline/view.js';
 import { Camera } from './scene/camera.js';
@@ -119,32 +119,53 @@ export class Renderer {
    */
   render(camera: Camera, width: number, height: number): boolean {
     const t0 = now();
-    const scene = this.scene;
-    // 1. scene
+    const scene = this.scene, view = this.view, frame = this.frame;
+    // 1. scene: world matrices brought up to date; nothing changed, nothing to do
     scene.update();
+    if (!this.changed(camera, width, height)) return false;
+    // 2. view: camera → view, projection and frustum; this frame's lights
+    view.setup(camera, width, height);
+    this.lights.forFrame(view.forward, scene.lights);
+    this.faces.begin(view, this.lights, scene.navigationInfo?.headlight ?? true);
+    // 3. shapes: each one's mesh for its size on screen, whole shapes culled —
+    // before the frame is begun, so a view past maxPolygons leaves the last frame whole
+    const culled = this.chooseMeshes();
+    frame.begin(width, height);
+    // 4–5. order and faces, into the frame
+    if (this.exact) this.drawExact(this.exact);
+    else this.drawPainter();
+    this.tally(frame.stats, culled, t0);
+    return true;
+  }
+
+  /** Whether the camera, the size or the scene changed since the last frame (and remembers them). */
+  private changed(camera: Camera, width: number, height: number): boolean {
     camera.snapshot(this.current);
-    if (scene.version === this.lastVersion && width === this.lastSize[0] && height === this.lastSize[1]
+    if (this.scene.version === this.lastVersion && width === this.lastSize[0] && height === this.lastSize[1]
       && sameNumbers(this.current, this.last)) {
       return false;
     }
     this.last.set(this.current);
     this.lastSize[0] = width;
     this.lastSize[1] = height;
-    this.lastVersion = scene.version;
+    this.lastVersion = this.scene.version;
+    return true;
+  }
 
-    // 2. view
-    const view = this.view, frame = this.frame;
-    if (this.levels.length < scene.shapes.length) {
-      this.levels = new Int32Array(scene.shapes.length);
-      this.versions = new Int32Array(scene.shapes.length).fill(-1);
-      this.visible = new Uint8Array(scene.shapes.length);
+  /**
+   * Stage 3: every drawable shape's mesh for this view, and whether its
+   * bounding sphere is in the frustum (`visible`); returns how many are not.
+   * Past maxPolygons it throws a LimitError and draws nothing.
+   */
+  private chooseMeshes(): number {
+    const shapes = this.scene.shapes, view = this.view;
+    if (this.levels.length < shapes.length) {
+      this.levels = new Int32Array(shapes.length);
+      this.versions = new Int32Array(shapes.length).fill(-1);
+      this.visible = new Uint8Array(shapes.length);
     }
-    view.setup(camera, width, height);
-    this.setupLights(view);
-    this.faces.begin(view, this.lights, scene.navigationInfo?.headlight ?? true);
-    // 3. shapes (before the frame is begun: a view past maxPolygons leaves the last frame whole)
     let polygons = 0, culled = 0;
-    for (const s of scene.shapes) {
+    for (const s of shapes) {
       this.visible[s.id] = 0;
       if (!s.drawable) continue;
       const mesh = this.meshFor(s);
@@ -160,21 +181,20 @@ export class Renderer {
       }
       this.visible[s.id] = 1;
     }
-    frame.begin(width, height);
-    frame.stats.shapes = scene.shapes.length;
-    frame.stats.shapesCulled = culled;
+    return culled;
+  }
 
-    // 4–5. order, faces
-    if (this.exact) this.drawExact(this.exact);
-    else this.drawPainter();
+  /** The frame's counts and compute time. */
+  private tally(stats: FrameStats, culled: number, t0: number): void {
+    stats.shapes = this.scene.shapes.length;
+    stats.shapesCulled = culled;
     if (this.exact?.fallback) {
       // the scene's order cost more than the budget to build: one sorted whole
-      frame.stats.clusters = 1;
-      frame.stats.clustersSorted = 1;
+      stats.clusters = 1;
+      stats.clustersSorted = 1;
     }
-    frame.stats.drawn = frame.count;
-    frame.stats.computeMs = now() - t0;
-    return true;
+    stats.drawn = this.frame.count;
+    stats.computeMs = now() - t0;
   }
 
   /** The mesh shape `id` was drawn with in the last frame (null if never drawn). */
@@ -246,31 +266,6 @@ export class Renderer {
     stats.rebuilds = x.stats.rebuilds;
     stats.clusters = x.stats.clusters;
     stats.clustersSorted = x.stats.sorted;
-  }
-
-  private setupLights(view: View): void {
-    const lights = this.lights;
-    lights.reset();
-    // Slot 0: the headlight, a white directional light along the view (23.4.4).
-    lights.add(view.forward[0]!, view.forward[1]!, view.forward[2]!, 1, 1, 1, 1, 0, true);
-    // Slot j + 1: scene light j, world space.
-    for (const l of this.scene.lights) {
-      const n = l.node, d = l.direction, p = l.location;
-      switch (n.nodeType) {
-        case 'DirectionalLight':
-          lights.add(d[0]!, d[1]!, d[2]!, n.color[0], n.color[1], n.color[2], n.intensity, n.ambientIntensity, n.on);
-          break;
-        case 'PointLight':
-          lights.addPoint(p[0]!, p[1]!, p[2]!, n.color[0], n.color[1], n.color[2], n.intensity, n.ambientIntensity, n.on,
-            n.attenuation[0], n.attenuation[1], n.attenuation[2], l.radius);
-          break;
-        case 'SpotLight':
-          lights.addSpot(p[0]!, p[1]!, p[2]!, d[0]!, d[1]!, d[2]!, n.color[0], n.color[1], n.color[2],
-            n.intensity, n.ambientIntensity, n.on, n.attenuation[0], n.attenuation[1], n.attenuation[2], l.radius,
-            n.beamWidth, n.cutOffAngle);
-          break;
-      }
-    }
   }
 
   /** Some PointLight or SpotLight reaches the shape. */

@@ -33,7 +33,7 @@
  * Neither allocates.
  */
 
-import type { ResolvedMaterial } from '../scene/state.js';
+import type { LightInstance, ResolvedMaterial } from '../scene/state.js';
 
 /** Light types of a LightSet slot. */
 export const DIRECTIONAL = 0;
@@ -42,6 +42,23 @@ export const SPOT = 2;
 export type LightType = typeof DIRECTIONAL | typeof POINT | typeof SPOT;
 
 const HALF_PI = Math.PI / 2;
+
+/**
+ * One light's fields as the lighting equation reads them (ISO/IEC 19775-1,
+ * 17.2.2): an X3D light node has them all; attenuation for point and spot
+ * lights, the angles for spot lights.
+ */
+export interface LightFields {
+  readonly color: ArrayLike<number>;
+  readonly intensity: number;
+  readonly ambientIntensity: number;
+  readonly on: boolean;
+  readonly attenuation?: ArrayLike<number>;
+  readonly beamWidth?: number;
+  readonly cutOffAngle?: number;
+}
+
+const HEADLIGHT: LightFields = { color: [1, 1, 1], intensity: 1, ambientIntensity: 0, on: true };
 
 /**
  * The lights of one frame, world space, in flat arrays. Slot 0 is the
@@ -76,61 +93,76 @@ export class LightSet {
     this.count = 0;
   }
 
-  /** Adds a directional light travelling along (dx, dy, dz). */
-  add(dx: number, dy: number, dz: number, r: number, g: number, b: number,
-    intensity: number, ambient: number, on: boolean): void {
-    const i = this.common(DIRECTIONAL, r, g, b, intensity, ambient, on);
+  /**
+   * This frame's lights: slot 0 the headlight, a white directional light
+   * along the view `forward` (ISO/IEC 19775-1, 23.4.4 NavigationInfo), then
+   * the scene's lights in world space.
+   */
+  forFrame(forward: ArrayLike<number>, scene: readonly LightInstance[]): void {
+    this.reset();
+    this.add(forward, HEADLIGHT);
+    for (const l of scene) {
+      const n = l.node;
+      switch (n.nodeType) {
+        case 'DirectionalLight': this.add(l.direction, n); break;
+        case 'PointLight': this.addPoint(l.location, n, l.radius); break;
+        case 'SpotLight': this.addSpot(l.location, l.direction, n, l.radius); break;
+      }
+    }
+  }
+
+  /** Adds a directional light travelling along `along`. */
+  add(along: ArrayLike<number>, f: LightFields): void {
+    const i = this.common(DIRECTIONAL, f);
+    const dx = along[0]!, dy = along[1]!, dz = along[2]!;
     const len = Math.hypot(dx, dy, dz) || 1;
     this.toLight[i * 3] = -dx / len;
     this.toLight[i * 3 + 1] = -dy / len;
     this.toLight[i * 3 + 2] = -dz / len;
   }
 
-  /** Adds a point light at (x, y, z) with attenuation a₁ a₂ a₃, reaching `radius`. */
-  addPoint(x: number, y: number, z: number, r: number, g: number, b: number,
-    intensity: number, ambient: number, on: boolean,
-    a1: number, a2: number, a3: number, radius: number): void {
-    const i = this.common(POINT, r, g, b, intensity, ambient, on);
-    this.positional(i, x, y, z, a1, a2, a3, radius);
+  /** Adds a point light at `at`, reaching `radius`. */
+  addPoint(at: ArrayLike<number>, f: LightFields, radius: number): void {
+    const i = this.common(POINT, f);
+    this.positional(i, at, f.attenuation!, radius);
   }
 
-  /** Adds a spot light at (x, y, z) pointing along (dx, dy, dz); angles in radians. */
-  addSpot(x: number, y: number, z: number, dx: number, dy: number, dz: number,
-    r: number, g: number, b: number, intensity: number, ambient: number, on: boolean,
-    a1: number, a2: number, a3: number, radius: number, beamWidth: number, cutOffAngle: number): void {
-    const i = this.common(SPOT, r, g, b, intensity, ambient, on);
-    this.positional(i, x, y, z, a1, a2, a3, radius);
+  /** Adds a spot light at `at` pointing along `along`; its angles in radians. */
+  addSpot(at: ArrayLike<number>, along: ArrayLike<number>, f: LightFields, radius: number): void {
+    const i = this.common(SPOT, f);
+    this.positional(i, at, f.attenuation!, radius);
+    const dx = along[0]!, dy = along[1]!, dz = along[2]!;
     const len = Math.hypot(dx, dy, dz) || 1;
     this.direction[i * 3] = dx / len;
     this.direction[i * 3 + 1] = dy / len;
     this.direction[i * 3 + 2] = dz / len;
-    const bw = Math.min(beamWidth, HALF_PI), co = Math.min(cutOffAngle, HALF_PI);
+    const bw = Math.min(f.beamWidth!, HALF_PI), co = Math.min(f.cutOffAngle!, HALF_PI);
     this.beamWidth[i] = bw;
     this.cutOffAngle[i] = co;
     this.cosBeamWidth[i] = Math.cos(bw);
     this.cosCutOffAngle[i] = Math.cos(co);
   }
 
-  private common(type: LightType, r: number, g: number, b: number, intensity: number, ambient: number, on: boolean): number {
+  private common(type: LightType, f: LightFields): number {
     const i = this.count++;
     if (i >= this.intensity.length) this.growTo(i * 2);
     this.type[i] = type;
-    this.color[i * 3] = r;
-    this.color[i * 3 + 1] = g;
-    this.color[i * 3 + 2] = b;
-    this.intensity[i] = intensity;
-    this.ambient[i] = ambient;
-    this.on[i] = on ? 1 : 0;
+    this.color[i * 3] = f.color[0]!;
+    this.color[i * 3 + 1] = f.color[1]!;
+    this.color[i * 3 + 2] = f.color[2]!;
+    this.intensity[i] = f.intensity;
+    this.ambient[i] = f.ambientIntensity;
+    this.on[i] = f.on ? 1 : 0;
     return i;
   }
 
-  private positional(i: number, x: number, y: number, z: number, a1: number, a2: number, a3: number, radius: number): void {
-    this.location[i * 3] = x;
-    this.location[i * 3 + 1] = y;
-    this.location[i * 3 + 2] = z;
-    this.attenuation[i * 3] = a1;
-    this.attenuation[i * 3 + 1] = a2;
-    this.attenuation[i * 3 + 2] = a3;
+  private positional(i: number, at: ArrayLike<number>, attenuation: ArrayLike<number>, radius: number): void {
+    this.location[i * 3] = at[0]!;
+    this.location[i * 3 + 1] = at[1]!;
+    this.location[i * 3 + 2] = at[2]!;
+    this.attenuation[i * 3] = attenuation[0]!;
+    this.attenuation[i * 3 + 1] = attenuation[1]!;
+    this.attenuation[i * 3 + 2] = attenuation[2]!;
     this.radius[i] = radius;
   }
 

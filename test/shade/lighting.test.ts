@@ -18,10 +18,14 @@ function material(over: Partial<ResolvedMaterial> = {}): ResolvedMaterial {
 const unpack = (c: number): number[] => [(c >> 16) & 255, (c >> 8) & 255, c & 255];
 const eye = new Float64Array([0, 0, 10]);
 
-function lights(...add: Parameters<LightSet['add']>[]): LightSet {
+/** Directional lights, each given as dx dy dz r g b intensity ambientIntensity on. */
+type Directional = [number, number, number, number, number, number, number, number, boolean];
+const WHITE = { color: [1, 1, 1], intensity: 1, ambientIntensity: 0, on: true };
+
+function lights(...add: Directional[]): LightSet {
   const l = new LightSet();
-  l.add(0, 0, -1, 1, 1, 1, 1, 0, true); // headlight, slot 0
-  for (const a of add) l.add(...a);
+  l.add([0, 0, -1], WHITE); // headlight, slot 0
+  for (const [dx, dy, dz, r, g, b, intensity, ambientIntensity, on] of add) l.add([dx, dy, dz], { color: [r, g, b], intensity, ambientIntensity, on });
   return l;
 }
 
@@ -81,14 +85,14 @@ function at(l: LightSet, px = 0, m = material(), color: Float64Array | null = nu
 
 function point(x: number, y: number, z: number, a: [number, number, number], radius = 100, ambient = 0): LightSet {
   const l = lights();
-  l.addPoint(x, y, z, 1, 1, 1, 1, ambient, true, a[0], a[1], a[2], radius);
+  l.addPoint([x, y, z], { color: [1, 1, 1], intensity: 1, ambientIntensity: ambient, on: true, attenuation: a }, radius);
   return l;
 }
 
 function spot(beamWidth: number, cutOffAngle: number, ambient = 0): LightSet {
   const l = lights();
   // 2 above the surface, pointing straight down at the origin
-  l.addSpot(0, 0, 2, 0, 0, -1, 1, 1, 1, 1, ambient, true, 1, 0, 0, 100, beamWidth, cutOffAngle);
+  l.addSpot([0, 0, 2], [0, 0, -1], { color: [1, 1, 1], intensity: 1, ambientIntensity: ambient, on: true, attenuation: [1, 0, 0], beamWidth, cutOffAngle }, 100);
   return l;
 }
 
@@ -179,9 +183,9 @@ describe('LightSet', () => {
   it('grows past its first capacity and keeps every slot’s type and values', () => {
     const l = new LightSet();
     for (let i = 0; i < 20; i++) {
-      if (i % 3 === 0) l.add(0, 0, -1, 1, 1, 1, 1, 0, true);
-      else if (i % 3 === 1) l.addPoint(i, 0, 0, 1, 1, 1, 1, 0, true, 1, 0, 0, i);
-      else l.addSpot(0, i, 0, 0, -2, 0, 1, 1, 1, 1, 0, true, 1, 0, 0, i, 0.1, 0.2);
+      if (i % 3 === 0) l.add([0, 0, -1], WHITE);
+      else if (i % 3 === 1) l.addPoint([i, 0, 0], { ...WHITE, attenuation: [1, 0, 0] }, i);
+      else l.addSpot([0, i, 0], [0, -2, 0], { ...WHITE, attenuation: [1, 0, 0], beamWidth: 0.1, cutOffAngle: 0.2 }, i);
     }
     expect(l.count).toBe(20);
     expect([...l.type.subarray(0, 6)]).toEqual([DIRECTIONAL, POINT, SPOT, DIRECTIONAL, POINT, SPOT]);
