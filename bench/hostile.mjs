@@ -26,7 +26,7 @@ const dir = mkdtempSync(join(tmpdir(), 'x3d-svg-hostile-'));
 
 /** The command on one file in a process of its own: exit code, seconds, peak RSS in MB, its last message line. */
 function command(file) {
-  const runner = `import { main } from ${JSON.stringify(new URL('../dist/cli.js', import.meta.url).href)};
+  const runner = `import { main } from ${JSON.stringify(new URL('../dist/cli/main.js', import.meta.url).href)};
 let err = '';
 const code = await main(process.argv.slice(1), { stdout: () => {}, stderr: (t) => { err += t; } });
 process.stdout.write(JSON.stringify({ code, rss: process.resourceUsage().maxRSS, err: err.trim().split('\\n').pop() ?? '' }));`;

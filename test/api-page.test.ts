@@ -93,7 +93,7 @@ describe('api.html', () => {
   });
 
   it('lists every flag of the command', () => {
-    const options = /options:\s*\{([\s\S]*?)\n {6}\},/.exec(code('src/cli.ts'));
+    const options = /options:\s*\{([\s\S]*?)\n {6}\},/.exec(code('src/cli/main.ts'));
     expect(options).not.toBeNull();
     const flags = [...options![1]!.matchAll(/^\s*'?([a-z-]+)'?: \{ type:/gm)].map((m) => `--${m[1]}`);
     expect(flags.length).toBeGreaterThan(10);

@@ -2,15 +2,15 @@
 // the threads that draw them (-j). A picture must not depend on which
 // thread drew it, a bad file must cost its own pictures and nothing else,
 // and no run — failed, crashed or interrupted — may leave a partial file.
-// The workers run the built dist/cli-worker.js (`npm test` builds first).
+// The workers run the built dist/cli/worker.js (`npm test` builds first).
 import { spawn } from 'node:child_process';
 import { existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { spheres } from '../bench/scenes.mjs';
 import { describe, expect, it } from 'vitest';
-import { main, type CliIO } from '../src/cli.js';
-import { turntableCamera } from '../src/cli-frame.js';
+import { main, type CliIO } from '../src/cli/main.js';
+import { turntableCamera } from '../src/cli/frame.js';
 import { cameraFor } from '../src/render.js';
 import { renderSvgFrom, renderToString } from '../src/render-to-string.js';
 import { SceneState } from '../src/scene/state.js';

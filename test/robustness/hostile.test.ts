@@ -6,7 +6,7 @@ import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'n
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
-import { main } from '../../src/cli.js';
+import { main } from '../../src/cli/main.js';
 import { LimitError } from '../../src/limits.js';
 import { DEFAULT_LIMITS } from '../../src/options.js';
 import { renderToString } from '../../src/render-to-string.js';

@@ -10,7 +10,7 @@ import { createReadStream, createWriteStream, existsSync, linkSync, mkdtempSync,
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
-import { main } from '../../src/cli.js';
+import { main } from '../../src/cli/main.js';
 import { LimitError } from '../../src/limits.js';
 import { DEFAULT_LIMITS } from '../../src/options.js';
 import { Renderer, cameraFor } from '../../src/render.js';

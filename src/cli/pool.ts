@@ -3,8 +3,8 @@
  * or many views of each (`--turntable N`), one frame per task. Nothing
  * passes between frames, so they are split the coarse way: whole frames
  * to threads — at -j 1 the command's own, with -j N, N worker threads
- * (cli-worker.ts) — each taking the next frame when it finishes one, all
- * drawing with the same FrameRenderer (cli-frame.ts). With workers the
+ * (worker.ts) — each taking the next frame when it finishes one, all
+ * drawing with the same FrameRenderer (frame.ts). With workers the
  * command's own thread only hands out frames and writes pictures, so a
  * slow file holds up the one worker drawing it and nothing else: the
  * others go on taking frames.
@@ -21,8 +21,8 @@ import { existsSync } from 'node:fs';
 import { constants } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { Worker } from 'node:worker_threads';
-import { writeAtomic } from './cli-files.js';
-import { FrameRenderer, fileProblem, frameLabel, type FrameResult, type FrameSettings, type FrameTask } from './cli-frame.js';
+import { writeAtomic } from './files.js';
+import { FrameRenderer, fileProblem, frameLabel, type FrameResult, type FrameSettings, type FrameTask } from './frame.js';
 
 export interface BatchIO {
   stderr: (text: string) => void;
@@ -49,7 +49,7 @@ export interface Batch {
  * sources (as the tests do), this module uses the built one: Node cannot
  * start a worker from a .ts file.
  */
-const WORKER = new URL(import.meta.url.endsWith('.ts') ? '../dist/cli-worker.js' : './cli-worker.js', import.meta.url);
+const WORKER = new URL(import.meta.url.endsWith('.ts') ? '../../dist/cli/worker.js' : './worker.js', import.meta.url);
 
 /** Runs the batch; resolves to the exit code: 0 all written, 1 any failed, 128 + n when stopped by signal n. */
 export async function runBatch(batch: Batch, io: BatchIO): Promise<number> {

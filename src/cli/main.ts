@@ -8,7 +8,7 @@
  * is written to a temporary file beside the target and renamed over it only
  * once complete, so a failed run never creates or truncates an output file.
  * With -d the command draws a batch — each file, or each of its turntable
- * views — on a pool of worker threads (cli-pool.ts), and a bad file is
+ * views — on a pool of worker threads (pool.ts), and a bad file is
  * reported and skipped while the rest are drawn.
  */
 
@@ -16,14 +16,14 @@ import { readFileSync } from 'node:fs';
 import { availableParallelism, constants } from 'node:os';
 import { join, parse } from 'node:path';
 import { parseArgs } from 'node:util';
-import { Interrupted, fileIdentity, makeDirectory, readLimited, writeInterruptible } from './cli-files.js';
-import { fileProblem, limitsOf, problem, statsLines, type FrameSettings, type FrameTask } from './cli-frame.js';
-import { runBatch } from './cli-pool.js';
-import { OptionError, limitOf, type NormalWeighting, type Style, type Shading, type TessellationOption, type Visibility } from './options.js';
-import { renderSvg, type StringOptions } from './render-to-string.js';
+import { Interrupted, fileIdentity, makeDirectory, readLimited, writeInterruptible } from './files.js';
+import { fileProblem, limitsOf, problem, statsLines, type FrameSettings, type FrameTask } from './frame.js';
+import { runBatch } from './pool.js';
+import { OptionError, limitOf, type NormalWeighting, type Style, type Shading, type TessellationOption, type Visibility } from '../options.js';
+import { renderSvg, type StringOptions } from '../render-to-string.js';
 
-import { decodeX3D } from './x3d/decode.js';
-import { parseX3D } from './x3d/parse.js';
+import { decodeX3D } from '../x3d/decode.js';
+import { parseX3D } from '../x3d/parse.js';
 
 const USAGE = `usage: x3d-svg INPUT.x3d [-o OUTPUT.svg] [options]
        x3d-svg INPUT.x3d... -d DIR [--turntable N] [-j N] [options]

@@ -8,7 +8,7 @@
 import { closeSync, fstatSync, mkdirSync, openSync, readSync, renameSync, statSync, unlinkSync, writeFileSync } from 'node:fs';
 import { open } from 'node:fs/promises';
 import { basename, dirname, join, resolve } from 'node:path';
-import { checkBytes } from './x3d/decode.js';
+import { checkBytes } from '../x3d/decode.js';
 
 /** A read that asks for more than maxBytes stops at the first byte past it. */
 const CHUNK = 1 << 20;

@@ -1,22 +1,22 @@
 /**
  * One frame of a batch run of the command (`x3d-svg a.x3d b.x3d -d out/`,
  * `--turntable N`): which file and which view, and the code that renders
- * it. The command's own thread (-j 1) and every worker (cli-worker.ts) call
+ * it. The command's own thread (-j 1) and every worker (worker.ts) call
  * the same FrameRenderer, so a frame's text cannot depend on where it was
  * drawn. A thread keeps the scenes it has read, so the views of one scene
  * cost one parse per thread, not one per view.
  */
 
-import { readLimited } from './cli-files.js';
-import { LimitError } from './limits.js';
-import { OptionError, limitOf, type Limits } from './options.js';
-import { cameraFor } from './render.js';
-import { renderSvg, renderSvgFrom, type StringOptions } from './render-to-string.js';
-import type { Camera } from './scene/camera.js';
-import { SceneState } from './scene/state.js';
-import { rotateAbout } from './ui/navigate.js';
-import { decodeX3D } from './x3d/decode.js';
-import { parseX3D, X3DParseError } from './x3d/parse.js';
+import { readLimited } from './files.js';
+import { LimitError } from '../limits.js';
+import { OptionError, limitOf, type Limits } from '../options.js';
+import { cameraFor } from '../render.js';
+import { renderSvg, renderSvgFrom, type StringOptions } from '../render-to-string.js';
+import type { Camera } from '../scene/camera.js';
+import { SceneState } from '../scene/state.js';
+import { rotateAbout } from '../ui/navigate.js';
+import { decodeX3D } from '../x3d/decode.js';
+import { parseX3D, X3DParseError } from '../x3d/parse.js';
 
 /** One output: a file's own view (views = 0), or view `view` of `views` around it. */
 export interface FrameTask {

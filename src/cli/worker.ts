@@ -1,5 +1,5 @@
 /**
- * A worker thread of the command's pool (cli-pool.ts). It renders the
+ * A worker thread of the command's pool (pool.ts). It renders the
  * frames it is handed, one at a time, with the FrameRenderer the command's
  * own thread uses at -j 1, so a frame's text is the same from either.
  *
@@ -16,10 +16,10 @@
 import { existsSync } from 'node:fs';
 import { basename } from 'node:path';
 import { parentPort, workerData } from 'node:worker_threads';
-import { FrameRenderer, type FrameSettings, type FrameTask } from './cli-frame.js';
+import { FrameRenderer, type FrameSettings, type FrameTask } from './frame.js';
 
 const port = parentPort;
-if (!port) throw new Error('cli-worker.js is the x3d-svg command\'s worker thread; run x3d-svg instead');
+if (!port) throw new Error('cli/worker.js is the x3d-svg command\'s worker thread; run x3d-svg instead');
 
 const renderer = new FrameRenderer(workerData as FrameSettings);
 const encoder = new TextEncoder();
