@@ -1,14 +1,28 @@
 /**
- * The pen-and-ink style's layers: the illustration (pen.ts) of the planar
- * map as paths — solid fills, tone strokes by ink, outlines by width, line
- * type and ink.
+ * The pen-and-ink style: the planar map illustrated in tone strokes
+ * (pen.ts) and outlines (outlines.ts), as path layers — solid fills, tone
+ * strokes by ink, outlines by width, line type and ink.
  */
 
 import { union, type Paths64 } from '../regions/clip.js';
 import type { RegionMap } from '../regions/map.js';
 import { CoordinateTexts, formatNumber, hexColor } from '../svg/format.js';
 import { ringsPath, type PathLayer } from '../svg/layers.js';
-import { regionAt, type Illustration } from './pen.js';
+import type { PenOptions } from '../options.js';
+import type { Boundary } from '../regions/map.js';
+import { outlineMap } from './outlines.js';
+import { PenScratch, regionAt, strokes, type Context, type Illustration } from './pen.js';
+
+/**
+ * The illustration of the map: its strokes, then its outlines. Its stroke
+ * arrays are the scratch's: they hold until the next illustrate() with the
+ * same scratch.
+ */
+export function illustrate(map: RegionMap, boundary: Boundary, ctx: Context, o: PenOptions = {}, scratch = new PenScratch()): Illustration {
+  const out = strokes(map, ctx, o, scratch);
+  outlineMap(map, boundary, ctx, out, o);
+  return out;
+}
 
 /** The illustration's layers: solid fills, then tone strokes by ink, then outlines by width, line type and ink. */
 export function inkLayers(ill: Illustration, map: RegionMap, digits: number): PathLayer[] {

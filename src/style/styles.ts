@@ -21,8 +21,8 @@ import { RegionMap } from '../regions/map.js';
 import type { ShapeInstance } from '../scene/state.js';
 import { packRgb } from '../shade/gouraud.js';
 import type { Layers, StyleStats } from './picture.js';
-import { DEFAULT_STYLE, PenScratch, illustrate, type Illustration, type ShapeStyle } from './pen.js';
-import { inkLayers } from './pen-and-ink.js';
+import { DEFAULT_STYLE, PenScratch, type Illustration, type ShapeStyle } from './pen.js';
+import { illustrate, inkLayers } from './pen-and-ink.js';
 import { regionLayers } from './regions.js';
 
 /** Each renderer's stroke buffers, reused frame after frame. */

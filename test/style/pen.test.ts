@@ -2,7 +2,8 @@
 // same picture every time, and the outlines the paper asks for.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { bitReverse, coverages, valueNoise } from '../../src/style/pen.js';
+import { coverages } from '../../src/style/pen.js';
+import { bitReverse, valueNoise } from '../../src/style/noise.js';
 import { drawStyle } from '../../src/style/styles.js';
 import { insideRings, SCALE, type RegionMap } from '../../src/regions/map.js';
 import { Renderer, cameraFor } from '../../src/render.js';
