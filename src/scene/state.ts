@@ -33,52 +33,13 @@ import type {
   ViewpointNode, X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
-import { DRAWN_HATCH_STYLES } from '../x3d/nodes.js';
 import { geometryPoints } from '../tessellate/faceset.js';
 import { unitScale } from '../tessellate/unit-meshes.js';
+import { resolveFill, resolveLine, resolveMaterial, type ResolvedFill, type ResolvedLine, type ResolvedMaterial } from './appearance.js';
 import { transformMatrix } from './transform.js';
 
 /** 'mesh': IndexedFaceSet and the other mesh geometry, drawn as given (no size scale, no detail levels). */
 export type PrimitiveKind = 'box' | 'sphere' | 'cylinder' | 'cone' | 'mesh';
-
-/** Material values after X3D's rules for missing Appearance/Material (12.4.4). */
-export interface ResolvedMaterial {
-  lit: boolean;
-  diffuse: Float64Array;
-  emissive: Float64Array;
-  specular: Float64Array;
-  ambientIntensity: number;
-  shininess: number;
-  transparency: number;
-}
-
-/**
- * FillProperties after X3D's rules (12.4.2): without the node a polygon is
- * filled plainly and not hatched (the field has no effect, 12.4.1).
- */
-export interface ResolvedFill {
-  filled: boolean;
-  hatched: boolean;
-  /** r g b, 0–1. */
-  hatchColor: Float64Array;
-  /** 1–7: a style x3d-svg does not draw is 1 (see DRAWN_HATCH_STYLES). */
-  hatchStyle: number;
-  /** A FillProperties node is present. */
-  given: boolean;
-}
-
-/**
- * LineProperties after X3D's rules (12.4.3). x3d-svg draws no line geometry;
- * the lines it does draw — the outlines of the pen-and-ink style — follow it.
- */
-export interface ResolvedLine {
-  applied: boolean;
-  linetype: number;
-  /** linewidthScaleFactor; one that is 0 or less asks for the thinnest line, reported as 1. */
-  widthScale: number;
-  /** A LineProperties node is present. */
-  given: boolean;
-}
 
 export interface ShapeInstance {
   readonly id: number;
@@ -214,57 +175,6 @@ function sizeScale(out: mat4.Mat4, g: GeometryNode): mat4.Mat4 | null {
   const x = k[0]!, y = k[1]!, z = k[2]!;
   if (!(x > 0 && y > 0 && z > 0)) return null;
   return mat4.fromScaling(out, x, y, z);
-}
-
-function resolveMaterial(out: ResolvedMaterial, shape: ShapeNode): ResolvedMaterial {
-  const m = shape.appearance?.material ?? null;
-  out.lit = m !== null;
-  if (m === null) {
-    // No Appearance or no Material: unlit, colour (1, 1, 1) (12.4.4).
-    out.diffuse.fill(0);
-    out.specular.fill(0);
-    out.emissive.fill(1);
-    out.ambientIntensity = 0;
-    out.shininess = 0;
-    out.transparency = 0;
-    return out;
-  }
-  out.diffuse.set(m.diffuseColor);
-  out.emissive.set(m.emissiveColor);
-  out.specular.set(m.specularColor);
-  out.ambientIntensity = m.ambientIntensity;
-  out.shininess = m.shininess;
-  out.transparency = m.transparency;
-  return out;
-}
-
-/** The pattern a fill's hatching is drawn in: 7, the general-purpose section lining, is drawn as 3 (lines of positive slope). */
-export const patternStyle = (f: ResolvedFill): number => (f.hatchStyle === 7 ? 3 : f.hatchStyle);
-
-function resolveFill(out: ResolvedFill, shape: ShapeNode): ResolvedFill {
-  const f = shape.appearance?.fillProperties ?? null;
-  out.given = f !== null;
-  if (f === null) {
-    out.filled = true;
-    out.hatched = false;
-    out.hatchColor.fill(1);
-    out.hatchStyle = 1;
-    return out;
-  }
-  out.filled = f.filled;
-  out.hatched = f.hatched;
-  out.hatchColor.set(f.hatchColor);
-  out.hatchStyle = f.hatchStyle >= 1 && f.hatchStyle <= DRAWN_HATCH_STYLES ? f.hatchStyle : 1;
-  return out;
-}
-
-function resolveLine(out: ResolvedLine, shape: ShapeNode): ResolvedLine {
-  const l = shape.appearance?.lineProperties ?? null;
-  out.given = l !== null;
-  out.applied = l !== null && l.applied;
-  out.linetype = l?.linetype ?? 1;
-  out.widthScale = l !== null && l.linewidthScaleFactor > 0 ? l.linewidthScaleFactor : 1;
-  return out;
 }
 
 export class SceneState {

@@ -33,7 +33,8 @@
  * Neither allocates.
  */
 
-import type { LightInstance, ResolvedMaterial } from '../scene/state.js';
+import type { ResolvedMaterial } from '../scene/appearance.js';
+import type { LightInstance } from '../scene/state.js';
 
 /** Light types of a LightSet slot. */
 export const DIRECTIONAL = 0;

@@ -7,7 +7,8 @@
 
 import { union, type Paths64 } from '../regions/clip.js';
 import type { Region, RegionMap } from '../regions/map.js';
-import { patternStyle, type SceneState } from '../scene/state.js';
+import { patternStyle } from '../scene/appearance.js';
+import type { SceneState } from '../scene/state.js';
 import { packRgb } from '../shade/gouraud.js';
 import { hexColor, opacityText } from '../svg/format.js';
 import { patternId, ringsPath, type PathLayer, type Pattern } from '../svg/layers.js';

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import type { ResolvedMaterial } from '../../src/scene/state.js';
+import type { ResolvedMaterial } from '../../src/scene/appearance.js';
 import { DIRECTIONAL, LightSet, POINT, SPOT, shade, shadeInto } from '../../src/shade/lighting.js';
 
 function material(over: Partial<ResolvedMaterial> = {}): ResolvedMaterial {
