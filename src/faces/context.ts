@@ -6,6 +6,7 @@
  * row of positional parameters.
  */
 
+import { room } from '../base/buffers.js';
 import * as mat4 from '../math/mat4.js';
 import { Clipper } from '../pipeline/clip.js';
 import type { Frame } from '../pipeline/frame.js';
@@ -59,10 +60,9 @@ export class FaceScratch {
 
   reserve(vertices: number, faceVertices: number): void {
     if (this.codes.length < vertices) {
-      let n = this.codes.length;
-      while (n < vertices) n *= 2;
+      this.codes = room(this.codes, vertices);
+      const n = this.codes.length;
       this.clip = new Float64Array(3 * n);
-      this.codes = new Uint16Array(n);
       this.vrgb = new Float64Array(6 * n);
       this.vstamp = new Uint32Array(2 * n);
       this.stamp = 1; // nothing is stamped 1 yet: every colour is computed afresh
@@ -75,16 +75,16 @@ export class FaceScratch {
   /** Room for the faces and vertices of a shape or a whole cluster in the per-face and per-position arrays. */
   reserveSurface(faces: number, vertices: number): void {
     if (this.side.length < faces) {
-      this.side = new Int8Array(faces * 2);
-      this.thickness = new Float64Array(faces * 2);
-      this.rim = new Uint32Array(faces * 2);
-      this.pinStamp = 0;
+      this.side = room(this.side, faces);
+      this.thickness = room(this.thickness, faces);
+      this.rim = room(this.rim, faces);
+      this.pinStamp = 0; // the new arrays hold no stamps
     }
     if (this.pins.length < vertices) {
-      this.pins = new Uint32Array(vertices * 2);
-      this.ends = new Uint8Array(vertices * 2);
-      this.directions = new Float64Array(8 * vertices);
-      this.bends = new Float64Array(vertices * 2);
+      this.pins = room(this.pins, vertices);
+      this.ends = room(this.ends, vertices);
+      this.directions = room(this.directions, 4 * vertices);
+      this.bends = room(this.bends, vertices);
       this.pinStamp = 0;
     }
     if (++this.pinStamp >= 0xffffffff) {

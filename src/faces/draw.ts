@@ -26,6 +26,7 @@
  * filled nor hatched draws nothing.
  */
 
+import { room } from '../base/buffers.js';
 import * as mat4 from '../math/mat4.js';
 import type { Mesh } from '../geometry/mesh.js';
 import { CUT, OUT_NEAR, REJECT, outcode } from '../pipeline/clip.js';
@@ -201,10 +202,8 @@ export function drawFragments(
   const ex = local ? t.eye[0]! : view.eye[0]!, ey = local ? t.eye[1]! : view.eye[1]!, ez = local ? t.eye[2]! : view.eye[2]!;
   // The fragments in order, less the back faces of solid shapes (the order
   // leaves them in), each one's side noted for the drawing below.
-  if (t.fragmentIds.length < bsp.fragments) {
-    t.fragmentIds = new Uint32Array(bsp.fragments * 2);
-    t.fragmentBack = new Uint8Array(bsp.fragments * 2);
-  }
+  t.fragmentIds = room(t.fragmentIds, bsp.fragments);
+  t.fragmentBack = room(t.fragmentBack, bsp.fragments);
   const ids = t.fragmentIds, behind = t.fragmentBack, solid = bsp.solid;
   let kept = 0;
   for (let r = from; r < to; r += 2) {
@@ -227,7 +226,7 @@ export function drawFragments(
       toClip(mat4.multiply(t.matrix, view.viewProjection, s.object), mesh.positions, 0, mesh.vertexCount, t.clip, 3, t.codes, view);
       surface(c, s, mesh, s.geometry.solid, t.clip, bsp.memberFaceBase[m]!, bsp.memberVertexBase[m]!);
     }
-    if (t.firstDrawn.length < bsp.faceSlots) t.firstDrawn = new Int32Array(bsp.faceSlots * 2);
+    t.firstDrawn = room(t.firstDrawn, bsp.faceSlots);
     t.firstDrawn.fill(-1, 0, bsp.faceSlots);
     for (let i = kept - 1; i >= 0; i--) t.firstDrawn[bsp.faceBase[ids[i]!]! + bsp.face[ids[i]!]!] = i;
   }

@@ -23,6 +23,7 @@
  * or a piece of it, goes into the frame.
  */
 
+import { room } from '../base/buffers.js';
 import * as mat4 from '../math/mat4.js';
 import type { Mesh } from '../geometry/mesh.js';
 import type { Frame } from '../pipeline/frame.js';
@@ -57,7 +58,7 @@ export function surface(
   if (c.overlap > 0) {
     // screen positions once per vertex (NaN behind the near plane)
     const n = mesh.vertexCount;
-    if (t.screen.length < 2 * n) t.screen = new Float64Array(4 * n);
+    t.screen = room(t.screen, 2 * n);
     const xy = t.screen, near = view.near;
     for (let v = 0; v < n; v++) {
       const W = clip[v * 3 + 2]!;
@@ -79,7 +80,7 @@ export function surface(
 function outlineBends(mesh: Mesh, solid: boolean, t: FaceScratch, faces: number, at: number): void {
   const starts = mesh.faceStart, idx = mesh.indices, nb = mesh.neighbors, places = mesh.places, xy = t.screen;
   const side = t.side, pins = t.pins, ends = t.ends, dirs = t.directions, bends = t.bends, stamp = t.pinStamp;
-  if (t.pinned.length < mesh.vertexCount) t.pinned = new Int32Array(mesh.vertexCount * 2);
+  t.pinned = room(t.pinned, mesh.vertexCount);
   const pinned = t.pinned;
   let count = 0;
   for (let f = 0; f < mesh.faceCount; f++) {

@@ -33,6 +33,7 @@
  * drawn thicker (accented outlines).
  */
 
+import { room } from '../base/buffers.js';
 import * as mat4 from '../math/mat4.js';
 import { bitReverse, valueNoise } from './noise.js';
 import { DEFAULT_PEN, type PenOptions } from '../options.js';
@@ -262,8 +263,8 @@ class Pen {
   /** The part of the face polygon inside the screen box, into this.piece; returns its corners. */
   private tile(n: number, x0: number, y0: number, x1: number, y1: number): number {
     const need = (n + 4) * 6;
-    if (this.piece.length < need) this.piece = new Float64Array(need * 2);
-    if (this.tmp.length < need) this.tmp = new Float64Array(need * 2);
+    this.piece = room(this.piece, need);
+    this.tmp = room(this.tmp, need);
     // X ≥ x0·W, X ≤ x1·W, Y ≥ y0·W, Y ≤ y1·W: planes in homogeneous screen space, where every attribute is linear
     let m = clipInto(this.poly, n, this.piece, 1, 0, -x0);
     m = clipInto(this.piece, m, this.tmp, -1, 0, x1);
@@ -385,7 +386,7 @@ class Pen {
   /** The segments of the line h = value across the piece, into this.seg. */
   private line(n: number, h: (c: number) => number, value: number, width: number, lineSeed: number, screen: boolean): void {
     const poly = this.piece;
-    if (this.cross.length < n * 6) this.cross = new Float64Array(n * 12);
+    this.cross = room(this.cross, n * 6);
     const cross = this.cross;
     let count = 0;
     for (let c = 0; c < n; c++) {

@@ -22,6 +22,7 @@
  * prefix unique to the writer, so several pictures share a page.
  */
 
+import { room } from '../base/buffers.js';
 import type { Frame } from '../pipeline/frame.js';
 import { Batches } from '../pipeline/batch.js';
 import { SvgChrome } from './chrome.js';
@@ -125,8 +126,8 @@ export class SvgDomWriter {
     const xy = frame.xy, start = frame.start;
     // the batches hold every polygon of the frame once: their vertices, and a count each
     const total = start[frame.count]! * 2 + frame.count;
-    if (this.keys.length < total) this.keys = new Float64Array(total * 2);
-    if (this.keyStart.length < n + 1) this.keyStart = new Uint32Array((n + 1) * 2);
+    this.keys = room(this.keys, total);
+    this.keyStart = room(this.keyStart, n + 1);
     const keys = this.keys, keyStart = this.keyStart, old = this.oldKeys, oldStart = this.oldKeyStart;
     const samePrecision = precision === this.precision;
     // a new precision changes every key: write every gradient again

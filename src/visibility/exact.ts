@@ -41,6 +41,7 @@
  * (`fallback`).
  */
 
+import { room } from '../base/buffers.js';
 import type { Mesh } from '../geometry/mesh.js';
 import * as mat4 from '../math/mat4.js';
 import { sphereAround, type SceneState, type ShapeInstance } from '../scene/state.js';
@@ -254,7 +255,7 @@ export class ExactVisibility {
   traverse(view: View, visible: Uint8Array): void {
     this.count = 0;
     if (this.items.length === 0) return;
-    if (this.order.length < this.items.length) this.order = new Int32Array(this.items.length * 2);
+    this.order = room(this.order, this.items.length);
     const eye = view.eye, ex = eye[0]!, ey = eye[1]!, ez = eye[2]!;
     const np = this.nodePlane, nb = this.nodeBounds, stack = this.stack, itemShapes = this.itemShapes, ib = this.itemBounds;
     const fronts = this.nodeFront, backs = this.nodeBack, order = this.order;
@@ -292,8 +293,8 @@ export class ExactVisibility {
    */
   clusterOrder(cluster: number, view: View, shapes: readonly ShapeInstance[]): number {
     const c = this.clusters[cluster]!, bsp = c.bsp!;
-    if (this.fragments.length < bsp.fragments * 2) this.fragments = new Uint32Array(bsp.fragments * 4);
-    if (this.fragmentStack.length < bsp.stackSize) this.fragmentStack = new Int32Array(bsp.stackSize);
+    this.fragments = room(this.fragments, bsp.fragments * 2);
+    this.fragmentStack = room(this.fragmentStack, bsp.stackSize);
     let eye = view.eye;
     if (bsp.objectSpace) {
       const e = view.eye;

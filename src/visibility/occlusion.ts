@@ -15,6 +15,7 @@
  * only when the scene has enough items for the test to pay.
  */
 
+import { room } from '../base/buffers.js';
 import * as mat4 from '../math/mat4.js';
 import type { Mesh } from '../geometry/mesh.js';
 import type { View } from '../pipeline/view.js';
@@ -109,8 +110,8 @@ export class Occlusion {
    */
   private silhouette(s: ShapeInstance, mesh: Mesh, view: View): number {
     const nv = mesh.vertexCount;
-    if (this.points.length < nv * 2) this.points = new Float64Array(nv * 4);
-    if (this.hull.length < (nv + 2) * 2) this.hull = new Float64Array((nv + 2) * 4);
+    this.points = room(this.points, nv * 2);
+    this.hull = room(this.hull, (nv + 2) * 2);
     const m = mat4.multiply(this.matrix, view.viewProjection, s.object), pos = mesh.positions, pts = this.points;
     const m0 = m[0]!, m4 = m[4]!, m8 = m[8]!, m12 = m[12]!;
     const m1 = m[1]!, m5 = m[5]!, m9 = m[9]!, m13 = m[13]!;
