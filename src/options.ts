@@ -76,7 +76,11 @@ export type Shading = 'gouraud' | 'flat';
 export type TessellationOption =
   /** By on-screen size, to keep silhouettes within `tolerancePx` (default 0.5 px). */
   | 'auto'
-  /** The counts of the X3D-to-SVG translator this project grew from (seed 000's timing table): a cone 32 polygons, a sphere 64. */
+  /**
+   * The counts of the X3D-to-SVG translator this project grew from
+   * (Sangtrakulcharoen, "3D Graphics without Plugins using SVG", San José
+   * State University; its timing table): a cone 32 polygons, a sphere 64.
+   */
   | 'seed'
   /** Fixed segments around the axis (spheres get segments/2 bands). */
   | { segments: number; rings?: number; fan?: boolean };

@@ -5,8 +5,9 @@
  *
  * The back-face test runs in the shape's own (object) space: the eye is
  * mapped there once per shape, and a face is back-facing when the eye is
- * not in front of its plane, n·eye − d ≤ 0 (REFERENCES.md, "Visibility":
- * test with the eye vector, not the view direction). An affine map keeps
+ * not in front of its plane, n·eye − d ≤ 0 — a test with the eye's
+ * position, not the view direction, which under perspective misjudges faces
+ * away from the centre of the picture. An affine map keeps
  * which side of a plane a point is on, so the test is exact under any
  * scale, shear or mirroring without transforming a single normal.
  *

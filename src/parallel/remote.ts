@@ -10,7 +10,7 @@
  * shown is dropped, so frames are never shown out of order, and each frame
  * is one camera's.
  *
- * With several workers (object groups, the seed's other strategy), each
+ * With several workers (object groups: Bangay et al.'s parallel-rendering strategy of objects grouped by depth and composited painter-style), each
  * draws a share of the shapes for the same camera, and the frame is their
  * polygons merged back to front by centre depth (mergeFrames).
  */

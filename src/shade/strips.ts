@@ -5,7 +5,8 @@
  * lights of different colours) is cut across into strips, each with its
  * own gradient; and a polygon whose vertex colours no single field fits is
  * drawn as the triangles of its fan, each with the exact field through its
- * own three vertices (REFERENCES.md, "Smooth shading in SVG").
+ * own three vertices (an affine field on a screen triangle is exactly a
+ * two-stop linearGradient in user space: triangleField).
  *
  * The polygons are screen records (pipeline/record.ts); a cut point's seam
  * values come from cutScreenPoint, and a finished piece goes to the
@@ -200,7 +201,8 @@ function triangleField(field: Float64Array, xy: Float64Array, stride: number, rg
   for (let ch = 0; ch < 3; ch++) {
     const c0 = rgb[ch]!, c1 = rgb[k * 3 + ch]!, c2 = rgb[(k + 1) * 3 + ch]!;
     field[2 + ch] = c0;
-    // REFERENCES.md, "Smooth shading in SVG": the screen gradient of an affine field on a triangle
+    // the field's screen gradient: with e₁ = P₁ − P₀, e₂ = P₂ − P₀ and D = e₁ₓe₂ᵧ − e₁ᵧe₂ₓ,
+    // gₓ = ((c₁ − c₀)e₂ᵧ − (c₂ − c₀)e₁ᵧ)/D and gᵧ = ((c₂ − c₀)e₁ₓ − (c₁ − c₀)e₂ₓ)/D
     field[5 + ch] = d !== 0 ? ((c1 - c0) * e2y - (c2 - c0) * e1y) / d : 0;
     field[8 + ch] = d !== 0 ? ((c2 - c0) * e1x - (c1 - c0) * e2x) / d : 0;
   }

@@ -1,7 +1,7 @@
 /**
  * How finely to tessellate a curved primitive for the size it appears on
  * screen. An n-gon inscribed in a circle of radius ρ pixels misses the
- * circle by δ = ρ(1 − cos(π/n)) pixels (REFERENCES.md, "Tessellation"), so
+ * circle by δ = ρ(1 − cos(π/n)) pixels (the sagitta of the chord each segment cuts), so
  * the fewest segments keeping the silhouette within `tolerancePx` is
  * n = π / acos(1 − tolerancePx/ρ). Levels are quantized so the unit-mesh
  * cache stays small and a slow zoom does not re-tessellate every frame.
@@ -17,7 +17,7 @@ import type { Detail } from './unit-meshes.js';
  */
 export const LEVELS: readonly number[] = [4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256];
 
-/** The original translator's fixed counts (seed 000's timing table). */
+/** The fixed counts of the SVG translator this project grew from ('seed' in options.ts). */
 export const SEED_SPHERE: Detail = { segments: 8, rings: 8, fan: true };
 export const SEED_ROUND: Detail = { segments: 16, rings: 8, fan: true };
 

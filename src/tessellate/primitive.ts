@@ -1,8 +1,8 @@
 /**
- * Primitive and its four kinds — Box, Cone, Cylinder, Sphere — as the
- * original translator's classes had them, for code that wants to inspect
- * geometry: each wraps an X3D geometry node and hands out its polygons at
- * a chosen tessellation. The renderer itself never goes through these
+ * Primitive and its four kinds — Box, Cone, Cylinder, Sphere — as the SVG
+ * translator this project grew from had them ('seed' in options.ts), for
+ * code that wants to inspect geometry: each wraps an X3D geometry node and
+ * hands out its polygons at a chosen tessellation. The renderer itself never goes through these
  * objects; it reads the cached unit meshes' typed arrays directly.
  */
 

@@ -16,7 +16,7 @@ export interface Detail {
   readonly segments: number;
   /** Sphere bands from pole to pole. */
   readonly rings: number;
-  /** Caps as fans of triangles (the seed's counting) instead of one polygon. */
+  /** Caps as fans of triangles (as the 'seed' counts have them) instead of one polygon. */
   readonly fan: boolean;
 }
 

@@ -1,7 +1,9 @@
 /**
  * Camera moves, as pure maths on a Camera in place:
  *   examining   orbit about a centre (keeps the distance to it), pan, zoom,
- *               and the original translator's fixed views;
+ *               and the fixed views of the SVG translator this project
+ *               grew from (Sangtrakulcharoen, "3D Graphics without
+ *               Plugins using SVG", San José State University);
  *   travelling  turn and walk or fly (keep the camera level: its right axis
  *               stays at right angles to worldUp, so there is no roll);
  *   framing     fit a bounding sphere into view, look at one;

@@ -1,7 +1,9 @@
 /**
  * Painter's order: every polygon of the frame sorted back to front by the
- * view depth of its centre, across all shapes (the original translator
- * sorted only within each object, one of its documented failures). Like
+ * view depth of its centre, across all shapes (the SVG translator this
+ * project grew from, Sangtrakulcharoen's "3D Graphics without Plugins
+ * using SVG", sorted only within each object, one of its documented
+ * failures). Like
  * every centre-depth sort it can be wrong for intersecting or cyclically
  * overlapping polygons; it is kept as a named mode because it is the
  * classic method and the baseline the exact mode is measured against.
