@@ -1,9 +1,9 @@
 /**
  * The node table: every node x3d-svg reads, with each field's type, default
  * and allowed range, from ISO/IEC 19775-1 v3.3 (clause numbers below). The
- * parser validates input against this table the way the original X3D-to-SVG
- * translator validated against a DTD, but a bad value costs one warning and
- * the default, not the whole file.
+ * parser validates input against this table as a validating parser would
+ * against a DTD, but a bad value costs one warning and the default, not the
+ * whole file.
  */
 
 import type { FieldType, FieldValue, Range } from './fields.js';
