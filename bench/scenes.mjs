@@ -10,3 +10,36 @@ export function spheres(n) {
   }
   return `<X3D><Scene><Viewpoint position="0 0 12"/>${body}</Scene></X3D>`;
 }
+
+/**
+ * A lumpy closed mesh of about `triangles` triangles: a sphere whose radius
+ * varies by a seeded noise of up to ±15 %, as one IndexedFaceSet (creaseAngle
+ * 0: every face its own normal, as a scanned or modelled object has; `smooth`:
+ * creaseAngle π, one normal per vertex).
+ */
+export function lumpy(triangles, smooth = false) {
+  const m = Math.max(8, Math.round(Math.sqrt(triangles))), n = Math.max(4, Math.round(triangles / (2 * m)) + 1);
+  let seed = 12345;
+  const rand = () => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296);
+  const points = [];
+  points.push('0 2 0');
+  for (let i = 1; i < n; i++) {
+    const phi = (Math.PI * i) / n;
+    for (let j = 0; j < m; j++) {
+      const th = (2 * Math.PI * j) / m, r = 2 * (0.85 + 0.3 * rand());
+      points.push(`${(r * Math.sin(phi) * Math.cos(th)).toFixed(4)} ${(r * Math.cos(phi)).toFixed(4)} ${(r * Math.sin(phi) * Math.sin(th)).toFixed(4)}`);
+    }
+  }
+  points.push('0 -2 0');
+  const at = (i, j) => 1 + (i - 1) * m + (j % m), bottom = 1 + (n - 1) * m;
+  const idx = [];
+  for (let j = 0; j < m; j++) idx.push(`0 ${at(1, j + 1)} ${at(1, j)} -1`);
+  for (let i = 1; i < n - 1; i++) {
+    for (let j = 0; j < m; j++) {
+      idx.push(`${at(i, j)} ${at(i, j + 1)} ${at(i + 1, j + 1)} -1`, `${at(i, j)} ${at(i + 1, j + 1)} ${at(i + 1, j)} -1`);
+    }
+  }
+  for (let j = 0; j < m; j++) idx.push(`${bottom} ${at(n - 1, j)} ${at(n - 1, j + 1)} -1`);
+  return `<X3D><Scene><Viewpoint position="0 0 7"/><Shape><Appearance><Material diffuseColor="0.7 0.6 0.4" specularColor="0.3 0.3 0.3"/></Appearance>`
+    + `<IndexedFaceSet solid="true" creaseAngle="${smooth ? 3.14 : 0}" coordIndex="${idx.join(' ')}"><Coordinate point="${points.join(', ')}"/></IndexedFaceSet></Shape></Scene></X3D>`;
+}

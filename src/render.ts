@@ -22,7 +22,7 @@ import type { MeshGeometryNode, PrimitiveNode } from './x3d/graph.js';
 import { LimitError, count } from './limits.js';
 import { OptionError, resolveRender, type RenderOptions, type ResolvedRenderOptions } from './options.js';
 import { Frame, type FrameStats } from './pipeline/frame.js';
-import { BACK_THEN_FRONT, FacePass, drawFragments, drawShape } from './faces/draw.js';
+import { BACK_THEN_FRONT, drawFragments, drawShape, facePass } from './faces/draw.js';
 import { View } from './pipeline/view.js';
 import { Camera } from './scene/camera.js';
 import type { SceneState, ShapeInstance } from './scene/state.js';
@@ -46,7 +46,7 @@ export class Renderer {
   readonly frame = new Frame();
   private readonly view = new View();
   private readonly lights = new LightSet();
-  private readonly faces = new FacePass(this.frame);
+  private readonly faces = facePass(this.frame);
   private readonly last = new Float64Array(12);
   private readonly current = new Float64Array(12);
   private lastSize = [-1, -1];

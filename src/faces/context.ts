@@ -16,7 +16,7 @@ import { patternStyle } from '../scene/appearance.js';
 import type { ShapeInstance } from '../scene/state.js';
 import { packRgb } from '../shade/gouraud.js';
 import type { LightSet } from '../shade/lighting.js';
-import { Strips } from '../shade/strips.js';
+import { Strips, type PieceSink } from '../shade/strips.js';
 
 /** Scratch space reused across shapes and frames. */
 export class FaceScratch {
@@ -103,6 +103,14 @@ export class FaceScratch {
   }
 }
 
+/** Where the pieces of the face being emitted go (draw.ts), and the face they belong to. */
+export interface FaceTarget extends PieceSink {
+  alpha: number;
+  depth: number;
+  shape: number;
+  face: number;
+}
+
 /** One renderer's face stage: settings, the frame it fills, the shape being drawn, its scratch. */
 export class FacePass {
   /**
@@ -129,6 +137,9 @@ export class FacePass {
   hatchStyle = 0;
   hatchColor = 0;
   private hatch = -1;
+
+  /** Set by draw.ts's facePass(). */
+  sink!: FaceTarget;
 
   constructor(readonly frame: Frame) {}
 

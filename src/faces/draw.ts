@@ -31,20 +31,32 @@ import { room } from '../base/buffers.js';
 import * as mat4 from '../math/mat4.js';
 import type { Mesh } from '../geometry/mesh.js';
 import { CUT, OUT_NEAR, REJECT, outcode } from '../pipeline/clip.js';
-import {
-  B, CLIP_STRIDE, G, IN_X, IN_Y, OUTLINE, OUT_X, OUT_Y, PIN, PV, R, ROOM, S_IN_X, S_IN_Y, S_OUT_X, S_OUT_Y, S_PIN, S_ROOM, S_TAG, SX, SY,
-  TAG, UNKNOWN_BEND, W, X, Y,
-} from '../pipeline/record.js';
+import * as record from '../pipeline/record.js';
+import type { Frame } from '../pipeline/frame.js';
 import type { View } from '../pipeline/view.js';
 import type { ShapeInstance } from '../scene/state.js';
 import { fitField, packRgb } from '../shade/gouraud.js';
 import { shade, shadeInto } from '../shade/lighting.js';
-import type { PieceSink } from '../shade/strips.js';
 import type { ClusterBsp } from '../visibility/bsp.js';
-import { FacePass, shows, type FaceScratch } from './context.js';
+import { FacePass, shows, type FaceScratch, type FaceTarget } from './context.js';
 import { fragmentWedges, reachUnder, roomOnEdges, surface, wedges, writePiece } from './seams.js';
 
-export { FacePass };
+// The record slots (pipeline/record.ts) as this module's own constants: the
+// hot loops read them as constants, where an imported binding is loaded anew
+// at every use, which a Gouraud frame feels (node bench/builds.mjs shows it).
+const {
+  B, CLIP_STRIDE, G, IN_X, IN_Y, OUTLINE, OUT_X, OUT_Y, PIN, PV, R, ROOM, S_IN_X, S_IN_Y, S_OUT_X, S_OUT_Y,
+  S_PIN, S_ROOM, S_TAG, SX, SY, TAG, UNKNOWN_BEND, W, X, Y,
+} = record;
+
+export type { FacePass };
+
+/** The face stage of one renderer, filling `frame`. */
+export function facePass(frame: Frame): FacePass {
+  const c = new FacePass(frame);
+  c.sink = new FaceSink(c);
+  return c;
+}
 
 /** Which faces drawShape emits: all in mesh order, or the back-facing ones before the front-facing ones. */
 export const ALL_FACES = 0, BACK_THEN_FRONT = 1;
@@ -400,7 +412,7 @@ function toClip(
  * Where the pieces of the face being emitted go: its seams moved, into the
  * frame, with its hatching over it. One per pass; emitFace sets the face.
  */
-class FaceSink implements PieceSink {
+class FaceSink implements FaceTarget {
   alpha = 1;
   depth = 0;
   shape = 0;
@@ -418,8 +430,6 @@ class FaceSink implements PieceSink {
     this.c.hatchOver();
   }
 }
-
-const sinks = new WeakMap<FacePass, FaceSink>();
 
 /**
  * The polygon in the clip records (n vertices, outcodes OR-ed in `any`):
@@ -473,8 +483,7 @@ function emitFace(
   if (c.gouraud) {
     const m = field.after(t, n, near);
     if (m >= 3) {
-      let sink = sinks.get(c);
-      if (!sink) sinks.set(c, sink = new FaceSink(c));
+      const sink = c.sink;
       sink.alpha = alpha; sink.depth = depth; sink.shape = s.id; sink.face = f;
       const miss = fitField(strips.field, strips.sourceXY, strips.sourceRGB, m);
       // no one field fits the vertex colours: each triangle of the face's fan has its own

@@ -27,12 +27,18 @@ import { room } from '../base/buffers.js';
 import * as mat4 from '../math/mat4.js';
 import type { Mesh } from '../geometry/mesh.js';
 import type { Frame } from '../pipeline/frame.js';
-import {
-  CLIP_STRIDE, IN_X, IN_Y, OUT_X, OUT_Y, PV, S_IN_X, S_IN_Y, S_OUT_X, S_OUT_Y, S_PIN, S_ROOM, S_TAG, SX, SY, TAG, UNKNOWN_BEND, W, X, Y,
-} from '../pipeline/record.js';
+import * as record from '../pipeline/record.js';
 import type { ShapeInstance } from '../scene/state.js';
 import type { ClusterBsp } from '../visibility/bsp.js';
 import type { FacePass, FaceScratch } from './context.js';
+
+// The record slots (pipeline/record.ts) as this module's own constants: the
+// hot loops read them as constants, where an imported binding is loaded anew
+// at every use, which a Gouraud frame feels (node bench/builds.mjs shows it).
+const {
+  CLIP_STRIDE, IN_X, IN_Y, OUT_X, OUT_Y, PV, S_IN_X, S_IN_Y, S_OUT_X, S_OUT_Y, S_PIN, S_ROOM, S_TAG, SX, SY,
+  TAG, UNKNOWN_BEND, W, X, Y,
+} = record;
 
 /** Farthest a corner may stick out past the outline when it slides along it, in pixels. */
 const OUTLINE_SLACK = 0.1;

@@ -13,10 +13,14 @@
  * caller's PieceSink, which writes it.
  */
 
-import {
-  PV, SX, SY, S_IN_X, S_IN_Y, S_OUT_X, S_OUT_Y, S_TAG, cutScreenPoint,
-} from '../pipeline/record.js';
+import * as record from '../pipeline/record.js';
+import { cutScreenPoint } from '../pipeline/record.js';
 import { FIELD, GRADIENT, fieldAt, gradientOf, packRgb } from './gouraud.js';
+
+// The record slots (pipeline/record.ts) as this module's own constants: the
+// hot loops read them as constants, where an imported binding is loaded anew
+// at every use, which a Gouraud frame feels (node bench/builds.mjs shows it).
+const { PV, SX, SY, S_IN_X, S_IN_Y, S_OUT_X, S_OUT_Y, S_TAG } = record;
 
 /** Most strips a polygon is cut into so that one gradient per strip is close enough, and the narrowest (px). */
 const MAX_STRIPS = 128;
