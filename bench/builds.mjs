@@ -5,7 +5,7 @@
 // machine lands on both; a ratio is the median of the turn-by-turn ratios
 // (after ÷ before: below 1 is faster), with the quartiles in brackets.
 //
-//   node bench/builds.mjs BEFORE_DIR [AFTER_DIR] [--turns N] [--node-only] [--only TEXT]
+//   npm run bench:builds -- BEFORE_DIR [AFTER_DIR] [--turns N] [--node-only] [--only TEXT] [--write]
 //
 // BEFORE_DIR and AFTER_DIR (default: this checkout) are checkouts built with
 // `npm run build` (dist/ with its script-tag bundle). In Node a frame is
@@ -19,6 +19,7 @@ import { join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
 import { CHROMIUM, FLAGS, UNTHROTTLED, serve } from '../test/helpers/browser-serve.mjs';
+import { writeSection } from './report.mjs';
 import { lumpy, spheres } from './scenes.mjs';
 
 const args = process.argv.slice(2);
@@ -168,3 +169,5 @@ if (!args.includes('--node-only')) {
   await browser.close();
   await site.close();
 }
+
+if (args.includes('--write')) writeSection('BENCHMARKS.md', 'builds', lines.join('\n'));

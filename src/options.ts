@@ -362,9 +362,10 @@ export interface ViewerOptions extends OutputOptions, Pick<ParseOptions, 'parser
 
 /**
  * 'auto' moves drawing to a worker when a frame's compute (and style)
- * takes at least this long, ms: below it the copy of each frame to the page
- * costs more than the worker saves (BENCHMARKS.md, "Parallel rendering in
- * the browser").
+ * takes at least this long, ms. A worker takes only the compute off the
+ * page, and adds latency; below this the compute is too small a share of a
+ * frame for that to pay (BENCHMARKS.md, "Parallel rendering in the
+ * browser").
  */
 export const AUTO_WORKER_MS = 25;
 
