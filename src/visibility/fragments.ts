@@ -1,8 +1,9 @@
 /**
- * The faces a cluster's BSP (./bsp.ts) is built from and frozen into:
- * fragments of faces as the build cuts them (objects, while it runs), and
- * the flat arrays a built BSP keeps them in — made from the fragments the
- * build left, or straight from the members' meshes when no build is begun.
+ * The faces a cluster's BSP is built from (./bsp-build.ts) and frozen
+ * into (./bsp.ts): fragments of faces as the build cuts them (objects,
+ * while it runs), and the flat arrays a built BSP keeps them in — made from
+ * the fragments the build left, or straight from the members' meshes when
+ * no build is begun.
  */
 
 import type { Mesh } from '../geometry/mesh.js';

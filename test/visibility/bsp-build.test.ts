@@ -5,7 +5,8 @@ import { createHash } from 'node:crypto';
 import { describe, expect, it } from 'vitest';
 import { SceneState } from '../../src/scene/state.js';
 import { unitBox, unitSphere } from '../../src/tessellate/unit-meshes.js';
-import { Build, ClusterBsp, SORTED, piecesOf, type BspMember } from '../../src/visibility/bsp.js';
+import { Build, piecesOf } from '../../src/visibility/bsp-build.js';
+import { ClusterBsp, SORTED, type BspMember } from '../../src/visibility/bsp.js';
 import { parseXml, x3d } from '../helpers/parse.js';
 
 const EPS = 1e-9;
