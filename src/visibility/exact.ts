@@ -16,9 +16,9 @@
  * shapes' exact support functions (visibility/support.ts), so the tree
  * holds at every tessellation level. Shapes that intersect are merged into
  * clusters first; a cluster is one leaf of the tree and gets its own BSP
- * over its faces (visibility/bsp.ts), the only place where anything is
- * split. A group with no free cut (a cyclic overlap) is merged into a
- * cluster too.
+ * over its faces (visibility/bsp-build.ts builds it, visibility/bsp.ts
+ * holds it), the only place where anything is split. A group with no free
+ * cut (a cyclic overlap) is merged into a cluster too.
  *
  * Rebuilding: the tree of free cuts is rebuilt when a shape moves, changes
  * size or geometry (a sweep over the shapes' boxes, a separating-plane test
@@ -33,12 +33,11 @@
  * traversed from each instance's eye, so a mesh USEd a thousand times is
  * split once. And one work budget bounds everything a prepare() builds —
  * the sweep, the separating planes, the tree of free cuts and every
- * cluster's BSP — so no frame spends more than a few seconds on them
- * however many shapes or clusters the scene has (SCENE_BUDGET): a cluster
- * the budget cannot cover is kept sorted for the frame and built again in
- * a later one, and a scene whose tree alone passes its share (a hundred
- * thousand shapes stacked in one place) is drawn in painter's order
- * (`fallback`).
+ * cluster's BSP — however many shapes or clusters the scene has
+ * (SCENE_BUDGET): a cluster the budget cannot cover is kept sorted for the
+ * frame and built again in a later one, and a scene whose tree alone
+ * passes its share (a hundred thousand shapes stacked in one place) is
+ * drawn in painter's order (`fallback`).
  */
 
 import { room } from '../base/buffers.js';
@@ -55,16 +54,16 @@ const EPS = 1e-9;
 const PAIR_DIRECTIONS = 16;
 /**
  * The work one prepare() may do, in the units of the BSP build's budget
- * (vertex coordinates read; a support point read counts three): about four
- * seconds on the benchmark machine, a third more than the visibility
- * benchmark's largest scene needs at 32 segments (BENCHMARKS.md). Of it the
- * tree of free cuts may take a fifth: a sane scene's tree costs far less,
- * and a pile of shapes all overlapping one another is quadratic to sweep.
+ * (vertex coordinates read; a support point read counts three): a third
+ * more than the visibility benchmark's largest scene, 300 groups of
+ * intersecting primitives at 32 segments, reads in all, so that scene is
+ * built whole in one prepare() (BENCHMARKS.md, "Exact visibility", has its
+ * build time). Of it the tree of free cuts may take a fifth: a sane scene's
+ * tree costs far less, and a pile of shapes all overlapping one another is
+ * quadratic to sweep.
  */
 export const SCENE_BUDGET = 1e9;
 const TREE_SHARE = 0.2;
-/** Thrown inside buildTree when the budget is spent; caught in prepare(). */
-const OVER_BUDGET = new Error('over the scene budget');
 
 export interface Cluster {
   /** Shape ids, ascending. */
@@ -106,6 +105,11 @@ export class ExactVisibility {
   /** What is left of the budget in the prepare() under way, and what it has spent. */
   private left = 0;
   private spent = 0;
+  /**
+   * Set when the tree of free cuts passed its share of the budget: the
+   * build stopped where it was, and prepare() clears what it made.
+   */
+  private treeOver = false;
   /** The clusters prepare() builds (reused). */
   private readonly stale: Cluster[] = [];
   /** Object-space BSPs of meshes that are clusters of their own, shared by every instance of the mesh. */
@@ -148,11 +152,10 @@ export class ExactVisibility {
     if (scene.placementVersion !== this.builtVersion) {
       this.builtVersion = scene.placementVersion;
       this.stats.rebuilds++;
-      try {
-        this.fallback = false;
-        this.buildTree(scene, meshes);
-      } catch (e) {
-        if (e !== OVER_BUDGET) throw e;
+      this.fallback = false;
+      this.treeOver = false;
+      this.buildTree(scene, meshes);
+      if (this.treeOver) {
         this.fallback = true;
         this.clear(scene);
       }
@@ -225,11 +228,19 @@ export class ExactVisibility {
     return bsp;
   }
 
-  /** Counts the tree's work against the budget; past its share, the tree's build stops. */
-  private spend(work: number): void {
+  /**
+   * Counts the tree's work against the budget. Past its share it sets
+   * `treeOver` and returns true: the caller returns at once, and so does
+   * each one above it, up to buildTree.
+   */
+  private spend(work: number): boolean {
     this.spent += work;
     this.left -= work;
-    if (this.spent > TREE_SHARE * this.budget) throw OVER_BUDGET;
+    if (this.spent > TREE_SHARE * this.budget) {
+      this.treeOver = true;
+      return true;
+    }
+    return false;
   }
 
   /** No structure at all (the painter's-order fallback). */
@@ -312,6 +323,13 @@ export class ExactVisibility {
 
   private readonly eye = new Float64Array(3);
 
+  /**
+   * The items, the clusters and the tree of free cuts over them. Running out
+   * of the tree's share of the budget is a state, not an exception: spend()
+   * sets `treeOver` and says so, and every step that spends returns at once,
+   * up to here, so nothing more is read, counted or made; prepare() then
+   * clears what the build had made.
+   */
   private buildTree(scene: SceneState, meshes: readonly (Mesh | null)[]): void {
     const shapes = scene.shapes.filter((s) => s.drawable && (meshes[s.id]?.faceCount ?? 0) > 0);
     const sceneBounds = scene.bounds();
@@ -324,12 +342,13 @@ export class ExactVisibility {
     // a support point read costs three coordinates, as the BSP's budget counts them
     const cost = shapes.map((s) => 3 * supportCost(s));
     const work: SeparateWork = { supports: 0 };
-    shapes.forEach((s, i) => {
-      this.spend(6 * cost[i]!);
+    for (let i = 0; i < n; i++) {
+      const s = shapes[i]!;
+      if (this.spend(6 * cost[i]!)) return;
       box[i * 6] = -support(s, -1, 0, 0); box[i * 6 + 1] = support(s, 1, 0, 0);
       box[i * 6 + 2] = -support(s, 0, -1, 0); box[i * 6 + 3] = support(s, 0, 1, 0);
       box[i * 6 + 4] = -support(s, 0, 0, -1); box[i * 6 + 5] = support(s, 0, 0, 1);
-    });
+    }
     const byX = shapes.map((_, i) => i).sort((a, b) => box[a * 6]! - box[b * 6]! || a - b);
     const parent = shapes.map((_, i) => i);
     const find = (i: number): number => {
@@ -344,14 +363,14 @@ export class ExactVisibility {
       for (let v = u + 1; v < n; v++) {
         const j = byX[v]!;
         // a pile of boxes that all overlap makes this quadratic: the budget stops it
-        if ((++swept & 1023) === 0) this.spend(4096); // an iteration costs about four coordinates read
+        if ((++swept & 1023) === 0 && this.spend(4096)) return; // an iteration costs about four coordinates read
         if (box[j * 6]! > box[i * 6 + 1]! + eps) break;
         if (box[j * 6 + 2]! > box[i * 6 + 3]! + eps || box[i * 6 + 2]! > box[j * 6 + 3]! + eps) continue;
         if (box[j * 6 + 4]! > box[i * 6 + 5]! + eps || box[i * 6 + 4]! > box[j * 6 + 5]! + eps) continue;
         if (find(i) === find(j)) continue;
         work.supports = 0;
         const apart = separate(shapes[i]!, shapes[j]!, eps, plane, work);
-        this.spend((work.supports * (cost[i]! + cost[j]!)) / 2);
+        if (this.spend((work.supports * (cost[i]! + cost[j]!)) / 2)) return;
         if (apart) pairDirs.push({ a: i, b: j, n: plane.slice(0, 3) });
         else parent[find(i)] = find(j);
       }
@@ -392,13 +411,14 @@ export class ExactVisibility {
     const interval = (item: number, x: number, y: number, z: number): void => {
       let a = Infinity, b = -Infinity;
       for (const s of shapesOf[item]!) {
-        this.spend(6 * supportCost(s));
+        if (this.spend(6 * supportCost(s))) return;
         a = Math.min(a, -support(s, -x, -y, -z));
         b = Math.max(b, support(s, x, y, z));
       }
       lo[item] = a;
       hi[item] = b;
     };
+    // the node or item (−1 − item) for a set of items; of no use once treeOver is set
     const build = (set: number[]): number => {
       if (set.length === 1) return -1 - set[0]!;
       for (const it of set) inSet[it] = 1;
@@ -413,7 +433,10 @@ export class ExactVisibility {
       for (const it of set) inSet[it] = 0;
       let best: { back: number[]; front: number[]; plane: number[]; balance: number } | null = null;
       for (const [x, y, z] of dirs) {
-        for (const it of set) interval(it, x!, y!, z!);
+        for (const it of set) {
+          interval(it, x!, y!, z!);
+          if (this.treeOver) return 0;
+        }
         const sorted = set.slice().sort((a, b) => lo[a]! - lo[b]! || a - b);
         let reach = -Infinity;
         for (let k = 0; k + 1 < sorted.length; k++) {
@@ -442,10 +465,13 @@ export class ExactVisibility {
       fronts.push(0);
       backs.push(0);
       backs[node] = build(best.back);
+      if (this.treeOver) return node;
       fronts[node] = build(best.front);
       return node;
     };
-    this.root = this.items.length > 0 ? build(this.items.map((_, i) => i)) : 0;
+    const root = this.items.length > 0 ? build(this.items.map((_, i) => i)) : 0;
+    if (this.treeOver) return;
+    this.root = root;
     this.nodePlane = Float64Array.from(planes);
     this.nodeFront = Int32Array.from(fronts);
     this.nodeBack = Int32Array.from(backs);

@@ -12,7 +12,9 @@ import { SceneState } from '../../src/scene/state.js';
 import { unitBox, unitCone, unitCylinder, unitSphere } from '../../src/tessellate/unit-meshes.js';
 import { orbit } from '../../src/ui/navigate.js';
 import { ClusterBsp } from '../../src/visibility/bsp.js';
+import { ExactVisibility } from '../../src/visibility/exact.js';
 import { separate, support } from '../../src/visibility/support.js';
+import type { TransformNode } from '../../src/x3d/graph.js';
 import { parseXml, x3d } from '../helpers/parse.js';
 import { randomCamera, randomScene, rng } from '../reference/random-scenes.mjs';
 import { frameIds, idDifference, zbufferIds } from '../reference/zbuffer.mjs';
@@ -362,6 +364,63 @@ describe('the work budget', () => {
     expect(r.frame.stats.clusters).toBe(1);
     expect(r.frame.stats.drawn).toBeGreaterThan(100);
     expect(r.frame.stats.clustersSorted).toBe(bsp.sorted ? 1 : 0);
+  });
+
+  it('draws a scene whose tree passes its share in painter\'s order, each face once, and orders it exactly again once it fits', () => {
+    // Ten spheres in a pile: the separating-plane tests of their pairs take
+    // the tree past a fifth of a budget of 5000; set apart, it costs far less.
+    const body = Array.from({ length: 10 }, (_, i) => `<Transform translation="${(i % 3) * 0.1} ${(i % 2) * 0.1} ${i * 0.05}"><Shape><Appearance><Material/></Appearance><Sphere radius="0.3"/></Shape></Transform>`).join('');
+    const state = new SceneState(parseXml(x3d(body)));
+    const moves = state.scene.children as TransformNode[];
+    const tessellation = { segments: 12 };
+    const tight = new Renderer(state, { tessellation });
+    const exact = new ExactVisibility(5000);
+    (tight as unknown as { exact: ExactVisibility }).exact = exact;
+    const camera = new Camera();
+    /** The frame's polygons in draw order: shape and face, and with `xy` their screen vertices. */
+    const drawn = (r: Renderer, xy = false): string[] => {
+      const f = r.frame;
+      return Array.from(f.order.subarray(0, f.count), (p) => `${f.shape[p]} ${f.face[p]}${xy ? ` ${f.xy.subarray(2 * f.start[p]!, 2 * f.start[p + 1]!).join(' ')}` : ''}`);
+    };
+    const faces = 10 * 72; // a sphere of 12 segments and 6 rings
+    /** What the pile's whole tree costs: the work of a structure whose tree fits, less its cluster's. */
+    const treeWork = (): number => {
+      const roomy = new ExactVisibility(10_000);
+      roomy.prepare(state, state.shapes.map((sh) => tight.meshOf(sh.id)));
+      expect(roomy.fallback).toBe(false);
+      return roomy.stats.work - roomy.clusters.reduce((w, c) => (c.dead ? w : w + c.bsp!.work + c.bsp!.peelWork), 0);
+    };
+    const piled = (): void => {
+      tight.render(camera, 160, 120);
+      expect(tight.meshOf(0)!.faceCount).toBe(72);
+      expect(exact.fallback).toBe(true);
+      // the tree stopped at the step that took it past its share, well short of the whole tree
+      expect(exact.stats.work).toBeGreaterThan(1000);
+      expect(exact.stats.work).toBeLessThan(treeWork());
+      const s = tight.frame.stats;
+      expect(s).toMatchObject({ clusters: 1, clustersSorted: 1, splits: 0, polygonsIn: faces, culledOccluded: 0 });
+      // every face once: drawn or culled, and none drawn twice
+      const ids = drawn(tight);
+      expect(new Set(ids).size).toBe(ids.length);
+      expect(s.drawn + s.culledBackface + s.culledFrustum).toBe(faces);
+      expect(s.drawn).toBeGreaterThan(0);
+      // the faces a renderer with painter's order draws, in its order
+      const painter = new Renderer(state, { tessellation, visibility: 'painter' });
+      painter.render(camera, 160, 120);
+      expect(ids).toEqual(drawn(painter));
+    };
+    piled();
+    // apart, the same structure builds its tree again and orders the scene as one with the full budget does
+    moves.forEach((t, i) => state.setField(t, 'translation', [-3.6 + i * 0.8, 0, 0]));
+    tight.render(camera, 160, 120);
+    expect(exact.fallback).toBe(false);
+    expect(tight.frame.stats).toMatchObject({ clusters: 0, clustersSorted: 0, polygonsIn: faces });
+    const roomy = new Renderer(state, { tessellation });
+    roomy.render(camera, 160, 120);
+    expect(drawn(tight, true)).toEqual(drawn(roomy, true));
+    // and piled up again, the fallback once more
+    moves.forEach((t, i) => state.setField(t, 'translation', [(i % 3) * 0.1, (i % 2) * 0.1, i * 0.05]));
+    piled();
   });
 });
 
