@@ -6,7 +6,9 @@
  * budget or was never begun.
  */
 
-import { Build, LEAF, NEST, PLANE, SORTED, budgets, piecesOf, sortedNode, type TreeNode } from './bsp-build.js';
+import { now } from '../base/clock.js';
+import * as build from './bsp-build.js';
+import { Build, PLANE, SORTED, budgets, piecesOf, sortedNode, type TreeNode } from './bsp-build.js';
 import { fragmentArrays, meshFaceArrays, type BspMember, type Layout } from './fragments.js';
 import { farthestFirst } from './painter.js';
 
@@ -33,7 +35,8 @@ export interface BspBuildOptions {
   objectSpace?: boolean;
 }
 
-const now = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
+/** The node kinds as this module's own constants, for the traversal's inner loop (see faces/draw.ts). */
+const { LEAF, NEST } = build;
 
 export class ClusterBsp {
   /** Fragments: vertices (x y z), start offsets, plane, origin, and whether back faces are culled. */

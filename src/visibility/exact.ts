@@ -3,7 +3,7 @@
  * intersecting and cyclically overlapping objects, computed once in world
  * space and only traversed per camera change.
  *
- * It uses what the geometry gives for free (REFERENCES.md, "Visibility without a z-buffer"):
+ * It uses what the geometry gives for free:
  *   - every X3D primitive is convex, and the faces of a convex body need no
  *     order among themselves — back-facing ones first, then front-facing
  *     ones, is right from any eye (a mesh that is not convex is a cluster
