@@ -152,7 +152,7 @@ describe('x3d-svg.iife.js in Chromium', () => {
           // on its way (up to 10 s at 60 Hz; a loaded machine can take a while)
           for (let k = 0; k < 600; k++) {
             await frame();
-            if (k >= 2 && !(v as any).remote?.busy) break;
+            if (k >= 2 && !(v as any).workers.remote?.busy) break;
           }
           await frame();
           // each viewer's gradients have ids of their own: compare the pictures without them
@@ -187,7 +187,7 @@ describe('x3d-svg.iife.js in Chromium', () => {
         // until no frame is on its way (see above)
         for (let k = 0; k < 600; k++) {
           await frame();
-          if (k >= 2 && !(v as any).remote?.busy) break;
+          if (k >= 2 && !(v as any).workers.remote?.busy) break;
         }
         await frame();
         out.push([...host.querySelectorAll('svg > g > path, svg > g > polygon')].filter((p) => p.getAttribute('display') !== 'none')
