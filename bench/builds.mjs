@@ -13,6 +13,7 @@
 // Debian's headless Chromium (frame-rate limit off) it is a Viewer's camera
 // change up to the next animation frame, so the DOM writes, style, layout
 // and paint count.
+import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import { join, resolve } from 'node:path';
@@ -78,10 +79,21 @@ async function sideBySide(run, frames) {
   return { before: median(ms[0]), after: median(ms[1]), ratios };
 }
 
+/** A checkout's commit, and whether it has changes of its own. */
+function commitOf(dir) {
+  try {
+    const head = execFileSync('git', ['-C', dir, 'rev-parse', '--short', 'HEAD'], { encoding: 'utf8' }).trim();
+    const dirty = execFileSync('git', ['-C', dir, 'status', '--porcelain', '--untracked-files=no'], { encoding: 'utf8' }).trim();
+    return dirty ? `${head} with changes` : head;
+  } catch {
+    return 'a build outside git';
+  }
+}
+
 const lines = [];
 const log = (s) => { lines.push(s); console.log(s); };
 log(`x3d-svg, two builds side by side: ${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}, Node ${process.version}.`);
-log(`Before: ${DIRS[0]}; after: ${DIRS[1]}. ${TURNS} turns per row after a warm-up turn; ms per frame are medians over turns; after ÷ before per turn, median (quartiles).`);
+log(`Before: ${commitOf(DIRS[0])}; after: ${commitOf(DIRS[1])}. ${TURNS} turns per row after a warm-up turn; ms per frame are medians over turns; after ÷ before per turn, median (quartiles).`);
 
 // ── Node: the pipeline and the SVG text ──
 const builds = await Promise.all(DIRS.map(async (d) => {

@@ -9,16 +9,18 @@
  *               planes and its clusters' BSPs, back to front
  *   5. faces    back-face cull, clip in homogeneous space, project, shade,
  *               in that order — or, for 'painter', in any order followed
- *               by a sort on centre depth
+ *               by a sort on centre depth (faces/, shade/)
  *
- * and a writer (svg/) turns the frame into a string or updates the DOM.
+ * Then the drawing style (style/draw.ts) makes the frame a picture, and a
+ * writer (svg/) turns it into SVG text or a live <svg>; ARCHITECTURE.md
+ * says what each stage hands to the next.
+ *
  * Nothing here allocates per polygon or per vertex; a frame whose camera,
  * size and scene are unchanged is not recomputed at all.
  */
 
 import { now } from './base/clock.js';
 import type { Mesh } from './geometry/mesh.js';
-import type { MeshGeometryNode, PrimitiveNode } from './x3d/graph.js';
 import { LimitError, count } from './limits.js';
 import { OptionError, resolveRender, type RenderOptions, type ResolvedRenderOptions } from './options.js';
 import { Frame, type FrameStats } from './pipeline/frame.js';
@@ -33,6 +35,7 @@ import { unitMesh, type Detail } from './tessellate/unit-meshes.js';
 import { ExactVisibility } from './visibility/exact.js';
 import { Occlusion } from './visibility/occlusion.js';
 import { paintersOrder } from './visibility/painter.js';
+import type { MeshGeometryNode, PrimitiveNode } from './x3d/graph.js';
 
 /** The coarsest draft level (see Renderer.setDraft). */
 export const DRAFT_LEVELS = 3;
