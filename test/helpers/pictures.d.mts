@@ -1,4 +1,5 @@
 export const STYLES: string[];
+export const VARIANTS: Record<string, Record<string, unknown>>;
 export const WIDTH: number;
 export const HEIGHT: number;
 export function pictureFiles(conformance?: string): string[];

@@ -1,15 +1,23 @@
 // The pictures a refactoring must leave as they are: every scene in scenes/
 // and every fourth NIST conformance scene, drawn in each style by
-// renderToString, and in the shaded and regions styles by a Viewer into a
-// DOM, each reduced to a SHA-256 of its SVG text. Used with any build of
-// the library (the module object `x3dsvg`): scripts/picture-hashes.mjs
-// writes the hashes of one build into test/fixtures/pictures.json, and
-// test/pictures.test.ts holds the sources against them.
+// renderToString and by a Viewer into a DOM, and the scenes of scenes/ with
+// more renderer settings (VARIANTS), each reduced to a SHA-256 of its SVG
+// text. Used with any build of the library (the module object `x3dsvg`):
+// scripts/picture-hashes.mjs writes the hashes of one build into
+// test/fixtures/pictures.json, and test/pictures.test.ts holds the sources
+// against them.
 import { createHash } from 'node:crypto';
 import { readFileSync, readdirSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 
 export const STYLES = ['shaded', 'regions', 'pen-and-ink'];
+/** More renderer settings, drawn for the scenes of scenes/ in the shaded style (each named in the key). */
+export const VARIANTS = {
+  painter: { visibility: 'painter' },
+  flat: { shading: 'flat', seamOverlap: 0 },
+  'seed-overlap-2': { tessellation: 'seed', seamOverlap: 2 },
+  'precision-3': { precision: 3, shadingTolerance: 0.5 },
+};
 export const WIDTH = 240, HEIGHT = 180;
 
 /** The scene files drawn, in a fixed order: scenes/*.x3d, then every fourth conformance scene. */
@@ -35,34 +43,41 @@ const sha = (s) => createHash('sha256').update(s).digest('hex').slice(0, 24);
  */
 export async function pictureHashes(x3dsvg, files, document) {
   const out = {};
+  const draw = (text, options) => {
+    try {
+      return x3dsvg.renderToString(text, { parser: 'xml', width: WIDTH, height: HEIGHT, ...options });
+    } catch (e) {
+      return `error: ${e.message}`;
+    }
+  };
   for (const f of files) {
     const text = readFileSync(f, 'utf8');
     const name = f.replace(/^.*?(scenes|conformance)\//, '$1/');
     for (const style of STYLES) {
-      let svg;
-      try {
-        svg = x3dsvg.renderToString(text, { parser: 'xml', width: WIDTH, height: HEIGHT, style });
-      } catch (e) {
-        svg = `error: ${e.message}`;
-      }
-      out[`${name} ${style}`] = sha(svg);
-      if (!document || style === 'pen-and-ink') continue;
-      const host = document.createElement('div');
-      document.body.appendChild(host);
-      let v;
-      try {
-        v = new x3dsvg.Viewer(host, { width: WIDTH, height: HEIGHT, style, adaptive: false, interactive: false, parser: 'xml' });
-        await v.styleReady;
-        v.load(text, { file: name });
-        // the live writer's ids carry a tag of the page and a count of writers
-        out[`${name} ${style} dom`] = sha(host.innerHTML.replace(/x3dsvg[a-z0-9]+-\d+-/g, 'x3dsvg-'));
-      } catch (e) {
-        out[`${name} ${style} dom`] = sha(`error: ${e.message}`);
-      } finally {
-        v?.destroy();
-        host.remove();
-      }
+      out[`${name} ${style}`] = sha(draw(text, { style }));
+      if (document) out[`${name} ${style} dom`] = await domHash(x3dsvg, document, text, name, style);
     }
+    if (!name.startsWith('scenes/')) continue;
+    for (const [variant, options] of Object.entries(VARIANTS)) out[`${name} shaded ${variant}`] = sha(draw(text, options));
   }
   return out;
+}
+
+/** A Viewer's <svg> after loading the scene, as a hash. */
+async function domHash(x3dsvg, document, text, name, style) {
+  const host = document.createElement('div');
+  document.body.appendChild(host);
+  let v;
+  try {
+    v = new x3dsvg.Viewer(host, { width: WIDTH, height: HEIGHT, style, adaptive: false, interactive: false, parser: 'xml' });
+    await v.styleReady;
+    v.load(text, { file: name });
+    // the live writer's ids carry a tag of the page and a count of writers
+    return sha(host.innerHTML.replace(/x3dsvg[a-z0-9]+-\d+-/g, 'x3dsvg-'));
+  } catch (e) {
+    return sha(`error: ${e.message}`);
+  } finally {
+    v?.destroy();
+    host.remove();
+  }
 }
