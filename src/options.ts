@@ -274,11 +274,13 @@ export interface ResolvedOutput {
 
 export const DEFAULT_SIZE = 512;
 
-export function resolveOutput(o: OutputOptions): ResolvedOutput {
+/** `more` checks a caller's own options between the style and the pen (the Viewer's workers). */
+export function resolveOutput(o: OutputOptions, more?: () => void): ResolvedOutput {
   const width = checkSize('width', o.width, DEFAULT_SIZE);
   const height = checkSize('height', o.height, DEFAULT_SIZE);
   const precision = checkPrecision(o.precision);
   const style = checkStyle(o.style);
+  more?.();
   const pen = resolvePen(o.pen);
   const background = checkBackground(o.background, style === 'shaded' ? '#000000' : '#ffffff');
   return { width, height, precision, style, pen, background };
@@ -369,15 +371,28 @@ export interface ViewerOptions extends OutputOptions, Pick<ParseOptions, 'parser
  */
 export const AUTO_WORKER_MS = 25;
 
-/** The Viewer's own options (beside the output options), checked. */
-export function checkViewer(o: ViewerOptions): void {
-  if (o.worker !== undefined && o.worker !== true && o.worker !== false && o.worker !== 'auto') {
-    throw new OptionError(`worker must be true, false or 'auto' (got ${JSON.stringify(o.worker)})`);
-  }
-  if (o.workers !== undefined && !(Number.isInteger(o.workers) && o.workers >= 1 && o.workers <= 16)) {
-    throw new OptionError(`workers must be a whole number 1–16 (got ${String(o.workers)})`);
-  }
+/** The Viewer's own options, checked, with their defaults. */
+export interface ResolvedViewer extends ResolvedOutput {
+  interactive: boolean;
+  adaptive: boolean;
+  worker: boolean | 'auto';
+  workers: number;
+}
+
+/** The Viewer's options: the output options, then its own, checked in that order, with their defaults. */
+export function resolveViewer(o: ViewerOptions): ResolvedViewer {
+  const out = resolveOutput(o, () => {
+    if (o.worker !== undefined && o.worker !== true && o.worker !== false && o.worker !== 'auto') {
+      throw new OptionError(`worker must be true, false or 'auto' (got ${JSON.stringify(o.worker)})`);
+    }
+    if (o.workers !== undefined && !(Number.isInteger(o.workers) && o.workers >= 1 && o.workers <= 16)) {
+      throw new OptionError(`workers must be a whole number 1–16 (got ${String(o.workers)})`);
+    }
+  });
   if (o.navigation !== undefined) checkMode(o.navigation);
+  return {
+    ...out, interactive: o.interactive !== false, adaptive: o.adaptive !== false, worker: o.worker ?? false, workers: o.workers ?? 1,
+  };
 }
 
 export function checkMode(mode: NavigationMode): void {

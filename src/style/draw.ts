@@ -5,9 +5,9 @@
  * go through here (the picture itself: picture.ts); each style is a module
  * of its own:
  *
- *   shaded       shaded.ts     the frame's polygons as they are
- *   regions      regions.ts    the planar map, flat, one path per fill
- *   pen-and-ink  pen.ts        the planar map in ink strokes and outlines
+ *   shaded       shaded.ts       the frame's polygons as they are
+ *   regions      regions.ts      the planar map, flat, one path per fill
+ *   pen-and-ink  pen-and-ink.ts  the planar map in ink strokes and outlines
  *
  * The last two share their writers (layered.ts); the code that draws them
  * (styles.ts) is large and most pages never use it, so it is passed in
@@ -36,9 +36,10 @@ export function drawPicture(
   return { style, frame: renderer.frame, layers: styles.drawStyle(renderer, style, precision, pen) };
 }
 
-/** A picture made elsewhere (a worker's frame and layers). */
-export function pictureOf(style: Style, frame: Frame, layers: Layers | null): Picture {
-  return { style, frame, layers: style === 'shaded' ? null : layers };
+/** A picture made elsewhere (a worker's frame and layers); null for a layered style without its layers. */
+export function pictureOf(style: Style, frame: Frame, layers: Layers | null): Picture | null {
+  if (style === 'shaded') return { style, frame, layers: null };
+  return layers ? { style, frame, layers } : null;
 }
 
 /** The picture as one standalone SVG document. */

@@ -10,8 +10,8 @@
  * Both need the frame flat-shaded and without seam overlap (the map is of
  * the faces as they are), which options.ts's renderOptionsFor() sets. This
  * module and what it imports are loaded when a picture first needs them
- * (ui/lazy.ts; x3d-svg.styles.js for the script-tag bundle); picture.ts is
- * the stage that calls it.
+ * (ui/lazy.ts; x3d-svg.styles.js for the script-tag bundle); draw.ts is the
+ * stage that calls it.
  */
 
 import { now } from '../base/clock.js';

@@ -15,7 +15,7 @@
 
 import type { FrameStats } from '../pipeline/frame.js';
 import {
-  AUTO_WORKER_MS, NAVIGATION_MODES as MODES, checkMode, checkSize, checkViewer, renderOptionsFor, resolveOutput,
+  AUTO_WORKER_MS, NAVIGATION_MODES as MODES, checkMode, checkSize, renderOptionsFor, resolveViewer,
   type NavigationMode, type PenOptions, type Style, type ViewerOptions,
 } from '../options.js';
 import { now } from '../base/clock.js';
@@ -73,6 +73,8 @@ export class Viewer {
   private destroyed = false;
   private readonly desc: SVGDescElement;
   private readonly options: ViewerOptions;
+  /** Pointer, wheel and keyboard navigation (options.interactive). */
+  private readonly interactive: boolean;
   private width: number;
   private height: number;
   private readonly precision: number;
@@ -99,8 +101,8 @@ export class Viewer {
   /** `target`: an <svg> to draw into, or an element to put a new <svg> in. */
   constructor(target: Element, options: ViewerOptions = {}) {
     this.options = options;
-    const out = resolveOutput(options);
-    checkViewer(options);
+    const out = resolveViewer(options);
+    this.interactive = out.interactive;
     this.width = out.width;
     this.height = out.height;
     this.precision = out.precision;
@@ -113,7 +115,7 @@ export class Viewer {
       this.svg = target.ownerDocument.createElementNS(SVG_NS, 'svg') as SVGSVGElement;
       target.appendChild(this.svg);
     }
-    const interactive = options.interactive !== false;
+    const interactive = out.interactive;
     this.svg.setAttribute('role', interactive ? 'application' : 'img');
     this.svg.setAttribute('aria-roledescription', '3D scene');
     this.svg.setAttribute('aria-label', 'X3D scene');
@@ -123,8 +125,8 @@ export class Viewer {
       get renderer() { return viewer.renderer; },
       get transitioning() { return viewer.transition !== null; },
       requestRender: () => this.requestRender(),
-    }, options.adaptive !== false);
-    this.workers = new WorkerLink(options, this.style, this.precision, {
+    }, out.adaptive);
+    this.workers = new WorkerLink(options, out, {
       frame: (frame, styled, askedAt) => this.show(() => pictureOf(this.style, frame, styled), askedAt),
       report: (e) => this.report(e),
       failed: () => {
@@ -275,7 +277,7 @@ export class Viewer {
     const before = this.navMode;
     this.navMode = mode;
     // NONE leaves touch scrolling to the page
-    if (this.options.interactive !== false) this.svg.style.touchAction = mode === 'NONE' ? '' : 'none';
+    if (this.interactive) this.svg.style.touchAction = mode === 'NONE' ? '' : 'none';
     if (mode === 'EXAMINE') this.handler = examine(this.host);
     else if (mode === 'NONE') this.handler = none;
     else {
@@ -495,7 +497,7 @@ export class Viewer {
     if (info.length) parts.push(info.join(' '));
     const vps = this.viewpoints;
     if (vps.length) parts.push(`Viewpoints: ${vps.join(', ')}.`);
-    if (this.options.interactive !== false) {
+    if (this.interactive) {
       parts.push('Drag to turn, scroll or pinch to zoom; arrow keys turn, + and − zoom, Home resets, Page Up and Page Down change Viewpoint, A shows all.');
     }
     this.desc.textContent = parts.join(' ');

@@ -6,7 +6,7 @@
  * on the page again.
  */
 
-import { AUTO_WORKER_MS, type Style, type ViewerOptions } from '../options.js';
+import { AUTO_WORKER_MS, type ResolvedViewer, type ViewerOptions } from '../options.js';
 import { RemoteFrames, type RemoteStyled } from '../parallel/remote.js';
 import type { Frame } from '../pipeline/frame.js';
 import type { Renderer } from '../render.js';
@@ -32,8 +32,8 @@ export class WorkerLink {
   /** The draft level of the last worker frame shown. */
   shownDraft = 0;
 
-  constructor(private readonly options: ViewerOptions, private readonly style: Style, private readonly precision: number,
-    private readonly host: WorkerHost) {}
+  /** `options`: as given, for the workers' own Renderer; `settings`: the same resolved. */
+  constructor(private readonly options: ViewerOptions, private readonly settings: ResolvedViewer, private readonly host: WorkerHost) {}
 
   /** Frames come from workers. */
   get active(): boolean {
@@ -54,15 +54,15 @@ export class WorkerLink {
     this.destroy();
     this.source = scene;
     this.state = state;
-    const mode = this.options.worker ?? false;
+    const mode = this.settings.worker;
     if (mode === false || (mode === 'auto' && cost < AUTO_WORKER_MS)) return;
     if (typeof Worker !== 'function') {
       if (mode === true) this.host.report(new Error('Web Workers are not available here: frames are computed on the page'));
       return;
     }
-    const groups = this.style === 'shaded' ? Math.min(16, this.options.workers ?? 1) : 1;
+    const groups = this.settings.style === 'shaded' ? this.settings.workers : 1;
     try {
-      this.remote = new RemoteFrames(scene, this.options, this.precision, {
+      this.remote = new RemoteFrames(scene, this.options, this.settings.precision, {
         onFrame: (frame, styled, askedAt, _ms, draft) => {
           try {
             this.shownDraft = draft;
@@ -86,7 +86,7 @@ export class WorkerLink {
 
   /** 'auto' weighs again once the style's code is here and its cost is known. */
   reconsider(renderer: Renderer, cost: number): void {
-    if (this.options.worker === 'auto' && this.source && this.state) this.start(this.source, this.state, renderer, cost);
+    if (this.settings.worker === 'auto' && this.source && this.state) this.start(this.source, this.state, renderer, cost);
   }
 
   /** Asks for the frame of this camera; edits made on the page's copy (setField) go to the workers first, as a new scene. */

@@ -162,6 +162,11 @@ describe('Viewer in the regions and pen-and-ink styles', () => {
   it('rejects an unknown style by name and leaves the page alone', () => {
     const host = document.createElement('div');
     expect(() => new Viewer(host, { style: 'sketch' as never })).toThrow(/style must be one of/);
+    // several bad options: the first in the order size, precision, style, workers, pen, background, navigation
+    expect(() => new Viewer(host, { worker: 'x' as never, pen: 5 as never })).toThrow(/worker must be true, false or 'auto'/);
+    expect(() => new Viewer(host, { workers: 0, background: '??' })).toThrow(/workers must be a whole number/);
+    expect(() => new Viewer(host, { style: 'sketch' as never, worker: 'x' as never })).toThrow(/style must be one of/);
+    expect(() => new Viewer(host, { pen: 5 as never, navigation: 'SWIM' as never })).toThrow(/pen must be an object/);
     expect(host.children.length).toBe(0);
   });
 });
