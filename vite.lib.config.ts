@@ -32,7 +32,7 @@ const TWINS: Record<string, string> = {
 function twins(mode: string): Plugin {
   // the styles script and the worker are the real thing: they carry the styles' code themselves
   const swapped = mode === 'styles' || mode === 'worker'
-    ? Object.fromEntries(Object.entries(TWINS).filter(([from]) => !from.endsWith('link.ts'))) : TWINS;
+    ? Object.fromEntries(Object.entries(TWINS).filter(([from]) => from !== here('./src/style/link.ts'))) : TWINS;
   return {
     name: 'script-tag-twins',
     enforce: 'pre',

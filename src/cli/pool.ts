@@ -17,6 +17,7 @@
  * summary line ends the run.
  */
 
+import { now } from '../base/clock.js';
 import { existsSync } from 'node:fs';
 import { constants } from 'node:os';
 import { fileURLToPath } from 'node:url';
@@ -261,7 +262,7 @@ class Report {
   failed = 0;
   private written = 0;
   private byWorkers = 0;
-  private readonly start = performance.now();
+  private readonly start = now();
   private drawnAt = -Infinity;
   /** The bar is on the screen (messages clear it first). */
   private shown = false;
@@ -309,7 +310,7 @@ class Report {
 
   finish(interrupted: boolean): void {
     this.clear();
-    const total = this.batch.tasks.length, s = (performance.now() - this.start) / 1000;
+    const total = this.batch.tasks.length, s = (now() - this.start) / 1000;
     const frames = interrupted ? `${this.done} of ${total} frames` : plural(total, 'frame');
     // how many the workers drew: a short batch may be done before they are ready
     const threads = plural(this.batch.jobs, 'thread') + (this.batch.jobs > 1 ? `, ${this.byWorkers} by workers` : '');
@@ -319,7 +320,7 @@ class Report {
 
   private draw(): void {
     if (!this.io.tty) return;
-    const t = performance.now(), total = this.batch.tasks.length;
+    const t = now(), total = this.batch.tasks.length;
     if (this.shown && t - this.drawnAt < REDRAW_MS && this.done < total) return;
     this.drawnAt = t;
     const filled = total > 0 ? Math.round((BAR * this.done) / total) : BAR;

@@ -54,6 +54,8 @@ export class FaceScratch {
   readonly matrix = mat4.create();
   readonly eye = new Float64Array(3);
   readonly world = new Float64Array(6);
+  /** A point on screen, for the seams' measures. */
+  readonly onScreen = new Float64Array(2);
   readonly clipper = new Clipper(FACE_CLIP);
   /** The Gouraud pieces and their buffers (pieces[0]: the projected polygon being drawn). */
   readonly strips = new Strips();
@@ -143,7 +145,11 @@ export class FacePass {
 
   constructor(readonly frame: Frame) {}
 
-  /** Largest colour error a gradient may leave, 0–1. */
+  /** Largest colour error a gradient may leave, 0–1 (the strips keep it). */
+  get tolerance(): number {
+    return this.t.strips.tolerance;
+  }
+
   set tolerance(v: number) {
     this.t.strips.tolerance = v;
   }

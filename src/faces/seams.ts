@@ -292,7 +292,7 @@ export function roomOnEdges(mesh: Mesh, f: number, before: number, after: number
     const e = side === 0 ? before : after;
     if (e < 0) continue;
     for (let end = 0; end < 2; end++) {
-      const v = mesh.indices[a + ((e + end) % n)]! * 3, xy = t.world;
+      const v = mesh.indices[a + ((e + end) % n)]! * 3, xy = t.onScreen;
       if (!(mat4.projectInto(xy, 0, m, pos[v]!, pos[v + 1]!, pos[v + 2]!) > 0)) return 0;
       room = Math.min(room, Math.hypot(xy[0]! - x, xy[1]! - y));
     }

@@ -15,6 +15,7 @@
  * polygons merged back to front by centre depth (mergeFrames).
  */
 
+import { now } from '../base/clock.js';
 import type { Layers } from '../style/picture.js';
 import type { OutputOptions } from '../options.js';
 import { Frame } from '../pipeline/frame.js';
@@ -105,7 +106,7 @@ export class RemoteFrames {
   request(camera: Camera, width: number, height: number, draft: number): void {
     if (this.destroyed) return;
     const req: FrameRequest = { type: 'frame', id: this.next++, camera: camera.snapshot(new Float64Array(12)), width, height, draft };
-    this.askedAt.set(req.id, performance.now());
+    this.askedAt.set(req.id, now());
     if (this.inFlight) {
       if (this.waiting) {
         // the change it replaces was asked for first: the picture answers that one too
@@ -160,7 +161,7 @@ export class RemoteFrames {
       this.waiting = null;
       this.send(w);
     }
-    const asked = this.askedAt.get(m.id) ?? performance.now();
+    const asked = this.askedAt.get(m.id) ?? now();
     this.askedAt.delete(m.id);
     const failed = parts.find((p) => p.type === 'error');
     if (failed && failed.type === 'error') {

@@ -6,6 +6,7 @@
  * frame for it; the page only writes the DOM.
  */
 
+import { now } from '../base/clock.js';
 import { renderOptionsFor, type PenOptions, type Style } from '../options.js';
 import { Renderer } from '../render.js';
 import { Camera } from '../scene/camera.js';
@@ -45,7 +46,7 @@ export function serve(port: Port): void {
       return;
     }
     if (!renderer) return;
-    const t0 = performance.now();
+    const t0 = now();
     try {
       const c = m.camera;
       camera.position.set(c.subarray(0, 3));
@@ -55,13 +56,13 @@ export function serve(port: Port): void {
       camera.near = c[11]!;
       renderer.setDraft(m.draft);
       if (!renderer.render(camera, m.width, m.height)) {
-        port.postMessage({ type: 'frame', id: m.id, changed: false, workMs: performance.now() - t0 });
+        port.postMessage({ type: 'frame', id: m.id, changed: false, workMs: now() - t0 });
         return;
       }
       const styled = drawPicture(renderer, style, precision, pen, styles)!.layers;
       const { packed, transfer } = packFrame(renderer.frame);
       port.postMessage({
-        type: 'frame', id: m.id, changed: true, frame: packed, workMs: performance.now() - t0,
+        type: 'frame', id: m.id, changed: true, frame: packed, workMs: now() - t0,
         ...(styled ? { styled: { layers: styled.layers, patterns: styled.patterns, stats: styled.stats } } : {}),
       }, transfer);
     } catch (err) {

@@ -7,6 +7,7 @@
  * of most frames pass with no clipping work at all.
  */
 
+import { room } from '../base/buffers.js';
 import type { View } from './view.js';
 
 export const OUT_NEAR = 1;
@@ -76,10 +77,8 @@ export class Clipper {
   /** Makes room for a polygon of n vertices (each plane adds at most one). */
   reserve(n: number): void {
     const need = (n + PLANES.length) * this.stride;
-    if (this.points.length < need) {
-      this.points = new Float64Array(need * 2);
-      this.spare = new Float64Array(need * 2);
-    }
+    this.points = room(this.points, need);
+    this.spare = room(this.spare, need);
   }
 
   /**

@@ -23,6 +23,7 @@
  * (maxPolygons).
  */
 
+import { room } from '../base/buffers.js';
 import { LimitError, count } from '../limits.js';
 import { limitOf, type Limits } from '../options.js';
 import * as mat4 from '../math/mat4.js';
@@ -458,7 +459,7 @@ export class SceneState {
   private refresh(all: boolean): void {
     // Transform instances, parents first: one matrix product each, and only where something above changed.
     const nodes = this.transformNodes, parents = this.transformParents, worlds = this.worlds, changed = this.changed;
-    if (this.moved.length < nodes.length) this.moved = new Uint8Array(nodes.length);
+    this.moved = room(this.moved, nodes.length);
     const moved = this.moved;
     for (let i = 0; i < nodes.length; i++) {
       const parent = parents[i]!;

@@ -33,7 +33,7 @@
  * drawn thicker (accented outlines).
  */
 
-import { room } from '../base/buffers.js';
+import { grow, room } from '../base/buffers.js';
 import * as mat4 from '../math/mat4.js';
 import { bitReverse, valueNoise } from './noise.js';
 import { DEFAULT_PEN, type PenOptions } from '../options.js';
@@ -255,7 +255,7 @@ class Pen {
 
   /** The face polygon (this.poly, n corners) as the piece to hatch. */
   private copyPiece(n: number): number {
-    if (this.piece.length < this.poly.length) this.piece = new Float64Array(this.poly.length);
+    this.piece = room(this.piece, this.poly.length);
     this.piece.set(this.poly.subarray(0, n * 6));
     return n;
   }
@@ -409,11 +409,7 @@ class Pen {
     }
     for (let i = 0; i + 1 < count; i += 2) {
       const A = (order ? order[i]! : i) * 6, B = (order ? order[i + 1]! : i + 1) * 6;
-      if (this.seg.length < (this.segCount + 1) * SEG) {
-        const grown = new Float64Array(this.seg.length * 2);
-        grown.set(this.seg);
-        this.seg = grown;
-      }
+      this.seg = grow(this.seg, (this.segCount + 1) * SEG);
       const o = this.segCount++ * SEG, seg = this.seg;
       for (let j = 0; j < 6; j++) {
         seg[o + j] = cross[A + j]!;

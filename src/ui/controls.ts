@@ -17,6 +17,7 @@
  * can draw full quality as soon as the user lets go.
  */
 
+import { now } from '../base/clock.js';
 import type { Camera } from '../scene/camera.js';
 import { orbit, pan, zoom } from './navigate.js';
 
@@ -166,7 +167,7 @@ export function attachControls(
   };
   const startLoop = (): void => {
     if (running || typeof requestAnimationFrame !== 'function') return;
-    lastTick = performance.now();
+    lastTick = now();
     running = requestAnimationFrame(loop);
   };
   const picture = (e: PointerEvent | MouseEvent): Float64Array => {

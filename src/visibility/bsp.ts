@@ -6,6 +6,7 @@
  * budget or was never begun.
  */
 
+import { room } from '../base/buffers.js';
 import { now } from '../base/clock.js';
 import * as build from './bsp-build.js';
 import { Build, PLANE, SORTED, budgets, piecesOf, sortedNode, type TreeNode } from './bsp-build.js';
@@ -236,11 +237,9 @@ export class ClusterBsp {
   /** The fallback order: fragments drawn from the eye's side, farthest centroid first. */
   private farToNear(eye: Float64Array, out: Uint32Array, count: number): number {
     const ex = eye[0]!, ey = eye[1]!, ez = eye[2]!, planes = this.planes, c = this.centroids;
-    if (distances.length < this.fragments) {
-      distances = new Float64Array(this.fragments * 2);
-      picked = new Uint32Array(this.fragments * 2);
-      ranked = new Uint32Array(this.fragments * 2);
-    }
+    distances = room(distances, this.fragments);
+    picked = room(picked, this.fragments);
+    ranked = room(ranked, this.fragments);
     let m = 0;
     for (let g = 0; g < this.fragments; g++) {
       const q = g * 4;

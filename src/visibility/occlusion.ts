@@ -48,9 +48,9 @@ export class Occlusion {
   run(x: ExactVisibility, view: View, shapes: readonly ShapeInstance[], meshes: readonly (Mesh | null)[], visible: Uint8Array): number {
     const n = x.count;
     if (this.hidden.length < n) {
-      this.hidden = new Uint8Array(n * 2);
-      this.rectState = new Uint8Array(n * 2);
-      this.rects = new Float64Array(n * 8);
+      this.hidden = room(this.hidden, n);
+      this.rectState = room(this.rectState, n);
+      this.rects = room(this.rects, 4 * n);
     }
     this.hidden.fill(0, 0, n);
     if (n < MIN_ITEMS) return 0;

@@ -13,6 +13,7 @@
  * order so the same input always gives the same picture.
  */
 
+import { room } from '../base/buffers.js';
 import type { Frame } from '../pipeline/frame.js';
 
 let keys = new Uint32Array(256);
@@ -31,11 +32,9 @@ export function paintersOrder(frame: Frame): void {
  * values (as float32) keep their index order.
  */
 export function farthestFirst(values: Float64Array, n: number, order: Uint32Array): void {
-  if (keys.length < n) {
-    keys = new Uint32Array(n * 2);
-    keysB = new Uint32Array(n * 2);
-    tmp = new Uint32Array(n * 2);
-  }
+  keys = room(keys, n);
+  keysB = room(keysB, n);
+  tmp = room(tmp, n);
   for (let i = 0; i < n; i++) {
     // Non-negative floats (depths are W ≥ near after clipping) have IEEE
     // bits that sort like unsigned integers; inverting them puts the

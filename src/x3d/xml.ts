@@ -11,7 +11,6 @@
 
 import { separatesValues } from './fields.js';
 
-/** The limits a document's text can go past (../limits.ts). */
 import type { LimitName } from '../options.js';
 
 export interface XmlElement {

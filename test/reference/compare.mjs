@@ -2,7 +2,7 @@
 //
 // Our SVG is rasterized by a real SVG rasterizer (resvg) at the reference's
 // size, once as drawn and once as an object-ID picture (each shape one flat
-// colour, anti-aliasing off). The metrics, kept apart as REFERENCES.md asks:
+// colour, anti-aliasing off). The metrics, visibility kept apart from shading:
 //   wrongObject   fraction of covered pixels (by either picture) whose
 //                 object differs, centre sample against ID picture;
 //   wrongInterior the same over pixels away from any outline (the pixel and
