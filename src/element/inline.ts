@@ -10,6 +10,7 @@
  */
 
 import { NODE_SPECS, OTHER_X3D_NODES, STATEMENTS, fieldNameIgnoringCase } from '../x3d/nodes.js';
+import { X3D4_NODES } from '../x3d/x3d4-nodes.js';
 
 const NAMES = new Map<string, string>();
 for (const name of [...NODE_SPECS.keys(), ...OTHER_X3D_NODES, ...STATEMENTS, 'X3D', 'Scene', 'head', 'meta', 'component', 'unit']) {
@@ -17,10 +18,45 @@ for (const name of [...NODE_SPECS.keys(), ...OTHER_X3D_NODES, ...STATEMENTS, 'X3
 }
 const ATTRIBUTES = new Map([['def', 'DEF'], ['use', 'USE'], ['containerfield', 'containerField']]);
 
-/** Node types that take no child nodes (besides metadata, which pages do not write inline). */
-const LEAVES = new Set([...NODE_SPECS.values()]
-  .filter((s) => !s.fields.some((f) => f.accepts !== undefined && f.accepts !== 'metadata'))
-  .map((s) => s.name));
+/** Elements that hold whatever is written inside them: the document's own, and the statements that hold nodes. */
+const HOLDERS = new Set(['X3D', 'Scene', 'head', 'ProtoDeclare', 'ProtoInterface', 'ProtoBody', 'ExternProtoDeclare', 'field', 'fieldValue']);
+
+/** A node type's fields that hold nodes (metadata always among them), from X3D 4.0, else from the node table. */
+function nodeFields(name: string): ReadonlySet<string> | null {
+  const x3d4 = X3D4_NODES[name];
+  if (x3d4) return new Set(['metadata', ...x3d4[1].split(' ').filter(Boolean)]);
+  const spec = NODE_SPECS.get(name);
+  if (spec) return new Set(spec.fields.filter((f) => f.accepts !== undefined).map((f) => f.name));
+  return null;
+}
+
+const FIELDS = new Map<string, ReadonlySet<string> | null>();
+const fieldsOf = (name: string): ReadonlySet<string> | null => {
+  if (!FIELDS.has(name)) FIELDS.set(name, nodeFields(name));
+  return FIELDS.get(name)!;
+};
+
+/** The field of its parent a node goes into: its containerField, or its type's default. */
+const containerOf = (el: Element, name: string): string | null =>
+  el.getAttribute('containerfield') ?? X3D4_NODES[name]?.[0] ?? NODE_SPECS.get(name)?.containerField ?? null;
+
+/**
+ * Whether `parent` (named `name`) holds `child` where the HTML parser put
+ * it. A node that holds no nodes (most of them) holds nothing; one that
+ * does holds a node only in one of its node fields; a USE node is a
+ * reference and holds nothing. Unknown elements and the statements keep
+ * what is in them.
+ */
+function holds(parent: Element, name: string, child: Element): boolean {
+  if (HOLDERS.has(name)) return true;
+  if (parent.hasAttribute('use')) return false;
+  const fields = fieldsOf(name);
+  if (fields === null) return !STATEMENTS.has(name); // ROUTE, IMPORT, EXPORT, IS, connect hold no nodes
+  const childName = NAMES.get(child.localName.toLowerCase()) ?? child.localName;
+  if (STATEMENTS.has(childName)) return fields.size > 1 || childName === 'IS'; // IS, field … inside the nodes that take them
+  const container = containerOf(child, childName);
+  return container !== null && fields.has(container);
+}
 
 const escape = (v: string): string =>
   v.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/"/g, '&quot;').replace(/\n/g, '&#10;');
@@ -28,11 +64,16 @@ const escape = (v: string): string =>
 /** The X3D document an inline `<X3D>` element holds, as XML text. */
 export function inlineX3DText(x3d: Element): string {
   const out: string[] = [];
-  write(x3d, out, '');
+  for (const stray of write(x3d, out, '')) write(stray, out, '');
   return out.join('');
 }
 
-function write(el: Element, out: string[], indent: string): void {
+/**
+ * Writes `el` and what it holds; returns, in order, the elements the HTML
+ * parser put inside it that it cannot hold: they follow it, as the author
+ * meant, and its parent takes them or passes them on.
+ */
+function write(el: Element, out: string[], indent: string): Element[] {
   const name = NAMES.get(el.localName.toLowerCase()) ?? el.localName;
   out.push(indent, '<', name);
   for (const a of Array.from(el.attributes)) {
@@ -40,16 +81,18 @@ function write(el: Element, out: string[], indent: string): void {
     if (name === 'X3D' && (attr === 'width' || attr === 'height' || attr === 'style' || attr === 'class' || attr === 'id')) continue;
     out.push(' ', attr, '="', escape(a.value), '"');
   }
-  const children = Array.from(el.children).filter((c) => c.localName !== 'x3d-svg');
-  // a USE node is a reference: whatever the parser put inside it came after it
-  const leaf = LEAVES.has(name) || el.hasAttribute('use');
-  const inner = leaf ? [] : children;
-  if (inner.length === 0) out.push('/>\n');
-  else {
-    out.push('>\n');
-    for (const c of inner) write(c, out, indent + '  ');
-    out.push(indent, '</', name, '>\n');
+  const queue = Array.from(el.children).filter((c) => c.localName !== 'x3d-svg');
+  const inner: string[] = [], strays: Element[] = [];
+  // what a child cannot hold comes right after it, before the child's own next siblings
+  while (queue.length > 0) {
+    const c = queue.shift()!;
+    if (!holds(el, name, c)) {
+      strays.push(c);
+      continue;
+    }
+    queue.unshift(...write(c, inner, indent + '  '));
   }
-  // the children the HTML parser put inside a leaf follow it instead
-  if (leaf) for (const c of children) write(c, out, indent);
+  if (inner.length === 0) out.push('/>\n');
+  else out.push('>\n', ...inner, indent, '</', name, '>\n');
+  return strays;
 }

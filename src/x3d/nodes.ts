@@ -9,6 +9,7 @@
 import type { FieldType, FieldValue, Range } from './fields.js';
 import type { X3DNode } from './graph.js';
 import { checkMeshGeometry, type NodeIssue } from './indices.js';
+import { X3D4_NODES } from './x3d4-nodes.js';
 
 /** Which SFNode/MFNode fields a node may be put into. */
 export type NodeKind =
@@ -315,46 +316,14 @@ export function fieldNameIgnoringCase(nodeType: string, field: string): string |
 }
 
 /**
- * Every other node type of ISO/IEC 19775-1 (v3.3 and v4.0). A name on this
- * list is a real X3D node that x3d-svg does not draw yet; a name on neither
- * list is a typing error or a foreign element.
+ * Every other node type of ISO/IEC 19775-1: X3D 4.0's (x3d4-nodes.ts,
+ * which holds the 3.3 nodes too), and EnvironmentLight of 4.1. A name on
+ * this list is a real X3D node that x3d-svg does not draw yet; a name on
+ * neither list is a typing error or a foreign element.
  */
-export const OTHER_X3D_NODES: ReadonlySet<string> = new Set((
-  'Anchor Arc2D ArcClose2D AudioClip Background BallJointCollidableOffset Billboard BlendedVolumeStyle BooleanFilter ' +
-  'BooleanSequencer BooleanToggle BooleanTrigger BoundaryEnhancementVolumeStyle BoundedPhysicsModel CADAssembly CADFace ' +
-  'CADLayer CADPart CartoonVolumeStyle Circle2D ClipPlane CollidableOffset CollidableShape Collision CollisionCollection ' +
-  'CollisionSensor CollisionSpace ColorChaser ColorDamper ColorInterpolator ComposedCubeMapTexture ' +
-  'ComposedShader ComposedTexture3D ComposedVolumeStyle ConeEmitter Contact Contour2D ContourPolyline2D ' +
-  'CoordinateChaser CoordinateDamper CoordinateDouble CoordinateInterpolator CoordinateInterpolator2D CylinderSensor ' +
-  'DISEntityManager DISEntityTypeMapping Disk2D DoubleAxisHingeJoint EaseInEaseOut EdgeEnhancementVolumeStyle ' +
-  'EspduTransform ExplosionEmitter Extrusion FloatVertexAttribute Fog FogCoordinate ' +
-  'FontStyle ForcePhysicsModel GeneratedCubeMapTexture GeoCoordinate GeoElevationGrid GeoLOD GeoLocation GeoMetadata ' +
-  'GeoOrigin GeoPositionInterpolator GeoProximitySensor GeoTouchSensor GeoTransform GeoViewpoint GravityPhysicsModel ' +
-  'HAnimDisplacer HAnimHumanoid HAnimJoint HAnimMotion HAnimSegment HAnimSite ImageCubeMapTexture ImageTexture ' +
-  'ImageTexture3D IndexedLineSet IndexedQuadSet IndexedTriangleFanSet ' +
-  'IndexedTriangleStripSet Inline IntegerSequencer IntegerTrigger IsoSurfaceVolumeData KeySensor Layer LayerSet Layout ' +
-  'LayoutGroup LayoutLayer LinePickSensor LineSet ListenerPointSource LoadSensor LocalFog LOD Matrix3VertexAttribute ' +
-  'Matrix4VertexAttribute MetadataBoolean MetadataDouble MetadataFloat MetadataInteger MetadataSet MetadataString ' +
-  'MotorJoint MovieTexture MultiTexture MultiTextureCoordinate MultiTextureTransform NormalInterpolator NurbsCurve NurbsCurve2D ' +
-  'NurbsOrientationInterpolator NurbsPatchSurface NurbsPositionInterpolator NurbsSet NurbsSurfaceInterpolator ' +
-  'NurbsSweptSurface NurbsSwungSurface NurbsTextureCoordinate NurbsTrimmedSurface OpacityMapVolumeStyle ' +
-  'OrientationChaser OrientationDamper OrientationInterpolator OrthoViewpoint PackagedShader ParticleSystem ' +
-  'PhysicalMaterial PickableGroup PixelTexture PixelTexture3D PlaneSensor PointEmitter PointPickSensor ' +
-  'PointProperties PointSet Polyline2D PolylineEmitter Polypoint2D PositionChaser PositionChaser2D PositionDamper ' +
-  'PositionDamper2D PositionInterpolator PositionInterpolator2D PrimitivePickSensor ProgramShader ProjectionVolumeStyle ' +
-  'ProtoInstance ProximitySensor QuadSet ReceiverPdu Rectangle2D RigidBody RigidBodyCollection ScalarChaser ' +
-  'ScalarDamper ScalarInterpolator ScreenFontStyle ScreenGroup Script SegmentedVolumeData ShadedVolumeStyle ' +
-  'ShaderPart ShaderProgram SignalPdu SilhouetteEnhancementVolumeStyle SingleAxisHingeJoint SliderJoint Sound ' +
-  'SplinePositionInterpolator SplinePositionInterpolator2D SplineScalarInterpolator SquadOrientationInterpolator ' +
-  'StaticGroup StringSensor SurfaceEmitter Switch TexCoordChaser2D TexCoordDamper2D Text TextureBackground ' +
-  'TextureCoordinate TextureCoordinate3D TextureCoordinate4D TextureCoordinateGenerator TextureProperties ' +
-  'TextureTransform TextureTransform3D TextureTransformMatrix3D TimeSensor TimeTrigger ToneMappedVolumeStyle ' +
-  'TouchSensor TransformSensor TransmitterPdu TriangleFanSet TriangleSet2D TriangleStripSet TwoSidedMaterial ' +
-  'UniversalJoint UnlitMaterial Viewport VisibilitySensor VolumeData VolumeEmitter VolumePickSensor WindPhysicsModel ' +
-  'AcousticProperties Analyser AudioDestination BiquadFilter BufferAudioSource ChannelMerger ChannelSelector ChannelSplitter ' +
-  'Convolver Delay DynamicsCompressor EnvironmentLight Gain HAnimMotion MicrophoneSource OscillatorSource ' +
-  'PeriodicWave SpatialSound StreamAudioDestination StreamAudioSource TextureProjector TextureProjectorParallel WaveShaper'
-).split(' '));
+export const OTHER_X3D_NODES: ReadonlySet<string> = new Set(
+  [...Object.keys(X3D4_NODES), 'EnvironmentLight'].filter((name) => !TABLE.some((spec) => spec.name === name)),
+);
 
 /** X3D statements that are not nodes (clause 4.4 and the XML encoding). */
 export const STATEMENTS: ReadonlySet<string> = new Set([

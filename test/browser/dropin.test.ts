@@ -38,6 +38,18 @@ const PAGE = `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,
     <Transform translation="2.5 0 0"><Shape><Sphere radius="0.8"/></Shape></Transform>
   </Scene>
 </X3D>
+<X3D id="x3domstyle" width="320px" height="240px">
+  <Scene>
+    <Background skyColor="0.2 0.3 0.8"/>
+    <TimeSensor DEF="clock" cycleInterval="4" loop="true"/>
+    <Viewpoint position="0 0 8"/>
+    <Fog visibilityRange="30"/>
+    <Transform DEF="left" translation="-2 0 0"><Shape><Appearance><Material diffuseColor="0 0 1"/></Appearance><Box/></Shape></Transform>
+    <PositionInterpolator DEF="path" key="0 1" keyValue="-2 0 0 2 0 0"/>
+    <ROUTE fromNode="clock" fromField="fraction_changed" toNode="path" toField="set_fraction"/>
+    <Transform translation="2 0 0"><Shape><Sphere/><Appearance><Material diffuseColor="0 1 0"/></Appearance></Shape></Transform>
+  </Scene>
+</X3D>
 <x3d-svg id="walk" src="walk.x3d" width="320" height="240"></x3d-svg>
 <script src="dist/x3d-svg.iife.js"></script>
 <script>window.pageErrors = []; window.addEventListener('error', (e) => window.pageErrors.push(String(e.message)));</script>
@@ -204,6 +216,19 @@ describe('the script tag alone', () => {
     expect(r.fills.some((f: string | null) => !!f && /^#[c-f][0-9a-f]0{4}$/.test(f))).toBe(true);
     expect(r.title).toBe('Inline box');
     expect(r.desc).toMatch(/A red box and a sphere.*Viewpoints: Near, Far\./);
+  });
+
+  it('draws an X3DOM-style block whole: self-closed nodes it does not draw swallow none of their siblings', async () => {
+    const r = await page.evaluate(() => {
+      const el = document.getElementById('x3domstyle')!.querySelector('x3d-svg') as any;
+      const shapes = el.viewer.scene.shapes.map((s: any) => [s.geometry.nodeType, ...s.material.diffuse]);
+      const drawn = el.shadowRoot.querySelectorAll('svg > g > path, svg > g > polygon').length;
+      return { shapes, drawn, codes: el.warnings.map((w: { code: string; node: string }) => `${w.code} ${w.node}`) };
+    });
+    // the box after <Background/> <TimeSensor/> <Fog/> and the sphere after <ROUTE/>, each with its own Appearance
+    expect(r.shapes).toEqual([['Box', 0, 0, 1], ['Sphere', 0, 1, 0]]);
+    expect(r.drawn).toBeGreaterThan(2);
+    expect(r.codes.filter((c: string) => !c.startsWith('unsupported-node'))).toEqual([]);
   });
 
   it('animates a Viewpoint switch from the toolbar menu', async () => {

@@ -74,3 +74,39 @@ describe('inline <X3D>', () => {
     ]);
   });
 });
+
+describe('inline <X3D> written as X3DOM pages write it', () => {
+  it('keeps every sibling of a self-closed node that x3d-svg does not draw, or that holds no nodes', () => {
+    const scene = parseInline(`<X3D><Scene>
+      <Background skyColor="0 0 1"/>
+      <NavigationInfo type='"EXAMINE" "ANY"'/>
+      <TimeSensor DEF="clock" cycleInterval="4" loop="true"/>
+      <Viewpoint position="0 0 8"/>
+      <Fog visibilityRange="20"/>
+      <Transform DEF="spin"><Shape><Text string='"hi"'/><Appearance><Material diffuseColor="1 0 0"/></Appearance></Shape></Transform>
+      <PositionInterpolator DEF="path" key="0 1" keyValue="0 0 0 1 0 0"/>
+      <ROUTE fromNode="clock" fromField="fraction_changed" toNode="path" toField="set_fraction"/>
+      <Shape><Sphere/><Appearance><Material diffuseColor="0 1 0"/></Appearance></Shape>
+    </Scene></X3D>`);
+    // every drawable node is where its author put it: nothing fell into a self-closed tag before it
+    expect(scene.children.map((c) => c.nodeType)).toEqual(['NavigationInfo', 'Viewpoint', 'Transform', 'Shape']);
+    const spun = (scene.children[2] as TransformNode).children[0] as ShapeNode;
+    expect(spun.appearance?.material?.diffuseColor).toEqual([1, 0, 0]); // the Appearance left the Text it fell into
+    expect((scene.children[3] as ShapeNode).geometry?.nodeType).toBe('Sphere');
+    // the nodes not drawn yet are each named once, none as unknown, none as misplaced
+    const codes = scene.warnings.map((w) => `${w.code} ${w.node}`);
+    expect(codes.filter((c) => c.startsWith('misplaced') || c.startsWith('unknown'))).toEqual([]);
+    for (const n of ['Background', 'TimeSensor', 'Fog', 'PositionInterpolator', 'ROUTE']) {
+      expect(codes.some((c) => c.endsWith(` ${n}`)), n).toBe(true);
+    }
+  });
+
+  it('holds a node only in a field it has: a Viewpoint keeps its NavigationInfo, not the Transform after it', () => {
+    const scene = parseInline(`<X3D><Scene>
+      <Viewpoint position="0 0 5"/><Transform translation="1 0 0"><Shape><Box/></Shape></Transform>
+      <Group><Shape><Cone/></Shape><Shape><Cylinder/></Shape></Group>
+    </Scene></X3D>`);
+    expect(scene.children.map((c) => c.nodeType)).toEqual(['Viewpoint', 'Transform', 'Group']);
+    expect(((scene.children[2] as TransformNode).children).map((c) => (c as ShapeNode).geometry?.nodeType)).toEqual(['Cone', 'Cylinder']);
+  });
+});

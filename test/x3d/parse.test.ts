@@ -4,6 +4,8 @@ import { describe, expect, it } from 'vitest';
 import type { ShapeNode, SphereNode, TransformNode } from '../../src/x3d/graph.js';
 import { X3DParseError } from '../../src/x3d/parse.js';
 import { BOTH, parseDom, parseXml, x3d } from '../helpers/parse.js';
+import { NODE_SPECS } from '../../src/x3d/nodes.js';
+import { X3D4_NODES } from '../../src/x3d/x3d4-nodes.js';
 
 function parseError(fn: () => unknown): X3DParseError {
   try {
@@ -87,6 +89,18 @@ describe.each(BOTH)('parseX3D with %s', (_name, parse) => {
     expect(s.warnings[0]!.message).toBe('<Text> (X3D node) is not supported yet; it is skipped (2 in the file)');
     expect(s.warnings[0]!.line).toBe(3);
     expect((s.children[2] as ShapeNode).geometry?.nodeType).toBe('Box');
+  });
+
+  it('knows every X3D 4.0 node: one it does not draw is unsupported, never "not an X3D node"', () => {
+    const names = Object.keys(X3D4_NODES);
+    expect(names.length).toBe(260);
+    // nodes of every component, the 4.0 additions among them
+    for (const n of ['SphereSensor', 'ViewpointGroup', 'BallJoint', 'PhysicalMaterial', 'Gain', 'HAnimMotion', 'TextureProjector']) {
+      expect(names, n).toContain(n);
+    }
+    const s = parse(x3d(names.filter((n) => !NODE_SPECS.has(n)).map((n) => `<${n}/>`).join('')));
+    expect(s.warnings.filter((w) => w.code === 'unknown-node')).toEqual([]);
+    expect(s.warnings.find((w) => w.node === 'SphereSensor')?.message).toBe('<SphereSensor> (X3D node) is not supported yet; it is skipped');
   });
 
   it('names every node type inside a skipped subtree', () => {
