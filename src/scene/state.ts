@@ -30,7 +30,7 @@ import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
 import type {
-  ChildNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, PrimitiveNode, ShapeNode, TransformNode,
+  ChildNode, MeshGeometryNode, GeometryNode, GroupingNode, LightNode, NavigationInfoNode, PrimitiveNode, ShapeNode, SwitchNode, TransformNode,
   ViewpointNode, X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
@@ -75,7 +75,34 @@ export interface ShapeInstance {
   geometryVersion: number;
   /** Bumped when the shape moved, changed size or geometry, or stopped (or started) being drawn. */
   placementVersion: number;
+  /** The grouping nodes on its path that may hide it (see Gate). */
+  readonly gates: readonly Gate[];
 }
+
+/**
+ * A grouping node on the path to a shape or light that can hide it: it is
+ * hidden when the node is not `visible` (X3D 4.0) or, for a Switch, when the
+ * node's whichChoice is not `choice` (the index of the child the path goes
+ * through). Every choice of a Switch is flattened, so a change of
+ * whichChoice or visible is a change of which instances are drawn, not a
+ * new scene.
+ */
+export interface Gate {
+  readonly node: GroupingNode;
+  /** For a Switch: the child the path goes through; −1 otherwise. */
+  readonly choice: number;
+}
+
+/** Every gate open: the node visible, and a Switch's chosen child the one the path takes. */
+function open(gates: readonly Gate[]): boolean {
+  for (const g of gates) {
+    if (!g.node.visible) return false;
+    if (g.choice >= 0 && (g.node as SwitchNode).whichChoice !== g.choice) return false;
+  }
+  return true;
+}
+
+const NO_GATES: readonly Gate[] = [];
 
 export interface LightInstance {
   readonly node: LightNode;
@@ -93,6 +120,9 @@ export interface LightInstance {
    * DirectionalLight.
    */
   radius: number;
+  /** The grouping nodes on its path that may switch it off (see Gate), and whether they let it shine now. */
+  readonly gates: readonly Gate[];
+  open: boolean;
 }
 
 const isLight = (n: ChildNode): n is LightNode =>
@@ -238,7 +268,7 @@ export class SceneState {
     this.maxLights = limitOf(options, 'maxLights');
     this.maxDepth = limitOf(options, 'maxDepth');
     this.maxPolygons = limitOf(options, 'maxPolygons');
-    this.walk(scene.children, -1, [], 0);
+    this.walk(scene.children, -1, [], 0, NO_GATES);
     this.meshPolygons = this.polygons;
     this.meshUses.clear();
     this.navigationInfo = this.navigation;
@@ -247,7 +277,7 @@ export class SceneState {
     this.refresh(true);
   }
 
-  private walk(nodes: readonly ChildNode[], parent: number, scope: readonly number[], depth: number): void {
+  private walk(nodes: readonly ChildNode[], parent: number, scope: readonly number[], depth: number, gates: readonly Gate[]): void {
     if (depth > this.maxDepth) {
       throw new LimitError(`the scene nests deeper than ${count(this.maxDepth)} levels through DEF/USE${this.named(parent)}; the limit is maxDepth`,
         'maxDepth', this.maxDepth);
@@ -260,7 +290,7 @@ export class SceneState {
           'maxLights', this.maxLights);
       }
       const i = this.lights.push({
-        node: n, parent, direction: new Float64Array(3), location: new Float64Array(3), radius: Infinity,
+        node: n, parent, direction: new Float64Array(3), location: new Float64Array(3), radius: Infinity, gates, open: true,
       }) - 1;
       if (n.nodeType !== 'DirectionalLight') this.positional++;
       // global or not, kept in scope: `global` is read when the lists are made, so it may change
@@ -285,14 +315,21 @@ export class SceneState {
             this.worlds = worlds;
           }
           this.transformParents[t] = parent;
-          this.walk(n.children, t, lights, depth + 1);
+          this.walk(n.children, t, lights, depth + 1, gates.concat({ node: n, choice: -1 }));
           break;
         }
         case 'Group':
-          this.walk(n.children, parent, lights, depth + 1);
+        case 'StaticGroup':
+        case 'Anchor':
+        case 'Collision': // its proxy is for collisions only, never drawn
+          this.walk(n.children, parent, lights, depth + 1, gates.concat({ node: n, choice: -1 }));
+          break;
+        case 'Switch':
+          // every choice, each behind its own gate: whichChoice picks the one drawn
+          n.children.forEach((c, i) => this.walk([c], parent, lights, depth + 1, gates.concat({ node: n, choice: i })));
           break;
         case 'Shape':
-          if (n.geometry) this.addShape(n, n.geometry, parent, lights);
+          if (n.geometry) this.addShape(n, n.geometry, parent, lights, gates);
           break;
         case 'Viewpoint':
           this.viewpoints.push({ node: n, parent, world: mat4.create() });
@@ -322,7 +359,7 @@ export class SceneState {
     return inner === undefined ? '' : inner === outer ? ` (copies of DEF '${inner}')` : ` (copies of DEF '${inner}' inside DEF '${outer}')`;
   }
 
-  private addShape(shape: ShapeNode, geometry: GeometryNode, parent: number, scope: readonly number[]): void {
+  private addShape(shape: ShapeNode, geometry: GeometryNode, parent: number, scope: readonly number[], gates: readonly Gate[]): void {
     if (this.shapes.length >= this.maxShapes) {
       throw new LimitError(`the scene expands to more than ${count(this.maxShapes)} shapes through DEF/USE${this.named(parent)}; the limit is maxShapes`,
         'maxShapes', this.maxShapes);
@@ -375,6 +412,7 @@ export class SceneState {
       hullBounds: points?.bounds ?? NO_POINTS,
       geometryVersion: 0,
       placementVersion: 0,
+      gates,
     });
   }
 
@@ -400,6 +438,12 @@ export class SceneState {
     this.refresh(false);
     this.changed.clear();
     return true;
+  }
+
+  /** A grouping node on the path changed (its visible or whichChoice may have). */
+  private gated(gates: readonly Gate[]): boolean {
+    for (const g of gates) if (this.changed.has(g.node)) return true;
+    return false;
   }
 
   /** The instance's transform moved in this refresh, or a or b (or b's mesh data) changed. */
@@ -443,7 +487,7 @@ export class SceneState {
     const k = mat4.maxScale(s.object);
     if (!(k > 0) || !Number.isFinite(k)) return;
     if (s.kind === 'mesh' && !(s.hullBounds[3]! >= 0)) return; // no points at all
-    s.drawable = true;
+    s.drawable = open(s.gates);
     if (s.kind === 'mesh') {
       const h = s.hullBounds;
       mat4.transformPointInto(s.bounds, 0, s.object, h[0]!, h[1]!, h[2]!);
@@ -484,7 +528,7 @@ export class SceneState {
     const placed = this.placed;
     placed.length = 0;
     for (const s of this.shapes) {
-      if (!all && !this.touches(s.parent, s.shape, s.geometry) && !this.appearanceChanged(s.shape)) continue;
+      if (!all && !this.touches(s.parent, s.shape, s.geometry) && !this.appearanceChanged(s.shape) && !this.gated(s.gates)) continue;
       placed.push(s);
       const geometry = all || changed.has(s.geometry) || this.meshDataChanged(s.geometry);
       if (geometry) {
@@ -501,8 +545,9 @@ export class SceneState {
     }
     let lightChanged = all;
     for (const l of this.lights) {
-      if (!all && !this.touches(l.parent, l.node)) continue;
+      if (!all && !this.touches(l.parent, l.node) && !this.gated(l.gates)) continue;
       lightChanged = true;
+      l.open = open(l.gates);
       this.worldOf(_m, l.parent);
       const n = l.node;
       if (n.nodeType !== 'PointLight') {

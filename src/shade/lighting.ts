@@ -103,7 +103,8 @@ export class LightSet {
     this.reset();
     this.add(forward, HEADLIGHT);
     for (const l of scene) {
-      const n = l.node;
+      // a light behind a closed Switch choice or an invisible group is off (its slot stays: slot j + 1 is scene light j)
+      const n = l.open ? l.node : { ...l.node, on: false };
       switch (n.nodeType) {
         case 'DirectionalLight': this.add(l.direction, n); break;
         case 'PointLight': this.addPoint(l.location, n, l.radius); break;

@@ -17,23 +17,51 @@ export interface NodeBase {
   column: number;
 }
 
-export interface GroupNode extends NodeBase {
-  nodeType: 'Group';
+/** What every grouping node has (X3DGroupingNode and X3DBoundedObject, 10.3; visible and bboxDisplay since X3D 4.0). */
+interface Grouping extends NodeBase {
   children: ChildNode[];
   bboxCenter: Vec3;
   bboxSize: Vec3;
+  /** X3D 4.0: whether the children are drawn. */
+  visible: boolean;
+  bboxDisplay: boolean;
+}
+export interface GroupNode extends Grouping {
+  nodeType: 'Group';
+}
+/** 10.4.2: a Group whose contents never change (drawn as a Group). */
+export interface StaticGroupNode extends Grouping {
+  nodeType: 'StaticGroup';
+}
+/** 10.4.3: draws only the child whichChoice names (none for −1 or out of range). */
+export interface SwitchNode extends Grouping {
+  nodeType: 'Switch';
+  whichChoice: number;
+}
+/** 23.4.2: a Group for collision detection; its proxy stands in for the children in collisions and is never drawn. */
+export interface CollisionNode extends Grouping {
+  nodeType: 'Collision';
+  enabled: boolean;
+  proxy: ChildNode | null;
+}
+/** 9.4.1: its children are a link to url. */
+export interface AnchorNode extends Grouping {
+  nodeType: 'Anchor';
+  url: string[];
+  description: string;
+  parameter: string[];
+  load: boolean;
+  autoRefresh: number;
+  autoRefreshTimeLimit: number;
 }
 
-export interface TransformNode extends NodeBase {
+export interface TransformNode extends Grouping {
   nodeType: 'Transform';
-  children: ChildNode[];
   center: Vec3;
   rotation: Rotation;
   scale: Vec3;
   scaleOrientation: Rotation;
   translation: Vec3;
-  bboxCenter: Vec3;
-  bboxSize: Vec3;
 }
 
 export interface ShapeNode extends NodeBase {
@@ -262,9 +290,9 @@ export type MeshGeometryNode = IndexedFaceSetNode | IndexedTriangleSetNode | Tri
 export type GeometryNode = PrimitiveNode | MeshGeometryNode;
 /** Nodes that feed a mesh geometry node its per-vertex data. */
 export type VertexDataNode = CoordinateNode | ColorNode | ColorRGBANode | NormalNode;
-export type GroupingNode = GroupNode | TransformNode;
+export type GroupingNode = GroupNode | TransformNode | StaticGroupNode | SwitchNode | CollisionNode | AnchorNode;
 export type ChildNode =
-  | GroupNode | TransformNode | ShapeNode | ViewpointNode | NavigationInfoNode
+  | GroupingNode | ShapeNode | ViewpointNode | NavigationInfoNode
   | DirectionalLightNode | PointLightNode | SpotLightNode | WorldInfoNode;
 export type X3DNode =
   | ChildNode | AppearanceNode | MaterialNode | FillPropertiesNode | LinePropertiesNode | GeometryNode | VertexDataNode;

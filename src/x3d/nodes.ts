@@ -83,6 +83,10 @@ const meshFlags = [
 ];
 const check = (n: X3DNode): NodeIssue[] => checkMeshGeometry(n);
 const bbox = [f('bboxCenter', 'SFVec3f', [0, 0, 0]), f('bboxSize', 'SFVec3f', [-1, -1, -1], BBOX_SIZE)];
+/** What every grouping node has (10.3): its children, its bounding box, and since X3D 4.0 visible and bboxDisplay. */
+const grouping = [
+  metadata, nodes('children', 'child'), ...bbox, f('visible', 'SFBool', true), unsupported(f('bboxDisplay', 'SFBool', false)),
+];
 
 /**
  * The hatch styles x3d-svg draws: 1–6, the ones the spec requires (12.4.2),
@@ -100,17 +104,37 @@ const checkHatchStyle = (n: X3DNode): NodeIssue[] => {
 
 const TABLE: readonly NodeSpec[] = [
   // 10.4.1
-  { name: 'Group', kind: 'child', containerField: 'children', fields: [metadata, nodes('children', 'child'), ...bbox] },
+  { name: 'Group', kind: 'child', containerField: 'children', fields: grouping },
+  // 10.4.2: drawn as a Group
+  { name: 'StaticGroup', kind: 'child', containerField: 'children', fields: grouping },
+  // 10.4.3
+  {
+    name: 'Switch', kind: 'child', containerField: 'children', fields: [
+      ...grouping, f('whichChoice', 'SFInt32', -1, { min: -1, max: Infinity }),
+    ],
+  },
+  // 23.4.2: a Group as far as drawing goes; the proxy is only for collisions
+  {
+    name: 'Collision', kind: 'child', containerField: 'children', fields: [
+      ...grouping, f('enabled', 'SFBool', true), node('proxy', 'child'), f('description', 'SFString', ''),
+    ],
+  },
+  // 9.4.1
+  {
+    name: 'Anchor', kind: 'child', containerField: 'children', fields: [
+      ...grouping, f('url', 'MFString', []), f('description', 'SFString', ''), f('parameter', 'MFString', []),
+      f('load', 'SFBool', true), f('autoRefresh', 'SFTime', 0, NON_NEGATIVE), f('autoRefreshTimeLimit', 'SFTime', 3600, NON_NEGATIVE),
+    ],
+  },
   // 10.4.4
   {
     name: 'Transform', kind: 'child', containerField: 'children', fields: [
-      metadata, nodes('children', 'child'),
+      ...grouping,
       f('center', 'SFVec3f', [0, 0, 0]),
       f('rotation', 'SFRotation', [0, 0, 1, 0]),
       f('scale', 'SFVec3f', [1, 1, 1]),
       f('scaleOrientation', 'SFRotation', [0, 0, 1, 0]),
       f('translation', 'SFVec3f', [0, 0, 0]),
-      ...bbox,
     ],
   },
   // 12.4.9

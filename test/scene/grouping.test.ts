@@ -1,0 +1,95 @@
+// The grouping nodes beside Group and Transform (ISO/IEC 19775-1, 10.4,
+// 23.4.2, 9.4.1; visible from X3D 4.0): what each draws, and how a change of
+// whichChoice or visible redraws without a new scene.
+import { describe, expect, it } from 'vitest';
+import { Renderer, cameraFor } from '../../src/render.js';
+import { renderSvg } from '../../src/render-to-string.js';
+import { SceneState } from '../../src/scene/state.js';
+import type { SwitchNode, TransformNode } from '../../src/x3d/graph.js';
+import { BOTH, x3d } from '../helpers/parse.js';
+
+/** Three shapes told apart by their geometry. */
+const CHOICES = '<Shape><Box/></Shape><Shape><Sphere/></Shape><Shape><Cone/></Shape>';
+const drawn = (s: SceneState): string[] => s.shapes.filter((i) => i.drawable).map((i) => i.geometry.nodeType);
+
+describe.each(BOTH)('grouping nodes (%s)', (_name, parse) => {
+  it('Switch draws only the child whichChoice names: none for −1 or past the last', () => {
+    for (const [choice, want] of [[-1, []], [0, ['Box']], [1, ['Sphere']], [2, ['Cone']], [3, []], [99, []]] as const) {
+      const s = new SceneState(parse(x3d(`<Switch whichChoice="${choice}">${CHOICES}</Switch>`)));
+      expect(s.shapes).toHaveLength(3); // every choice is there, behind its gate
+      expect(drawn(s), `whichChoice ${choice}`).toEqual(want);
+    }
+    // no whichChoice: the default −1 draws nothing
+    expect(drawn(new SceneState(parse(x3d(`<Switch>${CHOICES}</Switch>`))))).toEqual([]);
+  });
+
+  it('a change of whichChoice or visible redraws the scene it has, and the visibility structure hears of it', () => {
+    const s = new SceneState(parse(x3d(`<Transform DEF="t"><Switch DEF="sw" whichChoice="0">${CHOICES}</Switch></Transform>`)));
+    const sw = (s.scene.children[0] as TransformNode).children[0] as SwitchNode;
+    const placed = s.placementVersion, version = s.version;
+    s.setField(sw, 'whichChoice', 2);
+    s.update();
+    expect(drawn(s)).toEqual(['Cone']);
+    expect(s.version).toBeGreaterThan(version);
+    expect(s.placementVersion).toBeGreaterThan(placed);
+    s.setField(s.scene.children[0]!, 'visible', false);
+    s.update();
+    expect(drawn(s)).toEqual([]);
+    s.setField(s.scene.children[0]!, 'visible', true);
+    s.update();
+    expect(drawn(s)).toEqual(['Cone']);
+  });
+
+  it('a Switch choice is a whole subtree: nested groups and USE of it follow the choice', () => {
+    const s = new SceneState(parse(x3d(
+      `<Switch DEF="sw" whichChoice="1"><Group><Shape><Box/></Shape></Group><Transform translation="1 0 0">${CHOICES}</Transform></Switch>`
+      + '<Transform translation="0 5 0"><Switch USE="sw"/></Transform>')));
+    // choice 1, the Transform's three shapes, for the Switch and for its USE; not the Group's Box of choice 0
+    expect(drawn(s)).toEqual(['Box', 'Sphere', 'Cone', 'Box', 'Sphere', 'Cone']);
+    expect(s.shapes.filter((i) => !i.drawable)).toHaveLength(2);
+  });
+
+  it('visible FALSE hides a group and everything below it; the others stay', () => {
+    const s = new SceneState(parse(x3d(
+      '<Group visible="false"><Shape><Box/></Shape><Transform><Shape><Sphere/></Shape></Transform></Group>'
+      + '<Transform visible="true"><Shape><Cone/></Shape><Transform visible="false"><Shape><Cylinder/></Shape></Transform></Transform>')));
+    expect(drawn(s)).toEqual(['Cone']);
+  });
+
+  it('Collision draws its children and never its proxy; StaticGroup and Anchor draw theirs', () => {
+    const s = new SceneState(parse(x3d(
+      '<Collision><Shape><Box/></Shape><Shape containerField="proxy"><Sphere radius="5"/></Shape></Collision>'
+      + '<StaticGroup><Shape><Cone/></Shape></StaticGroup>'
+      + '<Anchor url=\'"https://example.org/"\' description="a link"><Shape><Cylinder/></Shape></Anchor>')));
+    expect(drawn(s)).toEqual(['Box', 'Cone', 'Cylinder']);
+    expect(s.scene.warnings.filter((w) => w.code !== 'unsupported-field')).toEqual([]);
+  });
+
+  it('a light in a choice not taken shines on nothing, and shines again when it is chosen', () => {
+    const text = x3d('<Switch DEF="sw" whichChoice="-1"><DirectionalLight global="true" direction="0 0 -1" color="1 0 0"/></Switch>'
+      + '<NavigationInfo headlight="false"/><Shape><Appearance><Material diffuseColor="1 1 1"/></Appearance><Box/></Shape>');
+    const s = new SceneState(parse(text));
+    const dark = renderSvg(s, { width: 64, height: 64, shading: 'flat' }).svg;
+    expect(dark).not.toMatch(/fill="#[1-9a-f][0-9a-f]0000"/);
+    s.setField(s.scene.children[0]!, 'whichChoice', 0);
+    s.update();
+    expect(renderSvg(s, { width: 64, height: 64, shading: 'flat' }).svg).toMatch(/fill="#[1-9a-f][0-9a-f]0000"/);
+  });
+
+  it('one Renderer follows whichChoice from frame to frame, with exact visibility and with painter\'s order', () => {
+    for (const visibility of ['exact', 'painter'] as const) {
+      const s = new SceneState(parse(x3d(`<Viewpoint position="0 0 6"/><Switch whichChoice="0">${CHOICES}</Switch>`
+        + '<Transform translation="0 0 -2"><Shape><Box size="4 4 0.1"/></Shape></Transform>')));
+      const r = new Renderer(s, { visibility }), camera = cameraFor(s);
+      const shapesDrawn = (): number[] => {
+        r.render(camera, 100, 100);
+        return [...new Set(Array.from(r.frame.shape.subarray(0, r.frame.count)))].sort();
+      };
+      expect(shapesDrawn(), visibility).toEqual([0, 3]);
+      s.setField(s.scene.children[1]!, 'whichChoice', 1);
+      expect(shapesDrawn(), visibility).toEqual([1, 3]);
+      s.setField(s.scene.children[1]!, 'whichChoice', -1);
+      expect(shapesDrawn(), visibility).toEqual([3]);
+    }
+  });
+});
