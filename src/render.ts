@@ -1,7 +1,8 @@
 /**
  * The render loop, top to bottom. Per camera change:
  *
- *   1. scene    bring cached world matrices up to date (only what changed)
+ *   1. scene    bring cached world matrices up to date (only what changed),
+ *               and each LOD's level for the eye
  *   2. view     camera → view matrix, projection, frustum planes, lights
  *   3. shapes   pick each shape's tessellation for its size on screen,
  *               cull whole shapes by bounding sphere against the frustum
@@ -123,8 +124,9 @@ export class Renderer {
   render(camera: Camera, width: number, height: number): boolean {
     const t0 = now();
     const scene = this.scene, view = this.view, frame = this.frame;
-    // 1. scene: world matrices brought up to date; nothing changed, nothing to do
+    // 1. scene: world matrices brought up to date, each LOD's level for this eye; nothing changed, nothing to do
     scene.update();
+    if (scene.lods.length > 0) scene.chooseLevels(camera.position[0]!, camera.position[1]!, camera.position[2]!);
     if (!this.changed(camera, width, height)) return false;
     // 2. view: camera → view, projection and frustum; this frame's lights
     view.setup(camera, width, height);

@@ -30,7 +30,7 @@ import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
 import type {
-  ChildNode, MeshGeometryNode, GeometryNode, GroupingNode, LightNode, NavigationInfoNode, PrimitiveNode, ShapeNode, SwitchNode, TransformNode,
+  ChildNode, MeshGeometryNode, GeometryNode, GroupingNode, LightNode, LODNode, NavigationInfoNode, PrimitiveNode, ShapeNode, SwitchNode, TransformNode,
   ViewpointNode, X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
@@ -89,17 +89,42 @@ export interface ShapeInstance {
  */
 export interface Gate {
   readonly node: GroupingNode;
-  /** For a Switch: the child the path goes through; −1 otherwise. */
+  /** For a Switch or an LOD: the child the path goes through; −1 otherwise. */
   readonly choice: number;
+  /** For an LOD: its instance on this path, whose level the viewer's distance sets. */
+  readonly lod: LodInstance | null;
 }
 
-/** Every gate open: the node visible, and a Switch's chosen child the one the path takes. */
+/** One path to an LOD node (each USE of it chooses its level for itself). */
+export interface LodInstance {
+  readonly node: LODNode;
+  /** The Transform instance it sits in, or −1. */
+  readonly parent: number;
+  /** The child drawn: chosen from the viewer's distance (chooseLevels), 0 until then. */
+  level: number;
+}
+
+/** Every gate open: the node visible, and a Switch's or LOD's chosen child the one the path takes. */
 function open(gates: readonly Gate[]): boolean {
   for (const g of gates) {
     if (!g.node.visible) return false;
-    if (g.choice >= 0 && (g.node as SwitchNode).whichChoice !== g.choice) return false;
+    if (g.lod) {
+      if (g.lod.level !== g.choice) return false;
+    } else if (g.choice >= 0 && (g.node as SwitchNode).whichChoice !== g.choice) return false;
   }
   return true;
+}
+
+/**
+ * The child of an LOD with `children` children drawn at distance d:
+ * i where range[i − 1] ≤ d < range[i], the last child for every level past
+ * the children there are (too few levels repeat the last), the first when
+ * range is empty (the browser's choice, 23.4.3).
+ */
+export function lodLevel(range: readonly number[], children: number, d: number): number {
+  let i = 0;
+  while (i < range.length && d >= range[i]!) i++;
+  return Math.min(i, Math.max(children - 1, 0));
 }
 
 const NO_GATES: readonly Gate[] = [];
@@ -144,6 +169,7 @@ const _m = mat4.create();
 const _s = mat4.create();
 const _old = mat4.create();
 const _unit = new Float64Array(3);
+const _eye = new Float64Array(3);
 
 function sameMatrix(a: mat4.ReadonlyMat4, b: mat4.ReadonlyMat4): boolean {
   for (let i = 0; i < 16; i++) if (a[i] !== b[i]) return false;
@@ -228,6 +254,8 @@ export class SceneState {
   readonly meshPolygons: number;
   /** Increments on every change that can alter the picture. */
   version = 0;
+  /** Every path to an LOD node. */
+  readonly lods: LodInstance[] = [];
   /** Increments whenever some shape's placementVersion does. */
   placementVersion = 0;
 
@@ -315,19 +343,27 @@ export class SceneState {
             this.worlds = worlds;
           }
           this.transformParents[t] = parent;
-          this.walk(n.children, t, lights, depth + 1, gates.concat({ node: n, choice: -1 }));
+          this.walk(n.children, t, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
           break;
         }
         case 'Group':
         case 'StaticGroup':
         case 'Anchor':
         case 'Collision': // its proxy is for collisions only, never drawn
-          this.walk(n.children, parent, lights, depth + 1, gates.concat({ node: n, choice: -1 }));
+          this.walk(n.children, parent, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
           break;
         case 'Switch':
           // every choice, each behind its own gate: whichChoice picks the one drawn
-          n.children.forEach((c, i) => this.walk([c], parent, lights, depth + 1, gates.concat({ node: n, choice: i })));
+          n.children.forEach((c, i) => this.walk([c], parent, lights, depth + 1, gates.concat({ node: n, choice: i, lod: null })));
           break;
+        case 'LOD': {
+          // every level, each behind its own gate: the viewer's distance picks the one drawn
+          const lod: LodInstance = { node: n, parent, level: 0 };
+          this.lods.push(lod);
+          const levels = n.children.length > 0 ? n.children : n.level;
+          levels.forEach((c, i) => this.walk([c], parent, lights, depth + 1, gates.concat({ node: n, choice: i, lod })));
+          break;
+        }
         case 'Shape':
           if (n.geometry) this.addShape(n, n.geometry, parent, lights, gates);
           break;
@@ -430,6 +466,32 @@ export class SceneState {
     }
     this.changed.add(node);
     this.version++;
+  }
+
+  /**
+   * Chooses each LOD's level for a viewer at world position (x, y, z): the
+   * distance from the LOD's center, both in the LOD's own coordinates
+   * (23.4.3). Only the shapes of an LOD whose level changed are placed
+   * again; returns whether any did (the scene's version moves on).
+   */
+  chooseLevels(x: number, y: number, z: number): boolean {
+    let changed = false;
+    for (const l of this.lods) {
+      this.worldOf(_m, l.parent);
+      if (!mat4.invert(_s, _m)) continue;
+      mat4.transformPointInto(_eye, 0, _s, x, y, z);
+      const c = l.node.center, levels = l.node.children.length > 0 ? l.node.children.length : l.node.level.length;
+      const level = lodLevel(l.node.range, levels, Math.hypot(_eye[0]! - c[0], _eye[1]! - c[1], _eye[2]! - c[2]));
+      if (level === l.level) continue;
+      l.level = level;
+      this.changed.add(l.node);
+      changed = true;
+    }
+    if (changed) {
+      this.version++;
+      this.update();
+    }
+    return changed;
   }
 
   /** Brings cached matrices and materials up to date; returns true if anything changed. */

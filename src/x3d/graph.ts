@@ -44,6 +44,18 @@ export interface CollisionNode extends Grouping {
   enabled: boolean;
   proxy: ChildNode | null;
 }
+/**
+ * 23.4.3: draws one child, chosen by the viewer's distance from center
+ * (in the LOD's coordinates) against range: child i between range[i − 1]
+ * and range[i]. X3D 3.0 files may name the children `level`.
+ */
+export interface LODNode extends Grouping {
+  nodeType: 'LOD';
+  center: Vec3;
+  range: number[];
+  forceTransitions: boolean;
+  level: ChildNode[];
+}
 /** 9.4.1: its children are a link to url. */
 export interface AnchorNode extends Grouping {
   nodeType: 'Anchor';
@@ -290,7 +302,7 @@ export type MeshGeometryNode = IndexedFaceSetNode | IndexedTriangleSetNode | Tri
 export type GeometryNode = PrimitiveNode | MeshGeometryNode;
 /** Nodes that feed a mesh geometry node its per-vertex data. */
 export type VertexDataNode = CoordinateNode | ColorNode | ColorRGBANode | NormalNode;
-export type GroupingNode = GroupNode | TransformNode | StaticGroupNode | SwitchNode | CollisionNode | AnchorNode;
+export type GroupingNode = GroupNode | TransformNode | StaticGroupNode | SwitchNode | CollisionNode | AnchorNode | LODNode;
 export type ChildNode =
   | GroupingNode | ShapeNode | ViewpointNode | NavigationInfoNode
   | DirectionalLightNode | PointLightNode | SpotLightNode | WorldInfoNode;

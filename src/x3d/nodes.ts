@@ -113,6 +113,13 @@ const TABLE: readonly NodeSpec[] = [
       ...grouping, f('whichChoice', 'SFInt32', -1, { min: -1, max: Infinity }),
     ],
   },
+  // 23.4.3 (level: the X3D 3.0 name of children; forceTransitions: levels always switch exactly at range)
+  {
+    name: 'LOD', kind: 'child', containerField: 'children', fields: [
+      ...grouping, nodes('level', 'child'), f('center', 'SFVec3f', [0, 0, 0]), f('range', 'MFFloat', [], NON_NEGATIVE),
+      f('forceTransitions', 'SFBool', false),
+    ],
+  },
   // 23.4.2: a Group as far as drawing goes; the proxy is only for collisions
   {
     name: 'Collision', kind: 'child', containerField: 'children', fields: [

@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { Renderer, cameraFor } from '../../src/render.js';
 import { renderSvg } from '../../src/render-to-string.js';
-import { SceneState } from '../../src/scene/state.js';
+import { SceneState, lodLevel } from '../../src/scene/state.js';
 import type { SwitchNode, TransformNode } from '../../src/x3d/graph.js';
 import { BOTH, x3d } from '../helpers/parse.js';
 
@@ -91,5 +91,47 @@ describe.each(BOTH)('grouping nodes (%s)', (_name, parse) => {
       s.setField(s.scene.children[1]!, 'whichChoice', -1);
       expect(shapesDrawn(), visibility).toEqual([3]);
     }
+  });
+});
+
+describe('LOD', () => {
+  it('chooses the level from range: i between range[i − 1] and range[i], the last for too few levels, the first for none', () => {
+    expect([0, 9.99, 10, 19.99, 20, 1e9].map((d) => lodLevel([10, 20], 3, d))).toEqual([0, 0, 1, 1, 2, 2]);
+    // two levels for two ranges: the last repeats beyond them
+    expect([5, 15, 25].map((d) => lodLevel([10, 20], 2, d))).toEqual([0, 1, 1]);
+    // more levels than ranges and one: the extra ones are never drawn
+    expect([5, 15].map((d) => lodLevel([10], 4, d))).toEqual([0, 1]);
+    expect(lodLevel([], 3, 100)).toBe(0);
+  });
+
+  it('draws only the level for the viewer\'s distance from center, in the LOD\'s own coordinates, and switches at the range', () => {
+    // the LOD's coordinates are scaled ×2 and moved 10 along x: center (1 0 0) is at world (12 0 0)
+    const text = x3d('<Viewpoint position="12 0 30"/><Transform translation="10 0 0" scale="2 2 2">'
+      + `<LOD center="1 0 0" range="4 8">${CHOICES}</LOD></Transform>`);
+    for (const [_name, parse] of BOTH) {
+      const s = new SceneState(parse(text));
+      const r = new Renderer(s), camera = cameraFor(s);
+      const at = (worldZ: number): string[] => {
+        camera.position[2] = worldZ;
+        r.render(camera, 100, 100);
+        return drawn(s);
+      };
+      // local distance = world distance / 2: ranges 4 and 8 are 8 and 16 world units from (12 0 0)
+      expect(at(7.9)).toEqual(['Box']);
+      expect(at(8.01)).toEqual(['Sphere']);
+      expect(at(15.99)).toEqual(['Sphere']);
+      expect(at(16.01)).toEqual(['Cone']);
+      expect(at(3)).toEqual(['Box']);
+      // and a frame is drawn of the chosen level only
+      expect(new Set(Array.from(r.frame.shape.subarray(0, r.frame.count)))).toEqual(new Set([0]));
+    }
+  });
+
+  it('reads an X3D 3.0 LOD whose children are named level', () => {
+    const s = new SceneState(BOTH[0]![1](x3d('<LOD range="5"><Shape containerField="level"><Box/></Shape><Shape containerField="level"><Sphere/></Shape></LOD>')));
+    expect(s.shapes.map((i) => i.geometry.nodeType)).toEqual(['Box', 'Sphere']);
+    expect(drawn(s)).toEqual(['Box']);
+    s.chooseLevels(0, 0, 50);
+    expect(drawn(s)).toEqual(['Sphere']);
   });
 });
