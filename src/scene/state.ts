@@ -350,7 +350,8 @@ export class SceneState {
         case 'StaticGroup':
         case 'Anchor':
         case 'Collision': // its proxy is for collisions only, never drawn
-          this.walk(n.children, parent, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
+          if (n.children.length > 0) this.walk(n.children, parent, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
+          else this.walk(n.children, parent, lights, depth + 1, gates); // nothing below to hide: the nesting is still counted
           break;
         case 'Switch':
           // every choice, each behind its own gate: whichChoice picks the one drawn
