@@ -21,6 +21,7 @@
  */
 
 import { now } from './base/clock.js';
+import * as mat4 from './math/mat4.js';
 import type { Mesh } from './geometry/mesh.js';
 import { LimitError, count } from './limits.js';
 import { OptionError, resolveRender, type RenderOptions, type ResolvedRenderOptions } from './options.js';
@@ -29,6 +30,7 @@ import { BACK_THEN_FRONT, drawFragments, drawShape, facePass } from './faces/dra
 import { View } from './pipeline/view.js';
 import { Camera } from './scene/camera.js';
 import type { SceneState, ShapeInstance } from './scene/state.js';
+import { FogState } from './shade/fog.js';
 import { LightSet } from './shade/lighting.js';
 import { GOURAUD_MIN_RADIUS, GOURAUD_MIN_SEGMENTS, LEVELS, chooseLevel, detailOf } from './tessellate/detail.js';
 import { meshOfGeometry } from './tessellate/faceset.js';
@@ -50,6 +52,8 @@ export class Renderer {
   readonly frame = new Frame();
   private readonly view = new View();
   private readonly lights = new LightSet();
+  private readonly fog = new FogState();
+  private readonly fogWorld = mat4.create();
   private readonly faces = facePass(this.frame);
   private readonly last = new Float64Array(12);
   private readonly current = new Float64Array(12);
@@ -128,10 +132,11 @@ export class Renderer {
     scene.update();
     if (scene.lods.length > 0) scene.chooseLevels(camera.position[0]!, camera.position[1]!, camera.position[2]!);
     if (!this.changed(camera, width, height)) return false;
-    // 2. view: camera → view, projection and frustum; this frame's lights
+    // 2. view: camera → view, projection and frustum; this frame's lights and fog
     view.setup(camera, width, height);
     this.lights.forFrame(view.forward, scene.lights);
-    this.faces.begin(view, this.lights, scene.navigationInfo?.headlight ?? true);
+    this.fog.set(scene.fog?.node ?? null, scene.worldOf(this.fogWorld, scene.fog?.parent ?? -1), camera.position);
+    this.faces.begin(view, this.lights, scene.navigationInfo?.headlight ?? true, this.fog);
     // 3. shapes: each one's mesh for its size on screen, whole shapes culled —
     // before the frame is begun, so a view past maxPolygons leaves the last frame whole
     const culled = this.chooseMeshes();
@@ -180,7 +185,8 @@ export class Renderer {
         throw new LimitError(`the scene needs more than ${count(this.options.maxPolygons)} polygons in this view; the limit is maxPolygons `
           + '(a coarser tessellation or tolerancePx lowers the count)', 'maxPolygons', this.options.maxPolygons);
       }
-      if (view.sphereOutside(s.bounds[0]!, s.bounds[1]!, s.bounds[2]!, s.bounds[3]!)) {
+      if (view.sphereOutside(s.bounds[0]!, s.bounds[1]!, s.bounds[2]!, s.bounds[3]!)
+        || this.fog.beyond(s.bounds[0]!, s.bounds[1]!, s.bounds[2]!, s.bounds[3]!)) {
         culled++;
         continue;
       }

@@ -15,6 +15,7 @@ import type { View } from '../pipeline/view.js';
 import { patternStyle } from '../scene/appearance.js';
 import type { ShapeInstance } from '../scene/state.js';
 import { packRgb } from '../shade/gouraud.js';
+import { FogState } from '../shade/fog.js';
 import type { LightSet } from '../shade/lighting.js';
 import { Strips, type PieceSink } from '../shade/strips.js';
 
@@ -128,6 +129,8 @@ export class FacePass {
   view!: View;
   lights!: LightSet;
   headlight = true;
+  /** This frame's fog (off without a bound Fog). */
+  fog = new FogState();
   readonly t = new FaceScratch();
 
   /**
@@ -154,11 +157,12 @@ export class FacePass {
     this.t.strips.tolerance = v;
   }
 
-  /** The frame's view, lights and headlight. */
-  begin(view: View, lights: LightSet, headlight: boolean): void {
+  /** The frame's view, lights, headlight and fog. */
+  begin(view: View, lights: LightSet, headlight: boolean, fog: FogState): void {
     this.view = view;
     this.lights = lights;
     this.headlight = headlight;
+    this.fog = fog;
   }
 
   /** The fill settings for shape s. */

@@ -385,6 +385,7 @@ function vertexColor(c: FacePass, s: ShapeInstance, mesh: Mesh, v: number, back:
   mat4.transformPointInto(w, 3, s.object, pos[v * 3]!, pos[v * 3 + 1]!, pos[v * 3 + 2]!);
   shadeInto(t.vrgb, o, s.material, w[0]! * len, w[1]! * len, w[2]! * len, w[3]!, w[4]!, w[5]!, c.view.eye, c.lights, c.headlight,
     s.lights, mesh.colors, v * 3);
+  if (c.fog.on) c.fog.apply(t.vrgb, o, w[3]!, w[4]!, w[5]!);
   return o;
 }
 
@@ -508,6 +509,13 @@ function emitFace(
     rgb.fill(0);
     for (let k = a; k < b; k++) for (let ch = 0; ch < 3; ch++) rgb[ch] = rgb[ch]! + cols[mesh.indices[k]! * 3 + ch]! / (b - a);
     shadeInto(rgb, 0, s.material, nx, ny, nz, w[3]!, w[4]!, w[5]!, view.eye, c.lights, c.headlight, s.lights, rgb, 0);
+    if (c.fog.on) c.fog.apply(rgb, 0, w[3]!, w[4]!, w[5]!);
+    color = packRgb(rgb, 0);
+  } else if (c.fog.on) {
+    // fog at the face centre
+    const rgb = t.rgb;
+    shadeInto(rgb, 0, s.material, nx, ny, nz, w[3]!, w[4]!, w[5]!, view.eye, c.lights, c.headlight, s.lights, null, 0);
+    c.fog.apply(rgb, 0, w[3]!, w[4]!, w[5]!);
     color = packRgb(rgb, 0);
   } else color = shade(s.material, nx, ny, nz, w[3]!, w[4]!, w[5]!, view.eye, c.lights, c.headlight, s.lights);
   writePiece(poly, n, frame);

@@ -30,7 +30,7 @@ import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
 import type {
-  ChildNode, MeshGeometryNode, GeometryNode, GroupingNode, LightNode, LODNode, NavigationInfoNode, PrimitiveNode, ShapeNode, SwitchNode, TransformNode,
+  ChildNode, FogNode, MeshGeometryNode, GeometryNode, GroupingNode, LightNode, LODNode, NavigationInfoNode, PrimitiveNode, ShapeNode, SwitchNode, TransformNode,
   ViewpointNode, X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
@@ -270,6 +270,8 @@ export class SceneState {
   private positional = 0;
   private readonly changed = new Set<X3DNode>();
   private navigation: NavigationInfoNode | null = null;
+  /** The bound Fog (the first one) and the Transform instance it sits in. */
+  fog: { readonly node: FogNode; readonly parent: number } | null = null;
   private worldTitle = '';
   private info: string[] | null = null;
   private readonly looks = new Map<ShapeNode, ResolvedLook>();
@@ -373,6 +375,10 @@ export class SceneState {
           break;
         case 'NavigationInfo':
           this.navigation ??= n;
+          break;
+        case 'Fog':
+          // the first Fog is bound (24.2.1)
+          this.fog ??= { node: n, parent };
           break;
         case 'WorldInfo':
           if (!this.worldTitle) this.worldTitle = n.title;
@@ -532,7 +538,7 @@ export class SceneState {
   }
 
   /** The world matrix of Transform instance t (the identity for −1) into out. */
-  private worldOf(out: mat4.Mat4, t: number): mat4.Mat4 {
+  worldOf(out: mat4.Mat4, t: number): mat4.Mat4 {
     if (t < 0) return mat4.identity(out);
     const w = this.worlds;
     for (let k = 0; k < 16; k++) out[k] = w[t * 16 + k]!;

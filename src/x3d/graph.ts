@@ -174,6 +174,17 @@ export interface NavigationInfoNode extends NodeBase {
   visibilityLimit: number;
 }
 
+/**
+ * 24.4.1: colour blended in with distance from the viewer, measured in the
+ * Fog's own coordinates; visibilityRange 0 is no fog.
+ */
+export interface FogNode extends NodeBase {
+  nodeType: 'Fog';
+  color: Vec3;
+  fogType: 'LINEAR' | 'EXPONENTIAL';
+  visibilityRange: number;
+}
+
 export interface DirectionalLightNode extends NodeBase {
   nodeType: 'DirectionalLight';
   ambientIntensity: number;
@@ -304,7 +315,7 @@ export type GeometryNode = PrimitiveNode | MeshGeometryNode;
 export type VertexDataNode = CoordinateNode | ColorNode | ColorRGBANode | NormalNode;
 export type GroupingNode = GroupNode | TransformNode | StaticGroupNode | SwitchNode | CollisionNode | AnchorNode | LODNode;
 export type ChildNode =
-  | GroupingNode | ShapeNode | ViewpointNode | NavigationInfoNode
+  | GroupingNode | ShapeNode | ViewpointNode | NavigationInfoNode | FogNode
   | DirectionalLightNode | PointLightNode | SpotLightNode | WorldInfoNode;
 export type X3DNode =
   | ChildNode | AppearanceNode | MaterialNode | FillPropertiesNode | LinePropertiesNode | GeometryNode | VertexDataNode;

@@ -88,6 +88,13 @@ const grouping = [
   metadata, nodes('children', 'child'), ...bbox, f('visible', 'SFBool', true), unsupported(f('bboxDisplay', 'SFBool', false)),
 ];
 
+const checkFogType = (n: X3DNode): NodeIssue[] => {
+  if (n.nodeType !== 'Fog' || n.fogType === 'LINEAR' || n.fogType === 'EXPONENTIAL') return [];
+  const was = n.fogType;
+  n.fogType = 'LINEAR';
+  return [{ code: 'bad-value', field: 'fogType', message: `field 'fogType' of <Fog>: '${was}' is not LINEAR or EXPONENTIAL; read as LINEAR` }];
+};
+
 /**
  * The hatch styles x3d-svg draws: 1–6, the ones the spec requires (12.4.2),
  * and 7, the register's general-purpose section lining, drawn as 3. Any
@@ -274,6 +281,13 @@ const TABLE: readonly NodeSpec[] = [
       f('transitionType', 'MFString', ['LINEAR']),
       f('type', 'MFString', ['EXAMINE', 'ANY']),
       { ...f('visibilityLimit', 'SFFloat', 0, NON_NEGATIVE), unsupported: true },
+    ],
+  },
+  // 24.4.1 (fogType: LINEAR or EXPONENTIAL; another value is read as LINEAR, with a warning)
+  {
+    name: 'Fog', kind: 'child', containerField: 'children', check: checkFogType, fields: [
+      metadata, f('color', 'SFColor', [1, 1, 1], UNIT), f('fogType', 'SFString', 'LINEAR'),
+      f('visibilityRange', 'SFFloat', 0, NON_NEGATIVE),
     ],
   },
   // 17.4.1
