@@ -78,6 +78,22 @@ class Reader {
     this.warnings.push(w);
   }
 
+  /** One warning per field of a node type that is read but not drawn, with a running count. */
+  private noteUnsupportedField(el: XmlElement, node: string, field: string): void {
+    const key = `${node} ${field}`, prior = this.unsupported.get(key);
+    if (prior) {
+      prior.count = (prior.count ?? 1) + 1;
+      return;
+    }
+    if (this.full()) return;
+    const w: X3DWarning = {
+      code: 'unsupported-field', message: `field '${field}' of <${node}> is read but not drawn yet`, node, field,
+      line: el.line, column: el.column, count: 1,
+    };
+    this.unsupported.set(key, w);
+    this.warnings.push(w);
+  }
+
   /** Reports every element of a skipped subtree so no node type is dropped silently. */
   private skip(el: XmlElement): void {
     const known = NODE_SPECS.has(el.name);
@@ -248,10 +264,7 @@ class Reader {
           continue;
         }
       }
-      if (fs.unsupported) {
-        this.warn('unsupported-field', el, spec.name,
-          `field '${name}' of <${spec.name}> is read but not drawn yet`, name);
-      }
+      if (fs.unsupported) this.noteUnsupportedField(el, spec.name, name);
       n[name] = r.value;
     }
   }
@@ -363,7 +376,7 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
   };
   if (file !== undefined) (scene as { file?: string }).file = file;
   for (const w of scene.warnings) {
-    if (w.code === 'unsupported-node' || w.code === 'unknown-node') {
+    if (w.code === 'unsupported-node' || w.code === 'unknown-node' || w.code === 'unsupported-field') {
       if ((w.count ?? 1) > 1) (w as { message: string }).message += ` (${w.count} in the file)`;
     }
   }
