@@ -134,6 +134,9 @@ export class Renderer {
     if (!this.changed(camera, width, height)) return false;
     // 2. view: camera → view, projection and frustum; this frame's lights and fog
     view.setup(camera, width, height);
+    // NavigationInfo's visibilityLimit is the far plane; 0 is none
+    const limit = scene.navigationInfo?.visibilityLimit ?? 0;
+    view.far = limit > 0 ? limit : Infinity;
     this.lights.forFrame(view.forward, scene.lights);
     this.fog.set(scene.fog?.node ?? null, scene.worldOf(this.fogWorld, scene.fog?.parent ?? -1), camera.position);
     this.faces.begin(view, this.lights, scene.navigationInfo?.headlight ?? true, this.fog);
@@ -185,7 +188,7 @@ export class Renderer {
         throw new LimitError(`the scene needs more than ${count(this.options.maxPolygons)} polygons in this view; the limit is maxPolygons `
           + '(a coarser tessellation or tolerancePx lowers the count)', 'maxPolygons', this.options.maxPolygons);
       }
-      if (view.sphereOutside(s.bounds[0]!, s.bounds[1]!, s.bounds[2]!, s.bounds[3]!)
+      if (view.sphereOutside(s.bounds[0]!, s.bounds[1]!, s.bounds[2]!, s.bounds[3]!) || view.sphereBeyond(s.bounds)
         || this.fog.beyond(s.bounds[0]!, s.bounds[1]!, s.bounds[2]!, s.bounds[3]!)) {
         culled++;
         continue;

@@ -19,15 +19,18 @@ const GUARD_LEFT = 32;
 const GUARD_RIGHT = 64;
 const GUARD_TOP = 128;
 const GUARD_BOTTOM = 256;
+/** Beyond the far plane (NavigationInfo visibilityLimit): both a picture plane and a cutting one. */
+export const OUT_FAR = 512;
 
 /** A polygon outside all vertices' common one of these is invisible. */
-export const REJECT = OUT_NEAR | OUT_LEFT | OUT_RIGHT | OUT_TOP | OUT_BOTTOM;
+export const REJECT = OUT_NEAR | OUT_LEFT | OUT_RIGHT | OUT_TOP | OUT_BOTTOM | OUT_FAR;
 /** A polygon with a vertex beyond one of these must be cut. */
-export const CUT = OUT_NEAR | GUARD_LEFT | GUARD_RIGHT | GUARD_TOP | GUARD_BOTTOM;
+export const CUT = OUT_NEAR | GUARD_LEFT | GUARD_RIGHT | GUARD_TOP | GUARD_BOTTOM | OUT_FAR;
 
 export function outcode(X: number, Y: number, W: number, v: View): number {
   let c = 0;
   if (W < v.near) c |= OUT_NEAR;
+  else if (W > v.far) c |= OUT_FAR;
   const w = v.width * W, h = v.height * W, g = v.guard * W;
   if (X < 0) { c |= OUT_LEFT; if (X < -g) c |= GUARD_LEFT; }
   if (X > w) { c |= OUT_RIGHT; if (X > w + g) c |= GUARD_RIGHT; }
@@ -40,6 +43,7 @@ export function outcode(X: number, Y: number, W: number, v: View): number {
 function inside(plane: number, X: number, Y: number, W: number, v: View): number {
   switch (plane) {
     case OUT_NEAR: return W - v.near;
+    case OUT_FAR: return v.far - W;
     case GUARD_LEFT: return X + v.guard * W;
     case GUARD_RIGHT: return (v.width + v.guard) * W - X;
     case GUARD_TOP: return Y + v.guard * W;
@@ -47,7 +51,7 @@ function inside(plane: number, X: number, Y: number, W: number, v: View): number
   }
 }
 
-const PLANES = [OUT_NEAR, GUARD_LEFT, GUARD_RIGHT, GUARD_TOP, GUARD_BOTTOM];
+const PLANES = [OUT_NEAR, GUARD_LEFT, GUARD_RIGHT, GUARD_TOP, GUARD_BOTTOM, OUT_FAR];
 
 /**
  * What the clipper clips: records of `stride` values per vertex, X Y W

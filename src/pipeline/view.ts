@@ -20,6 +20,8 @@ export class View {
   /** Focal length in pixels. */
   focal = 1;
   near = 0.125;
+  /** The far plane W ≤ far: NavigationInfo's visibilityLimit, Infinity for none (set by the Renderer). */
+  far = Infinity;
   /** Guard band beyond each edge of the picture, in pixels. */
   guard = 1;
   readonly view = mat4.create();
@@ -33,6 +35,13 @@ export class View {
    */
   readonly planes = new Float64Array(20);
   private readonly projection = mat4.create();
+
+  /** The sphere (x y z r) lies wholly beyond the far plane: farther along the view than far. */
+  sphereBeyond(b: Float64Array): boolean {
+    if (this.far === Infinity) return false;
+    const f = this.forward, e = this.eye;
+    return (b[0]! - e[0]!) * f[0]! + (b[1]! - e[1]!) * f[1]! + (b[2]! - e[2]!) * f[2]! - b[3]! > this.far;
+  }
 
   setup(camera: Camera, width: number, height: number): void {
     this.width = width;

@@ -280,7 +280,7 @@ const TABLE: readonly NodeSpec[] = [
       f('transitionTime', 'SFTime', 1, NON_NEGATIVE),
       f('transitionType', 'MFString', ['LINEAR']),
       f('type', 'MFString', ['EXAMINE', 'ANY']),
-      { ...f('visibilityLimit', 'SFFloat', 0, NON_NEGATIVE), unsupported: true },
+      f('visibilityLimit', 'SFFloat', 0, NON_NEGATIVE),
     ],
   },
   // 24.4.1 (fogType: LINEAR or EXPONENTIAL; another value is read as LINEAR, with a warning)

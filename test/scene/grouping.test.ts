@@ -135,3 +135,32 @@ describe('LOD', () => {
     expect(drawn(s)).toEqual(['Sphere']);
   });
 });
+
+describe('NavigationInfo visibilityLimit', () => {
+  it('is the far plane: a shape wholly beyond it is culled, and a face across it is cut where it crosses', () => {
+    // eye 1 above a floor running from 2 to 100 ahead; a box 50 ahead
+    const s = new SceneState(BOTH[0]![1](x3d('<NavigationInfo visibilityLimit="20"/><Viewpoint position="0 1 0"/>'
+      + '<Shape><IndexedFaceSet solid="false" coordIndex="0 1 2 3"><Coordinate point="-5 0 -2 5 0 -2 5 0 -100 -5 0 -100"/></IndexedFaceSet></Shape>'
+      + '<Transform translation="0 1 -50"><Shape><Box/></Shape></Transform>')));
+    const r = new Renderer(s);
+    r.render(cameraFor(s), 200, 200);
+    const f = r.frame, v = r.currentView;
+    expect(f.stats.shapesCulled).toBe(1);
+    expect(new Set(Array.from(f.shape.subarray(0, f.count)))).toEqual(new Set([0]));
+    // the floor's far edge is now at depth 20: 1 / 20 of the focal length below the centre
+    let top = Infinity;
+    for (let k = f.start[0]!; k < f.start[f.count]!; k++) top = Math.min(top, f.xy[k * 2 + 1]!);
+    expect(top).toBeCloseTo(100 + v.focal / 20, 6);
+    // without the limit the floor runs on to depth 100
+    s.setField(s.navigationInfo!, 'visibilityLimit', 0);
+    r.render(cameraFor(s), 200, 200);
+    const g = r.frame;
+    expect(g.stats.shapesCulled).toBe(0);
+    let far = Infinity;
+    for (let p = 0; p < g.count; p++) {
+      if (g.shape[p] !== 0) continue; // the floor's polygons only: the box is drawn now too
+      for (let k = g.start[p]!; k < g.start[p + 1]!; k++) far = Math.min(far, g.xy[k * 2 + 1]!);
+    }
+    expect(far).toBeCloseTo(100 + v.focal / 100, 6);
+  });
+});
