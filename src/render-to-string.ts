@@ -8,6 +8,7 @@ import { checkIdPrefix, renderOptionsFor, resolveOutput, type StringOptions } fr
 import type { FrameStats } from './pipeline/frame.js';
 import { Renderer, cameraFor } from './render.js';
 import type { Camera } from './scene/camera.js';
+import { urlLinks } from './scene/links.js';
 import { SceneState } from './scene/state.js';
 import { drawPicture, pictureSvg } from './style/draw.js';
 import { linkedStyles } from './style/link.js';
@@ -49,7 +50,7 @@ function draw(state: SceneState, camera: Camera, options: StringOptions, o: Retu
   const t0 = now();
   const stats = renderer.frame.stats;
   const picture = drawPicture(renderer, o.style, o.precision, o.pen, o.style === 'shaded' ? null : linkedStyles())!;
-  const svg = pictureSvg(picture, { precision: o.precision, background: o.background, title: state.title, idPrefix: o.idPrefix });
+  const svg = pictureSvg(picture, { precision: o.precision, background: o.background, title: state.title, idPrefix: o.idPrefix, links: urlLinks(state.shapes) });
   stats.writeMs = now() - t0;
   return { svg, stats, style: picture.layers?.stats ?? null };
 }

@@ -309,7 +309,8 @@ export function createElementClass(): CustomElementConstructor {
           onChange: (what) => { if (this.current === viewer) this.changed(what); },
         });
         const vp = viewpointOf(this.getAttribute('viewpoint'));
-        viewer.load(scene, { file: name, ...(vp !== undefined ? { viewpoint: vp } : {}) });
+        const src = this.text === null ? this.getAttribute('src') : null;
+        viewer.load(scene, { file: name, ...(src ? { base: src } : {}), ...(vp !== undefined ? { viewpoint: vp } : {}) });
         if (options.style !== undefined && options.style !== 'shaded') {
           // the style's code may still be on its way: the last picture stays until the new one is drawn
           this.waiting?.destroy();

@@ -30,7 +30,7 @@ import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
 import type {
-  ChildNode, FogNode, MeshGeometryNode, GeometryNode, GroupingNode, LightNode, LODNode, NavigationInfoNode, PrimitiveNode, ShapeNode, SwitchNode, TransformNode,
+  AnchorNode, ChildNode, FogNode, MeshGeometryNode, GeometryNode, GroupingNode, LightNode, LODNode, NavigationInfoNode, PrimitiveNode, ShapeNode, SwitchNode, TransformNode,
   ViewpointNode, X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
@@ -77,6 +77,8 @@ export interface ShapeInstance {
   placementVersion: number;
   /** The grouping nodes on its path that may hide it (see Gate). */
   readonly gates: readonly Gate[];
+  /** The innermost Anchor on its path: the shape is a link (scene/links.ts), or null. */
+  readonly anchor: AnchorNode | null;
 }
 
 /**
@@ -128,6 +130,14 @@ export function lodLevel(range: readonly number[], children: number, d: number):
 }
 
 const NO_GATES: readonly Gate[] = [];
+
+function innermostAnchor(gates: readonly Gate[]): AnchorNode | null {
+  for (let i = gates.length - 1; i >= 0; i--) {
+    const n = gates[i]!.node;
+    if (n.nodeType === 'Anchor') return n;
+  }
+  return null;
+}
 
 export interface LightInstance {
   readonly node: LightNode;
@@ -456,6 +466,7 @@ export class SceneState {
       geometryVersion: 0,
       placementVersion: 0,
       gates,
+      anchor: innermostAnchor(gates),
     });
   }
 

@@ -43,6 +43,8 @@ export interface PictureText {
   background: string | null;
   title: string;
   idPrefix?: string | undefined;
+  /** Per shape instance, the link its polygons make (shaded style). */
+  links?: readonly ({ href: string; target: string | null; title: string } | null)[] | undefined;
 }
 
 /** A live <svg>'s contents for one style, rewritten in place for each picture. */

@@ -15,7 +15,9 @@ export function drawShaded(renderer: Renderer): Picture {
 }
 
 export function shadedSvg(p: Picture, o: PictureText): string {
-  return frameToSvg(p.frame, { precision: o.precision, background: o.background, title: o.title, ...(o.idPrefix ? { idPrefix: o.idPrefix } : {}) });
+  return frameToSvg(p.frame, {
+    precision: o.precision, background: o.background, title: o.title, ...(o.idPrefix ? { idPrefix: o.idPrefix } : {}), ...(o.links ? { links: o.links } : {}),
+  });
 }
 
 /** Polygons into an <svg> in place (svg/dom.ts). */

@@ -22,6 +22,15 @@ export interface SvgTextOptions {
    * same text every time.
    */
   idPrefix?: string;
+  /** Per shape instance, the link its polygons make (an Anchor's), if any: they are wrapped in <a>. */
+  links?: readonly (SvgLink | null)[];
+}
+
+/** A link in the picture: where it goes, in which window, and its title. */
+export interface SvgLink {
+  readonly href: string;
+  readonly target: string | null;
+  readonly title: string;
 }
 
 export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
@@ -48,15 +57,30 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
   }
   if (defs) parts.push('</defs>');
   parts.push('<g>');
+  // a run of polygons of one link (in draw order) is one <a>: what paints over it is outside it, so a click goes to what is seen
+  let link: SvgLink | null = null;
   for (let i = 0; i < frame.count; i++) {
     const p = order[i]!;
+    const next = o.links?.[frame.shape[p]!] ?? null;
+    if (next !== link) {
+      if (link) parts.push('</a>');
+      if (next) parts.push(linkOpen(next));
+      link = next;
+    }
     const op = opacityText(frame.alpha[p]!);
     const paint = frame.paint[p]!;
     const fill = paint === 1 ? `url(#${prefix}${i})` : paint === 2 ? `url(#${prefix}h${frame.pattern[p]})` : hexColor(frame.color[p]!);
     parts.push(`<polygon points="${pointsText(frame, p, o.precision)}" fill="${fill}"${op ? ` fill-opacity="${op}"` : ''}/>`);
   }
+  if (link) parts.push('</a>');
   parts.push('</g>', '</svg>');
   return parts.join('\n') + '\n';
+}
+
+function linkOpen(l: SvgLink): string {
+  const target = l.target ? ` target="${escapeXml(l.target)}"` : '';
+  const title = l.title ? `<title>${escapeXml(l.title)}</title>` : '';
+  return `<a href="${escapeXml(l.href)}"${target}>${title}`;
 }
 
 /** 'x3d' and a hash (FNV-1a, 32 bits) of the gradients and patterns as written, then '-'. */

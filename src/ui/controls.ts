@@ -130,6 +130,8 @@ export interface GlobalKeys {
   reset(): void;
   stepViewpoint(by: number): void;
   fitAll(): void;
+  /** A click at pixel (x, y) of the picture that something there takes (an Anchor's link) before the mode does; true when taken. */
+  activate?(x: number, y: number): boolean;
 }
 
 /** A press that moves less than this many pixels is a click. */
@@ -238,7 +240,7 @@ export function attachControls(
       return;
     }
     handler().release();
-    if (!moved && e.type === 'pointerup') handler().click(last.x, last.y);
+    if (!moved && e.type === 'pointerup' && !keys.activate?.(last.x, last.y)) handler().click(last.x, last.y);
     activity(false);
   };
   const wheel = (e: WheelEvent): void => {

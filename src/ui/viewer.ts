@@ -31,6 +31,7 @@ import { loadStyles, loadTravel, type StylesModule } from './lazy.js';
 import { Motion } from './motion.js';
 import { fitSphere, orbit, pan, standardView, zoom, type ViewName } from './navigate.js';
 import { pickShape } from './pick.js';
+import { anchorLink } from '../scene/links.js';
 import { Transition, transitionFor } from './transition.js';
 import { WorkerLink } from './worker-link.js';
 
@@ -82,6 +83,8 @@ export class Viewer {
   private pending = 0;
   private readonly detach: (() => void)[] = [];
   private lastStats: FrameStats | null = null;
+  /** What the scene's relative Anchor urls are relative to: the file it was loaded from, if known. */
+  private base: string | undefined;
   /** The Viewpoint that 'reset' returns to: the one last loaded or bound. */
   private bound: number | string | undefined;
   private boundIndex = -1;
@@ -175,6 +178,7 @@ export class Viewer {
         reset: () => this.view('reset'),
         stepViewpoint: (by) => this.stepViewpoint(by),
         fitAll: () => this.fitAll(),
+        activate: (x, y) => this.follow(x, y),
       }, (active) => { if (!active) this.motion.settle(); }, (cx, cy, out) => this.toPicture(cx, cy, out), (e) => this.report(e)));
     }
   }
@@ -234,9 +238,11 @@ export class Viewer {
    * Shows a scene given as X3D text or a parsed scene. Throws X3DParseError
    * for malformed input, and LimitError for a scene past a limit, leaving
    * the previous scene and picture as they were: the first frame of the new
-   * scene is computed before anything of the old one is let go.
+   * scene is computed before anything of the old one is let go. `file`
+   * names the source in messages; `base` is what the scene's relative
+   * Anchor urls are relative to (default: `file`, against the page).
    */
-  load(source: string | X3DScene, options: { file?: string; viewpoint?: number | string } = {}): X3DScene {
+  load(source: string | X3DScene, options: { file?: string; viewpoint?: number | string; base?: string } = {}): X3DScene {
     const scene = typeof source === 'string'
       ? parseX3D(source, { ...this.options, file: options.file })
       : source;
@@ -253,6 +259,7 @@ export class Viewer {
       this.pending = 0;
     }
     this.state = state;
+    this.base = options.base ?? options.file;
     this.bound = bound;
     this.boundIndex = indexOf(state, bound);
     this.renderer = renderer;
@@ -486,6 +493,31 @@ export class Viewer {
     } else {
       this.motion.moved();
     }
+  }
+
+  /**
+   * Follows the link of the shape seen at pixel (x, y), if it is an
+   * Anchor's: a #Viewpoint link binds that Viewpoint (animated), any other
+   * opens in the window its target names (this one by default). Returns
+   * whether there was a link to follow.
+   */
+  private follow(x: number, y: number): boolean {
+    const shown = this.workers.shown ?? this.renderer?.frame;
+    const id = shown && this.state ? pickShape(shown, x, y) : -1;
+    const anchor = id >= 0 ? this.state!.shapes[id]!.anchor : null;
+    const link = anchor ? anchorLink(anchor) : null;
+    if (!link) return false;
+    if (link.kind === 'viewpoint') {
+      const vps = this.state!.viewpoints;
+      const i = vps.findIndex((v) => v.node.DEF === link.name || v.node.description === link.name);
+      if (i < 0) this.report(new Error(`the Anchor links to Viewpoint '${link.name}', which the scene does not have`));
+      else this.setViewpoint(i);
+      return true;
+    }
+    const win = this.svg.ownerDocument.defaultView;
+    const base = new URL(this.base ?? '', this.svg.ownerDocument.baseURI).href;
+    if (win) win.open(new URL(link.href, base).href, link.target ?? '_self', 'noopener');
+    return true;
   }
 
   /** Names the picture for assistive technology: the WorldInfo title, its info, the Viewpoints, the keys. */

@@ -330,6 +330,7 @@ export type WarningCode =
   | 'unsupported-value'   // a value the spec allows that is drawn as another (a hatchStyle of the browser's choosing)
   | 'field-name-case'
   | 'bad-value'
+  | 'unsafe-url'          // an Anchor url of a scheme that is never followed (javascript:, data: …)
   | 'out-of-range'
   | 'duplicate-def'
   | 'costly-faces'        // faces of so many corners that cutting them all exactly costs too much: some are fanned

@@ -10,6 +10,7 @@ import type { FieldType, FieldValue, Range } from './fields.js';
 import type { X3DNode } from './graph.js';
 import { checkMeshGeometry, type NodeIssue } from './indices.js';
 import { X3D4_NODES } from './x3d4-nodes.js';
+import { urlKind } from './urls.js';
 
 /** Which SFNode/MFNode fields a node may be put into. */
 export type NodeKind =
@@ -88,6 +89,15 @@ const grouping = [
   metadata, nodes('children', 'child'), ...bbox, f('visible', 'SFBool', true), unsupported(f('bboxDisplay', 'SFBool', false)),
 ];
 
+/** An Anchor url that is never followed (scene/links.ts): a warning, and no link. */
+const checkAnchor = (n: X3DNode): NodeIssue[] => {
+  if (n.nodeType !== 'Anchor') return [];
+  return n.url.filter((u) => urlKind(u) === null).map((u) => ({
+    code: 'unsafe-url' as const, field: 'url',
+    message: `field 'url' of <Anchor>: '${u.length > 60 ? `${u.slice(0, 60)}…` : u}' is not an http(s), relative or #Viewpoint URL; it is never followed`,
+  }));
+};
+
 const checkFogType = (n: X3DNode): NodeIssue[] => {
   if (n.nodeType !== 'Fog' || n.fogType === 'LINEAR' || n.fogType === 'EXPONENTIAL') return [];
   const was = n.fogType;
@@ -135,7 +145,7 @@ const TABLE: readonly NodeSpec[] = [
   },
   // 9.4.1
   {
-    name: 'Anchor', kind: 'child', containerField: 'children', fields: [
+    name: 'Anchor', kind: 'child', containerField: 'children', check: checkAnchor, fields: [
       ...grouping, f('url', 'MFString', []), f('description', 'SFString', ''), f('parameter', 'MFString', []),
       f('load', 'SFBool', true), f('autoRefresh', 'SFTime', 0, NON_NEGATIVE), f('autoRefreshTimeLimit', 'SFTime', 3600, NON_NEGATIVE),
     ],

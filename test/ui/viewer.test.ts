@@ -191,3 +191,36 @@ describe('the element in a drawing style', () => {
     expect(inline.shadowRoot!.querySelectorAll('svg g > path').length).toBeGreaterThan(1);
   });
 });
+
+describe('Viewer: Anchor links', () => {
+  const scene = `<X3D><Scene><Viewpoint description="Near" position="0 0 8"/><Viewpoint DEF="far" description="Far" position="0 0 30"/>
+    <Anchor url='"javascript:alert(1)" "sub/next.html"' parameter='"target=_blank"'><Shape><Box size="4 4 4"/></Shape></Anchor>
+    <Anchor url='"#far"'><Transform translation="5 0 -5"><Shape><Sphere/></Shape></Transform></Anchor></Scene></X3D>`;
+
+  it('follows a shape\'s link on a click: a url, relative to the file, in the window its target names; a #Viewpoint binds it', () => {
+    const host = document.createElement('div');
+    document.body.appendChild(host);
+    const v = new Viewer(host, { width: 400, height: 300, adaptive: false });
+    v.load(scene, { file: 'https://example.org/worlds/scene.x3d' });
+    const opened: unknown[][] = [];
+    const win = v.svg.ownerDocument.defaultView!;
+    const open = win.open;
+    win.open = ((...args: unknown[]) => { opened.push(args); return null; }) as typeof win.open;
+    try {
+      const follow = (x: number, y: number): boolean => (v as unknown as { follow(x: number, y: number): boolean }).follow(x, y);
+      expect(follow(200, 150)).toBe(true); // the box, in the middle
+      expect(opened).toEqual([['https://example.org/worlds/sub/next.html', '_blank', 'noopener']]);
+      expect(follow(5, 5)).toBe(false); // nothing there: the mode's click
+      expect(v.viewpoint).toBe(0);
+      const sphere = v.scene!.shapes[1]!;
+      expect(sphere.anchor?.url).toEqual(['#far']);
+      // the sphere, right of the box (its centre 5 to the right at depth 13: about 139 px right of the middle): bind 'far'
+      expect(follow(339, 150)).toBe(true);
+      expect(v.viewpoint).toBe(1);
+      expect(opened).toHaveLength(1);
+    } finally {
+      win.open = open;
+      v.destroy();
+    }
+  });
+});
