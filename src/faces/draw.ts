@@ -30,7 +30,7 @@
 import { room } from '../base/buffers.js';
 import * as mat4 from '../math/mat4.js';
 import type { Mesh } from '../geometry/mesh.js';
-import { CUT, OUT_NEAR, REJECT, outcode } from '../pipeline/clip.js';
+import { CUT, OUT_NEAR, REJECT, farCodes, outcode } from '../pipeline/clip.js';
 import * as record from '../pipeline/record.js';
 import type { Frame } from '../pipeline/frame.js';
 import type { View } from '../pipeline/view.js';
@@ -407,6 +407,7 @@ function toClip(
     out[v * stride + 2] = W;
     codes[v] = outcode(X, Y, W, view);
   }
+  if (view.far !== Infinity) farCodes(out, stride, count, codes, view.far);
 }
 
 /**

@@ -27,16 +27,25 @@ export const REJECT = OUT_NEAR | OUT_LEFT | OUT_RIGHT | OUT_TOP | OUT_BOTTOM | O
 /** A polygon with a vertex beyond one of these must be cut. */
 export const CUT = OUT_NEAR | GUARD_LEFT | GUARD_RIGHT | GUARD_TOP | GUARD_BOTTOM | OUT_FAR;
 
+/**
+ * The outcode of (X, Y, W) against the near plane and the picture's and
+ * guard band's sides; the far plane's bit (OUT_FAR) is the caller's to add
+ * where there is one (farCodes), so a view without one pays nothing for it.
+ */
 export function outcode(X: number, Y: number, W: number, v: View): number {
   let c = 0;
   if (W < v.near) c |= OUT_NEAR;
-  else if (W > v.far) c |= OUT_FAR;
   const w = v.width * W, h = v.height * W, g = v.guard * W;
   if (X < 0) { c |= OUT_LEFT; if (X < -g) c |= GUARD_LEFT; }
   if (X > w) { c |= OUT_RIGHT; if (X > w + g) c |= GUARD_RIGHT; }
   if (Y < 0) { c |= OUT_TOP; if (Y < -g) c |= GUARD_TOP; }
   if (Y > h) { c |= OUT_BOTTOM; if (Y > h + g) c |= GUARD_BOTTOM; }
   return c;
+}
+
+/** Adds OUT_FAR to the outcodes of the `count` points (X, Y, W, `stride` apart in xyw) beyond the far plane. */
+export function farCodes(xyw: Float64Array, stride: number, count: number, codes: Uint16Array, far: number): void {
+  for (let v = 0; v < count; v++) if (xyw[v * stride + 2]! > far) codes[v] = codes[v]! | OUT_FAR;
 }
 
 /** Signed distance-like value, ≥ 0 inside, of (X, Y, W) to one cutting plane. */
