@@ -240,7 +240,8 @@ export interface OutputOptions extends RenderOptions, Limits {
   precision?: number;
   /**
    * Fill behind the scene: a CSS colour (hex, rgb()/rgba(), or a name), or
-   * null for a transparent picture. Default black, X3D's default Background.
+   * null for a transparent picture. Default: the file's Background, else
+   * black, X3D's default Background. Given, it overrides the file's.
    */
   background?: string | null;
   /** Viewpoint to render: index in document order, or its description or DEF. */

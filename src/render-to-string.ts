@@ -50,7 +50,10 @@ function draw(state: SceneState, camera: Camera, options: StringOptions, o: Retu
   const t0 = now();
   const stats = renderer.frame.stats;
   const picture = drawPicture(renderer, o.style, o.precision, o.pen, o.style === 'shaded' ? null : linkedStyles())!;
-  const svg = pictureSvg(picture, { precision: o.precision, background: o.background, title: state.title, idPrefix: o.idPrefix, links: urlLinks(state.shapes) });
+  // the file's Background, unless the caller gives one
+  const bound = options.background === undefined ? state.backgroundColor() : undefined;
+  const background = bound === undefined ? o.background : bound;
+  const svg = pictureSvg(picture, { precision: o.precision, background, title: state.title, idPrefix: o.idPrefix, links: urlLinks(state.shapes) });
   stats.writeMs = now() - t0;
   return { svg, stats, style: picture.layers?.stats ?? null };
 }

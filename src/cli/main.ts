@@ -53,8 +53,9 @@ options:
       --seam-overlap PX   how far polygons reach under their neighbours (0.5; 0: off)
       --normals W         mesh vertex normals: max (default), angle, area or uniform
   -p, --precision D       decimals in coordinates (default 1)
-      --background C      CSS colour behind the scene, or none (default black;
-                          white for regions and pen-and-ink)
+      --background C      CSS colour behind the scene, or none (default: the
+                          file's Background, else black; white for regions
+                          and pen-and-ink)
       --max-polygons N    refuse a view of more polygons than this (default 1000000)
       --max-shapes N      refuse a scene that DEF/USE expands past N shapes (200000)
       --max-lights N      refuse a scene that DEF/USE expands past N lights (1024)

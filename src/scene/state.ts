@@ -30,7 +30,7 @@ import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
 import type {
-  AnchorNode, ChildNode, FogNode, MeshGeometryNode, GeometryNode, GroupingNode, LightNode, LODNode, NavigationInfoNode, PrimitiveNode, ShapeNode, SwitchNode, TransformNode,
+  AnchorNode, BackgroundNode, ChildNode, FogNode, MeshGeometryNode, GeometryNode, GroupingNode, LightNode, LODNode, NavigationInfoNode, PrimitiveNode, ShapeNode, SwitchNode, TransformNode,
   ViewpointNode, X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
@@ -280,6 +280,8 @@ export class SceneState {
   private positional = 0;
   private readonly changed = new Set<X3DNode>();
   private navigation: NavigationInfoNode | null = null;
+  /** The bound Background (the first one). */
+  background: BackgroundNode | null = null;
   /** The bound Fog (the first one) and the Transform instance it sits in. */
   fog: { readonly node: FogNode; readonly parent: number } | null = null;
   private worldTitle = '';
@@ -389,6 +391,9 @@ export class SceneState {
         case 'Fog':
           // the first Fog is bound (24.2.1)
           this.fog ??= { node: n, parent };
+          break;
+        case 'Background':
+          this.background ??= n;
           break;
         case 'WorldInfo':
           if (!this.worldTitle) this.worldTitle = n.title;
@@ -510,6 +515,20 @@ export class SceneState {
       this.update();
     }
     return changed;
+  }
+
+  /**
+   * The bound Background's colour as CSS (its first sky colour, with its
+   * transparency; null when wholly transparent), or undefined without one.
+   */
+  backgroundColor(): string | null | undefined {
+    const b = this.background;
+    if (!b) return undefined;
+    const alpha = 1 - b.transparency;
+    if (!(alpha > 0)) return null;
+    const [r, g, bl] = [0, 1, 2].map((k) => Math.round(Math.min(1, Math.max(0, b.skyColor[k] ?? 0)) * 255));
+    if (alpha >= 1) return `#${((1 << 24) | (r! << 16) | (g! << 8) | bl!).toString(16).slice(1)}`;
+    return `rgba(${r}, ${g}, ${bl}, ${Math.round(alpha * 1000) / 1000})`;
   }
 
   /** Brings cached matrices and materials up to date; returns true if anything changed. */

@@ -361,7 +361,10 @@ export class Viewer {
     const picture = draw();
     if (!picture) return;
     const frame = picture.frame, w = this.writer;
-    frame.stats.attributesWritten = w.write(picture, this.precision, this.background, this.state!.title);
+    // the file's Background, unless the page gives one
+    const bound = this.options.background === undefined ? this.state!.backgroundColor() : undefined;
+    const background = bound === undefined ? this.background : bound;
+    frame.stats.attributesWritten = w.write(picture, this.precision, background, this.state!.title);
     if (w.elements !== null) frame.stats.elements = w.elements;
     if (picture.layers) this.lastStyleStats = picture.layers.stats;
     frame.stats.writeMs = now() - t1;

@@ -175,6 +175,26 @@ export interface NavigationInfoNode extends NodeBase {
 }
 
 /**
+ * 24.4.1: the sky and ground round the viewer, behind everything. The
+ * colours run with the angle from the zenith (sky) and from the nadir
+ * (ground); its image urls need textures.
+ */
+export interface BackgroundNode extends NodeBase {
+  nodeType: 'Background';
+  skyColor: number[];
+  skyAngle: number[];
+  groundColor: number[];
+  groundAngle: number[];
+  transparency: number;
+  backUrl: string[];
+  bottomUrl: string[];
+  frontUrl: string[];
+  leftUrl: string[];
+  rightUrl: string[];
+  topUrl: string[];
+}
+
+/**
  * 24.4.1: colour blended in with distance from the viewer, measured in the
  * Fog's own coordinates; visibilityRange 0 is no fog.
  */
@@ -315,7 +335,7 @@ export type GeometryNode = PrimitiveNode | MeshGeometryNode;
 export type VertexDataNode = CoordinateNode | ColorNode | ColorRGBANode | NormalNode;
 export type GroupingNode = GroupNode | TransformNode | StaticGroupNode | SwitchNode | CollisionNode | AnchorNode | LODNode;
 export type ChildNode =
-  | GroupingNode | ShapeNode | ViewpointNode | NavigationInfoNode | FogNode
+  | GroupingNode | ShapeNode | ViewpointNode | NavigationInfoNode | FogNode | BackgroundNode
   | DirectionalLightNode | PointLightNode | SpotLightNode | WorldInfoNode;
 export type X3DNode =
   | ChildNode | AppearanceNode | MaterialNode | FillPropertiesNode | LinePropertiesNode | GeometryNode | VertexDataNode;

@@ -98,6 +98,15 @@ const checkAnchor = (n: X3DNode): NodeIssue[] => {
   }));
 };
 
+/** A Background whose sky or ground is more than one colour: drawn as its first sky colour, said once per node. */
+const checkBackgroundNode = (n: X3DNode): NodeIssue[] => {
+  if (n.nodeType !== 'Background' || (n.skyColor.length <= 3 && n.groundColor.length === 0)) return [];
+  return [{
+    code: 'unsupported-value', field: n.groundColor.length > 0 ? 'groundColor' : 'skyColor',
+    message: '<Background>: the sky and ground colour bands are not drawn yet; the picture\'s background is its first sky colour',
+  }];
+};
+
 const checkFogType = (n: X3DNode): NodeIssue[] => {
   if (n.nodeType !== 'Fog' || n.fogType === 'LINEAR' || n.fogType === 'EXPONENTIAL') return [];
   const was = n.fogType;
@@ -291,6 +300,15 @@ const TABLE: readonly NodeSpec[] = [
       f('transitionType', 'MFString', ['LINEAR']),
       f('type', 'MFString', ['EXAMINE', 'ANY']),
       f('visibilityLimit', 'SFFloat', 0, NON_NEGATIVE),
+    ],
+  },
+  // 24.2.1 (x3d-svg draws one colour: its sky's first; checkBackground names what it does not draw)
+  {
+    name: 'Background', kind: 'child', containerField: 'children', check: checkBackgroundNode, fields: [
+      metadata, f('skyColor', 'MFColor', [0, 0, 0], UNIT), f('skyAngle', 'MFFloat', [], { min: 0, max: Math.PI }),
+      f('groundColor', 'MFColor', [], UNIT), f('groundAngle', 'MFFloat', [], { min: 0, max: Math.PI / 2 }),
+      f('transparency', 'SFFloat', 0, UNIT),
+      ...['backUrl', 'bottomUrl', 'frontUrl', 'leftUrl', 'rightUrl', 'topUrl'].map((u) => unsupported(f(u, 'MFString', []))),
     ],
   },
   // 24.4.1 (fogType: LINEAR or EXPONENTIAL; another value is read as LINEAR, with a warning)
