@@ -180,7 +180,39 @@ export class Viewer {
         fitAll: () => this.fitAll(),
         activate: (x, y) => this.follow(x, y),
       }, (active) => { if (!active) this.motion.settle(); }, (cx, cy, out) => this.toPicture(cx, cy, out), (e) => this.report(e)));
+      this.detach.push(this.hoverLinks());
     }
+  }
+
+  /**
+   * A pointer over a shape that is a link (an Anchor's) shows the link
+   * cursor; looked up once per animation frame at most, and not while a
+   * button is held (a drag).
+   */
+  private hoverLinks(): () => void {
+    const svg = this.svg, at = new Float64Array(2);
+    let pending = 0, x = 0, y = 0;
+    const look = (): void => {
+      pending = 0;
+      this.toPicture(x, y, at);
+      const shown = this.workers.shown ?? this.renderer?.frame;
+      const id = shown && this.state ? pickShape(shown, at[0]!, at[1]!) : -1;
+      const anchor = id >= 0 ? this.state!.shapes[id]!.anchor : null;
+      const link = anchor ? anchorLink(anchor) : null;
+      svg.style.cursor = link ? 'pointer' : '';
+    };
+    const move = (e: PointerEvent): void => {
+      if (e.buttons !== 0) return;
+      x = e.clientX;
+      y = e.clientY;
+      if (!pending) pending = requestFrame(look);
+    };
+    svg.addEventListener('pointermove', move as EventListener);
+    return () => {
+      svg.removeEventListener('pointermove', move as EventListener);
+      if (pending) cancelFrame(pending);
+      svg.style.cursor = '';
+    };
   }
 
   /** The loaded scene, or null before the first successful load. */

@@ -223,4 +223,23 @@ describe('Viewer: Anchor links', () => {
       v.destroy();
     }
   });
+
+  it('shows the link cursor over a linked shape, and not over the rest', async () => {
+    const host = document.createElement('div');
+    document.body.appendChild(host);
+    const v = new Viewer(host, { width: 400, height: 300, adaptive: false });
+    v.load(scene);
+    // jsdom lays nothing out: client coordinates are picture pixels
+    v.svg.getBoundingClientRect = () => ({ left: 0, top: 0, width: 400, height: 300, right: 400, bottom: 300, x: 0, y: 0, toJSON() {} });
+    const hover = async (x: number, y: number): Promise<string> => {
+      v.svg.dispatchEvent(new MouseEvent('pointermove', { clientX: x, clientY: y, bubbles: true }));
+      await new Promise((r) => setTimeout(r, 40)); // the look-up waits for the next frame
+      return v.svg.style.cursor;
+    };
+    expect(await hover(200, 150)).toBe('pointer'); // the box
+    expect(await hover(5, 5)).toBe(''); // nothing
+    expect(await hover(339, 150)).toBe('pointer'); // the sphere's #far link
+    v.destroy();
+    expect(v.svg.style.cursor).toBe('');
+  });
 });
