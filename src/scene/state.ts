@@ -30,13 +30,15 @@ import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
 import type {
-  AnchorNode, BackgroundNode, ChildNode, FogNode, MeshGeometryNode, GeometryNode, GroupingNode, LightNode, LODNode, NavigationInfoNode, PrimitiveNode, ShapeNode, SwitchNode, TransformNode,
+  AnchorNode, BackgroundNode, ChildNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, PrimitiveNode, ShapeNode, TransformNode,
   ViewpointNode, X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
 import { geometryPoints } from '../tessellate/faceset.js';
 import { unitScale } from '../tessellate/unit-meshes.js';
 import { resolveFill, resolveLine, resolveMaterial, type ResolvedFill, type ResolvedLine, type ResolvedMaterial } from './appearance.js';
+import { pointsBounds, sphereAround } from './bounds.js';
+import { NO_GATES, innermostAnchor, lodLevel, open, type Gate, type LodInstance } from './gates.js';
 import { transformMatrix } from './transform.js';
 
 /** 'mesh': IndexedFaceSet and the other mesh geometry, drawn as given (no size scale, no detail levels). */
@@ -79,64 +81,6 @@ export interface ShapeInstance {
   readonly gates: readonly Gate[];
   /** The innermost Anchor on its path: the shape is a link (scene/links.ts), or null. */
   readonly anchor: AnchorNode | null;
-}
-
-/**
- * A grouping node on the path to a shape or light that can hide it: it is
- * hidden when the node is not `visible` (X3D 4.0) or, for a Switch, when the
- * node's whichChoice is not `choice` (the index of the child the path goes
- * through). Every choice of a Switch is flattened, so a change of
- * whichChoice or visible is a change of which instances are drawn, not a
- * new scene.
- */
-export interface Gate {
-  readonly node: GroupingNode;
-  /** For a Switch or an LOD: the child the path goes through; −1 otherwise. */
-  readonly choice: number;
-  /** For an LOD: its instance on this path, whose level the viewer's distance sets. */
-  readonly lod: LodInstance | null;
-}
-
-/** One path to an LOD node (each USE of it chooses its level for itself). */
-export interface LodInstance {
-  readonly node: LODNode;
-  /** The Transform instance it sits in, or −1. */
-  readonly parent: number;
-  /** The child drawn: chosen from the viewer's distance (chooseLevels), 0 until then. */
-  level: number;
-}
-
-/** Every gate open: the node visible, and a Switch's or LOD's chosen child the one the path takes. */
-function open(gates: readonly Gate[]): boolean {
-  for (const g of gates) {
-    if (!g.node.visible) return false;
-    if (g.lod) {
-      if (g.lod.level !== g.choice) return false;
-    } else if (g.choice >= 0 && (g.node as SwitchNode).whichChoice !== g.choice) return false;
-  }
-  return true;
-}
-
-/**
- * The child of an LOD with `children` children drawn at distance d:
- * i where range[i − 1] ≤ d < range[i], the last child for every level past
- * the children there are (too few levels repeat the last), the first when
- * range is empty (the browser's choice, 23.4.3).
- */
-export function lodLevel(range: readonly number[], children: number, d: number): number {
-  let i = 0;
-  while (i < range.length && d >= range[i]!) i++;
-  return Math.min(i, Math.max(children - 1, 0));
-}
-
-const NO_GATES: readonly Gate[] = [];
-
-function innermostAnchor(gates: readonly Gate[]): AnchorNode | null {
-  for (let i = gates.length - 1; i >= 0; i--) {
-    const n = gates[i]!.node;
-    if (n.nodeType === 'Anchor') return n;
-  }
-  return null;
 }
 
 export interface LightInstance {
@@ -700,47 +644,4 @@ function reaches(l: LightInstance, sphere: Float64Array): boolean {
   const dx = sphere[0]! - l.location[0]!, dy = sphere[1]! - l.location[1]!, dz = sphere[2]! - l.location[2]!;
   const r = l.radius + sphere[3]!;
   return dx * dx + dy * dy + dz * dz <= r * r;
-}
-
-/**
- * A sphere around the given spheres (x y z r each): centred on their common
- * box, so not the smallest, but tight for a scene's worth; r = 0 when empty.
- */
-export function sphereAround(spheres: readonly Float64Array[], out: Float64Array = new Float64Array(4)): Float64Array {
-  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
-  for (const s of spheres) {
-    const r = s[3]!;
-    minX = Math.min(minX, s[0]! - r); maxX = Math.max(maxX, s[0]! + r);
-    minY = Math.min(minY, s[1]! - r); maxY = Math.max(maxY, s[1]! + r);
-    minZ = Math.min(minZ, s[2]! - r); maxZ = Math.max(maxZ, s[2]! + r);
-  }
-  if (minX > maxX) { out.fill(0); return out; }
-  out[0] = (minX + maxX) / 2; out[1] = (minY + maxY) / 2; out[2] = (minZ + maxZ) / 2;
-  let r = 0;
-  for (const s of spheres) r = Math.max(r, Math.hypot(s[0]! - out[0]!, s[1]! - out[1]!, s[2]! - out[2]!) + s[3]!);
-  out[3] = r;
-  return out;
-}
-
-/** Bounding sphere x y z r of points (x y z each) about their box centre; r = −1 when there are none. */
-function pointsBounds(p: Float64Array, out: Float64Array): void {
-  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
-  for (let i = 0; i + 2 < p.length; i += 3) {
-    const x = p[i]!, y = p[i + 1]!, z = p[i + 2]!;
-    if (x < minX) minX = x;
-    if (x > maxX) maxX = x;
-    if (y < minY) minY = y;
-    if (y > maxY) maxY = y;
-    if (z < minZ) minZ = z;
-    if (z > maxZ) maxZ = z;
-  }
-  if (minX > maxX) { out.fill(0); out[3] = -1; return; }
-  out[0] = (minX + maxX) / 2; out[1] = (minY + maxY) / 2; out[2] = (minZ + maxZ) / 2;
-  let r2 = 0;
-  for (let i = 0; i + 2 < p.length; i += 3) {
-    const dx = p[i]! - out[0]!, dy = p[i + 1]! - out[1]!, dz = p[i + 2]! - out[2]!;
-    const d = dx * dx + dy * dy + dz * dz;
-    if (d > r2) r2 = d;
-  }
-  out[3] = Math.sqrt(r2);
 }

@@ -43,7 +43,8 @@
 import { room } from '../base/buffers.js';
 import type { Mesh } from '../geometry/mesh.js';
 import * as mat4 from '../math/mat4.js';
-import { sphereAround, type SceneState, type ShapeInstance } from '../scene/state.js';
+import { sphereAround } from '../scene/bounds.js';
+import type { SceneState, ShapeInstance } from '../scene/state.js';
 import type { View } from '../pipeline/view.js';
 import { ClusterBsp } from './bsp.js';
 import { separate, support, supportCost, type SeparateWork } from './support.js';

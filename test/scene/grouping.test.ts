@@ -4,7 +4,8 @@
 import { describe, expect, it } from 'vitest';
 import { Renderer, cameraFor } from '../../src/render.js';
 import { renderSvg } from '../../src/render-to-string.js';
-import { SceneState, lodLevel } from '../../src/scene/state.js';
+import { lodLevel } from '../../src/scene/gates.js';
+import { SceneState } from '../../src/scene/state.js';
 import type { SwitchNode, TransformNode } from '../../src/x3d/graph.js';
 import { BOTH, x3d } from '../helpers/parse.js';
 

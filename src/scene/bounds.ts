@@ -1,0 +1,44 @@
+/** Bounding spheres of points and of spheres, for the scene's shapes and views. */
+
+/**
+ * A sphere around the given spheres (x y z r each): centred on their common
+ * box, so not the smallest, but tight for a scene's worth; r = 0 when empty.
+ */
+export function sphereAround(spheres: readonly Float64Array[], out: Float64Array = new Float64Array(4)): Float64Array {
+  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
+  for (const s of spheres) {
+    const r = s[3]!;
+    minX = Math.min(minX, s[0]! - r); maxX = Math.max(maxX, s[0]! + r);
+    minY = Math.min(minY, s[1]! - r); maxY = Math.max(maxY, s[1]! + r);
+    minZ = Math.min(minZ, s[2]! - r); maxZ = Math.max(maxZ, s[2]! + r);
+  }
+  if (minX > maxX) { out.fill(0); return out; }
+  out[0] = (minX + maxX) / 2; out[1] = (minY + maxY) / 2; out[2] = (minZ + maxZ) / 2;
+  let r = 0;
+  for (const s of spheres) r = Math.max(r, Math.hypot(s[0]! - out[0]!, s[1]! - out[1]!, s[2]! - out[2]!) + s[3]!);
+  out[3] = r;
+  return out;
+}
+
+/** Bounding sphere x y z r of points (x y z each) about their box centre; r = −1 when there are none. */
+export function pointsBounds(p: Float64Array, out: Float64Array): void {
+  let minX = Infinity, minY = Infinity, minZ = Infinity, maxX = -Infinity, maxY = -Infinity, maxZ = -Infinity;
+  for (let i = 0; i + 2 < p.length; i += 3) {
+    const x = p[i]!, y = p[i + 1]!, z = p[i + 2]!;
+    if (x < minX) minX = x;
+    if (x > maxX) maxX = x;
+    if (y < minY) minY = y;
+    if (y > maxY) maxY = y;
+    if (z < minZ) minZ = z;
+    if (z > maxZ) maxZ = z;
+  }
+  if (minX > maxX) { out.fill(0); out[3] = -1; return; }
+  out[0] = (minX + maxX) / 2; out[1] = (minY + maxY) / 2; out[2] = (minZ + maxZ) / 2;
+  let r2 = 0;
+  for (let i = 0; i + 2 < p.length; i += 3) {
+    const dx = p[i]! - out[0]!, dy = p[i + 1]! - out[1]!, dz = p[i + 2]! - out[2]!;
+    const d = dx * dx + dy * dy + dz * dz;
+    if (d > r2) r2 = d;
+  }
+  out[3] = Math.sqrt(r2);
+}
