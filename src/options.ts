@@ -123,6 +123,12 @@ export interface RenderOptions {
   normals?: NormalWeighting;
   /** Most polygons one frame may hold before culling (default 1,000,000); more is a LimitError. */
   maxPolygons?: number;
+  /**
+   * Draw the bound Background's sky and ground bands (default true). The
+   * string renderer and the Viewer turn it off when a `background` colour
+   * is given: that colour replaces the file's Background.
+   */
+  backdrop?: boolean;
 }
 
 export const DEFAULT_RENDER: Readonly<Required<Omit<RenderOptions, 'maxPolygons'>>> = {
@@ -134,6 +140,7 @@ export const DEFAULT_RENDER: Readonly<Required<Omit<RenderOptions, 'maxPolygons'
   seamOverlap: 0.5,
   shadingTolerance: 1.5,
   normals: 'max',
+  backdrop: true,
 };
 
 export type ResolvedRenderOptions = Required<RenderOptions>;
@@ -168,6 +175,9 @@ export function resolveRender(o: RenderOptions): ResolvedRenderOptions {
   if (o.normals !== undefined && !(NORMAL_WEIGHTINGS as readonly string[]).includes(o.normals)) {
     throw new OptionError(`normals must be one of ${NORMAL_WEIGHTINGS.map((w) => `'${w}'`).join(', ')} (got ${JSON.stringify(o.normals)})`);
   }
+  if (o.backdrop !== undefined && typeof o.backdrop !== 'boolean') {
+    throw new OptionError(`backdrop must be true or false (got ${JSON.stringify(o.backdrop)})`);
+  }
   const d = DEFAULT_RENDER;
   return {
     tessellation: t ?? d.tessellation,
@@ -178,6 +188,7 @@ export function resolveRender(o: RenderOptions): ResolvedRenderOptions {
     seamOverlap: o.seamOverlap ?? d.seamOverlap,
     shadingTolerance: o.shadingTolerance ?? d.shadingTolerance,
     normals: o.normals ?? d.normals,
+    backdrop: o.backdrop ?? d.backdrop,
     maxPolygons: limitOf(o, 'maxPolygons'),
   };
 }

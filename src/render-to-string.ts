@@ -45,7 +45,9 @@ function checkOutput(options: StringOptions) {
 }
 
 function draw(state: SceneState, camera: Camera, options: StringOptions, o: ReturnType<typeof checkOutput>): RenderedSvg {
-  const renderer = new Renderer(state, renderOptionsFor(o.style, options));
+  // a background colour given replaces the file's Background, sky bands and all
+  const own = options.background !== undefined && options.backdrop === undefined ? { ...options, backdrop: false } : options;
+  const renderer = new Renderer(state, renderOptionsFor(o.style, own));
   renderer.render(camera, o.width, o.height);
   const t0 = now();
   const stats = renderer.frame.stats;

@@ -6,9 +6,11 @@
  *   2. view     camera → view matrix, projection, frustum planes, lights
  *   3. shapes   pick each shape's tessellation for its size on screen,
  *               cull whole shapes by bounding sphere against the frustum
- *   4. order    exact visibility: traverse the scene's tree of separating
+ *   4. sky      the bound Background's sky and ground bands, first in
+ *               the frame (backdrop/)
+ *   5. order    exact visibility: traverse the scene's tree of separating
  *               planes and its clusters' BSPs, back to front
- *   5. faces    back-face cull, clip in homogeneous space, project, shade,
+ *   6. faces    back-face cull, clip in homogeneous space, project, shade,
  *               in that order — or, for 'painter', in any order followed
  *               by a sort on centre depth (faces/, shade/)
  *
@@ -20,6 +22,7 @@
  * size and scene are unchanged is not recomputed at all.
  */
 
+import { Sky } from './backdrop/sky.js';
 import { now } from './base/clock.js';
 import * as mat4 from './math/mat4.js';
 import type { Mesh } from './geometry/mesh.js';
@@ -54,6 +57,8 @@ export class Renderer {
   private readonly lights = new LightSet();
   private readonly fog = new FogState();
   private readonly fogWorld = mat4.create();
+  private readonly sky = new Sky();
+  private readonly skyWorld = mat4.create();
   private readonly faces = facePass(this.frame);
   private readonly last = new Float64Array(12);
   private readonly current = new Float64Array(12);
@@ -144,7 +149,12 @@ export class Renderer {
     // before the frame is begun, so a view past maxPolygons leaves the last frame whole
     const culled = this.chooseMeshes();
     frame.begin(width, height);
-    // 4–5. order and faces, into the frame
+    // 4. sky: the Background behind everything
+    const bg = scene.background;
+    if (bg && this.options.backdrop) {
+      frame.stats.backdrop = this.sky.draw(frame, view, bg.node, scene.worldOf(this.skyWorld, bg.parent), this.options.shadingTolerance / 255);
+    }
+    // 5–6. order and faces, into the frame
     if (this.exact) this.drawExact(this.exact);
     else this.drawPainter();
     this.tally(frame.stats, culled, t0);

@@ -30,6 +30,8 @@ export interface FrameStats {
   shadingPieces: number;
   /** Polygons drawn a second time, hatched over their fill (FillProperties). */
   hatches: number;
+  /** Polygons of the bound Background's sky and ground (first in the draw order, shape −1). */
+  backdrop: number;
   drawn: number;
   /** Exact visibility: clusters of intersecting shapes, fragments their BSPs added by splitting, structures rebuilt this frame. */
   clusters: number;
@@ -51,7 +53,7 @@ export interface FrameStats {
 export function emptyStats(): FrameStats {
   return {
     shapes: 0, shapesCulled: 0, polygonsIn: 0, culledBackface: 0, culledFrustum: 0, culledOccluded: 0, clipped: 0, gradients: 0, shadingPieces: 0,
-    hatches: 0, drawn: 0, clusters: 0, splits: 0, clustersSorted: 0, rebuilds: 0, occluded: 0, attributesWritten: 0, elements: 0, computeMs: 0, writeMs: 0,
+    hatches: 0, backdrop: 0, drawn: 0, clusters: 0, splits: 0, clustersSorted: 0, rebuilds: 0, occluded: 0, attributesWritten: 0, elements: 0, computeMs: 0, writeMs: 0,
   };
 }
 
@@ -106,7 +108,7 @@ export class Frame {
     this.start[0] = 0;
     const s = this.stats;
     s.shapes = s.shapesCulled = s.polygonsIn = s.culledBackface = s.culledFrustum = s.culledOccluded = s.clipped = 0;
-    s.gradients = s.shadingPieces = s.hatches = 0;
+    s.gradients = s.shadingPieces = s.hatches = s.backdrop = 0;
     s.drawn = s.attributesWritten = s.elements = 0;
     s.clusters = s.splits = s.clustersSorted = s.rebuilds = s.occluded = 0;
     s.computeMs = s.writeMs = 0;

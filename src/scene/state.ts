@@ -224,8 +224,8 @@ export class SceneState {
   private positional = 0;
   private readonly changed = new Set<X3DNode>();
   private navigation: NavigationInfoNode | null = null;
-  /** The bound Background (the first one). */
-  background: BackgroundNode | null = null;
+  /** The bound Background (the first one) and the Transform instance it sits in. */
+  background: { readonly node: BackgroundNode; readonly parent: number } | null = null;
   /** The bound Fog (the first one) and the Transform instance it sits in. */
   fog: { readonly node: FogNode; readonly parent: number } | null = null;
   private worldTitle = '';
@@ -337,7 +337,7 @@ export class SceneState {
           this.fog ??= { node: n, parent };
           break;
         case 'Background':
-          this.background ??= n;
+          this.background ??= { node: n, parent };
           break;
         case 'WorldInfo':
           if (!this.worldTitle) this.worldTitle = n.title;
@@ -463,13 +463,17 @@ export class SceneState {
 
   /**
    * The bound Background's colour as CSS (its first sky colour, with its
-   * transparency; null when wholly transparent), or undefined without one.
+   * transparency; null when wholly transparent, or when it is see-through
+   * and drawn in bands, which then cover the picture), or undefined
+   * without one.
    */
   backgroundColor(): string | null | undefined {
-    const b = this.background;
+    const b = this.background?.node;
     if (!b) return undefined;
     const alpha = 1 - b.transparency;
     if (!(alpha > 0)) return null;
+    const banded = b.groundColor.length >= 3 * (b.groundAngle.length + 1) || (b.skyAngle.length > 0 && b.skyColor.length >= 6);
+    if (alpha < 1 && banded) return null;
     const [r, g, bl] = [0, 1, 2].map((k) => Math.round(Math.min(1, Math.max(0, b.skyColor[k] ?? 0)) * 255));
     if (alpha >= 1) return `#${((1 << 24) | (r! << 16) | (g! << 8) | bl!).toString(16).slice(1)}`;
     return `rgba(${r}, ${g}, ${bl}, ${Math.round(alpha * 1000) / 1000})`;

@@ -31,7 +31,8 @@ export function regionLayers(map: RegionMap, digits: number, scene: SceneState):
     };
     const hatches: [string, string, number, Paths64][] = [];
     for (const rg of list) {
-      const f = scene.shapes[rg.shape]!.fill, own = byShape ? `${rg.shape}:` : '';
+      const f = rg.shape >= 0 ? scene.shapes[rg.shape]!.fill : null, own = byShape ? `${rg.shape}:` : '';
+      if (!f) { add(`${own}${rg.color}/${rg.alpha}`, hexColor(rg.color), rg.alpha, rg.rings); continue; }
       if (f.filled) add(`${own}${rg.color}/${rg.alpha}`, hexColor(rg.color), rg.alpha, rg.rings);
       if (f.hatched) {
         const rgb = packRgb(f.hatchColor, 0);

@@ -62,13 +62,15 @@ export function drawStyle(renderer: Renderer, style: Exclude<Style, 'shaded'>, d
   const t0 = now();
   const scene = renderer.scene, shapes = scene.shapes;
   const map = RegionMap.build(renderer.frame, {
-    convex: (id) => convexAndSolid(renderer, id),
-    // a shape with neither fill nor hatching shows nothing, and hides nothing
+    convex: (id) => id >= 0 && convexAndSolid(renderer, id),
+    // a shape with neither fill nor hatching shows nothing, and hides nothing;
+    // the sky and ground (id −1) are regions of their own, and paper in pen and ink
     include: (id) => {
+      if (id < 0) return style === 'regions';
       const f = shapes[id]!.fill;
       return f.filled || f.hatched;
     },
-    filled: (id) => shapes[id]!.fill.filled,
+    filled: (id) => id < 0 || shapes[id]!.fill.filled,
   });
   const t1 = now();
   const stats: StyleStats = { regions: map.regions.length, overlays: map.overlays.length, clipped: map.clipped, strokes: 0, outlines: 0, solid: 0, mapMs: t1 - t0, inkMs: 0 };

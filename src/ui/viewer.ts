@@ -103,7 +103,8 @@ export class Viewer {
 
   /** `target`: an <svg> to draw into, or an element to put a new <svg> in. */
   constructor(target: Element, options: ViewerOptions = {}) {
-    this.options = options;
+    // a background colour given replaces the file's Background, sky bands and all
+    this.options = options.background !== undefined && options.backdrop === undefined ? { ...options, backdrop: false } : options;
     const out = resolveViewer(options);
     this.interactive = out.interactive;
     this.width = out.width;

@@ -98,13 +98,32 @@ const checkAnchor = (n: X3DNode): NodeIssue[] => {
   }));
 };
 
-/** A Background whose sky or ground is more than one colour: drawn as its first sky colour, said once per node. */
+/**
+ * A Background's angles and colours as 24.4.1 asks: angles that never
+ * decrease, and one more colour than angles (the first at the pole). What
+ * breaks the rule is drawn as backdrop/bands.ts reads it, and said.
+ */
 const checkBackgroundNode = (n: X3DNode): NodeIssue[] => {
-  if (n.nodeType !== 'Background' || (n.skyColor.length <= 3 && n.groundColor.length === 0)) return [];
-  return [{
-    code: 'unsupported-value', field: n.groundColor.length > 0 ? 'groundColor' : 'skyColor',
-    message: '<Background>: the sky and ground colour bands are not drawn yet; the picture\'s background is its first sky colour',
-  }];
+  if (n.nodeType !== 'Background') return [];
+  const out: NodeIssue[] = [];
+  for (const [colors, angles, where] of [['skyColor', 'skyAngle', 'zenith'], ['groundColor', 'groundAngle', 'nadir']] as const) {
+    const a = n[angles], c = Math.floor(n[colors].length / 3);
+    const drop = a.findIndex((v, i) => i > 0 && v < a[i - 1]!);
+    if (drop > 0) {
+      out.push({
+        code: 'bad-value', field: angles,
+        message: `field '${angles}' of <Background>: the angles from the ${where} must not decrease (${a[drop - 1]} then ${a[drop]}); a smaller one is read as the one before it`,
+      });
+    }
+    if (c > 0 && c !== a.length + 1) {
+      out.push({
+        code: 'bad-value', field: colors,
+        message: `field '${colors}' of <Background>: ${c} colour(s) for ${a.length} angle(s); there must be one more colour than angles`
+          + (c <= a.length ? (colors === 'skyColor' ? ', so the sky is drawn in its first colour' : ', so there is no ground') : '; the extra colours are not used'),
+      });
+    }
+  }
+  return out;
 };
 
 const checkFogType = (n: X3DNode): NodeIssue[] => {

@@ -27,9 +27,13 @@ describe('Background', () => {
     expect(rect(draw('<Background skyColor="0.2 0.4 1"/>', { background: null }))).toBeNull();
   });
 
-  it('names what it does not draw yet: colour bands, and images', () => {
+  it('names what it does not draw yet: images; its bands are drawn over its first sky colour', () => {
     const scene = parseXml(x3d('<Background skyColor="0 0 1 1 1 1" skyAngle="1.2" groundColor="0 1 0" frontUrl=\'"front.png"\'/>'));
-    expect(scene.warnings.map((w) => [w.code, w.field])).toEqual([['unsupported-field', 'frontUrl'], ['unsupported-value', 'groundColor']]);
-    expect(rect(renderSvg(scene, { width: 32, height: 32 }).svg)).toBe('#0000ff');
+    expect(scene.warnings.map((w) => [w.code, w.field])).toEqual([['unsupported-field', 'frontUrl']]);
+    const out = renderSvg(scene, { width: 32, height: 32 });
+    expect(rect(out.svg)).toBe('#0000ff');
+    // the lower half green ground, the upper half in sky bands
+    expect(out.stats.backdrop).toBeGreaterThan(2);
+    expect(out.svg).toContain('fill="#00ff00"');
   });
 });
