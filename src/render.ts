@@ -2,7 +2,7 @@
  * The render loop, top to bottom. Per camera change:
  *
  *   1. scene    bring cached world matrices up to date (only what changed),
- *               and each LOD's level for the eye
+ *               each LOD's level and each Billboard's turn for the eye
  *   2. view     camera → view matrix, projection, frustum planes, lights
  *   3. shapes   pick each shape's tessellation for its size on screen,
  *               cull whole shapes by bounding sphere against the frustum
@@ -39,6 +39,8 @@ import { GOURAUD_MIN_RADIUS, GOURAUD_MIN_SEGMENTS, LEVELS, chooseLevel, detailOf
 import { meshOfGeometry } from './tessellate/faceset.js';
 import { unitMesh, type Detail } from './tessellate/unit-meshes.js';
 import { ExactVisibility } from './visibility/exact.js';
+import type { ClusterBsp } from './visibility/bsp.js';
+import { MovingShapes } from './visibility/moving.js';
 import { Occlusion } from './visibility/occlusion.js';
 import { paintersOrder } from './visibility/painter.js';
 import type { MeshGeometryNode, PrimitiveNode } from './x3d/graph.js';
@@ -58,6 +60,7 @@ export class Renderer {
   private readonly fog = new FogState();
   private readonly fogWorld = mat4.create();
   private readonly sky = new Sky();
+  private readonly up = new Float64Array(3);
   private readonly skyWorld = mat4.create();
   private readonly faces = facePass(this.frame);
   private readonly last = new Float64Array(12);
@@ -79,6 +82,7 @@ export class Renderer {
   /** The exact visibility structure, for visibility 'exact'. */
   private readonly exact: ExactVisibility | null;
   private readonly occlusion = new Occlusion();
+  private readonly moving = new MovingShapes();
 
   constructor(readonly scene: SceneState, options: RenderOptions = {}) {
     this.options = resolveRender(options);
@@ -133,9 +137,10 @@ export class Renderer {
   render(camera: Camera, width: number, height: number): boolean {
     const t0 = now();
     const scene = this.scene, view = this.view, frame = this.frame;
-    // 1. scene: world matrices brought up to date, each LOD's level for this eye; nothing changed, nothing to do
+    // 1. scene: world matrices brought up to date, each LOD's level and each Billboard's turn for this eye; nothing changed, nothing to do
     scene.update();
     if (scene.lods.length > 0) scene.chooseLevels(camera.position[0]!, camera.position[1]!, camera.position[2]!);
+    if (scene.billboards.length > 0) scene.turnBillboards(camera.position, camera.up(this.up));
     if (!this.changed(camera, width, height)) return false;
     // 2. view: camera → view, projection and frustum; this frame's lights and fog
     view.setup(camera, width, height);
@@ -259,9 +264,21 @@ export class Renderer {
       stats.polygonsIn += mesh.faceCount;
       stats.culledFrustum += mesh.faceCount;
     }
+    // shapes that turn with the viewer, slotted into the static order
+    const moving = this.moving;
+    moving.place(x, view, shapes, meshes, this.visible, x.tolerance);
+    let next = 0, merged = 0;
     let unseen = x.stats.fragments; // cluster fragments, less those of the clusters drawn
     for (let k = 0; k < x.count; k++) {
+      while (next < moving.count && moving.at[next]! <= k) this.drawMoving(x, moving.ids[next++]!);
+      while (merged < moving.clusters.length && moving.clusters[merged]!.at === k) this.drawMerged(x, moving.clusters[merged++]!.bsp!);
       const item = x.order[k]!;
+      if (moving.absorbed[k] === 1) {
+        // drawn in a cluster with the moving shapes that intersect it
+        const id = x.itemShape(item);
+        if (id < 0) unseen -= x.clusters[x.itemCluster(item)]!.bsp!.fragments;
+        continue;
+      }
       const id = x.itemShape(item);
       if (hidden[k] === 1) {
         const c = id >= 0 ? null : x.clusters[x.itemCluster(item)]!.bsp!;
@@ -283,6 +300,7 @@ export class Renderer {
       const kept = drawFragments(this.faces, bsp, x.instanceOf(c, shapes), x.fragments, 0, n, shapes, meshes);
       stats.culledBackface += bsp.fragments - kept;
     }
+    while (next < moving.count) this.drawMoving(x, moving.ids[next++]!);
     stats.polygonsIn += unseen;
     stats.culledFrustum += unseen;
     for (let i = 0; i < frame.count; i++) frame.order[i] = i;
@@ -290,6 +308,27 @@ export class Renderer {
     stats.rebuilds = x.stats.rebuilds;
     stats.clusters = x.stats.clusters;
     stats.clustersSorted = x.stats.sorted;
+  }
+
+  /** A shape in a Billboard: a convex body back faces first, any other mesh through its object-space BSP. */
+  private drawMoving(x: ExactVisibility, id: number): void {
+    const s = this.scene.shapes[id]!, mesh = this.meshes[id]!;
+    if (mesh.convex) {
+      drawShape(this.faces, s, mesh, s.geometry.solid, BACK_THEN_FRONT);
+      return;
+    }
+    const n = x.shapeOrder(s, mesh, this.view), bsp = x.lastShapeBsp!;
+    const stats = this.frame.stats;
+    stats.polygonsIn += bsp.fragments;
+    stats.culledBackface += bsp.fragments - drawFragments(this.faces, bsp, s, x.fragments, 0, n, this.scene.shapes, this.meshes);
+  }
+
+  /** A cluster of the frame: moving shapes with the static ones they intersect (visibility/moving.ts). */
+  private drawMerged(x: ExactVisibility, bsp: ClusterBsp): void {
+    const stats = this.frame.stats;
+    const n = x.orderOf(bsp, this.view);
+    stats.polygonsIn += bsp.fragments;
+    stats.culledBackface += bsp.fragments - drawFragments(this.faces, bsp, null, x.fragments, 0, n, this.scene.shapes, this.meshes);
   }
 
   /** Some PointLight or SpotLight reaches the shape. */

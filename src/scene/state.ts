@@ -23,14 +23,14 @@
  * (maxPolygons).
  */
 
-import { room } from '../base/buffers.js';
+import { grow, room } from '../base/buffers.js';
 import { LimitError, count } from '../limits.js';
 import { limitOf, type Limits } from '../options.js';
 import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
 import type {
-  AnchorNode, BackgroundNode, ChildNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, PrimitiveNode, ShapeNode, TransformNode,
+  AnchorNode, BackgroundNode, BillboardNode, ChildNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, PrimitiveNode, ShapeNode, TransformNode,
   ViewpointNode, X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
@@ -39,6 +39,7 @@ import { unitScale } from '../tessellate/unit-meshes.js';
 import { resolveFill, resolveLine, resolveMaterial, type ResolvedFill, type ResolvedLine, type ResolvedMaterial } from './appearance.js';
 import { pointsBounds, sphereAround } from './bounds.js';
 import { NO_GATES, innermostAnchor, lodLevel, open, type Gate, type LodInstance } from './gates.js';
+import { billboardTurn } from './billboard.js';
 import { transformMatrix } from './transform.js';
 
 /** 'mesh': IndexedFaceSet and the other mesh geometry, drawn as given (no size scale, no detail levels). */
@@ -79,6 +80,11 @@ export interface ShapeInstance {
   placementVersion: number;
   /** The grouping nodes on its path that may hide it (see Gate). */
   readonly gates: readonly Gate[];
+  /**
+   * Under a Billboard: it turns with the viewer, so visibility places it
+   * anew each frame instead of building it into the static order.
+   */
+  readonly moving: boolean;
   /** The innermost Anchor on its path: the shape is a link (scene/links.ts), or null. */
   readonly anchor: AnchorNode | null;
 }
@@ -124,6 +130,7 @@ const _s = mat4.create();
 const _old = mat4.create();
 const _unit = new Float64Array(3);
 const _eye = new Float64Array(3);
+const _up = new Float64Array(3);
 
 function sameMatrix(a: mat4.ReadonlyMat4, b: mat4.ReadonlyMat4): boolean {
   for (let i = 0; i < 16; i++) if (a[i] !== b[i]) return false;
@@ -197,9 +204,14 @@ export class SceneState {
    * were met, each after the one it sits in: their nodes, the instance each
    * sits in (−1 for none), and their world matrices, 16 numbers each.
    */
-  readonly transformNodes: TransformNode[] = [];
+  readonly transformNodes: (TransformNode | BillboardNode)[] = [];
   transformParents = new Int32Array(64);
   worlds = new Float64Array(64 * 16);
+  /** The Transform instances that are Billboards, and each one's turn (a local matrix, 16 numbers per instance). */
+  readonly billboards: number[] = [];
+  private turns = new Float64Array(0);
+  /** Per Transform instance: 1 when it is, or sits in, a Billboard. */
+  private turning = new Uint8Array(64);
   readonly navigationInfo: NavigationInfoNode | null;
   readonly title: string;
   /** The first WorldInfo's info strings. */
@@ -291,7 +303,8 @@ export class SceneState {
     }
     for (const n of nodes) {
       switch (n.nodeType) {
-        case 'Transform': {
+        case 'Transform':
+        case 'Billboard': {
           const t = this.transformNodes.push(n) - 1;
           if (t >= this.transformParents.length) {
             const parents = new Int32Array(t * 2), worlds = new Float64Array(t * 32);
@@ -299,8 +312,15 @@ export class SceneState {
             worlds.set(this.worlds);
             this.transformParents = parents;
             this.worlds = worlds;
+            this.turning = grow(this.turning, t * 2);
           }
           this.transformParents[t] = parent;
+          this.turning[t] = n.nodeType === 'Billboard' || (parent >= 0 && this.turning[parent] === 1) ? 1 : 0;
+          if (n.nodeType === 'Billboard') {
+            this.billboards.push(t);
+            this.turns = grow(this.turns, (t + 1) * 16);
+            mat4.identity(this.turns.subarray(t * 16, t * 16 + 16));
+          }
           this.walk(n.children, t, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
           break;
         }
@@ -415,6 +435,7 @@ export class SceneState {
       geometryVersion: 0,
       placementVersion: 0,
       gates,
+      moving: parent >= 0 && this.turning[parent] === 1,
       anchor: innermostAnchor(gates),
     });
   }
@@ -477,6 +498,30 @@ export class SceneState {
     const [r, g, bl] = [0, 1, 2].map((k) => Math.round(Math.min(1, Math.max(0, b.skyColor[k] ?? 0)) * 255));
     if (alpha >= 1) return `#${((1 << 24) | (r! << 16) | (g! << 8) | bl!).toString(16).slice(1)}`;
     return `rgba(${r}, ${g}, ${bl}, ${Math.round(alpha * 1000) / 1000})`;
+  }
+
+  /**
+   * Turns every Billboard to face the viewer at world point `eye` with world
+   * up `up` (scene/billboard.ts), and brings what sits in them up to date.
+   */
+  turnBillboards(eye: ArrayLike<number>, up: ArrayLike<number>): void {
+    const turns = this.turns;
+    for (const t of this.billboards) {
+      const node = this.transformNodes[t] as BillboardNode, parent = this.transformParents[t]!;
+      // a Billboard in one that just turned: its parent's world matrix first
+      if (parent >= 0 && this.turning[parent] === 1 && this.changed.size > 0) this.update();
+      // the viewer in the Billboard's parent coordinates (its origin is the parent's)
+      this.worldOf(_m, parent);
+      if (!mat4.invert(_s, _m)) continue;
+      mat4.transformPointInto(_eye, 0, _s, eye[0]!, eye[1]!, eye[2]!);
+      mat4.transformDirectionInto(_up, 0, _s, up[0]!, up[1]!, up[2]!);
+      _old.set(turns.subarray(t * 16, t * 16 + 16));
+      if (!billboardTurn(_old, node.axisOfRotation, _eye, _up)) continue;
+      if (sameMatrix(_old, turns.subarray(t * 16, t * 16 + 16))) continue;
+      turns.set(_old, t * 16);
+      this.changed.add(node);
+    }
+    this.update();
   }
 
   /** Brings cached matrices and materials up to date; returns true if anything changed. */
@@ -556,7 +601,8 @@ export class SceneState {
       const parent = parents[i]!;
       moved[i] = all || (parent >= 0 && moved[parent] === 1) || changed.has(nodes[i]!) ? 1 : 0;
       if (moved[i] === 0) continue;
-      const local = localMatrix(nodes[i]!, this.locals);
+      const node = nodes[i]!;
+      const local = node.nodeType === 'Billboard' ? this.turns.subarray(i * 16, i * 16 + 16) : localMatrix(node, this.locals);
       if (parent >= 0) mat4.multiplyAt(worlds, i * 16, worlds, parent * 16, local);
       else worlds.set(local, i * 16);
     }
@@ -587,7 +633,8 @@ export class SceneState {
       this.place(s);
       if (geometry || s.drawable !== wasDrawable || (s.drawable && !sameMatrix(_old, s.object))) {
         s.placementVersion++;
-        this.placementVersion++;
+        // what turns with the viewer is placed each frame, not built into the static order
+        if (!s.moving) this.placementVersion++;
       }
     }
     let lightChanged = all;

@@ -117,7 +117,7 @@ export class ExactVisibility {
   private readonly meshBsps = new WeakMap<Mesh, ClusterBsp>();
 
   /** `budget`: the work one prepare() may do (default SCENE_BUDGET). */
-  constructor(private readonly budget: number = SCENE_BUDGET) {}
+  constructor(readonly budget: number = SCENE_BUDGET) {}
   /** World box of each item: min x, max x, min y, max y, min z, max z. */
   itemBox = new Float64Array(0);
   /** Per shape id: the cluster it belongs to, or −1. */
@@ -290,6 +290,46 @@ export class ExactVisibility {
     }
   }
 
+  /** An item's world bounding sphere x y z r. */
+  itemSphere(item: number): Float64Array {
+    return this.items[item]!.bounds;
+  }
+
+  /** The classification tolerance for the scene last built. */
+  get tolerance(): number {
+    return this.eps;
+  }
+
+  /**
+   * A shape's faces in draw order from the eye (ClusterBsp.traverse) into
+   * `fragments`, from the BSP of its mesh built once in object space — for
+   * a moving shape whose mesh is not convex; returns the values written.
+   */
+  shapeOrder(s: ShapeInstance, mesh: Mesh, view: View): number {
+    let bsp = this.meshBsps.get(mesh);
+    if (!bsp) {
+      const h = s.hullBounds;
+      bsp = new ClusterBsp([{ shape: s, mesh }], EPS * (h[3]! + Math.hypot(h[0]!, h[1]!, h[2]!)), { budget: this.budget, objectSpace: true });
+      this.meshBsps.set(mesh, bsp);
+    }
+    this.fragments = room(this.fragments, bsp.fragments * 2);
+    this.fragmentStack = room(this.fragmentStack, bsp.stackSize);
+    const e = view.eye;
+    mat4.transformPointInto(this.eye, 0, s.inverse, e[0]!, e[1]!, e[2]!);
+    this.lastShapeBsp = bsp;
+    return bsp.traverse(this.eye, this.fragments, 0, this.fragmentStack);
+  }
+
+  /** A world-space BSP's fragments in draw order from the eye into `fragments`; returns the values written. */
+  orderOf(bsp: ClusterBsp, view: View): number {
+    this.fragments = room(this.fragments, bsp.fragments * 2);
+    this.fragmentStack = room(this.fragmentStack, bsp.stackSize);
+    return bsp.traverse(view.eye, this.fragments, 0, this.fragmentStack);
+  }
+
+  /** The BSP the last shapeOrder() traversed. */
+  lastShapeBsp: ClusterBsp | null = null;
+
   itemShape(item: number): number {
     return this.itemShapes[item]!;
   }
@@ -332,9 +372,10 @@ export class ExactVisibility {
    * clears what the build had made.
    */
   private buildTree(scene: SceneState, meshes: readonly (Mesh | null)[]): void {
-    const shapes = scene.shapes.filter((s) => s.drawable && (meshes[s.id]?.faceCount ?? 0) > 0);
+    // shapes that turn with the viewer are placed each frame instead (visibility/moving.ts)
+    const shapes = scene.shapes.filter((s) => s.drawable && !s.moving && (meshes[s.id]?.faceCount ?? 0) > 0);
     const sceneBounds = scene.bounds();
-    const eps = EPS * (sceneBounds[3]! + Math.hypot(sceneBounds[0]!, sceneBounds[1]!, sceneBounds[2]!));
+    const eps = this.eps = EPS * (sceneBounds[3]! + Math.hypot(sceneBounds[0]!, sceneBounds[1]!, sceneBounds[2]!));
 
     // 1. Pairs whose boxes overlap (sweep and prune along x): intersecting
     //    ones join a cluster, the others keep the plane that separates them.
@@ -518,4 +559,5 @@ export class ExactVisibility {
   }
 
   private previous = new Map<string, Cluster>();
+  private eps = 0;
 }

@@ -56,6 +56,15 @@ export interface LODNode extends Grouping {
   forceTransitions: boolean;
   level: ChildNode[];
 }
+/**
+ * 10.4.1 (Navigation component, 23.4.1): turns its coordinate system every
+ * frame so that its local Z axis points at the viewer — about
+ * axisOfRotation, or (0 0 0) wholly, its Y axis then along the viewer's up.
+ */
+export interface BillboardNode extends Grouping {
+  nodeType: 'Billboard';
+  axisOfRotation: Vec3;
+}
 /** 9.4.1: its children are a link to url. */
 export interface AnchorNode extends Grouping {
   nodeType: 'Anchor';
@@ -333,7 +342,7 @@ export type MeshGeometryNode = IndexedFaceSetNode | IndexedTriangleSetNode | Tri
 export type GeometryNode = PrimitiveNode | MeshGeometryNode;
 /** Nodes that feed a mesh geometry node its per-vertex data. */
 export type VertexDataNode = CoordinateNode | ColorNode | ColorRGBANode | NormalNode;
-export type GroupingNode = GroupNode | TransformNode | StaticGroupNode | SwitchNode | CollisionNode | AnchorNode | LODNode;
+export type GroupingNode = GroupNode | TransformNode | StaticGroupNode | SwitchNode | CollisionNode | AnchorNode | LODNode | BillboardNode;
 export type ChildNode =
   | GroupingNode | ShapeNode | ViewpointNode | NavigationInfoNode | FogNode | BackgroundNode
   | DirectionalLightNode | PointLightNode | SpotLightNode | WorldInfoNode;

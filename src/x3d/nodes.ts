@@ -171,6 +171,12 @@ const TABLE: readonly NodeSpec[] = [
       ...grouping, f('enabled', 'SFBool', true), node('proxy', 'child'), f('description', 'SFString', ''),
     ],
   },
+  // 23.4.1
+  {
+    name: 'Billboard', kind: 'child', containerField: 'children', fields: [
+      ...grouping, f('axisOfRotation', 'SFVec3f', [0, 1, 0]),
+    ],
+  },
   // 9.4.1
   {
     name: 'Anchor', kind: 'child', containerField: 'children', check: checkAnchor, fields: [

@@ -114,8 +114,8 @@ describe.each(BOTH)('parseX3D with %s', (_name, parse) => {
   });
 
   it('names every node type inside a skipped subtree', () => {
-    const s = parse(x3d('<Billboard><Shape><Text><FontStyle/></Text></Shape></Billboard>'));
-    expect(s.warnings.map((w) => w.node)).toEqual(['Billboard', 'Text', 'FontStyle']);
+    const s = parse(x3d('<GeoTransform><Shape><Text><FontStyle/></Text></Shape></GeoTransform>'));
+    expect(s.warnings.map((w) => w.node)).toEqual(['GeoTransform', 'Text', 'FontStyle']);
   });
 
   it('warns about an unknown field and ignores it', () => {

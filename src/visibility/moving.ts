@@ -1,0 +1,217 @@
+/**
+ * Shapes that move with the viewer — those in a Billboard, turned every
+ * frame — in the exact order.
+ *
+ * Building them into the tree of free cuts would rebuild the tree at every
+ * camera move, so the tree holds only the static shapes, and each frame
+ * every moving shape that is in view is slotted into the static order the
+ * traversal made. What decides its slot is what it may hide or be hidden
+ * by: the static items whose cones from the eye meet its own (two bounding
+ * spheres overlap on screen only then). For each of those, a separating
+ * plane (visibility/support.ts, with the exact primitives) says which of
+ * the two is nearer — the one on the eye's side. The shape goes right
+ * after the last item behind it; that is right unless an item in front of
+ * it comes earlier still (a cycle through the moving shape: counted as a
+ * conflict). Moving shapes that share a slot are ordered among themselves
+ * the same way.
+ *
+ * A moving shape that intersects a static item (a sign planted in the
+ * ground, a sprite through a wall) has no separating plane from it: the two
+ * become a cluster for the frame, with a BSP built in world space that
+ * frame (peeling the small shape out of the large one, so a ground is not
+ * cut up), drawn in the item's place. Moving shapes that meet the same
+ * items share the cluster. Its build is bounded by the scene's budget; a
+ * cluster that passes it is drawn sorted (ClusterBsp).
+ *
+ * A moving shape's own faces are drawn as a static shape's are: a convex
+ * body back faces first, a mesh that is not through its object-space BSP,
+ * which turning does not change.
+ */
+
+import { grow, room } from '../base/buffers.js';
+import type { Mesh } from '../geometry/mesh.js';
+import type { View } from '../pipeline/view.js';
+import type { ShapeInstance } from '../scene/state.js';
+import { ClusterBsp } from './bsp.js';
+import type { ExactVisibility } from './exact.js';
+import { separate } from './support.js';
+
+/** A cluster of the frame: moving shapes and the static items (draw positions) they intersect. */
+export interface MovingCluster {
+  /** The first of its static items' draw positions: where it is drawn. */
+  at: number;
+  positions: number[];
+  moving: ShapeInstance[];
+  bsp: ClusterBsp | null;
+}
+
+const plane = new Float64Array(4);
+
+export class MovingShapes {
+  /** This frame's moving shapes in view, in draw order, and the static draw position each is drawn before (count: after all). */
+  ids = new Int32Array(16);
+  at = new Int32Array(16);
+  count = 0;
+  /** Moving shapes that had no slot between what is behind them and what is in front, and pairs that intersect. */
+  conflicts = 0;
+  intersecting = 0;
+  /** This frame's clusters of moving shapes with what they intersect, by draw position; and per static draw position, 1 when a cluster drew it. */
+  clusters: MovingCluster[] = [];
+  absorbed = new Uint8Array(64);
+  /** Static items a moving shape intersects, found by against(). */
+  private readonly hits: number[] = [];
+  /** Last frame's clusters' BSPs by their members (reused while nothing in them moved). */
+  private built = new Map<string, ClusterBsp>();
+
+  /** The moving shapes among `shapes` (none: the common case costs one pass). */
+  private list: ShapeInstance[] | null = null;
+  private listFor: readonly ShapeInstance[] | null = null;
+
+  place(x: ExactVisibility, view: View, shapes: readonly ShapeInstance[], meshes: readonly (Mesh | null)[], visible: Uint8Array, eps: number): void {
+    this.count = 0;
+    this.conflicts = 0;
+    this.intersecting = 0;
+    if (this.clusters.length > 0) this.clusters = [];
+    if (this.listFor !== shapes) {
+      this.listFor = shapes;
+      const list = shapes.filter((s) => s.moving);
+      this.list = list.length > 0 ? list : null;
+    }
+    if (!this.list) return;
+    const e = view.eye;
+    for (const m of this.list) {
+      if (!m.drawable || visible[m.id] !== 1 || !meshes[m.id] || meshes[m.id]!.faceCount === 0) continue;
+      // after the last static item behind it, before the first in front
+      let after = 0, before = x.count;
+      const hits = this.hits;
+      hits.length = 0;
+      for (let k = 0; k < x.count; k++) {
+        const item = x.order[k]!;
+        const relation = this.against(m, x, item, shapes, e, eps);
+        if (relation === 2) hits.push(k);
+        else if (relation > 0) after = k + 1;
+        else if (relation < 0 && k < before) before = k;
+      }
+      if (hits.length > 0) {
+        this.join(m, hits);
+        continue;
+      }
+      if (after > before) this.conflicts++;
+      this.insert(m, after, shapes, e, eps);
+    }
+    this.absorbed = room(this.absorbed, x.count);
+    this.absorbed.fill(0, 0, x.count);
+    if (this.clusters.length > 0) this.buildClusters(x, shapes, meshes, eps);
+    else if (this.built.size > 0) this.built.clear();
+  }
+
+  /** Puts m in a cluster with the static items at draw positions `hits`, merging the clusters that hold any of them. */
+  private join(m: ShapeInstance, hits: readonly number[]): void {
+    let into: MovingCluster | null = null;
+    for (let i = 0; i < this.clusters.length; i++) {
+      const c = this.clusters[i]!;
+      if (!hits.some((k) => c.positions.includes(k))) continue;
+      if (!into) { into = c; continue; }
+      for (const k of c.positions) if (!into.positions.includes(k)) into.positions.push(k);
+      into.moving.push(...c.moving);
+      this.clusters.splice(i--, 1);
+    }
+    if (!into) this.clusters.push(into = { at: 0, positions: [], moving: [], bsp: null });
+    for (const k of hits) if (!into.positions.includes(k)) into.positions.push(k);
+    into.moving.push(m);
+  }
+
+  /** Each cluster's BSP (the last frame's when its members have not moved), and the positions it takes over. */
+  private buildClusters(x: ExactVisibility, shapes: readonly ShapeInstance[], meshes: readonly (Mesh | null)[], eps: number): void {
+    const built = new Map<string, ClusterBsp>();
+    for (const c of this.clusters) {
+      c.at = Math.min(...c.positions);
+      const members: ShapeInstance[] = [...c.moving];
+      for (const k of c.positions) {
+        this.absorbed[k] = 1;
+        const item = x.order[k]!, id = x.itemShape(item);
+        if (id >= 0) members.push(shapes[id]!);
+        else for (const m of x.clusters[x.itemCluster(item)]!.members) members.push(shapes[m]!);
+      }
+      members.sort((a, b) => a.id - b.id);
+      const key = members.map((s) => `${s.id}:${s.placementVersion}:${meshes[s.id]!.faceCount}`).join(',');
+      c.bsp = this.built.get(key) ?? new ClusterBsp(members.map((s) => ({ shape: s, mesh: meshes[s.id]! })), eps, { budget: x.budget });
+      built.set(key, c.bsp);
+    }
+    this.clusters.sort((a, b) => a.at - b.at);
+    this.built = built;
+  }
+
+  /**
+   * Where static item `item` lies against moving shape m from the eye: 1
+   * behind it, −1 in front, 0 neither (they do not overlap on screen), 2
+   * they intersect.
+   */
+  private against(m: ShapeInstance, x: ExactVisibility, item: number, shapes: readonly ShapeInstance[], e: Float64Array, eps: number): number {
+    const b = x.itemSphere(item);
+    if (!conesMeet(m.bounds, b, e)) return 0;
+    const id = x.itemShape(item);
+    if (id >= 0) return this.relation(m, shapes[id]!, e, eps);
+    let behind = false, front = false;
+    for (const member of x.clusters[x.itemCluster(item)]!.members) {
+      const s = shapes[member]!;
+      if (!conesMeet(m.bounds, s.bounds, e)) continue;
+      const r = this.relation(m, s, e, eps);
+      if (r === 2) return 2;
+      if (r > 0) behind = true;
+      else if (r < 0) front = true;
+    }
+    // a cluster both behind and in front of the shape has no one place: it goes after the cluster
+    if (behind && front) this.conflicts++;
+    return behind ? 1 : front ? -1 : 0;
+  }
+
+  /** 1 when s is behind m from the eye, −1 when in front (by a separating plane), 2 when they intersect. */
+  private relation(m: ShapeInstance, s: ShapeInstance, e: Float64Array, eps: number): number {
+    if (separate(m, s, eps, plane)) {
+      // m behind the plane, s in front: s is nearer when the eye is on its side
+      const eyeSide = plane[0]! * e[0]! + plane[1]! * e[1]! + plane[2]! * e[2]! - plane[3]!;
+      return eyeSide > 0 ? -1 : 1;
+    }
+    this.intersecting++;
+    return 2;
+  }
+
+  /** Whether moving shape s is nearer than m where they overlap on screen (two that intersect: by centre depth). */
+  private inFront(m: ShapeInstance, s: ShapeInstance, e: Float64Array, eps: number): boolean {
+    if (!conesMeet(m.bounds, s.bounds, e)) return false;
+    const r = this.relation(m, s, e, eps);
+    return r === 2 ? distance2(s.bounds, e) < distance2(m.bounds, e) : r < 0;
+  }
+
+  /** Adds m at static position `at`, after the moving shapes already there that lie behind it. */
+  private insert(m: ShapeInstance, at: number, shapes: readonly ShapeInstance[], e: Float64Array, eps: number): void {
+    const n = this.count;
+    this.ids = grow(this.ids, n + 1);
+    this.at = grow(this.at, n + 1);
+    let k = n;
+    // past the shapes in later slots, and those in this slot that are in front of m
+    while (k > 0 && (this.at[k - 1]! > at
+      || (this.at[k - 1]! === at && this.inFront(m, shapes[this.ids[k - 1]!]!, e, eps)))) k--;
+    this.ids.copyWithin(k + 1, k, n);
+    this.at.copyWithin(k + 1, k, n);
+    this.ids[k] = m.id;
+    this.at[k] = at;
+    this.count = n + 1;
+  }
+}
+
+/** The cones from the eye around two bounding spheres (x y z r) meet: they may overlap on screen. */
+function conesMeet(a: Float64Array, b: Float64Array, e: Float64Array): boolean {
+  const ax = a[0]! - e[0]!, ay = a[1]! - e[1]!, az = a[2]! - e[2]!;
+  const bx = b[0]! - e[0]!, by = b[1]! - e[1]!, bz = b[2]! - e[2]!;
+  const da = Math.hypot(ax, ay, az), db = Math.hypot(bx, by, bz);
+  if (da <= a[3]! || db <= b[3]!) return true; // the eye inside one
+  const angle = Math.acos(Math.max(-1, Math.min(1, (ax * bx + ay * by + az * bz) / (da * db))));
+  return angle <= Math.asin(a[3]! / da) + Math.asin(b[3]! / db);
+}
+
+function distance2(b: Float64Array, e: Float64Array): number {
+  const x = b[0]! - e[0]!, y = b[1]! - e[1]!, z = b[2]! - e[2]!;
+  return x * x + y * y + z * z;
+}
