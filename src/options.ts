@@ -356,8 +356,14 @@ export interface ViewerOptions extends OutputOptions, Pick<ParseOptions, 'parser
    * input event — instead of letting them reach the page (default: console.error).
    */
   onError?: (error: Error) => void;
-  /** Hears that the bound Viewpoint or the navigation mode changed, by whatever means (keys, menus, calls). */
-  onChange?: (what: 'viewpoint' | 'mode') => void;
+  /** Hears that the bound Viewpoint or the navigation mode changed, or that an inlined file arrived, by whatever means (keys, menus, calls). */
+  onChange?: (what: 'viewpoint' | 'mode' | 'inline') => void;
+  /**
+   * Read the files the scene's Inlines name with the page's fetch,
+   * relative to the scene's file, drawing the scene again as each arrives
+   * (default true; false leaves them out).
+   */
+  inlines?: boolean;
   /**
    * Compute frames in a Web Worker, the page only writing the DOM: true,
    * false (the default), or 'auto' — a worker when the scene's first frame

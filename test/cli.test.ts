@@ -58,6 +58,28 @@ describe('x3d-svg command', () => {
     expect((await run([f, '-q'])).err).toBe('');
   });
 
+  it('reads the local files Inlines name, relative to each file, never the network; a cycle is an error and writes nothing', async () => {
+    const { mkdirSync } = await import('node:fs');
+    mkdirSync(join(dir, 'parts'), { recursive: true });
+    file('parts/a.x3d', '<X3D><Scene><Shape><Box/></Shape>\n<Inline url=\'"b.x3d"\'/></Scene></X3D>');
+    file('parts/b.x3d', '<X3D><Scene>\n<Shape><Sphere/><Bogus/></Shape></Scene></X3D>');
+    const top = file('inlines.x3d', '<X3D><Scene><Inline url=\'"parts/a.x3d"\'/>\n<Inline url=\'"https://example.com/x.x3d"\'/></Scene></X3D>');
+    const out = join(dir, 'inlines.svg');
+    const r = await run([top, '-o', out]);
+    expect(r.code).toBe(0);
+    expect(polygonsOf(readFileSync(out, 'utf8')).length).toBeGreaterThan(20); // the box and the sphere
+    // warnings name the inlined file they are about, as a path
+    expect(r.err).toMatch(/parts\/b\.x3d:2:\d+: warning: <Bogus>/);
+    expect(r.err).toContain(`${top}:2:1: warning: <Inline> could not read 'https://example.com/x.x3d' (the command reads local files only)`);
+    file('parts/c.x3d', '<X3D><Scene><Inline url=\'"../cycle.x3d"\'/></Scene></X3D>');
+    const cycle = file('cycle.x3d', '<X3D><Scene><Inline url=\'"parts/c.x3d"\'/></Scene></X3D>');
+    const none = join(dir, 'cycle.svg');
+    const c = await run([cycle, '-o', none]);
+    expect(c.code).toBe(1);
+    expect(c.err).toMatch(/cycle\.x3d → .*parts\/c\.x3d → .*cycle\.x3d \(a cycle\)/);
+    expect(existsSync(none)).toBe(false);
+  });
+
   it('rejects bad usage with exit code 2', async () => {
     expect((await run([])).code).toBe(2);
     expect((await run(['a.x3d', 'b.x3d'])).code).toBe(2);

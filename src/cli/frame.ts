@@ -7,6 +7,8 @@
  * cost one parse per thread, not one per view.
  */
 
+import { pathToFileURL, fileURLToPath } from 'node:url';
+import { relative, resolve } from 'node:path';
 import { readLimited } from './files.js';
 import { LimitError } from '../limits.js';
 import { OptionError, limitOf, type Limits } from '../options.js';
@@ -16,6 +18,8 @@ import type { Camera } from '../scene/camera.js';
 import { SceneState } from '../scene/state.js';
 import { rotateAbout } from '../ui/navigate.js';
 import { decodeX3D } from '../x3d/decode.js';
+import type { X3DScene, X3DWarning } from '../x3d/graph.js';
+import { loadInlinesSync } from '../x3d/inlines.js';
 import { parseX3D, X3DParseError } from '../x3d/parse.js';
 
 /** One output: a file's own view (views = 0), or view `view` of `views` around it. */
@@ -165,13 +169,41 @@ function read(file: string, options: StringOptions): Loaded {
   }
   let warnings: string[] = [];
   try {
-    const scene = parseX3D(decodeX3D(bytes, file, undefined, options), { file, parser: 'xml', ...limitsOf(options) });
-    warnings = scene.warnings.map((w) => `${file}:${w.line}:${w.column}: warning: ${w.message}`);
+    const scene = parseWithInlines(decodeX3D(bytes, file, undefined, options), file, options);
+    warnings = scene.warnings.map((w) => warningLine(file, w));
     const state = new SceneState(scene, options);
     return { state, camera: cameraFor(state, options.viewpoint), warnings };
   } catch (e) {
     return { error: problem(file, e), warnings };
   }
+}
+
+/**
+ * Parses a file and reads the files its Inlines name (x3d/inlines.ts):
+ * local files only, relative to the file that names them, each within
+ * maxBytes; a url of any other kind is not read (a warning at its Inline).
+ */
+export function parseWithInlines(text: string, file: string, options: StringOptions): X3DScene {
+  const limits = limitsOf(options), maxBytes = limitOf(options, 'maxBytes');
+  const scene = parseX3D(text, { file, parser: 'xml', ...limits });
+  const name = (url: string): string => (url.startsWith('file:') ? relative(process.cwd(), fileURLToPath(url)) || url : url);
+  return loadInlinesSync(scene, (url) => {
+    if (!url.startsWith('file:')) throw new Error('the command reads local files only');
+    const path = fileURLToPath(url);
+    let bytes: Uint8Array;
+    try {
+      bytes = readLimited(path, maxBytes);
+    } catch (e) {
+      if ((e as NodeJS.ErrnoException).code) throw new Error(`cannot read: ${fileProblem(e)}`);
+      throw e;
+    }
+    return decodeX3D(bytes, name(url), undefined, options);
+  }, { parser: 'xml', ...limits, base: pathToFileURL(resolve(file)).href, name });
+}
+
+/** A warning as the command prints it: file (the inlined one it is about, if it is), line, column. */
+export function warningLine(file: string, w: X3DWarning): string {
+  return `${w.file ?? file}:${w.line}:${w.column}: warning: ${w.message}`;
 }
 
 /** The limits among a run's options, to hand to the parser. */

@@ -17,13 +17,12 @@ import { availableParallelism, constants } from 'node:os';
 import { join, parse } from 'node:path';
 import { parseArgs } from 'node:util';
 import { Interrupted, fileIdentity, makeDirectory, readLimited, writeInterruptible } from './files.js';
-import { fileProblem, limitsOf, problem, statsLines, type FrameSettings, type FrameTask } from './frame.js';
+import { fileProblem, parseWithInlines, problem, statsLines, warningLine, type FrameSettings, type FrameTask } from './frame.js';
 import { runBatch } from './pool.js';
 import { OptionError, limitOf, type NormalWeighting, type Style, type Shading, type TessellationOption, type Visibility } from '../options.js';
 import { renderSvg, type StringOptions } from '../render-to-string.js';
 
 import { decodeX3D } from '../x3d/decode.js';
-import { parseX3D } from '../x3d/parse.js';
 
 const USAGE = `usage: x3d-svg INPUT.x3d [-o OUTPUT.svg] [options]
        x3d-svg INPUT.x3d... -d DIR [--turntable N] [-j N] [options]
@@ -259,9 +258,9 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
       return 1;
     }
     const text = decodeX3D(bytes, input, undefined, options);
-    const scene = parseX3D(text, { file: input, parser: 'xml', ...limitsOf(options) });
+    const scene = parseWithInlines(text, input, options);
     if (!o.quiet) {
-      for (const w of scene.warnings) io.stderr(`${input}:${w.line}:${w.column}: warning: ${w.message}\n`);
+      for (const w of scene.warnings) io.stderr(`${warningLine(input, w)}\n`);
     }
     const out = renderSvg(scene, options);
     svg = out.svg;

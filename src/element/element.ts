@@ -23,7 +23,8 @@ import { DEFAULT_LIMITS, OptionError, type NavigationMode, type TessellationOpti
 import { VIEW_NAMES, type ViewName } from '../ui/navigate.js';
 import { Viewer } from '../ui/viewer.js';
 import type { X3DScene } from '../x3d/graph.js';
-import { checkBytes, decodeX3D } from '../x3d/decode.js';
+import { decodeX3D } from '../x3d/decode.js';
+import { readBody } from '../x3d/fetch.js';
 import { X3DParseError, parseX3D } from '../x3d/parse.js';
 import { inlineX3DText } from './inline.js';
 
@@ -444,9 +445,11 @@ export function createElementClass(): CustomElementConstructor {
     }
 
     /** The Viewpoint or mode changed (keys, menus, calls): the menus follow, and it is announced. */
-    private changed(what: 'viewpoint' | 'mode'): void {
+    private changed(what: 'viewpoint' | 'mode' | 'inline'): void {
       const v = this.current;
       if (!v) return;
+      // an inlined file arrived: the picture is drawn again already
+      if (what === 'inline') return;
       if (what === 'viewpoint') {
         if (this.viewpointSelect && v.viewpoint >= 0) this.viewpointSelect.value = String(v.viewpoint);
         this.live.textContent = `Viewpoint: ${v.viewpoints[v.viewpoint] ?? 'default view'}`;
@@ -481,34 +484,6 @@ function oneOf<T extends string>(name: string, value: string, allowed: readonly 
  * costs a few chunks, not the page's memory. A Content-Length past the
  * limit is refused before anything is read.
  */
-async function readBody(res: Response, maxBytes: number, abort: AbortController | null): Promise<Uint8Array> {
-  const declared = Number(res.headers.get('content-length'));
-  if (declared > 0) checkBytes(declared, maxBytes);
-  const reader = res.body?.getReader?.();
-  if (!reader) {
-    const bytes = new Uint8Array(await res.arrayBuffer());
-    checkBytes(bytes.length, maxBytes);
-    return bytes;
-  }
-  const chunks: Uint8Array[] = [];
-  let total = 0;
-  for (;;) {
-    const { done, value } = await reader.read();
-    if (done) break;
-    total += value.length;
-    if (total > maxBytes) {
-      abort?.abort();
-      reader.cancel().catch(() => {});
-      checkBytes(total, maxBytes);
-    }
-    chunks.push(value);
-  }
-  const out = new Uint8Array(total);
-  let at = 0;
-  for (const c of chunks) { out.set(c, at); at += c.length; }
-  return out;
-}
-
 function viewpointOf(v: string | null): number | string | undefined {
   if (v === null || v === '') return undefined;
   return /^\d+$/.test(v) ? Number(v) : v;

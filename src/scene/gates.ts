@@ -6,7 +6,7 @@
  * gates and is drawn only while all of them are open.
  */
 
-import type { AnchorNode, GroupingNode, LODNode, SwitchNode } from '../x3d/graph.js';
+import type { AnchorNode, GroupingNode, InlineNode, LODNode, SwitchNode } from '../x3d/graph.js';
 
 /**
  * A grouping node on the path to a shape or light that can hide it: it is
@@ -17,7 +17,7 @@ import type { AnchorNode, GroupingNode, LODNode, SwitchNode } from '../x3d/graph
  * new scene.
  */
 export interface Gate {
-  readonly node: GroupingNode;
+  readonly node: GroupingNode | InlineNode;
   /** For a Switch or an LOD: the child the path goes through; −1 otherwise. */
   readonly choice: number;
   /** For an LOD: its instance on this path, whose level the viewer's distance sets. */

@@ -331,6 +331,10 @@ export class SceneState {
           if (n.children.length > 0) this.walk(n.children, parent, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
           else this.walk(n.children, parent, lights, depth + 1, gates); // nothing below to hide: the nesting is still counted
           break;
+        case 'Inline':
+          // the inlined file's scene, once loaded (x3d/inlines.ts), behind its visible gate
+          if (n.scene && n.load) this.walk(n.scene.children, parent, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
+          break;
         case 'Switch':
           // every choice, each behind its own gate: whichChoice picks the one drawn
           n.children.forEach((c, i) => this.walk([c], parent, lights, depth + 1, gates.concat({ node: n, choice: i, lod: null })));

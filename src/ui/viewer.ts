@@ -15,7 +15,7 @@
 
 import type { FrameStats } from '../pipeline/frame.js';
 import {
-  AUTO_WORKER_MS, NAVIGATION_MODES as MODES, checkMode, checkSize, renderOptionsFor, resolveViewer,
+  AUTO_WORKER_MS, NAVIGATION_MODES as MODES, checkMode, checkSize, limitOf, renderOptionsFor, resolveViewer,
   type NavigationMode, type PenOptions, type Style, type ViewerOptions,
 } from '../options.js';
 import { now } from '../base/clock.js';
@@ -25,6 +25,8 @@ import { SceneState } from '../scene/state.js';
 import { drawPicture, pictureOf, pictureWriter } from '../style/draw.js';
 import type { Picture, PictureWriter, StyleStats } from '../style/picture.js';
 import type { X3DScene } from '../x3d/graph.js';
+import { fetchX3D } from '../x3d/fetch.js';
+import { loadInlines, unloadedInlines } from '../x3d/inlines.js';
 import { parseX3D } from '../x3d/parse.js';
 import { attachControls, examine, none, type ModeHandler, type NavigationHost } from './controls.js';
 import { loadStyles, loadTravel, type StylesModule } from './lazy.js';
@@ -81,6 +83,8 @@ export class Viewer {
   private readonly precision: number;
   private readonly background: string | null;
   private pending = 0;
+  /** Counts load() calls: inlined files read for an earlier one are dropped. */
+  private inlineLoad = 0;
   private readonly detach: (() => void)[] = [];
   private lastStats: FrameStats | null = null;
   /** What the scene's relative Anchor urls are relative to: the file it was loaded from, if known. */
@@ -305,7 +309,56 @@ export class Viewer {
     this.show(() => picture, t0);
     const ink = picture?.layers ? picture.layers.stats.mapMs + picture.layers.stats.inkMs : 0;
     this.workers.start(scene, state, renderer, renderer.frame.stats.computeMs + ink);
+    this.readInlines(scene, options.file, options.base);
     return scene;
+  }
+
+  /**
+   * Reads the files the scene's Inlines name (x3d/inlines.ts) with the
+   * page's fetch, and draws the scene again, from the same camera, as each
+   * one arrives. A later load() leaves what is still on its way unused.
+   */
+  private readInlines(scene: X3DScene, file: string | undefined, base: string | undefined): void {
+    const load = ++this.inlineLoad;
+    if (this.options.inlines === false || typeof fetch !== 'function' || unloadedInlines(scene).length === 0) return;
+    const page = this.svg.ownerDocument.baseURI;
+    const from = base ?? file;
+    let own: string | undefined;
+    try {
+      own = from === undefined ? page : new URL(from, page).href;
+    } catch {
+      own = page;
+    }
+    const maxBytes = limitOf(this.options, 'maxBytes');
+    loadInlines(scene, (url) => fetchX3D(url, maxBytes), {
+      ...this.options, base: own,
+      onPart: () => {
+        if (load !== this.inlineLoad || this.destroyed) return;
+        try {
+          this.rebuild(scene);
+        } catch (e) {
+          // past a limit with the new part: the picture so far stays
+          this.report(e);
+        }
+      },
+    }).catch((e: unknown) => {
+      if (load === this.inlineLoad && !this.destroyed) this.report(e);
+    });
+  }
+
+  /** The scene flattened again (an inlined file arrived), drawn from the camera it has now. */
+  private rebuild(scene: X3DScene): void {
+    const state = new SceneState(scene, this.options);
+    const renderer = new Renderer(state, renderOptionsFor(this.style, this.options));
+    renderer.render(this.camera, this.width, this.height);
+    this.state = state;
+    this.renderer = renderer;
+    this.boundIndex = indexOf(state, this.bound);
+    const t0 = now();
+    const picture = drawPicture(renderer, this.style, this.precision, this.pen, this.styles);
+    this.show(() => picture, t0);
+    this.workers.start(scene, state, renderer, renderer.frame.stats.computeMs);
+    this.options.onChange?.('inline');
   }
 
   /**

@@ -6,7 +6,7 @@
 
 import { outOfRange, parseField, rangeText, tupleSize, type FieldValue } from './fields.js';
 import type { X3DNode } from './graph.js';
-import { NODE_SPECS, fieldSpec } from './nodes.js';
+import { NODE_SPECS, fieldSpec, internalFields } from './nodes.js';
 
 /** Checks a value for a field and returns it in canonical form; throws TypeError when it does not fit. */
 export function coerceField(nodeType: string, field: string, value: FieldValue): FieldValue {
@@ -43,6 +43,7 @@ export function createNode<T extends X3DNode = X3DNode>(
   for (const fs of spec.fields) n[fs.name] = Array.isArray(fs.value) ? fs.value.slice() : fs.value;
   n.line = 0;
   n.column = 0;
+  internalFields(n);
   for (const [name, value] of Object.entries(fields)) {
     if (name === 'DEF') { n.DEF = String(value); continue; }
     const fs = fieldSpec(nodeType, name);

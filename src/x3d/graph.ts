@@ -65,6 +65,25 @@ export interface BillboardNode extends Grouping {
   nodeType: 'Billboard';
   axisOfRotation: Vec3;
 }
+/**
+ * 9.4.2: the scene of another file, drawn here. `scene` is that file's
+ * scene once it is loaded (x3d/inlines.ts; null before, or with load
+ * false); its DEF names stay its own.
+ */
+export interface InlineNode extends NodeBase {
+  nodeType: 'Inline';
+  url: string[];
+  load: boolean;
+  bboxCenter: Vec3;
+  bboxSize: Vec3;
+  visible: boolean;
+  bboxDisplay: boolean;
+  /** X3D 4.0: lights in the inlined scene light the whole world. */
+  global: boolean;
+  scene: X3DScene | null;
+  /** The url the scene was read from (absolute), once loaded. */
+  source: string | null;
+}
 /** 9.4.1: its children are a link to url. */
 export interface AnchorNode extends Grouping {
   nodeType: 'Anchor';
@@ -344,7 +363,7 @@ export type GeometryNode = PrimitiveNode | MeshGeometryNode;
 export type VertexDataNode = CoordinateNode | ColorNode | ColorRGBANode | NormalNode;
 export type GroupingNode = GroupNode | TransformNode | StaticGroupNode | SwitchNode | CollisionNode | AnchorNode | LODNode | BillboardNode;
 export type ChildNode =
-  | GroupingNode | ShapeNode | ViewpointNode | NavigationInfoNode | FogNode | BackgroundNode
+  | GroupingNode | InlineNode | ShapeNode | ViewpointNode | NavigationInfoNode | FogNode | BackgroundNode
   | DirectionalLightNode | PointLightNode | SpotLightNode | WorldInfoNode;
 export type X3DNode =
   | ChildNode | AppearanceNode | MaterialNode | FillPropertiesNode | LinePropertiesNode | GeometryNode | VertexDataNode;
@@ -360,6 +379,8 @@ export type WarningCode =
   | 'field-name-case'
   | 'bad-value'
   | 'unsafe-url'          // an Anchor url of a scheme that is never followed (javascript:, data: …)
+  | 'inline-failed'       // an Inline none of whose urls could be read
+  | 'unknown-import'      // an IMPORT or EXPORT naming what is not there
   | 'out-of-range'
   | 'duplicate-def'
   | 'costly-faces'        // faces of so many corners that cutting them all exactly costs too much: some are fanned
@@ -380,6 +401,8 @@ export interface X3DWarning {
   readonly column: number;
   /** For unsupported-node: how many such nodes the file has (reported once per type). */
   count?: number;
+  /** The file the warning is about, when it is an inlined one (not the scene's own). */
+  file?: string;
 }
 
 export interface X3DScene {
@@ -392,4 +415,21 @@ export interface X3DScene {
   readonly warnings: X3DWarning[];
   /** The source name given to parseX3D, used in messages. */
   readonly file?: string;
+  /** Elements the document holds (counted against maxElements across Inlines). */
+  readonly elements?: number;
+  /** EXPORT statements: the name each exports AS, and the node it names. */
+  readonly exports?: ReadonlyMap<string, X3DNode>;
+  /** IMPORT statements: the Inline (by DEF), the name it exports, the local name. */
+  readonly imports?: readonly ImportStatement[];
+}
+
+/** <IMPORT inlineDEF importedDEF AS> (4.4.6): a node exported by an Inline's file, under a local name. */
+export interface ImportStatement {
+  readonly inline: string;
+  readonly name: string;
+  readonly as: string;
+  readonly line: number;
+  readonly column: number;
+  /** The node, once the Inline's file is loaded and exports it. */
+  node: X3DNode | null;
 }

@@ -171,6 +171,13 @@ const TABLE: readonly NodeSpec[] = [
       ...grouping, f('enabled', 'SFBool', true), node('proxy', 'child'), f('description', 'SFString', ''),
     ],
   },
+  // 9.4.2: the scene field is filled by x3d/inlines.ts, not read from the file
+  {
+    name: 'Inline', kind: 'child', containerField: 'children', fields: [
+      metadata, f('url', 'MFString', []), f('load', 'SFBool', true), ...bbox, f('visible', 'SFBool', true),
+      unsupported(f('bboxDisplay', 'SFBool', false)), f('global', 'SFBool', false),
+    ],
+  },
   // 23.4.1
   {
     name: 'Billboard', kind: 'child', containerField: 'children', fields: [
@@ -423,8 +430,16 @@ export const OTHER_X3D_NODES: ReadonlySet<string> = new Set(
   [...Object.keys(X3D4_NODES), 'EnvironmentLight'].filter((name) => !TABLE.some((spec) => spec.name === name)),
 );
 
+/** What a node holds besides its fields, set when it is made: an Inline's loaded scene (x3d/inlines.ts). */
+export function internalFields(n: Record<string, unknown>): void {
+  if (n.nodeType === 'Inline') {
+    n.scene = null;
+    n.source = null;
+  }
+}
+
 /** X3D statements that are not nodes (clause 4.4 and the XML encoding). */
 export const STATEMENTS: ReadonlySet<string> = new Set([
   'ROUTE', 'ProtoDeclare', 'ExternProtoDeclare', 'ProtoInterface', 'ProtoBody', 'IS', 'connect',
-  'field', 'fieldValue', 'IMPORT', 'EXPORT',
+  'field', 'fieldValue',
 ]);

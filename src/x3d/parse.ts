@@ -10,9 +10,9 @@
  */
 
 import { outOfRange, parseField, rangeText, separatesValues, tupleSize, type FieldValue } from './fields.js';
-import type { ChildNode, WarningCode, X3DNode, X3DScene, X3DWarning } from './graph.js';
+import type { ChildNode, ImportStatement, WarningCode, X3DNode, X3DScene, X3DWarning } from './graph.js';
 import {
-  NODE_SPECS, OTHER_X3D_NODES, STATEMENTS, fieldNameIgnoringCase, fieldSpec, nodeNameIgnoringCase,
+  NODE_SPECS, OTHER_X3D_NODES, STATEMENTS, fieldNameIgnoringCase, fieldSpec, internalFields, nodeNameIgnoringCase,
   type NodeKind, type NodeSpec,
 } from './nodes.js';
 import { parseXmlWithDom } from './xml-dom.js';
@@ -103,8 +103,37 @@ class Reader {
     for (const c of el.children) this.skip(c);
   }
 
+  /** EXPORT statements (AS name → node) and IMPORT statements of the file (4.4.6). */
+  readonly exports = new Map<string, X3DNode>();
+  readonly imports: ImportStatement[] = [];
+
+  /** <IMPORT> or <EXPORT>, which stand only in the Scene; false for any other element. */
+  private statement(c: XmlElement, inScene: boolean): boolean {
+    if (c.name !== 'IMPORT' && c.name !== 'EXPORT') return false;
+    if (!inScene) {
+      this.warn('misplaced-node', c, c.name, `<${c.name}> stands only in the <Scene>; it is ignored`);
+      return true;
+    }
+    if (c.name === 'EXPORT') {
+      const local = attr(c, 'localDEF') ?? '', as = attr(c, 'AS') || local;
+      const node = this.defs.get(local);
+      if (!node) this.warn('unknown-import', c, 'EXPORT', `<EXPORT localDEF='${local}'> names no DEF in this file; nothing is exported`, 'localDEF');
+      else this.exports.set(as, node);
+      return true;
+    }
+    const inline = attr(c, 'inlineDEF') ?? '', name = attr(c, 'importedDEF') ?? '', as = attr(c, 'AS') || name;
+    const target = this.defs.get(inline);
+    if (!target || target.nodeType !== 'Inline') {
+      this.warn('unknown-import', c, 'IMPORT', `<IMPORT inlineDEF='${inline}'> names no Inline of this file; nothing is imported`, 'inlineDEF');
+    } else {
+      this.imports.push({ inline, name, as, line: c.line, column: c.column, node: null });
+    }
+    return true;
+  }
+
   readChildren(el: XmlElement, target: X3DNode | null, parentName: string, into: ChildNode[] | null): void {
     for (const c of el.children) {
+      if (this.statement(c, target === null)) continue;
       const child = this.readNode(c);
       if (!child) continue;
       const spec = NODE_SPECS.get(child.nodeType)!;
@@ -154,6 +183,7 @@ class Reader {
     for (const fs of spec.fields) n[fs.name] = cloneDefault(fs.value);
     n.line = el.line;
     n.column = el.column;
+    internalFields(n);
     const node = n as unknown as X3DNode;
 
     const def = attr(el, 'DEF');
@@ -373,6 +403,9 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
     meta,
     children,
     warnings: reader.warnings,
+    elements: tags.offsets.length,
+    ...(reader.exports.size > 0 ? { exports: reader.exports } : {}),
+    ...(reader.imports.length > 0 ? { imports: reader.imports } : {}),
   };
   if (file !== undefined) (scene as { file?: string }).file = file;
   for (const w of scene.warnings) {

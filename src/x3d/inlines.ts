@@ -1,0 +1,290 @@
+/**
+ * Inline (ISO/IEC 19775-1, 9.4.2): the scenes of other files, read and
+ * parsed into the Inline nodes that name them.
+ *
+ * An Inline's `url` list is tried in order, each relative to the file that
+ * names it; the first that reads and parses is its scene (a `load` false
+ * Inline is left out). The files it inlines are read in turn, so a whole
+ * tree of files loads. Each file is read and parsed once however many
+ * Inlines name it (they share its scene, as USE shares a node), its DEF
+ * names stay its own, and EXPORT/IMPORT (4.4.6) carry a name across.
+ *
+ * A file that inlines itself, directly or through others, is an error
+ * naming the chain. The limits hold over the whole tree: elements count
+ * across every file against maxElements, at most MAX_INLINE_FILES files are
+ * read, and the shapes, polygons and nesting they make are counted when the
+ * scene is flattened (scene/state.ts walks into each Inline). A url that
+ * cannot be read or parsed is a warning at the Inline, naming each url and
+ * why; the warnings of an inlined file name that file.
+ *
+ * Reading is the caller's: `read` returns a file's text (the command reads
+ * local files; the page fetches with its own rules). InlineLoader makes the
+ * requests and takes the answers; loadInlinesSync and loadInlines drive it.
+ */
+
+import { LimitError, count } from '../limits.js';
+import { limitOf, type ParseOptions } from '../options.js';
+import type { ChildNode, InlineNode, X3DNode, X3DScene, X3DWarning } from './graph.js';
+import { X3DParseError, parseX3D } from './parse.js';
+
+/** A file that inlines itself, directly or through others: the chain is in the message. */
+export class InlineCycleError extends X3DParseError {
+  constructor(reason: string, line: number, column: number, file?: string) {
+    super(reason, line, column, file);
+    this.name = 'InlineCycleError';
+  }
+}
+
+/** Most files one scene may inline, in all. */
+export const MAX_INLINE_FILES = 1000;
+
+/** One Inline's files to try, absolute, in order. */
+export interface InlineRequest {
+  readonly node: InlineNode;
+  readonly urls: readonly string[];
+  /** The files from the scene's own down to the one that names this Inline. */
+  readonly chain: readonly string[];
+}
+
+/** How to load: the parse options, the root file's own url (`base`), and how urls are named in messages (default: as they are). */
+export interface InlineOptions extends ParseOptions {
+  base?: string;
+  name?: (url: string) => string;
+}
+
+export class InlineLoader {
+  /** Parsed files by absolute url (each read once). */
+  private readonly parsed = new Map<string, X3DScene>();
+  private readonly pending: InlineRequest[] = [];
+  private readonly seen = new Set<InlineNode>();
+  private elements: number;
+  private files = 0;
+  private readonly maxElements: number;
+
+  constructor(private readonly root: X3DScene, private readonly options: InlineOptions = {}) {
+    this.maxElements = limitOf(options, 'maxElements');
+    this.elements = root.elements ?? 0;
+    const own = options.base ?? root.file;
+    this.collect(root, own === undefined ? [] : [own], own);
+  }
+
+  /** The Inlines whose files are still to be read (and forgets them: each is asked for once). */
+  take(): InlineRequest[] {
+    return this.pending.splice(0);
+  }
+
+  /**
+   * Gives the text read from `url` for request r: parsed (within what is
+   * left of maxElements) and attached. Throws for text that does not parse,
+   * and for a cycle or a limit passed (which end the loading).
+   */
+  attach(r: InlineRequest, url: string, text: string): void {
+    let scene = this.parsed.get(url);
+    if (!scene) {
+      if (++this.files > MAX_INLINE_FILES) {
+        throw new LimitError(`the scene inlines more than ${count(MAX_INLINE_FILES)} files`, 'maxElements', MAX_INLINE_FILES);
+      }
+      const left = this.maxElements - this.elements;
+      if (left < 1) throw elementsError(this.maxElements);
+      try {
+        scene = parseX3D(text, { ...this.options, file: this.named(url), maxElements: left });
+      } catch (e) {
+        if (e instanceof X3DParseError && e.limit === 'maxElements') throw elementsError(this.maxElements, url);
+        throw e;
+      }
+      this.elements += scene.elements ?? 0;
+      this.parsed.set(url, scene);
+      for (const w of scene.warnings) this.root.warnings.push(w.file ? w : { ...w, file: this.named(url) });
+      this.collect(scene, [...r.chain, url], url);
+    }
+    r.node.scene = scene;
+    r.node.source = url;
+    this.importFrom(r.node, scene);
+  }
+
+  /** Whether the file at url is parsed already (attach() then needs no text). */
+  has(url: string): boolean {
+    return this.parsed.has(url);
+  }
+
+  /** None of r's urls could be read: a warning at the Inline saying why for each. */
+  fail(r: InlineRequest, reasons: readonly string[]): void {
+    const n = r.node, from = r.chain[r.chain.length - 1];
+    const w: X3DWarning = {
+      code: 'inline-failed', node: 'Inline', field: 'url', line: n.line, column: n.column,
+      message: r.urls.length === 0
+        ? '<Inline> has no url it could read; it draws nothing'
+        : `<Inline> could not read ${r.urls.map((u, i) => `'${this.named(u)}' (${reasons[i] ?? 'not tried'})`).join(', ')}; it draws nothing`,
+    };
+    if (from !== undefined && r.chain.length > 1) w.file = this.named(from);
+    this.root.warnings.push(w);
+  }
+
+  private named(url: string): string {
+    return this.options.name ? this.options.name(url) : url;
+  }
+
+  /** Queues the loadable Inlines of one file's scene, each node once. */
+  private collect(scene: X3DScene, chain: readonly string[], base: string | undefined): void {
+    const visit = (n: X3DNode, seen: Set<X3DNode>): void => {
+      if (seen.has(n)) return;
+      seen.add(n);
+      if (n.nodeType === 'Inline') {
+        if (!n.load || this.seen.has(n)) return;
+        this.seen.add(n);
+        const urls: string[] = [];
+        for (const u of n.url) {
+          const abs = resolveUrl(u, base);
+          if (abs === null) continue;
+          if (chain.includes(abs)) {
+            throw new InlineCycleError(`<Inline> inlines a file that inlines it: ${[...chain, abs].map((u) => this.named(u)).join(' → ')} (a cycle)`,
+              n.line, n.column, chain.length > 1 ? this.named(chain[chain.length - 1]!) : this.root.file);
+          }
+          urls.push(abs);
+        }
+        this.pending.push({ node: n, urls, chain });
+        return;
+      }
+      for (const v of Object.values(n)) {
+        if (Array.isArray(v)) { for (const c of v) if (isNode(c)) visit(c, seen); } else if (isNode(v)) visit(v, seen);
+      }
+    };
+    const seen = new Set<X3DNode>();
+    for (const c of scene.children) visit(c, seen);
+  }
+
+  /** Resolves the root's IMPORTs of this Inline from its file's EXPORTs. */
+  private importFrom(node: InlineNode, scene: X3DScene): void {
+    for (const imp of this.root.imports ?? []) {
+      if (imp.inline !== node.DEF) continue;
+      imp.node = scene.exports?.get(imp.name) ?? null;
+      if (!imp.node) {
+        this.root.warnings.push({
+          code: 'unknown-import', node: 'IMPORT', field: 'importedDEF', line: imp.line, column: imp.column,
+          message: `<IMPORT inlineDEF='${imp.inline}' importedDEF='${imp.name}'>: ${this.named(node.source ?? '')} exports no '${imp.name}'`,
+        });
+      }
+    }
+  }
+}
+
+function elementsError(max: number, url?: string): LimitError {
+  return new LimitError(`the scene and the files it inlines have more than ${count(max)} elements${url ? ` (reading ${short(url)})` : ''}; the limit is maxElements`,
+    'maxElements', max);
+}
+
+const isNode = (v: unknown): v is X3DNode => typeof v === 'object' && v !== null && typeof (v as { nodeType?: unknown }).nodeType === 'string';
+
+/** The last part of a url or path, for messages. */
+function short(url: string): string {
+  const clean = url.replace(/[?#].*$/, '');
+  return clean.slice(clean.lastIndexOf('/') + 1) || url;
+}
+
+/** A url from a file, made absolute against the file's own (null: relative with nothing to be relative to, or not a url). */
+export function resolveUrl(url: string, base: string | undefined): string | null {
+  const u = url.trim();
+  if (u === '') return null;
+  try {
+    return base === undefined ? new URL(u).href : new URL(u, base).href;
+  } catch {
+    return null;
+  }
+}
+
+/** Reads every Inline of the scene, and the Inlines of what they read, with a reader that answers at once. */
+export function loadInlinesSync(scene: X3DScene, read: (url: string) => string, options: InlineOptions = {}): X3DScene {
+  const loader = new InlineLoader(scene, options);
+  for (let batch = loader.take(); batch.length > 0; batch = loader.take()) {
+    for (const r of batch) tryUrls(loader, r, (url) => read(url));
+  }
+  return scene;
+}
+
+/**
+ * The same with a reader that answers later (fetch): each Inline's urls in
+ * order, the Inlines of one file at once, and `onPart` after each file is
+ * attached (a page can draw the scene as it arrives).
+ */
+export async function loadInlines(
+  scene: X3DScene, read: (url: string) => Promise<string>,
+  options: InlineOptions & { onPart?: (scene: X3DScene) => void } = {},
+): Promise<X3DScene> {
+  const loader = new InlineLoader(scene, options);
+  // one read per file, however many Inlines ask for it at once
+  const reading = new Map<string, Promise<string>>();
+  const run = async (r: InlineRequest): Promise<void> => {
+    const reasons: string[] = [];
+    for (const url of r.urls) {
+      let text = '';
+      try {
+        if (!loader.has(url)) {
+          let p = reading.get(url);
+          if (!p) reading.set(url, p = read(url));
+          text = await p;
+        }
+      } catch (e) {
+        reasons.push(reasonOf(e));
+        continue;
+      }
+      try {
+        loader.attach(r, url, text);
+      } catch (e) {
+        if (e instanceof X3DParseError && e.limit === undefined && !(e instanceof InlineCycleError)) { reasons.push(e.message); continue; }
+        throw e;
+      }
+      options.onPart?.(scene);
+      await Promise.all(loader.take().map(run));
+      return;
+    }
+    loader.fail(r, reasons);
+  };
+  await Promise.all(loader.take().map(run));
+  return scene;
+}
+
+function tryUrls(loader: InlineLoader, r: InlineRequest, read: (url: string) => string): void {
+  const reasons: string[] = [];
+  for (const url of r.urls) {
+    let text = '';
+    try {
+      if (!loader.has(url)) text = read(url);
+    } catch (e) {
+      reasons.push(reasonOf(e));
+      continue;
+    }
+    try {
+      loader.attach(r, url, text);
+      return;
+    } catch (e) {
+      if (e instanceof X3DParseError && e.limit === undefined && !(e instanceof InlineCycleError)) { reasons.push(e.message); continue; }
+      throw e;
+    }
+  }
+  loader.fail(r, reasons);
+}
+
+function reasonOf(e: unknown): string {
+  return e instanceof Error ? e.message : String(e);
+}
+
+/** The Inlines of a scene not loaded (load true, no scene): what a renderer that reads no files leaves out. */
+export function unloadedInlines(scene: X3DScene): InlineNode[] {
+  const out: InlineNode[] = [];
+  const seen = new Set<X3DNode>();
+  const visit = (n: X3DNode): void => {
+    if (seen.has(n)) return;
+    seen.add(n);
+    if (n.nodeType === 'Inline') {
+      if (n.load && !n.scene && n.url.length > 0) out.push(n);
+      else if (n.scene) for (const c of n.scene.children) visit(c);
+      return;
+    }
+    for (const v of Object.values(n)) {
+      if (Array.isArray(v)) { for (const c of v) if (isNode(c)) visit(c); } else if (isNode(v)) visit(v);
+    }
+  };
+  for (const c of scene.children as ChildNode[]) visit(c);
+  return out;
+}
+
