@@ -9,7 +9,10 @@
 // Needs the build (`npm run build`): `npm run conformance` does both.
 import { readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { join, relative } from 'node:path';
-import { parseX3D, renderToString, SceneState } from '../dist/index.js';
+import * as x3dsvg from '../dist/index.js';
+import { sceneOf } from '../test/helpers/pictures.mjs';
+
+const { renderSvg, SceneState } = x3dsvg;
 
 const args = process.argv.slice(2);
 const check = args.includes('--check');
@@ -29,9 +32,12 @@ function walk(dir, out = []) {
 export function classify(path) {
   const text = readFileSync(path, 'utf8');
   try {
-    const scene = parseX3D(text, { file: path, parser: 'xml' });
-    renderToString(scene, { width: 160, height: 120 });
-    const drawable = new SceneState(scene).shapes.filter((s) => s.drawable).length;
+    // with the local files its Inlines name
+    const scene = sceneOf(x3dsvg, text, path);
+    renderSvg(scene, { width: 160, height: 120 });
+    // a shape to draw, or the bound Background's sky and ground (drawn whole, bands or one colour)
+    const state = new SceneState(scene);
+    const drawable = state.shapes.filter((s) => s.drawable).length + (state.background ? 1 : 0);
     const missing = [...new Set(scene.warnings.filter((w) => MISSING.has(w.code)).map((w) => w.field ? `${w.node}.${w.field}` : w.node))];
     const status = drawable === 0 ? 'none' : missing.length === 0 ? 'full' : 'partly';
     return { status, missing, drawable };

@@ -8,7 +8,18 @@
 // against them.
 import { createHash } from 'node:crypto';
 import { readFileSync, readdirSync, statSync } from 'node:fs';
-import { join } from 'node:path';
+import { join, resolve } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+/** The scene of a file with the local files its Inlines name read in (builds that have loadInlinesSync). */
+export function sceneOf(x3dsvg, text, file) {
+  const scene = x3dsvg.parseX3D(text, { parser: 'xml', file });
+  if (!x3dsvg.loadInlinesSync) return scene;
+  return x3dsvg.loadInlinesSync(scene, (url) => {
+    if (!url.startsWith('file:')) throw new Error('local files only');
+    return readFileSync(fileURLToPath(url), 'utf8');
+  }, { parser: 'xml', base: pathToFileURL(resolve(file)).href });
+}
 
 export const STYLES = ['shaded', 'regions', 'pen-and-ink'];
 /** More renderer settings, drawn for the scenes of scenes/ in the shaded style (each named in the key). */
@@ -43,9 +54,10 @@ const sha = (s) => createHash('sha256').update(s).digest('hex').slice(0, 24);
  */
 export async function pictureHashes(x3dsvg, files, document) {
   const out = {};
-  const draw = (text, options) => {
+  const draw = (scene, options) => {
     try {
-      return x3dsvg.renderToString(text, { parser: 'xml', width: WIDTH, height: HEIGHT, ...options });
+      if (typeof scene === 'string') throw new Error(scene);
+      return x3dsvg.renderToString(scene, { parser: 'xml', width: WIDTH, height: HEIGHT, ...options });
     } catch (e) {
       return `error: ${e.message}`;
     }
@@ -53,12 +65,18 @@ export async function pictureHashes(x3dsvg, files, document) {
   for (const f of files) {
     const text = readFileSync(f, 'utf8');
     const name = f.replace(/^.*?(scenes|conformance)\//, '$1/');
+    let scene;
+    try {
+      scene = sceneOf(x3dsvg, text, f);
+    } catch (e) {
+      scene = e.message;
+    }
     for (const style of STYLES) {
-      out[`${name} ${style}`] = sha(draw(text, { style }));
-      if (document) out[`${name} ${style} dom`] = await domHash(x3dsvg, document, text, name, style);
+      out[`${name} ${style}`] = sha(draw(scene, { style }));
+      if (document) out[`${name} ${style} dom`] = await domHash(x3dsvg, document, scene, name, style);
     }
     if (!name.startsWith('scenes/')) continue;
-    for (const [variant, options] of Object.entries(VARIANTS)) out[`${name} shaded ${variant}`] = sha(draw(text, options));
+    for (const [variant, options] of Object.entries(VARIANTS)) out[`${name} shaded ${variant}`] = sha(draw(scene, options));
   }
   return out;
 }
@@ -69,7 +87,8 @@ async function domHash(x3dsvg, document, text, name, style) {
   document.body.appendChild(host);
   let v;
   try {
-    v = new x3dsvg.Viewer(host, { width: WIDTH, height: HEIGHT, style, adaptive: false, interactive: false, parser: 'xml' });
+    if (typeof text === 'string') throw new Error(text);
+    v = new x3dsvg.Viewer(host, { width: WIDTH, height: HEIGHT, style, adaptive: false, interactive: false, parser: 'xml', inlines: false });
     await v.styleReady;
     v.load(text, { file: name });
     // the live writer's ids carry a tag of the page and a count of writers
