@@ -23,6 +23,7 @@
  */
 
 import { Sky } from './backdrop/sky.js';
+import { room } from './base/buffers.js';
 import { now } from './base/clock.js';
 import * as mat4 from './math/mat4.js';
 import type { Mesh } from './geometry/mesh.js';
@@ -79,6 +80,8 @@ export class Renderer {
   private versions = new Int32Array(0);
   /** Per shape instance: 1 when it passed frustum culling this frame. */
   private visible = new Uint8Array(0);
+  /** Per bounding box a group gives (SceneState.boxes): 1 when it is out of view this frame. */
+  private boxOut = new Uint8Array(0);
   /** The exact visibility structure, for visibility 'exact'. */
   private readonly exact: ExactVisibility | null;
   private readonly occlusion = new Occlusion();
@@ -192,6 +195,13 @@ export class Renderer {
       this.versions = new Int32Array(shapes.length).fill(-1);
       this.visible = new Uint8Array(shapes.length);
     }
+    // the bounding boxes the file gives its groups: what one leaves out of view, all it holds is out of view
+    const boxes = this.scene.boxes;
+    this.boxOut = room(this.boxOut, boxes.length);
+    for (let b = 0; b < boxes.length; b++) {
+      const q = boxes[b]!.sphere;
+      this.boxOut[b] = view.sphereOutside(q[0]!, q[1]!, q[2]!, q[3]!) || view.sphereBeyond(q) ? 1 : 0;
+    }
     let polygons = 0, culled = 0;
     for (const s of shapes) {
       this.visible[s.id] = 0;
@@ -203,7 +213,8 @@ export class Renderer {
         throw new LimitError(`the scene needs more than ${count(this.options.maxPolygons)} polygons in this view; the limit is maxPolygons `
           + '(a coarser tessellation or tolerancePx lowers the count)', 'maxPolygons', this.options.maxPolygons);
       }
-      if (view.sphereOutside(s.bounds[0]!, s.bounds[1]!, s.bounds[2]!, s.bounds[3]!) || view.sphereBeyond(s.bounds)
+      if ((s.box >= 0 && this.boxOut[s.box] === 1)
+        || view.sphereOutside(s.bounds[0]!, s.bounds[1]!, s.bounds[2]!, s.bounds[3]!) || view.sphereBeyond(s.bounds)
         || this.fog.beyond(s.bounds[0]!, s.bounds[1]!, s.bounds[2]!, s.bounds[3]!)) {
         culled++;
         continue;

@@ -85,6 +85,12 @@ export interface ShapeInstance {
    * anew each frame instead of building it into the static order.
    */
   readonly moving: boolean;
+  /**
+   * The innermost grouping node on its path that gives a bounding box
+   * (bboxSize not −1 −1 −1), as an index into SceneState.boxes, or −1:
+   * what that box leaves out of view, this shape is out of view too.
+   */
+  readonly box: number;
   /** The innermost Anchor on its path: the shape is a link (scene/links.ts), or null. */
   readonly anchor: AnchorNode | null;
 }
@@ -135,6 +141,15 @@ const _up = new Float64Array(3);
 function sameMatrix(a: mat4.ReadonlyMat4, b: mat4.ReadonlyMat4): boolean {
   for (let i = 0; i < 16; i++) if (a[i] !== b[i]) return false;
   return true;
+}
+
+/** A grouping node's bounding box, given in the file (10.2.2), for culling what it holds. */
+export interface BoxInstance {
+  readonly node: { readonly bboxCenter: readonly number[]; readonly bboxSize: readonly number[] };
+  /** The Transform instance whose coordinates the box is in, or −1. */
+  readonly parent: number;
+  /** World bounding sphere of the box: x y z r. */
+  readonly sphere: Float64Array;
 }
 
 /** A Transform's local matrix, computed once and again only after the Transform changed. */
@@ -222,6 +237,10 @@ export class SceneState {
   version = 0;
   /** Every path to an LOD node. */
   readonly lods: LodInstance[] = [];
+  /** The bounding boxes grouping nodes give (ShapeInstance.box), one per path. */
+  readonly boxes: BoxInstance[] = [];
+  /** The box the shapes being flattened are inside (walk), −1 for none. */
+  private box = -1;
   /** Increments whenever some shape's placementVersion does. */
   placementVersion = 0;
 
@@ -302,74 +321,86 @@ export class SceneState {
         + `the limit is maxShapes (${count(this.maxShapes)} shapes, 8 nodes each, at least 1,000,000)`, 'maxShapes', this.maxShapes);
     }
     for (const n of nodes) {
-      switch (n.nodeType) {
-        case 'Transform':
-        case 'Billboard': {
-          const t = this.transformNodes.push(n) - 1;
-          if (t >= this.transformParents.length) {
-            const parents = new Int32Array(t * 2), worlds = new Float64Array(t * 32);
-            parents.set(this.transformParents);
-            worlds.set(this.worlds);
-            this.transformParents = parents;
-            this.worlds = worlds;
-            this.turning = grow(this.turning, t * 2);
-          }
-          this.transformParents[t] = parent;
-          this.turning[t] = n.nodeType === 'Billboard' || (parent >= 0 && this.turning[parent] === 1) ? 1 : 0;
-          if (n.nodeType === 'Billboard') {
-            this.billboards.push(t);
-            this.turns = grow(this.turns, (t + 1) * 16);
-            mat4.identity(this.turns.subarray(t * 16, t * 16 + 16));
-          }
-          this.walk(n.children, t, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
-          break;
-        }
-        case 'Group':
-        case 'StaticGroup':
-        case 'Anchor':
-        case 'Collision': // its proxy is for collisions only, never drawn
-          if (n.children.length > 0) this.walk(n.children, parent, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
-          else this.walk(n.children, parent, lights, depth + 1, gates); // nothing below to hide: the nesting is still counted
-          break;
-        case 'Inline':
-          // the inlined file's scene, once loaded (x3d/inlines.ts), behind its visible gate
-          if (n.scene && n.load) this.walk(n.scene.children, parent, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
-          break;
-        case 'Switch':
-          // every choice, each behind its own gate: whichChoice picks the one drawn
-          n.children.forEach((c, i) => this.walk([c], parent, lights, depth + 1, gates.concat({ node: n, choice: i, lod: null })));
-          break;
-        case 'LOD': {
-          // every level, each behind its own gate: the viewer's distance picks the one drawn
-          const lod: LodInstance = { node: n, parent, level: 0 };
-          this.lods.push(lod);
-          const levels = n.children.length > 0 ? n.children : n.level;
-          levels.forEach((c, i) => this.walk([c], parent, lights, depth + 1, gates.concat({ node: n, choice: i, lod })));
-          break;
-        }
-        case 'Shape':
-          if (n.geometry) this.addShape(n, n.geometry, parent, lights, gates);
-          break;
-        case 'Viewpoint':
-          this.viewpoints.push({ node: n, parent, world: mat4.create() });
-          break;
-        case 'NavigationInfo':
-          this.navigation ??= n;
-          break;
-        case 'Fog':
-          // the first Fog is bound (24.2.1)
-          this.fog ??= { node: n, parent };
-          break;
-        case 'Background':
-          this.background ??= { node: n, parent };
-          break;
-        case 'WorldInfo':
-          if (!this.worldTitle) this.worldTitle = n.title;
-          this.info ??= n.info;
-          break;
-        default:
-          break;
+      const outer = this.box;
+      if ('bboxSize' in n && n.bboxSize[0]! >= 0 && n.bboxSize[1]! >= 0 && n.bboxSize[2]! >= 0) {
+        // in the node's own coordinates: a Transform's or Billboard's are those of its children (walked below, after it)
+        const own = n.nodeType === 'Transform' || n.nodeType === 'Billboard' ? this.transformNodes.length : parent;
+        this.box = this.boxes.push({ node: n, parent: own, sphere: new Float64Array(4) }) - 1;
       }
+      this.flattenNode(n, parent, lights, depth, gates);
+      this.box = outer;
+    }
+  }
+
+  /** Flattens one node of walk(). */
+  private flattenNode(n: ChildNode, parent: number, lights: readonly number[], depth: number, gates: readonly Gate[]): void {
+    switch (n.nodeType) {
+      case 'Transform':
+      case 'Billboard': {
+        const t = this.transformNodes.push(n) - 1;
+        if (t >= this.transformParents.length) {
+          const parents = new Int32Array(t * 2), worlds = new Float64Array(t * 32);
+          parents.set(this.transformParents);
+          worlds.set(this.worlds);
+          this.transformParents = parents;
+          this.worlds = worlds;
+          this.turning = grow(this.turning, t * 2);
+        }
+        this.transformParents[t] = parent;
+        this.turning[t] = n.nodeType === 'Billboard' || (parent >= 0 && this.turning[parent] === 1) ? 1 : 0;
+        if (n.nodeType === 'Billboard') {
+          this.billboards.push(t);
+          this.turns = grow(this.turns, (t + 1) * 16);
+          mat4.identity(this.turns.subarray(t * 16, t * 16 + 16));
+        }
+        this.walk(n.children, t, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
+        break;
+      }
+      case 'Group':
+      case 'StaticGroup':
+      case 'Anchor':
+      case 'Collision': // its proxy is for collisions only, never drawn
+        if (n.children.length > 0) this.walk(n.children, parent, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
+        else this.walk(n.children, parent, lights, depth + 1, gates); // nothing below to hide: the nesting is still counted
+        break;
+      case 'Inline':
+        // the inlined file's scene, once loaded (x3d/inlines.ts), behind its visible gate
+        if (n.scene && n.load) this.walk(n.scene.children, parent, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
+        break;
+      case 'Switch':
+        // every choice, each behind its own gate: whichChoice picks the one drawn
+        n.children.forEach((c, i) => this.walk([c], parent, lights, depth + 1, gates.concat({ node: n, choice: i, lod: null })));
+        break;
+      case 'LOD': {
+        // every level, each behind its own gate: the viewer's distance picks the one drawn
+        const lod: LodInstance = { node: n, parent, level: 0 };
+        this.lods.push(lod);
+        const levels = n.children.length > 0 ? n.children : n.level;
+        levels.forEach((c, i) => this.walk([c], parent, lights, depth + 1, gates.concat({ node: n, choice: i, lod })));
+        break;
+      }
+      case 'Shape':
+        if (n.geometry) this.addShape(n, n.geometry, parent, lights, gates);
+        break;
+      case 'Viewpoint':
+        this.viewpoints.push({ node: n, parent, world: mat4.create() });
+        break;
+      case 'NavigationInfo':
+        this.navigation ??= n;
+        break;
+      case 'Fog':
+        // the first Fog is bound (24.2.1)
+        this.fog ??= { node: n, parent };
+        break;
+      case 'Background':
+        this.background ??= { node: n, parent };
+        break;
+      case 'WorldInfo':
+        if (!this.worldTitle) this.worldTitle = n.title;
+        this.info ??= n.info;
+        break;
+      default:
+        break;
     }
   }
 
@@ -440,6 +471,7 @@ export class SceneState {
       placementVersion: 0,
       gates,
       moving: parent >= 0 && this.turning[parent] === 1,
+      box: this.box,
       anchor: innermostAnchor(gates),
     });
   }
@@ -609,6 +641,14 @@ export class SceneState {
       const local = node.nodeType === 'Billboard' ? this.turns.subarray(i * 16, i * 16 + 16) : localMatrix(node, this.locals);
       if (parent >= 0) mat4.multiplyAt(worlds, i * 16, worlds, parent * 16, local);
       else worlds.set(local, i * 16);
+    }
+    // the grouping nodes' own bounding boxes, as world spheres
+    for (const b of this.boxes) {
+      if (!all && !(b.parent >= 0 && moved[b.parent] === 1)) continue;
+      this.worldOf(_m, b.parent);
+      const c = b.node.bboxCenter, z = b.node.bboxSize;
+      mat4.transformPointInto(b.sphere, 0, _m, c[0]!, c[1]!, c[2]!);
+      b.sphere[3] = (Math.hypot(z[0]!, z[1]!, z[2]!) / 2) * mat4.maxScale(_m);
     }
     // What Shape nodes and mesh geometry resolve to, once per node however many instances share it.
     for (const [shape, look] of this.looks) {

@@ -165,3 +165,24 @@ describe('NavigationInfo visibilityLimit', () => {
     expect(far).toBeCloseTo(100 + v.focal / 100, 6);
   });
 });
+
+describe('bounding boxes the file gives (bboxCenter, bboxSize)', () => {
+  const culled = (body: string): { culled: number; drawn: number } => {
+    const state = new SceneState(BOTH[1]![1](x3d(`<Viewpoint position="0 0 10"/>${body}`)));
+    const r = new Renderer(state);
+    r.render(cameraFor(state), 64, 48);
+    return { culled: r.frame.stats.shapesCulled, drawn: r.frame.stats.drawn };
+  };
+
+  it('culls what a group holds when its box is out of view, in the group\'s own coordinates, from Transform to Inline', () => {
+    // the boxes are the author's word for where the children are: one far to the side culls them though they are in view
+    expect(culled('<Group bboxCenter="100 0 0" bboxSize="1 1 1"><Shape><Box/></Shape></Group>')).toEqual({ culled: 1, drawn: 0 });
+    expect(culled('<Group bboxCenter="0 0 0" bboxSize="2 2 2"><Shape><Box/></Shape></Group>').culled).toBe(0);
+    // a Transform's box is in its children's coordinates: the translation carries it out of view
+    expect(culled('<Transform translation="100 0 0" bboxSize="2 2 2"><Transform translation="-100 0 0"><Shape><Box/></Shape></Transform></Transform>').culled).toBe(1);
+    expect(culled('<Transform translation="100 0 0" bboxCenter="-100 0 0" bboxSize="2 2 2"><Transform translation="-100 0 0"><Shape><Box/></Shape></Transform></Transform>').culled).toBe(0);
+    // the default −1 −1 −1 gives no box; the innermost box decides
+    expect(culled('<Group><Shape><Box/></Shape></Group>').culled).toBe(0);
+    expect(culled('<Group bboxSize="1000 1000 1000"><Switch whichChoice="0" bboxCenter="0 100 0" bboxSize="1 1 1"><Shape><Box/></Shape></Switch></Group>').culled).toBe(1);
+  });
+});
