@@ -12,7 +12,7 @@ import type { Picture, PictureText, PictureWriter } from './picture.js';
 
 export function layeredSvg(p: Picture, o: PictureText): string {
   const l = p.layers!;
-  return layersToSvg(l.layers, p.frame.width, p.frame.height, o.background, o.title, l.patterns);
+  return layersToSvg(l.layers, p.frame.width, p.frame.height, o.background, o.title, l.patterns, l.links ?? []);
 }
 
 /** Layers into an <svg> in place (svg/paths-dom.ts). */

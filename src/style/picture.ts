@@ -21,9 +21,19 @@ export interface StyleStats {
   inkMs: number;
 }
 
+/** Where a link is in a layered picture: the outline of what its shapes show, and where it goes. */
+export interface LinkArea {
+  readonly d: string;
+  readonly href: string;
+  readonly target: string | null;
+  readonly title: string;
+}
+
 /** A layered style's drawing of one frame. */
 export interface Layers {
   layers: PathLayer[];
+  /** The Anchors' url links over the drawing (empty without them). */
+  links?: LinkArea[];
   /** Hatch patterns the layers use (FillProperties in the regions style). */
   patterns: Pattern[];
   stats: StyleStats;

@@ -20,7 +20,10 @@ import type { Renderer } from '../render.js';
 import { RegionMap } from '../regions/map.js';
 import type { ShapeInstance } from '../scene/state.js';
 import { packRgb } from '../shade/gouraud.js';
-import type { Layers, StyleStats } from './picture.js';
+import type { Layers, LinkArea, StyleStats } from './picture.js';
+import { union, type Paths64 } from '../regions/clip.js';
+import { urlLinks } from '../scene/links.js';
+import { ringsPath } from '../svg/layers.js';
 import { DEFAULT_STYLE, PenScratch, type Illustration, type ShapeStyle } from './pen.js';
 import { illustrate, inkLayers } from './pen-and-ink.js';
 import { regionLayers } from './regions.js';
@@ -73,8 +76,9 @@ export function drawStyle(renderer: Renderer, style: Exclude<Style, 'shaded'>, d
     filled: (id) => id < 0 || shapes[id]!.fill.filled,
   });
   const t1 = now();
+  const links = linkAreas(map, shapes, digits);
   const stats: StyleStats = { regions: map.regions.length, overlays: map.overlays.length, clipped: map.clipped, strokes: 0, outlines: 0, solid: 0, mapMs: t1 - t0, inkMs: 0 };
-  if (style === 'regions') return { ...regionLayers(map, digits, scene), map, illustration: null, stats };
+  if (style === 'regions') return { ...regionLayers(map, digits, scene), links, map, illustration: null, stats };
   let scratch = scratches.get(renderer);
   if (!scratch) scratches.set(renderer, scratch = new PenScratch());
   const ill = illustrate(map, map.boundary(), {
@@ -85,6 +89,21 @@ export function drawStyle(renderer: Renderer, style: Exclude<Style, 'shaded'>, d
   stats.outlines = ill.outlineCount;
   stats.solid = ill.solid.length;
   stats.inkMs = now() - t1;
-  return { layers, patterns: [], map, illustration: ill, stats };
+  return { layers, patterns: [], links, map, illustration: ill, stats };
+}
+
+/** Each url link's area: the union of what its shapes show in the map (regions and what lies over them). */
+function linkAreas(map: RegionMap, shapes: readonly ShapeInstance[], digits: number): LinkArea[] {
+  const per = urlLinks(shapes);
+  if (!per) return [];
+  const rings = new Map<NonNullable<(typeof per)[number]>, Paths64>();
+  for (const r of [...map.regions, ...map.overlays]) {
+    const link = r.shape >= 0 ? per[r.shape] : null;
+    if (!link) continue;
+    let list = rings.get(link);
+    if (!list) rings.set(link, (list = []));
+    for (const ring of r.rings) list.push(ring);
+  }
+  return [...rings].map(([l, list]) => ({ d: ringsPath(list.length > 1 ? union(list) : list, digits), href: l.href, target: l.target, title: l.title }));
 }
 

@@ -56,7 +56,7 @@ export function layerElement(l: PathLayer): string {
 }
 
 export function layersToSvg(layers: readonly PathLayer[], width: number, height: number, background: string | null, title: string,
-  patterns: readonly Pattern[] = []): string {
+  patterns: readonly Pattern[] = [], links: readonly { d: string; href: string; target: string | null; title: string }[] = []): string {
   const w = formatNumber(width, 3), h = formatNumber(height, 3);
   const parts = [`<svg xmlns="http://www.w3.org/2000/svg" width="${w}" height="${h}" viewBox="0 0 ${w} ${h}">`];
   if (title) parts.push(`<title>${escapeXml(title)}</title>`);
@@ -64,6 +64,14 @@ export function layersToSvg(layers: readonly PathLayer[], width: number, height:
   if (background !== null) parts.push(`<rect width="${w}" height="${h}" fill="${escapeXml(background)}"/>`);
   parts.push('<g fill-rule="nonzero">');
   for (const l of layers) if (l.d) parts.push(layerElement(l));
-  parts.push('</g>', '</svg>');
+  parts.push('</g>');
+  // the Anchors' links over the drawing: what their shapes show, painted with nothing, taking the clicks
+  for (const l of links) {
+    if (!l.d) continue;
+    const target = l.target ? ` target="${escapeXml(l.target)}"` : '';
+    const name = l.title ? `<title>${escapeXml(l.title)}</title>` : '';
+    parts.push(`<a href="${escapeXml(l.href)}"${target}>${name}<path d="${l.d}" fill="transparent"/></a>`);
+  }
+  parts.push('</svg>');
   return parts.join('\n') + '\n';
 }

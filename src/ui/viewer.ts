@@ -33,7 +33,8 @@ import { loadStyles, loadTravel, type StylesModule } from './lazy.js';
 import { Motion } from './motion.js';
 import { fitSphere, orbit, pan, standardView, zoom, type ViewName } from './navigate.js';
 import { pickShape } from './pick.js';
-import { anchorLink } from '../scene/links.js';
+import { anchorLink, type AnchorLink } from '../scene/links.js';
+import { LinkLayer } from './links.js';
 import { Transition, transitionFor } from './transition.js';
 import { WorkerLink } from './worker-link.js';
 
@@ -83,6 +84,8 @@ export class Viewer {
   private readonly precision: number;
   private readonly background: string | null;
   private pending = 0;
+  /** The Anchors as links the keyboard reaches (interactive viewers). */
+  private links: LinkLayer | null = null;
   /** Counts load() calls: inlined files read for an earlier one are dropped. */
   private inlineLoad = 0;
   private readonly detach: (() => void)[] = [];
@@ -186,6 +189,7 @@ export class Viewer {
         activate: (x, y) => this.follow(x, y),
       }, (active) => { if (!active) this.motion.settle(); }, (cx, cy, out) => this.toPicture(cx, cy, out), (e) => this.report(e)));
       this.detach.push(this.hoverLinks());
+      this.links = new LinkLayer(this.svg, (link) => this.followLink(link));
     }
   }
 
@@ -452,6 +456,7 @@ export class Viewer {
     const background = bound === undefined ? this.background : bound;
     frame.stats.attributesWritten = w.write(picture, this.precision, background, this.state!.title);
     if (w.elements !== null) frame.stats.elements = w.elements;
+    this.links?.update(frame, this.state!.shapes);
     if (picture.layers) this.lastStyleStats = picture.layers.stats;
     frame.stats.writeMs = now() - t1;
     this.lastStats = frame.stats;
@@ -552,6 +557,7 @@ export class Viewer {
     this.transition = null;
     for (const d of this.detach) d();
     this.writer.remove();
+    this.links?.remove();
     this.desc.remove();
     for (const a of this.added) this.svg.removeAttribute(a);
     this.svg.style.touchAction = '';
@@ -596,17 +602,22 @@ export class Viewer {
     const anchor = id >= 0 ? this.state!.shapes[id]!.anchor : null;
     const link = anchor ? anchorLink(anchor) : null;
     if (!link) return false;
+    this.followLink(link);
+    return true;
+  }
+
+  /** Follows an Anchor's link: by a click on it, or Enter on it (ui/links.ts). */
+  private followLink(link: AnchorLink): void {
     if (link.kind === 'viewpoint') {
       const vps = this.state!.viewpoints;
       const i = vps.findIndex((v) => v.node.DEF === link.name || v.node.description === link.name);
       if (i < 0) this.report(new Error(`the Anchor links to Viewpoint '${link.name}', which the scene does not have`));
       else this.setViewpoint(i);
-      return true;
+      return;
     }
     const win = this.svg.ownerDocument.defaultView;
     const base = new URL(this.base ?? '', this.svg.ownerDocument.baseURI).href;
     if (win) win.open(new URL(link.href, base).href, link.target ?? '_self', 'noopener');
-    return true;
   }
 
   /** Names the picture for assistive technology: the WorldInfo title, its info, the Viewpoints, the keys. */

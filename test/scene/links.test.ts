@@ -41,4 +41,20 @@ describe('Anchor links', () => {
     expect(svg.match(/<polygon/g)!.length).toBeGreaterThan(30);
     expect(svg).not.toMatch(/javascript|#Home/);
   });
+
+  it('keeps the links in the regions and pen-and-ink styles: an <a> over what the linked shapes show', () => {
+    const text = x3d(`<Viewpoint position="0 0 8"/>
+      <Anchor url='"page.html"' description="A page"><Transform translation="-2 0 0"><Shape><Box/></Shape></Transform></Anchor>
+      <Transform translation="2 0 0"><Shape><Sphere/></Shape></Transform>
+      <Anchor url='"#Home"'><Transform translation="0 2 0"><Shape><Cone/></Shape></Transform></Anchor>`);
+    for (const style of ['regions', 'pen-and-ink'] as const) {
+      const svg = renderSvg(text, { width: 200, height: 200, parser: 'xml', style }).svg;
+      const links = [...svg.matchAll(/<a href="([^"]*)"><title>([^<]*)<\/title><path d="([^"]*)" fill="transparent"\/><\/a>/g)];
+      expect(links.map((m) => [m[1], m[2]]), style).toEqual([['page.html', 'A page']]);
+      // the area is the box's, on the left half of the picture
+      const xs = [...links[0]![3]!.matchAll(/[ML]([\d.]+) /g)].map((m) => Number(m[1]));
+      expect(Math.max(...xs), style).toBeLessThan(100);
+      expect(Math.min(...xs), style).toBeGreaterThanOrEqual(0);
+    }
+  });
 });
