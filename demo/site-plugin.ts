@@ -177,6 +177,13 @@ export function sitePlugin(root: string): Plugin {
       for (const { file } of readScenes(scenesDir)) {
         this.emitFile({ type: 'asset', fileName: `scenes/${file}`, source: readFileSync(join(scenesDir, file)) });
       }
+      // the files the scenes inline
+      const parts = join(scenesDir, 'parts');
+      if (existsSync(parts)) {
+        for (const file of readdirSync(parts).filter((f) => f.endsWith('.x3d'))) {
+          this.emitFile({ type: 'asset', fileName: `scenes/parts/${file}`, source: readFileSync(join(parts, file)) });
+        }
+      }
       for (const e of styleExports(scenesDir)) this.emitFile({ type: 'asset', fileName: e.name, source: e.svg });
     },
   };

@@ -57,6 +57,8 @@ const BBOX_SIZE: Range = { min: -1, max: Infinity };
  * clamps to π/2.
  */
 const SPOT_ANGLE: Range = { min: 0, max: 1.5708, minOpen: true };
+/** A Background's groundAngle, [0, π/2] (24.4.1), admitting π/2 rounded up to three decimals or four (backdrop/bands.ts clamps). */
+const GROUND_ANGLE: Range = { min: 0, max: 1.571 };
 const NON_NEGATIVE_INDEX: Range = { min: 0, max: Infinity };
 const ANY: Range = { min: -Infinity, max: Infinity };
 const UNIT_VECTOR: Range = { min: -1, max: 1 };
@@ -337,8 +339,8 @@ const TABLE: readonly NodeSpec[] = [
   // 24.2.1 (x3d-svg draws one colour: its sky's first; checkBackground names what it does not draw)
   {
     name: 'Background', kind: 'child', containerField: 'children', check: checkBackgroundNode, fields: [
-      metadata, f('skyColor', 'MFColor', [0, 0, 0], UNIT), f('skyAngle', 'MFFloat', [], { min: 0, max: Math.PI }),
-      f('groundColor', 'MFColor', [], UNIT), f('groundAngle', 'MFFloat', [], { min: 0, max: Math.PI / 2 }),
+      metadata, f('skyColor', 'MFColor', [0, 0, 0], UNIT), f('skyAngle', 'MFFloat', [], { min: 0, max: 3.1416 }),
+      f('groundColor', 'MFColor', [], UNIT), f('groundAngle', 'MFFloat', [], GROUND_ANGLE),
       f('transparency', 'SFFloat', 0, UNIT),
       ...['backUrl', 'bottomUrl', 'frontUrl', 'leftUrl', 'rightUrl', 'topUrl'].map((u) => unsupported(f(u, 'MFString', []))),
     ],

@@ -201,7 +201,9 @@ describe('the built pages', () => {
     for (const f of BUNDLES) {
       expect(readFileSync(join(SITE, f)).equals(readFileSync(join('dist', f))), f).toBe(true);
     }
-    expect(readdirSync(join(SITE, 'scenes')).sort()).toEqual(readdirSync('scenes').filter((f) => f.endsWith('.x3d')).sort());
+    expect(readdirSync(join(SITE, 'scenes')).filter((f) => f.endsWith('.x3d')).sort()).toEqual(readdirSync('scenes').filter((f) => f.endsWith('.x3d')).sort());
+    // and the files they inline
+    expect(readdirSync(join(SITE, 'scenes/parts')).sort()).toEqual(readdirSync('scenes/parts').sort());
     expect(html('gallery.html')).toMatch(/<script\s+src="\.\/x3d-svg\.iife\.js"><\/script>/);
   });
 });
