@@ -8,11 +8,12 @@
 // of convention (how each shades, samples and anti-aliases).
 //
 //   npm run bench:reference [-- --write]
-import { readFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import { PNG } from 'pngjs';
 import { chromium } from 'playwright-core';
 import { Renderer, SceneState, cameraFor, parseX3D } from '../dist/index.js';
+import { rotateInto } from '../dist/math/quat.js';
 import { raycast } from '../test/reference/raycast.mjs';
 import { CHROMIUM, SWIFTSHADER, serve } from '../test/helpers/browser-serve.mjs';
 import { writeSection } from './report.mjs';
@@ -29,12 +30,31 @@ const PAGE = `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,
 <div id="ours" style="width:${W}px;height:${H}px"></div>
 </body>`;
 
+// Backgrounds: the sky and ground against the spec's formula (colour linear in the angle from the zenith), and X_ITE
+const SKY = 'skyColor="0 0.1 0.5, 0.3 0.5 0.9, 0.9 0.9 1" skyAngle="1.2 1.57" groundColor="0.1 0.2 0.05, 0.3 0.4 0.2, 0.6 0.55 0.4" groundAngle="0.9 1.5"';
+const SKY_ONLY = 'skyColor="1 1 0.6, 0.2 0.6 1, 0.9 0.3 0.1, 0.1 0 0.2" skyAngle="0.8 1.9 2.6"';
+const bg = (background, viewpoint, around = '') => `<X3D version="4.0"><Scene><Viewpoint ${viewpoint}/>${
+  around ? `<Transform ${around}><Background ${background}/></Transform>` : `<Background ${background}/>`}</Scene></X3D>`;
+const BACKGROUNDS = {
+  'level, a little up': bg(SKY, 'orientation="1 0 0 0.25"'),
+  'down, rolled, wide': bg(SKY, 'orientation="0.6 0.2 0.3 -1.2" fieldOfView="1.4"'),
+  'up near the zenith': bg(SKY, 'orientation="1 0.2 0 1.3" fieldOfView="1.2"'),
+  'sky below the horizon, very wide, rolled': bg(SKY_ONLY, 'orientation="0.3 0.1 1 0.7" fieldOfView="2.6"'),
+  'turned by its Transform': bg(SKY, 'orientation="0 1 0 0.5"', 'rotation="0.2 0 1 0.6"'),
+};
+// files of their own, so that X_ITE reads them as X3D (the page routes answer as HTML)
+const slug = (name) => `/.bench-tmp/bg-${name.replace(/[^a-z]+/g, '-')}.x3d`;
+mkdirSync('.bench-tmp', { recursive: true });
+for (const [name, text] of Object.entries(BACKGROUNDS)) writeFileSync(`.${slug(name)}`, text);
+
 const site = await serve('.', { '/reference.html': PAGE });
 const browser = await chromium.launch({ executablePath: CHROMIUM, args: SWIFTSHADER });
 const page = await browser.newPage({ viewport: { width: W + 20, height: 2 * H + 20 } });
 page.on('pageerror', (e) => { console.error(String(e)); process.exitCode = 1; });
 await page.goto(`${site.url}/reference.html`);
 await page.waitForFunction(() => document.getElementById('xite').browser);
+// X_ITE levels a Viewpoint's roll unless told not to
+await page.evaluate(() => document.getElementById('xite').browser.setBrowserOption('StraightenHorizon', false));
 
 const decode = (buffer) => PNG.sync.read(buffer).data;
 
@@ -84,9 +104,77 @@ for (const file of SCENES) {
   // one rule of coverage for all three pictures, so the pairs compare alike
   rows.push({ file, oursAnalytic: differ(ours, analytic), oursXite: differ(ours, xite), xiteAnalytic: differ(xite, analytic) });
 }
+/** The spec's colour at angle a from the pole (24.4.1): linear in the angle between the given ones. */
+function specColor(colors, angles, a) {
+  const at = (i) => colors.slice(i * 3, i * 3 + 3);
+  for (let i = 1; i <= angles.length; i++) {
+    const a0 = i === 1 ? 0 : angles[i - 2], a1 = angles[i - 1];
+    if (a <= a1) { const t = a1 > a0 ? (a - a0) / (a1 - a0) : 1; return [0, 1, 2].map((c) => at(i - 1)[c] * (1 - t) + at(i)[c] * t); }
+  }
+  return at(angles.length);
+}
+
+/** The Background as the formula paints it, pixel centre by pixel centre, 3×3 samples. */
+function formulaPicture(text) {
+  const state = new SceneState(parseX3D(text, { parser: 'xml' }));
+  const camera = cameraFor(state), node = state.background.node;
+  const world = new Float64Array(16);
+  state.worldOf(world, state.background.parent);
+  const f = Math.min(W, H) / 2 / Math.tan(camera.fieldOfView / 2);
+  const d = new Float64Array(3), out = new Uint8Array(W * H * 4);
+  const ground = node.groundColor.length / 3 > node.groundAngle.length;
+  for (let y = 0; y < H; y++) {
+    for (let x = 0; x < W; x++) {
+      const sum = [0, 0, 0];
+      for (let sy = 0; sy < 3; sy++) {
+        for (let sx = 0; sx < 3; sx++) {
+          rotateInto(d, 0, camera.orientation, (x + (sx + 0.5) / 3 - W / 2) / f, -(y + (sy + 0.5) / 3 - H / 2) / f, -1);
+          const ly = world[4] * d[0] + world[5] * d[1] + world[6] * d[2];
+          const phi = Math.acos(Math.max(-1, Math.min(1, ly / (Math.hypot(world[4], world[5], world[6]) * Math.hypot(d[0], d[1], d[2])))));
+          const c = ground && phi >= Math.PI / 2 ? specColor(node.groundColor, node.groundAngle, Math.PI - phi) : specColor(node.skyColor, node.skyAngle, phi);
+          for (let k = 0; k < 3; k++) sum[k] += c[k] / 9;
+        }
+      }
+      for (let k = 0; k < 3; k++) out[(y * W + x) * 4 + k] = Math.round(sum[k] * 255);
+      out[(y * W + x) * 4 + 3] = 255;
+    }
+  }
+  return out;
+}
+
+/** Mean |ΔRGB| (0–255) over every pixel, and the share off by more than 4. */
+function whole(a, b) {
+  let sum = 0, off = 0;
+  for (let i = 0; i < W * H; i++) {
+    const e = (Math.abs(a[i * 4] - b[i * 4]) + Math.abs(a[i * 4 + 1] - b[i * 4 + 1]) + Math.abs(a[i * 4 + 2] - b[i * 4 + 2])) / 3;
+    sum += e;
+    if (e > 4) off++;
+  }
+  return { mean: sum / (W * H), only: off / (W * H) };
+}
+
+const skies = [];
+for (const [name, text] of Object.entries(BACKGROUNDS)) {
+  const url = slug(name);
+  await page.evaluate(async (u) => {
+    const canvas = document.getElementById('xite');
+    await canvas.browser.loadURL(new X3D.MFString(u));
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+  }, url);
+  await page.waitForTimeout(300);
+  const xite = decode(await page.locator('#xite').screenshot());
+  await page.evaluate(([t, w, h]) => {
+    document.getElementById('ours').innerHTML = X3DSVG.renderToString(t, { width: w, height: h });
+  }, [text, W, H]);
+  const ours = decode(await page.locator('#ours svg').screenshot());
+  const formula = formulaPicture(text);
+  skies.push({ name, oursFormula: whole(ours, formula), oursXite: whole(ours, xite), xiteFormula: whole(xite, formula) });
+}
+
 const version = browser.version();
 await browser.close();
 await site.close();
+rmSync('.bench-tmp', { recursive: true, force: true });
 
 const cell = (d) => `${d.mean.toFixed(2)} / ${(d.only * 100).toFixed(2)} %`;
 const xiteVersion = JSON.parse(readFileSync('node_modules/x_ite/package.json', 'utf8')).version;
@@ -97,6 +185,13 @@ const lines = [
   '| scene | x3d-svg vs analytic | x3d-svg vs X_ITE | X_ITE vs analytic |',
   '|---|---:|---:|---:|',
   ...rows.map((r) => `| ${r.file} | ${cell(r.oursAnalytic)} | ${cell(r.oursXite)} | ${cell(r.xiteAnalytic)} |`),
+  '',
+  'Backgrounds (sky and ground bands; scenes made by bench/reference.mjs): the formula is the spec\'s colour, linear in the angle',
+  'from the zenith (24.4.1), 3×3 samples per pixel. Each cell: mean |ΔRGB| (0–255) over every pixel / share of pixels off by more than 4.',
+  '',
+  '| view | x3d-svg vs formula | x3d-svg vs X_ITE | X_ITE vs formula |',
+  '|---|---:|---:|---:|',
+  ...skies.map((r) => `| ${r.name} | ${cell(r.oursFormula)} | ${cell(r.oursXite)} | ${cell(r.xiteFormula)} |`),
 ];
 const text = lines.join('\n');
 console.log(text);
