@@ -70,7 +70,7 @@ describe('x3d-svg command', () => {
     expect(polygonsOf(readFileSync(out, 'utf8')).length).toBeGreaterThan(20); // the box and the sphere
     // warnings name the inlined file they are about, as a path
     expect(r.err).toMatch(/parts\/b\.x3d:2:\d+: warning: <Bogus>/);
-    expect(r.err).toContain(`${top}:2:1: warning: <Inline> could not read 'https://example.com/x.x3d' (the command reads local files only)`);
+    expect(r.err).toContain(`${top}:2:1: warning: <Inline> could not read 'https://example.com/x.x3d' (the command reads local files only; --network reads http and https files)`);
     file('parts/c.x3d', '<X3D><Scene><Inline url=\'"../cycle.x3d"\'/></Scene></X3D>');
     const cycle = file('cycle.x3d', '<X3D><Scene><Inline url=\'"parts/c.x3d"\'/></Scene></X3D>');
     const none = join(dir, 'cycle.svg');
@@ -78,6 +78,27 @@ describe('x3d-svg command', () => {
     expect(c.code).toBe(1);
     expect(c.err).toMatch(/cycle\.x3d → .*parts\/c\.x3d → .*cycle\.x3d \(a cycle\)/);
     expect(existsSync(none)).toBe(false);
+  });
+
+  it('reads http Inlines only with --network', async () => {
+    const { spawn } = await import('node:child_process');
+    // a server in a process of its own: the command's read of it is synchronous
+    const server = spawn(process.execPath, ['-e', `require('node:http').createServer((q, r) => {
+      if (q.url === '/part.x3d') r.end('<X3D><Scene><Shape><Box/></Shape></Scene></X3D>'); else { r.statusCode = 404; r.end(); }
+    }).listen(0, '127.0.0.1', function () { console.log(this.address().port); });`]);
+    try {
+      const port = await new Promise<string>((done) => server.stdout.once('data', (d: Buffer) => done(d.toString().trim())));
+      const top = file('net.x3d', `<X3D><Scene><Inline url='"http://127.0.0.1:${port}/gone.x3d" "http://127.0.0.1:${port}/part.x3d"'/></Scene></X3D>`);
+      const without = await run([top]);
+      expect(without.err).toContain('--network reads http and https files');
+      expect(polygonsOf(without.out)).toHaveLength(0);
+      const withNet = await run([top, '--network']);
+      expect(withNet.code).toBe(0);
+      expect(withNet.err).toBe('');
+      expect(polygonsOf(withNet.out).length).toBeGreaterThan(0);
+    } finally {
+      server.kill();
+    }
   });
 
   it('rejects bad usage with exit code 2', async () => {

@@ -7,6 +7,7 @@
  * cost one parse per thread, not one per view.
  */
 
+import { execFileSync } from 'node:child_process';
 import { pathToFileURL, fileURLToPath } from 'node:url';
 import { relative, resolve } from 'node:path';
 import { readLimited } from './files.js';
@@ -52,6 +53,8 @@ export interface FrameResult {
 export interface FrameSettings {
   options: StringOptions;
   stats: boolean;
+  /** --network: Inlines may name http and https files, read with fetch. */
+  network?: boolean;
 }
 
 const PROBLEMS: Record<string, string> = {
@@ -151,7 +154,7 @@ export class FrameRenderer {
   private load(file: string): Loaded {
     const kept = this.scenes.get(file);
     if (kept) return kept;
-    const loaded = read(file, this.settings.options);
+    const loaded = read(file, this.settings.options, this.settings.network === true);
     this.scenes.set(file, loaded);
     if (this.scenes.size > KEEP) this.scenes.delete(this.scenes.keys().next().value!);
     return loaded;
@@ -159,7 +162,7 @@ export class FrameRenderer {
 }
 
 /** Reads, decodes and parses a file, and checks what holds for all its views (limits, the Viewpoint). */
-function read(file: string, options: StringOptions): Loaded {
+function read(file: string, options: StringOptions, network: boolean): Loaded {
   let bytes: Uint8Array;
   try {
     bytes = readLimited(file, limitOf(options, 'maxBytes'));
@@ -169,7 +172,7 @@ function read(file: string, options: StringOptions): Loaded {
   }
   let warnings: string[] = [];
   try {
-    const scene = parseWithInlines(decodeX3D(bytes, file, undefined, options), file, options);
+    const scene = parseWithInlines(decodeX3D(bytes, file, undefined, options), file, options, network);
     warnings = scene.warnings.map((w) => warningLine(file, w));
     const state = new SceneState(scene, options);
     return { state, camera: cameraFor(state, options.viewpoint), warnings };
@@ -180,15 +183,20 @@ function read(file: string, options: StringOptions): Loaded {
 
 /**
  * Parses a file and reads the files its Inlines name (x3d/inlines.ts):
- * local files only, relative to the file that names them, each within
- * maxBytes; a url of any other kind is not read (a warning at its Inline).
+ * local files, relative to the file that names them, each within maxBytes;
+ * http and https files only with `network` (--network), any other kind
+ * never (a warning at its Inline).
  */
-export function parseWithInlines(text: string, file: string, options: StringOptions): X3DScene {
+export function parseWithInlines(text: string, file: string, options: StringOptions, network = false): X3DScene {
   const limits = limitsOf(options), maxBytes = limitOf(options, 'maxBytes');
   const scene = parseX3D(text, { file, parser: 'xml', ...limits });
   const name = (url: string): string => (url.startsWith('file:') ? relative(process.cwd(), fileURLToPath(url)) || url : url);
   return loadInlinesSync(scene, (url) => {
-    if (!url.startsWith('file:')) throw new Error('the command reads local files only');
+    if (/^https?:/.test(url)) {
+      if (!network) throw new Error('the command reads local files only; --network reads http and https files');
+      return decodeX3D(fetchSync(url, maxBytes), url, undefined, options);
+    }
+    if (!url.startsWith('file:')) throw new Error(`${url.slice(0, url.indexOf(':') + 1)} urls are not read`);
     const path = fileURLToPath(url);
     let bytes: Uint8Array;
     try {
@@ -199,6 +207,31 @@ export function parseWithInlines(text: string, file: string, options: StringOpti
     }
     return decodeX3D(bytes, name(url), undefined, options);
   }, { parser: 'xml', ...limits, base: pathToFileURL(resolve(file)).href, name });
+}
+
+/** The fetch a child process makes for fetchSync: the body to standard output, or why not to standard error. */
+const FETCH = `const [url, max] = process.argv.slice(1);
+try {
+  const r = await fetch(url, { signal: AbortSignal.timeout(30000) });
+  if (!r.ok) { process.stderr.write(\`the server answered \${r.status} \${r.statusText}\`.trim()); process.exit(2); }
+  const b = new Uint8Array(await r.arrayBuffer());
+  if (b.length > Number(max)) { process.stderr.write(\`it is larger than \${max} bytes (maxBytes)\`); process.exit(2); }
+  process.stdout.write(b);
+} catch (e) { process.stderr.write(\`the request failed (\${e.cause?.message ?? e.message})\`); process.exit(2); }`;
+
+/**
+ * An http(s) file's bytes, at most maxBytes, read by a child process so
+ * that the reading stays synchronous here (the frame renderer is, in every
+ * worker thread alike).
+ */
+function fetchSync(url: string, maxBytes: number): Uint8Array {
+  try {
+    return execFileSync(process.execPath, ['--input-type=module', '-e', FETCH, url, String(maxBytes)],
+      { maxBuffer: maxBytes + 1, stdio: ['ignore', 'pipe', 'pipe'] });
+  } catch (e) {
+    const why = (e as { stderr?: Buffer }).stderr?.toString().trim();
+    throw new Error(why || (e as Error).message);
+  }
 }
 
 /** A warning as the command prints it: file (the inlined one it is about, if it is), line, column. */

@@ -62,6 +62,8 @@ options:
       --max-values N      refuse a field of more than N values (default 16777216)
       --max-elements N    refuse a file of more than N elements (default 1000000)
       --max-depth N       refuse elements nested deeper than N (default 512)
+      --network           let Inlines read http and https files (default:
+                          local files only)
   -q, --quiet             do not print warnings
       --stats             print polygon counts and timing to standard error
   -h, --help              show this help
@@ -174,6 +176,7 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
         'max-depth': { type: 'string' },
         quiet: { type: 'boolean', short: 'q' },
         stats: { type: 'boolean' },
+        network: { type: 'boolean' },
         help: { type: 'boolean', short: 'h' },
         version: { type: 'boolean' },
       },
@@ -238,7 +241,7 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
     throw e;
   }
   if (dir !== undefined) {
-    return batch(inputs, dir, { options, stats: o.stats === true }, { jobs, views, quiet: o.quiet === true }, io);
+    return batch(inputs, dir, { options, stats: o.stats === true, network: o.network === true }, { jobs, views, quiet: o.quiet === true }, io);
   }
   const input = inputs[0]!;
   const output = o.output === undefined || o.output === '-' ? null : o.output;
@@ -258,7 +261,7 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
       return 1;
     }
     const text = decodeX3D(bytes, input, undefined, options);
-    const scene = parseWithInlines(text, input, options);
+    const scene = parseWithInlines(text, input, options, o.network === true);
     if (!o.quiet) {
       for (const w of scene.warnings) io.stderr(`${warningLine(input, w)}\n`);
     }
