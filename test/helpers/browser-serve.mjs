@@ -1,5 +1,6 @@
-// Helpers for pages under test and benchmark: serve(root, pages) serves files
-// below root on 127.0.0.1, plus in-memory pages by path; and the one place
+// Helpers for pages under test and benchmark: serve(root, pages, later) serves
+// files below root on 127.0.0.1, plus in-memory pages by path, and answers
+// that come when a promise settles (`later`: path → () => Promise<text>); and the one place
 // that says where Chromium is and which flags every headless run takes.
 import { createReadStream, existsSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
@@ -10,10 +11,17 @@ const TYPES = {
   '.x3d': 'model/x3d+xml', '.svg': 'image/svg+xml', '.json': 'application/json', '.map': 'application/json',
 };
 
-export async function serve(root, pages = {}) {
+export async function serve(root, pages = {}, later = {}) {
   const base = resolve(root);
   const server = createServer((req, res) => {
     const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
+    if (later[path] !== undefined) {
+      later[path]().then((text) => {
+        res.writeHead(200, { 'content-type': TYPES[extname(path)] ?? 'text/plain' });
+        res.end(text);
+      });
+      return;
+    }
     if (pages[path] !== undefined) {
       res.writeHead(200, { 'content-type': 'text/html' });
       res.end(pages[path]);
