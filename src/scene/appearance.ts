@@ -5,7 +5,7 @@
  * instance keeps (and shares across USE).
  */
 
-import type { ShapeNode } from '../x3d/graph.js';
+import type { BackgroundNode, ShapeNode } from '../x3d/graph.js';
 import { DRAWN_HATCH_STYLES } from '../x3d/nodes.js';
 
 /** Material values after X3D's rules for missing Appearance/Material (12.4.4). */
@@ -98,3 +98,17 @@ export function resolveLine(out: ResolvedLine, shape: ShapeNode): ResolvedLine {
   return out;
 }
 
+/**
+ * The Background's colour as CSS, the picture's own background: its first
+ * sky colour with its transparency; null when wholly transparent, or when
+ * it is see-through and drawn in bands (backdrop/sky.ts), which then cover the picture.
+ */
+export function backgroundCss(b: BackgroundNode): string | null {
+  const alpha = 1 - b.transparency;
+  if (!(alpha > 0)) return null;
+  const banded = b.groundColor.length >= 3 * (b.groundAngle.length + 1) || (b.skyAngle.length > 0 && b.skyColor.length >= 6);
+  if (alpha < 1 && banded) return null;
+  const [r, g, bl] = [0, 1, 2].map((k) => Math.round(Math.min(1, Math.max(0, b.skyColor[k] ?? 0)) * 255));
+  if (alpha >= 1) return `#${((1 << 24) | (r! << 16) | (g! << 8) | bl!).toString(16).slice(1)}`;
+  return `rgba(${r}, ${g}, ${bl}, ${Math.round(alpha * 1000) / 1000})`;
+}

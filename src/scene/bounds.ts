@@ -1,4 +1,9 @@
-/** Bounding spheres of points and of spheres, for the scene's shapes and views. */
+/** Bounding spheres of points and of spheres, for the scene's shapes and views.; a primitive's kind and size. */
+
+import * as mat4 from '../math/mat4.js';
+import { unitScale } from '../tessellate/unit-meshes.js';
+import type { GeometryNode, PrimitiveNode } from '../x3d/graph.js';
+
 
 /**
  * A sphere around the given spheres (x y z r each): centred on their common
@@ -41,4 +46,33 @@ export function pointsBounds(p: Float64Array, out: Float64Array): void {
     if (d > r2) r2 = d;
   }
   out[3] = Math.sqrt(r2);
+}
+
+/** 'mesh': IndexedFaceSet and the other mesh geometry, drawn as given (no size scale, no detail levels). */
+export type PrimitiveKind = 'box' | 'sphere' | 'cylinder' | 'cone' | 'mesh';
+
+/** The unit mesh's bounding radius per kind. */
+export const UNIT_RADIUS: Record<PrimitiveKind, number> = {
+  box: Math.sqrt(3), sphere: 1, cylinder: Math.SQRT2, cone: Math.SQRT2, mesh: 1,
+};
+
+const _unit = new Float64Array(3);
+
+export function kindOf(g: GeometryNode): PrimitiveKind {
+  switch (g.nodeType) {
+    case 'Box': return 'box';
+    case 'Sphere': return 'sphere';
+    case 'Cylinder': return 'cylinder';
+    case 'Cone': return 'cone';
+    default: return 'mesh';
+  }
+}
+
+/** The unit mesh → primitive scale, or null when a size is not positive. */
+export function sizeScale(out: mat4.Mat4, g: GeometryNode): mat4.Mat4 | null {
+  // mesh geometry is not scaled
+  const k = kindOf(g) === 'mesh' ? _unit.fill(1) : unitScale(_unit, g as PrimitiveNode);
+  const x = k[0]!, y = k[1]!, z = k[2]!;
+  if (!(x > 0 && y > 0 && z > 0)) return null;
+  return mat4.fromScaling(out, x, y, z);
 }

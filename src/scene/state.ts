@@ -30,20 +30,21 @@ import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
 import type {
-  AnchorNode, BackgroundNode, BillboardNode, ChildNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, PrimitiveNode, ShapeNode, TransformNode,
+  AnchorNode, BackgroundNode, BillboardNode, ChildNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, ShapeNode, TransformNode,
   ViewpointNode, X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
 import { geometryPoints } from '../tessellate/faceset.js';
-import { unitScale } from '../tessellate/unit-meshes.js';
-import { resolveFill, resolveLine, resolveMaterial, type ResolvedFill, type ResolvedLine, type ResolvedMaterial } from './appearance.js';
-import { pointsBounds, sphereAround } from './bounds.js';
+import { backgroundCss, resolveFill, resolveLine, resolveMaterial, type ResolvedFill, type ResolvedLine, type ResolvedMaterial } from './appearance.js';
+import { UNIT_RADIUS, kindOf, pointsBounds, sizeScale, sphereAround, type PrimitiveKind } from './bounds.js';
+import { relist, type LightInstance } from './lights.js';
 import { NO_GATES, innermostAnchor, lodLevel, open, type Gate, type LodInstance } from './gates.js';
 import { billboardTurn } from './billboard.js';
 import { transformMatrix } from './transform.js';
 
-/** 'mesh': IndexedFaceSet and the other mesh geometry, drawn as given (no size scale, no detail levels). */
-export type PrimitiveKind = 'box' | 'sphere' | 'cylinder' | 'cone' | 'mesh';
+export type { PrimitiveKind } from './bounds.js';
+export type { LightInstance } from './lights.js';
+export { MAX_SHAPE_LIGHTS } from './lights.js';
 
 export interface ShapeInstance {
   readonly id: number;
@@ -95,27 +96,6 @@ export interface ShapeInstance {
   readonly anchor: AnchorNode | null;
 }
 
-export interface LightInstance {
-  readonly node: LightNode;
-  /** The Transform instance it sits in, or −1. */
-  readonly parent: number;
-  /** Unit direction the light travels, world space (DirectionalLight, SpotLight; 0 0 0 for a PointLight). */
-  readonly direction: Float64Array;
-  /** World location (PointLight, SpotLight; 0 0 0 for a DirectionalLight). */
-  readonly location: Float64Array;
-  /**
-   * World radius of influence: `radius` times the largest stretch of the
-   * light's world matrix, so that under a non-uniform scale the sphere
-   * still holds everything the scaled (ellipsoidal) region holds. Distances
-   * for attenuation are then world distances too. Infinite for a
-   * DirectionalLight.
-   */
-  radius: number;
-  /** The grouping nodes on its path that may switch it off (see Gate), and whether they let it shine now. */
-  readonly gates: readonly Gate[];
-  open: boolean;
-}
-
 const isLight = (n: ChildNode): n is LightNode =>
   n.nodeType === 'DirectionalLight' || n.nodeType === 'PointLight' || n.nodeType === 'SpotLight';
 
@@ -127,14 +107,9 @@ export interface ViewpointInstance {
   readonly world: mat4.Mat4;
 }
 
-const UNIT_RADIUS: Record<PrimitiveKind, number> = {
-  box: Math.sqrt(3), sphere: 1, cylinder: Math.SQRT2, cone: Math.SQRT2, mesh: 1,
-};
-
 const _m = mat4.create();
 const _s = mat4.create();
 const _old = mat4.create();
-const _unit = new Float64Array(3);
 const _eye = new Float64Array(3);
 const _up = new Float64Array(3);
 
@@ -181,34 +156,8 @@ function localMatrix(t: TransformNode, cache: Map<TransformNode, LocalMatrix>): 
   return local.matrix;
 }
 
-/**
- * Most lights one shape is lit by, in the order relist() takes them: the
- * spec asks a browser for at least eight (ISO/IEC 19775-1 17.2.1), and a
- * list per shape as long as the scene's lights would cost shapes × lights.
- */
-export const MAX_SHAPE_LIGHTS = 64;
-
 /** hullBounds of a primitive (it has no points). */
 const NO_POINTS = new Float64Array(4);
-
-function kindOf(g: GeometryNode): PrimitiveKind {
-  switch (g.nodeType) {
-    case 'Box': return 'box';
-    case 'Sphere': return 'sphere';
-    case 'Cylinder': return 'cylinder';
-    case 'Cone': return 'cone';
-    default: return 'mesh';
-  }
-}
-
-/** The unit mesh → primitive scale, or null when a size is not positive. */
-function sizeScale(out: mat4.Mat4, g: GeometryNode): mat4.Mat4 | null {
-  // mesh geometry is not scaled
-  const k = kindOf(g) === 'mesh' ? _unit.fill(1) : unitScale(_unit, g as PrimitiveNode);
-  const x = k[0]!, y = k[1]!, z = k[2]!;
-  if (!(x > 0 && y > 0 && z > 0)) return null;
-  return mat4.fromScaling(out, x, y, z);
-}
 
 export class SceneState {
   readonly shapes: ShapeInstance[] = [];
@@ -525,15 +474,7 @@ export class SceneState {
    * without one.
    */
   backgroundColor(): string | null | undefined {
-    const b = this.background?.node;
-    if (!b) return undefined;
-    const alpha = 1 - b.transparency;
-    if (!(alpha > 0)) return null;
-    const banded = b.groundColor.length >= 3 * (b.groundAngle.length + 1) || (b.skyAngle.length > 0 && b.skyColor.length >= 6);
-    if (alpha < 1 && banded) return null;
-    const [r, g, bl] = [0, 1, 2].map((k) => Math.round(Math.min(1, Math.max(0, b.skyColor[k] ?? 0)) * 255));
-    if (alpha >= 1) return `#${((1 << 24) | (r! << 16) | (g! << 8) | bl!).toString(16).slice(1)}`;
-    return `rgba(${r}, ${g}, ${bl}, ${Math.round(alpha * 1000) / 1000})`;
+    return this.background ? backgroundCss(this.background.node) : undefined;
   }
 
   /**
@@ -700,8 +641,8 @@ export class SceneState {
         l.radius = n.radius * mat4.maxScale(_m);
       }
     }
-    if (lightChanged) for (const s of this.shapes) this.relist(s);
-    else if (this.positional > 0) for (const s of placed) this.relist(s);
+    if (lightChanged) for (const s of this.shapes) relist(s.lights, this.lights, this.scopes[s.id]!, s.bounds);
+    else if (this.positional > 0) for (const s of placed) relist(s.lights, this.lights, this.scopes[s.id]!, s.bounds);
     placed.length = 0;
     for (const v of this.viewpoints) {
       if (!all && !this.touches(v.parent, v.node)) continue;
@@ -709,34 +650,8 @@ export class SceneState {
     }
   }
 
-  /**
-   * Rebuilds a shape's light list: first the lights in its scope that are
-   * not global, then every global light, each in declaration order, and of
-   * the PointLights and SpotLights only those whose sphere of influence
-   * meets the shape's bounding sphere.
-   */
-  private relist(s: ShapeInstance): void {
-    const list = s.lights, lights = this.lights, scope = this.scopes[s.id]!;
-    list.length = 0;
-    for (const j of scope) {
-      if (list.length >= MAX_SHAPE_LIGHTS) return;
-      if (!lights[j]!.node.global && reaches(lights[j]!, s.bounds)) list.push(j);
-    }
-    for (let j = 0; j < lights.length && list.length < MAX_SHAPE_LIGHTS; j++) {
-      if (lights[j]!.node.global && reaches(lights[j]!, s.bounds)) list.push(j);
-    }
-  }
-
   /** World bounding sphere of everything drawable: x y z r (r = 0 when empty). */
   bounds(out: Float64Array = new Float64Array(4)): Float64Array {
     return sphereAround(this.shapes.filter((s) => s.drawable).map((s) => s.bounds), out);
   }
-}
-
-/** False when the sphere x y z r lies wholly outside the light's sphere of influence. */
-function reaches(l: LightInstance, sphere: Float64Array): boolean {
-  if (l.node.nodeType === 'DirectionalLight') return true;
-  const dx = sphere[0]! - l.location[0]!, dy = sphere[1]! - l.location[1]!, dz = sphere[2]! - l.location[2]!;
-  const r = l.radius + sphere[3]!;
-  return dx * dx + dy * dy + dz * dz <= r * r;
 }

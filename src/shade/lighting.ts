@@ -34,7 +34,7 @@
  */
 
 import type { ResolvedMaterial } from '../scene/appearance.js';
-import type { LightInstance } from '../scene/state.js';
+import type { LightInstance } from '../scene/lights.js';
 
 /** Light types of a LightSet slot. */
 export const DIRECTIONAL = 0;

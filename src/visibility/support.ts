@@ -23,7 +23,7 @@
  */
 
 import type { Mat4 } from '../math/mat4.js';
-import type { PrimitiveKind } from '../scene/state.js';
+import type { PrimitiveKind } from '../scene/bounds.js';
 
 /** What the support functions need of a shape: its kind and unit → world matrix, and a mesh's points. */
 export interface Body {
