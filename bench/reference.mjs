@@ -19,7 +19,7 @@ import { CHROMIUM, SWIFTSHADER, serve } from '../test/helpers/browser-serve.mjs'
 import { writeSection } from './report.mjs';
 
 const W = 320, H = 240;
-const SCENES = ['seed.x3d', 'timing-spheres-10-cone.x3d', 'golf.x3d', 'interlocking-bars.x3d', 'pierced-box.x3d', 'creased-and-smooth.x3d', 'vertex-colors.x3d', 'point-and-spot-lights.x3d'];
+const SCENES = ['seed.x3d', 'timing-spheres-10-cone.x3d', 'golf.x3d', 'interlocking-bars.x3d', 'pierced-box.x3d', 'creased-and-smooth.x3d', 'vertex-colors.x3d', 'point-and-spot-lights.x3d', 'extrusion.x3d'];
 
 const PAGE = `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,">
 <script src="/node_modules/x_ite/dist/x_ite.min.js"></script>

@@ -37,6 +37,7 @@ import { MeshBuilder, hashOf, mix32, tableSize, type Mesh } from '../geometry/me
 import { vertexNormals } from '../geometry/normals.js';
 import { DEFAULT_RENDER, type NormalWeighting } from '../options.js';
 import type { MeshGeometryNode } from '../x3d/graph.js';
+import { extrusionFaceSet } from '../x3d/extrusion.js';
 import { CUT_BUDGET, resolveFaces, type ResolvedFaces } from '../x3d/indices.js';
 
 
@@ -90,6 +91,7 @@ function creaseOf(n: MeshGeometryNode): number {
     case 'IndexedFaceSet': case 'ElevationGrid': return n.creaseAngle;
     case 'IndexedTriangleSet': return Math.PI;
     case 'TriangleSet': return 0;
+    case 'Extrusion': return n.creaseAngle;
   }
 }
 
@@ -313,6 +315,6 @@ export function geometryPoints(node: MeshGeometryNode): Float64Array {
     }
     return out;
   }
-  const pts = node.coord?.point ?? [];
+  const pts = node.nodeType === 'Extrusion' ? extrusionFaceSet(node).coord!.point : node.coord?.point ?? [];
   return Float64Array.from(pts.slice(0, pts.length - (pts.length % 3)));
 }

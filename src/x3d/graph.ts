@@ -332,6 +332,35 @@ export interface IndexedFaceSetNode extends NodeBase, MeshFields {
   texCoordIndex: number[];
 }
 
+/**
+ * Extrusion (13.3.5): a cross-section swept along a spine, scaled and
+ * turned at each spine point, drawn as the IndexedFaceSet x3d/extrusion.ts
+ * makes of it. It has no colour or normal nodes: those members are always
+ * null (and its normals per vertex, within creaseAngle).
+ */
+export interface ExtrusionNode extends NodeBase {
+  nodeType: 'Extrusion';
+  beginCap: boolean;
+  endCap: boolean;
+  ccw: boolean;
+  convex: boolean;
+  creaseAngle: number;
+  /** x z pairs. */
+  crossSection: number[];
+  /** Axis-angle quadruples, one per spine point (or one for all). */
+  orientation: number[];
+  /** x z pairs, one per spine point (or one for all). */
+  scale: number[];
+  solid: boolean;
+  /** x y z triples. */
+  spine: number[];
+  color: null;
+  normal: null;
+  texCoord: null;
+  colorPerVertex: true;
+  normalPerVertex: true;
+}
+
 /** IndexedTriangleSet (11.4): triangles as index triples. */
 export interface IndexedTriangleSetNode extends NodeBase, MeshFields {
   nodeType: 'IndexedTriangleSet';
@@ -357,7 +386,7 @@ export interface ElevationGridNode extends NodeBase, MeshFields {
 }
 
 export type PrimitiveNode = BoxNode | ConeNode | CylinderNode | SphereNode;
-export type MeshGeometryNode = IndexedFaceSetNode | IndexedTriangleSetNode | TriangleSetNode | ElevationGridNode;
+export type MeshGeometryNode = IndexedFaceSetNode | IndexedTriangleSetNode | TriangleSetNode | ElevationGridNode | ExtrusionNode;
 export type GeometryNode = PrimitiveNode | MeshGeometryNode;
 /** Nodes that feed a mesh geometry node its per-vertex data. */
 export type VertexDataNode = CoordinateNode | ColorNode | ColorRGBANode | NormalNode;

@@ -28,6 +28,7 @@
  * - corners left over after the last whole triangle are ignored.
  */
 
+import { extrusionFaceSet, extrusionPolygons } from './extrusion.js';
 import type { MeshGeometryNode, WarningCode, X3DNode } from './graph.js';
 
 /** Something wrong with one node, found after it is read. */
@@ -63,7 +64,7 @@ export interface ResolvedFaces {
  */
 export const CUT_BUDGET = 1e8;
 
-const MESH_TYPES = new Set(['IndexedFaceSet', 'IndexedTriangleSet', 'TriangleSet', 'ElevationGrid']);
+const MESH_TYPES = new Set(['IndexedFaceSet', 'IndexedTriangleSet', 'TriangleSet', 'ElevationGrid', 'Extrusion']);
 
 export function isMeshGeometry(n: X3DNode): n is MeshGeometryNode {
   return MESH_TYPES.has(n.nodeType);
@@ -421,6 +422,8 @@ function resolve(n: MeshGeometryNode, issues: NodeIssue[] | undefined, keep: boo
     case 'IndexedTriangleSet':
     case 'TriangleSet': return resolveTriangles(n, issues, keep);
     case 'ElevationGrid': return resolveElevationGrid(n, issues, keep);
+    // its faces are made, not given: nothing to report of them (checkExtrusion says what is wrong with its fields)
+    case 'Extrusion': return resolveIndexedFaceSet(extrusionFaceSet(n), undefined, keep);
   }
 }
 
@@ -447,12 +450,14 @@ export function declaredPolygons(n: MeshGeometryNode): number {
     }
     case 'IndexedTriangleSet': return Math.floor(n.index.length / 3);
     case 'TriangleSet': return Math.floor((n.coord?.point.length ?? 0) / 9);
+    case 'Extrusion': return extrusionPolygons(n);
   }
 }
 
 /** The parser's check for a mesh geometry node (and its ColorRGBA). */
 export function checkMeshGeometry(n: X3DNode): NodeIssue[] {
   if (!isMeshGeometry(n)) return [];
+  if (n.nodeType === 'Extrusion') return checkExtrusion(n);
   const issues: NodeIssue[] = [];
   resolve(n, issues, false);
   if (n.nodeType === 'IndexedFaceSet') {
@@ -477,6 +482,29 @@ export function checkMeshGeometry(n: X3DNode): NodeIssue[] {
       code: 'unsupported-field', field: 'color',
       message: `<${n.nodeType}>: the alpha of its ColorRGBA colours is read but not drawn yet`,
     });
+  }
+  return issues;
+}
+
+/** An Extrusion's fields against each other (13.3.5): enough spine and cross-section points, one scale and orientation or one per spine point. */
+function checkExtrusion(n: Extract<MeshGeometryNode, { nodeType: 'Extrusion' }>): NodeIssue[] {
+  const issues: NodeIssue[] = [];
+  const spine = Math.floor(n.spine.length / 3), cs = Math.floor(n.crossSection.length / 2);
+  if (spine < 2 || cs < 2) {
+    issues.push({
+      code: 'bad-count', field: spine < 2 ? 'spine' : 'crossSection',
+      message: `<Extrusion>: ${spine < 2 ? `a spine of ${spine} point${spine === 1 ? '' : 's'}` : `a crossSection of ${cs} point${cs === 1 ? '' : 's'}`} makes no faces (it needs two); it draws nothing`,
+    });
+    return issues;
+  }
+  for (const [field, size] of [['scale', 2], ['orientation', 4]] as const) {
+    const count = Math.floor(n[field].length / size);
+    if (count > 1 && count < spine) {
+      issues.push({
+        code: 'bad-count', field,
+        message: `<Extrusion>: ${count} ${field} values for ${spine} spine points; the last is used for the points past it`,
+      });
+    }
   }
   return issues;
 }

@@ -290,6 +290,15 @@ const TABLE: readonly NodeSpec[] = [
       unsupported(entries('texCoordIndex')),
     ],
   },
+  // 13.3.5
+  {
+    name: 'Extrusion', kind: 'geometry', containerField: 'geometry', check, fields: [
+      metadata, f('beginCap', 'SFBool', true), f('ccw', 'SFBool', true), f('convex', 'SFBool', true),
+      f('creaseAngle', 'SFFloat', 0, NON_NEGATIVE), f('crossSection', 'MFVec2f', [1, 1, 1, -1, -1, -1, -1, 1, 1, 1]),
+      f('endCap', 'SFBool', true), f('orientation', 'MFRotation', [0, 0, 1, 0]), f('scale', 'MFVec2f', [1, 1], NON_NEGATIVE),
+      f('solid', 'SFBool', true), f('spine', 'MFVec3f', [0, 0, 0, 0, 1, 0]),
+    ],
+  },
   // 11.4 (IndexedTriangleSet)
   {
     name: 'IndexedTriangleSet', kind: 'geometry', containerField: 'geometry', check, fields: [
@@ -437,6 +446,13 @@ export function internalFields(n: Record<string, unknown>): void {
   if (n.nodeType === 'Inline') {
     n.scene = null;
     n.source = null;
+  } else if (n.nodeType === 'Extrusion') {
+    // what the mesh code asks of every mesh node, which an Extrusion does not have
+    n.color = null;
+    n.normal = null;
+    n.texCoord = null;
+    n.colorPerVertex = true;
+    n.normalPerVertex = true;
   }
 }
 
