@@ -278,6 +278,9 @@ export class Renderer {
     // shapes that turn with the viewer, slotted into the static order
     const moving = this.moving;
     moving.place(x, view, shapes, meshes, this.visible, x.tolerance);
+    stats.moving = moving.count;
+    for (const c of moving.clusters) stats.moving += c.moving.length;
+    stats.movingConflicts = moving.conflicts;
     let next = 0, merged = 0;
     let unseen = x.stats.fragments; // cluster fragments, less those of the clusters drawn
     for (let k = 0; k < x.count; k++) {

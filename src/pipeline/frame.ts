@@ -41,6 +41,9 @@ export interface FrameStats {
   rebuilds: number;
   /** Shapes left out because a nearer opaque shape hides them. */
   occluded: number;
+  /** Shapes in a Billboard drawn this frame, and those with no exact place among the rest (a cycle through one; visibility/moving.ts). */
+  moving: number;
+  movingConflicts: number;
   /** Attributes the DOM writer changed (0 for string output). */
   attributesWritten: number;
   /** Elements the DOM writer drew the polygons with, one per batch (pipeline/batch.ts; 0 for string output, which writes one per polygon). */
@@ -53,7 +56,7 @@ export interface FrameStats {
 export function emptyStats(): FrameStats {
   return {
     shapes: 0, shapesCulled: 0, polygonsIn: 0, culledBackface: 0, culledFrustum: 0, culledOccluded: 0, clipped: 0, gradients: 0, shadingPieces: 0,
-    hatches: 0, backdrop: 0, drawn: 0, clusters: 0, splits: 0, clustersSorted: 0, rebuilds: 0, occluded: 0, attributesWritten: 0, elements: 0, computeMs: 0, writeMs: 0,
+    hatches: 0, backdrop: 0, drawn: 0, clusters: 0, splits: 0, clustersSorted: 0, rebuilds: 0, occluded: 0, moving: 0, movingConflicts: 0, attributesWritten: 0, elements: 0, computeMs: 0, writeMs: 0,
   };
 }
 
@@ -110,7 +113,7 @@ export class Frame {
     s.shapes = s.shapesCulled = s.polygonsIn = s.culledBackface = s.culledFrustum = s.culledOccluded = s.clipped = 0;
     s.gradients = s.shadingPieces = s.hatches = s.backdrop = 0;
     s.drawn = s.attributesWritten = s.elements = 0;
-    s.clusters = s.splits = s.clustersSorted = s.rebuilds = s.occluded = 0;
+    s.clusters = s.splits = s.clustersSorted = s.rebuilds = s.occluded = s.moving = s.movingConflicts = 0;
     s.computeMs = s.writeMs = 0;
   }
 

@@ -60,11 +60,13 @@ export class InlineLoader {
   private elements: number;
   private files = 0;
   private readonly maxElements: number;
+  private rootBase: string | undefined;
 
   constructor(private readonly root: X3DScene, private readonly options: InlineOptions = {}) {
     this.maxElements = limitOf(options, 'maxElements');
     this.elements = root.elements ?? 0;
     const own = options.base ?? root.file;
+    this.rootBase = own;
     this.collect(root, own === undefined ? [] : [own], own);
   }
 
@@ -129,6 +131,8 @@ export class InlineLoader {
     const visit = (n: X3DNode, seen: Set<X3DNode>): void => {
       if (seen.has(n)) return;
       seen.add(n);
+      // an inlined file's Anchors link relative to that file: said again relative to the scene's own
+      if (n.nodeType === 'Anchor' && chain.length > 1 && base !== undefined) n.url = n.url.map((u) => rebase(u, base, this.rootBase));
       if (n.nodeType === 'Inline') {
         if (!n.load || this.seen.has(n)) return;
         this.seen.add(n);
@@ -179,6 +183,30 @@ const isNode = (v: unknown): v is X3DNode => typeof v === 'object' && v !== null
 function short(url: string): string {
   const clean = url.replace(/[?#].*$/, '');
   return clean.slice(clean.lastIndexOf('/') + 1) || url;
+}
+
+/**
+ * A relative url of the file at `from`, said relative to the scene's own
+ * file `root` (the same place, whoever reads it); absolute when the two are
+ * of different origins or there is no root. Fragments and absolute urls
+ * stay as they are.
+ */
+export function rebase(url: string, from: string, root: string | undefined): string {
+  const u = url.trim();
+  if (u === '' || u.startsWith('#') || /^[a-zA-Z][a-zA-Z0-9+.-]*:/.test(u)) return url;
+  let abs: URL, top: URL;
+  try {
+    abs = new URL(u, from);
+    if (root === undefined) return abs.href;
+    top = new URL(root);
+  } catch {
+    return url;
+  }
+  if (abs.origin !== top.origin || abs.protocol !== top.protocol) return abs.href;
+  const a = abs.pathname.split('/'), b = top.pathname.split('/').slice(0, -1);
+  let i = 0;
+  while (i < a.length - 1 && i < b.length && a[i] === b[i]) i++;
+  return '../'.repeat(b.length - i) + a.slice(i).join('/') + abs.search + abs.hash;
 }
 
 /** A url from a file, made absolute against the file's own (null: relative with nothing to be relative to, or not a url). */

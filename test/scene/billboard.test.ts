@@ -91,11 +91,14 @@ describe('Billboard', () => {
     const r = new Renderer(state, { seamOverlap: 0, tessellation: { segments: 16 } });
     const camera = cameraFor(state);
     camera.position.set([0, 3, 9]);
-    let covered = 0, wrong = 0, rebuilds = 0;
+    let covered = 0, wrong = 0, rebuilds = 0, conflicts = 0;
     for (let k = 0; k < 16; k++) {
       orbit(camera, new Float64Array([0, 0.5, 0]), 0.39, k % 4 === 0 ? 0.15 : 0);
       r.render(camera, 160, 120);
       if (k > 0) rebuilds += r.frame.stats.rebuilds;
+      // the signs in view are drawn as moving shapes; one with no exact slot is counted
+      expect(r.frame.stats.moving).toBeGreaterThan(0);
+      conflicts += r.frame.stats.movingConflicts;
       const view = new View();
       view.setup(camera, 160, 120);
       const d = idDifference(zbufferIds(state, r, view), frameIds(r.frame), 160, 120);
@@ -105,5 +108,7 @@ describe('Billboard', () => {
     expect(covered).toBeGreaterThan(16 * 3000);
     expect(wrong / covered).toBeLessThanOrEqual(0.001);
     expect(rebuilds).toBe(0);
+    // a sign between two static shapes that the static order puts the other way round, with no overlap between them: rare
+    expect(conflicts).toBeLessThanOrEqual(2);
   });
 });

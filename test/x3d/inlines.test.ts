@@ -123,3 +123,21 @@ describe('Inline', () => {
     expect(parts).toEqual([1, 2, 3]);
   });
 });
+
+describe('links in inlined files', () => {
+  it('says an inlined Anchor\'s relative url again relative to the scene\'s own file', async () => {
+    const { rebase } = await import('../../src/x3d/inlines.js');
+    expect(rebase('next.html', `${BASE}parts/deep/a.x3d`, `${BASE}main.x3d`)).toBe('parts/deep/next.html');
+    expect(rebase('../up.html?q=1#top', `${BASE}parts/a.x3d`, `${BASE}main.x3d`)).toBe('up.html?q=1#top');
+    expect(rebase('x.html', 'https://other.example/a.x3d', `${BASE}main.x3d`)).toBe('https://other.example/x.html');
+    expect(rebase('x.html', `${BASE}a.x3d`, `${BASE}sub/main.x3d`)).toBe('../x.html');
+    // fragments (Viewpoints) and absolute urls stay
+    expect(rebase('#Far', `${BASE}parts/a.x3d`, `${BASE}main.x3d`)).toBe('#Far');
+    expect(rebase('https://x.org/', `${BASE}parts/a.x3d`, `${BASE}main.x3d`)).toBe('https://x.org/');
+    const { scene } = load(doc('<Inline url=\'"parts/a.x3d"\'/>'), {
+      [`${BASE}parts/a.x3d`]: doc('<Anchor url=\'"page.html" "#Far"\'><Shape><Box/></Shape></Anchor>'),
+    });
+    const anchor = (scene.children[0] as InlineNode).scene!.children[0] as unknown as { url: string[] };
+    expect(anchor.url).toEqual(['parts/page.html', '#Far']);
+  });
+});
