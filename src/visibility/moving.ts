@@ -11,9 +11,12 @@
  * plane (visibility/support.ts, with the exact primitives) says which of
  * the two is nearer — the one on the eye's side. The shape goes right
  * after the last item behind it; that is right unless an item in front of
- * it comes earlier still (a cycle through the moving shape: counted as a
- * conflict). Moving shapes that share a slot are ordered among themselves
- * the same way.
+ * it comes earlier still (the static order, one of the right ones, put two
+ * items that do not overlap each other the other way round). Then the run
+ * of the static order from the first item in front of it to the last one
+ * behind joins it in a cluster for the frame, below (`conflicts` counts
+ * these). Moving shapes that share a slot are ordered among themselves the
+ * same way.
  *
  * A moving shape that intersects a static item (a sign planted in the
  * ground, a sprite through a wall) has no separating plane from it: the two
@@ -52,7 +55,7 @@ export class MovingShapes {
   ids = new Int32Array(16);
   at = new Int32Array(16);
   count = 0;
-  /** Moving shapes that had no slot between what is behind them and what is in front, and pairs that intersect. */
+  /** Moving shapes that had no slot between what is behind them and what is in front (clustered with that run of the order), and pairs that intersect. */
   conflicts = 0;
   intersecting = 0;
   /** This frame's clusters of moving shapes with what they intersect, by draw position; and per static draw position, 1 when a cluster drew it. */
@@ -92,11 +95,17 @@ export class MovingShapes {
         else if (relation > 0) after = k + 1;
         else if (relation < 0 && k < before) before = k;
       }
+      if (after > before) {
+        // something in front of it comes before something behind it: no slot is right. The static items
+        // from the first of those to the last join it in a cluster for the frame (they are a run of the
+        // order, so what is drawn before and after the run keeps its place)
+        this.conflicts++;
+        for (let k = before; k < after; k++) if (!hits.includes(k)) hits.push(k);
+      }
       if (hits.length > 0) {
         this.join(m, hits);
         continue;
       }
-      if (after > before) this.conflicts++;
       this.insert(m, after, shapes, e, eps);
     }
     this.absorbed = room(this.absorbed, x.count);

@@ -96,7 +96,7 @@ describe('Billboard', () => {
       orbit(camera, new Float64Array([0, 0.5, 0]), 0.39, k % 4 === 0 ? 0.15 : 0);
       r.render(camera, 160, 120);
       if (k > 0) rebuilds += r.frame.stats.rebuilds;
-      // the signs in view are drawn as moving shapes; one with no exact slot is counted
+      // the signs in view are drawn as moving shapes; one with no slot among the static order is clustered with that run of it, and counted
       expect(r.frame.stats.moving).toBeGreaterThan(0);
       conflicts += r.frame.stats.movingConflicts;
       const view = new View();
@@ -108,7 +108,7 @@ describe('Billboard', () => {
     expect(covered).toBeGreaterThan(16 * 3000);
     expect(wrong / covered).toBeLessThanOrEqual(0.001);
     expect(rebuilds).toBe(0);
-    // a sign between two static shapes that the static order puts the other way round, with no overlap between them: rare
+    // a sign between two static shapes that the static order puts the other way round (they do not overlap): rare
     expect(conflicts).toBeLessThanOrEqual(2);
   });
 });
