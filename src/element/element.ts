@@ -448,8 +448,11 @@ export function createElementClass(): CustomElementConstructor {
     private changed(what: 'viewpoint' | 'mode' | 'inline'): void {
       const v = this.current;
       if (!v) return;
-      // an inlined file arrived: the picture is drawn again already
-      if (what === 'inline') return;
+      // an inlined file arrived: the picture is drawn again already; its Viewpoints join the menu
+      if (what === 'inline') {
+        if (v.viewpoints.length !== (this.viewpointSelect?.options.length ?? 1)) this.fillToolbar();
+        return;
+      }
       if (what === 'viewpoint') {
         if (this.viewpointSelect && v.viewpoint >= 0) this.viewpointSelect.value = String(v.viewpoint);
         this.live.textContent = `Viewpoint: ${v.viewpoints[v.viewpoint] ?? 'default view'}`;

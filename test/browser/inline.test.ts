@@ -13,7 +13,7 @@ let release: () => void = () => {};
 beforeAll(async () => {
   site = await serve('.', {
     '/page.html': `<!doctype html><meta charset="utf-8"><script src="/dist/x3d-svg.iife.js"></script>
-      <body><x3d-svg src="/worlds/main.x3d" width="320" height="240"></x3d-svg></body>`,
+      <body><x3d-svg src="/worlds/main.x3d" width="320" height="240" toolbar></x3d-svg></body>`,
     '/worlds/main.x3d': doc(`<Viewpoint position="0 0 12"/>
       <Transform translation="-2 0 0"><Inline url='"parts/red.x3d"'/></Transform>
       <Transform translation="2 0 0"><Inline url='"parts/slow.x3d"'/></Transform>
@@ -22,7 +22,7 @@ beforeAll(async () => {
     '/worlds/parts/red.x3d': doc('<Shape><Appearance><Material diffuseColor="1 0 0"/></Appearance><Box/></Shape>'),
   }, {
     // held back until the test lets it go: the page draws what it has meanwhile
-    '/worlds/parts/slow.x3d': () => new Promise((done) => { release = () => done(doc('<Shape><Appearance><Material diffuseColor="0 0 1"/></Appearance><Sphere/></Shape>')); }),
+    '/worlds/parts/slow.x3d': () => new Promise((done) => { release = () => done(doc('<Viewpoint description="Inlined" position="0 0 30"/><Shape><Appearance><Material diffuseColor="0 0 1"/></Appearance><Sphere/></Shape>')); }),
   });
   browser = await launch();
 }, 60_000);
@@ -49,11 +49,15 @@ describe('<x3d-svg> with Inlines, in Chromium', () => {
       return !!svg && [...svg.querySelectorAll('polygon, path')].some((e) => /^#[89a-f][0-9a-f]0000$/i.test(e.getAttribute('fill') ?? ''));
     }, null, { timeout: 20_000 });
     expect((await fills()).some((f) => /^#0000[89a-f][0-9a-f]$/i.test(f))).toBe(false);
+    const menu = (): Promise<number> => page.evaluate(() => document.querySelector('x3d-svg')!.shadowRoot!.querySelector('select')?.options.length ?? 0);
+    expect(await menu()).toBe(2);
     release();
     await page.waitForFunction(() => {
       const svg = document.querySelector('x3d-svg')!.shadowRoot!.querySelector('svg')!;
       return [...svg.querySelectorAll('polygon, path')].some((e) => /url\(|^#0000/.test(e.getAttribute('fill') ?? '') && e.getAttribute('display') !== 'none');
     }, null, { timeout: 20_000 });
+    // the inlined file's Viewpoint joins the menu
+    await expect.poll(menu, { timeout: 10_000 }).toBe(3);
     // the Anchor's link takes the focus; Enter binds its Viewpoint, far back: the picture shrinks
     const width = (): Promise<number> => page.evaluate(() => {
       const svg = document.querySelector('x3d-svg')!.shadowRoot!.querySelector('svg')!;
