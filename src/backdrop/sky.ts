@@ -15,13 +15,13 @@
  * disk passes through the eye and the cap is a half-plane: the picture
  * cut along the horizon line.
  *
- * Opaque backgrounds are painted as nested caps, the outermost first:
- * the picture in the colour of the horizon's band, then the caps towards
- * each pole, each in its own band's colour. Each edge then lies over the
- * neighbouring band's colour, so anti-aliasing leaves no seam. A
- * see-through Background (transparency) cannot be painted twice over, so
- * each band is its own region: a cap less the next smaller one, the hole
- * joined to the outline by a cut of no width (a keyhole).
+ * The bands are painted as nested caps, the outermost first: the picture
+ * in the colour of the horizon's band, then the caps towards each pole,
+ * each in its own band's colour. Each edge then lies over the neighbouring
+ * band's colour, so anti-aliasing leaves no seam. A see-through Background
+ * (transparency) is the same caps, opaque, composited as one group with
+ * its opacity (Frame.backdropAlpha): what shows through is the page,
+ * once, everywhere.
  */
 
 import type { ReadonlyMat4 } from '../math/mat4.js';
@@ -64,9 +64,6 @@ export class Sky {
   /** Per band edge: its cap this frame (−1: empty). */
   private skyCaps = new Int32Array(64);
   private groundCaps = new Int32Array(64);
-  /** A keyhole region being built, and the buffer it is rebuilt into. */
-  private region = new Float64Array(1024);
-  private spare = new Float64Array(1024);
   private readonly stack = new Float64Array(2 * (MAX_DEPTH + 2));
 
   /**
@@ -86,20 +83,16 @@ export class Sky {
     this.caps = 0;
     this.start[0] = 0;
     const before = frame.count;
-    if (alpha >= 1) {
-      const full = ground ? this.groundCapsOf() : -1;
-      if (full >= 0) {
-        // the ground fills the picture: no sky
-        this.fillPicture(frame, this.ground.color[full - 1]!);
-        this.paintGround(frame, full - 1);
-      } else {
-        if (sky) this.paintSky(frame);
-        if (ground) this.paintGround(frame, this.ground.count);
-      }
+    const full = ground ? this.groundCapsOf() : -1;
+    if (full >= 0) {
+      // the ground fills the picture: no sky
+      this.fillPicture(frame, this.ground.color[full - 1]!);
+      this.paintGround(frame, full - 1);
     } else {
-      if (sky) this.regionsOf(frame, this.sky, 1, alpha);
-      if (ground) this.regionsOf(frame, this.ground, -1, alpha);
+      if (sky) this.paintSky(frame);
+      if (ground) this.paintGround(frame, this.ground.count);
     }
+    frame.backdropAlpha = alpha;
     return frame.count - before;
   }
 
@@ -184,109 +177,6 @@ export class Sky {
   private paintGround(frame: Frame, top: number): void {
     const b = this.ground, capOf = this.groundCaps;
     for (let j = top; j >= 1; j--) this.emitCap(frame, capOf[j]!, b.color[j - 1]!);
-  }
-
-  // ── See-through: one region per band ───────────────────────────────────
-
-  /** Each band as its own region: for pole +1 the sky (angles from the zenith), −1 the ground (from the nadir). */
-  private regionsOf(frame: Frame, b: Bands, pole: 1 | -1, alpha: number): void {
-    const n = b.count;
-    for (let j = 0; j < n; j++) {
-      const lo = b.angle[j]!, hi = b.angle[j + 1]!;
-      const color = b.color[j]!;
-      if (hi <= HALF_PI + 1e-12) {
-        // both edges about this pole: the outer cap less the inner one
-        const outer = this.cap(pole, Math.min(hi, HALF_PI));
-        if (outer < 0) continue;
-        const inner = lo > 0 ? this.cap(pole, lo) : -1;
-        this.emitRegion(frame, outer, inner, -1, color, alpha, pole);
-      } else if (lo >= HALF_PI) {
-        // both below the horizon (a sky without ground): about the other pole
-        const outer = this.cap(-pole, Math.PI - lo);
-        if (outer < 0) continue;
-        const inner = hi < Math.PI ? this.cap(-pole, Math.PI - hi) : -1;
-        this.emitRegion(frame, outer, inner, -1, color, alpha, -pole);
-      } else {
-        // across the horizon: the picture less a cap about each pole
-        const above = lo > 0 ? this.cap(pole, lo) : -1, below = hi < Math.PI ? this.cap(-pole, Math.PI - hi) : -1;
-        this.emitRegion(frame, -1, above, below, color, alpha, pole);
-      }
-    }
-  }
-
-  /**
-   * Region: cap `outer` (−1: the whole picture) less caps `hole` (about
-   * `pole`) and `hole2` (about the other pole), joined by keyhole cuts.
-   */
-  private emitRegion(frame: Frame, outer: number, hole: number, hole2: number, color: number, alpha: number, pole: number): void {
-    if ((hole >= 0 && this.full(hole)) || (hole2 >= 0 && this.full(hole2))) return;
-    let n = 0;
-    if (outer < 0) {
-      const m = MARGIN;
-      this.region = room(this.region, 8);
-      const r = this.region;
-      r[0] = -m; r[1] = -m; r[2] = this.w + m; r[3] = -m; r[4] = this.w + m; r[5] = this.h + m; r[6] = -m; r[7] = this.h + m;
-      n = 4;
-    } else {
-      const a = this.start[outer]!, b = this.start[outer + 1]!;
-      this.region = room(this.region, (b - a) * 2);
-      this.region.set(this.xy.subarray(a * 2, b * 2));
-      n = b - a;
-    }
-    this.spare = room(this.spare, this.region.length);
-    if (hole >= 0) n = this.bridge(n, hole, pole);
-    if (hole2 >= 0) n = this.bridge(n, hole2, -pole);
-    frame.reserve(n);
-    const r = this.region;
-    for (let i = 0; i < n; i++) frame.vertex(r[i * 2]!, r[i * 2 + 1]!);
-    frame.polygon(color, alpha, Infinity, BACKDROP, frame.count);
-  }
-
-  /**
-   * Joins cap k (about `pole`) to the region's outline as a hole: a cut from
-   * the cap's vertex farthest from the horizon, straight away from it, to
-   * the outline; the hole runs the other way round. Returns the new count.
-   */
-  private bridge(n: number, k: number, pole: number): number {
-    const xy = this.xy, a = this.start[k]!, m = this.start[k + 1]! - a;
-    let dx = this.la * pole, dy = this.lb * pole;
-    const dl = Math.hypot(dx, dy);
-    if (dl > 0) { dx /= dl; dy /= dl; } else { dx = 0; dy = -1; }
-    let e = 0, best = -Infinity;
-    for (let i = 0; i < m; i++) {
-      const s = xy[(a + i) * 2]! * dx + xy[(a + i) * 2 + 1]! * dy;
-      if (s > best) { best = s; e = i; }
-    }
-    const ex = xy[(a + e) * 2]!, ey = xy[(a + e) * 2 + 1]!;
-    const r = this.region;
-    // the nearest crossing of the ray with the outline
-    let hit = -1, tBest = Infinity, hx = 0, hy = 0;
-    for (let i = 0; i < n; i++) {
-      const j = (i + 1) % n;
-      const px = r[i * 2]!, py = r[i * 2 + 1]!, qx = r[j * 2]! - px, qy = r[j * 2 + 1]! - py;
-      const den = dx * qy - dy * qx;
-      if (Math.abs(den) < 1e-12) continue;
-      const wx = px - ex, wy = py - ey;
-      const t = (wx * qy - wy * qx) / den, s = (wx * dy - wy * dx) / den;
-      // a hole that touches the outline (both cut by the picture's edge) meets it at t = 0
-      if (t >= -1e-6 && s >= -1e-9 && s <= 1 + 1e-9 && t < tBest) { tBest = t; hit = i; hx = ex + t * dx; hy = ey + t * dy; }
-    }
-    if (hit < 0) return n;
-    const reverse = signedArea(r, 0, n) * signedArea(xy, a, m) > 0;
-    const total = n + m + 3;
-    const out = this.spare = room(this.spare, total * 2);
-    out.set(r.subarray(0, (hit + 1) * 2));
-    let o = (hit + 1) * 2;
-    out[o++] = hx; out[o++] = hy;
-    for (let s = 0; s <= m; s++) {
-      const i = (e + (reverse ? m - s : s)) % m;
-      out[o++] = xy[(a + i) * 2]!; out[o++] = xy[(a + i) * 2 + 1]!;
-    }
-    out[o++] = hx; out[o++] = hy;
-    out.set(r.subarray((hit + 1) * 2, n * 2), o);
-    this.spare = r;
-    this.region = out;
-    return total;
   }
 
   // ── Caps ────────────────────────────────────────────────────────────────

@@ -74,6 +74,7 @@ export interface PackedFrame {
   face: Int32Array<ArrayBuffer>;
   order: Uint32Array<ArrayBuffer>;
   group: Int32Array<ArrayBuffer>;
+  backdropAlpha: number;
   stats: FrameStats;
 }
 
@@ -85,7 +86,7 @@ export function packFrame(f: Frame): { packed: PackedFrame; transfer: ArrayBuffe
     xy: f.xy.slice(0, v * 2), start: f.start.slice(0, n + 1), color: f.color.slice(0, n), paint: f.paint.slice(0, n),
     pattern: f.pattern.slice(0, n), patternStyle: f.patternStyle.slice(0, f.patterns), patternColor: f.patternColor.slice(0, f.patterns),
     gradient: f.gradient.slice(0, n * 4), stops: f.stops.slice(0, n * 2), alpha: f.alpha.slice(0, n), depth: f.depth.slice(0, n),
-    shape: f.shape.slice(0, n), face: f.face.slice(0, n), order: f.order.slice(0, n), group: f.group.slice(0, n), stats: { ...f.stats },
+    shape: f.shape.slice(0, n), face: f.face.slice(0, n), order: f.order.slice(0, n), group: f.group.slice(0, n), backdropAlpha: f.backdropAlpha, stats: { ...f.stats },
   };
   const transfer = [packed.xy, packed.start, packed.color, packed.paint, packed.pattern, packed.patternStyle, packed.patternColor,
     packed.gradient, packed.stops, packed.alpha, packed.depth, packed.shape, packed.face, packed.order, packed.group].map((a) => a.buffer as ArrayBuffer);
@@ -119,6 +120,8 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
   into.width = parts[0]!.width;
   into.height = parts[0]!.height;
   into.patterns = 0;
+  // the first group draws the sky and ground
+  into.backdropAlpha = parts[0]!.backdropAlpha;
   const stats = into.stats;
   for (const k of Object.keys(stats) as (keyof FrameStats)[]) stats[k] = 0;
   const base: number[] = [];
@@ -191,6 +194,7 @@ export function unpackFrame(p: PackedFrame, into = new Frame()): Frame {
   into.face = p.face;
   into.order = p.order;
   into.group = p.group;
+  into.backdropAlpha = p.backdropAlpha;
   Object.assign(into.stats, p.stats);
   return into;
 }

@@ -38,7 +38,8 @@ export function serve(port: Port): void {
         // an object group draws only its share of the shapes
         const g = m.group;
         if (g) for (const s of state.shapes) if ((g.of ? g.of[s.id]! : s.id % g.count) !== g.index) s.drawable = false;
-        renderer = new Renderer(state, renderOptionsFor(style, m.options));
+        // the sky and ground are drawn once, by the first group
+        renderer = new Renderer(state, renderOptionsFor(style, g && g.index > 0 ? { ...m.options, backdrop: false } : m.options));
         port.postMessage({ type: 'loaded' });
       } catch (err) {
         port.postMessage({ type: 'error', id: 0, message: (err as Error).message, name: (err as Error).name });

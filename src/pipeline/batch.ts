@@ -59,8 +59,8 @@ export class Batches {
   private tableShift = 23;
   private stamp = 0;
 
-  /** Gathers frame's polygons, in frame.order, into batches. */
-  build(frame: Frame): void {
+  /** Gathers frame's polygons, in frame.order from position `from` on, into batches. */
+  build(frame: Frame, from = 0): void {
     const n = frame.count, order = frame.order, group = frame.group, xy = frame.xy, start = frame.start;
     const paint = frame.paint, color = frame.color, pattern = frame.pattern, alpha = frame.alpha;
     this.batchOf = grow(this.batchOf, n);
@@ -95,7 +95,7 @@ export class Batches {
     cells.fill(0, 0, gx * gy);
     let made = 0;
     // unit by unit: a polygon, or a run of one group
-    for (let i = 0; i < n;) {
+    for (let i = from; i < n;) {
       const g = group[order[i]!]!;
       let j = i + 1;
       if (g >= 0) while (j < n && group[order[j]!] === g) j++;
@@ -164,13 +164,13 @@ export class Batches {
     // Members: polygons by batch (counting sort, stable: draw order within a batch).
     const st = this.start, members = this.members, sizes = this.sizes;
     sizes.fill(0, 0, made);
-    for (let i = 0; i < n; i++) sizes[batchOf[i]!]!++;
+    for (let i = from; i < n; i++) sizes[batchOf[i]!]!++;
     st[0] = 0;
     for (let b = 0; b < made; b++) {
       st[b + 1] = st[b]! + sizes[b]!;
       sizes[b] = st[b]!;
     }
-    for (let i = 0; i < n; i++) members[sizes[batchOf[i]!]!++] = order[i]!;
+    for (let i = from; i < n; i++) members[sizes[batchOf[i]!]!++] = order[i]!;
     this.count = made;
   }
 }

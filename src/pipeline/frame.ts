@@ -98,6 +98,13 @@ export class Frame {
    */
   group = new Int32Array(256);
   private currentGroup = -1;
+  /**
+   * The opacity the sky and ground (the first stats.backdrop polygons, shape
+   * −1) are composited with as one group: a see-through Background's. Its
+   * polygons overlap (nested caps), so writers apply this to the group, not
+   * to each.
+   */
+  backdropAlpha = 1;
   readonly stats: FrameStats = emptyStats();
   private vertices = 0;
 
@@ -108,6 +115,7 @@ export class Frame {
     this.vertices = 0;
     this.patterns = 0;
     this.currentGroup = -1;
+    this.backdropAlpha = 1;
     this.start[0] = 0;
     const s = this.stats;
     s.shapes = s.shapesCulled = s.polygonsIn = s.culledBackface = s.culledFrustum = s.culledOccluded = s.clipped = 0;

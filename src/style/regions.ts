@@ -20,7 +20,7 @@ import { patternId, ringsPath, type PathLayer, type Pattern } from '../svg/layer
  * unfilled and hatched) come last, over the regions behind them, a path per
  * shape and fill so their order holds.
  */
-export function regionLayers(map: RegionMap, digits: number, scene: SceneState): { layers: PathLayer[]; patterns: Pattern[] } {
+export function regionLayers(map: RegionMap, digits: number, scene: SceneState, skyAlpha = 1): { layers: PathLayer[]; patterns: Pattern[] } {
   const patterns = new Map<string, Pattern>();
   const layersOf = (list: readonly Region[], byShape: boolean): PathLayer[] => {
     const groups = new Map<string, { fill: string; alpha: number; rings: Paths64 }>();
@@ -32,7 +32,12 @@ export function regionLayers(map: RegionMap, digits: number, scene: SceneState):
     const hatches: [string, string, number, Paths64][] = [];
     for (const rg of list) {
       const f = rg.shape >= 0 ? scene.shapes[rg.shape]!.fill : null, own = byShape ? `${rg.shape}:` : '';
-      if (!f) { add(`${own}${rg.color}/${rg.alpha}`, hexColor(rg.color), rg.alpha, rg.rings); continue; }
+      if (!f) {
+        // the sky and ground, each region once: a see-through Background's opacity on each
+        const a = rg.alpha * skyAlpha;
+        add(`sky:${rg.color}/${a}`, hexColor(rg.color), a, rg.rings);
+        continue;
+      }
       if (f.filled) add(`${own}${rg.color}/${rg.alpha}`, hexColor(rg.color), rg.alpha, rg.rings);
       if (f.hatched) {
         const rgb = packRgb(f.hatchColor, 0);

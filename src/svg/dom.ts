@@ -26,7 +26,7 @@ import { room } from '../base/buffers.js';
 import type { Frame } from '../pipeline/frame.js';
 import { Batches } from '../pipeline/batch.js';
 import { SvgChrome } from './chrome.js';
-import { CoordinateTexts, HATCH_TILE, POW10, hatchPath, hatchTransform, hexColor, opacityText } from './format.js';
+import { CoordinateTexts, HATCH_TILE, POW10, hatchPath, hatchTransform, hexColor, opacityText, pointsText } from './format.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 /** Writers made so far: each takes the next number for its gradient ids. */
@@ -78,6 +78,11 @@ export class SvgDomWriter {
   private texts: CoordinateTexts | null = null;
   private textsWidth = -1;
   private textsHeight = -1;
+  /** A see-through Background's group, its polygons, their last points and fill texts, and its last opacity ('' hidden). */
+  private skyGroup: SVGGElement | null = null;
+  private readonly skyEls: SVGPolygonElement[] = [];
+  private readonly skyTexts: string[] = [];
+  private skyOpacity = '';
 
   constructor(svg: SVGSVGElement) {
     this.svg = svg;
@@ -96,9 +101,13 @@ export class SvgDomWriter {
     written += this.chrome.write(frame.width, frame.height, background, title);
 
     written += this.writePatterns(frame);
+    // a see-through Background's sky and ground, first in the order, go in a group of their own with its opacity
+    let sky = 0;
+    if (frame.backdropAlpha < 1) while (sky < frame.count && frame.shape[frame.order[sky]!] === -1) sky++;
+    written += this.writeSky(frame, sky, precision);
     // polygons that share a fill and may be painted in any order among themselves share an element
     const batches = this.batches;
-    batches.build(frame);
+    batches.build(frame, sky);
     const n = batches.count, first = batches.start, members = batches.members;
     const doc = this.svg.ownerDocument;
     while (this.pool.length < n) {
@@ -236,6 +245,47 @@ export class SvgDomWriter {
     return written;
   }
 
+  /**
+   * The first `n` polygons of the order (a see-through Background's) into
+   * their group, flat, with the group's opacity; none: the group is hidden.
+   * Returns the attributes written.
+   */
+  private writeSky(frame: Frame, n: number, precision: number): number {
+    let written = 0;
+    if (n === 0 && !this.skyGroup) return 0;
+    const doc = this.svg.ownerDocument;
+    if (!this.skyGroup) {
+      this.skyGroup = doc.createElementNS(SVG_NS, 'g') as SVGGElement;
+      this.group.before(this.skyGroup);
+    }
+    const g = this.skyGroup, els = this.skyEls, texts = this.skyTexts;
+    const opacity = n > 0 ? opacityText(frame.backdropAlpha) || '0' : '';
+    if (opacity !== this.skyOpacity) {
+      if (n > 0) g.setAttribute('opacity', opacity); else g.setAttribute('display', 'none');
+      if (n > 0 && this.skyOpacity === '') g.removeAttribute('display');
+      this.skyOpacity = opacity;
+      written++;
+    }
+    for (let i = 0; i < n; i++) {
+      const p = frame.order[i]!;
+      let el = els[i];
+      if (!el) {
+        el = doc.createElementNS(SVG_NS, 'polygon') as SVGPolygonElement;
+        g.appendChild(el);
+        els.push(el);
+        texts.push('', '');
+      }
+      const points = pointsText(frame, p, precision), fill = hexColor(frame.color[p]!);
+      if (points !== texts[i * 2]) { el.setAttribute('points', points); texts[i * 2] = points; written++; }
+      if (fill !== texts[i * 2 + 1]) { el.setAttribute('fill', fill); texts[i * 2 + 1] = fill; written++; }
+      if (el.hasAttribute('display')) { el.removeAttribute('display'); written++; }
+    }
+    for (let i = n; i < els.length; i++) {
+      if (!els[i]!.hasAttribute('display')) { els[i]!.setAttribute('display', 'none'); texts[i * 2] = ''; written++; }
+    }
+    return written;
+  }
+
   /** Brings slot i's gradient up to frame polygon p's; returns the attributes written. */
   private writeGradient(i: number, frame: Frame, p: number, scale: number, texts: CoordinateTexts): number {
     let written = 0;
@@ -356,6 +406,7 @@ export class SvgDomWriter {
   remove(): void {
     this.chrome.remove();
     this.defs.remove();
+    this.skyGroup?.remove();
     this.group.remove();
   }
 }

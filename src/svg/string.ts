@@ -59,8 +59,15 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
   parts.push('<g>');
   // a run of polygons of one link (in draw order) is one <a>: what paints over it is outside it, so a click goes to what is seen
   let link: SvgLink | null = null;
+  // a see-through Background's sky and ground (first in the order) composited as one group
+  let sky = frame.backdropAlpha < 1 && frame.count > 0 && frame.shape[order[0]!] === -1;
+  if (sky) parts.push(`<g opacity="${opacityText(frame.backdropAlpha) || '0'}">`);
   for (let i = 0; i < frame.count; i++) {
     const p = order[i]!;
+    if (sky && frame.shape[p] !== -1) {
+      parts.push('</g>');
+      sky = false;
+    }
     const next = o.links?.[frame.shape[p]!] ?? null;
     if (next !== link) {
       if (link) parts.push('</a>');
@@ -73,6 +80,7 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
     parts.push(`<polygon points="${pointsText(frame, p, o.precision)}" fill="${fill}"${op ? ` fill-opacity="${op}"` : ''}/>`);
   }
   if (link) parts.push('</a>');
+  if (sky) parts.push('</g>');
   parts.push('</g>', '</svg>');
   return parts.join('\n') + '\n';
 }

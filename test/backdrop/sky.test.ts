@@ -92,17 +92,16 @@ function covering(frame: Frame, x: number, y: number): number[] {
 
 const rgb = (c: number): number[] => [(c >> 16) & 255, (c >> 8) & 255, c & 255].map((v) => v / 255);
 
-/** Largest, over the samples, of the least error within 0.5 px (see the header); and how many samples nothing covered. */
-function measure(c: Case, samples = 1500): { worst: number; uncovered: number; doubled: number; polygons: number } {
+/** Largest, over the samples, of the least error within 0.5 px (see the header), of the topmost band; and how many samples nothing covered. */
+function measure(c: Case, samples = 1500): { worst: number; uncovered: number; polygons: number } {
   const { frame, reference } = render(c);
   let seed = 12345;
   const random = (): number => ((seed = (seed * 1103515245 + 12345) >>> 0) / 2 ** 32);
-  let worst = 0, uncovered = 0, doubled = 0;
+  let worst = 0, uncovered = 0;
   for (let s = 0; s < samples; s++) {
     const x = random() * W, y = random() * H;
     const cover = covering(frame, x, y);
     if (cover.length === 0) { uncovered++; continue; }
-    if (cover.length > 1) doubled++;
     const drawn = rgb(frame.color[cover[cover.length - 1]!]!);
     let least = Infinity;
     for (let k = 0; k <= 24; k++) {
@@ -112,7 +111,7 @@ function measure(c: Case, samples = 1500): { worst: number; uncovered: number; d
     }
     worst = Math.max(worst, least);
   }
-  return { worst, uncovered, doubled, polygons: frame.stats.backdrop };
+  return { worst, uncovered, polygons: frame.stats.backdrop };
 }
 
 const SKY_AND_GROUND = 'skyColor="0 0.1 0.5, 0.3 0.5 0.9, 0.9 0.9 1" skyAngle="1.2 1.57" '
@@ -127,7 +126,7 @@ const CASES: Case[] = [
   { name: 'a sky below the horizon, looking at the nadir', background: SKY_ONLY, viewpoint: 'orientation="1 0 0 -1.5707963" fieldOfView="1.9"' },
   { name: 'narrow, at the horizon', background: SKY_AND_GROUND, viewpoint: 'orientation="1 0 0 0.01" fieldOfView="0.2"' },
   { name: 'a Background turned by its Transform', background: SKY_AND_GROUND, viewpoint: 'orientation="0 1 0 0.5"', around: 'rotation="0.2 0 1 0.6"' },
-  { name: 'see-through: one region per band', background: `${SKY_AND_GROUND} transparency="0.4"`, viewpoint: 'orientation="0 0 1 0.4" fieldOfView="1.3"' },
+  { name: 'see-through', background: `${SKY_AND_GROUND} transparency="0.4"`, viewpoint: 'orientation="0 0 1 0.4" fieldOfView="1.3"' },
   { name: 'see-through, a sky below the horizon', background: `${SKY_ONLY} transparency="0.5"`, viewpoint: 'orientation="0.3 0.1 1 0.7" fieldOfView="2.6"' },
 ];
 
@@ -138,8 +137,6 @@ describe('the Background\'s sky and ground', () => {
       expect(m.polygons).toBeGreaterThan(3);
       expect(m.uncovered).toBe(0);
       expect(m.worst).toBeLessThanOrEqual(TOLERANCE + 1e-9);
-      // a see-through Background is painted once everywhere: no band over another
-      if (c.background.includes('transparency')) expect(m.doubled).toBe(0);
     });
   }
 
@@ -186,6 +183,32 @@ describe('the Background\'s sky and ground', () => {
       worst = Math.max(worst, Math.max(...reference(W / 2, y).map((v, ch) => Math.abs(v - drawn[ch]!))));
     }
     expect(worst).toBeGreaterThan(TOLERANCE * 1.5);
+  });
+
+  it('composites a see-through Background as one group: the page shows through once, in every writer and style', async () => {
+    const text = x3d(`<Viewpoint orientation="1 0 0 0.25"/><Background ${SKY_AND_GROUND} transparency="0.4"/><Shape><Box/></Shape>`);
+    const out = renderSvg(text, { width: 64, height: 48, parser: 'xml' });
+    // no background rectangle under it, and the bands (opaque, nested) in one group of opacity 0.6
+    expect(out.svg).not.toMatch(/<rect/);
+    const group = /<g opacity="0.6">((?:<polygon[^>]*\/>\n?)+)<\/g>/.exec(out.svg.replace(/\n/g, ''));
+    expect(group).not.toBeNull();
+    expect(group![1]!.match(/<polygon/g)!.length).toBe(out.stats.backdrop);
+    expect(group![1]).not.toMatch(/fill-opacity/);
+    // the regions style: each band's visible part once, with the opacity on it
+    const regions = renderSvg(text, { width: 64, height: 48, parser: 'xml', style: 'regions' }).svg;
+    expect(regions).toMatch(/fill-opacity="0.6"/);
+    // the live writer: the same group, apart from the batched polygons
+    const { JSDOM } = await import('jsdom');
+    const { SvgDomWriter } = await import('../../src/svg/dom.js');
+    const dom = new JSDOM('<svg xmlns="http://www.w3.org/2000/svg"></svg>', { contentType: 'image/svg+xml' });
+    const svg = dom.window.document.documentElement as unknown as SVGSVGElement;
+    const state = new SceneState(parseXml(text));
+    const r = new Renderer(state);
+    r.render(cameraFor(state), 64, 48);
+    new SvgDomWriter(svg).write(r.frame, 1, null, '');
+    const live = svg.querySelector('g[opacity="0.6"]')!;
+    expect(live.querySelectorAll('polygon:not([display])').length).toBe(r.frame.stats.backdrop);
+    expect(svg.querySelectorAll('polygon:not([display]), path:not([display])').length).toBeGreaterThan(r.frame.stats.backdrop);
   });
 
   it('draws no bands for a sky of one colour, nor when the background option replaces the Background', () => {
