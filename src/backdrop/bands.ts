@@ -14,7 +14,12 @@
  * the stretch's colour at the band's middle angle, is within `tolerance`
  * of the interpolated colour everywhere in the band (tolerance in 0–1,
  * less the half step of 8-bit colour). Bands of one 8-bit colour merge.
+ * A Background of thousands of angles is drawn with at most MAX_BANDS
+ * bands, neighbours merged two by two (so what a frame costs is bounded;
+ * the parser says so).
  */
+
+import { MAX_BANDS } from '../x3d/nodes.js';
 
 /** Band boundaries (angles, ascending from the pole) and each band's colour. */
 export class Bands {
@@ -59,6 +64,16 @@ export class Bands {
     }
     if (this.count === 0) return false;
     this.angle[this.count] = end;
+    // past MAX_BANDS: neighbours merged two by two, each pair taking its first colour
+    while (this.count > MAX_BANDS) {
+      const half = Math.ceil(this.count / 2);
+      for (let k = 0; k < half; k++) {
+        this.angle[k] = this.angle[k * 2]!;
+        this.color[k] = this.color[k * 2]!;
+      }
+      this.angle[half] = end;
+      this.count = half;
+    }
     return true;
   }
 

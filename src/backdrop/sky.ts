@@ -45,6 +45,10 @@ export const BACKDROP = -1;
 export class Sky {
   private readonly sky = new Bands();
   private readonly ground = new Bands();
+  /** What the bands were made from (the node's arrays, the tolerance), and whether there are any. */
+  private readonly inputs: unknown[] = [null, null, null, null, null];
+  private hasSky = false;
+  private hasGround = false;
   /** The up axis (the Background's +Y) in homogeneous pixel coordinates, and two axes across it. */
   private readonly axis = new Float64Array(9);
   /** The horizon line on screen: L(x, y) = a·x + b·y + c is the ray's dot product with up (times a positive factor). */
@@ -76,8 +80,15 @@ export class Sky {
   draw(frame: Frame, view: View, node: BackgroundNode, world: ReadonlyMat4, tolerance: number): number {
     const alpha = 1 - node.transparency;
     if (!(alpha > 0)) return 0;
-    const ground = this.ground.fill(node.groundColor, node.groundAngle, HALF_PI, tolerance);
-    const sky = this.sky.fill(node.skyColor, node.skyAngle, ground ? HALF_PI : Math.PI, tolerance);
+    // the bands, again only when the Background's colours or angles were given new values
+    const inputs = this.inputs;
+    if (inputs[0] !== node.skyColor || inputs[1] !== node.skyAngle || inputs[2] !== node.groundColor || inputs[3] !== node.groundAngle
+      || inputs[4] !== tolerance) {
+      this.hasGround = this.ground.fill(node.groundColor, node.groundAngle, HALF_PI, tolerance);
+      this.hasSky = this.sky.fill(node.skyColor, node.skyAngle, this.hasGround ? HALF_PI : Math.PI, tolerance);
+      inputs[0] = node.skyColor; inputs[1] = node.skyAngle; inputs[2] = node.groundColor; inputs[3] = node.groundAngle; inputs[4] = tolerance;
+    }
+    const ground = this.hasGround, sky = this.hasSky;
     if (!ground && (!sky || this.sky.count <= 1)) return 0;
     this.setup(view, world);
     this.caps = 0;

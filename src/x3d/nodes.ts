@@ -100,6 +100,9 @@ const checkAnchor = (n: X3DNode): NodeIssue[] => {
   }));
 };
 
+/** Most bands one Background's sky or ground is drawn with (backdrop/bands.ts): past it, neighbours are merged. */
+export const MAX_BANDS = 2048;
+
 /**
  * A Background's angles and colours as 24.4.1 asks: angles that never
  * decrease, and one more colour than angles (the first at the pole). What
@@ -115,6 +118,12 @@ const checkBackgroundNode = (n: X3DNode): NodeIssue[] => {
       out.push({
         code: 'bad-value', field: angles,
         message: `field '${angles}' of <Background>: the angles from the ${where} must not decrease (${a[drop - 1]} then ${a[drop]}); a smaller one is read as the one before it`,
+      });
+    }
+    if (a.length > MAX_BANDS) {
+      out.push({
+        code: 'unsupported-value', field: angles,
+        message: `field '${angles}' of <Background>: ${a.length.toLocaleString('en-US')} angles; it is drawn with at most ${MAX_BANDS.toLocaleString('en-US')} bands, neighbours merged`,
       });
     }
     if (c > 0 && c !== a.length + 1) {

@@ -240,3 +240,18 @@ describe('the Background\'s sky and ground', () => {
     expect(scene.warnings[2]!.message).toContain('no ground');
   });
 });
+
+describe('a Background of very many angles', () => {
+  it('is drawn with at most MAX_BANDS bands, and the parser says so', async () => {
+    const { MAX_BANDS } = await import('../../src/x3d/nodes.js');
+    const n = 20_000;
+    const angles = Array.from({ length: n }, (_, i) => ((i + 1) * Math.PI) / (n + 1)).join(' ');
+    const colors = Array.from({ length: n + 1 }, (_, i) => (i % 2 ? '1 1 1' : '0 0 0')).join(', ');
+    const scene = parseXml(x3d(`<Viewpoint orientation="1 0 0 0.3"/><Background skyColor="${colors}" skyAngle="${angles}"/>`));
+    expect(scene.warnings.map((w) => [w.code, w.field])).toEqual([['unsupported-value', 'skyAngle']]);
+    const r = new Renderer(new SceneState(scene));
+    r.render(cameraFor(r.scene), 200, 150);
+    expect(r.frame.stats.backdrop).toBeGreaterThan(10);
+    expect(r.frame.stats.backdrop).toBeLessThanOrEqual(MAX_BANDS + 1);
+  });
+});
