@@ -49,6 +49,11 @@ export interface MovingCluster {
 }
 
 const plane = new Float64Array(4);
+/** Static items one frame looks at for all its moving shapes, and moving shapes one is tested against in its slot. */
+const PLACE_BUDGET = 4_000_000;
+const SLOT_TESTS = 64;
+/** The share of the scene's work budget the frame's clusters of moving shapes may spend (SCENE_BUDGET is seconds' worth). */
+const CLUSTER_SHARE = 0.05;
 
 export class MovingShapes {
   /** This frame's moving shapes in view, in draw order, and the static draw position each is drawn before (count: after all). */
@@ -82,8 +87,16 @@ export class MovingShapes {
     }
     if (!this.list) return;
     const e = view.eye;
+    // a frame's budget of static items looked at (thousands of moving shapes among thousands of static ones)
+    let left = PLACE_BUDGET;
     for (const m of this.list) {
       if (!m.drawable || visible[m.id] !== 1 || !meshes[m.id] || meshes[m.id]!.faceCount === 0) continue;
+      if ((left -= x.count) < 0) {
+        // past the budget: drawn over the static order, and counted
+        this.conflicts++;
+        this.insert(m, x.count, shapes, e, eps);
+        continue;
+      }
       // after the last static item behind it, before the first in front
       let after = 0, before = x.count;
       const hits = this.hits;
@@ -100,7 +113,11 @@ export class MovingShapes {
         // from the first of those to the last join it in a cluster for the frame (they are a run of the
         // order, so what is drawn before and after the run keeps its place)
         this.conflicts++;
-        for (let k = before; k < after; k++) if (!hits.includes(k)) hits.push(k);
+        const outside = hits.filter((k) => k < before || k >= after);
+        hits.length = 0;
+        for (const k of outside) if (k < before) hits.push(k);
+        for (let k = before; k < after; k++) hits.push(k);
+        for (const k of outside) if (k >= after) hits.push(k);
       }
       if (hits.length > 0) {
         this.join(m, hits);
@@ -144,7 +161,8 @@ export class MovingShapes {
       }
       members.sort((a, b) => a.id - b.id);
       const key = members.map((s) => `${s.id}:${s.placementVersion}:${meshes[s.id]!.faceCount}`).join(',');
-      c.bsp = this.built.get(key) ?? new ClusterBsp(members.map((s) => ({ shape: s, mesh: meshes[s.id]! })), eps, { budget: x.budget });
+      c.bsp = this.built.get(key) ?? new ClusterBsp(members.map((s) => ({ shape: s, mesh: meshes[s.id]! })), eps,
+        { budget: (x.budget * CLUSTER_SHARE) / this.clusters.length });
       built.set(key, c.bsp);
     }
     this.clusters.sort((a, b) => a.at - b.at);
@@ -198,10 +216,10 @@ export class MovingShapes {
     const n = this.count;
     this.ids = grow(this.ids, n + 1);
     this.at = grow(this.at, n + 1);
-    let k = n;
-    // past the shapes in later slots, and those in this slot that are in front of m
+    let k = n, tests = 0;
+    // past the shapes in later slots, and those in this slot that are in front of m (at most SLOT_TESTS of them)
     while (k > 0 && (this.at[k - 1]! > at
-      || (this.at[k - 1]! === at && this.inFront(m, shapes[this.ids[k - 1]!]!, e, eps)))) k--;
+      || (this.at[k - 1]! === at && ++tests <= SLOT_TESTS && this.inFront(m, shapes[this.ids[k - 1]!]!, e, eps)))) k--;
     this.ids.copyWithin(k + 1, k, n);
     this.at.copyWithin(k + 1, k, n);
     this.ids[k] = m.id;
