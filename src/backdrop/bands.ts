@@ -15,8 +15,9 @@
  * of the interpolated colour everywhere in the band (tolerance in 0–1,
  * less the half step of 8-bit colour). Bands of one 8-bit colour merge.
  * A Background of thousands of angles is drawn with at most MAX_BANDS
- * bands, neighbours merged two by two (so what a frame costs is bounded;
- * the parser says so).
+ * bands: past a quarter that many stretches each is one band, and
+ * neighbours are merged two by two until they fit (so what a frame costs,
+ * and what is made, is bounded; the parser says so).
  */
 
 import { MAX_BANDS } from '../x3d/nodes.js';
@@ -41,7 +42,9 @@ export class Bands {
     const n = angles.length + 1; // colours past that have no angle: unused
 
     // the flat colour's error is at most half a band's change, plus the rounding to 8 bits
-    const step = Math.max(2 * (tolerance - 0.5 / 255), 0.5 / 255);
+    let step = Math.max(2 * (tolerance - 0.5 / 255), 0.5 / 255);
+    // more bands than MAX_BANDS in all: a band a stretch, merged below (nothing is made that is not kept)
+    if (n > MAX_BANDS / 4) step = Infinity;
     let from = 0;
     for (let i = 0; i < n && from < end; i++) {
       // stretch i runs from angle `from` to colour i + 1's angle, colour i to colour i + 1; the last holds colour i to the end
@@ -54,7 +57,7 @@ export class Bands {
       let change = 0;
       for (let ch = 0; ch < 3; ch++) change = Math.max(change, Math.abs(channel(colors, j, ch) - channel(colors, i, ch)));
       change *= (to - from) / full;
-      const pieces = Math.max(1, Math.ceil(change / step));
+      const pieces = Math.min(MAX_BANDS, Math.max(1, Math.ceil(change / step)));
       for (let k = 0; k < pieces; k++) {
         const a = from + ((to - from) * k) / pieces;
         const mid = from + ((to - from) * (k + 0.5)) / pieces;

@@ -131,6 +131,20 @@ export function useChain(depth) {
  * limit it must stop at (null: it is within every limit and is drawn), and
  * its issue class (1 declared sizes, 2 DEF/USE, 3 tags, 6 bytes, 7 indices).
  */
+/** An Extrusion of n spine points and m cross-section points: a spiral of circles. */
+function extrusion(n, m) {
+  const spine = Array.from({ length: n }, (_, i) => `${Math.cos(i / 50).toFixed(3)} ${(i / 100).toFixed(2)} ${Math.sin(i / 50).toFixed(3)}`).join(' ');
+  const cs = Array.from({ length: m }, (_, k) => `${(0.1 * Math.cos((2 * Math.PI * k) / m)).toFixed(4)} ${(0.1 * Math.sin((2 * Math.PI * k) / m)).toFixed(4)}`).join(' ');
+  return `<X3D><Scene><Shape><Extrusion spine="${spine}" crossSection="${cs}"/></Shape></Scene></X3D>`;
+}
+
+/** A Background whose sky colour alternates at each of n angles. */
+function manyAngles(n) {
+  const angles = Array.from({ length: n }, (_, i) => (((i + 1) * Math.PI) / (n + 1)).toFixed(7)).join(' ');
+  const colors = Array.from({ length: n + 1 }, (_, i) => (i % 2 ? '1 1 1' : '0 0 0')).join(' ');
+  return `<X3D><Scene><Background skyColor="${colors}" skyAngle="${angles}"/></Scene></X3D>`;
+}
+
 export const BOMBS = [
   { name: 'grid 3000 × 3000, no heights (93 bytes)', cls: 1, limit: 'maxPolygons', make: () => grid(3000, 3000) },
   { name: 'grid 10⁹ × 10⁹', cls: 1, limit: 'maxPolygons', make: () => grid(1e9, 1e9) },
@@ -157,4 +171,9 @@ export const BOMBS = [
   { name: '500 nested elements of 1,000-letter names around 200,000 leaves', cls: 3, limit: null, make: () => { const n = 'A'.repeat(1000); return `<X3D><Scene>${`<${n}>`.repeat(500)}${'<G/>'.repeat(200000)}${`</${n}>`.repeat(500)}</Scene></X3D>`; } },
   { name: 'a mesh of 290 × 290 points at multiples of 2³⁰', cls: 1, limit: null, make: () => powersGrid(290) },
   { name: 'a file of 129 MiB', cls: 6, limit: 'maxBytes', make: () => `<X3D><Scene>${' '.repeat(129 * 1024 * 1024)}</Scene></X3D>` },
+  { name: 'an Extrusion of 2,000 spine × 2,000 cross-section points', cls: 1, limit: 'maxPolygons', make: () => extrusion(2000, 2000) },
+  { name: 'an Extrusion of 700 × 700 points (977,202 faces)', cls: 1, limit: null, heavy: true, make: () => extrusion(700, 700) },
+  { name: 'a Background of 1,000,000 sky angles', cls: 1, limit: null, make: () => manyAngles(1_000_000) },
+  { name: '10,000 Billboard boxes over 1,000 static boxes', cls: 2, limit: null, heavy: true, make: () => `<X3D><Scene><Viewpoint position="0 0 60"/>${tens('S', '<Transform translation="0.1 0 0"><Shape><Box/></Shape></Transform>', 3)}<Billboard>${tens('B', '<Transform translation="0 0.1 0.1"><Shape><Box size="1 1 0.1"/></Shape></Transform>', 4)}</Billboard></Scene></X3D>` },
+  { name: 'an Inline naming 5,000 files that are not there', cls: 4, limit: null, make: () => `<X3D><Scene><Inline url='${Array.from({ length: 5000 }, (_, i) => `"missing-${i}.x3d"`).join(' ')}'/></Scene></X3D>` },
 ];
