@@ -285,7 +285,7 @@ export class Renderer {
     let unseen = x.stats.fragments; // cluster fragments, less those of the clusters drawn
     for (let k = 0; k < x.count; k++) {
       while (next < moving.count && moving.at[next]! <= k) this.drawMoving(x, moving.ids[next++]!);
-      while (merged < moving.clusters.length && moving.clusters[merged]!.at === k) this.drawMerged(x, moving.clusters[merged++]!.bsp!);
+      while (merged < moving.clusters.length && moving.clusters[merged]!.at <= k) this.drawMerged(x, moving.clusters[merged++]!.bsp!);
       const item = x.order[k]!;
       if (moving.absorbed[k] === 1) {
         // drawn in a cluster with the moving shapes that intersect it
@@ -315,6 +315,7 @@ export class Renderer {
       stats.culledBackface += bsp.fragments - kept;
     }
     while (next < moving.count) this.drawMoving(x, moving.ids[next++]!);
+    while (merged < moving.clusters.length) this.drawMerged(x, moving.clusters[merged++]!.bsp!);
     stats.polygonsIn += unseen;
     stats.culledFrustum += unseen;
     for (let i = 0; i < frame.count; i++) frame.order[i] = i;

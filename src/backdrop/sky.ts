@@ -28,6 +28,7 @@ import type { ReadonlyMat4 } from '../math/mat4.js';
 import type { Frame } from '../pipeline/frame.js';
 import type { View } from '../pipeline/view.js';
 import type { BackgroundNode } from '../x3d/graph.js';
+import { banded } from '../scene/appearance.js';
 import { Bands } from './bands.js';
 import { grow, room } from '../base/buffers.js';
 
@@ -89,7 +90,15 @@ export class Sky {
       inputs[0] = node.skyColor; inputs[1] = node.skyAngle; inputs[2] = node.groundColor; inputs[3] = node.groundAngle; inputs[4] = tolerance;
     }
     const ground = this.hasGround, sky = this.hasSky;
-    if (!ground && (!sky || this.sky.count <= 1)) return 0;
+    if (!ground && (!sky || this.sky.count <= 1)) {
+      // one colour: the picture's background colour is the sky, except a see-through one, which is drawn here
+      if (alpha >= 1 || !banded(node)) return 0;
+      this.w = view.width;
+      this.h = view.height;
+      this.fillPicture(frame, sky ? this.sky.color[0]! : packed(node.skyColor));
+      frame.backdropAlpha = alpha;
+      return 1;
+    }
     this.setup(view, world);
     this.caps = 0;
     this.start[0] = 0;
@@ -326,6 +335,13 @@ export class Sky {
 }
 
 const scratch = new Float64Array(9);
+
+/** The first colour of r g b triples as 0xRRGGBB (black for none). */
+function packed(c: readonly number[]): number {
+  let out = 0;
+  for (let k = 0; k < 3; k++) out = (out << 8) | Math.round(Math.min(1, Math.max(0, c[k] ?? 0)) * 255);
+  return out;
+}
 
 /** Direction d (world) → homogeneous pixel coordinates (X, Y, W) at out[o…], no translation. */
 function project(out: Float64Array, o: number, m: ReadonlyMat4, x: number, y: number, z: number): void {

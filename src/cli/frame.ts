@@ -10,6 +10,7 @@
 import { execFileSync } from 'node:child_process';
 import { pathToFileURL, fileURLToPath } from 'node:url';
 import { relative, resolve } from 'node:path';
+import { statSync } from 'node:fs';
 import { readLimited } from './files.js';
 import { LimitError } from '../limits.js';
 import { OptionError, limitOf, type Limits } from '../options.js';
@@ -200,6 +201,8 @@ export function parseWithInlines(text: string, file: string, options: StringOpti
     const path = fileURLToPath(url);
     let bytes: Uint8Array;
     try {
+      // an Inline names a file: never a device, a pipe or a directory, which could block or consume input
+      if (!statSync(path).isFile()) throw new Error('it is not a regular file');
       bytes = readLimited(path, maxBytes);
     } catch (e) {
       if ((e as NodeJS.ErrnoException).code) throw new Error(`cannot read: ${fileProblem(e)}`);

@@ -106,9 +106,13 @@ export function resolveLine(out: ResolvedLine, shape: ShapeNode): ResolvedLine {
 export function backgroundCss(b: BackgroundNode): string | null {
   const alpha = 1 - b.transparency;
   if (!(alpha > 0)) return null;
-  const banded = b.groundColor.length >= 3 * (b.groundAngle.length + 1) || (b.skyAngle.length > 0 && b.skyColor.length >= 6);
-  if (alpha < 1 && banded) return null;
+  if (alpha < 1 && banded(b)) return null;
   const [r, g, bl] = [0, 1, 2].map((k) => Math.round(Math.min(1, Math.max(0, b.skyColor[k] ?? 0)) * 255));
   if (alpha >= 1) return `#${((1 << 24) | (r! << 16) | (g! << 8) | bl!).toString(16).slice(1)}`;
   return `rgba(${r}, ${g}, ${bl}, ${Math.round(alpha * 1000) / 1000})`;
+}
+
+/** Whether a see-through Background is drawn by the sky stage (bands, or its one colour), not as the picture's background colour. */
+export function banded(b: BackgroundNode): boolean {
+  return b.groundColor.length >= 3 * (b.groundAngle.length + 1) || (b.skyAngle.length > 0 && b.skyColor.length >= 6);
 }

@@ -174,8 +174,9 @@ export class SceneState {
   /** The Transform instances that are Billboards, and each one's turn (a local matrix, 16 numbers per instance). */
   readonly billboards: number[] = [];
   private turns = new Float64Array(0);
-  /** Per Transform instance: 1 when it is, or sits in, a Billboard. */
+  /** Per Transform instance: 1 when it is, or sits in, a Billboard; and 1 when it is one that turned in this pass. */
   private turning = new Uint8Array(64);
+  private turned = new Uint8Array(0);
   readonly navigationInfo: NavigationInfoNode | null;
   readonly title: string;
   /** The first WorldInfo's info strings. */
@@ -482,11 +483,16 @@ export class SceneState {
    * up `up` (scene/billboard.ts), and brings what sits in them up to date.
    */
   turnBillboards(eye: ArrayLike<number>, up: ArrayLike<number>): void {
-    const turns = this.turns;
+    const turns = this.turns, turned = this.turned = grow(this.turned, this.transformNodes.length);
+    let pending = false;
     for (const t of this.billboards) {
       const node = this.transformNodes[t] as BillboardNode, parent = this.transformParents[t]!;
-      // a Billboard in one that just turned: its parent's world matrix first
-      if (parent >= 0 && this.turning[parent] === 1 && this.changed.size > 0) this.update();
+      // a Billboard in one that turned in this pass: the world matrices first (once, however many siblings)
+      if (pending && parent >= 0 && this.turning[parent] === 1 && this.turnedAbove(parent)) {
+        this.update();
+        turned.fill(0);
+        pending = false;
+      }
       // the viewer in the Billboard's parent coordinates (its origin is the parent's)
       this.worldOf(_m, parent);
       if (!mat4.invert(_s, _m)) continue;
@@ -497,8 +503,17 @@ export class SceneState {
       if (sameMatrix(_old, turns.subarray(t * 16, t * 16 + 16))) continue;
       turns.set(_old, t * 16);
       this.changed.add(node);
+      turned[t] = 1;
+      pending = true;
     }
     this.update();
+    if (pending) turned.fill(0);
+  }
+
+  /** Whether Transform instance t or one it sits in is a Billboard that turned in this pass. */
+  private turnedAbove(t: number): boolean {
+    for (let i = t; i >= 0; i = this.transformParents[i]!) if (this.turned[i] === 1) return true;
+    return false;
   }
 
   /** Brings cached matrices and materials up to date; returns true if anything changed. */

@@ -137,7 +137,7 @@ export class Viewer {
       get transitioning() { return viewer.transition !== null; },
       requestRender: () => this.requestRender(),
     }, out.adaptive);
-    this.workers = new WorkerLink(options, out, {
+    this.workers = new WorkerLink(this.options, out, {
       frame: (frame, styled, askedAt) => this.show(() => pictureOf(this.style, frame, styled), askedAt),
       report: (e) => this.report(e),
       failed: () => {

@@ -39,11 +39,12 @@ import { ClusterBsp } from './bsp.js';
 import type { ExactVisibility } from './exact.js';
 import { separate } from './support.js';
 
-/** A cluster of the frame: moving shapes and the static items (draw positions) they intersect. */
+/** A cluster of the frame: moving shapes and a run of the static order (draw positions `at` … `last`) they cannot be placed among. */
 export interface MovingCluster {
-  /** The first of its static items' draw positions: where it is drawn. */
+  /** Where it is drawn: the first static position of its run (or, with none, the slot of its moving shapes). */
   at: number;
-  positions: number[];
+  /** The run's last static position; below `at`: no static items. */
+  last: number;
   moving: ShapeInstance[];
   bsp: ClusterBsp | null;
 }
@@ -66,7 +67,7 @@ export class MovingShapes {
   /** This frame's clusters of moving shapes with what they intersect, by draw position; and per static draw position, 1 when a cluster drew it. */
   clusters: MovingCluster[] = [];
   absorbed = new Uint8Array(64);
-  /** Static items a moving shape intersects, found by against(). */
+  /** Static positions a moving shape intersects, found by against(). */
   private readonly hits: number[] = [];
   /** Last frame's clusters' BSPs by their members (reused while nothing in them moved). */
   private built = new Map<string, ClusterBsp>();
@@ -108,52 +109,90 @@ export class MovingShapes {
         else if (relation > 0) after = k + 1;
         else if (relation < 0 && k < before) before = k;
       }
+      // something in front of it comes before something behind it: no slot is right. The run of the
+      // static order from the first of those to the last joins it in a cluster for the frame (what is
+      // drawn before and after the run keeps its place); so does a run that holds what it intersects
+      let lo = Infinity, hi = -1;
+      for (const k of hits) { if (k < lo) lo = k; if (k > hi) hi = k; }
       if (after > before) {
-        // something in front of it comes before something behind it: no slot is right. The static items
-        // from the first of those to the last join it in a cluster for the frame (they are a run of the
-        // order, so what is drawn before and after the run keeps its place)
         this.conflicts++;
-        const outside = hits.filter((k) => k < before || k >= after);
-        hits.length = 0;
-        for (const k of outside) if (k < before) hits.push(k);
-        for (let k = before; k < after; k++) hits.push(k);
-        for (const k of outside) if (k >= after) hits.push(k);
+        lo = Math.min(lo, before);
+        hi = Math.max(hi, after - 1);
       }
-      if (hits.length > 0) {
-        this.join(m, hits);
+      if (hi >= 0) {
+        this.join(m, lo, hi, lo);
         continue;
       }
       this.insert(m, after, shapes, e, eps);
     }
+    this.orderMoving(shapes, e, eps);
     this.absorbed = room(this.absorbed, x.count);
     this.absorbed.fill(0, 0, x.count);
     if (this.clusters.length > 0) this.buildClusters(x, shapes, meshes, eps);
     else if (this.built.size > 0) this.built.clear();
   }
 
-  /** Puts m in a cluster with the static items at draw positions `hits`, merging the clusters that hold any of them. */
-  private join(m: ShapeInstance, hits: readonly number[]): void {
-    let into: MovingCluster | null = null;
+  /**
+   * Puts moving shapes in a cluster with the run lo … hi of the static order
+   * (hi < lo: none), drawn at `slot`; clusters whose runs meet it merge.
+   */
+  private join(m: ShapeInstance | readonly ShapeInstance[], lo: number, hi: number, slot: number): void {
+    const into: MovingCluster = { at: Math.min(slot, hi >= lo ? lo : slot), last: hi, moving: Array.isArray(m) ? [...m] : [m as ShapeInstance], bsp: null };
     for (let i = 0; i < this.clusters.length; i++) {
       const c = this.clusters[i]!;
-      if (!hits.some((k) => c.positions.includes(k))) continue;
-      if (!into) { into = c; continue; }
-      for (const k of c.positions) if (!into.positions.includes(k)) into.positions.push(k);
-      into.moving.push(...c.moving);
-      this.clusters.splice(i--, 1);
+      const meets = c.last >= c.at && into.last >= into.at ? c.at <= into.last && into.at <= c.last : c.at === into.at;
+      if (!meets) continue;
+      into.at = Math.min(into.at, c.at);
+      into.last = Math.max(into.last, c.last);
+      for (const s of c.moving) into.moving.push(s);
+      this.clusters.splice(i, 1);
+      i = -1; // the grown run may meet another
     }
-    if (!into) this.clusters.push(into = { at: 0, positions: [], moving: [], bsp: null });
-    for (const k of hits) if (!into.positions.includes(k)) into.positions.push(k);
-    into.moving.push(m);
+    this.clusters.push(into);
   }
 
-  /** Each cluster's BSP (the last frame's when its members have not moved), and the positions it takes over. */
+  /**
+   * Moving shapes in different slots are in the order of their slots: one
+   * drawn after another it lies behind (where the two overlap on screen)
+   * is wrong. Each such pair joins a cluster with the run of the static
+   * order between their slots. At most SLOT_TESTS shapes before each are
+   * looked at.
+   */
+  private orderMoving(shapes: readonly ShapeInstance[], e: Float64Array, eps: number): void {
+    const n = this.count, ids = this.ids, at = this.at;
+    let dropped = 0;
+    for (let j = 1; j < n; j++) {
+      const b = shapes[ids[j]!]!;
+      for (let i = j - 1; i >= 0 && j - i <= SLOT_TESTS; i--) {
+        if (ids[i]! < 0 || at[i] === at[j]) continue; // gone, or ordered within their slot already
+        const a = shapes[ids[i]!]!;
+        if (!conesMeet(a.bounds, b.bounds, e) || this.relation(a, b, e, eps) !== 1) continue;
+        // b lies behind a but is drawn after it
+        this.conflicts++;
+        this.join([a, b], at[i]!, at[j]! - 1, at[i]!);
+        ids[i] = -1;
+        ids[j] = -1;
+        dropped += 2;
+        break;
+      }
+    }
+    if (dropped === 0) return;
+    let w = 0;
+    for (let r = 0; r < n; r++) {
+      if (ids[r]! < 0) continue;
+      ids[w] = ids[r]!;
+      at[w] = at[r]!;
+      w++;
+    }
+    this.count = w;
+  }
+
+  /** Each cluster's BSP (the last frame's when its members have not moved), and the static positions it takes over. */
   private buildClusters(x: ExactVisibility, shapes: readonly ShapeInstance[], meshes: readonly (Mesh | null)[], eps: number): void {
     const built = new Map<string, ClusterBsp>();
     for (const c of this.clusters) {
-      c.at = Math.min(...c.positions);
       const members: ShapeInstance[] = [...c.moving];
-      for (const k of c.positions) {
+      for (let k = c.at; k <= c.last; k++) {
         this.absorbed[k] = 1;
         const item = x.order[k]!, id = x.itemShape(item);
         if (id >= 0) members.push(shapes[id]!);
@@ -188,8 +227,8 @@ export class MovingShapes {
       if (r > 0) behind = true;
       else if (r < 0) front = true;
     }
-    // a cluster both behind and in front of the shape has no one place: it goes after the cluster
-    if (behind && front) this.conflicts++;
+    // a cluster both behind and in front of the shape has no one place: they are ordered together
+    if (behind && front) return 2;
     return behind ? 1 : front ? -1 : 0;
   }
 

@@ -36,6 +36,9 @@
 import earcut from 'earcut';
 import type { ExtrusionNode, IndexedFaceSetNode } from './graph.js';
 
+/** As x3d/indices.ts's CUT_BUDGET (Σ corners² of the faces cut exactly), here for one cap. */
+const CUT_BUDGET = 1e8;
+
 const cache = new WeakMap<ExtrusionNode, { inputs: unknown[]; faces: IndexedFaceSetNode }>();
 
 /** The Extrusion's IndexedFaceSet, made again only when one of its fields was given a new value. */
@@ -52,7 +55,9 @@ export function extrusionFaceSet(n: ExtrusionNode): IndexedFaceSetNode {
 export function extrusionPolygons(n: ExtrusionNode): number {
   const spine = Math.floor(n.spine.length / 3), cs = Math.floor(n.crossSection.length / 2);
   if (spine < 2 || cs < 2) return 0;
-  return 2 * (spine - 1) * (cs - 1) + (n.beginCap ? 1 : 0) + (n.endCap ? 1 : 0);
+  // a cap is cut into as many as its corners less two triangles
+  const cap = Math.max(1, cs - 2);
+  return 2 * (spine - 1) * (cs - 1) + (n.beginCap ? cap : 0) + (n.endCap ? cap : 0);
 }
 
 const EPS = 1e-10;
@@ -199,17 +204,19 @@ function build(n: ExtrusionNode): IndexedFaceSetNode {
     }
     if (ring >= 3) {
       // a concave cross-section's caps are cut here, in the cross-section's own plane (the sides stay quads)
-      const cuts = n.convex || ring === 3 ? null : earcut(n.crossSection.slice(0, ring * 2), undefined, 2);
+      // (earcut is quadratic on outlines with many reflex corners: past CUT_BUDGET the caps stay whole, drawn as fans)
+      const cuts = n.convex || ring === 3 || ring * ring > CUT_BUDGET ? null : earcut(n.crossSection.slice(0, ring * 2), undefined, 2);
       const cap = (i: number, reverse: boolean): void => {
         if (!cuts) {
           for (let k = 0; k < ring; k++) coordIndex.push(at(i, reverse ? ring - 1 - k : k));
           coordIndex.push(-1);
           return;
         }
-        // earcut's triangles turn as the cross-section does: each is put the way round the cap faces
+        // earcut's triangles turn counter-clockwise whatever the outline does: each is put the way round
+        // the outline turns (reversed for the first cap), as the uncut cap's corners go
         const turnsLeft = signedArea(n.crossSection, ring) > 0;
         for (let t = 0; t + 2 < cuts.length; t += 3) {
-          const tri = turnsLeft === reverse ? [cuts[t]!, cuts[t + 1]!, cuts[t + 2]!] : [cuts[t]!, cuts[t + 2]!, cuts[t + 1]!];
+          const tri = turnsLeft !== reverse ? [cuts[t]!, cuts[t + 1]!, cuts[t + 2]!] : [cuts[t]!, cuts[t + 2]!, cuts[t + 1]!];
           coordIndex.push(at(i, tri[0]!), at(i, tri[1]!), at(i, tri[2]!), -1);
         }
       };

@@ -111,4 +111,27 @@ describe('Billboard', () => {
     // a sign between two static shapes that the static order puts the other way round (they do not overlap): rare
     expect(conflicts).toBeLessThanOrEqual(2);
   });
+
+  it('orders moving shapes in different slots against each other', () => {
+    // two signs at different depths; a static box far back that only the far sign overlaps puts them in different slots
+    const text = x3d(`<Viewpoint position="0 0 0"/>
+      <Transform translation="0 0 -10"><Billboard><Shape><Box size="2 2 0.2"/></Shape></Billboard></Transform>
+      <Transform translation="4 0 -20"><Billboard><Shape><Box size="6 6 0.2"/></Shape></Billboard></Transform>
+      <Transform translation="12 0 -40"><Shape><Box size="4 4 4"/></Shape></Transform>`);
+    const state = new SceneState(parseXml(text));
+    const r = new Renderer(state, { seamOverlap: 0 });
+    const camera = cameraFor(state);
+    let covered = 0, wrong = 0;
+    for (const x of [0, 0.3, -0.3]) {
+      camera.position.set([x, 0.2, 0]);
+      r.render(camera, 320, 240);
+      const view = new View();
+      view.setup(camera, 320, 240);
+      const d = idDifference(zbufferIds(state, r, view), frameIds(r.frame), 320, 240);
+      covered += d.covered;
+      wrong += d.wrong;
+    }
+    expect(covered).toBeGreaterThan(3 * 5000);
+    expect(wrong / covered).toBeLessThanOrEqual(0.001);
+  });
 });

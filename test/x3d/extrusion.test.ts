@@ -100,6 +100,18 @@ describe('Extrusion', () => {
     expect(capArea).toBeCloseTo(Math.abs(area), 9);
   });
 
+  it('turns concave caps outwards as convex ones are: the bottom down, the top up', () => {
+    const ell = 'crossSection="1 1, 1 -1, -1 -1, -1 0, 0 0, 0 1, 1 1"';
+    for (const convex of ['true', 'false']) {
+      const m = mesh(`${ell} convex="${convex}"`);
+      const caps = Array.from({ length: m.faceCount }, (_, f) => round(m.facePlanes.subarray(f * 4, f * 4 + 4)))
+        .filter((p) => Math.abs(p[1]!) === 1);
+      // every cap face: y = 0 facing down (plane −y, d 0), or y = 1 facing up (+y, d 1)
+      expect(caps.length, convex).toBeGreaterThanOrEqual(2);
+      for (const [, ny, , d] of caps) expect(ny === -1 ? d : ny === 1 ? d : NaN, convex).toBe(ny === -1 ? 0 : 1);
+    }
+  });
+
   it('says what in its fields is wrong, counts its faces against maxPolygons, and is a mesh the scene draws', () => {
     const one = parseXml(x3d('<Shape><Extrusion spine="0 0 0"/></Shape><Shape><Extrusion spine="0 0 0, 0 1 0, 0 2 0" scale="1 1, 2 2"/></Shape>'));
     expect(one.warnings.map((w) => [w.code, w.field])).toEqual([['bad-count', 'spine'], ['bad-count', 'scale']]);
