@@ -394,7 +394,8 @@ function sameNumbers(a: Float64Array, b: Float64Array): boolean {
 
 /** Picks a Viewpoint by index or description; the first one (bound by default) when omitted. */
 export function cameraFor(scene: SceneState, viewpoint?: number | string): Camera {
-  let vp = scene.viewpoints[0] ?? null;
+  // by default the scene's own first Viewpoint (one in an inlined file is never bound first)
+  let vp = scene.viewpoints[0]?.inlined === false ? scene.viewpoints[0] : null;
   if (typeof viewpoint === 'number') {
     vp = scene.viewpoints[viewpoint] ?? null;
     if (!vp) throw new OptionError(`the scene has ${scene.viewpoints.length} Viewpoint(s); there is no number ${viewpoint}`);

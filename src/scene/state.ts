@@ -105,6 +105,8 @@ export interface ViewpointInstance {
   readonly parent: number;
   /** The Viewpoint's parent coordinate system. */
   readonly world: mat4.Mat4;
+  /** In an inlined file: listed after the scene's own, and never bound first. */
+  readonly inlined: boolean;
 }
 
 const _m = mat4.create();
@@ -189,6 +191,8 @@ export class SceneState {
   readonly lods: LodInstance[] = [];
   /** The bounding boxes grouping nodes give (ShapeInstance.box), one per path. */
   readonly boxes: BoxInstance[] = [];
+  /** How many Inlines the node being flattened is inside. */
+  private inlined = 0;
   /** The box the shapes being flattened are inside (walk), −1 for none. */
   private box = -1;
   /** Increments whenever some shape's placementVersion does. */
@@ -236,6 +240,8 @@ export class SceneState {
     this.maxDepth = limitOf(options, 'maxDepth');
     this.maxPolygons = limitOf(options, 'maxPolygons');
     this.walk(scene.children, -1, [], 0, NO_GATES);
+    // the scene's own Viewpoints first, those of inlined files after them (their numbers stay as files arrive)
+    if (this.viewpoints.some((v) => v.inlined)) this.viewpoints.sort((a, b) => Number(a.inlined) - Number(b.inlined));
     this.meshPolygons = this.polygons;
     this.meshUses.clear();
     this.navigationInfo = this.navigation;
@@ -315,7 +321,11 @@ export class SceneState {
         break;
       case 'Inline':
         // the inlined file's scene, once loaded (x3d/inlines.ts), behind its visible gate
-        if (n.scene && n.load) this.walk(n.scene.children, parent, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
+        if (n.scene && n.load) {
+          this.inlined++;
+          this.walk(n.scene.children, parent, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
+          this.inlined--;
+        }
         break;
       case 'Switch':
         // every choice, each behind its own gate: whichChoice picks the one drawn
@@ -333,19 +343,21 @@ export class SceneState {
         if (n.geometry) this.addShape(n, n.geometry, parent, lights, gates);
         break;
       case 'Viewpoint':
-        this.viewpoints.push({ node: n, parent, world: mat4.create() });
+        this.viewpoints.push({ node: n, parent, world: mat4.create(), inlined: this.inlined > 0 });
         break;
       case 'NavigationInfo':
-        this.navigation ??= n;
+        // bindable nodes in inlined files are not bound first (the scene's own are)
+        if (this.inlined === 0) this.navigation ??= n;
         break;
       case 'Fog':
         // the first Fog is bound (24.2.1)
-        this.fog ??= { node: n, parent };
+        if (this.inlined === 0) this.fog ??= { node: n, parent };
         break;
       case 'Background':
-        this.background ??= { node: n, parent };
+        if (this.inlined === 0) this.background ??= { node: n, parent };
         break;
       case 'WorldInfo':
+        if (this.inlined > 0) break;
         if (!this.worldTitle) this.worldTitle = n.title;
         this.info ??= n.info;
         break;

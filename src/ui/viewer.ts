@@ -86,6 +86,8 @@ export class Viewer {
   private pending = 0;
   /** The Anchors as links the keyboard reaches (interactive viewers). */
   private links: LinkLayer | null = null;
+  /** An animation frame that draws the inlined files arrived since the last one (0: none asked for). */
+  private partPending = 0;
   /** Counts load() calls: inlined files read for an earlier one are dropped. */
   private inlineLoad = 0;
   private readonly detach: (() => void)[] = [];
@@ -336,14 +338,19 @@ export class Viewer {
     const maxBytes = limitOf(this.options, 'maxBytes');
     loadInlines(scene, (url) => fetchX3D(url, maxBytes), {
       ...this.options, base: own,
+      // parts that arrive together are drawn once, in the next animation frame
       onPart: () => {
-        if (load !== this.inlineLoad || this.destroyed) return;
-        try {
-          this.rebuild(scene);
-        } catch (e) {
-          // past a limit with the new part: the picture so far stays
-          this.report(e);
-        }
+        if (load !== this.inlineLoad || this.destroyed || this.partPending) return;
+        this.partPending = requestFrame(() => {
+          this.partPending = 0;
+          if (load !== this.inlineLoad || this.destroyed) return;
+          try {
+            this.rebuild(scene);
+          } catch (e) {
+            // past a limit with the new part: the picture so far stays
+            this.report(e);
+          }
+        });
       },
     }).catch((e: unknown) => {
       if (load === this.inlineLoad && !this.destroyed) this.report(e);
@@ -553,6 +560,7 @@ export class Viewer {
     this.destroyed = true;
     this.workers.destroy();
     if (this.pending) cancelFrame(this.pending);
+    if (this.partPending) cancelFrame(this.partPending);
     this.motion.stop();
     this.transition = null;
     for (const d of this.detach) d();
@@ -645,7 +653,7 @@ export class Viewer {
 function indexOf(state: SceneState, viewpoint: number | string | undefined): number {
   if (typeof viewpoint === 'number') return viewpoint;
   if (typeof viewpoint === 'string') return state.viewpoints.findIndex((v) => v.node.description === viewpoint || v.node.DEF === viewpoint);
-  return state.viewpoints.length ? 0 : -1;
+  return state.viewpoints[0]?.inlined === false ? 0 : -1;
 }
 
 const requestFrame = (cb: () => void): number =>

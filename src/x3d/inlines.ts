@@ -25,7 +25,7 @@
 import { LimitError, count } from '../limits.js';
 import { limitOf, type ParseOptions } from '../options.js';
 import type { ChildNode, InlineNode, X3DNode, X3DScene, X3DWarning } from './graph.js';
-import { X3DParseError, parseX3D } from './parse.js';
+import { MAX_WARNINGS, X3DParseError, parseX3D } from './parse.js';
 
 /** A file that inlines itself, directly or through others: the chain is in the message. */
 export class InlineCycleError extends X3DParseError {
@@ -56,9 +56,13 @@ export class InlineLoader {
   /** Parsed files by absolute url (each read once). */
   private readonly parsed = new Map<string, X3DScene>();
   private readonly pending: InlineRequest[] = [];
+  /** Why a url could not be read or parsed (each url is tried once), and which files each file has inlined. */
+  private readonly failed = new Map<string, string>();
+  private readonly edges = new Map<string, Set<string>>();
   private readonly seen = new Set<InlineNode>();
   private elements: number;
   private files = 0;
+  private dropped = 0;
   private readonly maxElements: number;
   private rootBase: string | undefined;
 
@@ -82,26 +86,68 @@ export class InlineLoader {
    */
   attach(r: InlineRequest, url: string, text: string): void {
     let scene = this.parsed.get(url);
+    const from = r.chain[r.chain.length - 1];
+    if (scene && this.reaches(url, r.chain)) {
+      // a file read already, which inlines (through others) one of the files on the way here
+      throw new InlineCycleError(`<Inline> inlines a file that inlines it: ${[...r.chain, url].map((u) => this.named(u)).join(' → ')} (a cycle)`,
+        r.node.line, r.node.column, r.chain.length > 1 ? this.named(from!) : this.root.file);
+    }
     if (!scene) {
-      if (++this.files > MAX_INLINE_FILES) {
-        throw new LimitError(`the scene inlines more than ${count(MAX_INLINE_FILES)} files`, 'maxElements', MAX_INLINE_FILES);
-      }
+      this.count();
       const left = this.maxElements - this.elements;
       if (left < 1) throw elementsError(this.maxElements);
       try {
         scene = parseX3D(text, { ...this.options, file: this.named(url), maxElements: left });
       } catch (e) {
         if (e instanceof X3DParseError && e.limit === 'maxElements') throw elementsError(this.maxElements, url);
+        if (e instanceof X3DParseError && e.limit === undefined) this.failed.set(url, e.message);
         throw e;
       }
       this.elements += scene.elements ?? 0;
       this.parsed.set(url, scene);
-      for (const w of scene.warnings) this.root.warnings.push(w.file ? w : { ...w, file: this.named(url) });
+      for (const w of scene.warnings) this.warn(w.file ? w : { ...w, file: this.named(url) });
       this.collect(scene, [...r.chain, url], url);
     }
     r.node.scene = scene;
     r.node.source = url;
+    if (from !== undefined) {
+      let out = this.edges.get(from);
+      if (!out) this.edges.set(from, (out = new Set()));
+      out.add(url);
+    }
     this.importFrom(r.node, scene);
+  }
+
+  /** Why url could not be read or parsed before, if it could not. */
+  failure(url: string): string | undefined {
+    return this.failed.get(url);
+  }
+
+  /** A url that could not be read: remembered (it is not tried again) and counted as a file. */
+  unreadable(url: string, reason: string): void {
+    if (this.failed.has(url)) return;
+    this.failed.set(url, reason);
+    this.count();
+  }
+
+  /** One more file tried, against MAX_INLINE_FILES. */
+  private count(): void {
+    if (++this.files > MAX_INLINE_FILES) {
+      throw new LimitError(`the scene inlines more than ${count(MAX_INLINE_FILES)} files`, 'maxElements', MAX_INLINE_FILES);
+    }
+  }
+
+  /** Whether the files `url` has inlined reach, through each other, a file of `chain` (or url is one). */
+  private reaches(url: string, chain: readonly string[]): boolean {
+    const seen = new Set<string>(), stack = [url];
+    while (stack.length > 0) {
+      const u = stack.pop()!;
+      if (chain.includes(u)) return true;
+      if (seen.has(u)) continue;
+      seen.add(u);
+      for (const v of this.edges.get(u) ?? []) stack.push(v);
+    }
+    return false;
   }
 
   /** Whether the file at url is parsed already (attach() then needs no text). */
@@ -119,7 +165,23 @@ export class InlineLoader {
         : `<Inline> could not read ${r.urls.map((u, i) => `'${this.named(u)}' (${reasons[i] ?? 'not tried'})`).join(', ')}; it draws nothing`,
     };
     if (from !== undefined && r.chain.length > 1) w.file = this.named(from);
+    this.warn(w);
+  }
+
+  /** A warning for the scene, within twice MAX_WARNINGS in all; past that, counted (finish() says how many). */
+  private warn(w: X3DWarning): void {
+    if (this.root.warnings.length >= 2 * MAX_WARNINGS) { this.dropped++; return; }
     this.root.warnings.push(w);
+  }
+
+  /** Says how many warnings were left out, if any. */
+  finish(): void {
+    if (this.dropped === 0) return;
+    this.root.warnings.push({
+      code: 'more-warnings', node: 'Inline', line: 1, column: 1, count: this.dropped,
+      message: `${count(this.dropped)} more warning${this.dropped > 1 ? 's' : ''} about inlined files ${this.dropped > 1 ? 'are' : 'is'} not listed`,
+    });
+    this.dropped = 0;
   }
 
   private named(url: string): string {
@@ -136,6 +198,11 @@ export class InlineLoader {
       if (n.nodeType === 'Inline') {
         if (!n.load || this.seen.has(n)) return;
         this.seen.add(n);
+        // loaded by an earlier loader (the same scene shown again): what its file inlines may not be
+        if (n.scene && n.source) {
+          this.collect(n.scene, [...chain, n.source], n.source);
+          return;
+        }
         const urls: string[] = [];
         for (const u of n.url) {
           const abs = resolveUrl(u, base);
@@ -163,7 +230,7 @@ export class InlineLoader {
       if (imp.inline !== node.DEF) continue;
       imp.node = scene.exports?.get(imp.name) ?? null;
       if (!imp.node) {
-        this.root.warnings.push({
+        this.warn({
           code: 'unknown-import', node: 'IMPORT', field: 'importedDEF', line: imp.line, column: imp.column,
           message: `<IMPORT inlineDEF='${imp.inline}' importedDEF='${imp.name}'>: ${this.named(node.source ?? '')} exports no '${imp.name}'`,
         });
@@ -226,6 +293,7 @@ export function loadInlinesSync(scene: X3DScene, read: (url: string) => string, 
   for (let batch = loader.take(); batch.length > 0; batch = loader.take()) {
     for (const r of batch) tryUrls(loader, r, (url) => read(url));
   }
+  loader.finish();
   return scene;
 }
 
@@ -245,6 +313,8 @@ export async function loadInlines(
     const reasons: string[] = [];
     for (const url of r.urls) {
       let text = '';
+      const known = loader.failure(url);
+      if (known !== undefined) { reasons.push(known); continue; }
       try {
         if (!loader.has(url)) {
           let p = reading.get(url);
@@ -253,6 +323,7 @@ export async function loadInlines(
         }
       } catch (e) {
         reasons.push(reasonOf(e));
+        loader.unreadable(url, reasonOf(e));
         continue;
       }
       try {
@@ -268,6 +339,7 @@ export async function loadInlines(
     loader.fail(r, reasons);
   };
   await Promise.all(loader.take().map(run));
+  loader.finish();
   return scene;
 }
 
@@ -275,10 +347,13 @@ function tryUrls(loader: InlineLoader, r: InlineRequest, read: (url: string) => 
   const reasons: string[] = [];
   for (const url of r.urls) {
     let text = '';
+    const known = loader.failure(url);
+    if (known !== undefined) { reasons.push(known); continue; }
     try {
       if (!loader.has(url)) text = read(url);
     } catch (e) {
       reasons.push(reasonOf(e));
+      loader.unreadable(url, reasonOf(e));
       continue;
     }
     try {

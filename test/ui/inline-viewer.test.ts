@@ -32,10 +32,10 @@ describe('Viewer and Inline', () => {
     const scene = v.load(doc('<Inline url=\'"parts/box.x3d"\'/><Transform translation="3 0 0"><Inline url=\'"parts/box.x3d"\'/></Transform><Inline url=\'"gone.x3d"\'/>'),
       { file: 'https://example.com/w/main.x3d' });
     expect(livePolygons(v.svg)).toHaveLength(0);
-    await vi.waitFor(() => expect(changes.filter((c) => c === 'inline').length).toBeGreaterThanOrEqual(2));
+    await vi.waitFor(() => expect(livePolygons(v.svg).length).toBe(3));
+    expect(changes).toContain('inline');
     expect(asked.sort()).toEqual(['https://example.com/w/gone.x3d', 'https://example.com/w/parts/box.x3d']);
-    // the front of each box, and the side of the one off to the right
-    expect(livePolygons(v.svg).length).toBe(3);
+    // (the front of each box, and the side of the one off to the right)
     await vi.waitFor(() => expect(scene.warnings.map((w) => w.code)).toContain('inline-failed'));
     expect(scene.warnings.find((w) => w.code === 'inline-failed')!.message).toContain('404 Not Found');
   });

@@ -4,6 +4,7 @@
 // DEF names per file.
 import { describe, expect, it } from 'vitest';
 import { LimitError } from '../../src/limits.js';
+import { cameraFor } from '../../src/render.js';
 import { SceneState } from '../../src/scene/state.js';
 import type { InlineNode, X3DScene } from '../../src/x3d/graph.js';
 import { InlineCycleError, loadInlines, loadInlinesSync } from '../../src/x3d/inlines.js';
@@ -81,6 +82,36 @@ describe('Inline', () => {
     } catch (e) {
       expect((e as Error).message).toContain(`${BASE}main.x3d → ${BASE}a.x3d → ${BASE}a.x3d (a cycle)`);
     }
+  });
+
+  it('finds a cycle that closes through a file read already', () => {
+    // main inlines b and c; b inlines c; c inlines b
+    expect(() => load(doc('<Inline url=\'"b.x3d"\'/><Inline url=\'"c.x3d"\'/>'), {
+      [`${BASE}b.x3d`]: doc('<Inline url=\'"c.x3d"\'/>'),
+      [`${BASE}c.x3d`]: doc('<Inline url=\'"b.x3d"\'/>'),
+    })).toThrow(/c\.x3d → .*b\.x3d \(a cycle\)|b\.x3d → .*c\.x3d \(a cycle\)/);
+  });
+
+  it('tries a url that cannot be read or parsed once, however many Inlines name it', () => {
+    const many = Array.from({ length: 1500 }, () => '<Inline url=\'"bad.x3d" "gone.x3d"\'/>').join('');
+    const { scene, reads } = load(doc(many), { [`${BASE}bad.x3d`]: '<X3D><Scene>' });
+    expect(reads).toEqual([`${BASE}bad.x3d`, `${BASE}gone.x3d`]);
+    expect(scene.warnings.filter((w) => w.code === 'inline-failed')).toHaveLength(1500);
+  });
+
+  it('binds the scene\'s own Background, Fog, NavigationInfo and Viewpoint first, never an inlined file\'s', () => {
+    const part = doc('<Background skyColor="1 0 0"/><Fog visibilityRange="5"/><NavigationInfo type=\'"WALK"\'/><Viewpoint description="Inlined"/><WorldInfo title="Part"/>');
+    const mixed = new SceneState(load(doc('<Inline url=\'"p.x3d"\'/><Background skyColor="0 0 1"/><Viewpoint description="Own"/>'), { [`${BASE}p.x3d`]: part }).scene);
+    expect(mixed.background!.node.skyColor).toEqual([0, 0, 1]);
+    expect(mixed.fog).toBeNull();
+    expect(mixed.navigationInfo).toBeNull();
+    expect(mixed.title).toBe('');
+    // listed, the scene's own first
+    expect(mixed.viewpoints.map((v) => v.node.description)).toEqual(['Own', 'Inlined']);
+    expect(cameraFor(mixed).position[2]).toBe(10); // the scene's own, at the default position
+    // a scene with none of its own: the spec's default camera, not the inlined Viewpoint
+    const only = new SceneState(load(doc('<Inline url=\'"p.x3d"\'/>'), { [`${BASE}p.x3d`]: doc('<Viewpoint position="0 0 99"/>') }).scene);
+    expect(cameraFor(only).position[2]).toBe(10);
   });
 
   it('counts elements, shapes and nesting over the whole tree of files', () => {
