@@ -291,7 +291,18 @@ export function resolveUrl(url: string, base: string | undefined): string | null
 export function loadInlinesSync(scene: X3DScene, read: (url: string) => string, options: InlineOptions = {}): X3DScene {
   const loader = new InlineLoader(scene, options);
   for (let batch = loader.take(); batch.length > 0; batch = loader.take()) {
-    for (const r of batch) tryUrls(loader, r, (url) => read(url));
+    for (const r of batch) {
+      const tries = attempts(loader, r);
+      for (let step = tries.next(); !step.done;) {
+        let answer: string | Error;
+        try {
+          answer = read(step.value);
+        } catch (e) {
+          answer = e instanceof Error ? e : new Error(String(e));
+        }
+        step = tries.next(answer);
+      }
+    }
   }
   loader.finish();
   return scene;
@@ -310,65 +321,61 @@ export async function loadInlines(
   // one read per file, however many Inlines ask for it at once
   const reading = new Map<string, Promise<string>>();
   const run = async (r: InlineRequest): Promise<void> => {
-    const reasons: string[] = [];
-    for (const url of r.urls) {
-      let text = '';
-      const known = loader.failure(url);
-      if (known !== undefined) { reasons.push(known); continue; }
+    const tries = attempts(loader, r);
+    let step = tries.next();
+    while (!step.done) {
+      const url = step.value;
+      let p = reading.get(url);
+      if (!p) reading.set(url, p = read(url));
+      let answer: string | Error;
       try {
-        if (!loader.has(url)) {
-          let p = reading.get(url);
-          if (!p) reading.set(url, p = read(url));
-          text = await p;
-        }
+        answer = await p;
       } catch (e) {
-        reasons.push(reasonOf(e));
-        loader.unreadable(url, reasonOf(e));
-        continue;
+        answer = e instanceof Error ? e : new Error(String(e));
       }
-      try {
-        loader.attach(r, url, text);
-      } catch (e) {
-        if (e instanceof X3DParseError && e.limit === undefined && !(e instanceof InlineCycleError)) { reasons.push(e.message); continue; }
-        throw e;
-      }
-      options.onPart?.(scene);
-      await Promise.all(loader.take().map(run));
-      return;
+      step = tries.next(answer);
     }
-    loader.fail(r, reasons);
+    if (!step.value) return;
+    options.onPart?.(scene);
+    await Promise.all(loader.take().map(run));
   };
   await Promise.all(loader.take().map(run));
   loader.finish();
   return scene;
 }
 
-function tryUrls(loader: InlineLoader, r: InlineRequest, read: (url: string) => string): void {
+/**
+ * One Inline's urls in order: yields each url whose text is needed and
+ * takes back the text (or why it could not be read); attaches the first
+ * that reads and parses, or says at the Inline why none did. Returns
+ * whether one was attached. A url known to fail is not tried again, and
+ * one read already needs no text.
+ */
+function* attempts(loader: InlineLoader, r: InlineRequest): Generator<string, boolean, string | Error> {
   const reasons: string[] = [];
   for (const url of r.urls) {
-    let text = '';
     const known = loader.failure(url);
     if (known !== undefined) { reasons.push(known); continue; }
-    try {
-      if (!loader.has(url)) text = read(url);
-    } catch (e) {
-      reasons.push(reasonOf(e));
-      loader.unreadable(url, reasonOf(e));
-      continue;
+    let text = '';
+    if (!loader.has(url)) {
+      const answer = yield url;
+      if (answer instanceof Error) {
+        reasons.push(answer.message);
+        loader.unreadable(url, answer.message);
+        continue;
+      }
+      text = answer;
     }
     try {
       loader.attach(r, url, text);
-      return;
+      return true;
     } catch (e) {
       if (e instanceof X3DParseError && e.limit === undefined && !(e instanceof InlineCycleError)) { reasons.push(e.message); continue; }
       throw e;
     }
   }
   loader.fail(r, reasons);
-}
-
-function reasonOf(e: unknown): string {
-  return e instanceof Error ? e.message : String(e);
+  return false;
 }
 
 /** The Inlines of a scene not loaded (load true, no scene): what a renderer that reads no files leaves out. */

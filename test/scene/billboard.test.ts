@@ -6,10 +6,19 @@ import * as mat4 from '../../src/math/mat4.js';
 import { View } from '../../src/pipeline/view.js';
 import { Renderer, cameraFor } from '../../src/render.js';
 import { billboardTurn } from '../../src/scene/billboard.js';
+import type { Camera } from '../../src/scene/camera.js';
 import { SceneState } from '../../src/scene/state.js';
 import { orbit } from '../../src/ui/navigate.js';
 import { parseXml, x3d } from '../helpers/parse.js';
 import { frameIds, idDifference, zbufferIds } from '../reference/zbuffer.mjs';
+
+/** Renders the camera's frame and compares it with the z-buffer reference: pixels covered, and showing the wrong object. */
+function againstZBuffer(state: SceneState, r: Renderer, camera: Camera, w: number, h: number): { covered: number; wrong: number } {
+  r.render(camera, w, h);
+  const view = new View();
+  view.setup(camera, w, h);
+  return idDifference(zbufferIds(state, r, view), frameIds(r.frame), w, h);
+}
 
 /** Where the turn sends the vector v. */
 const apply = (m: Float64Array, v: number[]): number[] => [0, 1, 2].map((r) => m[r]! * v[0]! + m[4 + r]! * v[1]! + m[8 + r]! * v[2]!);
@@ -94,14 +103,11 @@ describe('Billboard', () => {
     let covered = 0, wrong = 0, rebuilds = 0, conflicts = 0;
     for (let k = 0; k < 16; k++) {
       orbit(camera, new Float64Array([0, 0.5, 0]), 0.39, k % 4 === 0 ? 0.15 : 0);
-      r.render(camera, 160, 120);
+      const d = againstZBuffer(state, r, camera, 160, 120);
       if (k > 0) rebuilds += r.frame.stats.rebuilds;
       // the signs in view are drawn as moving shapes; one with no slot among the static order is clustered with that run of it, and counted
       expect(r.frame.stats.moving).toBeGreaterThan(0);
       conflicts += r.frame.stats.movingConflicts;
-      const view = new View();
-      view.setup(camera, 160, 120);
-      const d = idDifference(zbufferIds(state, r, view), frameIds(r.frame), 160, 120);
       covered += d.covered;
       wrong += d.wrong;
     }
@@ -124,10 +130,7 @@ describe('Billboard', () => {
     let covered = 0, wrong = 0;
     for (const x of [0, 0.3, -0.3]) {
       camera.position.set([x, 0.2, 0]);
-      r.render(camera, 320, 240);
-      const view = new View();
-      view.setup(camera, 320, 240);
-      const d = idDifference(zbufferIds(state, r, view), frameIds(r.frame), 320, 240);
+      const d = againstZBuffer(state, r, camera, 320, 240);
       covered += d.covered;
       wrong += d.wrong;
     }
