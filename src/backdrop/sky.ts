@@ -329,7 +329,8 @@ export class Sky {
     count = clipHomogeneous(this.clipA, count, this.clipB, -1, 0, w + g); // (w + g)·W − X ≥ 0
     count = clipHomogeneous(this.clipB, count, this.clipA, 0, 1, g); // Y + g·W ≥ 0
     count = clipHomogeneous(this.clipA, count, this.clipB, 0, -1, h + g); // (h + g)·W − Y ≥ 0
-    this.clipA.set(this.clipB.subarray(0, count * 3));
+    const a = this.clipA, b = this.clipB;
+    for (let i = 0; i < count * 3; i++) a[i] = b[i]!;
     return count;
   }
 }

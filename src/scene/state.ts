@@ -179,6 +179,7 @@ export class SceneState {
   /** Per Transform instance: 1 when it is, or sits in, a Billboard; and 1 when it is one that turned in this pass. */
   private turning = new Uint8Array(64);
   private turned = new Uint8Array(0);
+  private readonly turnMatrices = new Map<number, mat4.Mat4>();
   readonly navigationInfo: NavigationInfoNode | null;
   readonly title: string;
   /** The first WorldInfo's info strings. */
@@ -510,9 +511,11 @@ export class SceneState {
       if (!mat4.invert(_s, _m)) continue;
       mat4.transformPointInto(_eye, 0, _s, eye[0]!, eye[1]!, eye[2]!);
       mat4.transformDirectionInto(_up, 0, _s, up[0]!, up[1]!, up[2]!);
-      _old.set(turns.subarray(t * 16, t * 16 + 16));
+      for (let k = 0; k < 16; k++) _old[k] = turns[t * 16 + k]!;
       if (!billboardTurn(_old, node.axisOfRotation, _eye, _up)) continue;
-      if (sameMatrix(_old, turns.subarray(t * 16, t * 16 + 16))) continue;
+      let same = true;
+      for (let k = 0; k < 16 && same; k++) same = _old[k] === turns[t * 16 + k];
+      if (same) continue;
       turns.set(_old, t * 16);
       this.changed.add(node);
       turned[t] = 1;
@@ -520,6 +523,14 @@ export class SceneState {
     }
     this.update();
     if (pending) turned.fill(0);
+  }
+
+  /** Billboard instance t's turn, copied into a matrix of its own (kept per instance: no view made per frame). */
+  private turnOf(t: number): mat4.Mat4 {
+    let m = this.turnMatrices.get(t);
+    if (!m) this.turnMatrices.set(t, (m = mat4.create()));
+    for (let k = 0; k < 16; k++) m[k] = this.turns[t * 16 + k]!;
+    return m;
   }
 
   /** Whether Transform instance t or one it sits in is a Billboard that turned in this pass. */
@@ -606,7 +617,7 @@ export class SceneState {
       moved[i] = all || (parent >= 0 && moved[parent] === 1) || changed.has(nodes[i]!) ? 1 : 0;
       if (moved[i] === 0) continue;
       const node = nodes[i]!;
-      const local = node.nodeType === 'Billboard' ? this.turns.subarray(i * 16, i * 16 + 16) : localMatrix(node, this.locals);
+      const local = node.nodeType === 'Billboard' ? this.turnOf(i) : localMatrix(node, this.locals);
       if (parent >= 0) mat4.multiplyAt(worlds, i * 16, worlds, parent * 16, local);
       else worlds.set(local, i * 16);
     }

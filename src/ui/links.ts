@@ -22,6 +22,8 @@ interface Item {
   readonly box: SVGRectElement;
   readonly link: AnchorLink;
   shown: boolean;
+  /** The frame's x, y, width and height last written, in tenths of a pixel. */
+  readonly at: Int32Array;
 }
 
 export class LinkLayer {
@@ -68,10 +70,14 @@ export class LinkLayer {
         if (shown) { item.el.removeAttribute('display'); item.el.setAttribute('tabindex', '0'); } else { item.el.setAttribute('display', 'none'); item.el.removeAttribute('tabindex'); }
       }
       if (!shown) continue;
-      item.box.setAttribute('x', (x0 - 2).toFixed(1));
-      item.box.setAttribute('y', (y0 - 2).toFixed(1));
-      item.box.setAttribute('width', (x1 - x0 + 4).toFixed(1));
-      item.box.setAttribute('height', (y1 - y0 + 4).toFixed(1));
+      // written only when the frame moved by a tenth of a pixel or more
+      const at = item.at, nx = Math.round((x0 - 2) * 10), ny = Math.round((y0 - 2) * 10), nw = Math.round((x1 - x0 + 4) * 10), nh = Math.round((y1 - y0 + 4) * 10);
+      if (at[0] === nx && at[1] === ny && at[2] === nw && at[3] === nh) continue;
+      at[0] = nx; at[1] = ny; at[2] = nw; at[3] = nh;
+      item.box.setAttribute('x', String(nx / 10));
+      item.box.setAttribute('y', String(ny / 10));
+      item.box.setAttribute('width', String(nw / 10));
+      item.box.setAttribute('height', String(nh / 10));
     }
     // last in the picture, over it
     if (this.group && this.group !== this.svg.lastElementChild) this.svg.appendChild(this.group);
@@ -119,7 +125,7 @@ export class LinkLayer {
         this.follow(link);
       });
       this.group.appendChild(el);
-      this.items.push({ el, box, link, shown: false });
+      this.items.push({ el, box, link, shown: false, at: new Int32Array(4).fill(-1) });
     }
     this.bounds = new Float64Array(this.items.length * 4);
     if (this.group) this.svg.appendChild(this.group);
