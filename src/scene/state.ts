@@ -30,10 +30,11 @@ import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
 import type {
-  AnchorNode, BackgroundNode, BillboardNode, ChildNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, ShapeNode, TransformNode,
+  AnchorNode, BackgroundNode, BillboardNode, ChildNode, InlineNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, ShapeNode, TransformNode,
   ViewpointNode, X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
+import { InlineCycleError } from '../x3d/inlines.js';
 import { geometryPoints } from '../tessellate/faceset.js';
 import { backgroundCss, resolveFill, resolveLine, resolveMaterial, type ResolvedFill, type ResolvedLine, type ResolvedMaterial } from './appearance.js';
 import { UNIT_RADIUS, kindOf, pointsBounds, sizeScale, sphereAround, type PrimitiveKind } from './bounds.js';
@@ -192,8 +193,9 @@ export class SceneState {
   readonly lods: LodInstance[] = [];
   /** The bounding boxes grouping nodes give (ShapeInstance.box), one per path. */
   readonly boxes: BoxInstance[] = [];
-  /** How many Inlines the node being flattened is inside. */
+  /** How many Inlines the node being flattened is inside, and which. */
   private inlined = 0;
+  private readonly inlinePath: InlineNode[] = [];
   /** The box the shapes being flattened are inside (walk), −1 for none. */
   private box = -1;
   /** Increments whenever some shape's placementVersion does. */
@@ -323,9 +325,17 @@ export class SceneState {
       case 'Inline':
         // the inlined file's scene, once loaded (x3d/inlines.ts), behind its visible gate
         if (n.scene && n.load) {
+          // files that inline each other through ones read already (x3d/inlines.ts shares those): a cycle
+          if (this.inlinePath.some((i) => i.scene === n.scene)) {
+            const names = [this.scene.file ?? 'the scene', ...this.inlinePath.map((i) => i.source ?? '?'), n.source ?? '?'];
+            throw new InlineCycleError(`<Inline> inlines a file that inlines it: ${names.join(' → ')} (a cycle)`, n.line, n.column,
+              this.inlinePath[this.inlinePath.length - 1]?.source ?? this.scene.file);
+          }
+          this.inlinePath.push(n);
           this.inlined++;
           this.walk(n.scene.children, parent, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
           this.inlined--;
+          this.inlinePath.pop();
         }
         break;
       case 'Switch':

@@ -326,6 +326,8 @@ export class Viewer {
    */
   private readInlines(scene: X3DScene, file: string | undefined, base: string | undefined): void {
     const load = ++this.inlineLoad;
+    // a frame asked for by the scene before this one is no longer wanted
+    if (this.partPending) { cancelFrame(this.partPending); this.partPending = 0; }
     if (this.options.inlines === false || typeof fetch !== 'function' || unloadedInlines(scene).length === 0) return;
     const page = this.svg.ownerDocument.baseURI;
     const from = base ?? file;
@@ -362,9 +364,13 @@ export class Viewer {
     const state = new SceneState(scene, this.options);
     const renderer = new Renderer(state, renderOptionsFor(this.style, this.options));
     renderer.render(this.camera, this.width, this.height);
+    // the Viewpoint bound stays bound, whatever number it has in the grown list
+    const was = this.state?.viewpoints[this.boundIndex]?.node;
     this.state = state;
     this.renderer = renderer;
-    this.boundIndex = indexOf(state, this.bound);
+    const index = was ? state.viewpoints.findIndex((v) => v.node === was) : -1;
+    this.boundIndex = index >= 0 ? index : indexOf(state, this.bound);
+    if (typeof this.bound === 'number' && index >= 0) this.bound = index;
     const t0 = now();
     const picture = drawPicture(renderer, this.style, this.precision, this.pen, this.styles);
     this.show(() => picture, t0);

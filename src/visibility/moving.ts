@@ -126,6 +126,7 @@ export class MovingShapes {
       this.insert(m, after, shapes, e, eps);
     }
     this.orderMoving(shapes, e, eps);
+    this.absorbInto();
     this.absorbed = room(this.absorbed, x.count);
     this.absorbed.fill(0, 0, x.count);
     if (this.clusters.length > 0) this.buildClusters(x, shapes, meshes, eps);
@@ -182,6 +183,25 @@ export class MovingShapes {
       if (ids[r]! < 0) continue;
       ids[w] = ids[r]!;
       at[w] = at[r]!;
+      w++;
+    }
+    this.count = w;
+  }
+
+  /**
+   * A moving shape whose slot falls inside a cluster's run (after its first
+   * static item) would be drawn after the whole run: it joins the cluster.
+   */
+  private absorbInto(): void {
+    if (this.clusters.length === 0 || this.count === 0) return;
+    const ids = this.ids, at = this.at, shapes = this.listFor!;
+    let w = 0;
+    for (let r = 0; r < this.count; r++) {
+      const slot = at[r]!;
+      const c = this.clusters.find((k) => k.last >= k.at && slot > k.at && slot <= k.last);
+      if (c) { c.moving.push(shapes[ids[r]!]!); continue; }
+      ids[w] = ids[r]!;
+      at[w] = slot;
       w++;
     }
     this.count = w;

@@ -35,6 +35,9 @@ export class InlineCycleError extends X3DParseError {
   }
 }
 
+/** Anchors of inlined files whose urls were said again relative to the scene's file (once, however often loaded). */
+const rebased = new WeakSet<X3DNode>();
+
 /** Most files one scene may inline, in all. */
 export const MAX_INLINE_FILES = 1000;
 
@@ -58,7 +61,7 @@ export class InlineLoader {
   private readonly pending: InlineRequest[] = [];
   /** Why a url could not be read or parsed (each url is tried once), and which files each file has inlined. */
   private readonly failed = new Map<string, string>();
-  private readonly edges = new Map<string, Set<string>>();
+  private readonly parseErrors = new Map<string, X3DParseError>();
   private readonly seen = new Set<InlineNode>();
   private elements: number;
   private files = 0;
@@ -86,12 +89,9 @@ export class InlineLoader {
    */
   attach(r: InlineRequest, url: string, text: string): void {
     let scene = this.parsed.get(url);
-    const from = r.chain[r.chain.length - 1];
-    if (scene && this.reaches(url, r.chain)) {
-      // a file read already, which inlines (through others) one of the files on the way here
-      throw new InlineCycleError(`<Inline> inlines a file that inlines it: ${[...r.chain, url].map((u) => this.named(u)).join(' → ')} (a cycle)`,
-        r.node.line, r.node.column, r.chain.length > 1 ? this.named(from!) : this.root.file);
-    }
+    // a file read already is shared; a cycle through such files is found where the scene is flattened (scene/state.ts)
+    const before = this.parseErrors.get(url);
+    if (!scene && before) throw before;
     if (!scene) {
       this.count();
       const left = this.maxElements - this.elements;
@@ -100,7 +100,7 @@ export class InlineLoader {
         scene = parseX3D(text, { ...this.options, file: this.named(url), maxElements: left });
       } catch (e) {
         if (e instanceof X3DParseError && e.limit === 'maxElements') throw elementsError(this.maxElements, url);
-        if (e instanceof X3DParseError && e.limit === undefined) this.failed.set(url, e.message);
+        if (e instanceof X3DParseError && e.limit === undefined) { this.failed.set(url, e.message); this.parseErrors.set(url, e); }
         throw e;
       }
       this.elements += scene.elements ?? 0;
@@ -110,11 +110,6 @@ export class InlineLoader {
     }
     r.node.scene = scene;
     r.node.source = url;
-    if (from !== undefined) {
-      let out = this.edges.get(from);
-      if (!out) this.edges.set(from, (out = new Set()));
-      out.add(url);
-    }
     this.importFrom(r.node, scene);
   }
 
@@ -135,19 +130,6 @@ export class InlineLoader {
     if (++this.files > MAX_INLINE_FILES) {
       throw new LimitError(`the scene inlines more than ${count(MAX_INLINE_FILES)} files`, 'maxElements', MAX_INLINE_FILES);
     }
-  }
-
-  /** Whether the files `url` has inlined reach, through each other, a file of `chain` (or url is one). */
-  private reaches(url: string, chain: readonly string[]): boolean {
-    const seen = new Set<string>(), stack = [url];
-    while (stack.length > 0) {
-      const u = stack.pop()!;
-      if (chain.includes(u)) return true;
-      if (seen.has(u)) continue;
-      seen.add(u);
-      for (const v of this.edges.get(u) ?? []) stack.push(v);
-    }
-    return false;
   }
 
   /** Whether the file at url is parsed already (attach() then needs no text). */
@@ -194,12 +176,20 @@ export class InlineLoader {
       if (seen.has(n)) return;
       seen.add(n);
       // an inlined file's Anchors link relative to that file: said again relative to the scene's own
-      if (n.nodeType === 'Anchor' && chain.length > 1 && base !== undefined) n.url = n.url.map((u) => rebase(u, base, this.rootBase));
+      if (n.nodeType === 'Anchor' && chain.length > 1 && base !== undefined && !rebased.has(n)) {
+        rebased.add(n);
+        n.url = n.url.map((u) => rebase(u, base, this.rootBase));
+      }
       if (n.nodeType === 'Inline') {
         if (!n.load || this.seen.has(n)) return;
         this.seen.add(n);
         // loaded by an earlier loader (the same scene shown again): what its file inlines may not be
         if (n.scene && n.source) {
+          if (!this.parsed.has(n.source)) {
+            this.parsed.set(n.source, n.scene);
+            this.elements += n.scene.elements ?? 0;
+            this.count();
+          }
           this.collect(n.scene, [...chain, n.source], n.source);
           return;
         }

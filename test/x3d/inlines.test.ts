@@ -84,18 +84,28 @@ describe('Inline', () => {
     }
   });
 
-  it('finds a cycle that closes through a file read already', () => {
-    // main inlines b and c; b inlines c; c inlines b
-    expect(() => load(doc('<Inline url=\'"b.x3d"\'/><Inline url=\'"c.x3d"\'/>'), {
+  it('finds a cycle that closes through a file read already, when the scene is flattened', () => {
+    // main inlines b and c; b inlines c; c inlines b: c's Inline of b shares the b read already
+    const { scene } = load(doc('<Inline url=\'"b.x3d"\'/><Inline url=\'"c.x3d"\'/>'), {
       [`${BASE}b.x3d`]: doc('<Inline url=\'"c.x3d"\'/>'),
       [`${BASE}c.x3d`]: doc('<Inline url=\'"b.x3d"\'/>'),
-    })).toThrow(/c\.x3d → .*b\.x3d \(a cycle\)|b\.x3d → .*c\.x3d \(a cycle\)/);
+    });
+    expect(() => new SceneState(scene)).toThrow(InlineCycleError);
+    expect(() => new SceneState(scene)).toThrow(/main\.x3d → .*b\.x3d → .*c\.x3d → .*b\.x3d \(a cycle\)/);
   });
 
   it('tries a url that cannot be read or parsed once, however many Inlines name it', () => {
     const many = Array.from({ length: 1500 }, () => '<Inline url=\'"bad.x3d" "gone.x3d"\'/>').join('');
     const { scene, reads } = load(doc(many), { [`${BASE}bad.x3d`]: '<X3D><Scene>' });
     expect(reads).toEqual([`${BASE}bad.x3d`, `${BASE}gone.x3d`]);
+    expect(scene.warnings.filter((w) => w.code === 'inline-failed')).toHaveLength(1500);
+  });
+
+  it('parses a url that does not parse once in the page\'s loader too, however many Inlines ask for it at once', async () => {
+    const scene = parseXml(doc(Array.from({ length: 1500 }, () => '<Inline url=\'"bad.x3d"\'/>').join('')), { file: `${BASE}main.x3d` });
+    let reads = 0;
+    await loadInlines(scene, async () => { reads++; return '<X3D><Scene>'; }, { parser: 'xml' });
+    expect(reads).toBe(1);
     expect(scene.warnings.filter((w) => w.code === 'inline-failed')).toHaveLength(1500);
   });
 
@@ -170,5 +180,9 @@ describe('links in inlined files', () => {
     });
     const anchor = (scene.children[0] as InlineNode).scene!.children[0] as unknown as { url: string[] };
     expect(anchor.url).toEqual(['parts/page.html', '#Far']);
+    // loading the same scene again (a page showing it anew) says them again only once
+    loadInlinesSync(scene, () => { throw new Error('not read again'); }, { parser: 'xml' });
+    expect(anchor.url).toEqual(['parts/page.html', '#Far']);
+    expect(scene.warnings.filter((w) => w.code === 'inline-failed')).toEqual([]);
   });
 });
