@@ -10,7 +10,9 @@
  * names stay its own, and EXPORT/IMPORT (4.4.6) carry a name across.
  *
  * A file that inlines itself, directly or through others, is an error
- * naming the chain. The limits hold over the whole tree: elements count
+ * naming the chain: found here when the file is on the way to itself, and
+ * where the scene is flattened (scene/state.ts) when the cycle closes
+ * through a file read already, whose scene is shared. The limits hold over the whole tree: elements count
  * across every file against maxElements, at most MAX_INLINE_FILES files are
  * read, and the shapes, polygons and nesting they make are counted when the
  * scene is flattened (scene/state.ts walks into each Inline). A url that
