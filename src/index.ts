@@ -10,7 +10,7 @@
 
 export { parseX3D, X3DParseError } from './x3d/parse.js';
 export { createNode } from './x3d/create.js';
-export { InlineCycleError, MAX_INLINE_FILES, loadInlines, loadInlinesSync, type InlineOptions } from './x3d/inlines.js';
+export { InlineCycleError, loadInlines, loadInlinesSync, type InlineOptions } from './x3d/inlines.js';
 export type * from './x3d/graph.js';
 export type { FieldType, FieldValue } from './x3d/fields.js';
 export { renderToString, renderSvg } from './render-to-string.js';

@@ -31,6 +31,8 @@ export interface Limits {
   maxLights?: number;
   /** Polygons in one frame, before culling (default 1,000,000); what meshes declare is counted before they are built. */
   maxPolygons?: number;
+  /** Files the Inlines of one scene may read, each url once, those that fail too (default 1,000). */
+  maxFiles?: number;
 }
 
 export type LimitName = keyof Limits;
@@ -43,6 +45,7 @@ export const DEFAULT_LIMITS: Required<Limits> = {
   maxShapes: 200_000,
   maxLights: 1024,
   maxPolygons: 1_000_000,
+  maxFiles: 1000,
 };
 
 /** A limit option: a positive integer, or the default. */
@@ -55,7 +58,7 @@ export function limitOf(options: Limits, name: LimitName): number {
 
 // ── Parsing ───────────────────────────────────────────────────────────────
 
-export interface ParseOptions extends Pick<Limits, 'maxBytes' | 'maxDepth' | 'maxElements' | 'maxValues' | 'maxPolygons'> {
+export interface ParseOptions extends Pick<Limits, 'maxBytes' | 'maxDepth' | 'maxElements' | 'maxValues' | 'maxPolygons' | 'maxFiles'> {
   /** Source name for messages (file name or URL). */
   file?: string;
   /**

@@ -245,7 +245,7 @@ export function warningLine(file: string, w: X3DWarning): string {
 /** The limits among a run's options, to hand to the parser. */
 export function limitsOf(o: Limits): Limits {
   const out: Limits = {};
-  for (const k of ['maxBytes', 'maxDepth', 'maxElements', 'maxValues', 'maxShapes', 'maxLights', 'maxPolygons'] as const) {
+  for (const k of ['maxBytes', 'maxDepth', 'maxElements', 'maxValues', 'maxShapes', 'maxLights', 'maxPolygons', 'maxFiles'] as const) {
     if (o[k] !== undefined) out[k] = o[k];
   }
   return out;
@@ -253,7 +253,7 @@ export function limitsOf(o: Limits): Limits {
 
 /** The command-line flag that raises each limit. */
 const FLAGS: Record<string, string> = {
-  maxBytes: '--max-bytes', maxDepth: '--max-depth', maxElements: '--max-elements', maxValues: '--max-values',
+  maxBytes: '--max-bytes', maxDepth: '--max-depth', maxElements: '--max-elements', maxValues: '--max-values', maxFiles: '--max-files',
   maxShapes: '--max-shapes', maxLights: '--max-lights', maxPolygons: '--max-polygons',
 };
 

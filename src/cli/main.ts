@@ -62,6 +62,7 @@ options:
       --max-values N      refuse a field of more than N values (default 16777216)
       --max-elements N    refuse a file of more than N elements (default 1000000)
       --max-depth N       refuse elements nested deeper than N (default 512)
+      --max-files N       refuse a scene whose Inlines name more files (1000)
       --network           let Inlines read http and https files (default:
                           local files only)
   -q, --quiet             do not print warnings
@@ -174,6 +175,7 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
         'max-values': { type: 'string' },
         'max-elements': { type: 'string' },
         'max-depth': { type: 'string' },
+        'max-files': { type: 'string' },
         quiet: { type: 'boolean', short: 'q' },
         stats: { type: 'boolean' },
         network: { type: 'boolean' },
@@ -233,6 +235,7 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
       maxValues: limit('max-values', o['max-values']),
       maxElements: limit('max-elements', o['max-elements']),
       maxDepth: limit('max-depth', o['max-depth']),
+      maxFiles: limit('max-files', o['max-files']),
     };
     jobs = whole('jobs', o.jobs, 'threads', 1, MAX_JOBS);
     views = whole('turntable', o.turntable, 'views', 1, MAX_VIEWS);

@@ -13,8 +13,8 @@
  * naming the chain: found here when the file is on the way to itself, and
  * where the scene is flattened (scene/state.ts) when the cycle closes
  * through a file read already, whose scene is shared. The limits hold over the whole tree: elements count
- * across every file against maxElements, at most MAX_INLINE_FILES files are
- * read, and the shapes, polygons and nesting they make are counted when the
+ * across every file against maxElements, at most maxFiles files are
+ * read (or tried), and the shapes, polygons and nesting they make are counted when the
  * scene is flattened (scene/state.ts walks into each Inline). A url that
  * cannot be read or parsed is a warning at the Inline, naming each url and
  * why; the warnings of an inlined file name that file.
@@ -39,9 +39,6 @@ export class InlineCycleError extends X3DParseError {
 
 /** Anchors of inlined files whose urls were said again relative to the scene's file (once, however often loaded). */
 const rebased = new WeakSet<X3DNode>();
-
-/** Most files one scene may inline, in all. */
-export const MAX_INLINE_FILES = 1000;
 
 /** One Inline's files to try, absolute, in order. */
 export interface InlineRequest {
@@ -69,10 +66,12 @@ export class InlineLoader {
   private files = 0;
   private dropped = 0;
   private readonly maxElements: number;
+  private readonly maxFiles: number;
   private rootBase: string | undefined;
 
   constructor(private readonly root: X3DScene, private readonly options: InlineOptions = {}) {
     this.maxElements = limitOf(options, 'maxElements');
+    this.maxFiles = limitOf(options, 'maxFiles');
     this.elements = root.elements ?? 0;
     const own = options.base ?? root.file;
     this.rootBase = own;
@@ -127,10 +126,11 @@ export class InlineLoader {
     this.count();
   }
 
-  /** One more file tried, against MAX_INLINE_FILES. */
+  /** One more file tried, against maxFiles. */
   private count(): void {
-    if (++this.files > MAX_INLINE_FILES) {
-      throw new LimitError(`the scene inlines more than ${count(MAX_INLINE_FILES)} files`, 'maxElements', MAX_INLINE_FILES);
+    if (++this.files > this.maxFiles) {
+      throw new LimitError(`the scene's Inlines name more than ${count(this.maxFiles)} files (read, or tried and failed); the limit is maxFiles`,
+        'maxFiles', this.maxFiles);
     }
   }
 

@@ -175,5 +175,5 @@ export const BOMBS = [
   { name: 'an Extrusion of 700 × 700 points (977,202 faces)', cls: 1, limit: null, heavy: true, make: () => extrusion(700, 700) },
   { name: 'a Background of 1,000,000 sky angles', cls: 1, limit: null, make: () => manyAngles(1_000_000) },
   { name: '10,000 Billboard boxes over 1,000 static boxes', cls: 2, limit: null, heavy: true, make: () => `<X3D><Scene><Viewpoint position="0 0 60"/>${tens('S', '<Transform translation="0.1 0 0"><Shape><Box/></Shape></Transform>', 3)}<Billboard>${tens('B', '<Transform translation="0 0.1 0.1"><Shape><Box size="1 1 0.1"/></Shape></Transform>', 4)}</Billboard></Scene></X3D>` },
-  { name: 'an Inline naming 5,000 files that are not there', cls: 4, limit: null, make: () => `<X3D><Scene><Inline url='${Array.from({ length: 5000 }, (_, i) => `"missing-${i}.x3d"`).join(' ')}'/></Scene></X3D>` },
+  { name: 'an Inline naming 5,000 files that are not there', cls: 4, limit: 'maxFiles', make: () => `<X3D><Scene><Inline url='${Array.from({ length: 5000 }, (_, i) => `"missing-${i}.x3d"`).join(' ')}'/></Scene></X3D>` },
 ];

@@ -130,6 +130,10 @@ describe('Inline', () => {
       { maxElements: 60 })).toThrow(LimitError);
     // each file alone is within the limit
     expect(() => load(doc('<Inline url=\'"a.x3d"\'/>'), { [`${BASE}a.x3d`]: many }, { maxElements: 60 })).not.toThrow();
+    // files: each url read or tried once counts against maxFiles, those that fail too
+    const six = doc(Array.from({ length: 6 }, (_, i) => `<Inline url='"gone-${i}.x3d"'/>`).join(''));
+    expect(() => load(six, {}, { maxFiles: 5 })).toThrow(expect.objectContaining({ limit: 'maxFiles' }));
+    expect(() => load(six, {}, { maxFiles: 6 })).not.toThrow();
     const shapes = load(doc('<Inline url=\'"a.x3d"\'/><Inline url=\'"a.x3d"\'/>'), { [`${BASE}a.x3d`]: doc('<Shape><Box/></Shape>'.repeat(3)) });
     expect(() => new SceneState(shapes.scene, { maxShapes: 5 })).toThrow(/more than 5 shapes/);
   });
