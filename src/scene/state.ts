@@ -41,7 +41,7 @@ import { UNIT_RADIUS, kindOf, pointsBounds, sizeScale, sphereAround, type Primit
 import { relist, type LightInstance } from './lights.js';
 import { NO_GATES, innermostAnchor, lodLevel, open, type Gate, type LodInstance } from './gates.js';
 import { billboardTurn } from './billboard.js';
-import { transformMatrix } from './transform.js';
+import { localMatrix, sameMatrix, type LocalMatrix } from './transform.js';
 
 export type { PrimitiveKind } from './bounds.js';
 export type { LightInstance } from './lights.js';
@@ -116,11 +116,6 @@ const _old = mat4.create();
 const _eye = new Float64Array(3);
 const _up = new Float64Array(3);
 
-function sameMatrix(a: mat4.ReadonlyMat4, b: mat4.ReadonlyMat4): boolean {
-  for (let i = 0; i < 16; i++) if (a[i] !== b[i]) return false;
-  return true;
-}
-
 /** A grouping node's bounding box, given in the file (10.2.2), for culling what it holds. */
 export interface BoxInstance {
   readonly node: { readonly bboxCenter: readonly number[]; readonly bboxSize: readonly number[] };
@@ -129,9 +124,6 @@ export interface BoxInstance {
   /** World bounding sphere of the box: x y z r. */
   readonly sphere: Float64Array;
 }
-
-/** A Transform's local matrix, computed once and again only after the Transform changed. */
-interface LocalMatrix { matrix: mat4.Mat4; stale: boolean }
 
 /** What one Shape node resolves to, shared by all its instances. */
 interface ResolvedLook {
@@ -144,19 +136,6 @@ interface ResolvedLook {
 interface MeshPoints {
   points: Float64Array;
   readonly bounds: Float64Array;
-}
-
-/** A Transform's local matrix, from the cache while the Transform is unchanged. */
-function localMatrix(t: TransformNode, cache: Map<TransformNode, LocalMatrix>): mat4.Mat4 {
-  let local = cache.get(t);
-  if (!local) {
-    local = { matrix: transformMatrix(mat4.create(), t), stale: false };
-    cache.set(t, local);
-  } else if (local.stale) {
-    transformMatrix(local.matrix, t);
-    local.stale = false;
-  }
-  return local.matrix;
 }
 
 /** hullBounds of a primitive (it has no points). */

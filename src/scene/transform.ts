@@ -28,3 +28,25 @@ export function transformMatrix(out: mat4.Mat4, t: TransformNode): mat4.Mat4 {
   mat4.multiply(out, out, mat4.fromTranslation(_a, -cx, -cy, -cz)); // · C⁻¹
   return out;
 }
+
+/** A Transform's local matrix, computed once and again only after the Transform changed. */
+export interface LocalMatrix { matrix: mat4.Mat4; stale: boolean }
+
+/** A Transform's local matrix, from the cache while the Transform is unchanged. */
+export function localMatrix(t: TransformNode, cache: Map<TransformNode, LocalMatrix>): mat4.Mat4 {
+  let local = cache.get(t);
+  if (!local) {
+    local = { matrix: transformMatrix(mat4.create(), t), stale: false };
+    cache.set(t, local);
+  } else if (local.stale) {
+    transformMatrix(local.matrix, t);
+    local.stale = false;
+  }
+  return local.matrix;
+}
+
+/** Whether two matrices are the same to the last bit. */
+export function sameMatrix(a: mat4.ReadonlyMat4, b: mat4.ReadonlyMat4): boolean {
+  for (let i = 0; i < 16; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
