@@ -13,6 +13,8 @@
  *   6. faces    back-face cull, clip in homogeneous space, project, shade,
  *               in that order — or, for 'painter', in any order followed
  *               by a sort on centre depth (faces/, shade/)
+ *   7. lines    line and point geometry over the faces, cut exactly where
+ *               the faces hide it (lines/)
  *
  * Then the drawing style (style/draw.ts) makes the frame a picture, and a
  * writer (svg/) turns it into SVG text or a live <svg>; ARCHITECTURE.md
@@ -28,6 +30,7 @@ import { now } from './base/clock.js';
 import * as mat4 from './math/mat4.js';
 import type { Mesh } from './geometry/mesh.js';
 import { LimitError, count } from './limits.js';
+import { LineStage } from './lines/draw.js';
 import { OptionError, resolveRender, type RenderOptions, type ResolvedRenderOptions } from './options.js';
 import { Frame, type FrameStats } from './pipeline/frame.js';
 import { BACK_THEN_FRONT, drawFragments, drawShape, facePass } from './faces/draw.js';
@@ -45,6 +48,7 @@ import { MovingShapes } from './visibility/moving.js';
 import { Occlusion } from './visibility/occlusion.js';
 import { paintersOrder } from './visibility/painter.js';
 import type { MeshGeometryNode, PrimitiveNode } from './x3d/graph.js';
+import { solidOf } from './scene/bounds.js';
 
 /** The coarsest draft level (see Renderer.setDraft). */
 export const DRAFT_LEVELS = 3;
@@ -86,6 +90,7 @@ export class Renderer {
   private readonly exact: ExactVisibility | null;
   private readonly occlusion = new Occlusion();
   private readonly moving = new MovingShapes();
+  private readonly lines = new LineStage();
 
   constructor(readonly scene: SceneState, options: RenderOptions = {}) {
     this.options = resolveRender(options);
@@ -165,6 +170,8 @@ export class Renderer {
     // 5–6. order and faces, into the frame
     if (this.exact) this.drawExact(this.exact);
     else this.drawPainter();
+    // 7. lines: strokes and dots over the faces, hidden where they are
+    this.lines.draw(frame, view, scene.shapes, this.meshes, this.fog, this.options.shadingTolerance / 255);
     this.tally(frame.stats, culled, t0);
     return true;
   }
@@ -205,7 +212,7 @@ export class Renderer {
     let polygons = 0, culled = 0;
     for (const s of shapes) {
       this.visible[s.id] = 0;
-      if (!s.drawable) continue;
+      if (!s.drawable || s.kind === 'strokes') continue; // lines and points: the line stage's
       const mesh = this.meshFor(s);
       if (mesh.faceCount === 0) continue;
       if ((polygons += mesh.faceCount) > this.options.maxPolygons) {
@@ -227,7 +234,7 @@ export class Renderer {
   /** The frame's counts and compute time. */
   private tally(stats: FrameStats, culled: number, t0: number): void {
     stats.shapes = this.scene.shapes.length;
-    stats.shapesCulled = culled;
+    stats.shapesCulled += culled; // the line stage counted its own
     if (this.exact?.fallback) {
       // the scene's order cost more than the budget to build: one sorted whole
       stats.clusters = 1;
@@ -252,7 +259,7 @@ export class Renderer {
         frame.stats.culledFrustum += mesh.faceCount;
         continue;
       }
-      drawShape(this.faces, s, mesh, s.geometry.solid);
+      drawShape(this.faces, s, mesh, solidOf(s.geometry));
     }
     paintersOrder(frame);
   }
@@ -304,7 +311,7 @@ export class Renderer {
       }
       if (id >= 0) {
         const s = shapes[id]!;
-        drawShape(this.faces, s, meshes[id]!, s.geometry.solid, BACK_THEN_FRONT);
+        drawShape(this.faces, s, meshes[id]!, solidOf(s.geometry), BACK_THEN_FRONT);
         continue;
       }
       const c = x.itemCluster(item), bsp = x.clusters[c]!.bsp!;
@@ -329,7 +336,7 @@ export class Renderer {
   private drawMoving(x: ExactVisibility, id: number): void {
     const s = this.scene.shapes[id]!, mesh = this.meshes[id]!;
     if (mesh.convex) {
-      drawShape(this.faces, s, mesh, s.geometry.solid, BACK_THEN_FRONT);
+      drawShape(this.faces, s, mesh, solidOf(s.geometry), BACK_THEN_FRONT);
       return;
     }
     const n = x.shapeOrder(s, mesh, this.view), bsp = x.lastShapeBsp!;

@@ -40,6 +40,7 @@ import { shade, shadeInto } from '../shade/lighting.js';
 import type { ClusterBsp } from '../visibility/bsp.js';
 import { FacePass, shows, type FaceScratch, type FaceTarget } from './context.js';
 import { fragmentWedges, reachUnder, roomOnEdges, surface, wedges, writePiece } from './seams.js';
+import { solidOf } from '../scene/bounds.js';
 
 // The record slots (pipeline/record.ts) as this module's own constants: the
 // hot loops read them as constants, where an imported binding is loaded anew
@@ -237,7 +238,7 @@ export function drawFragments(
       const s = local ? instance : shapes[bsp.memberShapes[m]!]!, mesh = meshes[s.id]!;
       t.reserve(mesh.vertexCount, mesh.maxFaceVertices);
       toClip(mat4.multiply(t.matrix, view.viewProjection, s.object), mesh.positions, 0, mesh.vertexCount, t.clip, 3, t.codes, view);
-      surface(c, s, mesh, s.geometry.solid, t.clip, bsp.memberFaceBase[m]!, bsp.memberVertexBase[m]!);
+      surface(c, s, mesh, solidOf(s.geometry), t.clip, bsp.memberFaceBase[m]!, bsp.memberVertexBase[m]!);
     }
     t.firstDrawn = room(t.firstDrawn, bsp.faceSlots);
     t.firstDrawn.fill(-1, 0, bsp.faceSlots);

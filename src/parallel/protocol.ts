@@ -9,6 +9,7 @@
 import type { StyleStats } from '../style/picture.js';
 import type { OutputOptions } from '../options.js';
 import { Frame, type FrameStats } from '../pipeline/frame.js';
+import { Strokes } from '../pipeline/strokes.js';
 import type { PathLayer, Pattern } from '../svg/layers.js';
 import type { X3DScene } from '../x3d/graph.js';
 
@@ -75,7 +76,37 @@ export interface PackedFrame {
   order: Uint32Array<ArrayBuffer>;
   group: Int32Array<ArrayBuffer>;
   backdropAlpha: number;
+  strokes: PackedStrokes;
   stats: FrameStats;
+}
+
+/** A frame's lines and dots (pipeline/strokes.ts), cut to what they hold. */
+export interface PackedStrokes {
+  count: number;
+  styles: number;
+  xy: Float64Array<ArrayBuffer>;
+  style: Uint32Array<ArrayBuffer>;
+  shape: Int32Array<ArrayBuffer>;
+  styleColor: Uint32Array<ArrayBuffer>;
+  styleAlpha: Float32Array<ArrayBuffer>;
+  styleWidth: Float32Array<ArrayBuffer>;
+  styleType: Uint8Array<ArrayBuffer>;
+  order: Uint32Array<ArrayBuffer>;
+  styleStart: Uint32Array<ArrayBuffer>;
+}
+
+function packStrokes(s: Strokes): PackedStrokes {
+  const n = s.count, k = s.styles;
+  return {
+    count: n, styles: k, xy: s.xy.slice(0, n * 4), style: s.style.slice(0, n), shape: s.shape.slice(0, n),
+    styleColor: s.styleColor.slice(0, k), styleAlpha: s.styleAlpha.slice(0, k), styleWidth: s.styleWidth.slice(0, k),
+    styleType: s.styleType.slice(0, k), order: s.order.slice(0, n), styleStart: s.styleStart.slice(0, k + 1),
+  };
+}
+
+function unpackStrokes(p: PackedStrokes, into: Strokes): void {
+  into.begin();
+  Object.assign(into, p);
 }
 
 /** The frame's arrays cut to what it holds (copies, so the renderer keeps its own), and their buffers to transfer. */
@@ -86,10 +117,13 @@ export function packFrame(f: Frame): { packed: PackedFrame; transfer: ArrayBuffe
     xy: f.xy.slice(0, v * 2), start: f.start.slice(0, n + 1), color: f.color.slice(0, n), paint: f.paint.slice(0, n),
     pattern: f.pattern.slice(0, n), patternStyle: f.patternStyle.slice(0, f.patterns), patternColor: f.patternColor.slice(0, f.patterns),
     gradient: f.gradient.slice(0, n * 4), stops: f.stops.slice(0, n * 2), alpha: f.alpha.slice(0, n), depth: f.depth.slice(0, n),
-    shape: f.shape.slice(0, n), face: f.face.slice(0, n), order: f.order.slice(0, n), group: f.group.slice(0, n), backdropAlpha: f.backdropAlpha, stats: { ...f.stats },
+    shape: f.shape.slice(0, n), face: f.face.slice(0, n), order: f.order.slice(0, n), group: f.group.slice(0, n), backdropAlpha: f.backdropAlpha,
+    strokes: packStrokes(f.strokes), stats: { ...f.stats },
   };
+  const st = packed.strokes;
   const transfer = [packed.xy, packed.start, packed.color, packed.paint, packed.pattern, packed.patternStyle, packed.patternColor,
-    packed.gradient, packed.stops, packed.alpha, packed.depth, packed.shape, packed.face, packed.order, packed.group].map((a) => a.buffer as ArrayBuffer);
+    packed.gradient, packed.stops, packed.alpha, packed.depth, packed.shape, packed.face, packed.order, packed.group,
+    st.xy, st.style, st.shape, st.styleColor, st.styleAlpha, st.styleWidth, st.styleType, st.order, st.styleStart].map((a) => a.buffer as ArrayBuffer);
   return { packed, transfer };
 }
 
@@ -157,6 +191,11 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
   stats.shapes = parts[0]!.stats.shapes;
   stats.rebuilds = Math.max(...parts.map((p) => p.stats.rebuilds));
   into.count = n;
+  // each group's lines, hidden by its own polygons (a scene with lines is drawn by one group: see RemoteRenderer)
+  into.strokes.begin();
+  const lines = new Strokes();
+  for (const p of parts) { unpackStrokes(p.strokes, lines); into.strokes.append(lines); }
+  into.strokes.finish();
   // k-way merge of the groups' own orders, farthest head first (ties: the lower group)
   const heads = parts.map(() => 0);
   for (let i = 0; i < n; i++) {
@@ -195,6 +234,7 @@ export function unpackFrame(p: PackedFrame, into = new Frame()): Frame {
   into.order = p.order;
   into.group = p.group;
   into.backdropAlpha = p.backdropAlpha;
+  unpackStrokes(p.strokes, into.strokes);
   Object.assign(into.stats, p.stats);
   return into;
 }

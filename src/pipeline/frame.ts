@@ -12,6 +12,7 @@
  */
 
 import { grow } from '../base/buffers.js';
+import { Strokes } from './strokes.js';
 
 export interface FrameStats {
   /** Shapes in the scene, and those culled whole by the view frustum. */
@@ -44,6 +45,11 @@ export interface FrameStats {
   /** Shapes in a Billboard drawn this frame, and those with no exact place among the rest (a cycle through one; visibility/moving.ts). */
   moving: number;
   movingConflicts: number;
+  /** Line stage (lines/): segments and dots of the shapes in view, polygon–segment tests, segments drawn over the faces unhidden (past the test budget). */
+  segments: number;
+  dots: number;
+  strokeTests: number;
+  strokesUnhidden: number;
   /** Attributes the DOM writer changed (0 for string output). */
   attributesWritten: number;
   /** Elements the DOM writer drew the polygons with, one per batch (pipeline/batch.ts; 0 for string output, which writes one per polygon). */
@@ -56,7 +62,7 @@ export interface FrameStats {
 export function emptyStats(): FrameStats {
   return {
     shapes: 0, shapesCulled: 0, polygonsIn: 0, culledBackface: 0, culledFrustum: 0, culledOccluded: 0, clipped: 0, gradients: 0, shadingPieces: 0,
-    hatches: 0, backdrop: 0, drawn: 0, clusters: 0, splits: 0, clustersSorted: 0, rebuilds: 0, occluded: 0, moving: 0, movingConflicts: 0, attributesWritten: 0, elements: 0, computeMs: 0, writeMs: 0,
+    hatches: 0, backdrop: 0, segments: 0, dots: 0, strokeTests: 0, strokesUnhidden: 0, drawn: 0, clusters: 0, splits: 0, clustersSorted: 0, rebuilds: 0, occluded: 0, moving: 0, movingConflicts: 0, attributesWritten: 0, elements: 0, computeMs: 0, writeMs: 0,
   };
 }
 
@@ -105,6 +111,8 @@ export class Frame {
    * to each.
    */
   backdropAlpha = 1;
+  /** The lines and dots drawn over the polygons (the line stage's output). */
+  strokes = new Strokes();
   readonly stats: FrameStats = emptyStats();
   private vertices = 0;
 
@@ -120,6 +128,8 @@ export class Frame {
     const s = this.stats;
     s.shapes = s.shapesCulled = s.polygonsIn = s.culledBackface = s.culledFrustum = s.culledOccluded = s.clipped = 0;
     s.gradients = s.shadingPieces = s.hatches = s.backdrop = 0;
+    s.segments = s.dots = s.strokeTests = s.strokesUnhidden = 0;
+    this.strokes.begin();
     s.drawn = s.attributesWritten = s.elements = 0;
     s.clusters = s.splits = s.clustersSorted = s.rebuilds = s.occluded = s.moving = s.movingConflicts = 0;
     s.computeMs = s.writeMs = 0;

@@ -35,8 +35,9 @@ export interface ResolvedFill {
 }
 
 /**
- * LineProperties after X3D's rules (12.4.3). x3d-svg draws no line geometry;
- * the lines it does draw — the outlines of the pen-and-ink style — follow it.
+ * LineProperties after X3D's rules (12.4.3): the width and dashes of line
+ * geometry and of the pen-and-ink style's outlines; and PointProperties
+ * (12.4.6, X3D 4): the size of a PointSet's dots.
  */
 export interface ResolvedLine {
   applied: boolean;
@@ -45,6 +46,11 @@ export interface ResolvedLine {
   widthScale: number;
   /** A LineProperties node is present. */
   given: boolean;
+  /** PointProperties: dot size scaleFactor / (a0 + a1·r + a2·r²), clamped to [pointMin, pointMax] px; without the node 1 px. */
+  pointScale: number;
+  pointMin: number;
+  pointMax: number;
+  attenuation: Float64Array;
 }
 
 export function resolveMaterial(out: ResolvedMaterial, shape: ShapeNode): ResolvedMaterial {
@@ -95,6 +101,12 @@ export function resolveLine(out: ResolvedLine, shape: ShapeNode): ResolvedLine {
   out.applied = l !== null && l.applied;
   out.linetype = l?.linetype ?? 1;
   out.widthScale = l !== null && l.linewidthScaleFactor > 0 ? l.linewidthScaleFactor : 1;
+  const p = shape.appearance?.pointProperties ?? null;
+  out.pointScale = p?.pointSizeScaleFactor ?? 1;
+  out.pointMin = p?.pointSizeMinValue ?? 1;
+  out.pointMax = Math.max(out.pointMin, p?.pointSizeMaxValue ?? 1);
+  if (p) out.attenuation.set(p.attenuation);
+  else out.attenuation.set([1, 0, 0]);
   return out;
 }
 

@@ -48,12 +48,16 @@ export function pointsBounds(p: Float64Array, out: Float64Array): void {
   out[3] = Math.sqrt(r2);
 }
 
-/** 'mesh': IndexedFaceSet and the other mesh geometry, drawn as given (no size scale, no detail levels). */
-export type PrimitiveKind = 'box' | 'sphere' | 'cylinder' | 'cone' | 'mesh';
+/**
+ * 'mesh': IndexedFaceSet and the other mesh geometry, drawn as given (no
+ * size scale, no detail levels); 'strokes': lines and points, drawn by the
+ * line stage (lines/), never as faces.
+ */
+export type PrimitiveKind = 'box' | 'sphere' | 'cylinder' | 'cone' | 'mesh' | 'strokes';
 
 /** The unit mesh's bounding radius per kind. */
 export const UNIT_RADIUS: Record<PrimitiveKind, number> = {
-  box: Math.sqrt(3), sphere: 1, cylinder: Math.SQRT2, cone: Math.SQRT2, mesh: 1,
+  box: Math.sqrt(3), sphere: 1, cylinder: Math.SQRT2, cone: Math.SQRT2, mesh: 1, strokes: 1,
 };
 
 const _unit = new Float64Array(3);
@@ -64,14 +68,25 @@ export function kindOf(g: GeometryNode): PrimitiveKind {
     case 'Sphere': return 'sphere';
     case 'Cylinder': return 'cylinder';
     case 'Cone': return 'cone';
+    case 'IndexedLineSet': case 'LineSet': case 'PointSet': return 'strokes';
     default: return 'mesh';
   }
+}
+
+/** Whether the geometry's back faces are culled (`solid`); lines and points have none. */
+export function solidOf(g: GeometryNode): boolean {
+  return 'solid' in g && g.solid;
+}
+
+/** Geometry given by its own points (meshes, lines, points): not scaled, bounded by its points. */
+export function pointGeometry(kind: PrimitiveKind): boolean {
+  return kind === 'mesh' || kind === 'strokes';
 }
 
 /** The unit mesh → primitive scale, or null when a size is not positive. */
 export function sizeScale(out: mat4.Mat4, g: GeometryNode): mat4.Mat4 | null {
   // mesh geometry is not scaled
-  const k = kindOf(g) === 'mesh' ? _unit.fill(1) : unitScale(_unit, g as PrimitiveNode);
+  const k = pointGeometry(kindOf(g)) ? _unit.fill(1) : unitScale(_unit, g as PrimitiveNode);
   const x = k[0]!, y = k[1]!, z = k[2]!;
   if (!(x > 0 && y > 0 && z > 0)) return null;
   return mat4.fromScaling(out, x, y, z);

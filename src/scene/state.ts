@@ -34,10 +34,11 @@ import type {
   ViewpointNode, X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
+import { declaredSegments, isStrokeGeometry } from '../x3d/strokes.js';
 import { InlineCycleError } from '../x3d/inlines.js';
 import { geometryPoints } from '../tessellate/faceset.js';
 import { backgroundCss, resolveFill, resolveLine, resolveMaterial, type ResolvedFill, type ResolvedLine, type ResolvedMaterial } from './appearance.js';
-import { UNIT_RADIUS, kindOf, pointsBounds, sizeScale, sphereAround, type PrimitiveKind } from './bounds.js';
+import { UNIT_RADIUS, kindOf, pointGeometry, pointsBounds, sizeScale, sphereAround, type PrimitiveKind } from './bounds.js';
 import { relist, type LightInstance } from './lights.js';
 import { NO_GATES, innermostAnchor, lodLevel, open, type Gate, type LodInstance } from './gates.js';
 import { billboardTurn } from './billboard.js';
@@ -373,9 +374,11 @@ export class SceneState {
       throw new LimitError(`the scene expands to more than ${count(this.maxShapes)} shapes through DEF/USE${this.named(parent)}; the limit is maxShapes`,
         'maxShapes', this.maxShapes);
     }
-    if (isMeshGeometry(geometry)) {
+    const drawnFromPoints = isMeshGeometry(geometry) || isStrokeGeometry(geometry);
+    if (drawnFromPoints) {
+      // a line segment or a dot counts as a polygon
       let use = this.meshUses.get(geometry);
-      if (!use) this.meshUses.set(geometry, (use = { polygons: declaredPolygons(geometry), uses: 0 }));
+      if (!use) this.meshUses.set(geometry, (use = { polygons: isMeshGeometry(geometry) ? declaredPolygons(geometry) : declaredSegments(geometry), uses: 0 }));
       use.uses++;
       if ((this.polygons += use.polygons) > this.maxPolygons) {
         const g = geometry;
@@ -392,12 +395,12 @@ export class SceneState {
           ambientIntensity: 0, shininess: 0, transparency: 0,
         },
         fill: { filled: true, hatched: false, hatchColor: new Float64Array(3), hatchStyle: 1, given: false },
-        line: { applied: false, linetype: 1, widthScale: 1, given: false },
+        line: { applied: false, linetype: 1, widthScale: 1, given: false, pointScale: 1, pointMin: 1, pointMax: 1, attenuation: new Float64Array([1, 0, 0]) },
       };
       this.looks.set(shape, look);
     }
     let points: MeshPoints | undefined;
-    if (isMeshGeometry(geometry) && !(points = this.points.get(geometry))) {
+    if (drawnFromPoints && !(points = this.points.get(geometry))) {
       this.points.set(geometry, (points = { points: new Float64Array(0), bounds: new Float64Array(4) }));
     }
     this.scopes.push(scope);
@@ -553,15 +556,16 @@ export class SceneState {
     const a = shape.appearance, changed = this.changed;
     if (!a) return false;
     return changed.has(a) || (!!a.material && changed.has(a.material))
-      || (!!a.fillProperties && changed.has(a.fillProperties)) || (!!a.lineProperties && changed.has(a.lineProperties));
+      || (!!a.fillProperties && changed.has(a.fillProperties)) || (!!a.lineProperties && changed.has(a.lineProperties))
+      || (!!a.pointProperties && changed.has(a.pointProperties));
   }
 
   /** A mesh geometry's Coordinate, Color or Normal node changed. */
   private meshDataChanged(g: X3DNode): boolean {
-    if (!isMeshGeometry(g)) return false;
+    if (!isMeshGeometry(g) && !isStrokeGeometry(g)) return false;
     const changed = this.changed;
     const coord = 'coord' in g ? g.coord : null;
-    return (!!coord && changed.has(coord)) || (!!g.color && changed.has(g.color)) || (!!g.normal && changed.has(g.normal));
+    return (!!coord && changed.has(coord)) || (!!g.color && changed.has(g.color)) || ('normal' in g && !!g.normal && changed.has(g.normal));
   }
 
   /** The world matrix of Transform instance t (the identity for −1) into out. */
@@ -582,9 +586,9 @@ export class SceneState {
     if (!mat4.invert(s.inverse, s.object) || !mat4.normalMatrix(s.normal, s.object)) return;
     const k = mat4.maxScale(s.object);
     if (!(k > 0) || !Number.isFinite(k)) return;
-    if (s.kind === 'mesh' && !(s.hullBounds[3]! >= 0)) return; // no points at all
+    if (pointGeometry(s.kind) && !(s.hullBounds[3]! >= 0)) return; // no points at all
     s.drawable = open(s.gates);
-    if (s.kind === 'mesh') {
+    if (pointGeometry(s.kind)) {
       const h = s.hullBounds;
       mat4.transformPointInto(s.bounds, 0, s.object, h[0]!, h[1]!, h[2]!);
       s.bounds[3] = h[3]! * k;
@@ -593,7 +597,7 @@ export class SceneState {
       s.bounds[3] = UNIT_RADIUS[s.kind] * k;
     }
     // the circle's radius on screen: a sphere's any axis, a cylinder's or cone's cross-section only
-    s.roundRadius = s.kind === 'box' || s.kind === 'mesh' ? 0 : s.kind === 'sphere' ? k : mat4.maxScaleXZ(s.object);
+    s.roundRadius = s.kind === 'box' || pointGeometry(s.kind) ? 0 : s.kind === 'sphere' ? k : mat4.maxScaleXZ(s.object);
   }
 
   private refresh(all: boolean): void {
@@ -627,7 +631,7 @@ export class SceneState {
     }
     for (const [g, p] of this.points) {
       if (!all && !changed.has(g) && !this.meshDataChanged(g)) continue;
-      p.points = geometryPoints(g as MeshGeometryNode);
+      p.points = isStrokeGeometry(g) ? new Float64Array(g.coord?.point ?? []) : geometryPoints(g as MeshGeometryNode);
       pointsBounds(p.points, p.bounds);
     }
     const placed = this.placed;

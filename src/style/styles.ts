@@ -27,6 +27,7 @@ import { ringsPath } from '../svg/layers.js';
 import { DEFAULT_STYLE, PenScratch, type Illustration, type ShapeStyle } from './pen.js';
 import { illustrate, inkLayers } from './pen-and-ink.js';
 import { regionLayers } from './regions.js';
+import { solidOf } from '../scene/bounds.js';
 
 /** Each renderer's stroke buffers, reused frame after frame. */
 const scratches = new WeakMap<Renderer, PenScratch>();
@@ -56,7 +57,7 @@ export function shapeStyle(s: ShapeInstance): ShapeStyle {
 
 /** A shape whose drawn faces never overlap each other: a convex mesh with its back faces culled. */
 export function convexAndSolid(renderer: Renderer, id: number): boolean {
-  return (renderer.meshOf(id)?.convex ?? false) && renderer.scene.shapes[id]!.geometry.solid;
+  return (renderer.meshOf(id)?.convex ?? false) && solidOf(renderer.scene.shapes[id]!.geometry);
 }
 
 

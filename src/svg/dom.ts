@@ -26,6 +26,7 @@ import { room } from '../base/buffers.js';
 import type { Frame } from '../pipeline/frame.js';
 import { Batches } from '../pipeline/batch.js';
 import { SvgChrome } from './chrome.js';
+import { StrokeLayer } from './strokes-dom.js';
 import { CoordinateTexts, HATCH_TILE, POW10, hatchPath, hatchTransform, hexColor, opacityText, pointsText } from './format.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
@@ -83,6 +84,8 @@ export class SvgDomWriter {
   private readonly skyEls: SVGPolygonElement[] = [];
   private readonly skyTexts: string[] = [];
   private skyOpacity = '';
+  /** Lines and dots, over the polygons. */
+  private readonly strokes: StrokeLayer;
 
   constructor(svg: SVGSVGElement) {
     this.svg = svg;
@@ -92,7 +95,8 @@ export class SvgDomWriter {
     this.defs = doc.createElementNS(SVG_NS, 'defs') as SVGDefsElement;
     // a number per writer, and a random part for writers from other copies of this module on the page
     this.idPrefix = `x3dsvg${PAGE_TAG}${++writers}-g`;
-    svg.append(this.chrome.titleEl, this.defs, this.chrome.backgroundEl, this.group);
+    this.strokes = new StrokeLayer(doc);
+    svg.append(this.chrome.titleEl, this.defs, this.chrome.backgroundEl, this.group, this.strokes.group);
   }
 
   /** Writes the frame; returns how many attributes it changed. */
@@ -242,7 +246,7 @@ export class SvgDomWriter {
         written++;
       }
     }
-    return written;
+    return written + this.strokes.write(frame.strokes, precision);
   }
 
   /**
@@ -408,5 +412,6 @@ export class SvgDomWriter {
     this.defs.remove();
     this.skyGroup?.remove();
     this.group.remove();
+    this.strokes.group.remove();
   }
 }

@@ -5,6 +5,7 @@
  */
 
 import type { Frame } from '../pipeline/frame.js';
+import { DASHES, type Strokes } from '../pipeline/strokes.js';
 
 /**
  * x rounded to `digits` decimals, shortest form ("12.5", "-3", never
@@ -122,4 +123,57 @@ const INVALID = /[\u0000-\u0008\u000B\u000C\u000E-\u001F\uFFFE\uFFFF]|[\uD800-\u
 /** Text safe inside an XML element or a quoted attribute. */
 export function escapeXml(text: string): string {
   return text.replace(INVALID, '').replace(/[&<>"']/g, (c) => ESCAPES[c]!);
+}
+
+/**
+ * The `d` of stroke style k (pipeline/strokes.ts): its pieces in order,
+ * one that starts where the last ended going on with L; dots as squares
+ * of their size.
+ */
+export function strokePath(s: Strokes, k: number, digits: number): string {
+  const xy = s.xy, order = s.order, a = s.styleStart[k]!, b = s.styleStart[k + 1]!;
+  const parts: string[] = [];
+  const f = (v: number): string => formatNumber(v, digits);
+  if (s.styleType[k] === 0) {
+    for (let i = a; i < b; i++) {
+      const p = order[i]!, size = xy[p * 4 + 2]!;
+      parts.push(`M${f(xy[p * 4]! - size / 2)} ${f(xy[p * 4 + 1]! - size / 2)}h${f(size)}v${f(size)}h${f(-size)}z`);
+    }
+    return parts.join('');
+  }
+  let ex = NaN, ey = NaN;
+  for (let i = a; i < b; i++) {
+    const p = order[i]!;
+    const x1 = xy[p * 4]!, y1 = xy[p * 4 + 1]!, x2 = xy[p * 4 + 2]!, y2 = xy[p * 4 + 3]!;
+    if (x1 !== ex || y1 !== ey) parts.push(`M${f(x1)} ${f(y1)}`);
+    parts.push(`L${f(x2)} ${f(y2)}`);
+    ex = x2;
+    ey = y2;
+  }
+  return parts.join('');
+}
+
+/** The paint attributes of stroke style k, as name–value pairs (a dot style is filled, a line style stroked). */
+export function strokePaint(s: Strokes, k: number): [string, string][] {
+  const color = hexColor(s.styleColor[k]!), op = opacityText(s.styleAlpha[k]!);
+  if (s.styleType[k] === 0) return op ? [['fill', color], ['fill-opacity', op]] : [['fill', color]];
+  const w = s.styleWidth[k]!, type = s.styleType[k]!;
+  const out: [string, string][] = [['fill', 'none'], ['stroke', color], ['stroke-width', formatNumber(w, 3)]];
+  if (op) out.push(['stroke-opacity', op]);
+  if (type > 1) out.push(['stroke-dasharray', DASHES[type]!.map((d) => formatNumber(d * w, 3)).join(' ')]);
+  out.push(['stroke-linecap', type > 1 ? 'butt' : 'round'], ['stroke-linejoin', 'round']);
+  return out;
+}
+
+/** The frame's strokes as <path> elements, one per style (empty when there are none). */
+export function strokesText(s: Strokes, digits: number): string {
+  if (s.styles === 0) return '';
+  const parts = ['<g class="strokes">'];
+  for (let k = 0; k < s.styles; k++) {
+    if (s.styleStart[k + 1] === s.styleStart[k]) continue;
+    const attrs = strokePaint(s, k).map(([n, v]) => ` ${n}="${v}"`).join('');
+    parts.push(`<path d="${strokePath(s, k, digits)}"${attrs}/>`);
+  }
+  parts.push('</g>');
+  return parts.join('\n');
 }

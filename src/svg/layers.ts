@@ -56,7 +56,8 @@ export function layerElement(l: PathLayer): string {
 }
 
 export function layersToSvg(layers: readonly PathLayer[], width: number, height: number, background: string | null, title: string,
-  patterns: readonly Pattern[] = [], links: readonly { d: string; href: string; target: string | null; title: string }[] = []): string {
+  patterns: readonly Pattern[] = [], links: readonly { d: string; href: string; target: string | null; title: string }[] = [],
+  strokes = ''): string {
   const w = formatNumber(width, 3), h = formatNumber(height, 3);
   const parts = [`<svg xmlns="http://www.w3.org/2000/svg" width="${w}" height="${h}" viewBox="0 0 ${w} ${h}">`];
   if (title) parts.push(`<title>${escapeXml(title)}</title>`);
@@ -65,6 +66,7 @@ export function layersToSvg(layers: readonly PathLayer[], width: number, height:
   parts.push('<g fill-rule="nonzero">');
   for (const l of layers) if (l.d) parts.push(layerElement(l));
   parts.push('</g>');
+  if (strokes) parts.push(strokes);
   // the Anchors' links over the drawing: what their shapes show, painted with nothing, taking the clicks
   for (const l of links) {
     if (!l.d) continue;

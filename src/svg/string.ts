@@ -6,7 +6,7 @@
  */
 
 import type { Frame } from '../pipeline/frame.js';
-import { escapeXml, formatNumber, hatchPattern, hexColor, opacityText, pointsText } from './format.js';
+import { escapeXml, formatNumber, hatchPattern, hexColor, opacityText, pointsText, strokesText } from './format.js';
 
 export interface SvgTextOptions {
   /** Decimals in coordinates. */
@@ -81,6 +81,9 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
   }
   if (link) parts.push('</a>');
   if (sky) parts.push('</g>');
+  // lines and dots over every polygon (the parts of them polygons hide are cut away already)
+  const strokes = strokesText(frame.strokes, o.precision);
+  if (strokes) parts.push(strokes);
   parts.push('</g>', '</svg>');
   return parts.join('\n') + '\n';
 }

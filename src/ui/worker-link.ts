@@ -60,7 +60,9 @@ export class WorkerLink {
       if (mode === true) this.host.report(new Error('Web Workers are not available here: frames are computed on the page'));
       return;
     }
-    const groups = this.settings.style === 'shaded' ? this.settings.workers : 1;
+    // lines are hidden by every polygon of the frame, so a scene with lines is drawn whole by one worker
+    const lines = state.shapes.some((s) => s.kind === 'strokes');
+    const groups = this.settings.style === 'shaded' && !lines ? this.settings.workers : 1;
     try {
       this.remote = new RemoteFrames(scene, this.options, this.settings.precision, {
         onFrame: (frame, styled, askedAt, _ms, draft) => {

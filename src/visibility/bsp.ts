@@ -12,6 +12,7 @@ import * as build from './bsp-build.js';
 import { Build, PLANE, SORTED, budgets, piecesOf, sortedNode, type TreeNode } from './bsp-build.js';
 import { fragmentArrays, meshFaceArrays, type BspMember, type Layout } from './fragments.js';
 import { farthestFirst } from './painter.js';
+import { solidOf } from '../scene/bounds.js';
 
 export type { BspMember };
 export { PLANE, LEAF, NEST, SORTED };
@@ -142,7 +143,7 @@ export class ClusterBsp {
     this.memberFaceBase = Int32Array.from(members, (m) => layout.bases.get(m.shape.id)!);
     this.memberVertexBase = Int32Array.from(members, (m) => layout.vertexBases.get(m.shape.id)!);
     const all = f.start.length - 1;
-    const records = nodeRecords(nodes, plan.hopeless ? { all, twoSided: members.some((m) => !m.shape.geometry.solid) } : null, layout.solid);
+    const records = nodeRecords(nodes, plan.hopeless ? { all, twoSided: members.some((m) => !solidOf(m.shape.geometry)) } : null, layout.solid);
     this.nodePlane = records.planes;
     this.nodes = records.nodes;
     this.facesIn = census.facesIn;
@@ -292,7 +293,7 @@ function survey(members: readonly BspMember[]): { layout: Layout; facesIn: numbe
   let facesIn = 0;
   let least = 0;
   for (const m of members) {
-    solid.set(m.shape.id, m.shape.geometry.solid);
+    solid.set(m.shape.id, solidOf(m.shape.geometry));
     bases.set(m.shape.id, facesIn);
     vertexBases.set(m.shape.id, verticesIn);
     verticesIn += m.mesh.vertexCount;

@@ -117,6 +117,8 @@ export interface AppearanceNode extends NodeBase {
   fillProperties: FillPropertiesNode | null;
   lineProperties: LinePropertiesNode | null;
   material: MaterialNode | null;
+  /** X3D 4 (12.4.6): the size of a PointSet's dots. */
+  pointProperties: PointPropertiesNode | null;
 }
 
 /** 12.4.2: how polygons are filled — plainly, hatched over, or both, or neither. */
@@ -129,7 +131,7 @@ export interface FillPropertiesNode extends NodeBase {
   hatchStyle: number;
 }
 
-/** 12.4.3: the look of line geometry (x3d-svg draws none yet; the pen-and-ink style outlines the shape with it). */
+/** 12.4.3: the look of line geometry (and, in the pen-and-ink style, of a shape's outlines). */
 export interface LinePropertiesNode extends NodeBase {
   nodeType: 'LineProperties';
   applied: boolean;
@@ -137,6 +139,19 @@ export interface LinePropertiesNode extends NodeBase {
   linetype: number;
   /** Line width over the thinnest line the browser draws; 0 or less is the thinnest. */
   linewidthScaleFactor: number;
+}
+
+/**
+ * 12.4.6 (X3D 4): a PointSet's dot size in pixels, scaleFactor over
+ * attenuation[0] + attenuation[1]·r + attenuation[2]·r² at distance r from
+ * the viewer, clamped to [minValue, maxValue].
+ */
+export interface PointPropertiesNode extends NodeBase {
+  nodeType: 'PointProperties';
+  attenuation: Vec3;
+  pointSizeMaxValue: number;
+  pointSizeMinValue: number;
+  pointSizeScaleFactor: number;
 }
 
 export interface MaterialNode extends NodeBase {
@@ -387,7 +402,34 @@ export interface ElevationGridNode extends NodeBase, MeshFields {
 
 export type PrimitiveNode = BoxNode | ConeNode | CylinderNode | SphereNode;
 export type MeshGeometryNode = IndexedFaceSetNode | IndexedTriangleSetNode | TriangleSetNode | ElevationGridNode | ExtrusionNode;
-export type GeometryNode = PrimitiveNode | MeshGeometryNode;
+/** 11.4.4 IndexedLineSet: polylines through coord's points, split at −1 in coordIndex. */
+export interface IndexedLineSetNode extends NodeBase {
+  nodeType: 'IndexedLineSet';
+  color: ColorNode | ColorRGBANode | null;
+  coord: CoordinateNode | null;
+  colorIndex: number[];
+  colorPerVertex: boolean;
+  coordIndex: number[];
+}
+
+/** 11.4.6 LineSet: polylines of vertexCount[i] consecutive points each. */
+export interface LineSetNode extends NodeBase {
+  nodeType: 'LineSet';
+  color: ColorNode | ColorRGBANode | null;
+  coord: CoordinateNode | null;
+  vertexCount: number[];
+}
+
+/** 11.4.7 PointSet: a dot at each of coord's points. */
+export interface PointSetNode extends NodeBase {
+  nodeType: 'PointSet';
+  color: ColorNode | ColorRGBANode | null;
+  coord: CoordinateNode | null;
+}
+
+/** Geometry drawn as strokes and dots, unlit (11.4.4, 11.4.6, 11.4.7). */
+export type StrokeGeometryNode = IndexedLineSetNode | LineSetNode | PointSetNode;
+export type GeometryNode = PrimitiveNode | MeshGeometryNode | StrokeGeometryNode;
 /** Nodes that feed a mesh geometry node its per-vertex data. */
 export type VertexDataNode = CoordinateNode | ColorNode | ColorRGBANode | NormalNode;
 export type GroupingNode = GroupNode | TransformNode | StaticGroupNode | SwitchNode | CollisionNode | AnchorNode | LODNode | BillboardNode;
@@ -395,7 +437,7 @@ export type ChildNode =
   | GroupingNode | InlineNode | ShapeNode | ViewpointNode | NavigationInfoNode | FogNode | BackgroundNode
   | DirectionalLightNode | PointLightNode | SpotLightNode | WorldInfoNode;
 export type X3DNode =
-  | ChildNode | AppearanceNode | MaterialNode | FillPropertiesNode | LinePropertiesNode | GeometryNode | VertexDataNode;
+  | ChildNode | AppearanceNode | MaterialNode | FillPropertiesNode | LinePropertiesNode | PointPropertiesNode | GeometryNode | VertexDataNode;
 
 export type WarningCode =
   | 'unknown-node'        // not an X3D node at all

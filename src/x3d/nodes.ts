@@ -9,12 +9,13 @@
 import type { FieldType, FieldValue, Range } from './fields.js';
 import type { X3DNode } from './graph.js';
 import { checkMeshGeometry, type NodeIssue } from './indices.js';
+import { checkStrokes } from './strokes.js';
 import { X3D4_NODES } from './x3d4-nodes.js';
 import { urlKind } from './urls.js';
 
 /** Which SFNode/MFNode fields a node may be put into. */
 export type NodeKind =
-  | 'child' | 'geometry' | 'appearance' | 'material' | 'fillProperties' | 'lineProperties' | 'metadata'
+  | 'child' | 'geometry' | 'appearance' | 'material' | 'fillProperties' | 'lineProperties' | 'pointProperties' | 'metadata'
   | 'coordinate' | 'color' | 'normal' | 'texCoord';
 
 export interface FieldSpec {
@@ -224,6 +225,7 @@ const TABLE: readonly NodeSpec[] = [
   {
     name: 'Appearance', kind: 'appearance', containerField: 'appearance', fields: [
       metadata, node('fillProperties', 'fillProperties'), node('lineProperties', 'lineProperties'), node('material', 'material'),
+      node('pointProperties', 'pointProperties'),
     ],
   },
   // 12.4.2 (hatchStyle: any value of the International Register of Graphical
@@ -237,13 +239,23 @@ const TABLE: readonly NodeSpec[] = [
       f('hatchStyle', 'SFInt32', 1, NON_NEGATIVE_INDEX),
     ],
   },
-  // 12.4.3 (x3d-svg draws no line geometry yet: the fields set the outlines of the pen-and-ink style)
+  // 12.4.3 (line geometry's width and dashes; in the pen-and-ink style, also a shape's outlines)
   {
     name: 'LineProperties', kind: 'lineProperties', containerField: 'lineProperties', fields: [
       metadata,
       f('applied', 'SFBool', true),
       f('linetype', 'SFInt32', 1, { min: 1, max: Infinity }),
       f('linewidthScaleFactor', 'SFFloat', 0),
+    ],
+  },
+  // 12.4.6 (X3D 4)
+  {
+    name: 'PointProperties', kind: 'pointProperties', containerField: 'pointProperties', fields: [
+      metadata,
+      f('attenuation', 'SFVec3f', [1, 0, 0], NON_NEGATIVE),
+      f('pointSizeMaxValue', 'SFFloat', 1, NON_NEGATIVE),
+      f('pointSizeMinValue', 'SFFloat', 1, NON_NEGATIVE),
+      f('pointSizeScaleFactor', 'SFFloat', 1, NON_NEGATIVE),
     ],
   },
   // 12.4.4
@@ -319,6 +331,23 @@ const TABLE: readonly NodeSpec[] = [
   {
     name: 'TriangleSet', kind: 'geometry', containerField: 'geometry', check, fields: [
       metadata, ...meshNodes, node('coord', 'coordinate'), ...meshFlags,
+    ],
+  },
+  // 11.4.4, 11.4.6, 11.4.7: lines and points (their fogCoord and attrib fields take nodes not in this table)
+  {
+    name: 'IndexedLineSet', kind: 'geometry', containerField: 'geometry', check: checkStrokes, fields: [
+      metadata, node('color', 'color'), node('coord', 'coordinate'),
+      entries('colorIndex'), f('colorPerVertex', 'SFBool', true), entries('coordIndex'),
+    ],
+  },
+  {
+    name: 'LineSet', kind: 'geometry', containerField: 'geometry', check: checkStrokes, fields: [
+      metadata, node('color', 'color'), node('coord', 'coordinate'), f('vertexCount', 'MFInt32', [], ANY),
+    ],
+  },
+  {
+    name: 'PointSet', kind: 'geometry', containerField: 'geometry', check: checkStrokes, fields: [
+      metadata, node('color', 'color'), node('coord', 'coordinate'),
     ],
   },
   // 11.4 (Coordinate, Color, ColorRGBA, Normal)

@@ -212,3 +212,71 @@ export function idDifference(reference, drawn, width, height, alt = null) {
   }
   return { covered, wrong, interior };
 }
+
+/**
+ * The faces a z-buffer would draw (as zbufferIds: the renderer's meshes,
+ * its own back-face test and near-plane cut), as screen triangles with 1/W
+ * at each corner: x0 y0 iw0 x1 y1 iw1 x2 y2 iw2 each.
+ */
+export function screenTriangles(state, renderer, view) {
+  const out = [];
+  const m = view.viewProjection;
+  for (const s of state.shapes) {
+    const mesh = renderer.meshOf(s.id);
+    if (!s.drawable || !mesh) continue;
+    const o = s.object, inv = s.inverse, e = view.eye;
+    const ex = inv[0] * e[0] + inv[4] * e[1] + inv[8] * e[2] + inv[12];
+    const ey = inv[1] * e[0] + inv[5] * e[1] + inv[9] * e[2] + inv[13];
+    const ez = inv[2] * e[0] + inv[6] * e[1] + inv[10] * e[2] + inv[14];
+    for (let f = 0; f < mesh.faceCount; f++) {
+      const pl = mesh.facePlanes;
+      const facing = pl[f * 4] * ex + pl[f * 4 + 1] * ey + pl[f * 4 + 2] * ez - pl[f * 4 + 3] > 0;
+      if (!facing && s.geometry.solid) continue;
+      let poly = [];
+      for (let k = mesh.faceStart[f]; k < mesh.faceStart[f + 1]; k++) {
+        const v = mesh.indices[k] * 3;
+        const x = mesh.positions[v], y = mesh.positions[v + 1], z = mesh.positions[v + 2];
+        const wx = o[0] * x + o[4] * y + o[8] * z + o[12], wy = o[1] * x + o[5] * y + o[9] * z + o[13], wz = o[2] * x + o[6] * y + o[10] * z + o[14];
+        poly.push([m[0] * wx + m[4] * wy + m[8] * wz + m[12], m[1] * wx + m[5] * wy + m[9] * wz + m[13], m[3] * wx + m[7] * wy + m[11] * wz + m[15]]);
+      }
+      const cut = [];
+      for (let i = 0; i < poly.length; i++) {
+        const p = poly[(i + poly.length - 1) % poly.length], c = poly[i];
+        const dp = p[2] - view.near, dc = c[2] - view.near;
+        if ((dp >= 0) !== (dc >= 0)) {
+          const t = dp / (dp - dc);
+          cut.push([p[0] + t * (c[0] - p[0]), p[1] + t * (c[1] - p[1]), p[2] + t * (c[2] - p[2])]);
+        }
+        if (dc >= 0) cut.push(c);
+      }
+      poly = cut;
+      for (let k = 1; k + 1 < poly.length; k++) {
+        out.push([poly[0], poly[k], poly[k + 1]].flatMap((q) => [q[0] / q[2], q[1] / q[2], 1 / q[2]]));
+      }
+    }
+  }
+  return out;
+}
+
+/**
+ * 1/W of the nearest face at screen point (x, y), by testing every triangle
+ * (0: none), and whether the point lies within `edge` px of a triangle's
+ * side (where a sample is ambiguous).
+ */
+export function nearestAt(triangles, x, y, edge = 1e-3) {
+  let best = 0, nearEdge = false;
+  for (const t of triangles) {
+    const [x0, y0, w0, x1, y1, w1, x2, y2, w2] = t;
+    const area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
+    if (!(Math.abs(area) > 0)) continue;
+    const l0 = ((x1 - x) * (y2 - y) - (y1 - y) * (x2 - x)) / area;
+    const l1 = ((x2 - x) * (y0 - y) - (y2 - y) * (x0 - x)) / area;
+    const l2 = 1 - l0 - l1;
+    // distance to each side in px: barycentric × twice the area over the side's length
+    const d = [l0 * Math.abs(area) / Math.hypot(x2 - x1, y2 - y1), l1 * Math.abs(area) / Math.hypot(x0 - x2, y0 - y2), l2 * Math.abs(area) / Math.hypot(x1 - x0, y1 - y0)];
+    if (d.some((v) => Math.abs(v) < edge)) nearEdge = true;
+    if (l0 < 0 || l1 < 0 || l2 < 0) continue;
+    best = Math.max(best, l0 * w0 + l1 * w1 + l2 * w2);
+  }
+  return { iw: best, nearEdge };
+}

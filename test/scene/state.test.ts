@@ -133,7 +133,7 @@ describe('SceneState', () => {
       // a style x3d-svg does not draw is drawn as 1
       { filled: true, hatched: false, hatchColor: [1, 1, 1], hatchStyle: 1, given: true },
     ]);
-    expect(s.shapes.map((i) => ({ ...i.line }))).toEqual([
+    expect(s.shapes.map(({ line: { applied, linetype, widthScale, given } }) => ({ applied, linetype, widthScale, given }))).toEqual([
       { applied: false, linetype: 1, widthScale: 1, given: false },
       { applied: false, linetype: 1, widthScale: 1, given: false },
       // linewidthScaleFactor 0 (the default) and below: the thinnest line

@@ -1,0 +1,63 @@
+/**
+ * The frame's lines and dots in a live <svg>: one <path> per stroke style
+ * (pipeline/strokes.ts), in a group over the polygons. Paths are pooled
+ * like the polygons' elements: path i shows the frame's style i, each
+ * attribute set only when its text changes, spare paths hidden.
+ */
+
+import type { Strokes } from '../pipeline/strokes.js';
+import { strokePaint, strokePath } from './format.js';
+
+const SVG_NS = 'http://www.w3.org/2000/svg';
+/** Every paint attribute a stroke path may carry. */
+const PAINT = ['fill', 'fill-opacity', 'stroke', 'stroke-width', 'stroke-opacity', 'stroke-dasharray', 'stroke-linecap', 'stroke-linejoin'];
+
+export class StrokeLayer {
+  readonly group: SVGGElement;
+  private readonly paths: SVGPathElement[] = [];
+  /** Per path: its last d, and its last paint as one text. */
+  private readonly ds: string[] = [];
+  private readonly paints: string[] = [];
+  private readonly hidden: boolean[] = [];
+
+  constructor(doc: Document) {
+    this.group = doc.createElementNS(SVG_NS, 'g') as SVGGElement;
+    this.group.setAttribute('class', 'strokes');
+  }
+
+  /** Writes the strokes; returns how many attributes changed. */
+  write(s: Strokes, precision: number): number {
+    let written = 0, used = 0;
+    for (let k = 0; k < s.styles; k++) {
+      if (s.styleStart[k + 1] === s.styleStart[k]) continue;
+      const i = used++;
+      let el = this.paths[i];
+      if (!el) {
+        el = this.group.ownerDocument.createElementNS(SVG_NS, 'path') as SVGPathElement;
+        this.group.appendChild(el);
+        this.paths.push(el);
+        this.ds.push('');
+        this.paints.push('');
+        this.hidden.push(false);
+      }
+      if (this.hidden[i]) { el.removeAttribute('display'); this.hidden[i] = false; written++; }
+      const d = strokePath(s, k, precision);
+      if (d !== this.ds[i]) { el.setAttribute('d', d); this.ds[i] = d; written++; }
+      const paint = strokePaint(s, k);
+      const key = paint.map(([n, v]) => `${n}=${v}`).join(';');
+      if (key !== this.paints[i]) {
+        for (const name of PAINT) if (!paint.some(([n]) => n === name)) el.removeAttribute(name);
+        for (const [n, v] of paint) el.setAttribute(n, v);
+        this.paints[i] = key;
+        written++;
+      }
+    }
+    for (let i = used; i < this.paths.length; i++) {
+      if (this.hidden[i]) continue;
+      this.paths[i]!.setAttribute('display', 'none');
+      this.hidden[i] = true;
+      written++;
+    }
+    return written;
+  }
+}
