@@ -25,6 +25,11 @@
  * back with glPolygonOffset. ε = 2⁻¹² (0.024 % of the depth: 2.4 mm at
  * 10 m).
  *
+ * A polygon hides by its convex hull on screen: the frame's polygons are
+ * convex faces, widened at shared edges by the seam overlap's wedges
+ * (faces/seams.ts), which the hull covers, so a line is hidden at most the
+ * seam overlap (0.5 px by default) past a face's true edge.
+ *
  * Polygons are binned in a grid of screen cells; a segment visits the
  * cells it crosses (Amanatides & Woo's traversal) and tests the polygons
  * binned there, each once.
@@ -43,14 +48,16 @@ const PER_CELL = 4;
 const ENTRIES_PER_POLYGON = 16;
 
 export class Hiders {
-  /** Polygons that can hide: their frame index, g (3) and k, and the orientation of their outline. */
+  /** Polygons that can hide: g (3) and k of each one's plane. */
   count = 0;
-  private poly = new Uint32Array(256);
   private plane = new Float64Array(1024);
-  private sense = new Float64Array(256);
   /** Opacity of the polygon: 1 hides, less lets the line show through dimmed. */
   private alpha = new Float32Array(256);
   private box = new Float64Array(1024);
+  /** Each hider's convex hull on screen, counter-clockwise as x y pairs: hider q's are outline[outlineStart[q] … outlineStart[q + 1]). */
+  private outline = new Float64Array(1024);
+  private outlineStart = new Uint32Array(257);
+  private sortBuf = new Uint32Array(64);
   /** The grid: cells × rows of `cell` px; polygons of cell c are cellItems[cellStart[c] … cellStart[c + 1]). */
   private cell = 1;
   private cols = 0;
@@ -59,7 +66,6 @@ export class Hiders {
   private cellItems = new Uint32Array(256);
   private stamp = new Uint32Array(256);
   private visit = 0;
-  private frame: Frame | null = null;
   /** Per shape id: the frame's pixel matrix inverse-transposed (3 × 3) and the translation m, stamped with the build. */
   private shapeStamp = new Uint32Array(16);
   private shapeMap = new Float64Array(16 * 12);
@@ -74,19 +80,19 @@ export class Hiders {
    * (not the sky, not hatching alone), each with its plane in pixel space.
    */
   build(frame: Frame, view: View, shapes: readonly ShapeInstance[], meshes: readonly (Mesh | null)[]): void {
-    this.frame = frame;
     this.builds++;
     this.tests = 0;
     this.shapeStamp = room(this.shapeStamp, shapes.length);
     if (this.shapeStamp.length * 12 > this.shapeMap.length) this.shapeMap = new Float64Array(this.shapeStamp.length * 12);
     const n = frame.count;
-    this.poly = room(this.poly, n);
     this.plane = room(this.plane, n * 4);
-    this.sense = room(this.sense, n);
     this.alpha = room(this.alpha, n);
     this.box = room(this.box, n * 4);
-    let h = 0;
+    let h = 0, o = 0;
     const xy = frame.xy, start = frame.start;
+    this.outlineStart = room(this.outlineStart, n + 1);
+    this.outline = room(this.outline, start[n]! * 2);
+    this.outlineStart[0] = 0;
     for (let p = 0; p < n; p++) {
       const id = frame.shape[p]!;
       if (id < 0 || frame.paint[p] === 2 || !(frame.alpha[p]! > 0)) continue;
@@ -100,23 +106,22 @@ export class Hiders {
       const gw = M[map + 6]! * nx + M[map + 7]! * ny + M[map + 8]! * nz;
       const k = d + gx * M[map + 9]! + gy * M[map + 10]! + gw * M[map + 11]!;
       if (!(Math.abs(k) > 0) || !Number.isFinite(k)) continue;
-      // outline orientation and screen box
+      // the outline's hull and its screen box
       const a = start[p]!, b = start[p + 1]!;
       if (b - a < 3) continue;
-      let area = 0, x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-      for (let i = a; i < b; i++) {
-        const j = i + 1 < b ? i + 1 : a;
-        const x = xy[i * 2]!, y = xy[i * 2 + 1]!;
-        area += x * xy[j * 2 + 1]! - xy[j * 2]! * y;
+      const m = this.hull(xy, a, b, o);
+      if (m < 3) continue;
+      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+      for (let i = o; i < o + m; i++) {
+        const x = this.outline[i * 2]!, y = this.outline[i * 2 + 1]!;
         if (x < x0) x0 = x;
         if (x > x1) x1 = x;
         if (y < y0) y0 = y;
         if (y > y1) y1 = y;
       }
-      if (area === 0) continue;
-      this.poly[h] = p;
+      o += m;
+      this.outlineStart[h + 1] = o;
       this.plane[h * 4] = gx; this.plane[h * 4 + 1] = gy; this.plane[h * 4 + 2] = gw; this.plane[h * 4 + 3] = k;
-      this.sense[h] = area > 0 ? 1 : -1;
       this.alpha[h] = frame.alpha[p]!;
       this.box[h * 4] = x0; this.box[h * 4 + 1] = y0; this.box[h * 4 + 2] = x1; this.box[h * 4 + 3] = y1;
       h++;
@@ -126,6 +131,42 @@ export class Hiders {
     this.stamp = room(this.stamp, h);
     this.stamp.fill(0, 0, h);
     this.visit = 0;
+  }
+
+  /**
+   * The convex hull of vertices a … b − 1 of xy (Andrew's monotone chain),
+   * written at outline[o …] with positive signed area; returns its corners.
+   */
+  private hull(xy: Float64Array, a: number, b: number, o: number): number {
+    const n = b - a;
+    this.sortBuf = room(this.sortBuf, n);
+    const idx = this.sortBuf;
+    for (let i = 0; i < n; i++) idx[i] = a + i;
+    // by x, then y (insertion sort: faces have few corners)
+    for (let i = 1; i < n; i++) {
+      const v = idx[i]!, vx = xy[v * 2]!, vy = xy[v * 2 + 1]!;
+      let j = i - 1;
+      while (j >= 0 && (xy[idx[j]! * 2]! > vx || (xy[idx[j]! * 2]! === vx && xy[idx[j]! * 2 + 1]! > vy))) { idx[j + 1] = idx[j]!; j--; }
+      idx[j + 1] = v;
+    }
+    const out = this.outline;
+    let m = 0;
+    const cross = (i: number, j: number, v: number): number => {
+      const ox = out[(o + i) * 2]!, oy = out[(o + i) * 2 + 1]!;
+      return (out[(o + j) * 2]! - ox) * (xy[v * 2 + 1]! - oy) - (out[(o + j) * 2 + 1]! - oy) * (xy[v * 2]! - ox);
+    };
+    const push = (v: number): void => { out[(o + m) * 2] = xy[v * 2]!; out[(o + m) * 2 + 1] = xy[v * 2 + 1]!; m++; };
+    // lower chain, then upper; a corner that does not turn left is dropped
+    for (let i = 0; i < n; i++) {
+      while (m >= 2 && cross(m - 2, m - 1, idx[i]!) <= 0) m--;
+      push(idx[i]!);
+    }
+    const lower = m + 1;
+    for (let i = n - 2; i >= 0; i--) {
+      while (m >= lower && cross(m - 2, m - 1, idx[i]!) <= 0) m--;
+      push(idx[i]!);
+    }
+    return m - 1; // the last repeats the first
   }
 
   /** Shape s's pixel map inverse-transposed and its translation, at an offset into shapeMap (computed once per build). */
@@ -211,11 +252,11 @@ export class Hiders {
   ): number {
     if (this.count === 0) return 0;
     const found = this.gather(sx0, sy0, sx1, sy1);
-    const xy = this.frame!.xy, start = this.frame!.start;
+    const xy = this.outline, start = this.outlineStart;
     let n = 0;
     this.tests += found;
     for (let i = 0; i < found; i++) {
-      const q = this.candidates[i]!, p = this.poly[q]!;
+      const q = this.candidates[i]!;
       let lo = t0, hi = t1;
       // behind the plane
       const P = this.plane, gx = P[q * 4]!, gy = P[q * 4 + 1]!, gw = P[q * 4 + 2]!, k = P[q * 4 + 3]!;
@@ -224,12 +265,12 @@ export class Hiders {
       lo = keep(da, db, lo, hi); hi = _hi;
       if (!(lo < hi)) continue;
       // inside each edge
-      const a = start[p]!, b = start[p + 1]!, s = this.sense[q]!;
+      const a = start[q]!, b = start[q + 1]!;
       for (let v = a; v < b && lo < hi; v++) {
         const w = v + 1 < b ? v + 1 : a;
         const x0 = xy[v * 2]!, y0 = xy[v * 2 + 1]!, ex = xy[w * 2]! - x0, ey = xy[w * 2 + 1]! - y0;
-        const ea = s * (ex * (ay - y0 * aw) - ey * (ax - x0 * aw));
-        const eb = s * (ex * (by - y0 * bw) - ey * (bx - x0 * bw));
+        const ea = ex * (ay - y0 * aw) - ey * (ax - x0 * aw);
+        const eb = ex * (by - y0 * bw) - ey * (bx - x0 * bw);
         lo = keep(ea, eb, lo, hi); hi = _hi;
       }
       if (!(lo < hi)) continue;
@@ -242,20 +283,20 @@ export class Hiders {
   coverDot(x: number, y: number, w: number, sx: number, sy: number): number {
     if (this.count === 0) return 0;
     const found = this.gather(sx, sy, sx, sy);
-    const xy = this.frame!.xy, start = this.frame!.start;
+    const xy = this.outline, start = this.outlineStart;
     let through = 1;
     this.tests += found;
     for (let i = 0; i < found && through > 0; i++) {
-      const q = this.candidates[i]!, p = this.poly[q]!;
+      const q = this.candidates[i]!;
       const P = this.plane, k = P[q * 4 + 3]!;
       const sk = k > 0 ? 1 : -1;
       if (!(sk * ((1 - OFFSET) * (P[q * 4]! * x + P[q * 4 + 1]! * y + P[q * 4 + 2]! * w) - k) > 0)) continue;
-      const a = start[p]!, b = start[p + 1]!, s = this.sense[q]!;
+      const a = start[q]!, b = start[q + 1]!;
       let inside = true;
       for (let v = a; v < b && inside; v++) {
         const u = v + 1 < b ? v + 1 : a;
         const x0 = xy[v * 2]!, y0 = xy[v * 2 + 1]!;
-        inside = s * ((xy[u * 2]! - x0) * (sy - y0) - (xy[u * 2 + 1]! - y0) * (sx - x0)) >= 0;
+        inside = (xy[u * 2]! - x0) * (sy - y0) - (xy[u * 2 + 1]! - y0) * (sx - x0) >= 0;
       }
       if (inside) through *= 1 - this.alpha[q]!;
     }

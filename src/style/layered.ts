@@ -25,8 +25,7 @@ export class LayeredWriter implements PictureWriter {
   private readonly strokes: StrokeLayer;
   constructor(svg: SVGSVGElement) {
     this.dom = new PathsDomWriter(svg);
-    this.strokes = new StrokeLayer(svg.ownerDocument);
-    svg.append(this.strokes.group);
+    this.strokes = new StrokeLayer(svg);
   }
 
   write(p: Picture, precision: number, background: string | null, title: string): number {

@@ -95,8 +95,8 @@ export class SvgDomWriter {
     this.defs = doc.createElementNS(SVG_NS, 'defs') as SVGDefsElement;
     // a number per writer, and a random part for writers from other copies of this module on the page
     this.idPrefix = `x3dsvg${PAGE_TAG}${++writers}-g`;
-    this.strokes = new StrokeLayer(doc);
-    svg.append(this.chrome.titleEl, this.defs, this.chrome.backgroundEl, this.group, this.strokes.group);
+    this.strokes = new StrokeLayer(svg);
+    svg.append(this.chrome.titleEl, this.defs, this.chrome.backgroundEl, this.group);
   }
 
   /** Writes the frame; returns how many attributes it changed. */

@@ -2,7 +2,9 @@
  * The frame's lines and dots in a live <svg>: one <path> per stroke style
  * (pipeline/strokes.ts), in a group over the polygons. Paths are pooled
  * like the polygons' elements: path i shows the frame's style i, each
- * attribute set only when its text changes, spare paths hidden.
+ * attribute set only when its text changes, spare paths hidden. The group
+ * joins the <svg> (last, over what is there) with the first frame that
+ * has strokes, so a picture without lines keeps the document it had.
  */
 
 import type { Strokes } from '../pipeline/strokes.js';
@@ -20,14 +22,16 @@ export class StrokeLayer {
   private readonly paints: string[] = [];
   private readonly hidden: boolean[] = [];
 
-  constructor(doc: Document) {
-    this.group = doc.createElementNS(SVG_NS, 'g') as SVGGElement;
+  constructor(private readonly svg: SVGSVGElement) {
+    this.group = svg.ownerDocument.createElementNS(SVG_NS, 'g') as SVGGElement;
     this.group.setAttribute('class', 'strokes');
   }
 
   /** Writes the strokes; returns how many attributes changed. */
   write(s: Strokes, precision: number): number {
     let written = 0, used = 0;
+    if (s.styles === 0 && this.paths.length === 0) return 0;
+    if (!this.group.parentNode) this.svg.append(this.group);
     for (let k = 0; k < s.styles; k++) {
       if (s.styleStart[k + 1] === s.styleStart[k]) continue;
       const i = used++;

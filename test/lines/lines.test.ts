@@ -40,6 +40,21 @@ function spans(s: Strokes, id: number): number[][] {
   return out;
 }
 
+/** Whether some polygon of the frame covers screen point (x, y) (vertical line: y varies), by the nonzero rule. */
+function frameCovers(frame: { count: number; start: Uint32Array; xy: Float64Array }, y: number, x: number): boolean {
+  for (let p = 0; p < frame.count; p++) {
+    let winding = 0;
+    for (let k = frame.start[p]!, b = frame.start[p + 1]!; k < b; k++) {
+      const j = k + 1 < b ? k + 1 : frame.start[p]!;
+      const ax = frame.xy[k * 2]!, ay = frame.xy[k * 2 + 1]!, bx = frame.xy[j * 2]!, by = frame.xy[j * 2 + 1]!;
+      const side = (bx - ax) * (y - ay) - (x - ax) * (by - ay);
+      if (ay <= y) { if (by > y && side > 0) winding++; } else if (by <= y && side < 0) winding--;
+    }
+    if (winding !== 0) return true;
+  }
+  return false;
+}
+
 const node = (scene: string): StrokeGeometryNode => {
   const parsed = parseX3D(x3d(`<Shape>${scene}</Shape>`));
   const shape = parsed.children[0] as { geometry: StrokeGeometryNode };
@@ -119,6 +134,19 @@ describe('the line stage', () => {
     expect(length(draw(`${QUAD(0)}${outline(-0.01)}`).strokes)).toBe(0);
     // 1e-4 of the depth behind: inside the offset (2⁻¹² ≈ 2.4e-4), still drawn
     expect(length(draw(`${QUAD(0)}${outline(-1e-3)}`).strokes)).toBeCloseTo(4 * F * 1 / 10.001, 6);
+  });
+
+  it('faces drawn with the seam overlap (their outlines not convex) still hide all they cover', () => {
+    // the vertical line at x = −3.5, z = −2.5 passes behind the box; Gouraud faces with seam wedges hide it as one
+    const { strokes, frame } = draw(`<Viewpoint position="6.5 4 9" orientation="-0.52 0.84 0.17 0.7"/>
+      <Transform translation="-1.2 0 0"><Shape><Appearance><Material/></Appearance><Box size="1.6 1.6 1.6"/></Shape></Transform>
+      <Shape><IndexedLineSet coordIndex="0 1"><Coordinate point="-3.5 -1.6 -2.5 -3.5 2.5 -2.5"/></IndexedLineSet></Shape>`, {}, 640, 480);
+    expect(frame.start[1]! - frame.start[0]!).toBeGreaterThan(4); // a face with wedges
+    // one part below the box and one above: the box covers the line from where it enters its outline to where it leaves
+    const p = pieces(strokes, 1);
+    expect(p.length).toBeLessThanOrEqual(2);
+    const covered = frameCovers(frame, (p[0]![1]! + p[0]![3]!) / 2, p[0]![0]!);
+    expect(covered).toBe(false);
   });
 
   it('is clipped at the near plane, with every coordinate finite, and culled whole outside the view', () => {

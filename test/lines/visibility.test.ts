@@ -40,13 +40,15 @@ function sceneOf(solids: Solid[], segments: number[][], e: number[]): string {
  * Every sample along each segment is drawn exactly where no face is nearer
  * (the polygon offset aside): the reference casts each sample's ray against
  * every triangle of every face the renderer tessellated, with no grid, no
- * intervals and no order. Samples within 10⁻³ px of a triangle's side, or
+ * intervals and no order. Samples within 0.6 px of a triangle's side (the
+ * seam overlap widens faces by 0.5 px), or
  * whose nearest face is within 10⁻³ of their depth, are ambiguous and not
  * counted.
  */
 function check(solids: Solid[], segments: number[][], e: number[]): void {
   const state = new SceneState(parseX3D(sceneOf(solids, segments, e)));
-  const renderer = new Renderer(state, { seamOverlap: 0, tessellation: { segments: 10 } });
+  // with the seam overlap (0.5 px), as drawn by default: a face hides by its hull, up to 0.5 px past its edges
+  const renderer = new Renderer(state, { tessellation: { segments: 10 } });
   const camera = cameraFor(state);
   renderer.render(camera, W, H);
   const view = new View();
@@ -70,7 +72,7 @@ function check(solids: Solid[], segments: number[][], e: number[]): void {
       const [ax, ay] = screen(t + 1e-3);
       if (Math.hypot(ax - sx, ay - sy) < 1e-4) continue;
       if (sx < 1 || sx > W - 1 || sy < 1 || sy > H - 1) continue;
-      const near = nearestAt(tris, sx, sy);
+      const near = nearestAt(tris, sx, sy, 0.6);
       const ratio = near.iw * Wd; // > 1: a face is nearer
       if (near.nearEdge || Math.abs(ratio - 1) < 1e-3) continue;
       const hidden = ratio > 1;
