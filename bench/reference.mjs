@@ -171,6 +171,70 @@ for (const [name, text] of Object.entries(BACKGROUNDS)) {
   skies.push({ name, oursFormula: whole(ours, formula), oursXite: whole(ours, xite), xiteFormula: whole(xite, formula) });
 }
 
+// Lines and points: where the lit pixels of one picture lie from those of the other
+const LINE_SCENES = [
+  ['../shared/conformance/Geometry/IndexedLineSet/default_LineSet.x3d', 'IndexedLineSet/default_LineSet.x3d'],
+  ['../shared/conformance/Geometry/IndexedLineSet/colorIndex_color.x3d', 'IndexedLineSet/colorIndex_color.x3d'],
+  ['../shared/conformance/Geometry/PointSet/mixcolors.x3d', 'PointSet/mixcolors.x3d'],
+  ['scenes/lines.x3d', 'lines.x3d'],
+];
+const strokes = [];
+for (const [path, name] of LINE_SCENES) {
+  let text;
+  try { text = readFileSync(path, 'utf8'); } catch { continue; } // no conformance scenes here
+  text = text.replace(/<Background[^>]*\/>/g, ''); // on black, so lit pixels are what is drawn
+  const url = `/.bench-tmp/lines-${strokes.length}.x3d`;
+  writeFileSync(`.${url}`, text);
+  await page.evaluate(async (u) => {
+    const canvas = document.getElementById('xite');
+    await canvas.browser.loadURL(new X3D.MFString(u));
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+  }, url);
+  await page.waitForTimeout(300);
+  const xite = decode(await page.locator('#xite').screenshot());
+  await page.evaluate(([t, w, h]) => {
+    document.getElementById('ours').innerHTML = X3DSVG.renderToString(t, { width: w, height: h });
+  }, [text, W, H]);
+  const ours = decode(await page.locator('#ours svg').screenshot());
+  strokes.push({ name, reach: reach(ours, xite), colour: differ(ours, xite) });
+}
+
+/**
+ * Lit pixels (not black) of each picture against the other's: the mean
+ * distance in px from a lit pixel to the nearest lit pixel of the other
+ * picture, both ways averaged, and the share farther than 1.5 px.
+ */
+function reach(a, b) {
+  const lit = (p) => Uint8Array.from({ length: W * H }, (_, i) => (p[i * 4] > 24 || p[i * 4 + 1] > 24 || p[i * 4 + 2] > 24 ? 1 : 0));
+  const la = lit(a), lb = lit(b);
+  const dist = (mask) => {
+    // two-pass chamfer distance (3-4), in px
+    const d = new Float64Array(W * H).fill(1e9);
+    for (let i = 0; i < W * H; i++) if (mask[i]) d[i] = 0;
+    const at = (x, y) => d[y * W + x];
+    for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) {
+      let v = d[y * W + x];
+      if (x > 0) v = Math.min(v, at(x - 1, y) + 1);
+      if (y > 0) v = Math.min(v, at(x, y - 1) + 1, x > 0 ? at(x - 1, y - 1) + 1.414 : 1e9, x + 1 < W ? at(x + 1, y - 1) + 1.414 : 1e9);
+      d[y * W + x] = v;
+    }
+    for (let y = H - 1; y >= 0; y--) for (let x = W - 1; x >= 0; x--) {
+      let v = d[y * W + x];
+      if (x + 1 < W) v = Math.min(v, at(x + 1, y) + 1);
+      if (y + 1 < H) v = Math.min(v, at(x, y + 1) + 1, x + 1 < W ? at(x + 1, y + 1) + 1.414 : 1e9, x > 0 ? at(x - 1, y + 1) + 1.414 : 1e9);
+      d[y * W + x] = v;
+    }
+    return d;
+  };
+  const da = dist(la), db = dist(lb);
+  let sum = 0, far = 0, n = 0;
+  for (let i = 0; i < W * H; i++) {
+    if (la[i]) { n++; sum += db[i]; if (db[i] > 1.5) far++; }
+    if (lb[i]) { n++; sum += da[i]; if (da[i] > 1.5) far++; }
+  }
+  return { mean: n ? sum / n : 0, far: n ? far / n : 0 };
+}
+
 const version = browser.version();
 await browser.close();
 await site.close();
@@ -192,6 +256,14 @@ const lines = [
   '| view | x3d-svg vs formula | x3d-svg vs X_ITE | X_ITE vs formula |',
   '|---|---:|---:|---:|',
   ...skies.map((r) => `| ${r.name} | ${cell(r.oursFormula)} | ${cell(r.oursXite)} | ${cell(r.xiteFormula)} |`),
+  '',
+  'Lines and points (conformance scenes with no faces, and lines.x3d, its Background left out, with lines among faces), x3d-svg against X_ITE. Lit pixels: any channel above 24.',
+  'Reach: mean distance (px) from a lit pixel of one picture to the nearest lit pixel of the other, both ways / share farther than 1.5 px.',
+  'Colour: mean |ΔRGB| over pixels either picture covers / share covered by only one (thin strokes anti-alias differently, so this share is large).',
+  '',
+  '| scene | reach | colour |',
+  '|---|---:|---:|',
+  ...strokes.map((r) => `| ${r.name} | ${r.reach.mean.toFixed(2)} px / ${(r.reach.far * 100).toFixed(2)} % | ${cell(r.colour)} |`),
 ];
 const text = lines.join('\n');
 console.log(text);

@@ -33,7 +33,7 @@ import { resolveStrokes, type ResolvedStrokes } from '../x3d/strokes.js';
 import { Hiders, Intervals, keep, keptHi } from './hide.js';
 
 /** Polygon–segment tests per frame; past it the remaining lines are drawn whole, over the faces (FrameStats.strokesUnhidden). */
-export const TEST_BUDGET = 5e7;
+export const TEST_BUDGET = 1e7;
 /** A segment is cut into at most this many pieces of one colour. */
 const MAX_BANDS = 64;
 

@@ -43,8 +43,8 @@ import type { ShapeInstance } from '../scene/state.js';
 
 export const OFFSET = 2 ** -12;
 
-/** Grid cells: about this many polygons per cell, and at most this many cell entries per polygon in all (cells grow past it). */
-const PER_CELL = 4;
+/** Grid cells: PER_CELL times a polygon's mean box in area, and at most ENTRIES_PER_POLYGON cell entries per polygon in all (cells grow past it). */
+const PER_CELL = 2;
 const ENTRIES_PER_POLYGON = 16;
 
 export class Hiders {
@@ -192,8 +192,11 @@ export class Hiders {
 
   /** The grid: square cells sized for about PER_CELL polygons each, coarser while the entries would pass their budget. */
   private bin(width: number, height: number): void {
-    const h = this.count;
-    let cell = Math.max(8, Math.ceil(Math.sqrt((width * height * PER_CELL) / Math.max(1, h))));
+    const h = this.count, box = this.box;
+    // cells sized for the polygons' own mean box (faces crowd where the scene is, not over the whole picture)
+    let area = 0;
+    for (let q = 0; q < h; q++) area += Math.max(1, box[q * 4 + 2]! - box[q * 4]!) * Math.max(1, box[q * 4 + 3]! - box[q * 4 + 1]!);
+    let cell = Math.max(4, Math.ceil(Math.sqrt((area / Math.max(1, h)) * PER_CELL)));
     let cols = 0, rows = 0, entries = 0;
     for (;;) {
       cols = Math.max(1, Math.ceil(width / cell));
@@ -252,30 +255,42 @@ export class Hiders {
   ): number {
     if (this.count === 0) return 0;
     const found = this.gather(sx0, sy0, sx1, sy1);
-    const xy = this.outline, start = this.outlineStart;
-    let n = 0;
-    this.tests += found;
+    const xy = this.outline, start = this.outlineStart, box = this.box;
+    const minX = Math.min(sx0, sx1), maxX = Math.max(sx0, sx1), minY = Math.min(sy0, sy1), maxY = Math.max(sy0, sy1);
+    let n = 0, tests = 0;
     for (let i = 0; i < found; i++) {
       const q = this.candidates[i]!;
+      // boxes apart on screen: nothing to test
+      if (box[q * 4]! > maxX || box[q * 4 + 2]! < minX || box[q * 4 + 1]! > maxY || box[q * 4 + 3]! < minY) continue;
+      tests++;
       let lo = t0, hi = t1;
-      // behind the plane
+      // behind the plane (each test narrows [lo, hi] to where its linear function is not negative)
       const P = this.plane, gx = P[q * 4]!, gy = P[q * 4 + 1]!, gw = P[q * 4 + 2]!, k = P[q * 4 + 3]!;
       const sk = k > 0 ? 1 : -1, e1 = 1 - OFFSET;
       const da = sk * (e1 * (gx * ax + gy * ay + gw * aw) - k), db = sk * (e1 * (gx * bx + gy * by + gw * bw) - k);
-      lo = keep(da, db, lo, hi); hi = _hi;
-      if (!(lo < hi)) continue;
+      if (da < 0 || db < 0) {
+        if (da < 0 && db < 0) continue;
+        const t = da / (da - db);
+        if (da < 0) { if (t > lo) lo = t; } else if (t < hi) hi = t;
+        if (!(lo < hi)) continue;
+      }
       // inside each edge
       const a = start[q]!, b = start[q + 1]!;
-      for (let v = a; v < b && lo < hi; v++) {
+      for (let v = a; v < b; v++) {
         const w = v + 1 < b ? v + 1 : a;
         const x0 = xy[v * 2]!, y0 = xy[v * 2 + 1]!, ex = xy[w * 2]! - x0, ey = xy[w * 2 + 1]! - y0;
         const ea = ex * (ay - y0 * aw) - ey * (ax - x0 * aw);
         const eb = ex * (by - y0 * bw) - ey * (bx - x0 * bw);
-        lo = keep(ea, eb, lo, hi); hi = _hi;
+        if (ea >= 0 && eb >= 0) continue;
+        if (ea < 0 && eb < 0) { hi = lo; break; }
+        const t = ea / (ea - eb);
+        if (ea < 0) { if (t > lo) lo = t; } else if (t < hi) hi = t;
+        if (!(lo < hi)) break;
       }
       if (!(lo < hi)) continue;
       out.add(n++, lo, hi, this.alpha[q]!);
     }
+    this.tests += tests;
     return n;
   }
 
@@ -321,7 +336,8 @@ export class Hiders {
     let n = 0;
     for (let guard = cols + rows + 2; guard > 0; guard--) {
       n = this.take(r * cols + c, n);
-      if (c === cEnd && r === rEnd) break;
+      // past the segment's end (its last cell, or beyond it by rounding)
+      if ((c === cEnd && r === rEnd) || Math.min(tC, tR) > 1) break;
       if (tC < tR) { c += stepC; tC += tdC; } else { r += stepR; tR += tdR; }
       if (c < 0 || c >= cols || r < 0 || r >= rows) break;
     }
@@ -330,12 +346,13 @@ export class Hiders {
 
   private take(cellIndex: number, n: number): number {
     const items = this.cellItems, a = this.cellStart[cellIndex]!, b = this.cellStart[cellIndex + 1]!;
+    if (n + b - a > this.candidates.length) this.candidates = grow(this.candidates, n + b - a);
+    const stamp = this.stamp, visit = this.visit, out = this.candidates;
     for (let i = a; i < b; i++) {
       const q = items[i]!;
-      if (this.stamp[q] === this.visit) continue;
-      this.stamp[q] = this.visit;
-      this.candidates = grow(this.candidates, n + 1);
-      this.candidates[n++] = q;
+      if (stamp[q] === visit) continue;
+      stamp[q] = visit;
+      out[n++] = q;
     }
     return n;
   }
