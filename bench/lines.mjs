@@ -8,52 +8,22 @@
 //     hidden, in many pieces).
 // Per scene, the median over an orbit of: compute (the whole frame, faces
 // and lines), the same scene's faces alone (its lines left out) measured
-// turn by turn beside it, and writing the SVG text. Run with
-// `npm run bench:lines`; `--write` puts the table in BENCHMARKS.md.
+// turn by turn beside it, and writing the SVG text. Then in Debian's
+// headless Chromium (frame-rate limit off): a live Viewer's camera change
+// to the next animation frame (DOM, style, layout and paint included)
+// against three.js SVGRenderer drawing the same lines and triangles on the
+// same orbit, turn and turn about. Run with `npm run bench:lines`;
+// `--write` puts the tables in BENCHMARKS.md.
 import { cpus } from 'node:os';
+import { chromium } from 'playwright-core';
+import { CHROMIUM, FLAGS, UNTHROTTLED, serve } from '../test/helpers/browser-serve.mjs';
 import { Renderer, SceneState, cameraFor, parseX3D } from '../dist/index.js';
 import { frameToSvg } from '../dist/svg/string.js';
 import { orbit } from '../dist/ui/navigate.js';
 import { writeSection } from './report.mjs';
+import { bumpy, cloud } from './scenes.mjs';
 
 const STEPS = Number(process.env.STEPS ?? 60);
-
-function random(seed) {
-  let s = seed >>> 0;
-  return () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32);
-}
-
-/** The bumpy sphere: points, triangles and unique edges. */
-function bumpy(cols, rows) {
-  const rnd = random(7), pts = [], tris = [], edges = new Set();
-  for (let r = 0; r <= rows; r++) {
-    for (let c = 0; c < cols; c++) {
-      const th = (r / rows) * Math.PI, ph = (c / cols) * 2 * Math.PI;
-      const k = 2 * (1 + 0.08 * Math.sin(5 * th) * Math.cos(7 * ph) + 0.02 * (rnd() - 0.5));
-      pts.push(k * Math.sin(th) * Math.cos(ph), k * Math.cos(th), k * Math.sin(th) * Math.sin(ph));
-    }
-  }
-  const id = (r, c) => r * cols + (c % cols);
-  const edge = (a, b) => edges.add(a < b ? `${a} ${b}` : `${b} ${a}`);
-  for (let r = 0; r < rows; r++) {
-    for (let c = 0; c < cols; c++) {
-      const a = id(r, c), b = id(r + 1, c), d = id(r + 1, c + 1), e = id(r, c + 1);
-      tris.push(a, b, d, -1, a, d, e, -1);
-      edge(a, b); edge(b, d); edge(d, a); edge(a, e); edge(d, e);
-    }
-  }
-  return { pts: pts.map((v) => v.toFixed(5)).join(' '), tris: tris.join(' '), edges: [...edges].map((e) => `${e} -1`).join(' '), edgeCount: edges.size };
-}
-
-function cloud(n) {
-  const rnd = random(11), pts = [], idx = [];
-  for (let i = 0; i < n; i++) {
-    const x = (rnd() - 0.5) * 6, y = (rnd() - 0.5) * 6, z = (rnd() - 0.5) * 6;
-    pts.push(x, y, z, x + (rnd() - 0.5) * 0.4, y + (rnd() - 0.5) * 0.4, z + (rnd() - 0.5) * 0.4);
-    idx.push(2 * i, 2 * i + 1, -1);
-  }
-  return { pts: pts.map((v) => v.toFixed(4)).join(' '), idx: idx.join(' ') };
-}
 
 const mesh = bumpy(200, 166);
 const face = `<Shape><Appearance><Material diffuseColor='0.6 0.7 0.8'/></Appearance><IndexedFaceSet creaseAngle='1' coordIndex='${mesh.tris}'><Coordinate DEF='P' point='${mesh.pts}'/></IndexedFaceSet></Shape>`;
@@ -108,5 +78,76 @@ for (const [label, text, facesOnly] of scenes) {
   const m = median(compute), f = b ? median(faces) : 0;
   log(`| ${label} | ${stats.segments.toLocaleString('en-US')} | ${pieces.toLocaleString('en-US')} | ${paths} | ${stats.strokeTests.toLocaleString('en-US')} | ${m.toFixed(1)} | ${b ? f.toFixed(1) : '—'} | ${b ? `${(100 * (m - f) / m).toFixed(0)} %` : '100 %'} | ${median(write).toFixed(1)} |`);
 }
+
+// ── Chromium: the live picture against three.js SVGRenderer ──
+const TURNS = 5, FRAMES = 6, YAW = (2 * Math.PI) / 120;
+const PAGE = `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,">
+<script src="/dist/x3d-svg.iife.js"></script>
+<script type="importmap">{"imports":{"three":"/node_modules/three/build/three.module.js","three/addons/":"/node_modules/three/examples/jsm/"}}</script>
+<script type="module">
+import * as THREE from 'three';
+import { SVGRenderer } from 'three/addons/renderers/SVGRenderer.js';
+window.makeThree = (host, points, tris, edges) => {
+  const scene = new THREE.Scene();
+  scene.add(new THREE.AmbientLight(0xffffff, 0.3));
+  const sun = new THREE.DirectionalLight(0xffffff, 1); sun.position.set(0, 0, 1); scene.add(sun);
+  const pos = new THREE.Float32BufferAttribute(points, 3);
+  if (tris.length) {
+    const g = new THREE.BufferGeometry(); g.setAttribute('position', pos); g.setIndex(tris); g.computeVertexNormals();
+    scene.add(new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color: 0x99b3cc })));
+  }
+  const l = new THREE.BufferGeometry(); l.setAttribute('position', pos); l.setIndex(edges);
+  scene.add(new THREE.LineSegments(l, new THREE.LineBasicMaterial({ color: 0x1a1a1a })));
+  const camera = new THREE.PerspectiveCamera(45, 800 / 600, 0.1, 100);
+  const r = new SVGRenderer(); r.setSize(800, 600); r.setPrecision(1); host.append(r.domElement);
+  let angle = 0;
+  return { orbit(yaw) { angle += yaw; camera.position.set(8 * Math.sin(angle), 0, 8 * Math.cos(angle)); camera.lookAt(0, 0, 0); r.render(scene, camera); } };
+};
+window.ready = true;
+</script><body style="margin:0"></body>`;
+
+const bumpyEdges = (m) => m.edges.split(' ').filter((t) => t !== '-1').map(Number);
+const bumpyTris = (m) => m.tris.split(' ').filter((t) => t !== '-1').map(Number);
+const browserRows = [
+  [scenes[0][0], scenes[0][1], { points: mesh.pts.split(' ').map(Number), tris: [], edges: bumpyEdges(mesh) }],
+  [scenes[1][0], scenes[1][1], { points: mesh.pts.split(' ').map(Number), tris: bumpyTris(mesh), edges: bumpyEdges(mesh) }],
+];
+const site = await serve('.', { '/lines.html': PAGE });
+const browser = await chromium.launch({ executablePath: CHROMIUM, args: [...FLAGS, ...UNTHROTTLED] });
+const page = await browser.newPage({ viewport: { width: 820, height: 620 } });
+page.on('pageerror', (e) => { console.error(String(e)); process.exitCode = 1; });
+await page.goto(`${site.url}/lines.html`);
+await page.waitForFunction(() => window.ready);
+log(`\nIn headless Chromium ${browser.version()} (frame-rate limit off), 800 × 600: a camera change to the next animation frame, in ms (median of ${TURNS} turns of ${FRAMES} frames each, after a warm-up turn, the two taking turns); three.js SVGRenderer draws a <path> per segment and hides nothing, x3d-svg a <path> per stroke style.\n`);
+log('| scene | x3d-svg frame ms | three.js frame ms | three.js ÷ x3d-svg |');
+log('|---|---:|---:|---:|');
+for (const [label, text, data] of browserRows) {
+  await page.evaluate(([t, d]) => {
+    window.hosts = [0, 1].map(() => { const h = document.createElement('div'); h.style.display = 'none'; document.body.append(h); return h; });
+    const v = new window.X3DSVG.Viewer(window.hosts[0], { width: 800, height: 600, adaptive: false, interactive: false });
+    v.load(t);
+    window.runs = [(yaw) => { v.orbit(yaw, 0); v.render(); }, window.makeThree(window.hosts[1], d.points, d.tris, d.edges).orbit];
+    window.viewer = v;
+  }, [text, data]);
+  const run = (k) => page.evaluate(async ([k, frames, yaw]) => {
+    const next = () => new Promise((ok) => requestAnimationFrame(() => ok()));
+    window.hosts.forEach((h, i) => { h.style.display = i === k ? '' : 'none'; });
+    await next();
+    const t0 = performance.now();
+    for (let i = 0; i < frames; i++) { window.runs[k](yaw); await next(); }
+    return (performance.now() - t0) / frames;
+  }, [k, FRAMES, YAW]);
+  await run(0); await run(1);
+  const ours = [], theirs = [], ratios = [];
+  for (let t = 0; t < TURNS; t++) {
+    const got = [0, 0];
+    for (const k of t % 2 ? [1, 0] : [0, 1]) got[k] = await run(k);
+    ours.push(got[0]); theirs.push(got[1]); ratios.push(got[1] / got[0]);
+  }
+  await page.evaluate(() => { window.viewer.destroy(); for (const h of window.hosts) h.remove(); });
+  log(`| ${label} | ${median(ours).toFixed(1)} | ${median(theirs).toFixed(1)} | ${median(ratios).toFixed(2)} |`);
+}
+await browser.close();
+await site.close();
 
 if (process.argv.includes('--write')) writeSection('BENCHMARKS.md', 'lines', out.join('\n'));

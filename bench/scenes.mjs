@@ -43,3 +43,45 @@ export function lumpy(triangles, smooth = false) {
   return `<X3D><Scene><Viewpoint position="0 0 7"/><Shape><Appearance><Material diffuseColor="0.7 0.6 0.4" specularColor="0.3 0.3 0.3"/></Appearance>`
     + `<IndexedFaceSet solid="true" creaseAngle="${smooth ? 3.14 : 0}" coordIndex="${idx.join(' ')}"><Coordinate point="${points.join(', ')}"/></IndexedFaceSet></Shape></Scene></X3D>`;
 }
+
+function random(seed) {
+  let s = seed >>> 0;
+  return () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32);
+}
+
+/**
+ * A bumpy sphere of cols × rows quads split into triangles, its points
+ * pushed in and out by seeded noise: its points, triangles (coordIndex) and
+ * unique edges (coordIndex of two-point polylines), for line benchmarks.
+ */
+export function bumpy(cols, rows) {
+  const rnd = random(7), pts = [], tris = [], edges = new Set();
+  for (let r = 0; r <= rows; r++) {
+    for (let c = 0; c < cols; c++) {
+      const th = (r / rows) * Math.PI, ph = (c / cols) * 2 * Math.PI;
+      const k = 2 * (1 + 0.08 * Math.sin(5 * th) * Math.cos(7 * ph) + 0.02 * (rnd() - 0.5));
+      pts.push(k * Math.sin(th) * Math.cos(ph), k * Math.cos(th), k * Math.sin(th) * Math.sin(ph));
+    }
+  }
+  const id = (r, c) => r * cols + (c % cols);
+  const edge = (a, b) => edges.add(a < b ? `${a} ${b}` : `${b} ${a}`);
+  for (let r = 0; r < rows; r++) {
+    for (let c = 0; c < cols; c++) {
+      const a = id(r, c), b = id(r + 1, c), d = id(r + 1, c + 1), e = id(r, c + 1);
+      tris.push(a, b, d, -1, a, d, e, -1);
+      edge(a, b); edge(b, d); edge(d, a); edge(a, e); edge(d, e);
+    }
+  }
+  return { pts: pts.map((v) => v.toFixed(5)).join(' '), tris: tris.join(' '), edges: [...edges].map((e) => `${e} -1`).join(' '), edgeCount: edges.size };
+}
+
+/** n random segments of up to 0.4 in a cube of side 6 about the origin: points and coordIndex. */
+export function cloud(n) {
+  const rnd = random(11), pts = [], idx = [];
+  for (let i = 0; i < n; i++) {
+    const x = (rnd() - 0.5) * 6, y = (rnd() - 0.5) * 6, z = (rnd() - 0.5) * 6;
+    pts.push(x, y, z, x + (rnd() - 0.5) * 0.4, y + (rnd() - 0.5) * 0.4, z + (rnd() - 0.5) * 0.4);
+    idx.push(2 * i, 2 * i + 1, -1);
+  }
+  return { pts: pts.map((v) => v.toFixed(4)).join(' '), idx: idx.join(' ') };
+}

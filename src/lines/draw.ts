@@ -36,6 +36,8 @@ import { Hiders, Intervals, keep, keptHi } from './hide.js';
 export const TEST_BUDGET = 1e7;
 /** A segment is cut into at most this many pieces of one colour. */
 const MAX_BANDS = 64;
+/** A face at least this opaque hides what is behind it. */
+const OPAQUE = 1 - 1 / 64;
 
 export class LineStage {
   private resolved: (ResolvedStrokes | null)[] = [];
@@ -45,7 +47,9 @@ export class LineStage {
   private rgba = new Float64Array(0);
   private readonly hiders = new Hiders();
   private readonly cover = new Intervals();
-  /** Sweep scratch: boundaries of constant coverage along a segment. */
+  /** Sweep scratch: opaque intervals' starts and ends; see-through intervals (t t opacity) and their boundaries. */
+  private starts = new Float64Array(64);
+  private ends = new Float64Array(64);
   private marks = new Float64Array(64);
   private readonly m = new Float64Array(12);
   private readonly rgb = new Float64Array(3);
@@ -183,33 +187,64 @@ export class LineStage {
   /**
    * The parts of segment i → j (within [lo, hi]) not wholly hidden by the n
    * covering intervals, each with the opacity left over it, cut into
-   * pieces of one colour.
+   * pieces of one colour. Opaque intervals are merged by sorting their
+   * starts and ends (O(n log n): a segment behind thousands of faces stays
+   * cheap); see-through ones are few, and dim each open stretch by the
+   * product of their opacities.
    */
   private visible(s: ShapeInstance, i: number, j: number, lo: number, hi: number, n: number, width: number, type: number,
     tolerance: number, out: Strokes): void {
     if (n === 0) { this.bands(s, i, j, lo, hi, 1, width, type, tolerance, out); return; }
-    // the boundaries, sorted (few: insertion sort)
     const cv = this.cover.v;
-    this.marks = grow(this.marks, n * 2 + 2);
-    const mk = this.marks;
-    let m = 0;
-    mk[m++] = lo;
-    mk[m++] = hi;
-    for (let k = 0; k < n; k++) { mk[m++] = cv[k * 3]!; mk[m++] = cv[k * 3 + 1]!; }
-    for (let a = 1; a < m; a++) {
-      const v = mk[a]!;
-      let b = a - 1;
-      while (b >= 0 && mk[b]! > v) { mk[b + 1] = mk[b]!; b--; }
-      mk[b + 1] = v;
+    this.starts = grow(this.starts, n);
+    this.ends = grow(this.ends, n);
+    this.marks = grow(this.marks, n * 3 + 2);
+    let opaque = 0, clear = 0;
+    for (let k = 0; k < n; k++) {
+      if (cv[k * 3 + 2]! >= OPAQUE) { this.starts[opaque] = cv[k * 3]!; this.ends[opaque++] = cv[k * 3 + 1]!; }
+      else { this.marks[clear * 3] = cv[k * 3]!; this.marks[clear * 3 + 1] = cv[k * 3 + 1]!; this.marks[clear * 3 + 2] = cv[k * 3 + 2]!; clear++; }
     }
-    // each stretch between boundaries: the opacity through every interval over its middle; runs of one opacity are one part
+    const st = this.starts.subarray(0, opaque).sort(), en = this.ends.subarray(0, opaque).sort();
+    // sweep: the stretches where no opaque interval is open
+    let open = 0, a = 0, b = 0, from = lo;
+    while (a < opaque || b < opaque) {
+      if (a < opaque && st[a]! <= en[b]!) {
+        if (open++ === 0 && st[a]! > from) this.dimmed(s, i, j, from, Math.min(hi, st[a]!), clear, width, type, tolerance, out);
+        a++;
+      } else {
+        if (--open === 0) from = Math.max(from, en[b]!);
+        b++;
+      }
+    }
+    if (from < hi) this.dimmed(s, i, j, from, hi, clear, width, type, tolerance, out);
+  }
+
+  /** An open stretch [lo, hi] of segment i → j, dimmed where the `clear` see-through intervals (in marks) lie over it. */
+  private dimmed(s: ShapeInstance, i: number, j: number, lo: number, hi: number, clear: number, width: number, type: number,
+    tolerance: number, out: Strokes): void {
+    if (!(hi > lo)) return;
+    if (clear === 0) { this.bands(s, i, j, lo, hi, 1, width, type, tolerance, out); return; }
+    const mk = this.marks;
+    // boundaries of the see-through intervals inside [lo, hi], sorted, after the intervals themselves
+    const base = clear * 3;
+    let m = 0;
+    this.marks = grow(this.marks, base + clear * 2 + 2);
+    const bd = this.marks;
+    bd[base + m++] = lo;
+    bd[base + m++] = hi;
+    for (let k = 0; k < clear; k++) {
+      const u = mk[k * 3]!, v = mk[k * 3 + 1]!;
+      if (u > lo && u < hi) bd[base + m++] = u;
+      if (v > lo && v < hi) bd[base + m++] = v;
+    }
+    const cuts = bd.subarray(base, base + m).sort();
     let runStart = lo, runThrough = -1;
-    for (let a = 0; a + 1 < m; a++) {
-      const u = Math.max(lo, mk[a]!), v = Math.min(hi, mk[a + 1]!);
+    for (let c = 0; c + 1 < m; c++) {
+      const u = cuts[c]!, v = cuts[c + 1]!;
       if (!(v > u)) continue;
       const mid = (u + v) / 2;
       let through = 1;
-      for (let k = 0; k < n && through > 0; k++) if (cv[k * 3]! < mid && mid < cv[k * 3 + 1]!) through *= 1 - cv[k * 3 + 2]!;
+      for (let k = 0; k < clear && through > 0; k++) if (bd[k * 3]! < mid && mid < bd[k * 3 + 1]!) through *= 1 - bd[k * 3 + 2]!;
       through = Math.round(through * 32) / 32;
       if (through !== runThrough) {
         if (runThrough > 0) this.bands(s, i, j, runStart, u, runThrough, width, type, tolerance, out);

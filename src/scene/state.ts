@@ -384,7 +384,7 @@ export class SceneState {
         const g = geometry;
         throw new LimitError(`the scene's meshes declare more than ${count(this.maxPolygons)} polygons${this.named(parent)}, `
           + `${count(use.uses)} of them instances of the <${g.nodeType}>${g.DEF ? ` DEF '${g.DEF}'` : ''} at line ${g.line} `
-          + `(${count(use.polygons)} polygons each); the limit is maxPolygons`, 'maxPolygons', this.maxPolygons);
+          + `(${count(use.polygons)} ${isStrokeGeometry(g) ? 'segments or dots, each counted as a polygon,' : 'polygons'} each); the limit is maxPolygons`, 'maxPolygons', this.maxPolygons);
       }
     }
     let look = this.looks.get(shape);

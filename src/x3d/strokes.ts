@@ -43,7 +43,11 @@ export function isStrokeGeometry(n: X3DNode): n is StrokeGeometryNode {
 export function declaredSegments(n: StrokeGeometryNode): number {
   if (n.nodeType === 'PointSet') return Math.floor((n.coord?.point.length ?? 0) / 3);
   if (n.nodeType === 'LineSet') return Math.floor((n.coord?.point.length ?? 0) / 3);
-  return n.coordIndex.length;
+  // an entry after another that is not −1 ends a segment
+  let count = 0;
+  const idx = n.coordIndex;
+  for (let k = 1; k < idx.length; k++) if (idx[k] !== -1 && idx[k - 1] !== -1) count++;
+  return count;
 }
 
 /** The parser's check: what resolving the node would leave out, as warnings. */

@@ -131,6 +131,21 @@ export function useChain(depth) {
  * limit it must stop at (null: it is within every limit and is drawn), and
  * its issue class (1 declared sizes, 2 DEF/USE, 3 tags, 6 bytes, 7 indices).
  */
+/** An IndexedLineSet of n two-point segments over three points. */
+function manySegments(n) {
+  return `<X3D><Scene><Shape><IndexedLineSet coordIndex="${'0 1 -1 '.repeat(n)}"><Coordinate point="0 0 0 1 0 0 0 1 0"/></IndexedLineSet></Shape></Scene></X3D>`;
+}
+
+/** n segments behind `quads` overlapping quads that fill the view: every segment meets every quad (the line stage's test budget). */
+function linesBehindQuads(quads, n) {
+  const quad = (z) => `<Shape><IndexedFaceSet solid="false" coordIndex="0 1 2 3"><Coordinate point="-9 -9 ${z} 9 -9 ${z} 9 9 ${z} -9 9 ${z}"/></IndexedFaceSet></Shape>`;
+  let faces = '';
+  for (let k = 0; k < quads; k++) faces += quad((k / quads).toFixed(4));
+  const pts = [], idx = [];
+  for (let i = 0; i < n; i++) { const y = -3 + (6 * i) / n; pts.push(`-3 ${y.toFixed(5)} -1 3 ${y.toFixed(5)} -1`); idx.push(`${2 * i} ${2 * i + 1} -1`); }
+  return `<X3D><Scene><Viewpoint position="0 0 8"/>${faces}<Shape><IndexedLineSet coordIndex="${idx.join(' ')}"><Coordinate point="${pts.join(' ')}"/></IndexedLineSet></Shape></Scene></X3D>`;
+}
+
 /** An Extrusion of n spine points and m cross-section points: a spiral of circles. */
 function extrusion(n, m) {
   const spine = Array.from({ length: n }, (_, i) => `${Math.cos(i / 50).toFixed(3)} ${(i / 100).toFixed(2)} ${Math.sin(i / 50).toFixed(3)}`).join(' ');
@@ -175,5 +190,7 @@ export const BOMBS = [
   { name: 'an Extrusion of 700 × 700 points (977,202 faces)', cls: 1, limit: null, heavy: true, make: () => extrusion(700, 700) },
   { name: 'a Background of 1,000,000 sky angles', cls: 1, limit: null, make: () => manyAngles(1_000_000) },
   { name: '10,000 Billboard boxes over 1,000 static boxes', cls: 2, limit: null, heavy: true, make: () => `<X3D><Scene><Viewpoint position="0 0 60"/>${tens('S', '<Transform translation="0.1 0 0"><Shape><Box/></Shape></Transform>', 3)}<Billboard>${tens('B', '<Transform translation="0 0.1 0.1"><Shape><Box size="1 1 0.1"/></Shape></Transform>', 4)}</Billboard></Scene></X3D>` },
+  { name: 'an IndexedLineSet of 2,000,000 segments', cls: 1, limit: 'maxPolygons', make: () => manySegments(2_000_000) },
+  { name: '10,000 segments behind 2,000 quads filling the view', cls: 1, limit: null, heavy: true, make: () => linesBehindQuads(2000, 10_000) },
   { name: 'an Inline naming 5,000 files that are not there', cls: 4, limit: 'maxFiles', make: () => `<X3D><Scene><Inline url='${Array.from({ length: 5000 }, (_, i) => `"missing-${i}.x3d"`).join(' ')}'/></Scene></X3D>` },
 ];
