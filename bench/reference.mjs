@@ -153,9 +153,8 @@ function whole(a, b) {
   return { mean: sum / (W * H), only: off / (W * H) };
 }
 
-const skies = [];
-for (const [name, text] of Object.entries(BACKGROUNDS)) {
-  const url = slug(name);
+/** X_ITE's picture of the file at `url` and ours of the same `text`, as RGBA. */
+async function pictures(url, text) {
   await page.evaluate(async (u) => {
     const canvas = document.getElementById('xite');
     await canvas.browser.loadURL(new X3D.MFString(u));
@@ -166,7 +165,12 @@ for (const [name, text] of Object.entries(BACKGROUNDS)) {
   await page.evaluate(([t, w, h]) => {
     document.getElementById('ours').innerHTML = X3DSVG.renderToString(t, { width: w, height: h });
   }, [text, W, H]);
-  const ours = decode(await page.locator('#ours svg').screenshot());
+  return { xite, ours: decode(await page.locator('#ours svg').screenshot()) };
+}
+
+const skies = [];
+for (const [name, text] of Object.entries(BACKGROUNDS)) {
+  const { xite, ours } = await pictures(slug(name), text);
   const formula = formulaPicture(text);
   skies.push({ name, oursFormula: whole(ours, formula), oursXite: whole(ours, xite), xiteFormula: whole(xite, formula) });
 }
@@ -185,17 +189,7 @@ for (const [path, name] of LINE_SCENES) {
   text = text.replace(/<Background[^>]*\/>/g, ''); // on black, so lit pixels are what is drawn
   const url = `/.bench-tmp/lines-${strokes.length}.x3d`;
   writeFileSync(`.${url}`, text);
-  await page.evaluate(async (u) => {
-    const canvas = document.getElementById('xite');
-    await canvas.browser.loadURL(new X3D.MFString(u));
-    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-  }, url);
-  await page.waitForTimeout(300);
-  const xite = decode(await page.locator('#xite').screenshot());
-  await page.evaluate(([t, w, h]) => {
-    document.getElementById('ours').innerHTML = X3DSVG.renderToString(t, { width: w, height: h });
-  }, [text, W, H]);
-  const ours = decode(await page.locator('#ours svg').screenshot());
+  const { xite, ours } = await pictures(url, text);
   strokes.push({ name, reach: reach(ours, xite), colour: differ(ours, xite) });
 }
 

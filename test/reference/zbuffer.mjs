@@ -65,70 +65,28 @@ function zbuffer(state, renderer, view, faces, colorOf, tolerance = -1) {
   const ties = tolerance >= 0 ? { depth: new Float64Array(width * height), ids: new Int32Array(width * height) } : null;
   const rgb = colorOf ? new Float32Array(width * height * 3) : null;
   const depth = new Float64Array(width * height); // 1/W, larger is nearer; 0 = nothing
-  const m = view.viewProjection;
-  for (const s of state.shapes) {
-    const mesh = renderer.meshOf(s.id);
-    if (!s.drawable || !mesh) continue;
-    const o = s.object, inv = s.inverse, e = view.eye;
-    // the eye in object space, for the back-face test on the mesh's own planes
-    const ex = inv[0] * e[0] + inv[4] * e[1] + inv[8] * e[2] + inv[12];
-    const ey = inv[1] * e[0] + inv[5] * e[1] + inv[9] * e[2] + inv[13];
-    const ez = inv[2] * e[0] + inv[6] * e[1] + inv[10] * e[2] + inv[14];
-    for (let f = 0; f < mesh.faceCount; f++) {
-      const pl = mesh.facePlanes;
-      const facing = pl[f * 4] * ex + pl[f * 4 + 1] * ey + pl[f * 4 + 2] * ez - pl[f * 4 + 3] > 0;
-      if (!facing && s.geometry.solid) continue;
-      let poly = [];
-      const colors = [];
-      for (let k = mesh.faceStart[f]; k < mesh.faceStart[f + 1]; k++) {
-        if (colorOf) colors.push(colorOf(s, mesh, f, k - mesh.faceStart[f], !facing));
-        const v = mesh.indices[k] * 3;
-        const x = mesh.positions[v], y = mesh.positions[v + 1], z = mesh.positions[v + 2];
-        const wx = o[0] * x + o[4] * y + o[8] * z + o[12];
-        const wy = o[1] * x + o[5] * y + o[9] * z + o[13];
-        const wz = o[2] * x + o[6] * y + o[10] * z + o[14];
-        poly.push([
-          m[0] * wx + m[4] * wy + m[8] * wz + m[12],
-          m[1] * wx + m[5] * wy + m[9] * wz + m[13],
-          m[3] * wx + m[7] * wy + m[11] * wz + m[15],
-        ]);
-      }
-      // W ≥ near, the only plane that matters for depth; the pixel grid does the rest
-      const cut = [], cutColors = [];
-      for (let i = 0; i < poly.length; i++) {
-        const j = (i + poly.length - 1) % poly.length, p = poly[j], c = poly[i];
-        const dp = p[2] - view.near, dc = c[2] - view.near;
-        if ((dp >= 0) !== (dc >= 0)) {
-          const t = dp / (dp - dc);
-          cut.push([p[0] + t * (c[0] - p[0]), p[1] + t * (c[1] - p[1]), p[2] + t * (c[2] - p[2])]);
-          if (colorOf) cutColors.push(colors[j].map((v, ch) => v + t * (colors[i][ch] - v)));
-        }
-        if (dc >= 0) { cut.push(c); if (colorOf) cutColors.push(colors[i]); }
-      }
-      poly = cut;
-      if (poly.length < 3) continue;
-      const sx = poly.map((p) => p[0] / p[2]), sy = poly.map((p) => p[1] / p[2]), iw = poly.map((p) => 1 / p[2]);
-      for (let k = 1; k + 1 < poly.length; k++) {
-        triangle(width, height, sx[0], sy[0], sx[k], sy[k], sx[k + 1], sy[k + 1], (i, l0, l1, l2) => {
-          const d = l0 * iw[0] + l1 * iw[k] + l2 * iw[k + 1];
-          const id = faces ? faceId(s.id, f) : s.id + 1;
-          if (ties) {
-            if (d > depth[i]) {
-              if (ids[i] !== id && ids[i] !== 0) { ties.depth[i] = depth[i]; ties.ids[i] = ids[i]; }
-            } else if (id !== ids[i] && d > ties.depth[i]) {
-              ties.depth[i] = d;
-              ties.ids[i] = id;
-            }
-          }
+  eachClippedFace(state, renderer, view, colorOf, (s, f, poly, cutColors) => {
+    const sx = poly.map((p) => p[0] / p[2]), sy = poly.map((p) => p[1] / p[2]), iw = poly.map((p) => 1 / p[2]);
+    for (let k = 1; k + 1 < poly.length; k++) {
+      triangle(width, height, sx[0], sy[0], sx[k], sy[k], sx[k + 1], sy[k + 1], (i, l0, l1, l2) => {
+        const d = l0 * iw[0] + l1 * iw[k] + l2 * iw[k + 1];
+        const id = faces ? faceId(s.id, f) : s.id + 1;
+        if (ties) {
           if (d > depth[i]) {
-            depth[i] = d;
-            ids[i] = faces ? faceId(s.id, f) : s.id + 1;
-            if (rgb) for (let ch = 0; ch < 3; ch++) rgb[i * 3 + ch] = l0 * cutColors[0][ch] + l1 * cutColors[k][ch] + l2 * cutColors[k + 1][ch];
+            if (ids[i] !== id && ids[i] !== 0) { ties.depth[i] = depth[i]; ties.ids[i] = ids[i]; }
+          } else if (id !== ids[i] && d > ties.depth[i]) {
+            ties.depth[i] = d;
+            ties.ids[i] = id;
           }
-        });
-      }
+        }
+        if (d > depth[i]) {
+          depth[i] = d;
+          ids[i] = faces ? faceId(s.id, f) : s.id + 1;
+          if (rgb) for (let ch = 0; ch < 3; ch++) rgb[i * 3 + ch] = l0 * cutColors[0][ch] + l1 * cutColors[k][ch] + l2 * cutColors[k + 1][ch];
+        }
+      });
     }
-  }
+  });
   let alt = null;
   if (ties) {
     alt = new Int32Array(width * height);
@@ -220,11 +178,25 @@ export function idDifference(reference, drawn, width, height, alt = null) {
  */
 export function screenTriangles(state, renderer, view) {
   const out = [];
+  eachClippedFace(state, renderer, view, null, (s, f, poly) => {
+    for (let k = 1; k + 1 < poly.length; k++) out.push([poly[0], poly[k], poly[k + 1]].flatMap((q) => [q[0] / q[2], q[1] / q[2], 1 / q[2]]));
+  });
+  return out;
+}
+
+/**
+ * Each face a z-buffer draws: the renderer's meshes through its projection
+ * to X Y W, back faces of solid shapes left out, cut at the near plane;
+ * calls each(shape, face, poly, colors, facing) with the cut polygon (and
+ * its corners' colorOf colours, when given).
+ */
+function eachClippedFace(state, renderer, view, colorOf, each) {
   const m = view.viewProjection;
   for (const s of state.shapes) {
     const mesh = renderer.meshOf(s.id);
     if (!s.drawable || !mesh) continue;
     const o = s.object, inv = s.inverse, e = view.eye;
+    // the eye in object space, for the back-face test on the mesh's own planes
     const ex = inv[0] * e[0] + inv[4] * e[1] + inv[8] * e[2] + inv[12];
     const ey = inv[1] * e[0] + inv[5] * e[1] + inv[9] * e[2] + inv[13];
     const ez = inv[2] * e[0] + inv[6] * e[1] + inv[10] * e[2] + inv[14];
@@ -232,30 +204,31 @@ export function screenTriangles(state, renderer, view) {
       const pl = mesh.facePlanes;
       const facing = pl[f * 4] * ex + pl[f * 4 + 1] * ey + pl[f * 4 + 2] * ez - pl[f * 4 + 3] > 0;
       if (!facing && s.geometry.solid) continue;
-      let poly = [];
+      const poly = [], colors = [];
       for (let k = mesh.faceStart[f]; k < mesh.faceStart[f + 1]; k++) {
+        if (colorOf) colors.push(colorOf(s, mesh, f, k - mesh.faceStart[f], !facing));
         const v = mesh.indices[k] * 3;
         const x = mesh.positions[v], y = mesh.positions[v + 1], z = mesh.positions[v + 2];
-        const wx = o[0] * x + o[4] * y + o[8] * z + o[12], wy = o[1] * x + o[5] * y + o[9] * z + o[13], wz = o[2] * x + o[6] * y + o[10] * z + o[14];
+        const wx = o[0] * x + o[4] * y + o[8] * z + o[12];
+        const wy = o[1] * x + o[5] * y + o[9] * z + o[13];
+        const wz = o[2] * x + o[6] * y + o[10] * z + o[14];
         poly.push([m[0] * wx + m[4] * wy + m[8] * wz + m[12], m[1] * wx + m[5] * wy + m[9] * wz + m[13], m[3] * wx + m[7] * wy + m[11] * wz + m[15]]);
       }
-      const cut = [];
+      // W ≥ near, the only plane that matters for depth; the pixel grid does the rest
+      const cut = [], cutColors = [];
       for (let i = 0; i < poly.length; i++) {
-        const p = poly[(i + poly.length - 1) % poly.length], c = poly[i];
+        const j = (i + poly.length - 1) % poly.length, p = poly[j], c = poly[i];
         const dp = p[2] - view.near, dc = c[2] - view.near;
         if ((dp >= 0) !== (dc >= 0)) {
           const t = dp / (dp - dc);
           cut.push([p[0] + t * (c[0] - p[0]), p[1] + t * (c[1] - p[1]), p[2] + t * (c[2] - p[2])]);
+          if (colorOf) cutColors.push(colors[j].map((v, ch) => v + t * (colors[i][ch] - v)));
         }
-        if (dc >= 0) cut.push(c);
+        if (dc >= 0) { cut.push(c); if (colorOf) cutColors.push(colors[i]); }
       }
-      poly = cut;
-      for (let k = 1; k + 1 < poly.length; k++) {
-        out.push([poly[0], poly[k], poly[k + 1]].flatMap((q) => [q[0] / q[2], q[1] / q[2], 1 / q[2]]));
-      }
+      if (cut.length >= 3) each(s, f, cut, cutColors);
     }
   }
-  return out;
 }
 
 /**
