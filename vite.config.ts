@@ -17,7 +17,10 @@ export default defineConfig({
   base: './',
   plugins: [sitePlugin(here('.'))],
   resolve: {
-    alias: [{ find: /^\.\/xml-fxp\.js$/, replacement: here('./src/x3d/xml-fxp.browser.ts') }],
+    alias: [
+      { find: /^\.\/xml-fxp\.js$/, replacement: here('./src/x3d/xml-fxp.browser.ts') },
+      { find: /^\.\/text\/font-files\.js$/, replacement: here('./src/text/font-files.browser.ts') },
+    ],
   },
   server: { host: '127.0.0.1', port: 5173, fs: { allow: ['.', '../shared/conformance'] } },
   preview: { host: '127.0.0.1', port: 4173 },

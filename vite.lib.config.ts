@@ -25,6 +25,8 @@ const TWINS: Record<string, string> = {
   [here('./src/ui/lazy.ts')]: here('./src/iife/lazy.ts'),
   // the worker is x3d-svg.worker.js beside the bundle
   [here('./src/parallel/spawn.ts')]: here('./src/iife/spawn.ts'),
+  // glyph data is fetched from fonts/ beside the bundle, not read from files
+  [here('./src/text/font-files.ts')]: here('./src/iife/font-files.ts'),
   // synchronous drawing borrows the styles script once it is loaded
   [here('./src/style/link.ts')]: here('./src/iife/link.ts'),
 };

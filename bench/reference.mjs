@@ -193,6 +193,36 @@ for (const [path, name] of LINE_SCENES) {
   strokes.push({ name, reach: reach(ours, xite), colour: differ(ours, xite) });
 }
 
+// Text: X_ITE draws with fonts of its own (Droid, PT Sans, Ubuntu), so the glyphs differ; the layout is compared by where the lit pixels are
+const textScene = (text, style) => `<X3D version="3.3"><Scene><Viewpoint position="0 0 10"/><Shape><Appearance><Material diffuseColor="1 1 1"/></Appearance><Text ${text}><FontStyle ${style}/></Text></Shape></Scene></X3D>`;
+const TEXT_SCENES = {
+  'one line, justify MIDDLE MIDDLE': textScene('string=\'"Hello, world"\'', 'family=\'"SANS"\' justify=\'"MIDDLE" "MIDDLE"\''),
+  'two lines, justify END, spacing 1.5': textScene('string=\'"First line" "second"\'', 'family=\'"SERIF"\' justify=\'"END"\' spacing="1.5"'),
+  'vertical, two columns, justify MIDDLE': textScene('string=\'"ABC" "xyz"\'', 'family=\'"SANS"\' horizontal="false" justify=\'"MIDDLE" "MIDDLE"\''),
+  'stretched by length 7, justify BEGIN': textScene('string=\'"narrow"\' length="7"', 'family=\'"SANS"\' justify=\'"BEGIN" "MIDDLE"\''),
+};
+const texts = [];
+for (const [name, text] of Object.entries(TEXT_SCENES)) {
+  const url = `/.bench-tmp/text-${texts.length}.x3d`;
+  writeFileSync(`.${url}`, text);
+  const { xite, ours } = await pictures(url, text);
+  texts.push({ name, box: boxes(ours, xite), reach: reach(ours, xite) });
+}
+
+/** The lit pixels' bounding boxes of the two pictures: the mean |Δ| of their four edges, in px. */
+function boxes(a, b) {
+  const box = (p) => {
+    let x0 = W, y0 = H, x1 = -1, y1 = -1;
+    for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) {
+      const i = (y * W + x) * 4;
+      if (p[i] > 24 || p[i + 1] > 24 || p[i + 2] > 24) { x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y); }
+    }
+    return [x0, y0, x1, y1];
+  };
+  const ba = box(a), bb = box(b);
+  return ba.reduce((s, v, i) => s + Math.abs(v - bb[i]), 0) / 4;
+}
+
 /**
  * Lit pixels (not black) of each picture against the other's: the mean
  * distance in px from a lit pixel to the nearest lit pixel of the other
@@ -258,6 +288,13 @@ const lines = [
   '| scene | reach | colour |',
   '|---|---:|---:|',
   ...strokes.map((r) => `| ${r.name} | ${r.reach.mean.toFixed(2)} px / ${(r.reach.far * 100).toFixed(2)} % | ${cell(r.colour)} |`),
+  '',
+  'Text (scenes made by bench/reference.mjs), x3d-svg against X_ITE, whose fonts are its own (Droid, PT Sans, Ubuntu: the glyphs differ, so this measures the layout).',
+  'Box: mean |Δ| of the four edges of the lit pixels\' bounding box, in px. Reach as above.',
+  '',
+  '| text | box | reach |',
+  '|---|---:|---:|',
+  ...texts.map((r) => `| ${r.name} | ${r.box.toFixed(1)} px | ${r.reach.mean.toFixed(2)} px / ${(r.reach.far * 100).toFixed(2)} % |`),
 ];
 const text = lines.join('\n');
 console.log(text);

@@ -6,8 +6,9 @@
 //     the three drawing styles, and writes their exported SVG files
 //     (styles/*.svg, by the built renderToString);
 //   - serves the script-tag bundles (dist/x3d-svg.iife.js, the travel and
-//     styles scripts it loads from beside itself, and their maps) at the site's root in
-//     the dev server, and copies them and the scenes into the built site.
+//     styles scripts it loads from beside itself, and their maps) and the
+//     glyph data (dist/fonts/) at the site's root in the dev server, and
+//     copies them and the scenes into the built site.
 // The bundles are made by `npm run build`, which must run first.
 import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
@@ -157,6 +158,13 @@ export function sitePlugin(root: string): Plugin {
           res.end(e.svg);
           return;
         }
+        // glyph data for Text: beside the bundles, and where the source modules look for it (../fonts/ from src/text/)
+        const font = /^(?:src\/)?fonts\/([a-z]+-[a-z]+\.json)$/.exec(name);
+        if (font && existsSync(join(dist, 'fonts', font[1]!))) {
+          res.setHeader('content-type', 'application/json');
+          res.end(readFileSync(join(dist, 'fonts', font[1]!)));
+          return;
+        }
         if (!BUNDLES.includes(name)) return next();
         const file = join(dist, name);
         if (!existsSync(file)) {
@@ -173,6 +181,12 @@ export function sitePlugin(root: string): Plugin {
         const file = join(dist, name);
         if (!existsSync(file)) this.error(`dist/${name} is missing: run npm run build before npm run build:site`);
         this.emitFile({ type: 'asset', fileName: name, source: readFileSync(file) });
+      }
+      // the glyph data Text is drawn with, beside the bundles (and ../fonts/ from the site's assets/)
+      const fonts = join(dist, 'fonts');
+      if (!existsSync(fonts)) this.error('dist/fonts is missing: run npm run build before npm run build:site');
+      for (const file of readdirSync(fonts).filter((f) => f.endsWith('.json'))) {
+        this.emitFile({ type: 'asset', fileName: `fonts/${file}`, source: readFileSync(join(fonts, file)) });
       }
       for (const { file } of readScenes(scenesDir)) {
         this.emitFile({ type: 'asset', fileName: `scenes/${file}`, source: readFileSync(join(scenesDir, file)) });

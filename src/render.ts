@@ -47,8 +47,16 @@ import type { ClusterBsp } from './visibility/bsp.js';
 import { MovingShapes } from './visibility/moving.js';
 import { Occlusion } from './visibility/occlusion.js';
 import { paintersOrder } from './visibility/painter.js';
-import type { MeshGeometryNode, PrimitiveNode } from './x3d/graph.js';
+import type { MeshGeometryNode, PrimitiveNode, TextNode } from './x3d/graph.js';
+import { faceName, faceOf } from './text/fonts.js';
+import { needFace } from './text/font-files.js';
+import { textLevel, textMesh } from './text/mesh.js';
+import { layoutText, type Line } from './text/layout.js';
+import { MeshBuilder } from './geometry/mesh.js';
 import { solidOf } from './scene/bounds.js';
+
+/** What a Text draws while its face is not read yet. */
+const EMPTY_TEXT = new MeshBuilder().build({ convex: false });
 
 /** The coarsest draft level (see Renderer.setDraft). */
 export const DRAFT_LEVELS = 3;
@@ -91,6 +99,10 @@ export class Renderer {
   private readonly occlusion = new Occlusion();
   private readonly moving = new MovingShapes();
   private readonly lines = new LineStage();
+  /** Per Text shape: its lines' baselines (text/layout.ts), made with its mesh; which shapes have a face in the frame; projection scratch. */
+  private textLines: (Line[] | undefined)[] = [];
+  private shown = new Uint8Array(0);
+  private readonly labelAt = new Float64Array(6);
 
   constructor(readonly scene: SceneState, options: RenderOptions = {}) {
     this.options = resolveRender(options);
@@ -172,6 +184,8 @@ export class Renderer {
     else this.drawPainter();
     // 7. lines: strokes and dots over the faces, hidden where they are
     this.lines.draw(frame, view, scene.shapes, this.meshes, this.fog, this.options.shadingTolerance / 255);
+    // and the strings of the Text drawn, as text for readers
+    this.label();
     this.tally(frame.stats, culled, t0);
     return true;
   }
@@ -353,11 +367,72 @@ export class Renderer {
     stats.culledBackface += bsp.fragments - drawFragments(this.faces, bsp, null, x.fragments, 0, n, this.scene.shapes, this.meshes);
   }
 
+  /**
+   * Each line of each Text that has a face in the frame, as a label: its
+   * baseline's start on screen, the em there, its length and angle
+   * (pipeline/labels.ts).
+   */
+  private label(): void {
+    const frame = this.frame, shapes = this.scene.shapes, view = this.view, m = view.viewProjection;
+    if (!shapes.some((s) => s.geometry.nodeType === 'Text')) return;
+    this.shown = room(this.shown, shapes.length);
+    const shown = this.shown;
+    shown.fill(0, 0, shapes.length);
+    for (let p = 0; p < frame.count; p++) if (frame.shape[p]! >= 0) shown[frame.shape[p]!] = 1;
+    const at = this.labelAt;
+    const project = (s: ShapeInstance, x: number, y: number, k: number): boolean => {
+      const o = s.object;
+      const wx = o[0]! * x + o[4]! * y + o[12]!, wy = o[1]! * x + o[5]! * y + o[13]!, wz = o[2]! * x + o[6]! * y + o[14]!;
+      const W = m[3]! * wx + m[7]! * wy + m[11]! * wz + m[15]!;
+      if (!(W >= view.near)) return false;
+      at[k] = (m[0]! * wx + m[4]! * wy + m[8]! * wz + m[12]!) / W;
+      at[k + 1] = (m[1]! * wx + m[5]! * wy + m[9]! * wz + m[13]!) / W;
+      at[k + 2] = W;
+      return true;
+    };
+    for (const s of shapes) {
+      const g = s.geometry;
+      if (g.nodeType !== 'Text' || shown[s.id] !== 1) continue;
+      const em = (g.fontStyle?.size ?? 1) * mat4.maxScale(s.object);
+      for (const line of this.textLines[s.id] ?? []) {
+        if (!line.text.trim() || !project(s, line.x0, line.y0, 0) || !project(s, line.x1, line.y1, 3)) continue;
+        const dx = at[3]! - at[0]!, dy = at[4]! - at[1]!;
+        frame.labels.add(at[0]!, at[1]!, (view.focal * em) / at[2]!, Math.hypot(dx, dy), (Math.atan2(dy, dx) * 180) / Math.PI, line.text);
+      }
+    }
+  }
+
   /** Some PointLight or SpotLight reaches the shape. */
   private positionallyLit(s: ShapeInstance): boolean {
     const lights = this.scene.lights;
     for (const i of s.lights) if (lights[i]!.node.nodeType !== 'DirectionalLight') return true;
     return false;
+  }
+
+  /**
+   * A Text's glyph mesh, flattened for its em's size on screen (text/):
+   * nothing until its face is read (in a page it is fetched, and the next
+   * frame after it arrives draws it).
+   */
+  private textMeshFor(s: ShapeInstance, g: TextNode): Mesh {
+    const name = faceName(g.fontStyle), face = needFace(name) ? faceOf(name) : null;
+    const id = s.id;
+    if (!face) {
+      this.versions[id] = -1; // try again next frame
+      return (this.meshes[id] = EMPTY_TEXT);
+    }
+    const v = this.view;
+    const distance = Math.max(Math.hypot(s.bounds[0]! - v.eye[0]!, s.bounds[1]! - v.eye[1]!, s.bounds[2]! - v.eye[2]!) - s.bounds[3]!, v.near);
+    const em = (v.focal * (g.fontStyle?.size ?? 1) * mat4.maxScale(s.object)) / distance;
+    const level = textLevel(em, this.options.tolerancePx);
+    const cached = this.meshes[id];
+    if (cached && cached !== EMPTY_TEXT && this.levels[id] === level && this.versions[id] === s.geometryVersion) return cached;
+    const mesh = textMesh(g, face, level);
+    this.textLines[id] = layoutText(g, face).lines;
+    this.meshes[id] = mesh;
+    this.levels[id] = level;
+    this.versions[id] = s.geometryVersion;
+    return mesh;
   }
 
   private meshFor(s: ShapeInstance): Mesh {
@@ -382,6 +457,7 @@ export class Renderer {
       const size = (v.focal * 2 * s.bounds[3]!) / distance;
       level = Math.max(0, Math.min(MAX_BOX_LEVEL, Math.ceil(Math.log2(Math.max(1, size / BOX_CELL_PX)))));
     }
+    if (g.nodeType === 'Text') return this.textMeshFor(s, g);
     const id = s.id;
     const cached = this.meshes[id];
     if (cached && this.levels[id] === level && this.versions[id] === s.geometryVersion) return cached;

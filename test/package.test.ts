@@ -35,6 +35,10 @@ function expectedFiles(): string[] {
     if (!src.endsWith('.browser.ts')) files.push(`${out}.d.ts`);
   }
   for (const f of readdirSync(join(repo, 'dist'))) if (/^x3d-svg\..+\.js(\.map)?$/.test(f)) files.push(`dist/${f}`);
+  // the glyph data Text is drawn with: three families in four styles
+  for (const family of ['serif', 'sans', 'typewriter']) {
+    for (const style of ['plain', 'bold', 'italic', 'bolditalic']) files.push(`dist/fonts/${family}-${style}.json`);
+  }
   return files.sort();
 }
 

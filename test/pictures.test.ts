@@ -14,7 +14,7 @@ import { pictureFiles, pictureHashes } from './helpers/pictures.mjs';
 const expected = JSON.parse(readFileSync('test/fixtures/pictures.json', 'utf8')) as Record<string, string>;
 
 describe('pictures', () => {
-  it('every scene and conformance sample draws as the fixture build drew it, in every style and writer', async () => {
+  it('every scene and conformance sample draws as the fixture build drew it, in every style and writer', { timeout: 240_000 }, async () => {
     const files = pictureFiles(HAVE_CONFORMANCE ? CONFORMANCE_DIR : '');
     expect(files.length).toBeGreaterThan(HAVE_CONFORMANCE ? 70 : 20);
     const got = await pictureHashes(x3dsvg, files, document);

@@ -196,6 +196,7 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
   const lines = new Strokes();
   for (const p of parts) { unpackStrokes(p.strokes, lines); into.strokes.append(lines); }
   into.strokes.finish();
+  into.labels.begin();
   // k-way merge of the groups' own orders, farthest head first (ties: the lower group)
   const heads = parts.map(() => 0);
   for (let i = 0; i < n; i++) {
@@ -235,6 +236,7 @@ export function unpackFrame(p: PackedFrame, into = new Frame()): Frame {
   into.group = p.group;
   into.backdropAlpha = p.backdropAlpha;
   unpackStrokes(p.strokes, into.strokes);
+  into.labels.begin(); // a scene with Text is drawn on the page (ui/worker-link.ts): a worker's frame has none
   Object.assign(into.stats, p.stats);
   return into;
 }

@@ -12,6 +12,7 @@
  */
 
 import { grow } from '../base/buffers.js';
+import { Labels } from './labels.js';
 import { Strokes } from './strokes.js';
 
 export interface FrameStats {
@@ -113,6 +114,8 @@ export class Frame {
   backdropAlpha = 1;
   /** The lines and dots drawn over the polygons (the line stage's output). */
   strokes = new Strokes();
+  /** The strings of the Text drawn this frame, as text for readers (labels.ts). */
+  readonly labels = new Labels();
   readonly stats: FrameStats = emptyStats();
   private vertices = 0;
 
@@ -130,6 +133,7 @@ export class Frame {
     s.gradients = s.shadingPieces = s.hatches = s.backdrop = 0;
     s.segments = s.dots = s.strokeTests = s.strokesUnhidden = 0;
     this.strokes.begin();
+    this.labels.begin();
     s.drawn = s.attributesWritten = s.elements = 0;
     s.clusters = s.splits = s.clustersSorted = s.rebuilds = s.occluded = s.moving = s.movingConflicts = 0;
     s.computeMs = s.writeMs = 0;

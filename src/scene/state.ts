@@ -30,11 +30,12 @@ import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
 import type {
-  AnchorNode, BackgroundNode, BillboardNode, ChildNode, InlineNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, ShapeNode, TransformNode,
+  AnchorNode, BackgroundNode, StrokeGeometryNode, BillboardNode, ChildNode, InlineNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, ShapeNode, TransformNode,
   ViewpointNode, X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
 import { declaredSegments, isStrokeGeometry } from '../x3d/strokes.js';
+import { declaredTextPolygons, textHull } from '../text/mesh.js';
 import { InlineCycleError } from '../x3d/inlines.js';
 import { geometryPoints } from '../tessellate/faceset.js';
 import { backgroundCss, resolveFill, resolveLine, resolveMaterial, type ResolvedFill, type ResolvedLine, type ResolvedMaterial } from './appearance.js';
@@ -374,11 +375,13 @@ export class SceneState {
       throw new LimitError(`the scene expands to more than ${count(this.maxShapes)} shapes through DEF/USE${this.named(parent)}; the limit is maxShapes`,
         'maxShapes', this.maxShapes);
     }
-    const drawnFromPoints = isMeshGeometry(geometry) || isStrokeGeometry(geometry);
+    const drawnFromPoints = isMeshGeometry(geometry) || isStrokeGeometry(geometry) || geometry.nodeType === 'Text';
     if (drawnFromPoints) {
       // a line segment or a dot counts as a polygon
       let use = this.meshUses.get(geometry);
-      if (!use) this.meshUses.set(geometry, (use = { polygons: isMeshGeometry(geometry) ? declaredPolygons(geometry) : declaredSegments(geometry), uses: 0 }));
+      const declared = isMeshGeometry(geometry) ? declaredPolygons(geometry)
+        : geometry.nodeType === 'Text' ? declaredTextPolygons(geometry) : declaredSegments(geometry as StrokeGeometryNode);
+      if (!use) this.meshUses.set(geometry, (use = { polygons: declared, uses: 0 }));
       use.uses++;
       if ((this.polygons += use.polygons) > this.maxPolygons) {
         const g = geometry;
@@ -562,6 +565,7 @@ export class SceneState {
 
   /** A mesh geometry's Coordinate, Color or Normal node changed. */
   private meshDataChanged(g: X3DNode): boolean {
+    if (g.nodeType === 'Text') return !!g.fontStyle && this.changed.has(g.fontStyle);
     if (!isMeshGeometry(g) && !isStrokeGeometry(g)) return false;
     const changed = this.changed;
     const coord = 'coord' in g ? g.coord : null;
@@ -631,7 +635,8 @@ export class SceneState {
     }
     for (const [g, p] of this.points) {
       if (!all && !changed.has(g) && !this.meshDataChanged(g)) continue;
-      p.points = isStrokeGeometry(g) ? new Float64Array(g.coord?.point ?? []) : geometryPoints(g as MeshGeometryNode);
+      p.points = isStrokeGeometry(g) ? new Float64Array(g.coord?.point ?? [])
+        : g.nodeType === 'Text' ? textHull(g) : geometryPoints(g as MeshGeometryNode);
       pointsBounds(p.points, p.bounds);
     }
     const placed = this.placed;

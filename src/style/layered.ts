@@ -6,31 +6,34 @@
  * them, is always here.
  */
 
-import { strokesText } from '../svg/format.js';
+import { labelsText, strokesText } from '../svg/format.js';
 import { PathsDomWriter } from '../svg/paths-dom.js';
 import { layersToSvg } from '../svg/layers.js';
-import { StrokeLayer } from '../svg/strokes-dom.js';
+import { LabelLayer, StrokeLayer } from '../svg/strokes-dom.js';
 import type { Picture, PictureText, PictureWriter } from './picture.js';
 
 export function layeredSvg(p: Picture, o: PictureText): string {
   const l = p.layers!;
   // lines and dots stay lines and dots, over the regions
   return layersToSvg(l.layers, p.frame.width, p.frame.height, o.background, o.title, l.patterns, l.links ?? [],
-    strokesText(p.frame.strokes, o.precision));
+    strokesText(p.frame.strokes, o.precision) + labelsText(p.frame.labels, o.precision));
 }
 
 /** Layers into an <svg> in place (svg/paths-dom.ts). */
 export class LayeredWriter implements PictureWriter {
   private readonly dom: PathsDomWriter;
   private readonly strokes: StrokeLayer;
+  private readonly labels: LabelLayer;
   constructor(svg: SVGSVGElement) {
     this.dom = new PathsDomWriter(svg);
     this.strokes = new StrokeLayer(svg);
+    this.labels = new LabelLayer(svg);
   }
 
   write(p: Picture, precision: number, background: string | null, title: string): number {
     const l = p.layers!;
-    return this.dom.write(l.layers, p.frame.width, p.frame.height, background, title, l.patterns) + this.strokes.write(p.frame.strokes, precision);
+    return this.dom.write(l.layers, p.frame.width, p.frame.height, background, title, l.patterns) + this.strokes.write(p.frame.strokes, precision)
+      + this.labels.write(p.frame.labels, precision);
   }
 
   /** The layers are a handful of paths: not counted as the shaded style's elements are. */
@@ -41,5 +44,6 @@ export class LayeredWriter implements PictureWriter {
   remove(): void {
     this.dom.remove();
     this.strokes.group.remove();
+    this.labels.group.remove();
   }
 }

@@ -26,7 +26,7 @@ import { room } from '../base/buffers.js';
 import type { Frame } from '../pipeline/frame.js';
 import { Batches } from '../pipeline/batch.js';
 import { SvgChrome } from './chrome.js';
-import { StrokeLayer } from './strokes-dom.js';
+import { LabelLayer, StrokeLayer } from './strokes-dom.js';
 import { CoordinateTexts, HATCH_TILE, POW10, hatchPath, hatchTransform, hexColor, opacityText, pointsText } from './format.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
@@ -86,6 +86,8 @@ export class SvgDomWriter {
   private skyOpacity = '';
   /** Lines and dots, over the polygons. */
   private readonly strokes: StrokeLayer;
+  /** The Text's strings as text, over all. */
+  private readonly labels: LabelLayer;
 
   constructor(svg: SVGSVGElement) {
     this.svg = svg;
@@ -96,6 +98,7 @@ export class SvgDomWriter {
     // a number per writer, and a random part for writers from other copies of this module on the page
     this.idPrefix = `x3dsvg${PAGE_TAG}${++writers}-g`;
     this.strokes = new StrokeLayer(svg);
+    this.labels = new LabelLayer(svg);
     svg.append(this.chrome.titleEl, this.defs, this.chrome.backgroundEl, this.group);
   }
 
@@ -246,7 +249,7 @@ export class SvgDomWriter {
         written++;
       }
     }
-    return written + this.strokes.write(frame.strokes, precision);
+    return written + this.strokes.write(frame.strokes, precision) + this.labels.write(frame.labels, precision);
   }
 
   /**
@@ -413,5 +416,6 @@ export class SvgDomWriter {
     this.skyGroup?.remove();
     this.group.remove();
     this.strokes.group.remove();
+    this.labels.group.remove();
   }
 }

@@ -5,6 +5,7 @@
  */
 
 import type { Frame } from '../pipeline/frame.js';
+import type { Labels } from '../pipeline/labels.js';
 import { DASHES, type Strokes } from '../pipeline/strokes.js';
 
 /**
@@ -173,6 +174,30 @@ export function strokesText(s: Strokes, digits: number): string {
     if (s.styleStart[k + 1] === s.styleStart[k]) continue;
     const attrs = strokePaint(s, k).map(([n, v]) => ` ${n}="${v}"`).join('');
     parts.push(`<path d="${strokePath(s, k, digits)}"${attrs}/>`);
+  }
+  parts.push('</g>');
+  return parts.join('\n');
+}
+
+/** The attributes of label k (pipeline/labels.ts) as name–value pairs: where it starts, its size, length and angle. */
+export function labelAttributes(l: Labels, k: number, digits: number): [string, string][] {
+  const x = formatNumber(l.x[k]!, digits), y = formatNumber(l.y[k]!, digits);
+  const out: [string, string][] = [['x', x], ['y', y], ['font-size', formatNumber(l.size[k]!, 2)]];
+  if (l.length[k]! > 0) out.push(['textLength', formatNumber(l.length[k]!, digits)], ['lengthAdjust', 'spacingAndGlyphs']);
+  const a = formatNumber(l.angle[k]!, 2);
+  if (a !== '0') out.push(['transform', `rotate(${a} ${x} ${y})`]);
+  return out;
+}
+
+/** What every label layer carries: transparent text that takes no pointer events. */
+export const LABEL_LAYER: readonly [string, string][] = [['class', 'labels'], ['fill', 'transparent'], ['pointer-events', 'none'], ['font-family', 'sans-serif']];
+
+/** The frame's Text strings as transparent <text>, for searching and reading (empty when there are none). */
+export function labelsText(l: Labels, digits: number): string {
+  if (l.count === 0) return '';
+  const parts = [`<g${LABEL_LAYER.map(([n, v]) => ` ${n}="${v}"`).join('')}>`];
+  for (let k = 0; k < l.count; k++) {
+    parts.push(`<text${labelAttributes(l, k, digits).map(([n, v]) => ` ${n}="${v}"`).join('')}>${escapeXml(l.text[k]!)}</text>`);
   }
   parts.push('</g>');
   return parts.join('\n');

@@ -6,7 +6,7 @@
  */
 
 import type { Frame } from '../pipeline/frame.js';
-import { escapeXml, formatNumber, hatchPattern, hexColor, opacityText, pointsText, strokesText } from './format.js';
+import { escapeXml, formatNumber, hatchPattern, hexColor, labelsText, opacityText, pointsText, strokesText } from './format.js';
 
 export interface SvgTextOptions {
   /** Decimals in coordinates. */
@@ -84,6 +84,9 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
   // lines and dots over every polygon (the parts of them polygons hide are cut away already)
   const strokes = strokesText(frame.strokes, o.precision);
   if (strokes) parts.push(strokes);
+  // the Text's strings as text, over everything
+  const labels = labelsText(frame.labels, o.precision);
+  if (labels) parts.push(labels);
   parts.push('</g>', '</svg>');
   return parts.join('\n') + '\n';
 }

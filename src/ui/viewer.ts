@@ -13,6 +13,7 @@
  * reports the error to the caller.
  */
 
+import { onFace } from '../text/fonts.js';
 import type { FrameStats } from '../pipeline/frame.js';
 import {
   AUTO_WORKER_MS, NAVIGATION_MODES as MODES, checkMode, checkSize, limitOf, renderOptionsFor, resolveViewer,
@@ -109,6 +110,7 @@ export class Viewer {
   private readonly added = ['role', 'aria-roledescription', 'aria-label', 'tabindex'];
   /** The transition between views under way. */
   private transition: Transition | null = null;
+  private readonly stopFaces: () => void;
 
   /** `target`: an <svg> to draw into, or an element to put a new <svg> in. */
   constructor(target: Element, options: ViewerOptions = {}) {
@@ -146,6 +148,11 @@ export class Viewer {
         this.renderer?.invalidate();
         this.requestRender();
       },
+    });
+    // a Text's face read after the scene: draw again with it
+    this.stopFaces = onFace(() => {
+      this.renderer?.invalidate();
+      this.requestRender();
     });
     this.styleReady = this.style === 'shaded' ? Promise.resolve() : loadStyles().then((m) => {
       this.styles = m;
@@ -564,6 +571,7 @@ export class Viewer {
 
   destroy(): void {
     this.destroyed = true;
+    this.stopFaces();
     this.workers.destroy();
     if (this.pending) cancelFrame(this.pending);
     if (this.partPending) cancelFrame(this.partPending);

@@ -56,6 +56,11 @@ export class WorkerLink {
     this.state = state;
     const mode = this.settings.worker;
     if (mode === false || (mode === 'auto' && cost < AUTO_WORKER_MS)) return;
+    // a Text's face arrives on the page, which then draws it: a scene with Text is drawn here
+    if (state.shapes.some((s) => s.geometry.nodeType === 'Text')) {
+      if (mode === true) this.host.report(new Error('a scene with Text is drawn on the page, not by a worker'));
+      return;
+    }
     if (typeof Worker !== 'function') {
       if (mode === true) this.host.report(new Error('Web Workers are not available here: frames are computed on the page'));
       return;

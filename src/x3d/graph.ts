@@ -427,9 +427,36 @@ export interface PointSetNode extends NodeBase {
   coord: CoordinateNode | null;
 }
 
+/** 15.4.1: the font, size and layout of a Text node's strings. */
+export interface FontStyleNode extends NodeBase {
+  nodeType: 'FontStyle';
+  /** SERIF, SANS, TYPEWRITER or a named family, the first one known wins. */
+  family: string[];
+  horizontal: boolean;
+  /** Major then minor alignment: FIRST, BEGIN, MIDDLE or END. */
+  justify: string[];
+  language: string;
+  leftToRight: boolean;
+  size: number;
+  spacing: number;
+  /** PLAIN, BOLD, ITALIC or BOLDITALIC. */
+  style: string;
+  topToBottom: boolean;
+}
+
+/** 15.4.2: strings in the node's XY plane (baseline along +X, up +Y), drawn as filled glyph outlines. */
+export interface TextNode extends NodeBase {
+  nodeType: 'Text';
+  fontStyle: FontStyleNode | null;
+  length: number[];
+  maxExtent: number;
+  solid: boolean;
+  string: string[];
+}
+
 /** Geometry drawn as strokes and dots, unlit (11.4.4, 11.4.6, 11.4.7). */
 export type StrokeGeometryNode = IndexedLineSetNode | LineSetNode | PointSetNode;
-export type GeometryNode = PrimitiveNode | MeshGeometryNode | StrokeGeometryNode;
+export type GeometryNode = PrimitiveNode | MeshGeometryNode | StrokeGeometryNode | TextNode;
 /** Nodes that feed a mesh geometry node its per-vertex data. */
 export type VertexDataNode = CoordinateNode | ColorNode | ColorRGBANode | NormalNode;
 export type GroupingNode = GroupNode | TransformNode | StaticGroupNode | SwitchNode | CollisionNode | AnchorNode | LODNode | BillboardNode;
@@ -437,7 +464,7 @@ export type ChildNode =
   | GroupingNode | InlineNode | ShapeNode | ViewpointNode | NavigationInfoNode | FogNode | BackgroundNode
   | DirectionalLightNode | PointLightNode | SpotLightNode | WorldInfoNode;
 export type X3DNode =
-  | ChildNode | AppearanceNode | MaterialNode | FillPropertiesNode | LinePropertiesNode | PointPropertiesNode | GeometryNode | VertexDataNode;
+  | ChildNode | AppearanceNode | MaterialNode | FillPropertiesNode | LinePropertiesNode | PointPropertiesNode | FontStyleNode | GeometryNode | VertexDataNode;
 
 export type WarningCode =
   | 'unknown-node'        // not an X3D node at all

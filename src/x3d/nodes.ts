@@ -10,13 +10,14 @@ import type { FieldType, FieldValue, Range } from './fields.js';
 import type { X3DNode } from './graph.js';
 import { checkMeshGeometry, type NodeIssue } from './indices.js';
 import { checkStrokes } from './strokes.js';
+import { checkText } from './text-check.js';
 import { X3D4_NODES } from './x3d4-nodes.js';
 import { urlKind } from './urls.js';
 
 /** Which SFNode/MFNode fields a node may be put into. */
 export type NodeKind =
   | 'child' | 'geometry' | 'appearance' | 'material' | 'fillProperties' | 'lineProperties' | 'pointProperties' | 'metadata'
-  | 'coordinate' | 'color' | 'normal' | 'texCoord';
+  | 'coordinate' | 'color' | 'normal' | 'texCoord' | 'fontStyle';
 
 export interface FieldSpec {
   readonly name: string;
@@ -331,6 +332,21 @@ const TABLE: readonly NodeSpec[] = [
   {
     name: 'TriangleSet', kind: 'geometry', containerField: 'geometry', check, fields: [
       metadata, ...meshNodes, node('coord', 'coordinate'), ...meshFlags,
+    ],
+  },
+  // 15.4.2 Text: strings laid out in the node's XY plane, drawn as glyph outlines
+  {
+    name: 'Text', kind: 'geometry', containerField: 'geometry', check: checkText, fields: [
+      metadata, node('fontStyle', 'fontStyle'), f('length', 'MFFloat', [], NON_NEGATIVE), f('maxExtent', 'SFFloat', 0, NON_NEGATIVE),
+      f('solid', 'SFBool', false), f('string', 'MFString', []),
+    ],
+  },
+  // 15.4.1 FontStyle
+  {
+    name: 'FontStyle', kind: 'fontStyle', containerField: 'fontStyle', fields: [
+      metadata, f('family', 'MFString', ['SERIF']), f('horizontal', 'SFBool', true), f('justify', 'MFString', ['BEGIN']),
+      f('language', 'SFString', ''), f('leftToRight', 'SFBool', true), f('size', 'SFFloat', 1, POSITIVE),
+      f('spacing', 'SFFloat', 1, NON_NEGATIVE), f('style', 'SFString', 'PLAIN'), f('topToBottom', 'SFBool', true),
     ],
   },
   // 11.4.4, 11.4.6, 11.4.7: lines and points (their fogCoord and attrib fields take nodes not in this table)

@@ -248,7 +248,8 @@ class Reader {
 
   private readFields(el: XmlElement, spec: NodeSpec, n: Record<string, unknown>): void {
     for (const [rawName, text] of el.attributes) {
-      if (NON_FIELDS.has(rawName) || rawName.includes(':') || rawName === 'xmlns') continue;
+      // a page's own attributes (class, id, style) unless the node has a field of that name (FontStyle's style)
+      if ((NON_FIELDS.has(rawName) && !fieldSpec(spec.name, rawName)) || rawName.includes(':') || rawName === 'xmlns') continue;
       let name = rawName;
       let fs = fieldSpec(spec.name, name);
       if (!fs) {

@@ -192,5 +192,7 @@ export const BOMBS = [
   { name: '10,000 Billboard boxes over 1,000 static boxes', cls: 2, limit: null, heavy: true, make: () => `<X3D><Scene><Viewpoint position="0 0 60"/>${tens('S', '<Transform translation="0.1 0 0"><Shape><Box/></Shape></Transform>', 3)}<Billboard>${tens('B', '<Transform translation="0 0.1 0.1"><Shape><Box size="1 1 0.1"/></Shape></Transform>', 4)}</Billboard></Scene></X3D>` },
   { name: 'an IndexedLineSet of 2,000,000 segments', cls: 1, limit: 'maxPolygons', make: () => manySegments(2_000_000) },
   { name: '10,000 segments behind 2,000 quads filling the view', cls: 1, limit: null, heavy: true, make: () => linesBehindQuads(2000, 10_000) },
+  { name: 'a Text of 1,000,000 characters', cls: 1, limit: 'maxPolygons', make: () => `<X3D><Scene><Shape><Text string='"${'a'.repeat(1_000_000)}"'/></Shape></Scene></X3D>` },
+  { name: 'a Text of 20,000 characters on 200 lines', cls: 1, limit: null, heavy: true, make: () => `<X3D><Scene><Viewpoint position="0 0 300"/><Shape><Text string='${Array.from({ length: 200 }, (_, i) => `"${`line ${i} `.repeat(12).slice(0, 100)}"`).join(' ')}'/></Shape></Scene></X3D>` },
   { name: 'an Inline naming 5,000 files that are not there', cls: 4, limit: 'maxFiles', make: () => `<X3D><Scene><Inline url='${Array.from({ length: 5000 }, (_, i) => `"missing-${i}.x3d"`).join(' ')}'/></Scene></X3D>` },
 ];

@@ -83,10 +83,10 @@ describe.each(BOTH)('parseX3D with %s', (_name, parse) => {
   });
 
   it('warns once per unsupported node type, counts them, and keeps the rest', () => {
-    const s = parse(x3d(`<Shape><Text string='"a"'/></Shape>\n<Shape><Text/></Shape>\n<Shape><Box/></Shape>\n<Frobnicate/>`));
+    const s = parse(x3d(`<Shape><Arc2D radius="2"/></Shape>\n<Shape><Arc2D/></Shape>\n<Shape><Box/></Shape>\n<Frobnicate/>`));
     const kinds = s.warnings.map((w) => [w.code, w.node, w.count]);
-    expect(kinds).toEqual([['unsupported-node', 'Text', 2], ['unknown-node', 'Frobnicate', 1]]);
-    expect(s.warnings[0]!.message).toBe('<Text> (X3D node) is not supported yet; it is skipped (2 in the file)');
+    expect(kinds).toEqual([['unsupported-node', 'Arc2D', 2], ['unknown-node', 'Frobnicate', 1]]);
+    expect(s.warnings[0]!.message).toBe('<Arc2D> (X3D node) is not supported yet; it is skipped (2 in the file)');
     expect(s.warnings[0]!.line).toBe(3);
     expect((s.children[2] as ShapeNode).geometry?.nodeType).toBe('Box');
   });
@@ -114,8 +114,8 @@ describe.each(BOTH)('parseX3D with %s', (_name, parse) => {
   });
 
   it('names every node type inside a skipped subtree', () => {
-    const s = parse(x3d('<GeoTransform><Shape><Text><FontStyle/></Text></Shape></GeoTransform>'));
-    expect(s.warnings.map((w) => w.node)).toEqual(['GeoTransform', 'Text', 'FontStyle']);
+    const s = parse(x3d('<GeoTransform><Shape><Arc2D/></Shape><Shape><Disk2D/></Shape></GeoTransform>'));
+    expect(s.warnings.map((w) => w.node)).toEqual(['GeoTransform', 'Arc2D', 'Disk2D']);
   });
 
   it('warns about an unknown field and ignores it', () => {
