@@ -162,7 +162,8 @@ async function pictures(url, text) {
   }, url);
   await page.waitForTimeout(300);
   const xite = decode(await page.locator('#xite').screenshot());
-  await page.evaluate(([t, w, h]) => {
+  await page.evaluate(async ([t, w, h]) => {
+    await X3DSVG.loadFonts(X3DSVG.parseX3D(t)); // a Text's face, fetched before the string is drawn
     document.getElementById('ours').innerHTML = X3DSVG.renderToString(t, { width: w, height: h });
   }, [text, W, H]);
   return { xite, ours: decode(await page.locator('#ours svg').screenshot()) };

@@ -6,6 +6,7 @@ import { parseX3D } from '../../src/x3d/parse.js';
 import type { TextNode } from '../../src/x3d/graph.js';
 import { faceName, faceOf, familyOf } from '../../src/text/fonts.js';
 import { needFace } from '../../src/text/font-files.js';
+import { loadFonts } from '../../src/text/load.js';
 import { layoutText } from '../../src/text/layout.js';
 import { glyphContours, textLevel, textMesh, withHoles } from '../../src/text/mesh.js';
 import { x3d } from '../helpers/parse.js';
@@ -150,5 +151,15 @@ describe('the strings as text', () => {
       <Transform translation="0 0 20"><Shape><Text string='"out of view"'/></Shape></Transform>`), { width: 200, height: 150 });
     expect(hidden.svg).toContain('>behind</text>');
     expect(hidden.svg).not.toContain('out of view');
+  });
+});
+
+describe('loadFonts', () => {
+  it('resolves once every face the scene\'s Text uses is read (in Node: read at once)', async () => {
+    const scene = parseX3D(x3d(`<Shape><Text string='"a"'><FontStyle family='"TYPEWRITER"' style="ITALIC"/></Text></Shape>
+      <Transform><Shape><Text string='"b"'><FontStyle family='"SANS"' style="BOLD"/></Text></Shape></Transform>`));
+    await loadFonts(scene, 5000);
+    expect(faceOf('typewriter-italic')).not.toBeNull();
+    expect(faceOf('sans-bold')).not.toBeNull();
   });
 });
