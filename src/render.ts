@@ -14,7 +14,8 @@
  *               in that order — or, for 'painter', in any order followed
  *               by a sort on centre depth (faces/, shade/)
  *   7. lines    line and point geometry over the faces, cut exactly where
- *               the faces hide it (lines/)
+ *               the faces hide it (lines/); then each Text line drawn, as
+ *               text for readers (text/labels.ts)
  *
  * Then the drawing style (style/draw.ts) makes the frame a picture, and a
  * writer (svg/) turns it into SVG text or a live <svg>; ARCHITECTURE.md
@@ -51,7 +52,8 @@ import type { MeshGeometryNode, PrimitiveNode, TextNode } from './x3d/graph.js';
 import { faceName, faceOf } from './text/fonts.js';
 import { needFace } from './text/font-files.js';
 import { textLevel, textMesh } from './text/mesh.js';
-import { layoutText, type Line } from './text/layout.js';
+import { layoutText } from './text/layout.js';
+import { TextLabels } from './text/labels.js';
 import { MeshBuilder } from './geometry/mesh.js';
 import { solidOf } from './scene/bounds.js';
 
@@ -99,10 +101,7 @@ export class Renderer {
   private readonly occlusion = new Occlusion();
   private readonly moving = new MovingShapes();
   private readonly lines = new LineStage();
-  /** Per Text shape: its lines' baselines (text/layout.ts), made with its mesh; which shapes have a face in the frame; projection scratch. */
-  private textLines: (Line[] | undefined)[] = [];
-  private shown = new Uint8Array(0);
-  private readonly labelAt = new Float64Array(6);
+  private readonly labels = new TextLabels();
 
   constructor(readonly scene: SceneState, options: RenderOptions = {}) {
     this.options = resolveRender(options);
@@ -185,7 +184,7 @@ export class Renderer {
     // 7. lines: strokes and dots over the faces, hidden where they are
     this.lines.draw(frame, view, scene.shapes, this.meshes, this.fog, this.options.shadingTolerance / 255);
     // and the strings of the Text drawn, as text for readers
-    this.label();
+    this.labels.label(frame, view, scene.shapes);
     this.tally(frame.stats, culled, t0);
     return true;
   }
@@ -367,41 +366,6 @@ export class Renderer {
     stats.culledBackface += bsp.fragments - drawFragments(this.faces, bsp, null, x.fragments, 0, n, this.scene.shapes, this.meshes);
   }
 
-  /**
-   * Each line of each Text that has a face in the frame, as a label: its
-   * baseline's start on screen, the em there, its length and angle
-   * (pipeline/labels.ts).
-   */
-  private label(): void {
-    const frame = this.frame, shapes = this.scene.shapes, view = this.view, m = view.viewProjection;
-    if (!shapes.some((s) => s.geometry.nodeType === 'Text')) return;
-    this.shown = room(this.shown, shapes.length);
-    const shown = this.shown;
-    shown.fill(0, 0, shapes.length);
-    for (let p = 0; p < frame.count; p++) if (frame.shape[p]! >= 0) shown[frame.shape[p]!] = 1;
-    const at = this.labelAt;
-    const project = (s: ShapeInstance, x: number, y: number, k: number): boolean => {
-      const o = s.object;
-      const wx = o[0]! * x + o[4]! * y + o[12]!, wy = o[1]! * x + o[5]! * y + o[13]!, wz = o[2]! * x + o[6]! * y + o[14]!;
-      const W = m[3]! * wx + m[7]! * wy + m[11]! * wz + m[15]!;
-      if (!(W >= view.near)) return false;
-      at[k] = (m[0]! * wx + m[4]! * wy + m[8]! * wz + m[12]!) / W;
-      at[k + 1] = (m[1]! * wx + m[5]! * wy + m[9]! * wz + m[13]!) / W;
-      at[k + 2] = W;
-      return true;
-    };
-    for (const s of shapes) {
-      const g = s.geometry;
-      if (g.nodeType !== 'Text' || shown[s.id] !== 1) continue;
-      const em = (g.fontStyle?.size ?? 1) * mat4.maxScale(s.object);
-      for (const line of this.textLines[s.id] ?? []) {
-        if (!line.text.trim() || !project(s, line.x0, line.y0, 0) || !project(s, line.x1, line.y1, 3)) continue;
-        const dx = at[3]! - at[0]!, dy = at[4]! - at[1]!;
-        frame.labels.add(at[0]!, at[1]!, (view.focal * em) / at[2]!, Math.hypot(dx, dy), (Math.atan2(dy, dx) * 180) / Math.PI, line.text);
-      }
-    }
-  }
-
   /** Some PointLight or SpotLight reaches the shape. */
   private positionallyLit(s: ShapeInstance): boolean {
     const lights = this.scene.lights;
@@ -428,7 +392,7 @@ export class Renderer {
     const cached = this.meshes[id];
     if (cached && cached !== EMPTY_TEXT && this.levels[id] === level && this.versions[id] === s.geometryVersion) return cached;
     const mesh = textMesh(g, face, level);
-    this.textLines[id] = layoutText(g, face).lines;
+    this.labels.keep(id, layoutText(g, face).lines);
     this.meshes[id] = mesh;
     this.levels[id] = level;
     this.versions[id] = s.geometryVersion;

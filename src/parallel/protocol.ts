@@ -10,6 +10,7 @@ import type { StyleStats } from '../style/picture.js';
 import type { OutputOptions } from '../options.js';
 import { Frame, type FrameStats } from '../pipeline/frame.js';
 import { Strokes } from '../pipeline/strokes.js';
+import type { FaceData } from '../text/fonts.js';
 import type { PathLayer, Pattern } from '../svg/layers.js';
 import type { X3DScene } from '../x3d/graph.js';
 
@@ -21,6 +22,8 @@ export interface LoadMessage {
   precision: number;
   /** Object groups: this worker draws the shapes whose group (`of[shape]`, or shape id modulo count) is `index`. */
   group?: { index: number; count: number; of?: Int32Array | null };
+  /** The glyph data of the faces the scene's Text uses, read by the page (text/): a worker reads none itself. */
+  faces?: Record<string, FaceData>;
 }
 
 export interface FrameRequest {

@@ -15,6 +15,7 @@
  * polygons merged back to front by centre depth (mergeFrames).
  */
 
+import { readFaces } from '../text/load.js';
 import { now } from '../base/clock.js';
 import type { Layers } from '../style/picture.js';
 import type { OutputOptions } from '../options.js';
@@ -90,7 +91,7 @@ export class RemoteFrames {
     const count = this.workers.length;
     this.workers.forEach((worker, index) => {
       worker.postMessage({
-        type: 'load', scene, options: this.data, precision: this.precision,
+        type: 'load', scene, options: this.data, precision: this.precision, faces: readFaces(scene),
         ...(count > 1 ? { group: { index, count, of: this.groupOf } } : {}),
       });
     });

@@ -6,6 +6,7 @@
  * frame for it; the page only writes the DOM.
  */
 
+import { addFace } from '../text/fonts.js';
 import { now } from '../base/clock.js';
 import { renderOptionsFor, type PenOptions, type Style } from '../options.js';
 import { Renderer } from '../render.js';
@@ -34,6 +35,8 @@ export function serve(port: Port): void {
       precision = m.precision;
       pen = m.options.pen ?? {};
       try {
+        // the faces the page read for the scene's Text
+        for (const [name, data] of Object.entries(m.faces ?? {})) addFace(name, data);
         const state = new SceneState(m.scene, m.options);
         // an object group draws only its share of the shapes
         const g = m.group;

@@ -35,7 +35,7 @@ import type {
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
 import { declaredSegments, isStrokeGeometry } from '../x3d/strokes.js';
-import { declaredTextPolygons, textHull } from '../text/mesh.js';
+import { declaredTextPolygons, textHull } from '../x3d/text-check.js';
 import { InlineCycleError } from '../x3d/inlines.js';
 import { geometryPoints } from '../tessellate/faceset.js';
 import { backgroundCss, resolveFill, resolveLine, resolveMaterial, type ResolvedFill, type ResolvedLine, type ResolvedMaterial } from './appearance.js';

@@ -7,11 +7,11 @@
  */
 
 import type { X3DNode, X3DScene } from '../x3d/graph.js';
-import { faceName, faceOf, onFace } from './fonts.js';
+import { faceName, faceOf, onFace, type FaceData } from './fonts.js';
 import { needFace } from './font-files.js';
 
 /** Every face the scene's Text nodes (inlined files' too) draw with. */
-function facesOf(scene: X3DScene): Set<string> {
+export function facesOf(scene: X3DScene): Set<string> {
   const out = new Set<string>(), seen = new Set<object>();
   const visit = (v: unknown): void => {
     if (!v || typeof v !== 'object' || seen.has(v)) return;
@@ -23,6 +23,22 @@ function facesOf(scene: X3DScene): Set<string> {
   };
   visit(scene.children);
   return out;
+}
+
+/** The data of the faces the scene's Text uses that are read already, by name (for a drawing worker, which reads none itself). */
+export function readFaces(scene: X3DScene): Record<string, FaceData> {
+  const out: Record<string, FaceData> = {};
+  for (const name of facesOf(scene)) {
+    const data = faceOf(name);
+    if (data) out[name] = data;
+  }
+  return out;
+}
+
+/** Whether every face the scene's Text uses is read. */
+export function facesReady(scene: X3DScene): boolean {
+  for (const name of facesOf(scene)) if (!faceOf(name)) return false;
+  return true;
 }
 
 /** Resolves when every face the scene's Text uses is read (or could not be: then that Text stays undrawn). */

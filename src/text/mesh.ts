@@ -18,26 +18,6 @@ import type { TextNode } from '../x3d/graph.js';
 import type { FaceData } from './fonts.js';
 import { BOX_ADVANCE, layoutText, type Placed } from './layout.js';
 
-/**
- * Points whose convex hull holds the Text's mesh however its face turns
- * out, known before the face is read: a box of 1.2 em per character (no
- * DejaVu advance is wider) by the lines' span and an em beyond, about the
- * origin, in the node's plane. The scene bounds and orders the Text by it.
- */
-export function textHull(node: TextNode): Float64Array {
-  const fs = node.fontStyle, size = fs?.size ?? 1, step = size * Math.max(1, fs?.spacing ?? 1);
-  const longest = Math.max(0, ...node.string.map((t, i) => (node.length[i]! > 0 ? node.length[i]! : Array.from(t).length * 1.2 * size)));
-  const along = (node.maxExtent > 0 ? Math.min(longest, node.maxExtent) : longest) + size;
-  const across = node.string.length * step + 2 * size;
-  const horizontal = fs?.horizontal ?? true;
-  const w = horizontal ? along : across, h = horizontal ? across : along;
-  if (node.string.length === 0) return new Float64Array(0);
-  return new Float64Array([-w, -h, 0, w, -h, 0, w, h, 0, -w, h, 0]);
-}
-
-/** Triangles a Text is counted at for the limits before its face is read: 32 per character (a glyph at a middling size; the frame counts the real ones). */
-export const declaredTextPolygons = (node: TextNode): number => 32 * node.string.reduce((n, t) => n + Array.from(t).length, 0);
-
 /** Finest detail level: 2^−13 of the em. */
 export const MAX_TEXT_LEVEL = 10;
 

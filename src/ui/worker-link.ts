@@ -6,6 +6,7 @@
  * on the page again.
  */
 
+import { facesReady, loadFonts } from '../text/load.js';
 import { AUTO_WORKER_MS, type ResolvedViewer, type ViewerOptions } from '../options.js';
 import { RemoteFrames, type RemoteStyled } from '../parallel/remote.js';
 import type { Frame } from '../pipeline/frame.js';
@@ -50,15 +51,16 @@ export class WorkerLink {
    * (for 'auto': if a frame's `cost`, ms, is worth it); `renderer` has drawn
    * the first frame on the page (for object groups, its meshes are weighed).
    */
-  start(scene: X3DScene, state: SceneState, renderer: Renderer, cost: number): void {
+  start(scene: X3DScene, state: SceneState, renderer: Renderer, cost: number, fontsTried = false): void {
     this.destroy();
     this.source = scene;
     this.state = state;
     const mode = this.settings.worker;
     if (mode === false || (mode === 'auto' && cost < AUTO_WORKER_MS)) return;
-    // a Text's face arrives on the page, which then draws it: a scene with Text is drawn here
-    if (state.shapes.some((s) => s.geometry.nodeType === 'Text')) {
-      if (mode === true) this.host.report(new Error('a scene with Text is drawn on the page, not by a worker'));
+    // the page reads the faces a scene's Text uses and hands them to the workers: they start once all are here
+    // (once: a face that cannot be read leaves its Text undrawn, in a worker as on the page)
+    if (!fontsTried && !facesReady(scene)) {
+      void loadFonts(scene).then(() => { if (this.source === scene && !this.remote) this.start(scene, state, renderer, cost, true); });
       return;
     }
     if (typeof Worker !== 'function') {

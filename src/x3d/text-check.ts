@@ -1,11 +1,13 @@
 /**
- * The parser's check of a Text node: which of its characters the fonts
- * lack. The glyph data (scripts/fonts.mjs, text/) covers Latin (Basic,
- * Latin-1, Extended-A), Greek, Cyrillic, general punctuation and the euro
- * sign; any other character is drawn as a box, and named here.
+ * What is known of a Text node before its font is read: which of its
+ * characters the fonts lack (the parser's check), a hull its letters stay
+ * in, and what it counts for the limits. The glyph data (scripts/fonts.mjs,
+ * text/) covers Latin (Basic, Latin-1, Extended-A), Greek, Cyrillic,
+ * general punctuation and the euro sign; any other character is drawn as a
+ * box, and named here.
  */
 
-import type { X3DNode } from './graph.js';
+import type { TextNode, X3DNode } from './graph.js';
 import type { NodeIssue } from './indices.js';
 
 /** The code points the glyph data covers (scripts/fonts.mjs reads the same ranges). */
@@ -31,3 +33,23 @@ export const checkText = (n: X3DNode): NodeIssue[] => {
     count: missing.size,
   }];
 };
+
+/**
+ * Points whose convex hull holds the Text's mesh however its face turns
+ * out, known before the face is read: a box of 1.2 em per character (no
+ * DejaVu advance is wider) by the lines' span and an em beyond, about the
+ * origin, in the node's plane. The scene bounds and orders the Text by it.
+ */
+export function textHull(node: TextNode): Float64Array {
+  const fs = node.fontStyle, size = fs?.size ?? 1, step = size * Math.max(1, fs?.spacing ?? 1);
+  const longest = Math.max(0, ...node.string.map((t, i) => (node.length[i]! > 0 ? node.length[i]! : Array.from(t).length * 1.2 * size)));
+  const along = (node.maxExtent > 0 ? Math.min(longest, node.maxExtent) : longest) + size;
+  const across = node.string.length * step + 2 * size;
+  const horizontal = fs?.horizontal ?? true;
+  const w = horizontal ? along : across, h = horizontal ? across : along;
+  if (node.string.length === 0) return new Float64Array(0);
+  return new Float64Array([-w, -h, 0, w, -h, 0, w, h, 0, -w, h, 0]);
+}
+
+/** Triangles a Text is counted at for the limits before its face is read: 32 per character (a glyph at a middling size; the frame counts the real ones). */
+export const declaredTextPolygons = (node: TextNode): number => 32 * node.string.reduce((n, t) => n + Array.from(t).length, 0);

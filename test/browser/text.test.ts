@@ -47,4 +47,32 @@ describe('Text in a page, in Chromium', () => {
     expect(box.x1 - box.x0).toBeGreaterThan(40);
     expect(errors).toEqual([]);
   }, 40_000);
+
+  it('hands the faces to a drawing worker, which draws the letters', async () => {
+    const page = await browser.newPage({ viewport: { width: 400, height: 300 } });
+    const errors: string[] = [];
+    const asked: string[] = [];
+    page.on('pageerror', (e) => errors.push(String(e)));
+    page.on('request', (r) => asked.push(new URL(r.url()).pathname));
+    await page.goto(`${site.url}/page.html`);
+    const drawn = await page.evaluate(async () => {
+      const host = document.createElement('div');
+      document.body.append(host);
+      const reports: string[] = [];
+      const X = (window as unknown as { X3DSVG: typeof import('../../src/iife/iife.js') }).X3DSVG;
+      const v = new X.Viewer(host, { width: 200, height: 150, worker: true, onError: (e: Error) => reports.push(e.message) });
+      v.load('<X3D><Scene><Viewpoint position="0 0 6"/><Shape><Text string=\'"Hi"\'><FontStyle family=\'"TYPEWRITER"\' justify=\'"MIDDLE" "MIDDLE"\'/></Text></Shape></Scene></X3D>');
+      for (let i = 0; i < 100; i++) {
+        await new Promise((r) => setTimeout(r, 100));
+        const n = [...host.querySelectorAll('polygon, path')].filter((e) => e.getAttribute('display') !== 'none').length;
+        if (n > 0) return { n, reports };
+      }
+      return { n: 0, reports };
+    });
+    expect(drawn.n).toBeGreaterThan(0);
+    expect(drawn.reports).toEqual([]);
+    expect(asked).toContain('/dist/x3d-svg.worker.js');
+    expect(asked.filter((p) => p.endsWith('typewriter-plain.json'))).toHaveLength(1); // the page's fetch; the worker reads none
+    expect(errors).toEqual([]);
+  }, 40_000);
 });
