@@ -8,7 +8,7 @@
 //
 //   npm run bench:hostile [-- --write] [-- --only TEXT] [-- --no-page]
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { cpus, tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium } from 'playwright-core';
@@ -100,6 +100,11 @@ const site = page ? await serve(dir, {
 }) : null;
 if (page) for (const f of ['x3d-svg.iife.js', 'x3d-svg.travel.js', 'x3d-svg.styles.js', 'x3d-svg.worker.js']) {
   writeFileSync(join(dir, f), readFileSync(new URL(`../dist/${f}`, import.meta.url)));
+}
+// the glyph data Text is drawn with, beside the bundle
+if (page) {
+  mkdirSync(join(dir, 'fonts'), { recursive: true });
+  for (const f of readdirSync(new URL('../dist/fonts/', import.meta.url))) writeFileSync(join(dir, 'fonts', f), readFileSync(new URL(`../dist/fonts/${f}`, import.meta.url)));
 }
 for (const [k, bomb] of BOMBS.entries()) {
   if (only && !bomb.name.includes(only)) continue;

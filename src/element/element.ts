@@ -17,6 +17,7 @@
  * not run, and are hidden once the element is upgraded.
  */
 
+import { facesReady, loadFonts } from '../text/load.js';
 import { LimitError } from '../limits.js';
 import { DEFAULT_LIMITS, OptionError, type NavigationMode, type TessellationOption, type ViewerOptions } from '../options.js';
 
@@ -312,14 +313,16 @@ export function createElementClass(): CustomElementConstructor {
         const vp = viewpointOf(this.getAttribute('viewpoint'));
         const src = this.text === null ? this.getAttribute('src') : null;
         viewer.load(scene, { file: name, ...(src ? { base: src } : {}), ...(vp !== undefined ? { viewpoint: vp } : {}) });
-        if (options.style !== undefined && options.style !== 'shaded') {
-          // the style's code may still be on its way: the last picture stays until the new one is drawn
+        const styled = options.style !== undefined && options.style !== 'shaded';
+        if (styled || !facesReady(scene)) {
+          // the style's code or a Text's face may still be on its way: the last picture stays until the new one is drawn whole
           this.waiting?.destroy();
           this.waiting = viewer;
-          this.drawn = viewer.styleReady.then(() => {
+          this.drawn = Promise.all([styled ? viewer.styleReady : null, loadFonts(scene)]).then(() => {
             if (this.waiting !== viewer) return;
             this.waiting = null;
-            this.guard(() => this.put(viewer, scene, name));
+            // drawn now with what arrived, rather than at the next animation frame, so the picture is whole at `load`
+            this.guard(() => { viewer.render(); this.put(viewer, scene, name); });
           }, () => {
             // onError has shown why; the last good picture stays
             if (this.waiting === viewer) this.waiting = null;

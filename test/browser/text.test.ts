@@ -13,7 +13,11 @@ beforeAll(async () => {
     '/page.html': `<!doctype html><meta charset="utf-8"><script src="/dist/x3d-svg.iife.js"></script>
       <body><x3d-svg width="320" height="240"><X3D><Scene><Viewpoint position="0 0 6"/>
       <Shape><Appearance><Material diffuseColor="1 0.5 0"/></Appearance><Text string='"Ab"'><FontStyle family='"SANS"' justify='"MIDDLE" "MIDDLE"'></FontStyle></Text></Shape>
-      </Scene></X3D></x3d-svg></body>`,
+      </Scene></X3D></x3d-svg>
+      <script>document.querySelector('x3d-svg').addEventListener('load', (e) => {
+        const svg = e.target.shadowRoot.querySelector('svg');
+        window.atLoad = [...svg.querySelectorAll('polygon, path')].filter((x) => x.getAttribute('display') !== 'none').length;
+      });</script></body>`,
   });
   browser = await launch();
 }, 60_000);
@@ -36,6 +40,9 @@ describe('Text in a page, in Chromium', () => {
       return !!svg && [...svg.querySelectorAll('polygon, path')].filter((e) => e.getAttribute('display') !== 'none').length > 0;
     }, null, { timeout: 20_000 });
     expect(fetched).toEqual(['/dist/fonts/sans-plain.json']);
+    // the element's load event comes with the letters drawn
+    await page.waitForFunction(() => (window as unknown as { atLoad?: number }).atLoad !== undefined, null, { timeout: 10_000 });
+    expect(await page.evaluate(() => (window as unknown as { atLoad: number }).atLoad)).toBeGreaterThan(0);
     // the letters' triangles lie within the picture, centred (justify MIDDLE MIDDLE)
     const box = await page.evaluate(() => {
       const svg = document.querySelector('x3d-svg')!.shadowRoot!.querySelector('svg')!;
