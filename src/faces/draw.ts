@@ -141,8 +141,12 @@ export function drawShape(c: FacePass, s: ShapeInstance, mesh: Mesh, solid: bool
   const starts = mesh.faceStart, idx = mesh.indices, nb = mesh.neighbors, shared = mesh.sharedEdges;
   const side = t.side;
   surface(c, s, mesh, solid, clip, 0, 0);
+  // A Text's glyph triangles lie in one plane and nowhere over one another:
+  // painted in any order, those of one fill share an element, with no seam
+  // between them to cover (so no overlap either).
+  const flat = s.geometry.nodeType === 'Text';
   // a shape drawn in its hatch pattern alone has no colours to shade
-  const gouraud = c.gouraud && c.filled, seams = c.overlap > 0;
+  const gouraud = c.gouraud && c.filled, seams = c.overlap > 0 && !flat;
   const places = mesh.places, pins = t.pins, bends = t.bends, stamp = t.pinStamp;
   const thick = t.thickness, overlap = c.overlap, strips = t.strips;
   // Back-then-front order needs two passes only when back faces are drawn.
@@ -152,7 +156,7 @@ export function drawShape(c: FacePass, s: ShapeInstance, mesh: Mesh, solid: bool
   // of a primitive cannot overlap one another, unless they reach under their
   // neighbours. (A mesh may pass as convex and still overlap itself: a flat
   // one with faces over faces.)
-  const grouped = order === BACK_THEN_FRONT && !seams && s.kind !== 'mesh';
+  const grouped = order === BACK_THEN_FRONT && (flat || (!seams && s.kind !== 'mesh'));
   for (let pass = 0; pass < passes; pass++) {
     if (grouped) frame.beginGroup();
     for (let f = 0; f < mesh.faceCount; f++) {

@@ -30,12 +30,15 @@ import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
 import type {
-  AnchorNode, BackgroundNode, StrokeGeometryNode, BillboardNode, ChildNode, InlineNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, ShapeNode, TransformNode,
+  AnchorNode, BackgroundNode, StrokeGeometryNode, TextNode, BillboardNode, ChildNode, InlineNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, ShapeNode, TransformNode,
   ViewpointNode, X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
 import { declaredSegments, isStrokeGeometry } from '../x3d/strokes.js';
 import { declaredTextPolygons, textHull } from '../x3d/text-check.js';
+import { faceName, faceOf } from '../text/fonts.js';
+import { needFace } from '../text/font-files.js';
+import { layoutText } from '../text/layout.js';
 import { InlineCycleError } from '../x3d/inlines.js';
 import { geometryPoints } from '../tessellate/faceset.js';
 import { backgroundCss, resolveFill, resolveLine, resolveMaterial, type ResolvedFill, type ResolvedLine, type ResolvedMaterial } from './appearance.js';
@@ -97,6 +100,20 @@ export interface ShapeInstance {
   readonly box: number;
   /** The innermost Anchor on its path: the shape is a link (scene/links.ts), or null. */
   readonly anchor: AnchorNode | null;
+}
+
+/**
+ * Points whose hull holds a Text's letters: the corners of its laid-out
+ * extent once its face is read (in Node, at once), else a bound known
+ * without it (x3d/text-check.ts).
+ */
+function textPoints(g: TextNode): Float64Array {
+  const name = faceName(g.fontStyle);
+  const face = needFace(name) ? faceOf(name) : null;
+  if (!face) return textHull(g);
+  const [x0, y0, x1, y1] = layoutText(g, face).box;
+  if (!(x1 > x0) || !(y1 > y0)) return new Float64Array(0);
+  return new Float64Array([x0, y0, 0, x1, y0, 0, x1, y1, 0, x0, y1, 0]);
 }
 
 const isLight = (n: ChildNode): n is LightNode =>
@@ -534,6 +551,16 @@ export class SceneState {
     return false;
   }
 
+  /**
+   * A face Text is drawn with has been read (text/fonts.ts): each Text's
+   * extent is known now, not only bounded, so its bounds and place in the
+   * visibility order are made again.
+   */
+  facesArrived(): void {
+    for (const s of this.shapes) if (s.geometry.nodeType === 'Text') this.changed.add(s.geometry);
+    if (this.changed.size > 0) this.version++;
+  }
+
   /** Brings cached matrices and materials up to date; returns true if anything changed. */
   update(): boolean {
     if (this.changed.size === 0) return false;
@@ -636,7 +663,7 @@ export class SceneState {
     for (const [g, p] of this.points) {
       if (!all && !changed.has(g) && !this.meshDataChanged(g)) continue;
       p.points = isStrokeGeometry(g) ? new Float64Array(g.coord?.point ?? [])
-        : g.nodeType === 'Text' ? textHull(g) : geometryPoints(g as MeshGeometryNode);
+        : g.nodeType === 'Text' ? textPoints(g) : geometryPoints(g as MeshGeometryNode);
       pointsBounds(p.points, p.bounds);
     }
     const placed = this.placed;

@@ -1,6 +1,7 @@
 /**
  * A frame as a standalone SVG document: the painter's order becomes
- * document order, one <polygon> per visible polygon. Gradients (one per
+ * document order, one <polygon> per visible polygon (a run of one group's
+ * polygons of one plain fill, as a Text's letters, one <path>). Gradients (one per
  * polygon that has one) and hatch patterns (one per style and colour) are
  * defined first, in <defs>.
  */
@@ -77,6 +78,22 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
     const op = opacityText(frame.alpha[p]!);
     const paint = frame.paint[p]!;
     const fill = paint === 1 ? `url(#${prefix}${i})` : paint === 2 ? `url(#${prefix}h${frame.pattern[p]})` : hexColor(frame.color[p]!);
+    // polygons of one group (pipeline/frame.ts: painted in any order, nowhere over one another, as a Text's
+    // glyph triangles) that share a plain fill are one <path>: no anti-aliased seam shows between them
+    let run = i;
+    while (paint === 0 && frame.group[p]! >= 0 && run + 1 < frame.count) {
+      const q = order[run + 1]!;
+      if (frame.group[q] !== frame.group[p] || frame.paint[q] !== 0 || frame.color[q] !== frame.color[p] || frame.alpha[q] !== frame.alpha[p]
+        || (o.links?.[frame.shape[q]!] ?? null) !== link) break;
+      run++;
+    }
+    if (run > i) {
+      const d: string[] = [];
+      for (let k = i; k <= run; k++) d.push(`M${pointsText(frame, order[k]!, o.precision)}Z`);
+      parts.push(`<path d="${d.join('')}" fill="${fill}"${op ? ` fill-opacity="${op}"` : ''}/>`);
+      i = run;
+      continue;
+    }
     parts.push(`<polygon points="${pointsText(frame, p, o.precision)}" fill="${fill}"${op ? ` fill-opacity="${op}"` : ''}/>`);
   }
   if (link) parts.push('</a>');

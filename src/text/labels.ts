@@ -7,12 +7,24 @@
 
 import { room } from '../base/buffers.js';
 import * as mat4 from '../math/mat4.js';
-import type { Frame } from '../pipeline/frame.js';
-import type { View } from '../pipeline/view.js';
 import type { GeometryNode } from '../x3d/graph.js';
 import type { Line } from './layout.js';
 
-/** What labelling reads of a shape instance (scene/state.ts's Shape has it). */
+/** What labelling reads of a frame (pipeline/frame.ts's Frame, whose labels are pipeline/labels.ts's). */
+interface Frame {
+  readonly count: number;
+  readonly shape: Int32Array;
+  readonly labels: { add(x: number, y: number, size: number, length: number, angle: number, text: string): void };
+}
+
+/** What labelling reads of the view (pipeline/view.ts's View). */
+interface View {
+  readonly viewProjection: mat4.Mat4;
+  readonly near: number;
+  readonly focal: number;
+}
+
+/** What labelling reads of a shape instance (scene/state.ts's ShapeInstance has it). */
 interface Shape {
   readonly id: number;
   readonly geometry: GeometryNode;

@@ -151,6 +151,7 @@ export class Viewer {
     });
     // a Text's face read after the scene: draw again with it
     this.stopFaces = onFace(() => {
+      this.state?.facesArrived();
       this.renderer?.invalidate();
       this.requestRender();
     });

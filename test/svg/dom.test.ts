@@ -33,10 +33,8 @@ describe('SvgDomWriter', () => {
       return ['x1', 'y1', 'x2', 'y2'].map((a) => g.getAttribute(a)).join(',') + g.getAttribute('gradientUnits') + stops.join(',');
     };
     // the same polygons with the same paints (the order where it matters is pipeline/batch.ts's to keep: test/pipeline/batch.test.ts)
-    const pick = (root: Element | Document): string[] => (root instanceof Document
-      ? [...root.querySelectorAll('polygon')].map((p) => ({ points: p.getAttribute('points')!, fill: p.getAttribute('fill')!, opacity: p.getAttribute('fill-opacity') ?? '' }))
-      : livePolygons(root))
-      .map((p) => `${p.points}|${paint(root, p.fill)}|${p.opacity}`).sort();
+    // (the string writer too draws a run of one group's polygons of one plain fill as one path)
+    const pick = (root: Element | Document): string[] => livePolygons(root).map((p) => `${p.points}|${paint(root, p.fill)}|${p.opacity}`).sort();
     expect(pick(svg)).toEqual(pick(fromString));
     expect(liveElements(svg)).toHaveLength(writer.elements);
     // flat-shaded, polygons of one fill share a path: fewer elements than polygons, the same polygons
@@ -131,8 +129,7 @@ describe('SvgDomWriter', () => {
     const camera = cameraFor(scene);
     const flat = new Renderer(scene, { shading: 'flat', seamOverlap: 0 }), smooth = new Renderer(scene);
     const picture = (root: ParentNode): string[] => livePolygons(root).map((p) => `${p.points}|${p.fill.startsWith('url(') ? 'gradient' : p.fill}|${p.opacity}`).sort();
-    const expected = (options: object): string[] => [...new DOMParser().parseFromString(renderToString(scene, options), 'image/svg+xml').querySelectorAll('polygon')]
-      .map((p) => `${p.getAttribute('points')}|${p.getAttribute('fill')!.startsWith('url(') ? 'gradient' : p.getAttribute('fill')}|${p.getAttribute('fill-opacity') ?? ''}`).sort();
+    const expected = (options: object): string[] => picture(new DOMParser().parseFromString(renderToString(scene, options), 'image/svg+xml'));
     const kinds = new Set<string>();
     for (let round = 0; round < 3; round++) {
       for (const [renderer, options] of [[flat, { shading: 'flat', seamOverlap: 0 }], [smooth, {}]] as const) {
