@@ -2,7 +2,12 @@
 
 import * as mat4 from '../math/mat4.js';
 import { unitScale } from '../tessellate/unit-meshes.js';
-import type { GeometryNode, PrimitiveNode } from '../x3d/graph.js';
+import type { GeometryNode, MeshGeometryNode, PrimitiveNode, StrokeGeometryNode, TextNode } from '../x3d/graph.js';
+import { faceName, faceOf } from '../text/fonts.js';
+import { needFace } from '../text/font-files.js';
+import { layoutText } from '../text/layout.js';
+import { geometryPoints } from '../tessellate/faceset.js';
+import { textHull } from '../x3d/text-check.js';
 
 
 /**
@@ -90,4 +95,25 @@ export function sizeScale(out: mat4.Mat4, g: GeometryNode): mat4.Mat4 | null {
   const x = k[0]!, y = k[1]!, z = k[2]!;
   if (!(x > 0 && y > 0 && z > 0)) return null;
   return mat4.fromScaling(out, x, y, z);
+}
+
+/**
+ * Points whose hull holds a Text's letters: the corners of its laid-out
+ * extent once its face is read (in Node, at once), else a bound known
+ * without it (x3d/text-check.ts).
+ */
+export function textPoints(g: TextNode): Float64Array {
+  const name = faceName(g.fontStyle);
+  const face = needFace(name) ? faceOf(name) : null;
+  if (!face) return textHull(g);
+  const [x0, y0, x1, y1] = layoutText(g, face).box;
+  if (!(x1 > x0) || !(y1 > y0)) return new Float64Array(0);
+  return new Float64Array([x0, y0, 0, x1, y0, 0, x1, y1, 0, x0, y1, 0]);
+}
+
+/** The object-space points geometry drawn from its own points is bounded by: a mesh's, a line set's, a Text's (textPoints). */
+export function pointsOf(g: MeshGeometryNode | StrokeGeometryNode | TextNode): Float64Array {
+  if (g.nodeType === 'Text') return textPoints(g);
+  if (g.nodeType === 'IndexedLineSet' || g.nodeType === 'LineSet' || g.nodeType === 'PointSet') return new Float64Array(g.coord?.point ?? []);
+  return geometryPoints(g);
 }

@@ -35,14 +35,10 @@ import type {
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
 import { declaredSegments, isStrokeGeometry } from '../x3d/strokes.js';
-import { declaredTextPolygons, textHull } from '../x3d/text-check.js';
-import { faceName, faceOf } from '../text/fonts.js';
-import { needFace } from '../text/font-files.js';
-import { layoutText } from '../text/layout.js';
+import { declaredTextPolygons } from '../x3d/text-check.js';
 import { InlineCycleError } from '../x3d/inlines.js';
-import { geometryPoints } from '../tessellate/faceset.js';
 import { backgroundCss, resolveFill, resolveLine, resolveMaterial, type ResolvedFill, type ResolvedLine, type ResolvedMaterial } from './appearance.js';
-import { UNIT_RADIUS, kindOf, pointGeometry, pointsBounds, sizeScale, sphereAround, type PrimitiveKind } from './bounds.js';
+import { UNIT_RADIUS, kindOf, pointGeometry, pointsBounds, pointsOf, sizeScale, sphereAround, type PrimitiveKind } from './bounds.js';
 import { relist, type LightInstance } from './lights.js';
 import { NO_GATES, innermostAnchor, lodLevel, open, type Gate, type LodInstance } from './gates.js';
 import { billboardTurn } from './billboard.js';
@@ -100,20 +96,6 @@ export interface ShapeInstance {
   readonly box: number;
   /** The innermost Anchor on its path: the shape is a link (scene/links.ts), or null. */
   readonly anchor: AnchorNode | null;
-}
-
-/**
- * Points whose hull holds a Text's letters: the corners of its laid-out
- * extent once its face is read (in Node, at once), else a bound known
- * without it (x3d/text-check.ts).
- */
-function textPoints(g: TextNode): Float64Array {
-  const name = faceName(g.fontStyle);
-  const face = needFace(name) ? faceOf(name) : null;
-  if (!face) return textHull(g);
-  const [x0, y0, x1, y1] = layoutText(g, face).box;
-  if (!(x1 > x0) || !(y1 > y0)) return new Float64Array(0);
-  return new Float64Array([x0, y0, 0, x1, y0, 0, x1, y1, 0, x0, y1, 0]);
 }
 
 const isLight = (n: ChildNode): n is LightNode =>
@@ -662,8 +644,7 @@ export class SceneState {
     }
     for (const [g, p] of this.points) {
       if (!all && !changed.has(g) && !this.meshDataChanged(g)) continue;
-      p.points = isStrokeGeometry(g) ? new Float64Array(g.coord?.point ?? [])
-        : g.nodeType === 'Text' ? textPoints(g) : geometryPoints(g as MeshGeometryNode);
+      p.points = pointsOf(g as MeshGeometryNode | StrokeGeometryNode | TextNode);
       pointsBounds(p.points, p.bounds);
     }
     const placed = this.placed;
