@@ -163,3 +163,16 @@ describe('loadFonts', () => {
     expect(faceOf('sans-bold')).not.toBeNull();
   });
 });
+
+describe('vertical text', () => {
+  it('runs down one em per character, and the next string one size × spacing to the right', () => {
+    const f = face('sans-plain');
+    const l = layoutText(textOf('string=\'"ab" "c"\'', 'family=\'"SANS"\' horizontal="false" size="2" spacing="1.5"'), f);
+    const [a, b, c] = l.glyphs;
+    expect(a!.y - b!.y).toBeCloseTo(2, 9);
+    expect(c!.x + (f.glyphs['c'.codePointAt(0)!]![0] * 2) / f.unitsPerEm / 2 - (a!.x + (f.glyphs['a'.codePointAt(0)!]![0] * 2) / f.unitsPerEm / 2)).toBeCloseTo(3, 9);
+    // upward with topToBottom FALSE
+    const up = layoutText(textOf('string=\'"ab"\'', 'horizontal="false" topToBottom="false"'), f);
+    expect(up.glyphs[1]!.y).toBeGreaterThan(up.glyphs[0]!.y);
+  });
+});
