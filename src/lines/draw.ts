@@ -288,8 +288,10 @@ function at(a: number, b: number, t: number): number {
 
 const lerp = (a: number, b: number, t: number): number => a + t * (b - a);
 
-/** 0xRRGGBB of colour a (at index ia), or of a → b at t. */
+/** One channel 0–255 of a → b at t, clamped. */
+const channel = (a: number, b: number, t: number): number => Math.round(Math.min(1, Math.max(0, a + t * (b - a))) * 255);
+
+/** 0xRRGGBB of colour a (at index ia), or of a → b at t (no closure: it runs per piece). */
 function packColor(a: Float64Array, ia: number, b: Float64Array = a, ib: number = ia, t = 0): number {
-  const ch = (k: number): number => Math.round(Math.min(1, Math.max(0, lerp(a[ia + k]!, b[ib + k]!, t))) * 255);
-  return (ch(0) << 16) | (ch(1) << 8) | ch(2);
+  return (channel(a[ia]!, b[ib]!, t) << 16) | (channel(a[ia + 1]!, b[ib + 1]!, t) << 8) | channel(a[ia + 2]!, b[ib + 2]!, t);
 }

@@ -533,11 +533,7 @@ export class SceneState {
     return false;
   }
 
-  /**
-   * A face Text is drawn with has been read (text/fonts.ts): each Text's
-   * extent is known now, not only bounded, so its bounds and place in the
-   * visibility order are made again.
-   */
+  /** A face Text is drawn with has been read (text/fonts.ts): each Text's bounds and place in the order are made again from its extent. */
   facesArrived(): void {
     for (const s of this.shapes) if (s.geometry.nodeType === 'Text') this.changed.add(s.geometry);
     if (this.changed.size > 0) this.version++;

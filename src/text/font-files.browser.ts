@@ -6,19 +6,10 @@
  * once it arrives (fonts.ts tells it).
  */
 
-import { addFace, faceOf, type FaceData } from './fonts.js';
+import { faceFetcher } from './fonts.js';
 
-const asked = new Set<string>();
 /** This module's URL, read apart from new URL() so bundlers do not take the fonts for assets of their own to resolve. */
 const HERE: string = import.meta.url;
 
 /** Starts fetching face `name` if it is not read yet; returns whether it is there now. */
-export function needFace(name: string): boolean {
-  if (faceOf(name)) return true;
-  if (asked.has(name) || typeof fetch !== 'function') return false;
-  asked.add(name);
-  fetch(new URL(`../fonts/${name}.json`, HERE).href).then((r) => (r.ok ? r.json() : null))
-    .then((data: FaceData | null) => { if (data) addFace(name, data); })
-    .catch(() => { asked.delete(name); });
-  return false;
-}
+export const needFace = faceFetcher((name) => new URL(`../fonts/${name}.json`, HERE).href);

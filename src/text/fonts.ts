@@ -81,3 +81,23 @@ export function onFace(f: (name: string) => void): () => void {
   waiting.add(f);
   return () => waiting.delete(f);
 }
+
+/**
+ * The needFace of a page build: each face fetched once, from urlOf(name),
+ * and kept when it arrives; returns whether the face is there now. A face
+ * that cannot be fetched is said once on the console and not asked for
+ * again (its Text stays undrawn).
+ */
+export function faceFetcher(urlOf: (name: string) => string): (name: string) => boolean {
+  const asked = new Set<string>();
+  return (name) => {
+    if (faceOf(name)) return true;
+    if (asked.has(name) || typeof fetch !== 'function') return false;
+    asked.add(name);
+    const url = urlOf(name);
+    const failed = (why: string): void => console.warn(`x3d-svg: could not read the glyph data at ${url} (${why}); Text in that face is not drawn`);
+    fetch(url).then(async (r) => { if (r.ok) addFace(name, (await r.json()) as FaceData); else failed(`HTTP ${r.status}`); })
+      .catch((e: unknown) => failed(String(e)));
+    return false;
+  };
+}

@@ -373,8 +373,7 @@ export class ExactVisibility {
    */
   private buildTree(scene: SceneState, meshes: readonly (Mesh | null)[]): void {
     // shapes that turn with the viewer are placed each frame instead (visibility/moving.ts)
-    // (a Text is in it before its face is read: its hull does not wait for the glyphs, and its mesh comes later)
-    const shapes = scene.shapes.filter((s) => s.drawable && !s.moving && ((meshes[s.id]?.faceCount ?? 0) > 0 || s.geometry.nodeType === 'Text'));
+    const shapes = scene.shapes.filter((s) => s.drawable && !s.moving && (meshes[s.id]?.faceCount ?? 0) > 0);
     const sceneBounds = scene.bounds();
     const eps = this.eps = EPS * (sceneBounds[3]! + Math.hypot(sceneBounds[0]!, sceneBounds[1]!, sceneBounds[2]!));
 
