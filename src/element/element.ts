@@ -231,6 +231,14 @@ export function createElementClass(): CustomElementConstructor {
         }
       };
       if (this.text !== null) return finish(this.text, null);
+      if (!src && this.ownerDocument.readyState === 'loading') {
+        // the element may be defined before the parser has read all of its block (a script
+        // in <head>; the parser yields mid-page when the network or the machine is slow):
+        // read the block once the whole page is parsed
+        this.showStatus('Loading…', 'loading');
+        this.ownerDocument.addEventListener('DOMContentLoaded', () => { if (id === this.loads) this.reload(); }, { once: true });
+        return;
+      }
       if (inline) {
         let text: string;
         try {
@@ -242,16 +250,11 @@ export function createElementClass(): CustomElementConstructor {
       }
       if (!src) {
         if (typeof MutationObserver === 'function') {
-          // the element may be defined before the parser has read its children
-          // (a script in <head>), or a script may add them: look again when they come
+          // a script may add the block later: look again when it comes
           this.childWatch = new MutationObserver(() => {
             if (Array.from(this.children).some((c) => c.localName === 'x3d')) this.reload();
           });
           this.childWatch.observe(this, { childList: true });
-        }
-        if (this.ownerDocument.readyState === 'loading') {
-          this.showStatus('Loading…', 'loading');
-          return;
         }
         return finish(null, new Error('No scene: give the element a src attribute or an <X3D> block.'));
       }

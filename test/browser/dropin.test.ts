@@ -79,7 +79,16 @@ const frames = (n = 2): Promise<void> => page.evaluate((k) => new Promise<void>(
 }), n);
 
 beforeAll(async () => {
-  site = await serve('.', { '/page.html': PAGE, '/head.html': HEAD_PAGE, '/broken.x3d': BROKEN, '/walk.x3d': WALK });
+  site = await serve('.', { '/page.html': PAGE, '/head.html': HEAD_PAGE, '/broken.x3d': BROKEN, '/walk.x3d': WALK }, {
+    // the page arrives in two parts, split inside the block: the parser has read the element and
+    // half of its block when it stops for the rest
+    '/split.html': async () => (async function* () {
+      yield `<!doctype html><meta charset="utf-8"><script src="dist/x3d-svg.iife.js"></script><body>
+<x3d-svg id="split" width="200" height="150"><X3D><Scene><Viewpoint position="0 0 8"></Viewpoint>`;
+      await new Promise((r) => setTimeout(r, 600));
+      yield `<Shape><Box></Box></Shape><Transform translation="2 0 0"><Shape><Sphere></Sphere></Shape></Transform></Scene></X3D></x3d-svg></body>`;
+    })(),
+  });
   browser = await launch();
   mkdirSync('test-output', { recursive: true });
   page = await browser.newPage({ viewport: { width: 900, height: 900 } });
@@ -324,6 +333,20 @@ describe('with the script in <head>', () => {
       return { shapes: el.viewer.scene.shapes.length, error: el.error, status: el.shadowRoot.querySelector('.status').hidden };
     });
     expect(r).toEqual({ shapes: 4, error: null, status: true });
+    expect(errors).toEqual([]);
+    await p.close();
+  });
+
+  it('reads the whole block when the page arrives in parts, split inside it', async () => {
+    const p = await browser.newPage();
+    const errors: string[] = [];
+    p.on('pageerror', (e) => errors.push(String(e)));
+    await p.goto(`${site.url}/split.html`, { waitUntil: 'commit' });
+    // the first part is parsed: the element is there, with half of its block
+    await p.waitForFunction(() => document.getElementById('split')?.querySelector('Viewpoint, viewpoint'));
+    await p.waitForFunction(() => (document.getElementById('split') as any)?.viewer?.scene);
+    expect(await p.evaluate(() => (document.getElementById('split') as any).viewer.scene.shapes.length)).toBe(2);
+    expect(await p.evaluate(() => (document.getElementById('split') as any).error)).toBeNull();
     expect(errors).toEqual([]);
     await p.close();
   });

@@ -1,6 +1,6 @@
 // Helpers for pages under test and benchmark: serve(root, pages, later) serves
 // files below root on 127.0.0.1, plus in-memory pages by path, and answers
-// that come when a promise settles (`later`: path → () => Promise<text>); and the one place
+// that come when a promise settles (`later`: path → () => Promise<text or async iterable of chunks>); and the one place
 // that says where Chromium is and which flags every headless run takes.
 import { createReadStream, existsSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
@@ -16,9 +16,12 @@ export async function serve(root, pages = {}, later = {}) {
   const server = createServer((req, res) => {
     const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
     if (later[path] !== undefined) {
-      later[path]().then((text) => {
+      // text, or chunks sent as they come (an async iterable: a page the parser reads in parts)
+      later[path]().then(async (text) => {
         res.writeHead(200, { 'content-type': TYPES[extname(path)] ?? 'text/plain' });
-        res.end(text);
+        if (typeof text === 'string') return res.end(text);
+        for await (const chunk of text) res.write(chunk);
+        res.end();
       });
       return;
     }
