@@ -111,6 +111,8 @@ export class Viewer {
   /** The transition between views under way. */
   private transition: Transition | null = null;
   private readonly stopFaces: () => void;
+  /** Whether the <svg> is this viewer's own (made in the target element): destroy() removes it then. */
+  private readonly ownsSvg: boolean;
 
   /** `target`: an <svg> to draw into, or an element to put a new <svg> in. */
   constructor(target: Element, options: ViewerOptions = {}) {
@@ -126,9 +128,11 @@ export class Viewer {
     this.background = out.background;
     if (target.namespaceURI === SVG_NS && target.localName === 'svg') {
       this.svg = target as SVGSVGElement;
+      this.ownsSvg = false;
     } else {
       this.svg = target.ownerDocument.createElementNS(SVG_NS, 'svg') as SVGSVGElement;
       target.appendChild(this.svg);
+      this.ownsSvg = true;
     }
     const interactive = out.interactive;
     this.svg.setAttribute('role', interactive ? 'application' : 'img');
@@ -584,6 +588,8 @@ export class Viewer {
     this.desc.remove();
     for (const a of this.added) this.svg.removeAttribute(a);
     this.svg.style.touchAction = '';
+    this.svg.style.cursor = '';
+    if (this.ownsSvg) this.svg.remove();
   }
 
   private report(e: unknown): void {

@@ -53,6 +53,36 @@ describe('demo site', () => {
     await page.close();
   });
 
+  it('draws a picture after every change of Drawing, Shading, Tessellation and Visibility, alone on the stage', async () => {
+    const { page, errors } = await open('index.html');
+    await page.waitForSelector('#stage svg > g > path, #stage svg > g > polygon');
+    const menus = await page.evaluate(() => ['drawing', 'shading', 'tessellation', 'visibility']
+      .map((id) => [id, [...(document.getElementById(id) as HTMLSelectElement).options].map((o) => o.value)] as [string, string[]]));
+    for (const [id, values] of menus) {
+      for (const value of [...values.slice(1), values[0]!]) {
+        await page.selectOption(`#${id}`, value);
+        // one <svg> on the stage, at the stage's size, with shapes drawn in it
+        await page.waitForFunction(() => {
+          const svgs = document.querySelectorAll('#stage > svg');
+          const drawn = [...document.querySelectorAll('#stage svg path, #stage svg polygon')].filter((p) => p.getAttribute('display') !== 'none' && p.closest('defs') === null);
+          return svgs.length === 1 && drawn.length > 10;
+        }, null, { timeout: 10_000 });
+        const box = await page.evaluate(() => {
+          const s = document.querySelector('#stage > svg')!.getBoundingClientRect(), t = document.getElementById('stage')!.getBoundingClientRect();
+          return { dx: Math.abs(s.top - t.top) + Math.abs(s.left - t.left), w: s.width / t.width };
+        });
+        expect(box.dx, `${id}=${value}`).toBeLessThan(2);
+        expect(box.w, `${id}=${value}`).toBeGreaterThan(0.95);
+      }
+    }
+    // and it still answers the buttons
+    const before = await page.locator('#stage svg').innerHTML();
+    await page.click('[data-view=top]');
+    await page.waitForFunction((b) => document.querySelector('#stage svg')!.innerHTML !== b, before);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
   it('switches scenes with the picker and shows warnings and errors in place', async () => {
     const { page, errors } = await open('index.html');
     await page.waitForSelector('#stage svg > g > path, #stage svg > g > polygon');

@@ -146,6 +146,21 @@ describe('EXAMINE input', () => {
     expect(svg.childElementCount).toBe(0);
   });
 
+  it('destroy() removes the <svg> the viewer made in its element, so a new viewer there is the only picture', () => {
+    const host = document.createElement('div');
+    document.body.append(host);
+    const a = new Viewer(host, { width: 100, height: 100 });
+    a.load(seed);
+    expect(host.querySelectorAll('svg')).toHaveLength(1);
+    a.destroy();
+    expect(host.childElementCount).toBe(0);
+    const b = new Viewer(host, { width: 100, height: 100 });
+    b.load(seed);
+    expect([...host.children]).toEqual([b.svg]);
+    b.destroy();
+    host.remove();
+  });
+
   it('a move to where the camera already is does not start a transition', () => {
     const v = viewer(seed); // LINEAR, 1 s transitions
     v.view('reset');
