@@ -13,7 +13,7 @@ export { createNode } from './x3d/create.js';
 export { InlineCycleError, loadInlines, loadInlinesSync, type InlineOptions } from './x3d/inlines.js';
 export type * from './x3d/graph.js';
 export type { FieldType, FieldValue } from './x3d/fields.js';
-export { renderToString, renderSvg } from './render-to-string.js';
+export { renderToString, renderSvg, renderSvgFrom } from './render-to-string.js';
 export { loadFonts } from './text/load.js';
 export {
   OptionError, DEFAULT_LIMITS, type Limits, type OutputOptions, type StringOptions, type ParseOptions, type RenderOptions, type Shading,
@@ -30,6 +30,7 @@ export type { Illustration } from './style/pen.js';
 export { SceneState, type ShapeInstance } from './scene/state.js';
 export { Camera } from './scene/camera.js';
 export { Viewer, type MoveOptions } from './ui/viewer.js';
+export type { ImageOptions } from './ui/export.js';
 export type { ViewName } from './ui/navigate.js';
 export { Point3D } from './geometry/point.js';
 export { Polygon } from './geometry/polygon.js';

@@ -10,7 +10,7 @@ import { Renderer, cameraFor } from './render.js';
 import type { Camera } from './scene/camera.js';
 import { urlLinks } from './scene/links.js';
 import { SceneState } from './scene/state.js';
-import { drawPicture, pictureSvg } from './style/draw.js';
+import { drawPicture, pictureSvg, type LayeredStyles } from './style/draw.js';
 import { linkedStyles } from './style/link.js';
 import type { StyleStats } from './style/picture.js';
 import type { X3DScene } from './x3d/graph.js';
@@ -38,20 +38,28 @@ export function renderSvgFrom(state: SceneState, camera: Camera, options: String
   return draw(state, camera, options, checkOutput(options));
 }
 
+/**
+ * renderSvgFrom with the regions and pen-and-ink code given (a page's
+ * Viewer, where that code arrives on first use, hands over what it has).
+ */
+export function svgWithStyles(state: SceneState, camera: Camera, options: StringOptions, styles: LayeredStyles | null): RenderedSvg {
+  return draw(state, camera, options, checkOutput(options), styles);
+}
+
 type RenderedSvg = { svg: string; stats: FrameStats; style: StyleStats | null };
 
 function checkOutput(options: StringOptions) {
   return { ...resolveOutput(options), idPrefix: checkIdPrefix(options.idPrefix) };
 }
 
-function draw(state: SceneState, camera: Camera, options: StringOptions, o: ReturnType<typeof checkOutput>): RenderedSvg {
+function draw(state: SceneState, camera: Camera, options: StringOptions, o: ReturnType<typeof checkOutput>, styles?: LayeredStyles | null): RenderedSvg {
   // a background colour given replaces the file's Background, sky bands and all
   const own = options.background !== undefined && options.backdrop === undefined ? { ...options, backdrop: false } : options;
   const renderer = new Renderer(state, renderOptionsFor(o.style, own));
   renderer.render(camera, o.width, o.height);
   const t0 = now();
   const stats = renderer.frame.stats;
-  const picture = drawPicture(renderer, o.style, o.precision, o.pen, o.style === 'shaded' ? null : linkedStyles())!;
+  const picture = drawPicture(renderer, o.style, o.precision, o.pen, o.style === 'shaded' ? null : styles ?? linkedStyles())!;
   // the file's Background, unless the caller gives one
   const bound = options.background === undefined ? state.backgroundColor() : undefined;
   const background = bound === undefined ? o.background : bound;

@@ -6,8 +6,17 @@
  * Where there is no DOM (Node, workers) it does nothing.
  */
 
-import { createElementClass } from './element.js';
+import { createElementClass, type X3DSvgElement } from './element.js';
 import { inlineX3DText } from './inline.js';
+
+export type { X3DSvgElement, X3DSvgEventMap } from './element.js';
+export type { ImageOptions } from '../ui/export.js';
+
+declare global {
+  interface HTMLElementTagNameMap {
+    'x3d-svg': X3DSvgElement;
+  }
+}
 
 export const ELEMENT_NAME = 'x3d-svg';
 
@@ -56,3 +65,7 @@ export function upgradeInline(root: Element | Document): void {
 }
 
 defineX3DSvg();
+
+/** The element's class (undefined where there is no DOM): `el instanceof X3DSvg`. */
+export const X3DSvg = typeof customElements === 'undefined' ? undefined
+  : customElements.get(ELEMENT_NAME) as (new () => X3DSvgElement) | undefined;

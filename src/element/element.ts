@@ -19,17 +19,17 @@
 
 import { facesReady, loadFonts } from '../text/load.js';
 import { LimitError } from '../limits.js';
-import { DEFAULT_LIMITS, OptionError, type NavigationMode, type TessellationOption, type ViewerOptions } from '../options.js';
+import { OptionError, type NavigationMode, type TessellationOption, type ViewerOptions } from '../options.js';
 
 import { VIEW_NAMES, type ViewName } from '../ui/navigate.js';
+import type { ImageOptions } from '../ui/export.js';
 import { Viewer } from '../ui/viewer.js';
 import type { X3DScene } from '../x3d/graph.js';
-import { decodeX3D } from '../x3d/decode.js';
-import { readBody } from '../x3d/fetch.js';
 import { X3DParseError, parseX3D } from '../x3d/parse.js';
 import { inlineX3DText } from './inline.js';
+import { fetchScene, fileLabel, sourcesOf } from './sources.js';
 
-const ATTRIBUTES = ['src', 'width', 'height', 'viewpoint', 'navigation', 'drawing', 'shading', 'visibility', 'tessellation', 'background', 'toolbar', 'adaptive'] as const;
+const ATTRIBUTES = ['src', 'url', 'width', 'height', 'viewpoint', 'navigation', 'drawing', 'shading', 'visibility', 'tessellation', 'background', 'toolbar', 'adaptive'] as const;
 /** Attributes that change how the scene is drawn: a new one makes a new Viewer for the same scene. */
 const DRAWING = new Set(['navigation', 'drawing', 'shading', 'visibility', 'tessellation', 'background', 'adaptive']);
 
@@ -67,6 +67,20 @@ export interface X3DSvgElement extends HTMLElement {
   readonly error: Error | null;
   /** Settles when the current load has finished (shown or failed). */
   readonly ready: Promise<void>;
+  /** The view shown, in its drawing style, as a standalone SVG document (throws before a scene is shown). */
+  toSVG(): string;
+  /** The view as an image: 'image/png' (the default), 'image/jpeg', 'image/webp' at `scale`, or 'image/svg+xml'. */
+  toBlob(type?: string, options?: ImageOptions): Promise<Blob>;
+  addEventListener<K extends keyof X3DSvgEventMap>(type: K, listener: (this: X3DSvgElement, ev: X3DSvgEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;
+  addEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | AddEventListenerOptions): void;
+  removeEventListener<K extends keyof X3DSvgEventMap>(type: K, listener: (this: X3DSvgElement, ev: X3DSvgEventMap[K]) => unknown, options?: boolean | EventListenerOptions): void;
+  removeEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | EventListenerOptions): void;
+}
+
+/** The element's events: `load` once a scene's picture is up, `error` when one could not be shown (the last good picture stays). */
+export interface X3DSvgEventMap extends Omit<HTMLElementEventMap, 'load' | 'error'> {
+  load: CustomEvent<{ warnings: X3DScene['warnings'] }>;
+  error: CustomEvent<{ error: Error }>;
 }
 
 /** Makes the element class; only called where the DOM exists. */
@@ -100,6 +114,13 @@ export function createElementClass(): CustomElementConstructor {
     get warnings(): X3DScene['warnings'] { return this.scene?.warnings ?? []; }
     get error(): Error | null { return this.failure; }
     get ready(): Promise<void> { return this.settled; }
+    toSVG(): string {
+      if (!this.current) throw new Error('No scene is shown yet: await the element\'s ready first');
+      return this.current.toSVG();
+    }
+    toBlob(type?: string, options?: ImageOptions): Promise<Blob> {
+      return this.current ? this.current.toBlob(type, options) : Promise.reject(new Error('No scene is shown yet: await the element\'s ready first'));
+    }
     get source(): string | null { return this.text; }
     set source(text: string | null) {
       this.text = text;
@@ -135,7 +156,7 @@ export function createElementClass(): CustomElementConstructor {
         if (name === 'width' || name === 'height') this.sizeFromAttributes();
         return;
       }
-      if (name === 'src') this.reload();
+      if (name === 'src' || name === 'url') this.reload();
       else if (name === 'width' || name === 'height') this.sizeFromAttributes();
       else if (name === 'toolbar') this.fillToolbar();
       else if (name === 'viewpoint') this.guard(() => this.current?.setViewpoint(viewpointOf(value) ?? 0));
@@ -196,9 +217,9 @@ export function createElementClass(): CustomElementConstructor {
     }
 
     private label(): string {
-      const src = this.getAttribute('src');
-      if (this.text !== null || !src) return 'inline X3D';
-      return src.split(/[?#]/)[0]!.split('/').pop() || src;
+      const urls = sourcesOf(this);
+      if (this.text !== null || urls.length === 0) return 'inline X3D';
+      return urls.length > 1 ? `${fileLabel(urls[0]!)} (or ${urls.length - 1} other${urls.length > 2 ? 's' : ''})` : fileLabel(urls[0]!);
     }
 
     /** Loads the scene from `source`, an inline <X3D> child, or `src`. Never throws. */
@@ -206,7 +227,7 @@ export function createElementClass(): CustomElementConstructor {
       const id = ++this.loads;
       this.abort?.abort();
       this.abort = null;
-      const src = this.getAttribute('src');
+      const urls = sourcesOf(this), src = urls.length > 0;
       const inline = this.text === null && !src ? Array.from(this.children).find((c) => c.localName === 'x3d') : undefined;
       const name = this.label();
       this.settle?.(); // the load this one replaces is over
@@ -256,38 +277,14 @@ export function createElementClass(): CustomElementConstructor {
           });
           this.childWatch.observe(this, { childList: true });
         }
-        return finish(null, new Error('No scene: give the element a src attribute or an <X3D> block.'));
-      }
-      let url: URL;
-      try {
-        url = new URL(src, this.ownerDocument.baseURI);
-      } catch {
-        return finish(null, new Error(`Could not load ${name}: '${src}' is not a valid URL`));
-      }
-      if (url.protocol !== 'http:' && url.protocol !== 'https:' && url.protocol !== 'file:' && url.protocol !== 'blob:' && url.protocol !== 'data:') {
-        return finish(null, new Error(`Could not load ${name}: ${url.protocol} URLs are not loaded`));
+        return finish(null, new Error('No scene: give the element a src (or url) attribute or an <X3D> block.'));
       }
       if (!this.current) this.showStatus(`Loading ${name}…`, 'loading');
       const abort = this.abort = typeof AbortController === 'function' ? new AbortController() : null;
-      fetch(url, abort ? { signal: abort.signal } : {})
-        .then(async (res) => {
-          if (!res.ok) throw new Error(`Could not load ${name}: the server answered ${res.status} ${res.statusText}`.trim());
-          const charset = /charset\s*=\s*"?([\w.-]+)/i.exec(res.headers.get('content-type') ?? '')?.[1];
-          return decodeX3D(await readBody(res, DEFAULT_LIMITS.maxBytes, abort), name, charset);
-        })
-        .then((text) => finish(text, null), (e: unknown) => {
-          if ((e as Error)?.name === 'AbortError') return;
-          // bytes that are not text in their encoding, a format not read, a file past maxBytes
-          if (e instanceof X3DParseError || e instanceof LimitError) return finish(null, e);
-          let error = e instanceof Error ? e : new Error(String(e));
-          if (!/^Could not load/.test(error.message)) {
-            const why = location.protocol === 'file:'
-              ? 'browsers do not let a page opened from a file load other files; serve the page over http'
-              : `the request failed (${error.message}): the network, or a server that does not allow this page to read it`;
-            error = new Error(`Could not load ${name}: ${why}`);
-          }
-          finish(null, error);
-        });
+      fetchScene(urls, name, this.ownerDocument.baseURI, abort).then((text) => finish(text, null), (e: unknown) => {
+        if ((e as Error)?.name === 'AbortError') return;
+        finish(null, e instanceof Error ? e : new Error(String(e)));
+      });
     }
 
     private parseAndShow(text: string, name: string): void {
@@ -314,7 +311,7 @@ export function createElementClass(): CustomElementConstructor {
           onChange: (what) => { if (this.current === viewer) this.changed(what); },
         });
         const vp = viewpointOf(this.getAttribute('viewpoint'));
-        const src = this.text === null ? this.getAttribute('src') : null;
+        const src = this.text === null ? sourcesOf(this)[0] : undefined;
         viewer.load(scene, { file: name, ...(src ? { base: src } : {}), ...(vp !== undefined ? { viewpoint: vp } : {}) });
         const styled = options.style !== undefined && options.style !== 'shaded';
         if (styled || !facesReady(scene)) {

@@ -19,9 +19,12 @@ import {
   AUTO_WORKER_MS, NAVIGATION_MODES as MODES, checkMode, checkSize, limitOf, renderOptionsFor, resolveViewer,
   type NavigationMode, type PenOptions, type Style, type ViewerOptions,
 } from '../options.js';
-import { now } from '../base/clock.js';
+import { cancelFrame, now, requestFrame } from '../base/clock.js';
 import { Renderer, cameraFor } from '../render.js';
 import { Camera } from '../scene/camera.js';
+import { svgWithStyles } from '../render-to-string.js';
+import { rasterize, type ImageOptions } from './export.js';
+import { keysSentence } from './keys.js';
 import { SceneState } from '../scene/state.js';
 import { drawPicture, pictureOf, pictureWriter } from '../style/draw.js';
 import type { Picture, PictureWriter, StyleStats } from '../style/picture.js';
@@ -276,6 +279,26 @@ export class Viewer {
   /** Index of the Viewpoint last bound (−1: the default view). */
   get viewpoint(): number {
     return this.boundIndex;
+  }
+
+  /**
+   * The view on screen, in the viewer's style, as a standalone SVG document
+   * (at full quality, whatever the draft level while moving). Throws with
+   * no scene loaded, or while a style's code is on its way (await styleReady).
+   */
+  toSVG(): string {
+    if (!this.state) throw new Error('No scene is loaded: there is no view to save');
+    if (this.style !== 'shaded' && !this.styles) throw new Error(`The ${this.style} style's code has not arrived yet: await styleReady before toSVG()`);
+    return svgWithStyles(this.state, this.camera, { ...this.options, width: this.width, height: this.height }, this.styles).svg;
+  }
+
+  /** The view as an image: 'image/png' (the default), 'image/jpeg' or 'image/webp', rasterized by the browser at `scale`; or 'image/svg+xml'. */
+  toBlob(type = 'image/png', options: ImageOptions = {}): Promise<Blob> {
+    try {
+      return rasterize(this.toSVG(), this.width, this.height, type, options);
+    } catch (e) {
+      return Promise.reject(e instanceof Error ? e : new Error(String(e)));
+    }
   }
 
   /** The draft level of the last frame (0: full quality). */
@@ -659,7 +682,7 @@ export class Viewer {
     const vps = this.viewpoints;
     if (vps.length) parts.push(`Viewpoints: ${vps.join(', ')}.`);
     if (this.interactive) {
-      parts.push('Drag to turn, scroll or pinch to zoom; arrow keys turn, + and − zoom, Home resets, Page Up and Page Down change Viewpoint, A shows all.');
+      parts.push(keysSentence());
     }
     this.desc.textContent = parts.join(' ');
   }
@@ -677,9 +700,3 @@ function indexOf(state: SceneState, viewpoint: number | string | undefined): num
   return state.viewpoints[0]?.inlined === false ? 0 : -1;
 }
 
-const requestFrame = (cb: () => void): number =>
-  typeof requestAnimationFrame === 'function' ? requestAnimationFrame(cb) : (setTimeout(cb, 16) as unknown as number);
-const cancelFrame = (id: number): void => {
-  if (typeof cancelAnimationFrame === 'function') cancelAnimationFrame(id);
-  else clearTimeout(id);
-};

@@ -1,4 +1,4 @@
-export function serve(root: string, pages?: Record<string, string>, later?: Record<string, () => Promise<string>>): Promise<{ url: string; close: () => Promise<void> }>;
+export function serve(root: string, pages?: Record<string, string>, later?: Record<string, () => Promise<string | AsyncIterable<string>>>): Promise<{ url: string; close: () => Promise<void> }>;
 export const CHROMIUM: string;
 export const FLAGS: string[];
 export const UNTHROTTLED: string[];
