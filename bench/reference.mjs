@@ -8,7 +8,7 @@
 // of convention (how each shades, samples and anti-aliases).
 //
 //   npm run bench:reference [-- --write]
-import { mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import { PNG } from 'pngjs';
 import { chromium } from 'playwright-core';
@@ -77,8 +77,10 @@ function differ(a, b) {
   return { mean: union ? sum / union : 0, only: union ? only / union : 0 };
 }
 
+// --held-out: only the scenes of bench/held-out, which the renderer was not tuned on (and --save: their pictures to test-output/held-out/)
+const HELD_OUT_ONLY = process.argv.includes('--held-out'), SAVE = process.argv.includes('--save');
 const rows = [];
-for (const file of SCENES) {
+for (const file of HELD_OUT_ONLY ? [] : SCENES) {
   await page.evaluate(async (url) => {
     const canvas = document.getElementById('xite');
     await canvas.browser.loadURL(new X3D.MFString(url));
@@ -169,8 +171,37 @@ async function pictures(url, text) {
   return { xite, ours: decode(await page.locator('#ours svg').screenshot()) };
 }
 
+// Held-out scenes: written to the kinds of scene users reported defects on (transparency, meshes, spot and near
+// point lights, highlights), against X_ITE only (the analytic reference casts primitives and meshes, not these lights' pools per pixel)
+const HELD_OUT = readdirSync('bench/held-out').filter((f) => f.endsWith('.x3d')).sort();
+const held = [];
+if (SAVE) mkdirSync('test-output/held-out', { recursive: true });
+for (const file of HELD_OUT) {
+  const { xite, ours } = await pictures(`/bench/held-out/${file}`, readFileSync(`bench/held-out/${file}`, 'utf8'));
+  held.push({ file, d: differ(ours, xite), off: offBy(ours, xite, 20) });
+  if (SAVE) {
+    for (const [name, rgba] of [['ours', ours], ['xite', xite]]) {
+      const png = new PNG({ width: W, height: H });
+      png.data = Buffer.from(rgba);
+      writeFileSync(`test-output/held-out/${file.replace('.x3d', '')}-${name}.png`, PNG.sync.write(png));
+    }
+  }
+}
+
+/** Share of the pixels either picture covers whose mean |ΔRGB| is above `limit`. */
+function offBy(a, b, limit) {
+  let union = 0, off = 0;
+  for (let i = 0; i < W * H; i++) {
+    const ca = a[i * 4] > 8 || a[i * 4 + 1] > 8 || a[i * 4 + 2] > 8, cb = b[i * 4] > 8 || b[i * 4 + 1] > 8 || b[i * 4 + 2] > 8;
+    if (!ca && !cb) continue;
+    union++;
+    if ((Math.abs(a[i * 4] - b[i * 4]) + Math.abs(a[i * 4 + 1] - b[i * 4 + 1]) + Math.abs(a[i * 4 + 2] - b[i * 4 + 2])) / 3 > limit) off++;
+  }
+  return union ? off / union : 0;
+}
+
 const skies = [];
-for (const [name, text] of Object.entries(BACKGROUNDS)) {
+for (const [name, text] of HELD_OUT_ONLY ? [] : Object.entries(BACKGROUNDS)) {
   const { xite, ours } = await pictures(slug(name), text);
   const formula = formulaPicture(text);
   skies.push({ name, oursFormula: whole(ours, formula), oursXite: whole(ours, xite), xiteFormula: whole(xite, formula) });
@@ -184,7 +215,7 @@ const LINE_SCENES = [
   ['scenes/lines.x3d', 'lines.x3d'],
 ];
 const strokes = [];
-for (const [path, name] of LINE_SCENES) {
+for (const [path, name] of HELD_OUT_ONLY ? [] : LINE_SCENES) {
   let text;
   try { text = readFileSync(path, 'utf8'); } catch { continue; } // no conformance scenes here
   text = text.replace(/<Background[^>]*\/>/g, ''); // on black, so lit pixels are what is drawn
@@ -203,7 +234,7 @@ const TEXT_SCENES = {
   'stretched by length 7, justify BEGIN': textScene('string=\'"narrow"\' length="7"', 'family=\'"SANS"\' justify=\'"BEGIN" "MIDDLE"\''),
 };
 const texts = [];
-for (const [name, text] of Object.entries(TEXT_SCENES)) {
+for (const [name, text] of HELD_OUT_ONLY ? [] : Object.entries(TEXT_SCENES)) {
   const url = `/.bench-tmp/text-${texts.length}.x3d`;
   writeFileSync(`.${url}`, text);
   const { xite, ours } = await pictures(url, text);
@@ -297,6 +328,21 @@ const lines = [
   '|---|---:|---:|',
   ...texts.map((r) => `| ${r.name} | ${r.box.toFixed(1)} px | ${r.reach.mean.toFixed(2)} px / ${(r.reach.far * 100).toFixed(2)} % |`),
 ];
+const mean = (f) => held.reduce((sum, r) => sum + f(r), 0) / Math.max(1, held.length);
+const heldLines = [
+  `Held-out scenes (bench/held-out: written to the kinds of scene users reported defects on, not tuned on), x3d-svg against X_ITE ${xiteVersion} (StraightenHorizon off).`,
+  'Each row: mean |ΔRGB| (0–255) over pixels either picture covers / share covered by only one / share of those off by more than 20.',
+  '',
+  '| scene | colour error | coverage mismatch | off by > 20 |',
+  '|---|---:|---:|---:|',
+  ...held.map((r) => `| ${r.file} | ${r.d.mean.toFixed(2)} | ${(r.d.only * 100).toFixed(2)} % | ${(r.off * 100).toFixed(1)} % |`),
+  `| **mean** | **${mean((r) => r.d.mean).toFixed(2)}** | **${(mean((r) => r.d.only) * 100).toFixed(2)} %** | **${(mean((r) => r.off) * 100).toFixed(1)} %** |`,
+];
+if (HELD_OUT_ONLY) {
+  console.log([lines[0], '', ...heldLines].join('\n'));
+  process.exit(process.exitCode ?? 0);
+}
+lines.push('', ...heldLines);
 const text = lines.join('\n');
 console.log(text);
 if (process.argv.includes('--write')) writeSection('BENCHMARKS.md', 'reference', text);
