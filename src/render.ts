@@ -56,6 +56,7 @@ import { layoutText } from './text/layout.js';
 import { TextLabels } from './text/labels.js';
 import { MeshBuilder } from './geometry/mesh.js';
 import { solidOf } from './scene/bounds.js';
+import { Refinements } from './shade/refined.js';
 
 /** What a Text draws while its face is not read yet. */
 const EMPTY_TEXT = new MeshBuilder().build({ convex: false });
@@ -88,8 +89,10 @@ export class Renderer {
   private draftLevel = 0;
   private readonly sphereDetail: Detail[];
   private readonly roundDetail: Detail[];
-  /** Per shape instance: its mesh, the level and geometry version it was made for. */
+  /** Per shape instance: the mesh drawn this frame, and its mesh before refinement, with the level and geometry version it was made for. */
   private meshes: (Mesh | null)[] = [];
+  private bases: (Mesh | null)[] = [];
+  private readonly refined = new Refinements();
   private levels = new Int32Array(0);
   private versions = new Int32Array(0);
   /** Per shape instance: 1 when it passed frustum culling this frame. */
@@ -226,7 +229,10 @@ export class Renderer {
     for (const s of shapes) {
       this.visible[s.id] = 0;
       if (!s.drawable || s.kind === 'strokes') continue; // lines and points: the line stage's
-      const mesh = this.meshFor(s);
+      // the mesh for its size on screen, refined where its lighting needs it (Gouraud, full quality)
+      const base = this.meshFor(s);
+      const mesh = this.meshes[s.id] = this.options.shading === 'gouraud' && this.draftLevel === 0
+        ? this.refined.meshFor(s, base, solidOf(s.geometry), view, this.lights, this.faces.headlight) : base;
       if (mesh.faceCount === 0) continue;
       if ((polygons += mesh.faceCount) > this.options.maxPolygons) {
         this.lastVersion = -1; // nothing was drawn: the next call tries again
@@ -383,17 +389,17 @@ export class Renderer {
     const id = s.id;
     if (!face) {
       this.versions[id] = -1; // try again next frame
-      return (this.meshes[id] = EMPTY_TEXT);
+      return (this.bases[id] = EMPTY_TEXT);
     }
     const v = this.view;
     const distance = Math.max(Math.hypot(s.bounds[0]! - v.eye[0]!, s.bounds[1]! - v.eye[1]!, s.bounds[2]! - v.eye[2]!) - s.bounds[3]!, v.near);
     const em = (v.focal * (g.fontStyle?.size ?? 1) * mat4.maxScale(s.object)) / distance;
     const level = textLevel(em, this.options.tolerancePx);
-    const cached = this.meshes[id];
+    const cached = this.bases[id];
     if (cached && cached !== EMPTY_TEXT && this.levels[id] === level && this.versions[id] === s.geometryVersion) return cached;
     const mesh = textMesh(g, face, level);
     this.labels.keep(id, layoutText(g, face).lines);
-    this.meshes[id] = mesh;
+    this.bases[id] = mesh;
     this.levels[id] = level;
     this.versions[id] = s.geometryVersion;
     return mesh;
@@ -409,7 +415,7 @@ export class Renderer {
       // Distance from the eye to the nearest point of the bounding sphere's
       // surface — from inside, the surface is still at least this far away.
       const distance = Math.max(Math.abs(Math.hypot(dx, dy, dz) - s.bounds[3]!), v.near);
-      const current = this.meshes[s.id] ? this.levels[s.id]! : -1;
+      const current = this.bases[s.id] ? this.levels[s.id]! : -1;
       const radius = (v.focal * s.roundRadius) / distance;
       const least = o.shading === 'gouraud' && radius >= GOURAUD_MIN_RADIUS ? GOURAUD_MIN_SEGMENTS : 0;
       level = chooseLevel(radius, o.tolerancePx, o.maxSegments, current, least);
@@ -423,11 +429,11 @@ export class Renderer {
     }
     if (g.nodeType === 'Text') return this.textMeshFor(s, g);
     const id = s.id;
-    const cached = this.meshes[id];
+    const cached = this.bases[id];
     if (cached && this.levels[id] === level && this.versions[id] === s.geometryVersion) return cached;
     const mesh = s.kind === 'mesh' ? meshOfGeometry(g as MeshGeometryNode, this.options.normals)
       : unitMesh(g as PrimitiveNode, (s.kind === 'sphere' ? this.sphereDetail : this.roundDetail)[level]!, 2 ** level);
-    this.meshes[id] = mesh;
+    this.bases[id] = mesh;
     this.levels[id] = level;
     this.versions[id] = s.geometryVersion;
     return mesh;

@@ -276,7 +276,11 @@ export function drawFragments(
     // first and reaches under the other. A face's own edge reaches under
     // its neighbour when every piece of the neighbour comes later in this
     // frame's order (t.firstDrawn): then whatever is drawn between them and
-    // in front of the neighbour is drawn over the overlap too.
+    // in front of the neighbour is drawn over the overlap too. Across an
+    // edge where the colour runs on (Gouraud, the same two vertices) it
+    // reaches over as well, as in a shape drawn whole: the overlap cannot be
+    // seen there, and a face split by a splitter into pieces drawn before
+    // and after its neighbour's would otherwise leave the edge open.
     const base = bsp.faceBase[g]!, vbase = bsp.vertexBase[g]!, side = t.side;
     const corner0 = mesh.faceStart[f]!;
     for (let k = 0; k < n; k++) {
@@ -290,7 +294,7 @@ export function drawFragments(
         } else {
           const other = mesh.neighbors[corner0 + e]!;
           if (other >= 0 && side[base + other] === side[base + f]) {
-            tag = t.firstDrawn[base + other]! > i ? overlap : 0;
+            tag = t.firstDrawn[base + other]! > i || (c.gouraud && mesh.sharedEdges[corner0 + e] === 1) ? overlap : 0;
           }
         }
         // a point a split made lies on an edge of the face or inside it; a corner may be on the outline
