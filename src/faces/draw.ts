@@ -157,8 +157,11 @@ export function drawShape(c: FacePass, s: ShapeInstance, mesh: Mesh, solid: bool
   // neighbours. (A mesh may pass as convex and still overlap itself: a flat
   // one with faces over faces.)
   const grouped = order === BACK_THEN_FRONT && (flat || (!seams && s.kind !== 'mesh'));
+  // a see-through convex body: each side one layer, composited whole (pipeline/frame.ts)
+  const layered = s.material.transparency > 0 && mesh.convex && (solid || passes === 2);
   for (let pass = 0; pass < passes; pass++) {
     if (grouped) frame.beginGroup();
+    if (layered) frame.setLayer(s.id * 2 + pass);
     for (let f = 0; f < mesh.faceCount; f++) {
       const back = side[f]! < 0;
       if (passes === 2 && back !== (pass === 0)) continue;
@@ -195,6 +198,7 @@ export function drawShape(c: FacePass, s: ShapeInstance, mesh: Mesh, solid: bool
     }
   }
   if (grouped) frame.endGroup();
+  frame.setLayer(-1);
 }
 
 /**
@@ -271,6 +275,8 @@ export function drawFragments(
     }
     if ((all & REJECT) !== 0) { frame.stats.culledFrustum++; continue; }
     const back = behind[i] === 1;
+    // a piece of a see-through convex body: its side's layer (pipeline/frame.ts)
+    frame.setLayer(s.material.transparency > 0 && mesh.convex ? s.id * 2 + (back ? 1 : 0) : -1);
     // Edge tags (pipeline/record.ts). A cut by the BSP joins another piece
     // of the same face: the piece on the far side of the splitter is drawn
     // first and reaches under the other. A face's own edge reaches under
@@ -321,6 +327,7 @@ export function drawFragments(
     }
     emitFace(c, s, mesh, f, back, n, any, field);
   }
+  frame.setLayer(-1);
   return kept;
 }
 

@@ -78,6 +78,7 @@ export interface PackedFrame {
   face: Int32Array<ArrayBuffer>;
   order: Uint32Array<ArrayBuffer>;
   group: Int32Array<ArrayBuffer>;
+  layer: Int32Array<ArrayBuffer>;
   backdropAlpha: number;
   strokes: PackedStrokes;
   stats: FrameStats;
@@ -120,12 +121,13 @@ export function packFrame(f: Frame): { packed: PackedFrame; transfer: ArrayBuffe
     xy: f.xy.slice(0, v * 2), start: f.start.slice(0, n + 1), color: f.color.slice(0, n), paint: f.paint.slice(0, n),
     pattern: f.pattern.slice(0, n), patternStyle: f.patternStyle.slice(0, f.patterns), patternColor: f.patternColor.slice(0, f.patterns),
     gradient: f.gradient.slice(0, n * 4), stops: f.stops.slice(0, n * 2), alpha: f.alpha.slice(0, n), depth: f.depth.slice(0, n),
-    shape: f.shape.slice(0, n), face: f.face.slice(0, n), order: f.order.slice(0, n), group: f.group.slice(0, n), backdropAlpha: f.backdropAlpha,
+    shape: f.shape.slice(0, n), face: f.face.slice(0, n), order: f.order.slice(0, n), group: f.group.slice(0, n), layer: f.layer.slice(0, n),
+    backdropAlpha: f.backdropAlpha,
     strokes: packStrokes(f.strokes), stats: { ...f.stats },
   };
   const st = packed.strokes;
   const transfer = [packed.xy, packed.start, packed.color, packed.paint, packed.pattern, packed.patternStyle, packed.patternColor,
-    packed.gradient, packed.stops, packed.alpha, packed.depth, packed.shape, packed.face, packed.order, packed.group,
+    packed.gradient, packed.stops, packed.alpha, packed.depth, packed.shape, packed.face, packed.order, packed.group, packed.layer,
     st.xy, st.style, st.shape, st.styleColor, st.styleAlpha, st.styleWidth, st.styleType, st.order, st.styleStart].map((a) => a.buffer as ArrayBuffer);
   return { packed, transfer };
 }
@@ -154,6 +156,7 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
   into.face = cap(into.face, n, (k) => new Int32Array(k));
   into.order = cap(into.order, n, (k) => new Uint32Array(k));
   into.group = cap(into.group, n, (k) => new Int32Array(k));
+  into.layer = cap(into.layer, n, (k) => new Int32Array(k));
   into.width = parts[0]!.width;
   into.height = parts[0]!.height;
   into.patterns = 0;
@@ -181,6 +184,7 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
     into.depth.set(p.depth, q);
     into.shape.set(p.shape, q);
     into.face.set(p.face, q);
+    into.layer.set(p.layer, q); // a layer number is made from the shape's id: the same in every group
     // a group number is the frame index of the group's first polygon: moved with it, it stays the group's own
     for (let i = 0; i < p.count; i++) into.group[q + i] = p.group[i]! < 0 ? -1 : q + p.group[i]!;
     for (const k of Object.keys(stats) as (keyof FrameStats)[]) {
@@ -237,6 +241,7 @@ export function unpackFrame(p: PackedFrame, into = new Frame()): Frame {
   into.face = p.face;
   into.order = p.order;
   into.group = p.group;
+  into.layer = p.layer;
   into.backdropAlpha = p.backdropAlpha;
   unpackStrokes(p.strokes, into.strokes);
   into.labels.begin(); // a scene with Text is drawn on the page (ui/worker-link.ts): a worker's frame has none

@@ -23,7 +23,9 @@
  * one way, which cannot overlap one another) is judged against what came
  * before the run only, however close its faces lie to each other; the
  * hatching over a face of the run (drawn right after it) still comes after
- * that face.
+ * that face. A see-through layer's polygons (Frame.layer) are batched with
+ * their own layer's only, so the layer's batches can be wrapped in a group
+ * with its opacity.
  *
  * Linear in the polygons, through typed arrays reused frame to frame.
  */
@@ -62,7 +64,7 @@ export class Batches {
   /** Gathers frame's polygons, in frame.order from position `from` on, into batches. */
   build(frame: Frame, from = 0): void {
     const n = frame.count, order = frame.order, group = frame.group, xy = frame.xy, start = frame.start;
-    const paint = frame.paint, color = frame.color, pattern = frame.pattern, alpha = frame.alpha;
+    const paint = frame.paint, color = frame.color, pattern = frame.pattern, alpha = frame.alpha, layer = frame.layer;
     this.batchOf = grow(this.batchOf, n);
     this.bound = grow(this.bound, n);
     this.rects = grow(this.rects, n * 4);
@@ -136,7 +138,8 @@ export class Batches {
         // hatching over the face just before it in the run
         if (kind === 2 && u > i && paint[order[u - 1]!] !== 2) low = Math.max(low, batchOf[u - 1]! + 1);
         const fill = kind === 2 ? 0x1000000 + pattern[p]! : color[p]!;
-        const a = alpha[p]! >= 1 ? 1000 : Math.round(alpha[p]! * 1000);
+        // a see-through layer's polygons share batches with their own layer's only (the writer wraps the layer's batches)
+        const a = layer[p]! >= 0 ? 2000 + layer[p]! : alpha[p]! >= 1 ? 1000 : Math.round(alpha[p]! * 1000);
         // the hash's high bits: colours such as 0xRR0000 differ in none of the low ones
         for (let h = (Math.imul(fill ^ Math.imul(a, 0x85ebca6b), 0x9e3779b1) >>> shift); ; h++) {
           const s = h & mask;

@@ -106,6 +106,15 @@ export class Frame {
   group = new Int32Array(256);
   private currentGroup = -1;
   /**
+   * Per polygon: a see-through layer number, or −1. Polygons next to each
+   * other in the draw order with the same layer are one side of one
+   * see-through convex body: writers composite them as one group with their
+   * opacity, each painted opaque inside it, so where they overlap (the seam
+   * overlap along shared edges) the surface is still blended once.
+   */
+  layer = new Int32Array(256);
+  private currentLayer = -1;
+  /**
    * The opacity the sky and ground (the first stats.backdrop polygons, shape
    * −1) are composited with as one group: a see-through Background's. Its
    * polygons overlap (nested caps), so writers apply this to the group, not
@@ -126,6 +135,7 @@ export class Frame {
     this.vertices = 0;
     this.patterns = 0;
     this.currentGroup = -1;
+    this.currentLayer = -1;
     this.backdropAlpha = 1;
     this.start[0] = 0;
     const s = this.stats;
@@ -167,6 +177,7 @@ export class Frame {
       this.face = grow(this.face, n);
       this.order = grow(this.order, n);
       this.group = grow(this.group, n);
+      this.layer = grow(this.layer, n);
     }
     this.color[p] = color;
     this.paint[p] = 0;
@@ -175,6 +186,7 @@ export class Frame {
     this.shape[p] = shape;
     this.face[p] = face;
     this.group[p] = this.currentGroup;
+    this.layer[p] = alpha < 1 ? this.currentLayer : -1;
     this.start[p + 1] = this.vertices;
     this.count = p + 1;
   }
@@ -238,6 +250,11 @@ export class Frame {
 
   endGroup(): void {
     this.currentGroup = -1;
+  }
+
+  /** The see-through polygons closed from now until the next call are layer `id` (−1: none); see `layer`. */
+  setLayer(id: number): void {
+    this.currentLayer = id;
   }
 
   /** Drops vertices written since the last polygon (a polygon clipped away). */

@@ -15,7 +15,7 @@ import { DIRECTIONAL, type LightSet } from './lighting.js';
 import { LightingProbe, type ProbedShape } from './probe.js';
 
 /** Pieces are split no shorter than this on screen, in pixels (at the shape's nearest point). */
-const MIN_EDGE_PX = 4;
+const MIN_EDGE_PX = 2;
 /** Colour error left where refinement stops, in 1/255. */
 const TOLERANCE = 2;
 /** Passes of subdivision at most (each halves the edges it splits). */

@@ -27,6 +27,7 @@ import type { Frame } from '../pipeline/frame.js';
 import { Batches } from '../pipeline/batch.js';
 import { SvgChrome } from './chrome.js';
 import { LabelLayer, StrokeLayer } from './strokes-dom.js';
+import { LayerGroups } from './layer-groups.js';
 import { CoordinateTexts, HATCH_TILE, POW10, hatchPath, hatchTransform, hexColor, opacityText, pointsText } from './format.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
@@ -61,6 +62,7 @@ export class SvgDomWriter {
   private readonly pool: (SVGPolygonElement | SVGPathElement)[] = [];
   private readonly others: (SVGPolygonElement | SVGPathElement | null)[] = [];
   private readonly batches = new Batches();
+  private readonly layers = new LayerGroups();
   private hidden: boolean[] = [];
   /** Per pool slot: fill as 0xRRGGBB, GRADIENT_FILL or PATTERN_FILL − k (−1: none yet), and opacity in thousandths (−1: none yet). */
   private colors = new Float64Array(0);
@@ -148,7 +150,7 @@ export class SvgDomWriter {
     const samePrecision = precision === this.precision;
     // a new precision changes every key: write every gradient again
     if (!samePrecision) this.gradientKeys.fill(NaN);
-    let k = 0;
+    let k = 0, layered = false;
     for (let i = 0; i < n; i++) {
       // A batch of one is a <polygon>: Chromium parses a path's d as a style
       // property, which costs a style recalculation per path changed.
@@ -226,7 +228,9 @@ export class SvgDomWriter {
           written++;
         }
       }
-      const alpha = frame.alpha[p]! >= 1 ? 1000 : Math.round(frame.alpha[p]! * 1000);
+      // a see-through layer's elements are opaque in its group, which has the opacity
+      const alpha = frame.alpha[p]! >= 1 || frame.layer[p]! >= 0 ? 1000 : Math.round(frame.alpha[p]! * 1000);
+      if (frame.layer[p]! >= 0) layered = true;
       if (alpha !== this.alphas[i]) {
         if (alpha >= 1000) el.removeAttribute('fill-opacity');
         else el.setAttribute('fill-opacity', opacityText(frame.alpha[p]!));
@@ -235,6 +239,8 @@ export class SvgDomWriter {
       }
     }
     keyStart[n] = k;
+    written += this.layers.place(this.group, this.pool, n, layered, (i) => frame.layer[members[first[i]!]!]!,
+      (i) => opacityText(frame.alpha[members[first[i]!]!]!) || '0');
     // this frame's keys become the next frame's old ones (buffers swap, none made)
     this.keys = old;
     this.oldKeys = keys;

@@ -59,7 +59,7 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
   if (defs) parts.push('</defs>');
   parts.push('<g>');
   // a run of polygons of one link (in draw order) is one <a>: what paints over it is outside it, so a click goes to what is seen
-  let link: SvgLink | null = null;
+  let link: SvgLink | null = null, layer = -1;
   // a see-through Background's sky and ground (first in the order) composited as one group
   let sky = frame.backdropAlpha < 1 && frame.count > 0 && frame.shape[order[0]!] === -1;
   if (sky) parts.push(`<g opacity="${opacityText(frame.backdropAlpha) || '0'}">`);
@@ -69,13 +69,20 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
       parts.push('</g>');
       sky = false;
     }
-    const next = o.links?.[frame.shape[p]!] ?? null;
-    if (next !== link) {
-      if (link) parts.push('</a>');
-      if (next) parts.push(linkOpen(next));
-      link = next;
+    const next = o.links?.[frame.shape[p]!] ?? null, lay = frame.layer[p]!;
+    if (next !== link || lay !== layer) {
+      // a see-through layer sits inside its shape's link
+      if (layer >= 0) parts.push('</g>');
+      if (next !== link) {
+        if (link) parts.push('</a>');
+        if (next) parts.push(linkOpen(next));
+        link = next;
+      }
+      if (lay >= 0) parts.push(`<g opacity="${opacityText(frame.alpha[p]!) || '0'}">`);
+      layer = lay;
     }
-    const op = opacityText(frame.alpha[p]!);
+    // in a layer each polygon is opaque: the group has the opacity
+    const op = lay >= 0 ? '' : opacityText(frame.alpha[p]!);
     const paint = frame.paint[p]!;
     const fill = paint === 1 ? `url(#${prefix}${i})` : paint === 2 ? `url(#${prefix}h${frame.pattern[p]})` : hexColor(frame.color[p]!);
     // polygons of one group (pipeline/frame.ts: painted in any order, nowhere over one another, as a Text's
@@ -84,6 +91,7 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
     while (paint === 0 && frame.group[p]! >= 0 && run + 1 < frame.count) {
       const q = order[run + 1]!;
       if (frame.group[q] !== frame.group[p] || frame.paint[q] !== 0 || frame.color[q] !== frame.color[p] || frame.alpha[q] !== frame.alpha[p]
+        || frame.layer[q] !== lay
         || (o.links?.[frame.shape[q]!] ?? null) !== link) break;
       run++;
     }
@@ -96,6 +104,7 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
     }
     parts.push(`<polygon points="${pointsText(frame, p, o.precision)}" fill="${fill}"${op ? ` fill-opacity="${op}"` : ''}/>`);
   }
+  if (layer >= 0) parts.push('</g>');
   if (link) parts.push('</a>');
   if (sky) parts.push('</g>');
   // lines and dots over every polygon (the parts of them polygons hide are cut away already)
