@@ -506,7 +506,8 @@ function emitFace(
       const miss = fitField(strips.field, strips.sourceXY, strips.sourceRGB, m);
       // no one field fits the vertex colours: each triangle of the face's fan has its own
       if (miss > strips.tolerance && m > 3) stats.shadingPieces += field === OWN && whole ? strips.fan(n, sink) : strips.fanCut(n, sink);
-      else stats.shadingPieces += strips.shade(n, sink);
+      // a part of a face (a fragment, or the face cut at the picture's edge) is shaded as the face is there
+      else stats.shadingPieces += strips.shade(n, sink, field === OWN && whole ? 0 : strips.refFace());
       return;
     }
   }

@@ -25,8 +25,12 @@ const { PV, SX, SY, S_IN_X, S_IN_Y, S_OUT_X, S_OUT_Y, S_TAG } = record;
 /** Most strips a polygon is cut into so that one gradient per strip is close enough, and the narrowest (px). */
 const MAX_STRIPS = 128;
 const MIN_STRIP = 1;
-/** Polygon buffers: the one being cut, the strip cut off, the rest, a fan's polygon, and one spare. */
-const PIECES = 5;
+/**
+ * Polygon buffers: the one being cut, the strip cut off, the rest, a fan's
+ * polygon, one spare; and the face a piece is part of, with its strip and
+ * rest (REF on).
+ */
+const PIECES = 8, REF = 5;
 
 /** Where the finished pieces go. */
 export interface PieceSink {
@@ -128,7 +132,7 @@ export class Strips {
       }
       if (np >= 3) {
         triangleField(this.field, xy, 2, rgb, k);
-        extra += this.shade(np, sink) + 1;
+        extra += this.shade(np, sink, this.refTriangle(k)) + 1;
       }
       if (m2 < 3) break;
     }
@@ -141,17 +145,25 @@ export class Strips {
    * many strips as the error bound needs (it shrinks with the strips'
    * width), each with its own gradient — at most MAX_STRIPS. Returns how
    * many pieces it made beyond one.
+   *
+   * `ref` vertices (refFace or refTriangle put them in pieces[REF]): the
+   * polygon is part of that face (a fragment, or what the picture's edge
+   * leaves of it), and is shaded exactly as the face drawn whole would be
+   * there — the face's strips and the face's gradient in each, cut to the
+   * polygon — so a cut through a face cannot be seen.
    */
-  shade(n: number, sink: PieceSink): number {
+  shade(n: number, sink: PieceSink, ref = 0): number {
     const g = this.gradient, across = this.across, field = this.field;
     let current = this.pieces[0]!, m = n;
-    const error = gradientOf(field, current, m, PV, g, across);
+    // what the strips and gradients are made from: the face, or the polygon itself
+    let face = ref > 0 ? this.pieces[REF]! : current, fm = ref > 0 ? ref : n;
+    const error = gradientOf(field, face, fm, PV, g, across);
     let strips = error > this.tolerance ? Math.min(MAX_STRIPS, Math.ceil(error / this.tolerance)) : 1;
     const vx = across[0]!, vy = across[1]!;
     let qmin = Infinity, qmax = -Infinity;
     if (strips > 1) {
-      for (let k = 0; k < m; k++) {
-        const q = vx * current[k * PV + SX]! + vy * current[k * PV + SY]!;
+      for (let k = 0; k < fm; k++) {
+        const q = vx * face[k * PV + SX]! + vy * face[k * PV + SY]!;
         if (q < qmin) qmin = q;
         if (q > qmax) qmax = q;
       }
@@ -160,13 +172,20 @@ export class Strips {
     }
     if (strips > 1) {
       const step = (qmax - qmin) / strips;
-      let piece = this.pieces[1]!, rest = this.pieces[2]!;
+      let piece = this.pieces[1]!, rest = this.pieces[2]!, facePiece = this.pieces[REF + 1]!, faceRest = this.pieces[REF + 2]!;
       for (let k = 1; k < strips; k++) {
         const line = qmin + k * step;
         const np = cutPolygon(current, m, -vx, -vy, -line, this.inner, piece);
         const nr = cutPolygon(current, m, vx, vy, line, this.inner, rest);
+        let fp = np;
+        if (ref > 0) {
+          fp = cutPolygon(face, fm, -vx, -vy, -line, 0, facePiece);
+          const fr = cutPolygon(face, fm, vx, vy, line, 0, faceRest);
+          const spare = face;
+          face = faceRest; fm = fr; faceRest = spare;
+        }
         if (np >= 3) {
-          gradientOf(field, piece, np, PV, g, across);
+          gradientOf(field, ref > 0 && fp >= 3 ? facePiece : piece, ref > 0 && fp >= 3 ? fp : np, PV, g, across);
           this.fill(piece, np, sink);
         }
         // the rest becomes the polygon to cut next
@@ -174,10 +193,28 @@ export class Strips {
         current = rest; m = nr; rest = spare;
         if (m < 3) return strips - 1;
       }
-      gradientOf(field, current, m, PV, g, across);
+      if (ref > 0 && fm >= 3) gradientOf(field, face, fm, PV, g, across);
+      else gradientOf(field, current, m, PV, g, across);
     }
     this.fill(current, m, sink);
     return strips - 1;
+  }
+
+  /** The face the polygon being shaded is part of, from its source vertices (faceSource), as shade()'s `ref`; returns its vertex count. */
+  refFace(): number {
+    const out = this.pieces[REF]!, xy = this.sourceXY, m = this.sourceCount;
+    for (let k = 0; k < m; k++) { out[k * PV + SX] = xy[k * 2]!; out[k * PV + SY] = xy[k * 2 + 1]!; }
+    return m;
+  }
+
+  /** Triangle (0, k, k + 1) of the source face's fan as shade()'s `ref`; returns 3. */
+  private refTriangle(k: number): number {
+    const out = this.pieces[REF]!, xy = this.sourceXY;
+    for (let j = 0; j < 3; j++) {
+      const v = j === 0 ? 0 : k + j - 1;
+      out[j * PV + SX] = xy[v * 2]!; out[j * PV + SY] = xy[v * 2 + 1]!;
+    }
+    return 3;
   }
 
   /** One piece with the gradient just found (flat when its ends round to one colour). */
