@@ -21,6 +21,8 @@ const SCENES = [
   ['cylinder', lit('<Cylinder radius="0.8"/>')],
   ['cone', lit('<Cone/>')],
   ...['seed', 'highlights', 'creased-and-smooth', 'concave-face', 'golf', 'vertex-colors'].map((n) => [`${n}.x3d`, readFileSync(`scenes/${n}.x3d`, 'utf8')]),
+  // meshes and refined meshes, and a cluster of shapes standing in a floor under a spot light (bench/held-out)
+  ...['faceset', 'sphere-inside', 'box-specular', 'spotlight'].map((n) => [`held-out/${n}.x3d`, readFileSync(`bench/held-out/${n}.x3d`, 'utf8')]),
 ];
 
 

@@ -56,6 +56,7 @@ import { layoutText } from './text/layout.js';
 import { TextLabels } from './text/labels.js';
 import { MeshBuilder } from './geometry/mesh.js';
 import { solidOf } from './scene/bounds.js';
+import { highlightTurn } from './shade/probe.js';
 import { Refinements } from './shade/refined.js';
 
 /** What a Text draws while its face is not read yet. */
@@ -66,6 +67,8 @@ export const DRAFT_LEVELS = 3;
 
 /** Gouraud boxes under a point or spot light: screen pixels per grid cell, and at most 2^MAX_BOX_LEVEL cells a side. */
 const BOX_CELL_PX = 24;
+/** Round primitives with a highlight: segments no shorter than this on screen, in pixels. */
+const HIGHLIGHT_PX = 3;
 const MAX_BOX_LEVEL = 4;
 
 
@@ -232,7 +235,7 @@ export class Renderer {
       // the mesh for its size on screen, refined where its lighting needs it (Gouraud, full quality)
       const base = this.meshFor(s);
       const mesh = this.meshes[s.id] = this.options.shading === 'gouraud' && this.draftLevel === 0
-        ? this.refined.meshFor(s, base, solidOf(s.geometry), view, this.lights, this.faces.headlight) : base;
+        ? this.refined.meshFor(s, base, solidOf(s.geometry), s.kind === 'mesh', view, this.lights) : base;
       if (mesh.faceCount === 0) continue;
       if ((polygons += mesh.faceCount) > this.options.maxPolygons) {
         this.lastVersion = -1; // nothing was drawn: the next call tries again
@@ -417,7 +420,9 @@ export class Renderer {
       const distance = Math.max(Math.abs(Math.hypot(dx, dy, dz) - s.bounds[3]!), v.near);
       const current = this.bases[s.id] ? this.levels[s.id]! : -1;
       const radius = (v.focal * s.roundRadius) / distance;
-      const least = o.shading === 'gouraud' && radius >= GOURAUD_MIN_RADIUS ? GOURAUD_MIN_SEGMENTS : 0;
+      // Gouraud: enough segments for the shading, and for a highlight to span a few vertices (down to HIGHLIGHT_PX per segment)
+      const least = o.shading === 'gouraud' && radius >= GOURAUD_MIN_RADIUS
+        ? Math.max(GOURAUD_MIN_SEGMENTS, Math.min((2 * Math.PI) / (2 * highlightTurn(s.material)), (2 * Math.PI * radius) / HIGHLIGHT_PX)) : 0;
       level = chooseLevel(radius, o.tolerancePx, o.maxSegments, current, least);
     } else if (s.kind === 'box' && o.shading === 'gouraud' && this.positionallyLit(s)) {
       // A point or spot light's pool needs vertices inside a face: a grid of

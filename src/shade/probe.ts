@@ -1,9 +1,13 @@
 /**
  * The lighting as refinement (tessellate/refine.ts) asks for it: the
- * colour at any point of one shape, and whether a light's peak — where a
- * spot's axis meets a face, where a near light's pool is brightest, where
- * a highlight is centred — falls on a face. Set up once per shape and
- * frame; it allocates nothing per call.
+ * colour at any point of one shape, whether a light's peak — where a
+ * spot's axis meets a face, where a near light's pool is brightest — falls
+ * on a face, and how far normals may turn along an edge for a highlight to
+ * be followed. All of it is the same from wherever the shape is seen: the
+ * colour is the diffuse and ambient light of the scene's lights (no
+ * headlight, no highlight), so a refined mesh holds while the viewer moves.
+ * A highlight's size is the material's, so the turn allowed comes from the
+ * shininess alone. Set up once per shape; it allocates nothing per call.
  */
 
 import * as mat4 from '../math/mat4.js';
@@ -21,29 +25,52 @@ export interface ProbedShape {
   readonly lights: readonly number[];
 }
 
+/**
+ * How far normals may turn between neighbouring vertices for the
+ * material's highlight to be drawn round: half the angle at which it falls
+ * to half, cos^e(α) = 1/2 with e = 128 × shininess (17.2.2.4), so a few
+ * vertices span it wherever it falls. π for a material with none.
+ */
+export function highlightTurn(m: ResolvedMaterial): number {
+  const sp = m.specular;
+  if (!m.lit || !(sp[0]! > 0 || sp[1]! > 0 || sp[2]! > 0)) return Math.PI;
+  return Math.acos(Math.pow(0.5, 1 / Math.max(1, m.shininess * 128))) / 2;
+}
+
 export class LightingProbe implements RefineProbe {
   private s: ProbedShape | null = null;
   private lights: LightSet | null = null;
-  private headlight = true;
   private eye: Float64Array = new Float64Array(3);
   private twoSided = false;
   private specular = false;
-  /** The eye and the positional lights' locations (and spots' directions) in the shape's own space. */
-  private readonly eyeLocal = new Float64Array(3);
+  /** The material without its highlight: refinement follows the light that does not depend on the eye. */
+  private readonly matte: ResolvedMaterial = {
+    lit: true, diffuse: new Float64Array(3), emissive: new Float64Array(3), specular: new Float64Array(3), ambientIntensity: 0, shininess: 0, transparency: 0,
+  };
+  maxTurn = Math.PI;
+  /** The view's focal length in pixels, its near distance, and the shape's largest scale (object units to world). */
+  private focal = 1;
+  private near = 1e-3;
+  private unit = 1;
+  /** The positional lights' locations and spots' directions in the shape's own space. */
   private local = new Float64Array(24);
   private readonly w = new Float64Array(6);
   private readonly q = new Float64Array(3);
 
-  /** For shape s this frame: its lights, the headlight, the eye (world) and whether both sides are lit. */
-  set(s: ProbedShape, lights: LightSet, headlight: boolean, eye: Float64Array, twoSided: boolean): this {
+  /** For shape s: its lights, the eye (world), whether both sides are lit, and the view's focal length and near distance (for sizes on screen). */
+  set(s: ProbedShape, lights: LightSet, eye: Float64Array, twoSided: boolean, focal: number, near: number): this {
     this.s = s;
+    this.focal = focal;
+    this.near = near;
+    this.unit = mat4.maxScale(s.object);
     this.lights = lights;
-    this.headlight = headlight;
     this.eye = eye;
     this.twoSided = twoSided;
-    const sp = s.material.specular;
-    this.specular = s.material.lit && (sp[0]! > 0 || sp[1]! > 0 || sp[2]! > 0);
-    mat4.transformPointInto(this.eyeLocal, 0, s.inverse, eye[0]!, eye[1]!, eye[2]!);
+    const m = s.material, sp = m.specular, matte = this.matte;
+    this.specular = m.lit && (sp[0]! > 0 || sp[1]! > 0 || sp[2]! > 0);
+    matte.lit = m.lit; matte.diffuse.set(m.diffuse); matte.emissive.set(m.emissive);
+    matte.ambientIntensity = m.ambientIntensity; matte.shininess = m.shininess; matte.transparency = m.transparency;
+    this.maxTurn = highlightTurn(m);
     if (this.local.length < s.lights.length * 6) this.local = new Float64Array(s.lights.length * 12);
     for (let k = 0; k < s.lights.length; k++) {
       const i = s.lights[k]! + 1;
@@ -53,11 +80,15 @@ export class LightingProbe implements RefineProbe {
     return this;
   }
 
-  /** Whether anything about the shape's lighting can be far from linear across a face: a point or spot light on it, or a highlight. */
-  needed(): boolean {
+  /**
+   * Whether the shape's lighting can be far from linear across its faces: a
+   * point or spot light on it, or (`curved`: a mesh from a file, which no
+   * finer tessellation is made of) a highlight.
+   */
+  needed(curved: boolean): boolean {
     const s = this.s!, lights = this.lights!;
     if (!s.material.lit) return false;
-    if (this.specular) return true;
+    if (this.specular && curved) return true;
     for (const j of s.lights) if (lights.type[j + 1] !== DIRECTIONAL && lights.on[j + 1] === 1) return true;
     return false;
   }
@@ -69,7 +100,14 @@ export class LightingProbe implements RefineProbe {
     let len = 1 / (Math.hypot(w[0]!, w[1]!, w[2]!) || 1);
     // a two-sided surface is lit on the side the eye sees
     if (this.twoSided && w[0]! * (this.eye[0]! - w[3]!) + w[1]! * (this.eye[1]! - w[4]!) + w[2]! * (this.eye[2]! - w[5]!) < 0) len = -len;
-    shadeInto(out, 0, s.material, w[0]! * len, w[1]! * len, w[2]! * len, w[3]!, w[4]!, w[5]!, this.eye, this.lights!, this.headlight, s.lights, col, ci);
+    shadeInto(out, 0, this.matte, w[0]! * len, w[1]! * len, w[2]! * len, w[3]!, w[4]!, w[5]!, this.eye, this.lights!, false, s.lights, col, ci);
+  }
+
+  scale(px: number, py: number, pz: number): number {
+    const w = this.w, s = this.s!, eye = this.eye;
+    mat4.transformPointInto(w, 3, s.object, px, py, pz);
+    const d = Math.hypot(w[3]! - eye[0]!, w[4]! - eye[1]!, w[5]! - eye[2]!);
+    return (this.focal * this.unit) / Math.max(d, this.near);
   }
 
   peak(mesh: Mesh, f: number): boolean {
@@ -96,92 +134,7 @@ export class LightingProbe implements RefineProbe {
         }
       }
     }
-    return this.specular && this.highlightOn(mesh, f);
-  }
-
-  /**
-   * Whether a highlight is centred on face f: on a curved face (its corner
-   * normals differ), when the half vector at its centre lies within the
-   * cone of its corner normals, widened by the highlight's own half-width;
-   * on a flat one, when the mirror point of a light (where the eye sees it
-   * reflected) is on the face.
-   */
-  private highlightOn(mesh: Mesh, f: number): boolean {
-    const s = this.s!, lights = this.lights!, w = this.w, nrm = mesh.normals, idx = mesh.indices;
-    const a = mesh.faceStart[f]!, b = mesh.faceStart[f + 1]!;
-    // the corner normals in world space, their mean, and the cone about it
-    let mx = 0, my = 0, mz = 0;
-    for (let k = a; k < b; k++) {
-      const v = idx[k]!;
-      mat4.transformDirectionInto(w, 0, s.normal, nrm[v * 3]!, nrm[v * 3 + 1]!, nrm[v * 3 + 2]!);
-      const l = Math.hypot(w[0]!, w[1]!, w[2]!) || 1;
-      mx += w[0]! / l; my += w[1]! / l; mz += w[2]! / l;
-    }
-    const ml = Math.hypot(mx, my, mz) || 1;
-    mx /= ml; my /= ml; mz /= ml;
-    let cone = 1;
-    for (let k = a; k < b; k++) {
-      const v = idx[k]!;
-      mat4.transformDirectionInto(w, 0, s.normal, nrm[v * 3]!, nrm[v * 3 + 1]!, nrm[v * 3 + 2]!);
-      const l = Math.hypot(w[0]!, w[1]!, w[2]!) || 1;
-      cone = Math.min(cone, (w[0]! * mx + w[1]! * my + w[2]! * mz) / l);
-    }
-    const c = mesh.faceCenters;
-    mat4.transformPointInto(w, 3, s.object, c[f * 3]!, c[f * 3 + 1]!, c[f * 3 + 2]!);
-    const px = w[3]!, py = w[4]!, pz = w[5]!, eye = this.eye;
-    let vx = eye[0]! - px, vy = eye[1]! - py, vz = eye[2]! - pz;
-    const vl = Math.hypot(vx, vy, vz) || 1;
-    vx /= vl; vy /= vl; vz /= vl;
-    // the angle at which the highlight falls to half: cos^e(α) = 1/2
-    const e = Math.max(1, s.material.shininess * 128), halfWidth = Math.acos(Math.pow(0.5, 1 / e));
-    const curved = cone < Math.cos(1e-3);
-    const reach = Math.cos(Math.min(Math.PI, Math.acos(Math.min(1, cone)) + halfWidth));
-    const n = s.lights.length + 1;
-    for (let k = this.headlight ? 0 : 1; k < n; k++) {
-      const i = k === 0 ? 0 : s.lights[k - 1]! + 1;
-      if (lights.on[i] === 0) continue;
-      let lx: number, ly: number, lz: number;
-      if (lights.type[i] === DIRECTIONAL) {
-        lx = lights.toLight[i * 3]!; ly = lights.toLight[i * 3 + 1]!; lz = lights.toLight[i * 3 + 2]!;
-      } else {
-        lx = lights.location[i * 3]! - px; ly = lights.location[i * 3 + 1]! - py; lz = lights.location[i * 3 + 2]! - pz;
-        const l = Math.hypot(lx, ly, lz) || 1;
-        lx /= l; ly /= l; lz /= l;
-      }
-      let hx = lx + vx, hy = ly + vy, hz = lz + vz;
-      const hl = Math.hypot(hx, hy, hz);
-      if (!(hl > 0)) continue;
-      hx /= hl; hy /= hl; hz /= hl;
-      const along = hx * mx + hy * my + hz * mz;
-      if (curved) {
-        if (along >= reach) return true;
-      } else if (this.mirrorOn(mesh, f, i, mx, my, mz, px, py, pz)) return true;
-    }
     return false;
-  }
-
-  /** Whether the point of flat face f (world normal m, a point p of it) where the eye sees light i reflected lies on the face. */
-  private mirrorOn(mesh: Mesh, f: number, i: number, mx: number, my: number, mz: number, px: number, py: number, pz: number): boolean {
-    const lights = this.lights!, eye = this.eye, q = this.q, s = this.s!;
-    const d = mx * px + my * py + mz * pz, he = mx * eye[0]! + my * eye[1]! + mz * eye[2]! - d;
-    if (!(he > 0)) return false;
-    let rx: number, ry: number, rz: number; // the ray from the eye that is reflected to the light
-    if (lights.type[i] === DIRECTIONAL) {
-      const ux = lights.toLight[i * 3]!, uy = lights.toLight[i * 3 + 1]!, uz = lights.toLight[i * 3 + 2]!, un = ux * mx + uy * my + uz * mz;
-      if (!(un > 0)) return false;
-      rx = 2 * un * mx - ux; ry = 2 * un * my - uy; rz = 2 * un * mz - uz;
-    } else {
-      const lx = lights.location[i * 3]!, ly = lights.location[i * 3 + 1]!, lz = lights.location[i * 3 + 2]!;
-      const hl = mx * lx + my * ly + mz * lz - d;
-      if (!(hl > 0)) return false;
-      // towards the light's mirror image under the plane
-      rx = lx - 2 * hl * mx - eye[0]!; ry = ly - 2 * hl * my - eye[1]!; rz = lz - 2 * hl * mz - eye[2]!;
-    }
-    const down = rx * mx + ry * my + rz * mz;
-    if (!(down < 0)) return false;
-    const t = -he / down;
-    mat4.transformPointInto(q, 0, s.inverse, eye[0]! + t * rx, eye[1]! + t * ry, eye[2]! + t * rz);
-    return inside(mesh, f, q);
   }
 }
 

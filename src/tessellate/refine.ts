@@ -13,8 +13,12 @@
  *     tolerance in any channel;
  *   - a face is split whole when c at its centroid differs from the mean of
  *     its corners' colours by more, or when the probe says a light's peak (a
- *     spot's axis, a highlight's centre) falls on it — a pool smaller than
- *     the face has no vertex in it at all.
+ *     spot's axis, the foot of a light) falls on it — a pool smaller than
+ *     the face has no vertex in it at all;
+ *   - for highlights, whose place depends on the eye: an edge is split when
+ *     its ends' normals turn by more than maxTurn (a fraction of the
+ *     highlight's width), so a highlight anywhere on the surface spans a few
+ *     vertices.
  * A split edge is split for both faces it borders (decisions are keyed by
  * the two positions), so no T-junction opens a crack: a face with some of
  * its edges split becomes a fan about its centroid over its corners and the
@@ -24,8 +28,8 @@
  * Faces that are not convex are left whole, and their edges unsplit.
  *
  * This runs when what it depends on changes (the shape's place, its lights,
- * its material, its size on screen in powers of two, and for highlights the
- * eye's direction), not per frame; the renderer caches the result.
+ * its material, its size on screen in powers of two), not per frame, and
+ * not as the viewer moves; the renderer caches the result.
  */
 
 import { MeshBuilder, type Mesh } from '../geometry/mesh.js';
@@ -38,27 +42,34 @@ export interface RefineProbe {
    * vertex colour col[ci..ci+2] (col null: the material's).
    */
   colour(out: Float64Array, px: number, py: number, pz: number, nx: number, ny: number, nz: number, col: Float64Array | null, ci: number): void;
-  /** Whether a light's peak falls on face f of the mesh (a spot's axis through it, a highlight's centre on it). */
+  /** Whether a light's peak falls on face f of the mesh (a spot's axis through it, the foot of a light on it). */
   peak(mesh: Mesh, f: number): boolean;
+  /** Pixels on screen per object unit at object-space point (px, py, pz). */
+  scale(px: number, py: number, pz: number): number;
 }
 
 export interface RefineLimits {
   /** Largest colour error left, 0–1 per channel. */
   tolerance: number;
-  /** Shortest edge that is split, in object units (about a few pixels on screen). */
+  /** Shortest edge that is split, in pixels on screen. */
   minEdge: number;
+  /** An edge whose two ends' normals differ by more than this angle (radians) is split: a highlight spans a few vertices then. */
+  maxTurn: number;
+  /** …when it is longer than this on screen, in pixels (a highlight needs fewer vertices than a pool's edge). */
+  minTurnEdge: number;
   /** Passes of subdivision at most. */
   levels: number;
-  /** No pass starts once the mesh has this many faces. */
+  /** The most faces the refined mesh may have: a pass that would make more is not taken. */
   maxFaces: number;
 }
 
 /** Subdivides `base` where the probe's lighting needs it; returns `base` itself when nothing needs it. */
 export function refineMesh(base: Mesh, probe: RefineProbe, limits: RefineLimits): Mesh {
   let mesh = base;
-  for (let level = 0; level < limits.levels && mesh.faceCount < limits.maxFaces; level++) {
+  for (let level = 0; level < limits.levels; level++) {
     const next = refineOnce(mesh, probe, limits);
-    if (next === mesh) break;
+    // a pass that would go past the budget is not taken: the mesh stays as the last pass left it
+    if (next === mesh || next.faceCount > limits.maxFaces) break;
     mesh = next;
   }
   return mesh;
@@ -69,7 +80,7 @@ const rgb = new Float64Array(3);
 /** One pass: the edges and faces to split, then the new mesh (or `mesh` when none). */
 function refineOnce(mesh: Mesh, probe: RefineProbe, limits: RefineLimits): Mesh {
   const { positions: pos, normals: nrm, colors: col, faceStart: starts, indices: idx, places } = mesh;
-  const tol = limits.tolerance, min2 = limits.minEdge * limits.minEdge;
+  const tol = limits.tolerance, min2 = limits.minEdge * limits.minEdge, cosTurn = Math.cos(limits.maxTurn);
   // the colour at every vertex
   const vc = new Float64Array(mesh.vertexCount * 3);
   for (let v = 0; v < mesh.vertexCount; v++) {
@@ -88,10 +99,14 @@ function refineOnce(mesh: Mesh, probe: RefineProbe, limits: RefineLimits): Mesh 
     if (!convex[f]) for (let k = starts[f]!; k < starts[f + 1]!; k++) locked.add(edgeKey(idx[k]!, idx[k + 1 < starts[f + 1]! ? k + 1 : starts[f]!]!));
   }
   const split = new Set<number>();
-  const long = (a: number, b: number): boolean => {
+  // an edge's length on screen, at its midpoint's distance
+  const longer = (a: number, b: number, than2: number): boolean => {
     const dx = pos[a * 3]! - pos[b * 3]!, dy = pos[a * 3 + 1]! - pos[b * 3 + 1]!, dz = pos[a * 3 + 2]! - pos[b * 3 + 2]!;
-    return dx * dx + dy * dy + dz * dz > min2;
+    const k = probe.scale((pos[a * 3]! + pos[b * 3]!) / 2, (pos[a * 3 + 1]! + pos[b * 3 + 1]!) / 2, (pos[a * 3 + 2]! + pos[b * 3 + 2]!) / 2);
+    return (dx * dx + dy * dy + dz * dz) * k * k > than2;
   };
+  const long = (a: number, b: number): boolean => longer(a, b, min2);
+  const turn2 = limits.minTurnEdge * limits.minTurnEdge;
   for (let f = 0; f < mesh.faceCount; f++) {
     if (!convex[f]) continue;
     const a = starts[f]!, b = starts[f + 1]!, n = b - a;
@@ -115,6 +130,10 @@ function refineOnce(mesh: Mesh, probe: RefineProbe, limits: RefineLimits): Mesh 
       const key = edgeKey(v0, v1);
       if (split.has(key) || locked.has(key) || !long(v0, v1)) continue;
       let go = whole;
+      if (!go && limits.maxTurn < Math.PI && longer(v0, v1, turn2)) {
+        const ax = nrm[v0 * 3]!, ay = nrm[v0 * 3 + 1]!, az = nrm[v0 * 3 + 2]!, bx = nrm[v1 * 3]!, by = nrm[v1 * 3 + 1]!, bz = nrm[v1 * 3 + 2]!;
+        go = ax * bx + ay * by + az * bz < cosTurn * Math.hypot(ax, ay, az) * Math.hypot(bx, by, bz);
+      }
       if (!go) {
         const mid = col ? midColour(col, (col[v0 * 3]! + col[v1 * 3]!) / 2, (col[v0 * 3 + 1]! + col[v1 * 3 + 1]!) / 2, (col[v0 * 3 + 2]! + col[v1 * 3 + 2]!) / 2) : null;
         probe.colour(rgb, (pos[v0 * 3]! + pos[v1 * 3]!) / 2, (pos[v0 * 3 + 1]! + pos[v1 * 3 + 1]!) / 2, (pos[v0 * 3 + 2]! + pos[v1 * 3 + 2]!) / 2,

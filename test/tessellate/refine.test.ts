@@ -15,6 +15,7 @@ function pool(cx: number, cy: number, cz: number, r: number, peak = true): Refin
       const d = Math.hypot(px - cx, py - cy, pz - cz);
       out[0] = out[1] = out[2] = d <= r ? 1 : d >= 2 * r ? 0 : 2 - d / r;
     },
+    scale: () => 100,
     peak(mesh: Mesh, f: number) {
       if (!peak) return false;
       // the pool's centre on the face: within its box (the box's faces are axis-aligned squares)
@@ -30,7 +31,8 @@ function pool(cx: number, cy: number, cz: number, r: number, peak = true): Refin
 }
 
 const box = (): Mesh => unitMesh(createNode('Box') as BoxNode, { segments: 4, rings: 4, fan: false });
-const limits = { tolerance: 2 / 255, minEdge: 0.01, levels: 6, maxFaces: 100_000 };
+// sizes on screen: 100 px per unit everywhere
+const limits = { tolerance: 2 / 255, minEdge: 1, maxTurn: Math.PI, minTurnEdge: 1, levels: 6, maxFaces: 100_000 };
 
 /** The largest |interpolated − true| colour over points spread across every face (fan triangles from corner 0). */
 function worstError(mesh: Mesh, probe: RefineProbe): number {
@@ -112,10 +114,10 @@ describe('refinement for lighting', () => {
   });
 
   it('leaves a mesh whose lighting is linear as it is, and stops at the shortest edge', () => {
-    const linear: RefineProbe = { colour(out, px) { out[0] = out[1] = out[2] = (px + 1) / 2; }, peak: () => false };
+    const linear: RefineProbe = { colour(out, px) { out[0] = out[1] = out[2] = (px + 1) / 2; }, peak: () => false, scale: () => 100 };
     const base = box();
     expect(refineMesh(base, linear, limits)).toBe(base);
-    const coarse = refineMesh(base, pool(0.1, -0.2, 1, 0.15), { ...limits, minEdge: 1 });
+    const coarse = refineMesh(base, pool(0.1, -0.2, 1, 0.15), { ...limits, minEdge: 100 });
     // edges of the unit box are 2 long: one pass, then none shorter than 1 is cut again
     for (let f = 0; f < coarse.faceCount; f++) {
       for (let k = coarse.faceStart[f]!; k < coarse.faceStart[f + 1]!; k++) expect(coarse.neighbors[k]).toBeGreaterThanOrEqual(0);
@@ -123,13 +125,25 @@ describe('refinement for lighting', () => {
     expect(coarse.faceCount).toBeLessThanOrEqual(6 + 3 * 8);
   });
 
-  it('refines a sphere\'s highlight where the probe says it is centred, and nowhere else', () => {
+  it('for a highlight, splits the edges along which the normals turn more than allowed, until none does', () => {
     const sphere = unitMesh(createNode('Sphere') as SphereNode, { segments: 16, rings: 8, fan: false });
-    const probe = pool(0, 0, 1, 0.08);
-    const mesh = refineMesh(sphere, { ...probe, peak: (m, f) => m.faceNormals[f * 3 + 2]! > 0.97 }, limits);
-    expect(mesh.faceCount).toBeGreaterThan(sphere.faceCount);
-    // the faces of the far half are the sphere's own
-    const far = (m: Mesh): number => Array.from({ length: m.faceCount }, (_, f) => m.faceCenters[f * 3 + 2]! < 0).filter(Boolean).length;
-    expect(far(mesh)).toBe(far(sphere));
+    const flat: RefineProbe = { colour(out) { out[0] = out[1] = out[2] = 0.5; }, peak: () => false, scale: () => 100 };
+    const turn = (m: Mesh): number => {
+      let most = 0;
+      for (let f = 0; f < m.faceCount; f++) {
+        for (let k = m.faceStart[f]!; k < m.faceStart[f + 1]!; k++) {
+          const a = m.indices[k]!, b = m.indices[k + 1 < m.faceStart[f + 1]! ? k + 1 : m.faceStart[f]!]!;
+          const n = m.normals, d = n[a * 3]! * n[b * 3]! + n[a * 3 + 1]! * n[b * 3 + 1]! + n[a * 3 + 2]! * n[b * 3 + 2]!;
+          most = Math.max(most, Math.acos(Math.min(1, d)));
+        }
+      }
+      return most;
+    };
+    expect(turn(sphere)).toBeGreaterThan(0.3);
+    const mesh = refineMesh(sphere, flat, { ...limits, maxTurn: 0.1 });
+    expect(turn(mesh)).toBeLessThanOrEqual(0.1 + 1e-9);
+    for (let k = 0; k < mesh.indices.length; k++) expect(mesh.neighbors[k]).toBeGreaterThanOrEqual(0);
+    // without a turn limit the same probe cuts nothing
+    expect(refineMesh(sphere, flat, limits)).toBe(sphere);
   });
 });
