@@ -11,6 +11,7 @@ import { spheres } from '../bench/scenes.mjs';
 import { describe, expect, it } from 'vitest';
 import { main, type CliIO } from '../src/cli/main.js';
 import { turntableCamera } from '../src/cli/frame.js';
+import { duration, shorten } from '../src/cli/pool.js';
 import { cameraFor } from '../src/render.js';
 import { renderSvgFrom, renderToString } from '../src/render-to-string.js';
 import { SceneState } from '../src/scene/state.js';
@@ -49,13 +50,16 @@ const missing = join(root, 'missing.x3d');
 // 78 spheres make about 10,000 polygons, enough that a frame takes a while
 const heavy = file('heavy.x3d', spheres(78));
 
-const SUMMARY = /^(\d+) frames? from (\d+) files? in \d+\.\d\d s \(\d+\.\d frames\/s, (\d+) threads?(?:, (\d+) by workers)?\)(?:; (\d+) failed)?\n$/;
+const SUMMARY = /^(\d+) frames? from (\d+) files? in \d+\.\d\d s \(\d+\.\d frames\/s, (\d+) threads?(?:, (\d+) by workers)?\): (\d+) drawn(?:; (\d+) failed)?\n$/;
 /** The summary line (the last line of standard error), taken apart. */
-function summary(err: string): { frames: number; files: number; threads: number; failed: number; byWorkers?: number } {
+function summary(err: string): { frames: number; files: number; threads: number; drawn: number; failed: number; byWorkers?: number } {
   const last = err.slice(err.lastIndexOf('\n', err.length - 2) + 1);
   const m = SUMMARY.exec(last);
   if (!m) throw new Error(`no summary line at the end of:\n${err}`);
-  return { frames: Number(m[1]), files: Number(m[2]), threads: Number(m[3]), failed: Number(m[5] ?? 0), ...(m[4] !== undefined ? { byWorkers: Number(m[4]) } : {}) };
+  return {
+    frames: Number(m[1]), files: Number(m[2]), threads: Number(m[3]), drawn: Number(m[5]), failed: Number(m[6] ?? 0),
+    ...(m[4] !== undefined ? { byWorkers: Number(m[4]) } : {}),
+  };
 }
 
 const single = async (args: string[]): Promise<string> => {
@@ -78,7 +82,7 @@ describe('x3d-svg on many files (-d)', () => {
     expect(lines).toContainEqual(expect.stringMatching(new RegExp(`^${escape(bad)}:4:\\d+: malformed XML: `)));
     expect(lines).toContain(`${missing}: cannot read: no such file or directory (ENOENT)`);
     expect(lines).toContain(`${warn}:2:8: warning: field 'radius' of <Sphere>: "abc" is not a finite number (SFFloat); the default 1 is used`);
-    expect(summary(r.err)).toMatchObject({ frames: 5, files: 5, threads: 2, failed: 2 });
+    expect(summary(r.err)).toMatchObject({ frames: 5, files: 5, threads: 2, drawn: 3, failed: 2 });
     // nothing for the bad ones, no temporary files, and each picture the single-file command's
     expect(readdirSync(out).sort()).toEqual(['golf.svg', 'seed.svg', 'warn.svg']);
     for (const f of [seed, warn, golf]) {
@@ -109,6 +113,20 @@ describe('x3d-svg on many files (-d)', () => {
     expect(summary(r.err).failed).toBe(2);
   });
 
+  it('reads standard input for an input of -, as DIR/stdin.svg, the same as the file it came from', async () => {
+    const out = fresh();
+    const text = readFileSync(seed, 'utf8');
+    const r = await run(['-', golf, '--turntable', '2', '-d', out, '-j', '2'], { stdin: () => text });
+    expect(r.code).toBe(0);
+    expect(readdirSync(out).sort()).toEqual(['golf-0.svg', 'golf-1.svg', 'stdin-0.svg', 'stdin-1.svg']);
+    const alone = fresh();
+    expect((await run([seed, '--turntable', '2', '-d', alone, '-j', '1'])).code).toBe(0);
+    expect(readFileSync(join(out, 'stdin-1.svg'), 'utf8')).toBe(readFileSync(join(alone, 'seed-1.svg'), 'utf8'));
+    const bad = await run(['-', '-d', fresh()], { stdin: () => '<X3D>\n<Scene>\n<Shape>\n</Scene>\n</X3D>\n' });
+    expect(bad.err).toMatch(/^stdin:4:1: malformed XML: /);
+    expect((await run(['-', '-', '-d', fresh()], { stdin: () => text })).err).toBe("x3d-svg: standard input is read once: give '-' once\n");
+  });
+
   it('reports a scene the renderer refuses (past --max-polygons) against its file, and draws the others', async () => {
     const out = fresh();
     const r = await run([heavy, seed, '--max-polygons', '5000', '-d', out, '-j', '2']);
@@ -131,7 +149,7 @@ describe('x3d-svg --turntable', () => {
     const one = await run([seed, '--turntable', '8', '-d', a, '-j', '1']);
     const two = await run([seed, '--turntable', '8', '-d', b, '-j', '2']);
     expect([one.code, two.code]).toEqual([0, 0]);
-    expect(summary(one.err)).toEqual({ frames: 8, files: 1, threads: 1, failed: 0 });
+    expect(summary(one.err)).toEqual({ frames: 8, files: 1, threads: 1, drawn: 8, failed: 0 });
     expect(summary(two.err)).toMatchObject({ frames: 8, files: 1, threads: 2, failed: 0 });
     const views = pictures(a);
     expect(Object.keys(views)).toEqual(['seed-0.svg', 'seed-1.svg', 'seed-2.svg', 'seed-3.svg', 'seed-4.svg', 'seed-5.svg', 'seed-6.svg', 'seed-7.svg']);
@@ -169,7 +187,7 @@ describe('x3d-svg --turntable', () => {
     expect(readdirSync(out)).toEqual(Array.from({ length: 12 }, (_, k) => `warn-${String(k).padStart(2, '0')}.svg`));
     expect(r.err.match(/malformed XML/g)).toHaveLength(1);
     expect(r.err.match(/warning: /g)).toHaveLength(1);
-    expect(summary(r.err)).toMatchObject({ frames: 24, files: 2, threads: 2, failed: 12 });
+    expect(summary(r.err)).toMatchObject({ frames: 24, files: 2, threads: 2, drawn: 12, failed: 12 });
   });
 
   it('turns about the vertical through the scene\'s centre: same height, same distance, the far side at half way', () => {
@@ -235,6 +253,22 @@ describe('x3d-svg batch usage', () => {
     expect(existsSync(out)).toBe(false);
   });
 
+  it('counts a frame that failed as failed, not drawn, and leaves no directory behind when nothing was drawn', async () => {
+    const out = fresh();
+    const r = await run([seed, '-d', out, '-v', 'Nope']);
+    expect(r.code).toBe(1);
+    expect(r.err.split('\n')[0]).toBe(`${seed}: no Viewpoint has description or DEF 'Nope'`);
+    expect(r.err).toMatch(/^1 frame from 1 file in \d+\.\d\d s \(0\.0 frames\/s, 1 thread\): 0 drawn; 1 failed\n$/m);
+    expect(summary(r.err)).toMatchObject({ frames: 1, drawn: 0, failed: 1 });
+    expect(existsSync(out)).toBe(false);
+    // a directory that was there before stays, and so does what was in it
+    mkdirSync(out);
+    writeFileSync(join(out, 'keep.txt'), 'kept');
+    const again = await run([seed, golf, '--turntable', '2', '-d', join(out, 'new', 'deeper'), '-v', 'Nope', '-j', '2']);
+    expect(summary(again.err)).toMatchObject({ frames: 4, drawn: 0, failed: 4 });
+    expect(readdirSync(out)).toEqual(['keep.txt']);
+  });
+
   it('fails a file without the Viewpoint asked for, and draws the files that have it', async () => {
     const out = fresh();
     const r = await run([seed, golf, '-v', '1', '-d', out]);
@@ -263,6 +297,56 @@ describe('x3d-svg batch output', () => {
   });
 });
 
+describe('x3d-svg progress bar', () => {
+  /** The bar's drawings: each \r…\x1b[K on standard error, without those. */
+  const bars = (err: string): string[] => [...err.matchAll(/\r([^\r\n\x1b]+)\x1b\[K/g)].map((m) => m[1]!);
+
+  it('shows the file being drawn and the time left at the mean time per frame so far', async () => {
+    const r = await run([seed, golf, '--turntable', '4', '-d', fresh(), '-j', '1'], { tty: true, columns: 200 });
+    expect(r.code).toBe(0);
+    const lines = bars(r.err);
+    const during = lines.filter((l) => / left · /.test(l));
+    expect(during.length).toBeGreaterThan(0);
+    for (const l of during) {
+      const m = /^\[[#.]{20}\] (\d)\/8 frames · (\d+\.\d) frames\/s · (\d+) s left · (.+)$/.exec(l);
+      expect(m, l).not.toBeNull();
+      const [done, rate, left, name] = [Number(m![1]), Number(m![2]), Number(m![3]), m![4]!];
+      expect([seed, golf]).toContain(name);
+      // the frames to go at the mean time a frame has taken: (8 - done) / rate, give or take the rounding
+      // (the rate is shown to 0.05 either way, the time rounded up to a second)
+      expect(Math.abs(left - (8 - done) / rate)).toBeLessThanOrEqual(1 + ((8 - done) * 0.05) / (rate * (rate - 0.05)));
+    }
+    // the name is the frame's being drawn: the seed's four views first, then the golf ball's
+    for (const l of during) expect(l.endsWith(Number(/\] (\d)\//.exec(l)![1]) < 4 ? seed : golf), l).toBe(true);
+    // the last drawing, all done, has neither
+    expect(lines.at(-1)).toMatch(/^\[#{20}\] 8\/8 frames · \d+\.\d frames\/s$/);
+  });
+
+  it('fits the terminal: the name shortened from the left or left out, then the speed, then the time left', async () => {
+    for (const columns of [80, 50, 40, 20]) {
+      const r = await run([seed, golf, bad, '--turntable', '3', '-d', fresh(), '-j', '1'], { tty: true, columns });
+      const lines = bars(r.err);
+      expect(lines.length).toBeGreaterThan(2);
+      for (const l of lines) expect([...l].length, l).toBeLessThanOrEqual(columns - 1);
+      const during = lines.slice(1, -1);
+      if (columns === 80) expect(during.some((l) => / s left · …[^ ]*(seed|golf|bad)\.x3d$/.test(l)), during.join('\n')).toBe(true);
+      if (columns === 50) {
+        expect(during.every((l) => /^\[[#.]{20}\] \d\/9 frames( · \d failed)?( · \d+ s left)?$/.test(l)), during.join('\n')).toBe(true);
+        expect(during.some((l) => / s left$/.test(l))).toBe(true);
+      }
+      if (columns === 40) expect(during.every((l) => /^\[[#.]{20}\] \d\/9 frames$/.test(l)), during.join('\n')).toBe(true);
+      if (columns === 20) expect(lines.every((l) => /^\[[#.]{5,6}\] \d\/9 frames$/.test(l)), lines.join('\n')).toBe(true);
+    }
+  });
+
+  it('says durations as a person would, and shortens names keeping their ends', () => {
+    expect([0, 0.2, 59, 59.5, 60, 65, 3599, 3600, 7620].map(duration)).toEqual(['0 s', '1 s', '59 s', '1 min 00 s', '1 min 00 s', '1 min 05 s', '59 min 59 s', '1 h 00 min', '2 h 07 min']);
+    expect(shorten('scenes/seed.x3d', 40)).toBe('scenes/seed.x3d');
+    expect(shorten('scenes/seed.x3d', 10)).toBe('…/seed.x3d');
+    expect([...shorten('scènes/séed.x3d', 8)]).toHaveLength(8);
+  });
+});
+
 describe('x3d-svg worker threads', () => {
   // The heavy scene's 12 views keep this thread busy long enough that the
   // worker, once started, is sure to be handed some of them.
@@ -273,7 +357,7 @@ describe('x3d-svg worker threads', () => {
       expect(r.code).toBe(1);
       const crashes = [...r.err.matchAll(new RegExp(`^${escape(heavy)}: view (\\d+) of 12: internal error: ${reason}$`, 'gm'))].map((m) => Number(m[1]));
       expect(crashes.length).toBeGreaterThan(0);
-      expect(summary(r.err)).toMatchObject({ frames: 24, files: 2, threads: 2, failed: crashes.length });
+      expect(summary(r.err)).toMatchObject({ frames: 24, files: 2, threads: 2, drawn: 24 - crashes.length, failed: crashes.length });
       const written = readdirSync(out);
       expect(written).toHaveLength(24 - crashes.length);
       for (const k of crashes) expect(written).not.toContain(`heavy-${String(k).padStart(2, '0')}.svg`);

@@ -1,14 +1,16 @@
 import { execFileSync, spawnSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { closeSync, existsSync, mkdtempSync, openSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { main } from '../src/cli/main.js';
+import { editDistance, main, nearestOption } from '../src/cli/main.js';
 import { polygonsOf } from './helpers/svg.js';
 
-async function run(args: string[]): Promise<{ code: number; out: string; err: string }> {
+async function run(args: string[], stdin?: string | Uint8Array): Promise<{ code: number; out: string; err: string }> {
   let out = '', err = '';
-  const code = await main(args, { stdout: (t) => { out += t; }, stderr: (t) => { err += t; } });
+  const code = await main(args, {
+    stdout: (t) => { out += t; }, stderr: (t) => { err += t; }, ...(stdin !== undefined ? { stdin: async () => stdin } : {}),
+  });
   return { code, out, err };
 }
 
@@ -165,5 +167,78 @@ describe('x3d-svg command', () => {
     const bad = spawnSync(process.execPath, ['bin/x3d-svg.js', join(dir, 'bad.x3d')], { encoding: 'utf8' });
     expect(bad.status).toBe(1);
     expect(bad.stdout).toBe('');
+  });
+
+  it('reads standard input for an input of -, named stdin in its messages', async () => {
+    const scene = readFileSync('scenes/timing-cone.x3d', 'utf8');
+    expect((await run(['-'], scene)).out).toBe((await run(['scenes/timing-cone.x3d'])).out);
+    const out = join(dir, 'from-stdin.svg');
+    const warned = await run(['-', '-o', out], '<X3D><Scene>\n<Shape>\n  <Box size="1 1 x"/></Shape>\n</Scene></X3D>');
+    expect(warned.code).toBe(0);
+    expect(warned.err).toBe('stdin:3:3: warning: field \'size\' of <Box>: "x" is not a finite number (SFVec3f); the default "2 2 2" is used\n');
+    expect(polygonsOf(readFileSync(out, 'utf8')).length).toBeGreaterThan(0);
+    const bad = await run(['-', '-o', join(dir, 'never-stdin.svg')], '<X3D>\n<Scene>\n<Shape>\n</Scene>\n</X3D>\n');
+    expect(bad.code).toBe(1);
+    expect(bad.err).toMatch(/^stdin:4:1: malformed XML: /);
+    expect(existsSync(join(dir, 'never-stdin.svg'))).toBe(false);
+    // its Inlines are relative to the working directory
+    const inlined = await run(['-'], '<X3D><Scene><Inline url=\'"scenes/timing-cone.x3d"\'/></Scene></X3D>');
+    expect(inlined.err).toBe('');
+    expect(polygonsOf(inlined.out).length).toBeGreaterThan(0);
+    expect((await run(['-', '--max-bytes', '10'], scene)).err).toBe('stdin: the file is more than 10 bytes long (the limit maxBytes) (--max-bytes raises it)\n');
+    expect((await run(['-'], new Uint8Array([0x3c, 0x58, 0xe9]))).err).toMatch(/^stdin:1:3: byte 0xE9 is not UTF-8 text/);
+  });
+
+  it('reads standard input itself when run as a command', () => {
+    const scene = readFileSync('scenes/timing-cone.x3d', 'utf8');
+    const r = spawnSync(process.execPath, ['bin/x3d-svg.js', '-'], { input: scene, encoding: 'utf8' });
+    expect(r.status).toBe(0);
+    expect(r.stdout).toBe(execFileSync(process.execPath, ['bin/x3d-svg.js', 'scenes/timing-cone.x3d'], { encoding: 'utf8' }));
+    const big = spawnSync(process.execPath, ['bin/x3d-svg.js', '-', '--max-bytes', '100'], { input: scene, encoding: 'utf8' });
+    expect(big.status).toBe(1);
+    expect(big.stderr).toBe('stdin: the file is more than 100 bytes long (the limit maxBytes) (--max-bytes raises it)\n');
+    // an endless input stops at the limit
+    const zero = openSync('/dev/zero', 'r');
+    try {
+      const endless = spawnSync(process.execPath, ['bin/x3d-svg.js', '-', '--max-bytes', '1000000'], { stdio: [zero, 'pipe', 'pipe'], encoding: 'utf8', timeout: 20_000 });
+      expect(endless.status).toBe(1);
+      expect(endless.stderr).toBe('stdin: the file is more than 1,000,000 bytes long (the limit maxBytes) (--max-bytes raises it)\n');
+    } finally {
+      closeSync(zero);
+    }
+  });
+
+  it('names the option an unknown one most likely meant, in one line, with exit code 2', async () => {
+    const cases: [string[], string][] = [
+      [['--widht', '300'], "x3d-svg: unknown option '--widht'; did you mean '--width'?\n"],
+      [['--hieght=300'], "x3d-svg: unknown option '--hieght'; did you mean '--height'?\n"],
+      [['--vis', 'painter'], "x3d-svg: unknown option '--vis'; did you mean '--visibility'?\n"],
+      [['-width', '300'], "x3d-svg: unknown option '-width'; did you mean '--width'?\n"],
+      [['--formt', 'png'], "x3d-svg: unknown option '--formt'; did you mean '--format'?\n"],
+      [['--max-byte', '9'], "x3d-svg: unknown option '--max-byte'; did you mean '--max-bytes'?\n"],
+      [['--frobnicate'], "x3d-svg: unknown option '--frobnicate'; 'x3d-svg --help' lists the options\n"],
+      [['-x'], "x3d-svg: unknown option '-x'; 'x3d-svg --help' lists the options\n"],
+      [['--width'], "x3d-svg: --width needs a value; 'x3d-svg --help' lists the options\n"],
+      [['--quiet=yes'], 'x3d-svg: --quiet takes no value\n'],
+    ];
+    for (const [args, message] of cases) {
+      const r = await run(['scenes/seed.x3d', ...args]);
+      expect({ args, code: r.code, err: r.err, out: r.out }).toEqual({ args, code: 2, err: message, out: '' });
+    }
+  });
+
+  it('suggests among every long option the help lists, and only close ones', () => {
+    // the flags parseArgs is given, as api-page.test.ts reads them
+    const code = readFileSync('src/cli/main.ts', 'utf8');
+    const flags = [.../options:\s*\{([\s\S]*?)\n {6}\},/.exec(code)![1]!.matchAll(/^\s*'?([a-z-]+)'?: \{ type:/gm)].map((m) => m[1]!);
+    expect(flags.length).toBeGreaterThan(30);
+    for (const f of flags) expect(nearestOption(f), f).toBe(f);
+    expect(nearestOption('backgroud')).toBe('background');
+    expect(nearestOption('stat')).toBe('stats');
+    expect(nearestOption('colour')).toBeNull();
+    expect(nearestOption('xyz')).toBeNull();
+    expect(editDistance('widht', 'width')).toBe(1);
+    expect(editDistance('kitten', 'sitting')).toBe(3);
+    expect(editDistance('', 'abc')).toBe(3);
   });
 });

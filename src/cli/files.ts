@@ -5,7 +5,7 @@
  * not by Ctrl-C or SIGTERM in the middle of one.
  */
 
-import { closeSync, fstatSync, mkdirSync, openSync, readSync, renameSync, statSync, unlinkSync, writeFileSync } from 'node:fs';
+import { closeSync, fstatSync, mkdirSync, openSync, readSync, renameSync, rmdirSync, statSync, unlinkSync, writeFileSync } from 'node:fs';
 import { open } from 'node:fs/promises';
 import { basename, dirname, join, resolve } from 'node:path';
 import { checkBytes } from '../x3d/decode.js';
@@ -46,12 +46,29 @@ export function readLimited(path: string, maxBytes: number): Uint8Array {
 }
 
 /**
+ * The bytes of a stream (standard input) until its end, or a LimitError as
+ * soon as more than `maxBytes` have come: an endless pipe is not read on.
+ */
+export async function readStream(stream: AsyncIterable<Uint8Array | string>, maxBytes: number): Promise<Uint8Array> {
+  const chunks: Uint8Array[] = [];
+  let total = 0;
+  for await (const chunk of stream) {
+    const bytes = typeof chunk === 'string' ? new TextEncoder().encode(chunk) : chunk;
+    total += bytes.length;
+    checkBytes(total, maxBytes); // leaving the loop stops the stream
+    chunks.push(bytes);
+  }
+  return new Uint8Array(Buffer.concat(chunks));
+}
+
+/**
  * Makes a directory and the missing ones above it, one at a time, so that
  * any failure is an error at once (a recursive mkdir under /proc can go on
  * failing quietly forever). A part of the path that exists and is not a
- * directory is an ENOTDIR error.
+ * directory is an ENOTDIR error. Returns the directories it made, the
+ * outermost first.
  */
-export function makeDirectory(dir: string): void {
+export function makeDirectory(dir: string): string[] {
   const missing: string[] = [];
   for (let d = resolve(dir); ; d = dirname(d)) {
     let st;
@@ -65,12 +82,26 @@ export function makeDirectory(dir: string): void {
     if (!st.isDirectory()) throw Object.assign(new Error(`${d} is not a directory`), { code: 'ENOTDIR' });
     break;
   }
+  const made: string[] = [];
   for (let i = missing.length - 1; i >= 0; i--) {
     try {
       mkdirSync(missing[i]!);
+      made.push(missing[i]!);
     } catch (e) {
       // made meanwhile by someone else is fine; anything else is not
       if ((e as NodeJS.ErrnoException).code !== 'EEXIST' || !statSync(missing[i]!).isDirectory()) throw e;
+    }
+  }
+  return made;
+}
+
+/** Removes the directories makeDirectory made that are still empty, innermost first. */
+export function removeEmpty(made: readonly string[]): void {
+  for (let i = made.length - 1; i >= 0; i--) {
+    try {
+      rmdirSync(made[i]!);
+    } catch {
+      return; // not empty (or gone): nor are the ones above it
     }
   }
 }
@@ -104,7 +135,7 @@ function tempFor(path: string): string {
   return join(dirname(path), `.${basename(path)}.${process.pid}.tmp`);
 }
 
-/** Writes `text` (or its UTF-8 bytes) to `path` atomically: a temporary file, then a rename. */
+/** Writes `text` (as UTF-8) or bytes to `path` atomically: a temporary file, then a rename. */
 export function writeAtomic(path: string, text: string | Uint8Array): void {
   if (isSpecial(path)) {
     writeFileSync(path, text);
@@ -136,7 +167,7 @@ export class Interrupted extends Error {
  * a signal comes, saying so on standard error, so a test can interrupt a
  * write at a known point.
  */
-export async function writeInterruptible(path: string, text: string, stderr: (t: string) => void): Promise<void> {
+export async function writeInterruptible(path: string, data: string | Uint8Array, stderr: (t: string) => void): Promise<void> {
   // a device or FIFO is written to itself; anything else through a temporary file renamed into place
   const special = isSpecial(path);
   const tmp = special ? path : tempFor(path);
@@ -150,7 +181,7 @@ export async function writeInterruptible(path: string, text: string, stderr: (t:
   process.on('SIGTERM', onSignal);
   let made = false;
   try {
-    const bytes = new TextEncoder().encode(text);
+    const bytes = typeof data === 'string' ? new TextEncoder().encode(data) : data;
     const file = await open(tmp, 'w');
     made = true;
     try {

@@ -1,17 +1,20 @@
 /**
  * One frame of a batch run of the command (`x3d-svg a.x3d b.x3d -d out/`,
  * `--turntable N`): which file and which view, and the code that renders
- * it. The command's own thread (-j 1) and every worker (worker.ts) call
- * the same FrameRenderer, so a frame's text cannot depend on where it was
- * drawn. A thread keeps the scenes it has read, so the views of one scene
- * cost one parse per thread, not one per view.
+ * it and turns it into the output format. The command's own thread (-j 1)
+ * and every worker (worker.ts) call the same FrameRenderer, so a frame's
+ * bytes cannot depend on where it was drawn. A thread keeps the scenes it
+ * has read, so the views of one scene cost one parse per thread, not one
+ * per view.
  */
 
 import { execFileSync } from 'node:child_process';
 import { pathToFileURL, fileURLToPath } from 'node:url';
-import { relative, resolve } from 'node:path';
+import { relative, resolve, sep } from 'node:path';
 import { statSync } from 'node:fs';
 import { readLimited } from './files.js';
+import { encoderFor, type EncodeSettings, type Encoder, type Format } from './formats.js';
+import { now } from '../base/clock.js';
 import { LimitError } from '../limits.js';
 import { OptionError, limitOf, type Limits } from '../options.js';
 import { cameraFor } from '../render.js';
@@ -34,8 +37,8 @@ export interface FrameTask {
 
 export interface FrameResult {
   id: number;
-  /** The SVG text (from a worker, as UTF-8), or null when the frame failed. */
-  svg: string | Uint8Array | null;
+  /** The picture: SVG text (from a worker, as UTF-8), PNG or PDF bytes; null when the frame failed. */
+  data: string | Uint8Array | null;
   /** The message to print for a failed frame (`file:line:column: …` or `file: …`). */
   error: string | null;
   /**
@@ -50,12 +53,25 @@ export interface FrameResult {
   stats: string[];
 }
 
-/** What every frame of a run shares: the render options and whether to count. */
+/** What every frame of a run shares: the render options, the output format, whether to count. */
 export interface FrameSettings {
   options: StringOptions;
   stats: boolean;
   /** --network: Inlines may name http and https files, read with fetch. */
   network?: boolean;
+  /** The output format and its settings (default: SVG). */
+  encode?: EncodeSettings;
+  /** What standard input held, read once by the command: the input named '-'. */
+  stdin?: Uint8Array;
+}
+
+/** The input that names standard input, and the name messages give it. */
+export const STDIN = '-';
+export const STDIN_LABEL = 'stdin';
+
+/** A file as messages name it: standard input as 'stdin'. */
+export function fileLabel(file: string): string {
+  return file === STDIN ? STDIN_LABEL : file;
 }
 
 const PROBLEMS: Record<string, string> = {
@@ -91,6 +107,11 @@ export function statsLines(label: string, out: ReturnType<typeof renderSvg>): st
   return lines;
 }
 
+/** The --stats line of a picture turned into PNG or PDF. */
+export function encodeStatsLine(label: string, format: Format, data: string | Uint8Array, ms: number): string {
+  return `${label}: ${data.length.toLocaleString('en-US')} bytes of ${format.toUpperCase()}; ${ms.toFixed(2)} ms to convert`;
+}
+
 /**
  * The camera of turntable view `view` of `views`: the Viewpoint's camera
  * carried round the vertical, view k at k·360°/N, as dragging the picture
@@ -113,7 +134,8 @@ export function turntableCamera(state: SceneState, base: Camera, view: number, v
 
 /** The label a view's own messages carry: the file, and which view of how many. */
 export function frameLabel(task: FrameTask): string {
-  return task.views > 0 ? `${task.file}: view ${task.view} of ${task.views}` : task.file;
+  const file = fileLabel(task.file);
+  return task.views > 0 ? `${file}: view ${task.view} of ${task.views}` : file;
 }
 
 type Loaded =
@@ -126,11 +148,34 @@ const KEEP = 2;
 /** Renders frames, keeping the last scenes read. */
 export class FrameRenderer {
   private readonly scenes = new Map<string, Loaded>();
+  private encoder: Promise<Encoder> | null = null;
 
   constructor(private readonly settings: FrameSettings) {}
 
-  render(task: FrameTask): FrameResult {
-    const result: FrameResult = { id: task.id, svg: null, error: null, fileError: false, warnings: [], stats: [] };
+  /** Loads the output format's converter (once); a MissingDependency when it is not installed. */
+  ready(): Promise<Encoder> {
+    return this.encoder ??= encoderFor(this.settings.encode ?? { format: 'svg' });
+  }
+
+  async render(task: FrameTask): Promise<FrameResult> {
+    const encode = await this.ready();
+    const result = this.draw(task);
+    const format = this.settings.encode?.format ?? 'svg';
+    if (result.data === null || format === 'svg') return result;
+    try {
+      const t = now();
+      result.data = await encode(result.data as string);
+      if (this.settings.stats) result.stats.push(encodeStatsLine(frameLabel(task), format, result.data, now() - t));
+    } catch (e) {
+      result.data = null;
+      result.error = problem(frameLabel(task), e);
+    }
+    return result;
+  }
+
+  /** The frame's SVG. */
+  private draw(task: FrameTask): FrameResult {
+    const result: FrameResult = { id: task.id, data: null, error: null, fileError: false, warnings: [], stats: [] };
     const loaded = this.load(task.file);
     if (task.view === 0) result.warnings = loaded.warnings;
     if (loaded.error !== undefined) {
@@ -144,7 +189,7 @@ export class FrameRenderer {
       const out = task.views > 0
         ? renderSvgFrom(loaded.state, turntableCamera(loaded.state, loaded.camera, task.view, task.views), options)
         : renderSvg(loaded.state, options);
-      result.svg = out.svg;
+      result.data = out.svg;
       if (this.settings.stats) result.stats = statsLines(label, out);
     } catch (e) {
       result.error = problem(label, e);
@@ -155,7 +200,7 @@ export class FrameRenderer {
   private load(file: string): Loaded {
     const kept = this.scenes.get(file);
     if (kept) return kept;
-    const loaded = read(file, this.settings.options, this.settings.network === true);
+    const loaded = read(file, this.settings);
     this.scenes.set(file, loaded);
     if (this.scenes.size > KEEP) this.scenes.delete(this.scenes.keys().next().value!);
     return loaded;
@@ -163,30 +208,32 @@ export class FrameRenderer {
 }
 
 /** Reads, decodes and parses a file, and checks what holds for all its views (limits, the Viewpoint). */
-function read(file: string, options: StringOptions, network: boolean): Loaded {
+function read(file: string, settings: FrameSettings): Loaded {
+  const { options } = settings, label = fileLabel(file);
   let bytes: Uint8Array;
   try {
-    bytes = readLimited(file, limitOf(options, 'maxBytes'));
+    bytes = file === STDIN ? settings.stdin ?? new Uint8Array(0) : readLimited(file, limitOf(options, 'maxBytes'));
   } catch (e) {
-    if (!(e as NodeJS.ErrnoException).code) return { error: problem(file, e), warnings: [] };
-    return { error: `${file}: cannot read: ${fileProblem(e)}`, warnings: [] };
+    if (!(e as NodeJS.ErrnoException).code) return { error: problem(label, e), warnings: [] };
+    return { error: `${label}: cannot read: ${fileProblem(e)}`, warnings: [] };
   }
   let warnings: string[] = [];
   try {
-    const scene = parseWithInlines(decodeX3D(bytes, file, undefined, options), file, options, network);
-    warnings = scene.warnings.map((w) => warningLine(file, w));
+    const scene = parseWithInlines(decodeX3D(bytes, label, undefined, options), label, options, settings.network === true);
+    warnings = scene.warnings.map((w) => warningLine(label, w));
     const state = new SceneState(scene, options);
     return { state, camera: cameraFor(state, options.viewpoint), warnings };
   } catch (e) {
-    return { error: problem(file, e), warnings };
+    return { error: problem(label, e), warnings };
   }
 }
 
 /**
  * Parses a file and reads the files its Inlines name (x3d/inlines.ts):
- * local files, relative to the file that names them, each within maxBytes;
- * http and https files only with `network` (--network), any other kind
- * never (a warning at its Inline).
+ * local files, relative to the file that names them (to the working
+ * directory for standard input), each within maxBytes; http and https
+ * files only with `network` (--network), any other kind never (a warning
+ * at its Inline).
  */
 export function parseWithInlines(text: string, file: string, options: StringOptions, network = false): X3DScene {
   const limits = limitsOf(options), maxBytes = limitOf(options, 'maxBytes');
@@ -209,7 +256,12 @@ export function parseWithInlines(text: string, file: string, options: StringOpti
       throw e;
     }
     return decodeX3D(bytes, name(url), undefined, options);
-  }, { parser: 'xml', ...limits, base: pathToFileURL(resolve(file)).href, name });
+  }, { parser: 'xml', ...limits, base: baseOf(file), name });
+}
+
+/** The URL an input's relative Inline urls resolve against: its own, or the working directory's for standard input. */
+function baseOf(label: string): string {
+  return label === STDIN_LABEL ? pathToFileURL(process.cwd() + sep).href : pathToFileURL(resolve(label)).href;
 }
 
 /** The fetch a child process makes for fetchSync: the body to standard output, or why not to standard error. */

@@ -13,17 +13,18 @@
  * beside it, then a rename), so a failed or interrupted run leaves no
  * partial or truncated file. A frame that fails — a bad file, a worker
  * that dies — is reported against its file as it happens and the rest go
- * on. On a terminal a progress bar runs on standard error; either way one
- * summary line ends the run.
+ * on. On a terminal a progress bar runs on standard error (the file being
+ * drawn, the time left); either way one summary line ends the run.
  */
 
 import { now } from '../base/clock.js';
 import { existsSync } from 'node:fs';
+import { basename } from 'node:path';
 import { constants } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { Worker } from 'node:worker_threads';
 import { writeAtomic } from './files.js';
-import { FrameRenderer, fileProblem, frameLabel, type FrameResult, type FrameSettings, type FrameTask } from './frame.js';
+import { FrameRenderer, fileLabel, fileProblem, frameLabel, type FrameResult, type FrameSettings, type FrameTask } from './frame.js';
 
 export interface BatchIO {
   stderr: (text: string) => void;
@@ -84,10 +85,17 @@ class Queue {
   private next = 0;
   private readonly back: FrameTask[] = [];
 
-  constructor(private readonly tasks: readonly FrameTask[]) {}
+  constructor(private readonly tasks: readonly FrameTask[], private readonly onTake: (task: FrameTask) => void) {}
 
   take(): FrameTask | null {
-    return this.back.shift() ?? (this.next < this.tasks.length ? this.tasks[this.next++]! : null);
+    const task = this.back.shift() ?? (this.next < this.tasks.length ? this.tasks[this.next++]! : null);
+    if (task) this.onTake(task);
+    return task;
+  }
+
+  /** The frame take() would give next, left in place. */
+  peek(): FrameTask | null {
+    return this.back[0] ?? this.tasks[this.next] ?? null;
   }
 
   putBack(tasks: readonly FrameTask[]): void {
@@ -109,13 +117,14 @@ const immediate = (): Promise<void> => new Promise((resolve) => setImmediate(res
  * start, or the last died) are drawn here.
  */
 async function draw(batch: Batch, report: Report, stop: Stop): Promise<void> {
-  const queue = new Queue(batch.tasks);
+  const queue = new Queue(batch.tasks, (task) => report.begin(task));
+  report.upcoming = () => queue.peek();
   const pool = batch.jobs > 1 ? new Pool(batch, queue, report, stop) : null;
   if (pool) await pool.idle();
   if (!stop.signal && !queue.empty) {
     const renderer = new FrameRenderer(batch.settings);
     for (let task = queue.take(); task && !stop.signal; task = queue.take()) {
-      report.accept(task, renderer.render(task));
+      report.accept(task, await renderer.render(task));
       await immediate();
     }
   }
@@ -249,12 +258,14 @@ class Pool {
 
 /** The result of a frame whose worker died drawing it. */
 function crashed(task: FrameTask, why: string): FrameResult {
-  return { id: task.id, svg: null, error: `${frameLabel(task)}: internal error: ${why}`, fileError: false, warnings: [], stats: [] };
+  return { id: task.id, data: null, error: `${frameLabel(task)}: internal error: ${why}`, fileError: false, warnings: [], stats: [] };
 }
 
 const BAR = 20;
 /** Least time between two drawings of the bar, ms. */
 const REDRAW_MS = 100;
+/** The fewest characters of a file name worth showing on the bar. */
+const NAME_MIN = 8;
 
 /** Counts, messages, outputs, the progress bar and the summary. */
 class Report {
@@ -268,19 +279,39 @@ class Report {
   private shown = false;
   /** Files whose own error has been printed (each view of the file fails with it). */
   private readonly reported = new Set<string>();
+  /** The frames being drawn, by id, the one handed out last at the end. */
+  private readonly drawing = new Map<number, string>();
+  /** The frame to be handed out next, if any. */
+  upcoming: () => FrameTask | null = () => null;
 
   constructor(private readonly batch: Batch, private readonly io: BatchIO) {
     this.draw();
   }
 
+  /** A frame is handed out to be drawn. */
+  begin(task: FrameTask): void {
+    this.drawing.delete(task.id);
+    this.drawing.set(task.id, fileLabel(task.file));
+  }
+
+  /** The file on the bar: of the frame handed out last that is still being drawn, else of the next one. */
+  private current(): string | null {
+    let last: string | null = null;
+    for (const file of this.drawing.values()) last = file;
+    if (last !== null) return last;
+    const next = this.upcoming();
+    return next ? fileLabel(next.file) : null;
+  }
+
   /** Takes one frame's result: prints its messages and writes its picture. */
   accept(task: FrameTask, r: FrameResult, byWorker = false): void {
+    this.drawing.delete(task.id);
     if (!this.batch.quiet) for (const w of r.warnings) this.print(w);
     for (const s of r.stats) this.print(s);
-    if (r.svg !== null) {
+    if (r.data !== null) {
       const out = this.batch.outputs[task.id]!;
       try {
-        writeAtomic(out, r.svg);
+        writeAtomic(out, r.data);
         this.written++;
         if (byWorker) this.byWorkers++;
       } catch (e) {
@@ -308,6 +339,12 @@ class Report {
     this.io.stderr(`${line}\n`);
   }
 
+  /**
+   * The last line: how many frames from how many files, how long, how fast,
+   * on how many threads, then how many were drawn and written and how many
+   * failed, e.g. `12 frames from 2 files in 1.52 s (5.3 frames/s, 2
+   * threads, 9 by workers): 8 drawn; 4 failed`.
+   */
   finish(interrupted: boolean): void {
     this.clear();
     const total = this.batch.tasks.length, s = (now() - this.start) / 1000;
@@ -315,19 +352,47 @@ class Report {
     // how many the workers drew: a short batch may be done before they are ready
     const threads = plural(this.batch.jobs, 'thread') + (this.batch.jobs > 1 ? `, ${this.byWorkers} by workers` : '');
     this.io.stderr(`${interrupted ? 'interrupted: ' : ''}${frames} from ${plural(this.batch.files, 'file')} in ${s.toFixed(2)} s `
-      + `(${(this.written / Math.max(s, 1e-9)).toFixed(1)} frames/s, ${threads})${this.failed > 0 ? `; ${this.failed} failed` : ''}\n`);
+      + `(${(this.written / Math.max(s, 1e-9)).toFixed(1)} frames/s, ${threads}): ${this.written} drawn`
+      + `${this.failed > 0 ? `; ${this.failed} failed` : ''}\n`);
   }
 
+  /**
+   * The bar, in place on one line that never wraps: `[####....] 5/12
+   * frames · 1 failed · 3.2 frames/s · 3 s left · scenes/golf.x3d`. The time
+   * left is the frames to go at the mean time a frame has taken so far.
+   * The name of the file being drawn is shortened from the left to fit;
+   * on a narrow terminal the speed goes first, then the name, the time
+   * left, the failures, and the bar shrinks.
+   */
   private draw(): void {
     if (!this.io.tty) return;
     const t = now(), total = this.batch.tasks.length;
     if (this.shown && t - this.drawnAt < REDRAW_MS && this.done < total) return;
     this.drawnAt = t;
-    const filled = total > 0 ? Math.round((BAR * this.done) / total) : BAR;
-    const rate = this.written / Math.max((t - this.start) / 1000, 1e-9);
-    const line = `[${'#'.repeat(filled)}${'.'.repeat(BAR - filled)}] ${this.done}/${total} frames`
-      + `${this.failed > 0 ? ` · ${this.failed} failed` : ''}${this.done > 0 ? ` · ${rate.toFixed(1)} frames/s` : ''}`;
-    this.io.stderr(`\r${line.slice(0, Math.max(this.io.columns - 1, 10))}\x1b[K`);
+    const width = Math.max(this.io.columns - 1, 10);
+    const count = `${this.done}/${total} frames`;
+    // a narrow terminal gets a shorter bar, down to 5
+    const bar = Math.max(5, Math.min(BAR, width - count.length - 3));
+    const filled = total > 0 ? Math.round((bar * this.done) / total) : bar;
+    const elapsed = (t - this.start) / 1000;
+    const rate = this.written / Math.max(elapsed, 1e-9);
+    const head = `[${'#'.repeat(filled)}${'.'.repeat(bar - filled)}] ${count}`;
+    const failed = this.failed > 0 ? `${this.failed} failed` : null;
+    const speed = this.done > 0 ? `${rate.toFixed(1)} frames/s` : null;
+    const left = this.done > 0 && this.done < total ? `${duration((elapsed / this.done) * (total - this.done))} left` : null;
+    const name = this.done < total ? this.current() : null;
+    const parts = [head, failed, speed, left];
+    const text = (): string => parts.filter((p) => p !== null).join(' · ');
+    // the speed gives way to the file's name (its last part at least), then
+    // the time left and the failures to the count, as the width asks
+    if (name !== null && width - text().length - 3 < Math.min([...name].length, Math.max(NAME_MIN, [...basename(name)].length + 1))) parts[2] = null;
+    for (const i of [2, 3, 1]) {
+      if (text().length <= width) break;
+      parts[i] = null;
+    }
+    let line = text();
+    if (name !== null && width - line.length - 3 >= NAME_MIN) line += ` · ${shorten(name, width - line.length - 3)}`;
+    this.io.stderr(`\r${line.slice(0, width)}\x1b[K`);
     this.shown = true;
   }
 
@@ -336,6 +401,21 @@ class Report {
     this.io.stderr('\r\x1b[K');
     this.shown = false;
   }
+}
+
+/** A name cut to `room` characters from the left, with an ellipsis in front: the file's own name shows longest. */
+export function shorten(name: string, room: number): string {
+  const chars = [...name];
+  return chars.length <= room ? name : `…${chars.slice(chars.length - room + 1).join('')}`;
+}
+
+/** Seconds as the bar says them: `40 s`, `3 min 05 s`, `2 h 07 min`. */
+export function duration(seconds: number): string {
+  const s = Math.max(0, Math.ceil(seconds));
+  if (s < 60) return `${s} s`;
+  if (s < 3600) return `${Math.floor(s / 60)} min ${String(s % 60).padStart(2, '0')} s`;
+  const m = Math.ceil(s / 60);
+  return `${Math.floor(m / 60)} h ${String(m % 60).padStart(2, '0')} min`;
 }
 
 const plural = (n: number, word: string): string => `${n} ${word}${n === 1 ? '' : 's'}`;

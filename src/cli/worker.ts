@@ -1,11 +1,12 @@
 /**
  * A worker thread of the command's pool (pool.ts). It renders the
  * frames it is handed, one at a time, with the FrameRenderer the command's
- * own thread uses at -j 1, so a frame's text is the same from either.
+ * own thread uses at -j 1, so a frame's bytes are the same from either.
  *
  * Protocol: workerData is the run's FrameSettings. The worker first says
- * `{ ready: true }` (its modules loaded: one that cannot start is told
- * apart from a frame that kills it); then each message in is a FrameTask,
+ * `{ ready: true }` (its modules and the output format's converter loaded:
+ * one that cannot start is told apart from a frame that kills it); then
+ * each message in is a FrameTask,
  * answered in order by one message out, its FrameResult (a failed frame
  * is a result too). A thread that dies instead — an uncaught exception,
  * running out of memory — is seen by the pool, which fails the frame it
@@ -22,6 +23,7 @@ const port = parentPort;
 if (!port) throw new Error('cli/worker.js is the x3d-svg command\'s worker thread; run x3d-svg instead');
 
 const renderer = new FrameRenderer(workerData as FrameSettings);
+await renderer.ready();
 const encoder = new TextEncoder();
 
 /**
@@ -33,7 +35,13 @@ const encoder = new TextEncoder();
  */
 const fault = /^(crash|exit|stall):(.+)$/.exec(process.env.X3DSVG_WORKER_FAULT ?? '');
 
+/** Frames are answered in the order they came, each once the one before it is sent. */
+let turn = Promise.resolve();
 port.on('message', (task: FrameTask) => {
+  turn = turn.then(() => answer(task));
+});
+
+async function answer(task: FrameTask): Promise<void> {
   if (fault && basename(task.file) === fault[2]) {
     if (fault[1] === 'exit') process.exit(3);
     if (fault[1] === 'stall') {
@@ -43,14 +51,14 @@ port.on('message', (task: FrameTask) => {
       throw new Error(`fault injected for ${fault[2]}`);
     }
   }
-  const result = renderer.render(task);
-  // The picture goes as UTF-8 bytes, moved rather than copied: the command's
-  // thread then only writes them, and stays free to hand out frames.
-  if (typeof result.svg === 'string') {
-    const bytes = encoder.encode(result.svg);
-    port.postMessage({ ...result, svg: bytes }, [bytes.buffer]);
+  const result = await renderer.render(task);
+  // The picture goes as bytes (an SVG as UTF-8), moved rather than copied:
+  // the command's thread then only writes them, and stays free to hand out frames.
+  const bytes = typeof result.data === 'string' ? encoder.encode(result.data) : result.data;
+  if (bytes && bytes.byteOffset === 0 && bytes.byteLength === bytes.buffer.byteLength) {
+    port!.postMessage({ ...result, data: bytes }, [bytes.buffer as ArrayBuffer]);
   } else {
-    port.postMessage(result);
+    port!.postMessage({ ...result, data: bytes });
   }
-});
+}
 port.postMessage({ ready: true });
