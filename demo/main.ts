@@ -1,6 +1,9 @@
 // The demo page: every scene in scenes/ in one live Viewer, the original
-// translator's perspective buttons, and the counts of the last frame.
+// translator's perspective buttons, and the counts of the last frame; on a
+// phone the menus fold behind a button, and `?` lists the keys.
 import { Viewer, X3DParseError, type NavigationMode, type Style, type TessellationOption, type ViewName, type X3DScene } from '../src/index.js';
+import { keysPanel } from '../src/element/keys-panel.js';
+import { keysSentence } from '../src/ui/keys.js';
 
 const scenes = import.meta.glob('../scenes/*.x3d', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 const names = Object.keys(scenes).sort((a, b) => (a.endsWith('/seed.x3d') ? -1 : b.endsWith('/seed.x3d') ? 1 : a.localeCompare(b)));
@@ -16,6 +19,11 @@ const navigation = $<HTMLSelectElement>('navigation');
 const viewpoint = $<HTMLSelectElement>('viewpoint');
 const stats = $<HTMLParagraphElement>('stats');
 const messages = $<HTMLDivElement>('messages');
+
+const fold = $<HTMLButtonElement>('fold');
+const help = $<HTMLButtonElement>('help');
+const keys = keysPanel(document, 'keys', (open) => help.setAttribute('aria-expanded', String(open)));
+$<HTMLDivElement>('view').append(keys.element);
 
 for (const name of names) picker.add(new Option(name.replace(/^.*\//, ''), name));
 
@@ -64,6 +72,10 @@ function load(): void {
     const scene = viewer.load(current.text, { file: current.file });
     showMessages(scene, null);
     fillMenus(viewer);
+    keys.update(viewer.mode);
+    // `?` lists the keys here too: the picture's description says so
+    const desc = viewer.svg.querySelector('desc');
+    if (desc?.textContent) desc.textContent = desc.textContent.replace(keysSentence(), keysSentence(true));
   } catch (e) {
     // The viewer keeps its last good picture; say why the new one failed.
     showMessages(null, e);
@@ -105,7 +117,24 @@ tessellation.addEventListener('change', build);
 visibility.addEventListener('change', build);
 shading.addEventListener('change', build);
 drawing.addEventListener('change', build);
-navigation.addEventListener('change', () => { void viewer?.setMode(navigation.value as NavigationMode); });
+navigation.addEventListener('change', () => {
+  if (!viewer) return;
+  void viewer.setMode(navigation.value as NavigationMode);
+  keys.update(viewer.mode);
+});
+fold.addEventListener('click', () => fold.setAttribute('aria-expanded', String(fold.getAttribute('aria-expanded') !== 'true')));
+const toggleKeys = (): void => {
+  if (keys.open) keys.hide();
+  else if (viewer) keys.show(viewer.mode, document.activeElement);
+};
+help.addEventListener('click', toggleKeys);
+stage.addEventListener('keydown', (e) => {
+  if (e.altKey || e.ctrlKey || e.metaKey) return;
+  if (e.key === '?') toggleKeys();
+  else if (e.key === 'Escape' && keys.open) keys.hide();
+  else return;
+  e.preventDefault();
+});
 viewpoint.addEventListener('change', () => viewer?.setViewpoint(Number(viewpoint.value)));
 for (const b of document.querySelectorAll<HTMLButtonElement>('[data-view]')) {
   b.addEventListener('click', () => {

@@ -11,7 +11,9 @@
  *     picture stays when a later load fails); it never throws into the
  *     page, and says what happened with `load` and `error` events;
  *   - with the `toolbar` attribute, offers the fixed views, fit all, a
- *     Viewpoint menu and a navigation mode menu.
+ *     Viewpoint menu, a navigation mode menu, Save SVG, Save PNG and Print
+ *     (toolbar.ts, save.ts);
+ *   - lists the keys in a panel on `?` (keys-panel.ts), toolbar or not.
  *
  * Its own children are fallback content: they show where the script does
  * not run, and are hidden once the element is upgraded.
@@ -21,40 +23,21 @@ import { facesReady, loadFonts } from '../text/load.js';
 import { LimitError } from '../limits.js';
 import { OptionError, type NavigationMode, type TessellationOption, type ViewerOptions } from '../options.js';
 
-import { VIEW_NAMES, type ViewName } from '../ui/navigate.js';
 import type { ImageOptions } from '../ui/export.js';
+import { keysSentence } from '../ui/keys.js';
 import { Viewer } from '../ui/viewer.js';
 import type { X3DScene } from '../x3d/graph.js';
 import { X3DParseError, parseX3D } from '../x3d/parse.js';
 import { inlineX3DText } from './inline.js';
+import { keysPanel, type KeysPanel } from './keys-panel.js';
+import { baseName, download, pngScale, printSVG } from './save.js';
 import { fetchScene, fileLabel, sourcesOf } from './sources.js';
+import { STYLE } from './style.js';
+import { fillToolbar, type ToolbarControls } from './toolbar.js';
 
 const ATTRIBUTES = ['src', 'url', 'width', 'height', 'viewpoint', 'navigation', 'drawing', 'shading', 'visibility', 'tessellation', 'background', 'toolbar', 'adaptive'] as const;
 /** Attributes that change how the scene is drawn: a new one makes a new Viewer for the same scene. */
 const DRAWING = new Set(['navigation', 'drawing', 'shading', 'visibility', 'tessellation', 'background', 'adaptive']);
-
-const STYLE = `
-:host { display: inline-block; position: relative; box-sizing: border-box; overflow: hidden; vertical-align: top;
-  width: var(--x3d-svg-width, 400px); height: var(--x3d-svg-height, 300px); contain: content; font: 13px/1.4 system-ui, sans-serif; }
-:host([hidden]) { display: none; }
-.frame { display: flex; flex-direction: column; width: 100%; height: 100%; }
-.stage { flex: 1 1 auto; min-height: 0; position: relative; }
-svg { display: block; width: 100%; height: 100%; }
-svg:focus { outline: none; }
-svg:focus-visible { outline: 3px solid #1a73e8; outline-offset: -3px; }
-.status { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; padding: 1em;
-  box-sizing: border-box; text-align: center; color: #555; background: #f4f4f4; }
-.status[hidden] { display: none; }
-.status.error { inset: auto 0 0 0; display: block; text-align: left; color: #7a1010; background: #fdecec; border-top: 2px solid #c62828;
-  white-space: pre-wrap; overflow-wrap: anywhere; max-height: 100%; overflow: auto; }
-.status.error.alone { inset: 0; border: 2px solid #c62828; }
-.status.error strong { display: block; }
-.toolbar { flex: none; display: flex; flex-wrap: wrap; gap: 2px; padding: 2px; background: #f2f2f2; border-bottom: 1px solid #ccc; }
-.toolbar[hidden] { display: none; }
-.toolbar button, .toolbar select { font: inherit; font-size: 12px; line-height: 1.3; padding: 0 5px; }
-.toolbar button:focus-visible, .toolbar select:focus-visible { outline: 2px solid #1a73e8; }
-.sr { position: absolute; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); white-space: nowrap; }
-`;
 
 export interface X3DSvgElement extends HTMLElement {
   /** The Viewer showing the scene (null until the first scene has loaded). */
@@ -107,8 +90,11 @@ export function createElementClass(): CustomElementConstructor {
     /** A viewer whose style code is on its way, to replace `current` once it draws; and that moment. */
     private waiting: Viewer | null = null;
     private drawn: Promise<void> | null = null;
-    private viewpointSelect: HTMLSelectElement | null = null;
-    private modeSelect: HTMLSelectElement | null = null;
+    private controls: ToolbarControls | null = null;
+    private keys!: KeysPanel;
+    /** The status line shows a failed save or print (not a load's error). */
+    private actionError = false;
+    private saving = false;
 
     get viewer(): Viewer | null { return this.current; }
     get warnings(): X3DScene['warnings'] { return this.scene?.warnings ?? []; }
@@ -187,11 +173,24 @@ export function createElementClass(): CustomElementConstructor {
       this.live = doc.createElement('div');
       this.live.className = 'sr';
       this.live.setAttribute('aria-live', 'polite');
-      // the toolbar sits above the picture, never over it; the picture gets the rest
+      this.keys = keysPanel(doc, 'keys', (open) => this.controls?.keys.setAttribute('aria-expanded', String(open)));
+      this.keys.element.setAttribute('part', 'keys');
+      // the toolbar sits above the picture, never over it; the picture (and the keys over it) get the rest
+      const view = doc.createElement('div');
+      view.className = 'view';
+      view.append(this.stage, this.keys.element);
       const frame = doc.createElement('div');
       frame.className = 'frame';
-      frame.append(this.bar, this.stage);
+      frame.append(this.bar, view);
       root.append(style, frame, this.status, this.live);
+      // `?` on the picture lists the keys, Escape closes the list
+      this.stage.addEventListener('keydown', (e) => {
+        if (e.altKey || e.ctrlKey || e.metaKey || !this.current) return;
+        if (e.key === '?') this.toggleKeys();
+        else if (e.key === 'Escape' && this.keys.open) this.keys.hide();
+        else return;
+        e.preventDefault();
+      });
       this.sizeFromAttributes();
     }
 
@@ -345,9 +344,13 @@ export function createElementClass(): CustomElementConstructor {
       this.failure = null;
       this.showStatus('', null);
       this.fillToolbar();
+      this.keys.update(viewer.mode);
       // without a WorldInfo title, an aria-label the author gave the element names the picture
       const label = this.getAttribute('aria-label');
       if (!viewer.scene?.title && label) viewer.svg.setAttribute('aria-label', label);
+      // here `?` lists the keys too: the description says so
+      const desc = viewer.svg.querySelector('desc');
+      if (desc?.textContent) desc.textContent = desc.textContent.replace(keysSentence(), keysSentence(true));
       if (scene.warnings.length) {
         const first = scene.warnings.slice(0, 3).map((w) => `${name}:${w.line}:${w.column}: ${w.message}`).join('\n');
         console.warn(`x3d-svg: ${scene.warnings.length} warning(s) in ${name}\n${first}${scene.warnings.length > 3 ? '\n…' : ''}`);
@@ -393,6 +396,7 @@ export function createElementClass(): CustomElementConstructor {
 
     private showStatus(text: string, kind: 'loading' | 'error' | null, title?: string): void {
       const s = this.status;
+      this.actionError = false;
       s.hidden = kind === null;
       s.className = `status${kind ? ' ' + kind : ''}${kind === 'error' && !this.current ? ' alone' : ''}`;
       s.setAttribute('role', kind === 'error' ? 'alert' : 'status');
@@ -408,43 +412,70 @@ export function createElementClass(): CustomElementConstructor {
     }
 
     private fillToolbar(): void {
-      const bar = this.bar, v = this.current, doc = this.ownerDocument;
+      const bar = this.bar, v = this.current;
       bar.replaceChildren();
-      this.viewpointSelect = this.modeSelect = null;
+      this.controls = null;
       bar.hidden = !this.hasAttribute('toolbar') || !v;
       if (bar.hidden || !v) return;
-      bar.setAttribute('aria-label', `${v.scene?.title || this.label()}: views`);
-      const button = (label: string, title: string, act: () => void): void => {
-        const b = doc.createElement('button');
-        b.type = 'button';
-        b.textContent = label;
-        b.title = title;
-        b.addEventListener('click', () => this.guard(act));
-        bar.append(b);
-      };
-      for (const name of VIEW_NAMES) button(name[0]!.toUpperCase() + name.slice(1), `View from the ${name}`, () => v.view(name as ViewName));
-      button('Reset', 'Back to the Viewpoint (Home)', () => v.view('reset'));
-      button('Fit all', 'Show the whole scene (A)', () => v.fitAll());
-      const vps = v.viewpoints;
-      if (vps.length > 1) {
-        const select = doc.createElement('select');
-        select.setAttribute('aria-label', 'Viewpoint');
-        vps.forEach((d, i) => select.add(new Option(d, String(i), false, i === v.viewpoint)));
-        select.addEventListener('change', () => this.guard(() => v.setViewpoint(Number(select.value))));
-        bar.append(select);
-        this.viewpointSelect = select;
+      const keys = this.keys;
+      this.controls = fillToolbar(bar, v, v.scene?.title || this.label(), {
+        guard: (f) => { this.guard(f); },
+        fail: (e) => this.fail(e, this.label()),
+        save: (type) => { void this.save(type); },
+        print: () => this.print(),
+        toggleKeys: () => this.toggleKeys(),
+        keysId: keys.element.id,
+        get keysOpen() { return keys.open; },
+      });
+    }
+
+    /** Opens the keys panel for the mode in use, or closes it. */
+    private toggleKeys(): void {
+      if (this.keys.open) this.keys.hide();
+      else if (this.current) this.keys.show(this.current.mode, this.shadow!.activeElement ?? this.current.svg);
+    }
+
+    /** The name saved pictures get. */
+    private fileName(): string {
+      return baseName(this.text === null ? sourcesOf(this)[0] : undefined);
+    }
+
+    /** Downloads the view as NAME.svg or NAME.png; a failure shows in the status line, and the picture stays. */
+    private async save(type: 'svg' | 'png'): Promise<void> {
+      if (!this.current || this.saving) return; // a second click while a PNG is drawn is the same save
+      const name = `${this.fileName()}.${type}`;
+      this.saving = true;
+      try {
+        const [w, h] = this.size();
+        const blob = type === 'svg' ? new Blob([this.toSVG()], { type: 'image/svg+xml' })
+          : await this.toBlob('image/png', { scale: pngScale(w, h, this.ownerDocument.defaultView?.devicePixelRatio) });
+        download(this.shadow!, blob, name);
+        this.actionDone();
+      } catch (e) {
+        this.actionFailed(`Could not save ${name}`, e);
+      } finally {
+        this.saving = false;
       }
-      const modes = v.modes;
-      if (modes.length > 1) {
-        const select = doc.createElement('select');
-        select.setAttribute('aria-label', 'Navigation');
-        for (const m of modes) select.add(new Option(m[0] + m.slice(1).toLowerCase(), m, false, m === v.mode));
-        select.addEventListener('change', () => this.guard(() => {
-          v.setMode(select.value as NavigationMode).catch((e: unknown) => this.fail(e, this.label()));
-        }));
-        bar.append(select);
-        this.modeSelect = select;
+    }
+
+    /** Prints the picture alone, as vectors, on one page. */
+    private print(): void {
+      const failed = (e: unknown): void => this.actionFailed('Could not print the picture', e);
+      try {
+        printSVG(this.shadow!, this.toSVG(), this.current?.scene?.title || this.fileName(), failed);
+        this.actionDone();
+      } catch (e) {
+        failed(e);
       }
+    }
+
+    private actionDone(): void {
+      if (this.actionError) this.showStatus('', null);
+    }
+
+    private actionFailed(title: string, e: unknown): void {
+      this.showStatus(e instanceof Error ? e.message : String(e), 'error', title);
+      this.actionError = true;
     }
 
     /** The Viewpoint or mode changed (keys, menus, calls): the menus follow, and it is announced. */
@@ -453,14 +484,15 @@ export function createElementClass(): CustomElementConstructor {
       if (!v) return;
       // an inlined file arrived: the picture is drawn again already; its Viewpoints join the menu
       if (what === 'inline') {
-        if (v.viewpoints.length !== (this.viewpointSelect?.options.length ?? 1)) this.fillToolbar();
+        if (v.viewpoints.length !== (this.controls?.viewpoint?.options.length ?? 1)) this.fillToolbar();
         return;
       }
       if (what === 'viewpoint') {
-        if (this.viewpointSelect && v.viewpoint >= 0) this.viewpointSelect.value = String(v.viewpoint);
+        if (this.controls?.viewpoint && v.viewpoint >= 0) this.controls.viewpoint.value = String(v.viewpoint);
         this.live.textContent = `Viewpoint: ${v.viewpoints[v.viewpoint] ?? 'default view'}`;
       } else {
-        if (this.modeSelect) this.modeSelect.value = v.mode;
+        if (this.controls?.mode) this.controls.mode.value = v.mode;
+        this.keys.update(v.mode);
         this.live.textContent = `Navigation: ${v.mode.toLowerCase()}`;
       }
     }
@@ -484,12 +516,6 @@ function oneOf<T extends string>(name: string, value: string, allowed: readonly 
 }
 
 /** A viewpoint attribute: a number is an index, anything else a description or DEF. */
-/**
- * A response's body, read as it streams in and given up (the request
- * aborted) as soon as it passes `maxBytes`: a server that sends without end
- * costs a few chunks, not the page's memory. A Content-Length past the
- * limit is refused before anything is read.
- */
 function viewpointOf(v: string | null): number | string | undefined {
   if (v === null || v === '') return undefined;
   return /^\d+$/.test(v) ? Number(v) : v;

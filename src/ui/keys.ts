@@ -4,6 +4,16 @@
  * element's `?` panel are both made from it.
  */
 
+import type { NavigationMode } from '../options.js';
+
+/** Keys every mode answers (the `?` list is the element's and the demo's, not a bare Viewer's). */
+const EVERY_MODE: readonly (readonly [string, string])[] = [
+  ['Home', 'back to the Viewpoint'],
+  ['Page Up, Page Down', 'previous, next Viewpoint'],
+  ['A', 'show all'],
+  ['?', 'show or hide these keys'],
+];
+
 /** [keys, what they do] in EXAMINE (the default mode). */
 export const EXAMINE_KEYS: readonly (readonly [string, string])[] = [
   ['Drag', 'turn about the centre of rotation'],
@@ -12,10 +22,7 @@ export const EXAMINE_KEYS: readonly (readonly [string, string])[] = [
   ['← → ↑ ↓', 'turn'],
   ['Shift+arrows', 'slide'],
   ['+ −', 'zoom'],
-  ['Home', 'back to the Viewpoint'],
-  ['Page Up, Page Down', 'previous, next Viewpoint'],
-  ['A', 'show all'],
-  ['?', 'show these keys'],
+  ...EVERY_MODE,
 ];
 
 /** [keys, what they do] in WALK and FLY. */
@@ -27,7 +34,23 @@ export const TRAVEL_KEYS: readonly (readonly [string, string])[] = [
   ['Wheel', 'ahead, back'],
 ];
 
-/** The keys as one sentence, for the picture's description. */
-export function keysSentence(): string {
-  return 'Drag to turn, scroll or pinch to zoom; arrow keys turn, + and − zoom, Home resets, Page Up and Page Down change Viewpoint, A shows all.';
+const LOOKAT_KEYS: readonly (readonly [string, string])[] = [
+  ['Click', 'turn to an object and move in'],
+  ['Wheel', 'zoom'],
+];
+
+/** The keys and gestures that work in `mode`, for the `?` panel. */
+export function keysFor(mode: NavigationMode): readonly (readonly [string, string])[] {
+  switch (mode) {
+    case 'WALK': case 'FLY': return [...TRAVEL_KEYS, ...EVERY_MODE];
+    case 'LOOKAT': return [...LOOKAT_KEYS, ...EVERY_MODE];
+    case 'NONE': return EVERY_MODE;
+    default: return EXAMINE_KEYS;
+  }
+}
+
+/** The keys as one sentence, for the picture's description; `help`: where `?` lists them too. */
+export function keysSentence(help = false): string {
+  return 'Drag to turn, scroll or pinch to zoom; arrow keys turn, + and − zoom, Home resets, Page Up and Page Down change Viewpoint, A shows all'
+    + (help ? ', ? lists the keys.' : '.');
 }

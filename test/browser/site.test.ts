@@ -83,6 +83,110 @@ describe('demo site', () => {
     await page.close();
   });
 
+  it('on a phone: the picture above the fold, the menus folded behind a button that unfolds them, and ? lists the keys', async () => {
+    const context = await browser.newContext({ viewport: { width: 375, height: 667 }, isMobile: true, hasTouch: true, deviceScaleFactor: 2 });
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    page.on('pageerror', (e) => errors.push(String(e)));
+    await page.goto(`${site.url}/dist-site/index.html`);
+    await page.waitForSelector('#stage svg > g > path, #stage svg > g > polygon');
+    const layout = () => page.evaluate(() => {
+      const stage = document.getElementById('stage')!.getBoundingClientRect();
+      const help = document.getElementById('help')!.getBoundingClientRect();
+      return {
+        stage: [stage.top, stage.bottom, stage.width], screen: [innerWidth, innerHeight],
+        wide: document.documentElement.scrollWidth > innerWidth, help: [help.right <= stage.right, help.top >= stage.top, help.height],
+        controls: [...document.querySelectorAll<HTMLElement>('#controls select, #controls input, #controls button')]
+          .filter((c) => c.getClientRects().length > 0).map((c) => c.getBoundingClientRect()).filter((r) => r.left < 0 || r.right > innerWidth).length,
+      };
+    });
+    const folded = await layout();
+    expect(folded.screen).toEqual([375, 667]);
+    expect(folded.stage[0]).toBeGreaterThanOrEqual(0);
+    expect(folded.stage[0]).toBeLessThan(667);
+    expect(folded.stage[1]).toBeLessThanOrEqual(667); // the whole picture, not just its top
+    expect(folded.stage[2]).toBeGreaterThanOrEqual(0.6 * 375);
+    expect(folded.wide).toBe(false);
+    expect(folded.help).toEqual([true, true, expect.any(Number)]);
+    expect(folded.help[2]).toBeGreaterThanOrEqual(32);
+    const fold = page.getByRole('button', { name: 'Scene and view' });
+    expect(await fold.getAttribute('aria-expanded')).toBe('false');
+    expect(await page.locator('#controls').isVisible()).toBe(false);
+    // unfolded, the menus work and fit the screen
+    await fold.tap();
+    expect(await fold.getAttribute('aria-expanded')).toBe('true');
+    expect(await page.locator('#scene').isVisible()).toBe(true);
+    const open = await layout();
+    expect(open.controls).toBe(0);
+    expect(open.wide).toBe(false);
+    const before = await page.locator('#stage svg').innerHTML();
+    await page.tap('[data-view=top]');
+    await page.waitForFunction((b) => document.querySelector('#stage svg')!.innerHTML !== b, before);
+    await fold.tap();
+    expect(await page.locator('#controls').isVisible()).toBe(false);
+    // the ? button shows the keys, Escape closes them and focus goes back to the button
+    const help = page.getByRole('button', { name: 'Keys' });
+    await help.tap();
+    const dialog = page.getByRole('dialog', { name: 'Keys' });
+    expect(await dialog.isVisible()).toBe(true);
+    expect(await help.getAttribute('aria-expanded')).toBe('true');
+    expect(await page.evaluate(() => document.activeElement?.id)).toBe('keys');
+    expect(await dialog.textContent()).toMatch(/Homeback to the Viewpoint/);
+    const box = (await dialog.boundingBox())!, stage = (await page.locator('#stage').boundingBox())!;
+    expect(box.x).toBeGreaterThanOrEqual(stage.x);
+    expect(box.x + box.width).toBeLessThanOrEqual(stage.x + stage.width + 0.5);
+    await page.screenshot({ path: 'test-output/demo-phone.png' });
+    await page.keyboard.press('Escape');
+    expect(await dialog.isVisible()).toBe(false);
+    expect(await page.evaluate(() => document.activeElement?.id)).toBe('help');
+    // and ? on the picture, which its description mentions
+    await page.focus('#stage svg');
+    await page.keyboard.press('?');
+    expect(await dialog.isVisible()).toBe(true);
+    await page.keyboard.press('?');
+    expect(await dialog.isVisible()).toBe(false);
+    expect(await page.evaluate(() => document.activeElement?.localName)).toBe('svg');
+    expect(await page.locator('#stage svg desc').textContent()).toMatch(/\? lists the keys\.$/);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('keeps the menus unfolded on a wide screen, with no fold button', async () => {
+    const { page, errors } = await open('index.html');
+    await page.waitForSelector('#stage svg > g > path, #stage svg > g > polygon');
+    expect(await page.locator('#fold').isVisible()).toBe(false);
+    expect(await page.locator('#controls').isVisible()).toBe(true);
+    expect(await page.locator('#help').isVisible()).toBe(true);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('turns dark with the system, keeping its text readable', async () => {
+    for (const path of ['index.html', 'gallery.html', 'api.html']) {
+      const { page, errors } = await open(path);
+      await page.emulateMedia({ colorScheme: 'dark' });
+      const c = await page.evaluate(() => {
+        const st = (s: string): [string, string] => { const e = getComputedStyle(document.querySelector(s)!); return [e.backgroundColor, e.color]; };
+        return { page: [getComputedStyle(document.documentElement).backgroundColor, getComputedStyle(document.body).color],
+          muted: st('header p'), button: document.querySelector('button') ? st('button') : null, pre: document.querySelector('.api pre') ? st('.api pre') : null };
+      });
+      const lum = (css: string): number => {
+        const [r, g, b] = css.match(/[\d.]+/g)!.slice(0, 3).map((x) => { const v = Number(x) / 255; return v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4; }) as [number, number, number];
+        return 0.2126 * r + 0.7152 * g + 0.0722 * b;
+      };
+      const ratio = (a: number, b: number): number => (Math.max(a, b) + 0.05) / (Math.min(a, b) + 0.05);
+      const bg = lum(c.page[0]!);
+      expect(bg, path).toBeLessThan(0.05);
+      expect(lum(c.page[1]!), path).toBeGreaterThan(0.6);
+      expect(ratio(bg, lum(c.muted[1])), `${path} header text`).toBeGreaterThan(4.5);
+      if (c.button) expect(ratio(lum(c.button[0]), lum(c.button[1])), `${path} button`).toBeGreaterThan(4.5);
+      if (c.pre) expect(ratio(lum(c.pre[0]), lum(c.pre[1])), `${path} code`).toBeGreaterThan(4.5);
+      expect(errors, path).toEqual([]);
+      await page.close();
+    }
+  });
+
   it('switches scenes with the picker and shows warnings and errors in place', async () => {
     const { page, errors } = await open('index.html');
     await page.waitForSelector('#stage svg > g > path, #stage svg > g > polygon');
