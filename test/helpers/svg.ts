@@ -7,13 +7,17 @@ export interface DrawnPolygon {
 
 export function polygonsOf(svg: string): DrawnPolygon[] {
   const out: DrawnPolygon[] = [];
-  const re = /<polygon points="([^"]*)" fill="([^"]*)"(?: fill-opacity="([^"]*)")?\/>/g;
+  // a polygon's opacity is its own times that of the groups it is in (a see-through layer's)
+  const re = /<polygon points="([^"]*)" fill="([^"]*)"(?: fill-opacity="([^"]*)")?\/>|<g(?: opacity="([^"]*)")?>|<\/g>/g;
+  const groups: number[] = [1];
   let m: RegExpExecArray | null;
   while ((m = re.exec(svg)) !== null) {
+    if (m[0] === '</g>') { groups.pop(); continue; }
+    if (m[0].startsWith('<g')) { groups.push(groups[groups.length - 1]! * (m[4] === undefined ? 1 : Number(m[4]))); continue; }
     out.push({
       points: m[1]!.split(' ').map((p) => p.split(',').map(Number) as [number, number]),
       fill: m[2]!,
-      opacity: m[3] === undefined ? 1 : Number(m[3]),
+      opacity: (m[3] === undefined ? 1 : Number(m[3])) * groups[groups.length - 1]!,
     });
   }
   return out;
@@ -42,7 +46,9 @@ export function rgb(fill: string): [number, number, number] {
 export function livePolygons(root: ParentNode): { points: string; fill: string; opacity: string }[] {
   const out: { points: string; fill: string; opacity: string }[] = [];
   for (const el of liveElements(root)) {
-    const fill = el.getAttribute('fill') ?? '', opacity = el.getAttribute('fill-opacity') ?? '';
+    // in a see-through layer's group the group has the opacity
+    const layer = el.parentElement?.getAttribute('opacity');
+    const fill = el.getAttribute('fill') ?? '', opacity = el.getAttribute('fill-opacity') ?? (layer && el.parentElement!.parentElement?.localName === 'g' ? layer : '');
     if (el.localName === 'polygon') {
       out.push({ points: el.getAttribute('points') ?? '', fill, opacity });
       continue;
@@ -54,7 +60,13 @@ export function livePolygons(root: ParentNode): { points: string; fill: string; 
   return out;
 }
 
-/** The visible elements of a live picture: one per batch. */
+/** The visible elements of a live picture: one per batch (those of a see-through layer in its group). */
 export function liveElements(root: ParentNode): Element[] {
-  return [...root.querySelectorAll('svg > g > path, svg > g > polygon')].filter((el) => el.getAttribute('display') !== 'none');
+  return [...root.querySelectorAll('svg > g > path, svg > g > polygon, svg > g > g[opacity] > path, svg > g > g[opacity] > polygon')]
+    .filter((el) => el.getAttribute('display') !== 'none');
+}
+
+/** Every element of a live picture's pool, shown or hidden, in paint order (a see-through layer's inside its group). */
+export function poolElements(root: ParentNode): Element[] {
+  return [...root.querySelectorAll('svg > g > path, svg > g > polygon, svg > g > g[opacity] > path, svg > g > g[opacity] > polygon')];
 }

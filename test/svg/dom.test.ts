@@ -6,7 +6,7 @@ import { SceneState } from '../../src/scene/state.js';
 import { SvgDomWriter } from '../../src/svg/dom.js';
 import { orbit } from '../../src/ui/navigate.js';
 import { parseXml, x3d } from '../helpers/parse.js';
-import { liveElements, livePolygons } from '../helpers/svg.js';
+import { liveElements, livePolygons, poolElements } from '../helpers/svg.js';
 
 const SCENE = x3d(`<Shape><Appearance><Material/></Appearance><Sphere/></Shape>
 <Transform translation="3 0 0"><Shape><Appearance><Material diffuseColor="1 0 0" transparency="0.5"/></Appearance><Box/></Shape></Transform>`);
@@ -57,7 +57,7 @@ describe('SvgDomWriter', () => {
     renderer.render(camera, 512, 512);
     const first = writer.write(renderer.frame, 1, '#000000', '');
     expect(first).toBeGreaterThan(0);
-    const elements = [...svg.querySelectorAll('svg > g > *')];
+    const elements = poolElements(svg);
     const gradients = [...svg.querySelectorAll('linearGradient')];
     expect(gradients.length).toBeGreaterThan(10);
     // the same frame again: nothing to write
@@ -68,7 +68,7 @@ describe('SvgDomWriter', () => {
     const poolBefore = writer.poolSize;
     const second = writer.write(renderer.frame, 1, '#000000', '');
     expect(second).toBeGreaterThan(0);
-    const after = [...svg.querySelectorAll('svg > g > *')];
+    const after = poolElements(svg);
     // a slot keeps its element while its batch stays one polygon (a <polygon>) or several (a <path>)
     let kept = 0;
     for (let i = 0; i < elements.length; i++) {
@@ -142,7 +142,7 @@ describe('SvgDomWriter', () => {
       }
     }
     expect([...kinds].sort()).toEqual(['path', 'polygon']);
-    expect(svg.querySelectorAll('svg > g > *')).toHaveLength(writer.poolSize);
+    expect(poolElements(svg)).toHaveLength(writer.poolSize);
   });
 
   it('hides spare elements when a frame has fewer polygons, and shows them again', () => {
@@ -157,8 +157,8 @@ describe('SvgDomWriter', () => {
     writer.write(renderer.frame, 1, '#000000', '');
     expect(renderer.frame.count).toBe(0);
     expect(writer.elements).toBe(0);
-    expect(svg.querySelectorAll('svg > g > *').length).toBe(full);
-    expect(svg.querySelectorAll('svg > g > *[display="none"]').length).toBe(full);
+    expect(poolElements(svg).length).toBe(full);
+    expect(poolElements(svg).filter((e) => e.getAttribute('display') === 'none').length).toBe(full);
     camera.position.set([0, 0, 10]);
     renderer.render(camera, 512, 512);
     writer.write(renderer.frame, 1, '#000000', '');
@@ -234,7 +234,7 @@ describe('hatch patterns in place', () => {
     renderer.render(camera, 512, 512);
     writer.write(renderer.frame, 1, '#000000', '');
     const patterns = [...svg.querySelectorAll('pattern')];
-    const polygons = [...svg.querySelectorAll('svg > g > *')];
+    const polygons = poolElements(svg);
     const leftPattern = patterns.find((p) => p.querySelector('path')!.getAttribute('stroke') === '#ff0000')!;
     expect(leftPattern.getAttribute('patternTransform')).toBe('rotate(-45)');
     expect(writer.write(renderer.frame, 1, '#000000', '')).toBe(0);
@@ -264,7 +264,7 @@ describe('hatch patterns in place', () => {
     writer.write(renderer.frame, 1, '#000000', '');
     expect([...svg.querySelectorAll('pattern')].map((p) => p.id)).toEqual([`${writer.idPrefix}h0`]);
     expect(picture(svg)).toEqual(picture(fromString()));
-    const after = [...svg.querySelectorAll('svg > g > *')];
+    const after = poolElements(svg);
     for (let i = 0; i < polygons.length; i++) if (after[i]!.localName === polygons[i]!.localName) expect(after[i]).toBe(polygons[i]);
     expect(after.length).toBe(writer.poolSize);
   });
