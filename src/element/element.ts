@@ -79,6 +79,8 @@ export function createElementClass(): CustomElementConstructor {
     private scene: X3DScene | null = null;
     private text: string | null = null;
     private failure: Error | null = null;
+    /** The file the scene shown was read from (of `src`, or the first of `url`'s that answered). */
+    private readFrom: string | null = null;
     private loads = 0;
     private abort: AbortController | null = null;
     private observer: ResizeObserver | null = null;
@@ -235,12 +237,13 @@ export function createElementClass(): CustomElementConstructor {
       this.settle = done;
       this.childWatch?.disconnect();
       this.childWatch = null;
-      const finish = (text: string | null, error: Error | null): void => {
+      /** `from`: the file the text was read from (null: the element's own text). */
+      const finish = (text: string | null, error: Error | null, from: string | null = null): void => {
         if (id !== this.loads) return; // a newer load took over (and settled `ready`)
         this.drawn = null;
         try {
           if (error) this.fail(error, name);
-          else if (text !== null) this.parseAndShow(text, name);
+          else if (text !== null) this.parseAndShow(text, name, from);
         } finally {
           // a style whose code is still on its way: ready once its picture is up (or has failed)
           const over = (): void => {
@@ -280,13 +283,13 @@ export function createElementClass(): CustomElementConstructor {
       }
       if (!this.current) this.showStatus(`Loading ${name}…`, 'loading');
       const abort = this.abort = typeof AbortController === 'function' ? new AbortController() : null;
-      fetchScene(urls, name, this.ownerDocument.baseURI, abort).then((text) => finish(text, null), (e: unknown) => {
+      fetchScene(urls, name, this.ownerDocument.baseURI, abort).then((read) => finish(read.text, null, read.src), (e: unknown) => {
         if ((e as Error)?.name === 'AbortError') return;
         finish(null, e instanceof Error ? e : new Error(String(e)));
       });
     }
 
-    private parseAndShow(text: string, name: string): void {
+    private parseAndShow(text: string, name: string, from: string | null): void {
       const options = this.options();
       if (!options) return;
       let scene: X3DScene;
@@ -296,6 +299,8 @@ export function createElementClass(): CustomElementConstructor {
       } catch (e) {
         return this.fail(e, name);
       }
+      // relative urls in the scene (Inlines, Anchors) and a saved picture's name are those of the file read
+      this.readFrom = from;
       this.show(scene, name);
     }
 
@@ -310,7 +315,7 @@ export function createElementClass(): CustomElementConstructor {
           onChange: (what) => { if (this.current === viewer) this.changed(what); },
         });
         const vp = viewpointOf(this.getAttribute('viewpoint'));
-        const src = this.text === null ? sourcesOf(this)[0] : undefined;
+        const src = this.readFrom ?? undefined;
         viewer.load(scene, { file: name, ...(src ? { base: src } : {}), ...(vp !== undefined ? { viewpoint: vp } : {}) });
         const styled = options.style !== undefined && options.style !== 'shaded';
         if (styled || !facesReady(scene)) {
@@ -437,7 +442,7 @@ export function createElementClass(): CustomElementConstructor {
 
     /** The name saved pictures get. */
     private fileName(): string {
-      return baseName(this.text === null ? sourcesOf(this)[0] : undefined);
+      return baseName(this.readFrom ?? undefined);
     }
 
     /** Downloads the view as NAME.svg or NAME.png; a failure shows in the status line, and the picture stays. */

@@ -30,12 +30,12 @@ export function fileLabel(src: string): string {
 }
 
 /**
- * The text of the first of `urls` that can be read. A file that is read
+ * The text of the first of `urls` that can be read, and which one it was. A file that is read
  * but is not X3D text, or is past maxBytes, ends the search (it answered,
  * wrongly); one that cannot be fetched gives way to the next. Rejects with
  * every reason when none can be read, and with the AbortError if aborted.
  */
-export async function fetchScene(urls: readonly string[], name: string, baseURI: string, abort: AbortController | null): Promise<string> {
+export async function fetchScene(urls: readonly string[], name: string, baseURI: string, abort: AbortController | null): Promise<{ text: string; src: string }> {
   const reasons: string[] = [];
   const say = (src: string, why: string): void => { reasons.push(urls.length > 1 ? `${src}: ${why}` : why); };
   for (const src of urls) {
@@ -57,7 +57,7 @@ export async function fetchScene(urls: readonly string[], name: string, baseURI:
         continue;
       }
       const charset = /charset\s*=\s*"?([\w.-]+)/i.exec(res.headers.get('content-type') ?? '')?.[1];
-      return decodeX3D(await readBody(res, DEFAULT_LIMITS.maxBytes, abort), urls.length > 1 ? fileLabel(src) : name, charset);
+      return { text: decodeX3D(await readBody(res, DEFAULT_LIMITS.maxBytes, abort), urls.length > 1 ? fileLabel(src) : name, charset), src };
     } catch (e) {
       if ((e as Error)?.name === 'AbortError' || e instanceof X3DParseError || e instanceof LimitError) throw e;
       const message = e instanceof Error ? e.message : String(e);
