@@ -228,14 +228,12 @@ export class Renderer {
       const q = boxes[b]!.sphere;
       this.boxOut[b] = view.sphereOutside(q[0]!, q[1]!, q[2]!, q[3]!) || view.sphereBeyond(q) ? 1 : 0;
     }
-    let polygons = 0, culled = 0;
+    let polygons = 0, culled = 0, refined = 0;
+    const refine = this.options.shading === 'gouraud' && this.draftLevel === 0;
     for (const s of shapes) {
       this.visible[s.id] = 0;
       if (!s.drawable || s.kind === 'strokes') continue; // lines and points: the line stage's
-      // the mesh for its size on screen, refined where its lighting needs it (Gouraud, full quality)
-      const base = this.meshFor(s);
-      const mesh = this.meshes[s.id] = this.options.shading === 'gouraud' && this.draftLevel === 0
-        ? this.refined.meshFor(s, base, solidOf(s.geometry), s.kind === 'mesh', view, this.lights) : base;
+      const mesh = this.meshes[s.id] = this.meshFor(s);
       if (mesh.faceCount === 0) continue;
       if ((polygons += mesh.faceCount) > this.options.maxPolygons) {
         this.lastVersion = -1; // nothing was drawn: the next call tries again
@@ -249,6 +247,14 @@ export class Renderer {
         continue;
       }
       this.visible[s.id] = 1;
+      // in view: refined where its lighting needs it (Gouraud, full quality), within maxPolygons
+      if (refine) {
+        const fine = this.refined.meshFor(s, mesh, solidOf(s.geometry), s.kind === 'mesh', view, this.lights);
+        if (fine !== mesh && polygons + refined + fine.faceCount - mesh.faceCount <= this.options.maxPolygons) {
+          this.meshes[s.id] = fine;
+          refined += fine.faceCount - mesh.faceCount;
+        }
+      }
     }
     return culled;
   }

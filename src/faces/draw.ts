@@ -161,7 +161,8 @@ export function drawShape(c: FacePass, s: ShapeInstance, mesh: Mesh, solid: bool
   const layered = s.material.transparency > 0 && mesh.convex && (solid || passes === 2);
   for (let pass = 0; pass < passes; pass++) {
     if (grouped) frame.beginGroup();
-    if (layered) frame.setLayer(s.id * 2 + pass);
+    // as in drawFragments: the front side 2·id, the back 2·id + 1 (two passes: the back first)
+    if (layered) frame.setLayer(s.id * 2 + (passes === 2 && pass === 0 ? 1 : 0));
     for (let f = 0; f < mesh.faceCount; f++) {
       const back = side[f]! < 0;
       if (passes === 2 && back !== (pass === 0)) continue;
@@ -300,7 +301,7 @@ export function drawFragments(
         } else {
           const other = mesh.neighbors[corner0 + e]!;
           if (other >= 0 && side[base + other] === side[base + f]) {
-            tag = t.firstDrawn[base + other]! > i || (c.gouraud && mesh.sharedEdges[corner0 + e] === 1) ? overlap : 0;
+            tag = t.firstDrawn[base + other]! > i || (c.gouraud && c.filled && mesh.sharedEdges[corner0 + e] === 1) ? overlap : 0;
           }
         }
         // a point a split made lies on an edge of the face or inside it; a corner may be on the outline

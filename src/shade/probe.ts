@@ -40,7 +40,6 @@ export function highlightTurn(m: ResolvedMaterial): number {
 export class LightingProbe implements RefineProbe {
   private s: ProbedShape | null = null;
   private lights: LightSet | null = null;
-  private eye: Float64Array = new Float64Array(3);
   private twoSided = false;
   private specular = false;
   /** The material without its highlight: refinement follows the light that does not depend on the eye. */
@@ -48,23 +47,19 @@ export class LightingProbe implements RefineProbe {
     lit: true, diffuse: new Float64Array(3), emissive: new Float64Array(3), specular: new Float64Array(3), ambientIntensity: 0, shininess: 0, transparency: 0,
   };
   maxTurn = Math.PI;
-  /** The view's focal length in pixels, its near distance, and the shape's largest scale (object units to world). */
-  private focal = 1;
-  private near = 1e-3;
-  private unit = 1;
+  /** Pixels on screen per object unit: the same everywhere on the shape (its nearest point's, as the cache keys it). */
+  private perUnit = 1;
+  private readonly back = new Float64Array(3);
   /** The positional lights' locations and spots' directions in the shape's own space. */
   private local = new Float64Array(24);
   private readonly w = new Float64Array(6);
   private readonly q = new Float64Array(3);
 
-  /** For shape s: its lights, the eye (world), whether both sides are lit, and the view's focal length and near distance (for sizes on screen). */
-  set(s: ProbedShape, lights: LightSet, eye: Float64Array, twoSided: boolean, focal: number, near: number): this {
+  /** For shape s: its lights, whether both sides are lit, and its pixels on screen per object unit. */
+  set(s: ProbedShape, lights: LightSet, twoSided: boolean, perUnit: number): this {
     this.s = s;
-    this.focal = focal;
-    this.near = near;
-    this.unit = mat4.maxScale(s.object);
+    this.perUnit = perUnit;
     this.lights = lights;
-    this.eye = eye;
     this.twoSided = twoSided;
     const m = s.material, sp = m.specular, matte = this.matte;
     this.specular = m.lit && (sp[0]! > 0 || sp[1]! > 0 || sp[2]! > 0);
@@ -97,17 +92,18 @@ export class LightingProbe implements RefineProbe {
     const s = this.s!, w = this.w;
     mat4.transformDirectionInto(w, 0, s.normal, nx, ny, nz);
     mat4.transformPointInto(w, 3, s.object, px, py, pz);
-    let len = 1 / (Math.hypot(w[0]!, w[1]!, w[2]!) || 1);
-    // a two-sided surface is lit on the side the eye sees
-    if (this.twoSided && w[0]! * (this.eye[0]! - w[3]!) + w[1]! * (this.eye[1]! - w[4]!) + w[2]! * (this.eye[2]! - w[5]!) < 0) len = -len;
-    shadeInto(out, 0, this.matte, w[0]! * len, w[1]! * len, w[2]! * len, w[3]!, w[4]!, w[5]!, this.eye, this.lights!, false, s.lights, col, ci);
+    const len = 1 / (Math.hypot(w[0]!, w[1]!, w[2]!) || 1);
+    // the eye only matters to highlights, which the matte material has none of
+    shadeInto(out, 0, this.matte, w[0]! * len, w[1]! * len, w[2]! * len, w[3]!, w[4]!, w[5]!, w, this.lights!, false, s.lights, col, ci);
+    if (!this.twoSided) return;
+    // a two-sided surface: the brighter of its two sides, each channel (the side lit is the one that needs its pool followed)
+    const back = this.back;
+    shadeInto(back, 0, this.matte, -w[0]! * len, -w[1]! * len, -w[2]! * len, w[3]!, w[4]!, w[5]!, w, this.lights!, false, s.lights, col, ci);
+    for (let c = 0; c < 3; c++) if (back[c]! > out[c]!) out[c] = back[c]!;
   }
 
-  scale(px: number, py: number, pz: number): number {
-    const w = this.w, s = this.s!, eye = this.eye;
-    mat4.transformPointInto(w, 3, s.object, px, py, pz);
-    const d = Math.hypot(w[3]! - eye[0]!, w[4]! - eye[1]!, w[5]! - eye[2]!);
-    return (this.focal * this.unit) / Math.max(d, this.near);
+  scale(): number {
+    return this.perUnit;
   }
 
   peak(mesh: Mesh, f: number): boolean {

@@ -14,7 +14,7 @@ import { refineMesh } from '../tessellate/refine.js';
 import { DIRECTIONAL, type LightSet } from './lighting.js';
 import { LightingProbe, type ProbedShape } from './probe.js';
 
-/** Pieces are split no shorter than this on screen, in pixels (at the shape's nearest point); for a highlight, no shorter than MIN_TURN_PX. */
+/** Pieces are split no shorter than this on screen, in pixels (at the shape's nearest point, in powers of two); for a highlight, no shorter than MIN_TURN_PX. */
 const MIN_EDGE_PX = 2, MIN_TURN_PX = 16;
 /** Colour error left where refinement stops, in 1/255. */
 const TOLERANCE = 2;
@@ -32,6 +32,9 @@ interface Entry {
   base: Mesh;
   mesh: Mesh;
   key: Float64Array;
+  /** What the key was at the last call, and its length: a key that differs from it is still changing. */
+  seen: Float64Array;
+  seenLength: number;
 }
 
 export class Refinements {
@@ -41,32 +44,38 @@ export class Refinements {
 
   /**
    * The mesh to draw shape s with this frame: `base`, refined when its
-   * lighting needs it (and `base` itself when not).
+   * lighting needs it (and `base` itself when not). A shape that moves (in
+   * a Billboard), or whose refinement's inputs changed since the last call
+   * (an animation, a light being moved), is drawn from `base` until they
+   * hold still for a frame: nothing is refined frame after frame.
    */
-  meshFor(s: RefinedShape, base: Mesh, solid: boolean, curved: boolean, view: View, lights: LightSet): Mesh {
-    const probe = this.probe.set(s, lights, view.eye, !solid, view.focal, view.near);
+  meshFor(s: RefinedShape & { readonly moving: boolean }, base: Mesh, solid: boolean, curved: boolean, view: View, lights: LightSet): Mesh {
+    if (base.faceCount === 0 || s.moving) return base;
     // a highlight is followed on a mesh whose faces are large on screen: the mean face of a closed surface
     // holding the shape's bounding sphere, 2πr² over half the faces, against MIN_TURN_PX a side, twice over
     const r = (view.focal * s.bounds[3]!) / Math.max(view.near, Math.hypot(s.bounds[0]! - view.eye[0]!, s.bounds[1]! - view.eye[1]!, s.bounds[2]! - view.eye[2]!));
     const coarse = curved && (4 * Math.PI * r * r) / Math.max(1, base.faceCount) >= (2 * MIN_TURN_PX) ** 2;
-    if (base.faceCount === 0 || !probe.needed(coarse)) {
+    const n = this.keyOf(s, view, lights, coarse), key = this.key;
+    const probe = this.probe.set(s, lights, !solid, 2 ** key[0]!);
+    if (!probe.needed(coarse)) {
       this.entries[s.id] = undefined;
       return base;
     }
-    const n = this.keyOf(s, view, lights, coarse);
     const old = this.entries[s.id];
-    if (old && old.base === base && same(old.key, this.key, n)) return old.mesh;
+    if (old && old.base === base && same(old.key, key, n)) return old.mesh;
+    if (old && old.base === base && !same(old.seen, key, n, old.seenLength)) {
+      // still changing: remember where it is now, draw the base mesh
+      if (old.seen.length < n) old.seen = new Float64Array(n * 2);
+      old.seen.set(key.subarray(0, n));
+      old.seenLength = n;
+      return base;
+    }
     const mesh = refineMesh(base, probe, {
       tolerance: TOLERANCE / 255, minEdge: MIN_EDGE_PX, maxTurn: coarse ? probe.maxTurn : Math.PI, minTurnEdge: MIN_TURN_PX, levels: LEVELS,
       maxFaces: Math.max(LEAST_FACES, base.faceCount * GROWTH),
     });
-    this.entries[s.id] = { base, mesh, key: this.key.slice(0, n) };
+    this.entries[s.id] = { base, mesh, key: key.slice(0, n), seen: key.slice(0, n), seenLength: n };
     return mesh;
-  }
-
-  /** Forgets every refined mesh. */
-  clear(): void {
-    this.entries.length = 0;
   }
 
   /** What the refinement of s depends on, into this.key; returns its length. */
@@ -97,8 +106,8 @@ export class Refinements {
   }
 }
 
-function same(a: Float64Array, b: Float64Array, n: number): boolean {
-  if (a.length !== n) return false;
+function same(a: Float64Array, b: Float64Array, n: number, length = a.length): boolean {
+  if (length !== n) return false;
   for (let i = 0; i < n; i++) if (a[i] !== b[i]) return false;
   return true;
 }

@@ -30,7 +30,7 @@ const MIN_STRIP = 1;
  * polygon, one spare; and the face a piece is part of, with its strip and
  * rest (REF on).
  */
-const PIECES = 8, REF = 5;
+const PIECES = 8, SPARE = 4, REF = 5;
 
 /** Where the finished pieces go. */
 export interface PieceSink {
@@ -77,7 +77,7 @@ export class Strips {
   fan(n: number, sink: PieceSink): number {
     const rgb = this.sourceRGB;
     // keep the polygon and its colours: shade() overwrites pieces[0]
-    const keep = this.pieces[PIECES - 1]!;
+    const keep = this.pieces[SPARE]!;
     keep.set(this.pieces[0]!.subarray(0, n * PV));
     let extra = n - 3;
     for (let k = 1; k < n - 1; k++) {
