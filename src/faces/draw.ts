@@ -157,8 +157,9 @@ export function drawShape(c: FacePass, s: ShapeInstance, mesh: Mesh, solid: bool
   // neighbours. (A mesh may pass as convex and still overlap itself: a flat
   // one with faces over faces.)
   const grouped = order === BACK_THEN_FRONT && (flat || (!seams && s.kind !== 'mesh'));
-  // a see-through convex body: each side one layer, composited whole (pipeline/frame.ts)
-  const layered = s.material.transparency > 0 && mesh.convex && (solid || passes === 2);
+  // a see-through convex body: each side one layer, composited whole (pipeline/frame.ts); with exact
+  // visibility only, where a body's faces are drawn together (painter's order mixes them with others')
+  const layered = s.material.transparency > 0 && mesh.convex && (solid || passes === 2) && c.meshOrder;
   for (let pass = 0; pass < passes; pass++) {
     if (grouped) frame.beginGroup();
     // as in drawFragments: the front side 2·id, the back 2·id + 1 (two passes: the back first)

@@ -2,9 +2,10 @@
  * The live writer's see-through layers (pipeline/frame.ts, Frame.layer):
  * each run of element slots that paints one layer goes in a <g> with the
  * layer's opacity, its elements opaque inside it, so the layer is blended
- * once however its polygons overlap at their seams. Elements move between
- * the groups only when the runs change; a frame with the same runs as the
- * last writes nothing.
+ * once however its polygons overlap at their seams. Only the elements that
+ * are not where the runs put them move (a run that shifts by a slot moves
+ * the slots at its ends); a frame with the same runs as the last moves
+ * nothing.
  */
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
@@ -12,8 +13,7 @@ const SVG_NS = 'http://www.w3.org/2000/svg';
 export class LayerGroups {
   private readonly groups: SVGGElement[] = [];
   private readonly opacities: string[] = [];
-  /** Per slot: the run it was put in last (−1: the root), and this frame's. */
-  private parents = new Int32Array(0);
+  /** Per slot: the run it goes in this frame (−1: the root). */
   private wanted = new Int32Array(0);
   private runs = 0;
 
@@ -24,12 +24,7 @@ export class LayerGroups {
    */
   place(root: SVGGElement, pool: readonly Element[], n: number, any: boolean, layerOf: (i: number) => number, opacityOf: (i: number) => string): number {
     if (!any && this.runs === 0) return 0;
-    if (this.wanted.length < pool.length) {
-      const grown = new Int32Array(pool.length * 2).fill(-1);
-      grown.set(this.parents);
-      this.parents = grown;
-      this.wanted = new Int32Array(pool.length * 2);
-    }
+    if (this.wanted.length < pool.length) this.wanted = new Int32Array(pool.length * 2);
     const wanted = this.wanted;
     let runs = 0, last = -1, written = 0;
     for (let i = 0; i < pool.length; i++) {
@@ -46,27 +41,29 @@ export class LayerGroups {
       wanted[i] = l >= 0 ? runs - 1 : -1;
       last = l;
     }
-    let same = runs === this.runs;
-    for (let i = 0; same && i < pool.length; i++) same = wanted[i] === this.parents[i];
-    if (!same) {
-      // in paint order: each element to the end of the root, or of its run's group (the group to the root's end first)
-      let open = -1;
-      for (let i = 0; i < pool.length; i++) {
-        const r = wanted[i]!;
-        if (r >= 0) {
-          const g = this.groups[r]!;
-          if (r !== open) { root.appendChild(g); open = r; }
-          g.appendChild(pool[i]!);
-        } else {
-          root.appendChild(pool[i]!);
-          open = -1;
+    // in paint order: each element after the one before it, in the root or in its run's group (the group
+    // after the element before the run); only what is not there already moves
+    let before: Node | null = null, inGroup: Node | null = null, open = -1;
+    for (let i = 0; i < pool.length; i++) {
+      const r = wanted[i]!, el = pool[i]!;
+      if (r >= 0) {
+        const g = this.groups[r]!;
+        if (r !== open) {
+          if (g.parentNode !== root || g.previousSibling !== before) { root.insertBefore(g, before ? before.nextSibling : root.firstChild); written++; }
+          before = g;
+          inGroup = null;
+          open = r;
         }
-        this.parents[i] = r;
-        written++;
+        if (el.parentNode !== g || el.previousSibling !== inGroup) { g.insertBefore(el, inGroup ? inGroup.nextSibling : g.firstChild); written++; }
+        inGroup = el;
+      } else {
+        if (el.parentNode !== root || el.previousSibling !== before) { root.insertBefore(el, before ? before.nextSibling : root.firstChild); written++; }
+        before = el;
+        open = -1;
       }
-      for (let r = runs; r < this.runs; r++) this.groups[r]!.remove();
-      this.runs = runs;
     }
+    for (let r = runs; r < this.runs; r++) this.groups[r]!.remove();
+    this.runs = runs;
     return written;
   }
 }

@@ -6,6 +6,13 @@ import { describe, expect, it } from 'vitest';
 import { renderToString } from '../../src/render-to-string.js';
 import { Viewer } from '../../src/ui/viewer.js';
 import { rasterize } from '../reference/compare.mjs';
+import { livePolygons, polygonsOf } from '../helpers/svg.js';
+import { parseXml } from '../helpers/parse.js';
+import { Renderer, cameraFor } from '../../src/render.js';
+import { SceneState } from '../../src/scene/state.js';
+import { SvgDomWriter } from '../../src/svg/dom.js';
+import { frameToSvg } from '../../src/svg/string.js';
+import { orbit } from '../../src/ui/navigate.js';
 
 // a flat square of 6 × 6 quads, one unlit colour, half see-through, face on, over a white Background
 const quads = (): string => {
@@ -54,6 +61,35 @@ describe('see-through layers', () => {
   it('composite the back of a see-through body under its front, each once (solid FALSE)', () => {
     const svg = renderToString(scene(0.6, '<Sphere solid="false"/>'), { width: 200, height: 200 });
     expect((svg.match(/<g opacity="0\.4">/g) ?? []).length).toBe(2);
+  });
+
+  it('in the live picture, frame after frame as the view turns, paints what the string writer writes, moving only what changed layer', () => {
+    // see-through spheres among opaque boxes: the layers' runs of slots shift as the view turns
+    const text = `<X3D><Scene><Viewpoint position="0 0 9"/>
+      <Transform translation="-1.2 0 0"><Shape><Appearance><Material diffuseColor="0.9 0.3 0.2" transparency="0.5"/></Appearance><Sphere/></Shape></Transform>
+      <Transform translation="1.2 0 0"><Shape><Appearance><Material diffuseColor="0.2 0.5 0.9" transparency="0.3"/></Appearance><Sphere/></Shape></Transform>
+      <Transform translation="0 0 -2"><Shape><Appearance><Material diffuseColor="0.8 0.8 0.2"/></Appearance><Box size="5 3 0.5"/></Shape></Transform>
+      <Transform translation="0 0 1.5"><Shape><Appearance><Material diffuseColor="0.3 0.8 0.3"/></Appearance><Box size="0.6 0.6 0.6"/></Shape></Transform>
+    </Scene></X3D>`;
+    const state = new SceneState(parseXml(text));
+    const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+    const writer = new SvgDomWriter(svg), renderer = new Renderer(state), camera = cameraFor(state);
+    const watch = new MutationObserver(() => {});
+    watch.observe(svg, { childList: true, subtree: true });
+    const added = (): number => watch.takeRecords().reduce((n, r) => n + r.addedNodes.length, 0);
+    const key = (p: { points: string; fill: string; opacity: string }): string => `${p.points} ${p.fill.startsWith('url(') ? 'gradient' : p.fill} ${p.opacity || '1'}`;
+    for (let step = 0; step < 6; step++) {
+      renderer.render(camera, 300, 300);
+      writer.write(renderer.frame, 1, '#000000', '');
+      const moved = added();
+      const written = polygonsOf(frameToSvg(renderer.frame, { precision: 1, background: '#000000', title: '' }))
+        .map((p) => key({ points: p.points.map((q) => q.join(',')).join(' '), fill: p.fill, opacity: String(p.opacity) }));
+      expect(livePolygons(svg).map(key), `step ${step}`).toEqual(written);
+      // after the first frame, a small turn moves a few elements, not the whole picture
+      if (step > 0) expect(moved, `step ${step}`).toBeLessThan(writer.poolSize / 4);
+      orbit(camera, camera.centerOfRotation, 0.02, 0.01);
+    }
+    watch.disconnect();
   });
 
   it('in the live picture: the layer\'s elements sit in a group with its opacity, which goes when the surface is opaque', () => {
