@@ -302,7 +302,8 @@ describe('x3d-svg progress bar', () => {
   const bars = (err: string): string[] => [...err.matchAll(/\r([^\r\n\x1b]+)\x1b\[K/g)].map((m) => m[1]!);
 
   it('shows the file being drawn and the time left at the mean time per frame so far', async () => {
-    const r = await run([seed, golf, '--turntable', '4', '-d', fresh(), '-j', '1'], { tty: true, columns: 200 });
+    // drawn after every frame, so what it shows does not hang on how fast the machine is
+    const r = await run([seed, golf, '--turntable', '4', '-d', fresh(), '-j', '1'], { tty: true, columns: 200, redrawMs: 0 });
     expect(r.code).toBe(0);
     const lines = bars(r.err);
     const during = lines.filter((l) => / left · /.test(l));
@@ -324,7 +325,7 @@ describe('x3d-svg progress bar', () => {
 
   it('fits the terminal: the name shortened from the left or left out, then the speed, then the time left', async () => {
     for (const columns of [80, 50, 40, 20]) {
-      const r = await run([seed, golf, bad, '--turntable', '3', '-d', fresh(), '-j', '1'], { tty: true, columns });
+      const r = await run([seed, golf, bad, '--turntable', '3', '-d', fresh(), '-j', '1'], { tty: true, columns, redrawMs: 0 });
       const lines = bars(r.err);
       expect(lines.length).toBeGreaterThan(2);
       for (const l of lines) expect([...l].length, l).toBeLessThanOrEqual(columns - 1);

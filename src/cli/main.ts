@@ -103,6 +103,8 @@ export interface CliIO {
   tty?: boolean;
   /** Its width in columns (default process.stderr.columns, else 80). */
   columns?: number;
+  /** How often the progress bar is drawn again at most, in ms (default 100; 0: after every frame). */
+  redrawMs?: number;
 }
 
 const defaultIO: CliIO = {
@@ -461,7 +463,7 @@ async function batch(
   const jobs = Math.max(1, Math.min(flags.jobs ?? availableParallelism(), tasks.length));
   try {
     return await runBatch({ tasks, outputs, files: inputs.length, jobs, settings, quiet: flags.quiet },
-      { stderr: io.stderr, tty: io.tty === true, columns: io.columns ?? 80 });
+      { stderr: io.stderr, tty: io.tty === true, columns: io.columns ?? 80, ...(io.redrawMs !== undefined ? { redrawMs: io.redrawMs } : {}) });
   } finally {
     removeEmpty(made);
   }

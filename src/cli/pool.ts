@@ -32,6 +32,8 @@ export interface BatchIO {
   tty: boolean;
   /** Its width, so the bar never wraps. */
   columns: number;
+  /** The bar is drawn again at most this often, in ms (default REDRAW_MS; 0: after every frame). */
+  redrawMs?: number;
 }
 
 export interface Batch {
@@ -367,7 +369,7 @@ class Report {
   private draw(): void {
     if (!this.io.tty) return;
     const t = now(), total = this.batch.tasks.length;
-    if (this.shown && t - this.drawnAt < REDRAW_MS && this.done < total) return;
+    if (this.shown && t - this.drawnAt < (this.io.redrawMs ?? REDRAW_MS) && this.done < total) return;
     this.drawnAt = t;
     const width = Math.max(this.io.columns - 1, 10);
     const count = `${this.done}/${total} frames`;
