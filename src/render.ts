@@ -67,9 +67,9 @@ export const DRAFT_LEVELS = 3;
 
 /** Gouraud boxes under a point or spot light: screen pixels per grid cell, and at most 2^MAX_BOX_LEVEL cells a side. */
 const BOX_CELL_PX = 24;
+const MAX_BOX_LEVEL = 4;
 /** Round primitives with a highlight: segments no shorter than this on screen, in pixels. */
 const HIGHLIGHT_PX = 3;
-const MAX_BOX_LEVEL = 4;
 
 
 export class Renderer {
@@ -426,9 +426,10 @@ export class Renderer {
       const distance = Math.max(Math.abs(Math.hypot(dx, dy, dz) - s.bounds[3]!), v.near);
       const current = this.bases[s.id] ? this.levels[s.id]! : -1;
       const radius = (v.focal * s.roundRadius) / distance;
-      // Gouraud: enough segments for the shading, and for a highlight to span a few vertices (down to HIGHLIGHT_PX per segment)
+      // Gouraud: enough segments for the shading, and for a highlight to span a few vertices — the normals
+      // turning by its half-width, twice highlightTurn, a segment (down to HIGHLIGHT_PX per segment)
       const least = o.shading === 'gouraud' && radius >= GOURAUD_MIN_RADIUS
-        ? Math.max(GOURAUD_MIN_SEGMENTS, Math.min((2 * Math.PI) / (2 * highlightTurn(s.material)), (2 * Math.PI * radius) / HIGHLIGHT_PX)) : 0;
+        ? Math.max(GOURAUD_MIN_SEGMENTS, Math.min(Math.PI / highlightTurn(s.material), (2 * Math.PI * radius) / HIGHLIGHT_PX)) : 0;
       level = chooseLevel(radius, o.tolerancePx, o.maxSegments, current, least);
     } else if (s.kind === 'box' && o.shading === 'gouraud' && this.positionallyLit(s)) {
       // A point or spot light's pool needs vertices inside a face: a grid of

@@ -55,14 +55,20 @@ export class LightingProbe implements RefineProbe {
   private readonly w = new Float64Array(6);
   private readonly q = new Float64Array(3);
 
-  /** For shape s: its lights, whether both sides are lit, and its pixels on screen per object unit. */
-  set(s: ProbedShape, lights: LightSet, twoSided: boolean, perUnit: number): this {
+  /** For shape s: its lights and whether both sides are lit. Enough for needed(); prepare() does the rest. */
+  set(s: ProbedShape, lights: LightSet, twoSided: boolean): this {
     this.s = s;
-    this.perUnit = perUnit;
     this.lights = lights;
     this.twoSided = twoSided;
-    const m = s.material, sp = m.specular, matte = this.matte;
-    this.specular = m.lit && (sp[0]! > 0 || sp[1]! > 0 || sp[2]! > 0);
+    const sp = s.material.specular;
+    this.specular = s.material.lit && (sp[0]! > 0 || sp[1]! > 0 || sp[2]! > 0);
+    return this;
+  }
+
+  /** Ready to refine shape s, `perUnit` pixels on screen per object unit: its matte material, its highlight's turn, its lights in its own space. */
+  prepare(perUnit: number): void {
+    const s = this.s!, lights = this.lights!, m = s.material, matte = this.matte;
+    this.perUnit = perUnit;
     matte.lit = m.lit; matte.diffuse.set(m.diffuse); matte.emissive.set(m.emissive);
     matte.ambientIntensity = m.ambientIntensity; matte.shininess = m.shininess; matte.transparency = m.transparency;
     this.maxTurn = highlightTurn(m);
@@ -72,7 +78,6 @@ export class LightingProbe implements RefineProbe {
       mat4.transformPointInto(this.local, k * 6, s.inverse, lights.location[i * 3]!, lights.location[i * 3 + 1]!, lights.location[i * 3 + 2]!);
       mat4.transformDirectionInto(this.local, k * 6 + 3, s.inverse, lights.direction[i * 3]!, lights.direction[i * 3 + 1]!, lights.direction[i * 3 + 2]!);
     }
-    return this;
   }
 
   /**

@@ -55,12 +55,13 @@ export class Refinements {
     // holding the shape's bounding sphere, 2πr² over half the faces, against MIN_TURN_PX a side, twice over
     const r = (view.focal * s.bounds[3]!) / Math.max(view.near, Math.hypot(s.bounds[0]! - view.eye[0]!, s.bounds[1]! - view.eye[1]!, s.bounds[2]! - view.eye[2]!));
     const coarse = curved && (4 * Math.PI * r * r) / Math.max(1, base.faceCount) >= (2 * MIN_TURN_PX) ** 2;
-    const n = this.keyOf(s, view, lights, coarse), key = this.key;
-    const probe = this.probe.set(s, lights, !solid, 2 ** key[0]!);
+    // most shapes need none: that is asked before anything else is worked out
+    const probe = this.probe.set(s, lights, !solid);
     if (!probe.needed(coarse)) {
       this.entries[s.id] = undefined;
       return base;
     }
+    const n = this.keyOf(s, view, lights, coarse), key = this.key;
     const old = this.entries[s.id];
     if (old && old.base === base && same(old.key, key, n)) return old.mesh;
     if (old && old.base === base && !same(old.seen, key, n, old.seenLength)) {
@@ -70,6 +71,7 @@ export class Refinements {
       old.seenLength = n;
       return base;
     }
+    probe.prepare(2 ** key[0]!);
     const mesh = refineMesh(base, probe, {
       tolerance: TOLERANCE / 255, minEdge: MIN_EDGE_PX, maxTurn: coarse ? probe.maxTurn : Math.PI, minTurnEdge: MIN_TURN_PX, levels: LEVELS,
       maxFaces: Math.max(LEAST_FACES, base.faceCount * GROWTH),

@@ -293,12 +293,9 @@ export class Viewer {
   }
 
   /** The view as an image: 'image/png' (the default), 'image/jpeg' or 'image/webp', rasterized by the browser at `scale`; or 'image/svg+xml'. */
-  toBlob(type = 'image/png', options: ImageOptions = {}): Promise<Blob> {
-    try {
-      return rasterize(this.toSVG(), this.width, this.height, type, options);
-    } catch (e) {
-      return Promise.reject(e instanceof Error ? e : new Error(String(e)));
-    }
+  async toBlob(type = 'image/png', options: ImageOptions = {}): Promise<Blob> {
+    // async: what toSVG() throws becomes the promise's rejection
+    return rasterize(this.toSVG(), this.width, this.height, type, options);
   }
 
   /** The draft level of the last frame (0: full quality). */
