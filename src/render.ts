@@ -228,7 +228,7 @@ export class Renderer {
       const q = boxes[b]!.sphere;
       this.boxOut[b] = view.sphereOutside(q[0]!, q[1]!, q[2]!, q[3]!) || view.sphereBeyond(q) ? 1 : 0;
     }
-    let polygons = 0, culled = 0, refined = 0;
+    let polygons = 0, culled = 0;
     const refine = this.options.shading === 'gouraud' && this.draftLevel === 0;
     for (const s of shapes) {
       this.visible[s.id] = 0;
@@ -247,12 +247,17 @@ export class Renderer {
         continue;
       }
       this.visible[s.id] = 1;
-      // in view: refined where its lighting needs it (Gouraud, full quality), within maxPolygons
-      if (refine) {
-        const fine = this.refined.meshFor(s, mesh, solidOf(s.geometry), s.kind === 'mesh', view, this.lights);
-        if (fine !== mesh && polygons + refined + fine.faceCount - mesh.faceCount <= this.options.maxPolygons) {
+    }
+    // the shapes in view, refined where their lighting needs it (Gouraud, full quality), within what maxPolygons leaves
+    if (refine) {
+      let room = this.options.maxPolygons - polygons;
+      for (const s of shapes) {
+        const mesh = this.meshes[s.id];
+        if (this.visible[s.id] !== 1 || !mesh) continue;
+        const fine = this.refined.meshFor(s, mesh, solidOf(s.geometry), s.kind === 'mesh', view, this.lights, mesh.faceCount + room);
+        if (fine !== mesh && fine.faceCount - mesh.faceCount <= room) {
           this.meshes[s.id] = fine;
-          refined += fine.faceCount - mesh.faceCount;
+          room -= fine.faceCount - mesh.faceCount;
         }
       }
     }

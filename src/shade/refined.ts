@@ -49,8 +49,11 @@ export class Refinements {
    * (an animation, a light being moved), is drawn from `base` until they
    * hold still for a frame: nothing is refined frame after frame.
    */
-  meshFor(s: RefinedShape & { readonly moving: boolean }, base: Mesh, solid: boolean, curved: boolean, view: View, lights: LightSet): Mesh {
-    if (base.faceCount === 0 || s.moving) return base;
+  meshFor(
+    s: RefinedShape & { readonly moving: boolean }, base: Mesh, solid: boolean, curved: boolean, view: View, lights: LightSet, budget: number,
+  ): Mesh {
+    // `budget`: the most faces the refined mesh may have (what the frame's maxPolygons leaves); no room, no work
+    if (base.faceCount === 0 || s.moving || budget <= base.faceCount) return base;
     // a highlight is followed on a mesh whose faces are large on screen: the mean face of a closed surface
     // holding the shape's bounding sphere, 2πr² over half the faces, against MIN_TURN_PX a side, twice over
     const r = (view.focal * s.bounds[3]!) / Math.max(view.near, Math.hypot(s.bounds[0]! - view.eye[0]!, s.bounds[1]! - view.eye[1]!, s.bounds[2]! - view.eye[2]!));
@@ -74,7 +77,7 @@ export class Refinements {
     probe.prepare(2 ** key[0]!);
     const mesh = refineMesh(base, probe, {
       tolerance: TOLERANCE / 255, minEdge: MIN_EDGE_PX, maxTurn: coarse ? probe.maxTurn : Math.PI, minTurnEdge: MIN_TURN_PX, levels: LEVELS,
-      maxFaces: Math.max(LEAST_FACES, base.faceCount * GROWTH),
+      maxFaces: Math.min(budget, Math.max(LEAST_FACES, base.faceCount * GROWTH)),
     });
     this.entries[s.id] = { base, mesh, key: key.slice(0, n), seen: key.slice(0, n), seenLength: n };
     return mesh;

@@ -51,3 +51,23 @@ describe('refined meshes in the renderer', () => {
     expect(r.meshOf(0)!.faceCount).toBeGreaterThan(50);
   });
 });
+
+describe('refinement and maxPolygons', () => {
+  it('never takes a frame past maxPolygons: what the limit leaves is shared out, the rest drawn unrefined', () => {
+    // 100 squares under a near point light: each would be cut up, the limit allows a few of them
+    const square = '<IndexedFaceSet coordIndex="0 1 2 3 -1"><Coordinate point="-0.5 -0.5 0, 0.5 -0.5 0, 0.5 0.5 0, -0.5 0.5 0"/></IndexedFaceSet>';
+    const boxes = Array.from({ length: 100 }, (_, i) => `<Transform translation="${(i % 10) * 1.2 - 5.4} ${Math.floor(i / 10) * 1.2 - 5.4} 0"><Shape><Appearance><Material/></Appearance>${square}</Shape></Transform>`).join('');
+    const s = new SceneState(parseXml(x3d(`<NavigationInfo headlight="false"/><Viewpoint position="0 0 14"/><PointLight location="0 0 1.5" attenuation="0 0 1"/>${boxes}`)));
+    const plain = new Renderer(s);
+    plain.render(cameraFor(s), 400, 400);
+    const cut = s.shapes.reduce((n, x) => n + plain.meshOf(x.id)!.faceCount, 0);
+    expect(cut).toBeGreaterThan(150);
+    // a limit that leaves room for half of what refinement adds
+    const limit = 100 + Math.floor((cut - 100) / 2);
+    const r = new Renderer(s, { maxPolygons: limit });
+    r.render(cameraFor(s), 400, 400);
+    const total = s.shapes.reduce((n, x) => n + r.meshOf(x.id)!.faceCount, 0);
+    expect(total).toBeLessThanOrEqual(limit);
+    expect(total).toBeGreaterThan(100); // some were cut up, within the limit
+  });
+});
