@@ -177,15 +177,69 @@ const HELD_OUT = readdirSync('bench/held-out').filter((f) => f.endsWith('.x3d'))
 const held = [];
 if (SAVE) mkdirSync('test-output/held-out', { recursive: true });
 for (const file of HELD_OUT) {
-  const { xite, ours } = await pictures(`/bench/held-out/${file}`, readFileSync(`bench/held-out/${file}`, 'utf8'));
-  held.push({ file, d: differ(ours, xite), off: offBy(ours, xite, 20) });
+  const text = readFileSync(`bench/held-out/${file}`, 'utf8');
+  const { xite, ours } = await pictures(`/bench/held-out/${file}`, text);
+  // the same scene before a white sky: what each picture covers, and how much of each pixel, is what changes
+  const white = text.replace(/<Scene>/, '<Scene><Background skyColor="1 1 1"/>');
+  const url = `/.bench-tmp/held-${held.length}.x3d`;
+  writeFileSync(`.${url}`, white);
+  const onWhite = await pictures(url, white);
+  const area = { ours: alpha(ours, onWhite.ours), xite: alpha(xite, onWhite.xite) };
+  // the exact silhouettes (primitives cast, meshes as tessellated), for scenes with nothing see-through
+  let exact = null;
+  if (!/transparency="0*\.?0*[1-9]/.test(text)) {
+    const state = new SceneState(parseX3D(text, { parser: 'xml' }));
+    const meshes = new Renderer(state);
+    meshes.render(cameraFor(state), W, H);
+    exact = raycast(state, cameraFor(state), W, H, { samples: 4, meshOf: (s) => meshes.meshOf(s.id) }).coverage;
+  }
+  held.push({
+    file, d: differ(ours, xite), off: offBy(ours, xite, 20), area: cover(area.ours, area.xite),
+    oursExact: exact && cover(area.ours, exact), xiteExact: exact && cover(area.xite, exact),
+  });
   if (SAVE) {
     for (const [name, rgba] of [['ours', ours], ['xite', xite]]) {
       const png = new PNG({ width: W, height: H });
       png.data = Buffer.from(rgba);
       writeFileSync(`test-output/held-out/${file.replace('.x3d', '')}-${name}.png`, PNG.sync.write(png));
     }
+    // where the coverage differs: red, x3d-svg's own; green, the other picture's
+    for (const [name, other] of [['xite', area.xite], ['exact', exact]]) {
+      if (!other) continue;
+      const png = new PNG({ width: W, height: H });
+      for (let i = 0; i < W * H; i++) {
+        const d = area.ours[i] - other[i];
+        png.data[i * 4] = Math.round(255 * Math.max(0, d));
+        png.data[i * 4 + 1] = Math.round(255 * Math.max(0, -d));
+        png.data[i * 4 + 2] = Math.round(64 * Math.min(area.ours[i], other[i]));
+        png.data[i * 4 + 3] = 255;
+      }
+      writeFileSync(`test-output/held-out/${file.replace('.x3d', '')}-cover-${name}.png`, PNG.sync.write(png));
+    }
   }
+}
+
+/**
+ * How much of each pixel a picture covers, from the same view drawn before
+ * black and before white: 1 where the two agree, 0 where they differ as the
+ * backgrounds do. Dark surfaces count as covered, and an edge pixel as the
+ * share of it the surface covers.
+ */
+function alpha(onBlack, onWhite) {
+  const a = new Float32Array(W * H);
+  for (let i = 0; i < W * H; i++) {
+    let d = 0;
+    for (let c = 0; c < 3; c++) d += onWhite[i * 4 + c] - onBlack[i * 4 + c];
+    a[i] = Math.min(1, Math.max(0, 1 - d / (3 * 255)));
+  }
+  return a;
+}
+
+/** Covered area only one of two coverage maps has, as a share of the area either covers: Σ|a − b| / Σ max(a, b). */
+function cover(a, b) {
+  let only = 0, union = 0;
+  for (let i = 0; i < W * H; i++) { only += Math.abs(a[i] - b[i]); union += Math.max(a[i], b[i]); }
+  return union ? only / union : 0;
 }
 
 /** Share of the pixels either picture covers whose mean |ΔRGB| is above `limit`. */
@@ -329,14 +383,22 @@ const lines = [
   ...texts.map((r) => `| ${r.name} | ${r.box.toFixed(1)} px | ${r.reach.mean.toFixed(2)} px / ${(r.reach.far * 100).toFixed(2)} % |`),
 ];
 const mean = (f) => held.reduce((sum, r) => sum + f(r), 0) / Math.max(1, held.length);
+const pct = (v) => `${(v * 100).toFixed(2)} %`;
+/** The mean of one column over the scenes that have it. */
+const meanOf = (key) => { const v = held.filter((r) => r[key] !== null); return v.reduce((s, r) => s + r[key], 0) / Math.max(1, v.length); };
 const heldLines = [
   `Held-out scenes (bench/held-out: written to the kinds of scene users reported defects on, not tuned on), x3d-svg against X_ITE ${xiteVersion} (StraightenHorizon off).`,
-  'Each row: mean |ΔRGB| (0–255) over pixels either picture covers / share covered by only one / share of those off by more than 20.',
+  'Colour error: mean |ΔRGB| (0–255) over pixels either picture covers (not black); off by > 20: the share of those pixels off by more than 20.',
+  'Coverage: each picture drawn again before a white sky; a pixel\'s covered share is 1 − (its change)/255, so a dark surface counts and an edge pixel counts in part.',
+  'Coverage mismatch: Σ|a − b| / Σ max(a, b) over the two maps. The exact silhouettes are cast (primitives exactly, meshes as tessellated, 4×4 samples a pixel),',
+  'for the scenes with nothing see-through. X_ITE draws round primitives as fixed polygons (its outline is not the exact one either) and resolves coverage by',
+  'multisampling; each SVG polygon is anti-aliased on its own, so where several faces seen nearly edge-on share a rim pixel their partial coverages add up to more',
+  'than the pixel\'s (the small spheres and cylinders of the shininess and specularColor rows: most of x3d-svg\'s mismatch there is on the rim, outward).',
   '',
-  '| scene | colour error | coverage mismatch | off by > 20 |',
-  '|---|---:|---:|---:|',
-  ...held.map((r) => `| ${r.file} | ${r.d.mean.toFixed(2)} | ${(r.d.only * 100).toFixed(2)} % | ${(r.off * 100).toFixed(1)} % |`),
-  `| **mean** | **${mean((r) => r.d.mean).toFixed(2)}** | **${(mean((r) => r.d.only) * 100).toFixed(2)} %** | **${(mean((r) => r.off) * 100).toFixed(1)} %** |`,
+  '| scene | colour error | off by > 20 | coverage mismatch | x3d-svg vs exact | X_ITE vs exact |',
+  '|---|---:|---:|---:|---:|---:|',
+  ...held.map((r) => `| ${r.file} | ${r.d.mean.toFixed(2)} | ${pct(r.off)} | ${pct(r.area)} | ${r.oursExact === null ? '—' : pct(r.oursExact)} | ${r.xiteExact === null ? '—' : pct(r.xiteExact)} |`),
+  `| **mean** | **${mean((r) => r.d.mean).toFixed(2)}** | **${pct(mean((r) => r.off))}** | **${pct(mean((r) => r.area))}** | **${pct(meanOf('oursExact'))}** | **${pct(meanOf('xiteExact'))}** |`,
 ];
 if (HELD_OUT_ONLY) {
   console.log([lines[0], '', ...heldLines].join('\n'));
