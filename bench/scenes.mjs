@@ -44,6 +44,30 @@ export function lumpy(triangles, smooth = false) {
     + `<IndexedFaceSet solid="true" creaseAngle="${smooth ? 3.14 : 0}" coordIndex="${idx.join(' ')}"><Coordinate point="${points.join(', ')}"/></IndexedFaceSet></Shape></Scene></X3D>`;
 }
 
+/**
+ * A smooth blob of about `triangles` triangles: a sphere whose radius swells
+ * and dents in a few broad lumps (up to ±15 %), as a scanned or modelled
+ * object is smooth at the scale of its triangles; one IndexedFaceSet,
+ * creaseAngle 0 (flat faces, each its own normal) or, `smooth`, π.
+ */
+export function blob(triangles, smooth = false) {
+  const m = Math.max(8, Math.round(Math.sqrt(triangles))), n = Math.max(4, Math.round(triangles / (2 * m)) + 1);
+  const radius = (phi, th) => 2 * (1 + 0.08 * Math.sin(3 * th) * Math.sin(2 * phi) + 0.05 * Math.cos(5 * phi + th) + 0.02 * Math.sin(7 * th - 3 * phi));
+  const at3 = (phi, th) => { const r = radius(phi, th); return `${(r * Math.sin(phi) * Math.cos(th)).toFixed(4)} ${(r * Math.cos(phi)).toFixed(4)} ${(r * Math.sin(phi) * Math.sin(th)).toFixed(4)}`; };
+  const points = [at3(0, 0)];
+  for (let i = 1; i < n; i++) for (let j = 0; j < m; j++) points.push(at3((Math.PI * i) / n, (2 * Math.PI * j) / m));
+  points.push(at3(Math.PI, 0));
+  const at = (i, j) => 1 + (i - 1) * m + (j % m), bottom = 1 + (n - 1) * m;
+  const idx = [];
+  for (let j = 0; j < m; j++) idx.push(`0 ${at(1, j + 1)} ${at(1, j)} -1`);
+  for (let i = 1; i < n - 1; i++) {
+    for (let j = 0; j < m; j++) idx.push(`${at(i, j)} ${at(i, j + 1)} ${at(i + 1, j + 1)} -1`, `${at(i, j)} ${at(i + 1, j + 1)} ${at(i + 1, j)} -1`);
+  }
+  for (let j = 0; j < m; j++) idx.push(`${bottom} ${at(n - 1, j)} ${at(n - 1, j + 1)} -1`);
+  return `<X3D><Scene><Viewpoint position="0 0 7"/><Shape><Appearance><Material diffuseColor="0.7 0.6 0.4" specularColor="0.3 0.3 0.3"/></Appearance>`
+    + `<IndexedFaceSet solid="true" creaseAngle="${smooth ? 3.14 : 0}" coordIndex="${idx.join(' ')}"><Coordinate point="${points.join(', ')}"/></IndexedFaceSet></Shape></Scene></X3D>`;
+}
+
 function random(seed) {
   let s = seed >>> 0;
   return () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32);

@@ -36,6 +36,7 @@ import { OptionError, resolveRender, type RenderOptions, type ResolvedRenderOpti
 import { Frame, type FrameStats } from './pipeline/frame.js';
 import { BACK_THEN_FRONT, drawFragments, drawShape, facePass } from './faces/draw.js';
 import { View } from './pipeline/view.js';
+import { Palette } from './pipeline/palette.js';
 import { Camera } from './scene/camera.js';
 import type { SceneState, ShapeInstance } from './scene/state.js';
 import { FogState } from './shade/fog.js';
@@ -107,6 +108,7 @@ export class Renderer {
   private readonly occlusion = new Occlusion();
   private readonly moving = new MovingShapes();
   private readonly lines = new LineStage();
+  private readonly palette = new Palette();
   private readonly labels = new TextLabels();
 
   constructor(readonly scene: SceneState, options: RenderOptions = {}) {
@@ -187,6 +189,8 @@ export class Renderer {
     // 5–6. order and faces, into the frame
     if (this.exact) this.drawExact(this.exact);
     else this.drawPainter();
+    // fills within a step of one another drawn in one, where the tolerance allows it (pipeline/palette.ts)
+    if (this.options.shadingTolerance >= 1.5) this.palette.apply(frame);
     // 7. lines: strokes and dots over the faces, hidden where they are
     this.lines.draw(frame, view, scene.shapes, this.meshes, this.fog, this.options.shadingTolerance / 255);
     // and the strings of the Text drawn, as text for readers

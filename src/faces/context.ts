@@ -17,6 +17,7 @@ import type { ShapeInstance } from '../scene/state.js';
 import { packRgb } from '../shade/gouraud.js';
 import { FogState } from '../shade/fog.js';
 import type { LightSet } from '../shade/lighting.js';
+import { Patches } from '../shade/patches.js';
 import { Strips, type PieceSink } from '../shade/strips.js';
 
 /** Scratch space reused across shapes and frames. */
@@ -47,11 +48,15 @@ export class FaceScratch {
   /** The fragments drawFragments draws, in order, and for each 1 when it faces away from the eye. */
   fragmentIds = new Uint32Array(256);
   fragmentBack = new Uint8Array(256);
+  /** Per face slot: the frame index of the face's first polygon, or −1 (drawn whole, this pass). */
+  polyOf = new Int32Array(256);
   /** Per vertex of the current shape: colour seen from the front and from the back (r g b each), and when it was computed. */
   vrgb = new Float64Array(6 * 256);
   vstamp = new Uint32Array(2 * 256);
   stamp = 0;
   readonly rgb = new Float64Array(3);
+  /** The gradient of the patch being drawn, copied for the sink. */
+  readonly patchGradient = new Float64Array(10);
   readonly matrix = mat4.create();
   readonly eye = new Float64Array(3);
   readonly world = new Float64Array(6);
@@ -97,6 +102,11 @@ export class FaceScratch {
     }
   }
 
+  /** Room for `faces` face slots in polyOf. */
+  reserveFaces(faces: number): void {
+    this.polyOf = room(this.polyOf, faces);
+  }
+
   /** Starts a new vertex-colour cache generation (a new shape or camera). */
   nextStamp(): void {
     if (++this.stamp >= 0xffffffff) {
@@ -108,6 +118,8 @@ export class FaceScratch {
 
 /** Where the pieces of the face being emitted go (draw.ts), and the face they belong to. */
 export interface FaceTarget extends PieceSink {
+  /** The frame key of the gradient the pieces share (a patch's), or −1: each its own. */
+  key: number;
   alpha: number;
   depth: number;
   shape: number;
@@ -145,6 +157,11 @@ export class FacePass {
 
   /** Set by draw.ts's facePass(). */
   sink!: FaceTarget;
+  /** This frame's gradient patches (shade/patches.ts), and the patch of the face being drawn (−1: none). */
+  readonly patches = new Patches();
+  patch = -1;
+  /** A new gradient key of the frame, for a patch. */
+  readonly nextKey = (): number => this.frame.newGradientKey();
 
   constructor(readonly frame: Frame) {}
 
@@ -163,6 +180,7 @@ export class FacePass {
     this.lights = lights;
     this.headlight = headlight;
     this.fog = fog;
+    this.patches.begin();
   }
 
   /** The fill settings for shape s. */

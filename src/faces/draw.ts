@@ -35,7 +35,7 @@ import * as record from '../pipeline/record.js';
 import type { Frame } from '../pipeline/frame.js';
 import type { View } from '../pipeline/view.js';
 import type { ShapeInstance } from '../scene/state.js';
-import { fitField, packRgb } from '../shade/gouraud.js';
+import { fitField, GRADIENT, packRgb } from '../shade/gouraud.js';
 import { shade, shadeInto } from '../shade/lighting.js';
 import type { ClusterBsp } from '../visibility/bsp.js';
 import { FacePass, shows, type FaceScratch, type FaceTarget } from './context.js';
@@ -132,31 +132,26 @@ export function drawShape(c: FacePass, s: ShapeInstance, mesh: Mesh, solid: bool
   c.beginFill(s);
   t.reserve(mesh.vertexCount, mesh.maxFaceVertices);
   t.reserveSurface(mesh.faceCount, mesh.vertexCount);
+  t.reserveFaces(mesh.faceCount);
   t.nextStamp();
 
   // Vertices → (X, Y, W) and outcodes.
-  const clip = t.clip, codes = t.codes;
-  toClip(mat4.multiply(t.matrix, view.viewProjection, s.object), mesh.positions, 0, mesh.vertexCount, clip, 3, codes, view);
-
-  const starts = mesh.faceStart, idx = mesh.indices, nb = mesh.neighbors, shared = mesh.sharedEdges;
+  toClip(mat4.multiply(t.matrix, view.viewProjection, s.object), mesh.positions, 0, mesh.vertexCount, t.clip, 3, t.codes, view);
+  surface(c, s, mesh, solid, t.clip, 0, 0);
   const side = t.side;
-  surface(c, s, mesh, solid, clip, 0, 0);
   // A Text's glyph triangles lie in one plane and nowhere over one another:
   // painted in any order, those of one fill share an element, with no seam
   // between them to cover (so no overlap either).
   const flat = s.geometry.nodeType === 'Text';
-  // a shape drawn in its hatch pattern alone has no colours to shade
-  const gouraud = c.gouraud && c.filled, seams = c.overlap > 0 && !flat;
-  const places = mesh.places, pins = t.pins, bends = t.bends, stamp = t.pinStamp;
-  const thick = t.thickness, overlap = c.overlap, strips = t.strips;
+  patchesOf(c, s, mesh, solid, 0);
   // Back-then-front order needs two passes only when back faces are drawn.
   const passes = order === BACK_THEN_FRONT && !solid ? 2 : 1;
 
   // Back-then-front order is given for convex shapes: the faces of one pass
-  // of a primitive cannot overlap one another, unless they reach under their
-  // neighbours. (A mesh may pass as convex and still overlap itself: a flat
-  // one with faces over faces.)
-  const grouped = order === BACK_THEN_FRONT && (flat || (!seams && s.kind !== 'mesh'));
+  // of a primitive cannot overlap one another, but where one reaches under
+  // its neighbour it is painted before it (Frame.mustFollow). (A mesh may
+  // pass as convex and still overlap itself: a flat one with faces over faces.)
+  const grouped = order === BACK_THEN_FRONT && (flat || s.kind !== 'mesh');
   // a see-through convex body: each side one layer, composited whole (pipeline/frame.ts); with exact
   // visibility only, where a body's faces are drawn together (painter's order mixes them with others')
   const layered = s.material.transparency > 0 && mesh.convex && (solid || passes === 2) && c.meshOrder;
@@ -166,41 +161,103 @@ export function drawShape(c: FacePass, s: ShapeInstance, mesh: Mesh, solid: bool
     if (layered) frame.setLayer(s.id * 2 + (passes === 2 && pass === 0 ? 1 : 0));
     for (let f = 0; f < mesh.faceCount; f++) {
       const back = side[f]! < 0;
+      t.polyOf[f] = -1;
       if (passes === 2 && back !== (pass === 0)) continue;
       if (back && solid) { stats.culledBackface++; continue; }
+      c.patch = c.patches.of[f]!;
+      drawFace(c, s, mesh, f, back, grouped);
+      c.patch = -1;
+    }
+    if (grouped) frame.endGroup();
+  }
+  frame.setLayer(-1);
+}
 
-      const a = starts[f]!, b = starts[f + 1]!;
-      let all = 0xffff, any = 0;
-      for (let k = a; k < b; k++) {
-        const code = codes[idx[k]!]!;
-        all &= code;
-        any |= code;
-      }
-      if ((all & REJECT) !== 0) { stats.culledFrustum++; continue; }
-      const p = t.clipper.points;
-      for (let k = 0; k < b - a; k++) {
-        const v = idx[a + k]!, o = k * CLIP_STRIDE;
-        p[o + X] = clip[v * 3]!;
-        p[o + Y] = clip[v * 3 + 1]!;
-        p[o + W] = clip[v * 3 + 2]!;
-        if (gouraud) {
-          const rgb = vertexColor(c, s, mesh, v, back);
-          p[o + R] = t.vrgb[rgb]!; p[o + G] = t.vrgb[rgb + 1]!; p[o + B] = t.vrgb[rgb + 2]!;
-        }
-        // reach under a drawn neighbour, never past its far side
-        const g = nb[a + k]!;
-        p[o + TAG] = !seams || g < 0 || side[g] !== side[f] ? OUTLINE
-          : (g > f && c.meshOrder) || (gouraud && shared[a + k] === 1) ? overlap : 0;
-        p[o + PIN] = seams && pins[places[v]!] === stamp ? 1 + bends[places[v]!]! : 0;
-        p[o + ROOM] = Infinity;
-      }
-      if (seams) wedges(mesh, f, b - a, p, t.screen, nb, places, t);
-      strips.inner = seams ? Math.min(overlap, thick[f]! / 2) : 0;
-      emitFace(c, s, mesh, f, back, b - a, any, OWN);
+/**
+ * The gradient patches of the shape's drawn faces (shade/patches.ts), face
+ * f at slot base + f, with t.clip and t.side holding the shape's vertices
+ * and sides: only with Gouraud shading of a filled shape. Computes every
+ * drawn vertex's colour into the cache, for this stamp. Without patches,
+ * every face is a patch of none (c.patches.of −1).
+ */
+function patchesOf(c: FacePass, s: ShapeInstance, mesh: Mesh, solid: boolean, base: number): void {
+  const t = c.t, patches = c.patches;
+  patches.of = room(patches.of, base + mesh.faceCount);
+  if (!(c.gouraud && c.filled) || s.geometry.nodeType === 'Text' || mesh.faceCount < 2) {
+    patches.of.fill(-1, base, base + mesh.faceCount);
+    return;
+  }
+  const idx = mesh.indices, starts = mesh.faceStart, side = t.side;
+  for (let f = 0; f < mesh.faceCount; f++) {
+    const back = side[base + f]! < 0;
+    if (back && solid) continue;
+    for (let k = starts[f]!; k < starts[f + 1]!; k++) vertexColor(c, s, mesh, idx[k]!, back);
+  }
+  // screen positions: the seams' (surface()), or made here
+  if (!(c.overlap > 0)) {
+    t.screen = room(t.screen, 2 * mesh.vertexCount);
+    const clip = t.clip, near = c.view.near;
+    for (let v = 0; v < mesh.vertexCount; v++) {
+      const W = clip[v * 3 + 2]!;
+      t.screen[v * 2] = W >= near ? clip[v * 3]! / W : NaN;
+      t.screen[v * 2 + 1] = W >= near ? clip[v * 3 + 1]! / W : NaN;
     }
   }
-  if (grouped) frame.endGroup();
-  frame.setLayer(-1);
+  patches.grow(mesh, base, side, solid, t.screen, t.vrgb, c.tolerance, c.nextKey, c.frame.width, c.frame.height);
+}
+
+/**
+ * Face f of the shape whole, from its vertices in t.clip and t.codes, into
+ * the frame: frustum reject, its seams set up, shaded. An edge reaches
+ * under a neighbour drawn later (after it in mesh order), or across an
+ * edge where the colour runs on. `grouped`: the face is in a run painted
+ * in any order (Frame.beginGroup), so it is marked to follow the
+ * neighbours that reach under it. Notes its first polygon in t.polyOf.
+ */
+function drawFace(c: FacePass, s: ShapeInstance, mesh: Mesh, f: number, back: boolean, grouped: boolean): void {
+  const frame = c.frame, t = c.t, clip = t.clip, codes = t.codes;
+  const starts = mesh.faceStart, idx = mesh.indices, nb = mesh.neighbors, shared = mesh.sharedEdges;
+  const a = starts[f]!, b = starts[f + 1]!;
+  let all = 0xffff, any = 0;
+  for (let k = a; k < b; k++) {
+    const code = codes[idx[k]!]!;
+    all &= code;
+    any |= code;
+  }
+  t.polyOf[f] = -1;
+  if ((all & REJECT) !== 0) { frame.stats.culledFrustum++; return; }
+  const flat = s.geometry.nodeType === 'Text';
+  // a shape drawn in its hatch pattern alone has no colours to shade
+  const gouraud = c.gouraud && c.filled, seams = c.overlap > 0 && !flat, overlap = c.overlap;
+  const side = t.side, places = mesh.places, pins = t.pins, bends = t.bends, stamp = t.pinStamp;
+  const p = t.clipper.points;
+  for (let k = 0; k < b - a; k++) {
+    const v = idx[a + k]!, o = k * CLIP_STRIDE;
+    p[o + X] = clip[v * 3]!;
+    p[o + Y] = clip[v * 3 + 1]!;
+    p[o + W] = clip[v * 3 + 2]!;
+    if (gouraud) {
+      const rgb = vertexColor(c, s, mesh, v, back);
+      p[o + R] = t.vrgb[rgb]!; p[o + G] = t.vrgb[rgb + 1]!; p[o + B] = t.vrgb[rgb + 2]!;
+    }
+    // reach under a drawn neighbour, never past its far side
+    const g = nb[a + k]!;
+    const smooth = gouraud && shared[a + k] === 1;
+    p[o + TAG] = !seams || g < 0 || side[g] !== side[f] ? OUTLINE
+      : (g > f && c.meshOrder) || smooth ? overlap : 0;
+    // a neighbour before it in this run reaching under it (not across a smooth edge, where both reach and neither shows)
+    if (grouped && seams && g >= 0 && g < f && !smooth && side[g] === side[f] && t.polyOf[g]! >= 0) {
+      frame.mustFollow(t.polyOf[g]!);
+    }
+    p[o + PIN] = seams && pins[places[v]!] === stamp ? 1 + bends[places[v]!]! : 0;
+    p[o + ROOM] = Infinity;
+  }
+  if (seams) wedges(mesh, f, b - a, p, t.screen, nb, places, t);
+  t.strips.inner = seams ? Math.min(overlap, t.thickness[f]! / 2) : 0;
+  const first = frame.count;
+  emitFace(c, s, mesh, f, back, b - a, any, OWN);
+  frame.dropFollows();
+  t.polyOf[f] = frame.count > first ? first : -1;
 }
 
 /**
@@ -254,6 +311,25 @@ export function drawFragments(
     t.firstDrawn.fill(-1, 0, bsp.faceSlots);
     for (let i = kept - 1; i >= 0; i--) t.firstDrawn[bsp.faceBase[ids[i]!]! + bsp.face[ids[i]!]!] = i;
   }
+  // a mesh that is a cluster of its own: the gradient patches of its faces, with its vertex colours for this call
+  let patched = -1;
+  if (c.gouraud && bsp.memberShapes.length === 1) {
+    const s = local ? instance : shapes[bsp.memberShapes[0]!]!, mesh = meshes[s.id]!;
+    if (shows(s)) {
+      const solid = solidOf(s.geometry);
+      t.reserve(mesh.vertexCount, mesh.maxFaceVertices);
+      if (!(overlap > 0)) {
+        // (with the seams, the member's vertices and sides are in place already)
+        t.reserveSurface(bsp.faceSlots, bsp.vertexSlots);
+        toClip(mat4.multiply(t.matrix, view.viewProjection, s.object), mesh.positions, 0, mesh.vertexCount, t.clip, 3, t.codes, view);
+        surface(c, s, mesh, solid, t.clip, bsp.memberFaceBase[0]!, bsp.memberVertexBase[0]!);
+      }
+      t.nextStamp();
+      c.beginFill(s);
+      patchesOf(c, s, mesh, solid, bsp.memberFaceBase[0]!);
+      patched = s.id;
+    }
+  }
   for (let i = 0; i < kept; i++) {
     const g = ids[i]!;
     const a = start[g]!, n = start[g + 1]! - a;
@@ -265,7 +341,7 @@ export function drawFragments(
       current = s.id;
       mat4.multiply(t.matrix, view.viewProjection, s.object);
       mat4.transformPointInto(t.eye, 0, s.inverse, view.eye[0]!, view.eye[1]!, view.eye[2]!);
-      t.nextStamp();
+      if (s.id !== patched) t.nextStamp();
       c.beginFill(s);
     }
     const codes = t.codes, p = t.clipper.points;
@@ -327,11 +403,14 @@ export function drawFragments(
         field = OWN;
       }
     }
+    c.patch = s.id === patched ? c.patches.of[base + f]! : -1;
     emitFace(c, s, mesh, f, back, n, any, field);
+    c.patch = -1;
   }
   frame.setLayer(-1);
   return kept;
 }
+
 
 /**
  * The colours at fragment vertices a … a + n − 1 (world positions in pos,
@@ -433,6 +512,7 @@ function toClip(
  * frame, with its hatching over it. One per pass; emitFace sets the face.
  */
 class FaceSink implements FaceTarget {
+  key = -1;
   alpha = 1;
   depth = 0;
   shape = 0;
@@ -444,7 +524,7 @@ class FaceSink implements FaceTarget {
     writePiece(buf, m, frame);
     frame.polygon(color, this.alpha, this.depth, this.shape, this.face);
     if (gradient) {
-      frame.shadeLast(gradient[0]!, gradient[1]!, gradient[2]!, gradient[3]!, packRgb(gradient, 4), packRgb(gradient, 7));
+      frame.shadeLast(gradient[0]!, gradient[1]!, gradient[2]!, gradient[3]!, packRgb(gradient, 4), packRgb(gradient, 7), this.key);
       frame.stats.gradients++;
     }
     this.c.hatchOver();
@@ -500,6 +580,15 @@ function emitFace(
     return;
   }
 
+  if (c.gouraud && c.patch >= 0 && !near) {
+    // a face of a gradient patch: the patch's gradient, shared (shade/patches.ts)
+    const sink = c.sink, patches = c.patches, g = t.patchGradient, o = c.patch * GRADIENT;
+    for (let k = 0; k < GRADIENT; k++) g[k] = patches.gradient[o + k]!;
+    sink.alpha = alpha; sink.depth = depth; sink.shape = s.id; sink.face = f; sink.key = patches.key[c.patch]!;
+    sink.piece(poly, n, patches.color[c.patch]!, g);
+    sink.key = -1;
+    return;
+  }
   if (c.gouraud) {
     const m = field.after(t, n, near);
     if (m >= 3) {

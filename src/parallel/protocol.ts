@@ -72,6 +72,7 @@ export interface PackedFrame {
   patternColor: Uint32Array<ArrayBuffer>;
   gradient: Float64Array<ArrayBuffer>;
   stops: Uint32Array<ArrayBuffer>;
+  gradientKey: Int32Array<ArrayBuffer>;
   alpha: Float32Array<ArrayBuffer>;
   depth: Float64Array<ArrayBuffer>;
   shape: Int32Array<ArrayBuffer>;
@@ -79,6 +80,8 @@ export interface PackedFrame {
   order: Uint32Array<ArrayBuffer>;
   group: Int32Array<ArrayBuffer>;
   layer: Int32Array<ArrayBuffer>;
+  followStart: Uint32Array<ArrayBuffer>;
+  follows: Int32Array<ArrayBuffer>;
   backdropAlpha: number;
   strokes: PackedStrokes;
   stats: FrameStats;
@@ -120,15 +123,16 @@ export function packFrame(f: Frame): { packed: PackedFrame; transfer: ArrayBuffe
     width: f.width, height: f.height, count: n, patterns: f.patterns,
     xy: f.xy.slice(0, v * 2), start: f.start.slice(0, n + 1), color: f.color.slice(0, n), paint: f.paint.slice(0, n),
     pattern: f.pattern.slice(0, n), patternStyle: f.patternStyle.slice(0, f.patterns), patternColor: f.patternColor.slice(0, f.patterns),
-    gradient: f.gradient.slice(0, n * 4), stops: f.stops.slice(0, n * 2), alpha: f.alpha.slice(0, n), depth: f.depth.slice(0, n),
+    gradient: f.gradient.slice(0, n * 4), stops: f.stops.slice(0, n * 2), gradientKey: f.gradientKey.slice(0, n), alpha: f.alpha.slice(0, n), depth: f.depth.slice(0, n),
     shape: f.shape.slice(0, n), face: f.face.slice(0, n), order: f.order.slice(0, n), group: f.group.slice(0, n), layer: f.layer.slice(0, n),
+    followStart: f.followStart.slice(0, n + 1), follows: f.follows.slice(0, f.followStart[n]!),
     backdropAlpha: f.backdropAlpha,
     strokes: packStrokes(f.strokes), stats: { ...f.stats },
   };
   const st = packed.strokes;
   const transfer = [packed.xy, packed.start, packed.color, packed.paint, packed.pattern, packed.patternStyle, packed.patternColor,
-    packed.gradient, packed.stops, packed.alpha, packed.depth, packed.shape, packed.face, packed.order, packed.group, packed.layer,
-    st.xy, st.style, st.shape, st.styleColor, st.styleAlpha, st.styleWidth, st.styleType, st.order, st.styleStart].map((a) => a.buffer as ArrayBuffer);
+    packed.gradient, packed.stops, packed.gradientKey, packed.alpha, packed.depth, packed.shape, packed.face, packed.order, packed.group, packed.layer,
+    packed.followStart, packed.follows, st.xy, st.style, st.shape, st.styleColor, st.styleAlpha, st.styleWidth, st.styleType, st.order, st.styleStart].map((a) => a.buffer as ArrayBuffer);
   return { packed, transfer };
 }
 
@@ -150,6 +154,7 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
   into.pattern = cap(into.pattern, n, (k) => new Uint32Array(k));
   into.gradient = cap(into.gradient, n * 4, (k) => new Float64Array(k));
   into.stops = cap(into.stops, n * 2, (k) => new Uint32Array(k));
+  into.gradientKey = cap(into.gradientKey, n, (k) => new Int32Array(k));
   into.alpha = cap(into.alpha, n, (k) => new Float32Array(k));
   into.depth = cap(into.depth, n, (k) => new Float64Array(k));
   into.shape = cap(into.shape, n, (k) => new Int32Array(k));
@@ -157,6 +162,11 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
   into.order = cap(into.order, n, (k) => new Uint32Array(k));
   into.group = cap(into.group, n, (k) => new Int32Array(k));
   into.layer = cap(into.layer, n, (k) => new Int32Array(k));
+  let follows = 0;
+  for (const p of parts) follows += p.followStart[p.count]!;
+  into.followStart = cap(into.followStart, n + 1, (k) => new Uint32Array(k));
+  into.follows = cap(into.follows, follows, (k) => new Int32Array(k));
+  into.followStart[0] = 0;
   into.width = parts[0]!.width;
   into.height = parts[0]!.height;
   into.patterns = 0;
@@ -165,7 +175,7 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
   const stats = into.stats;
   for (const k of Object.keys(stats) as (keyof FrameStats)[]) stats[k] = 0;
   const base: number[] = [];
-  let q = 0, w = 0;
+  let q = 0, w = 0, o = 0, keys = 0;
   into.start[0] = 0;
   for (const p of parts) {
     base.push(q);
@@ -180,6 +190,14 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
     into.paint.set(p.paint, q);
     into.gradient.set(p.gradient, q * 4);
     into.stops.set(p.stops, q * 2);
+    // a patch's key, made apart from the other groups' keys
+    let most = -1;
+    for (let i = 0; i < p.count; i++) {
+      const k = p.gradientKey[i]!;
+      into.gradientKey[q + i] = k < 0 ? -1 : keys + k;
+      if (k > most) most = k;
+    }
+    keys += most + 1;
     into.alpha.set(p.alpha, q);
     into.depth.set(p.depth, q);
     into.shape.set(p.shape, q);
@@ -187,6 +205,10 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
     into.layer.set(p.layer, q); // a layer number is made from the shape's id: the same in every group
     // a group number is the frame index of the group's first polygon: moved with it, it stays the group's own
     for (let i = 0; i < p.count; i++) into.group[q + i] = p.group[i]! < 0 ? -1 : q + p.group[i]!;
+    // the orders within a group, moved with their polygons
+    for (let i = 0; i < p.count; i++) into.followStart[q + i + 1] = o + p.followStart[i + 1]!;
+    for (let k = 0, m = p.followStart[p.count]!; k < m; k++) into.follows[o + k] = q + p.follows[k]!;
+    o += p.followStart[p.count]!;
     for (const k of Object.keys(stats) as (keyof FrameStats)[]) {
       // the groups work side by side: the frame took as long as the slowest; counts add up
       stats[k] = k === 'computeMs' || k === 'writeMs' ? Math.max(stats[k], p.stats[k]) : stats[k] + p.stats[k];
@@ -235,6 +257,7 @@ export function unpackFrame(p: PackedFrame, into = new Frame()): Frame {
   into.patternColor = p.patternColor;
   into.gradient = p.gradient;
   into.stops = p.stops;
+  into.gradientKey = p.gradientKey;
   into.alpha = p.alpha;
   into.depth = p.depth;
   into.shape = p.shape;
@@ -242,6 +265,8 @@ export function unpackFrame(p: PackedFrame, into = new Frame()): Frame {
   into.order = p.order;
   into.group = p.group;
   into.layer = p.layer;
+  into.followStart = p.followStart;
+  into.follows = p.follows;
   into.backdropAlpha = p.backdropAlpha;
   unpackStrokes(p.strokes, into.strokes);
   into.labels.begin(); // a scene with Text is drawn on the page (ui/worker-link.ts): a worker's frame has none

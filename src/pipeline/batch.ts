@@ -11,32 +11,51 @@
  * fill when that batch comes after every batch holding an earlier polygon
  * it may overlap; otherwise it starts a new batch, last so far. So of two
  * polygons that may overlap, the later one is always painted later, and
- * one batch never holds two that may overlap: the order of anything
- * overlapping is kept, and only that. A gradient fill is its polygon's
- * own, so such a polygon is a batch alone.
+ * one batch never holds two that may overlap, but for opaque polygons of
+ * one paint wound alike, whose union one path paints as the two would:
+ * the order of anything overlapping is kept, and only that. A gradient fill is its polygon's
+ * own, so such a polygon is a batch alone, unless the gradient is one a
+ * patch of polygons shares (Frame.gradientKey): then it is a paint as a
+ * colour is.
  *
- * "May overlap" is judged by the cells of a grid over the picture that the
- * pixels the polygons' bounding boxes touch (anti-aliasing paints a pixel
- * an outline passes through), which never misses an overlap: each cell
- * remembers the latest batch over it. Besides, a run of polygons the frame
- * marks as one group (Frame.group: the faces of a convex body that face
- * one way, which cannot overlap one another) is judged against what came
- * before the run only, however close its faces lie to each other; the
- * hatching over a face of the run (drawn right after it) still comes after
- * that face. A see-through layer's polygons (Frame.layer) are batched with
- * their own layer's only, so the layer's batches can be wrapped in a group
- * with its opacity.
+ * "May overlap" is judged exactly where it can be told cheaply: two
+ * polygons whose boxes meet are tested for a separating line (the
+ * separating axis theorem, with the polygons' own edges as the axes: a
+ * gap along any axis proves them apart, whatever their shape, and for
+ * convex ones some edge always shows it). Polygons that only touch, as
+ * neighbouring faces of a mesh along their shared edge, are apart; where
+ * the seam overlap makes one reach under its neighbour they overlap, so
+ * that order is kept too (or both are in one batch). The earlier polygons a polygon is tested
+ * against come from the cells of a grid over the picture that its box
+ * touches; a cell lists its latest LIST_CAP polygons, and of the older ones
+ * only their latest batch, which then bounds every later polygon there (in
+ * a crowded cell, what is far back in the order is judged as if it
+ * overlapped). A polygon
+ * whose corners are not all numbers is a batch alone, ordered against all.
  *
- * Linear in the polygons, through typed arrays reused frame to frame.
+ * Besides, a run of polygons the frame marks as one group (Frame.group:
+ * the faces of a convex body that face one way, which cannot overlap one
+ * another) is judged against what came before the run only; the hatching
+ * over a face of the run (drawn right after it) still comes after that
+ * face, and so does a face after each face of the run that reaches under
+ * it (Frame.follows: the seam overlap of a neighbour). A see-through
+ * layer's polygons (Frame.layer) are batched with their own layer's only,
+ * so the layer's batches can be wrapped in a group with its opacity.
+ *
+ * Linear in the polygons (at most LIST_CAP tests per cell a polygon
+ * touches), through typed arrays reused frame to frame.
  */
 
 import { grow } from '../base/buffers.js';
 import type { Frame } from './frame.js';
 
-/** Grid cells across the picture's longer side, and the smallest cell in pixels. */
-const GRID = 128;
-const MIN_CELL_PX = 4;
-
+/** Most grid cells across the picture's longer side, and the smallest cell in pixels. */
+const GRID = 256;
+const MIN_CELL_PX = 2;
+/** Polygons a cell lists for the exact test, the latest ones; older ones only raise its barrier. */
+const LIST_CAP = 24;
+/** How far (px) two polygons may reach into each other along a separating axis and still count as apart: rounding. */
+const TOUCH = 1e-4;
 export class Batches {
   /** Batches this frame, in paint order. */
   count = 0;
@@ -47,10 +66,24 @@ export class Batches {
   /** Per draw position: its batch, and the lowest batch it may join. */
   private batchOf = new Int32Array(256);
   private bound = new Int32Array(256);
-  /** Per draw position while a group is placed: its cell rectangle x0 y0 x1 y1. */
+  /** Per polygon: its draw position, while its group is placed. */
+  private positionOf = new Int32Array(256);
+  /** Per draw position: its cell rectangle x0 y0 x1 y1, and its box in pixels. */
   private rects = new Int32Array(1024);
-  /** Per cell: one more than the latest batch over it (0: none). */
-  private cells = new Int32Array(GRID * GRID);
+  private boxes = new Float64Array(1024);
+  /** Per draw position: the last polygon it was tested against (a polygon lies in several cells), and its winding (±1). */
+  private tested = new Int32Array(256);
+  private wind = new Int8Array(256);
+  /**
+   * Per cell: its listed polygons, a ring of LIST_CAP slots from ringStart
+   * (each the draw position and one more than its batch), how many, and
+   * one more than the latest batch of a polygon over it that is not listed
+   * (0: none).
+   */
+  private ring = new Int32Array(0);
+  private ringStart = new Int32Array(0);
+  private listed = new Int32Array(0);
+  private barrier = new Int32Array(0);
   /** Per batch: its size, then where its members go. */
   private sizes = new Int32Array(256);
   /** Open-addressed table (fill, opacity) → the latest batch of that paint, valid where its stamp is this frame's. */
@@ -65,13 +98,18 @@ export class Batches {
   build(frame: Frame, from = 0): void {
     const n = frame.count, order = frame.order, group = frame.group, xy = frame.xy, start = frame.start;
     const paint = frame.paint, color = frame.color, pattern = frame.pattern, alpha = frame.alpha, layer = frame.layer;
+    const followStart = frame.followStart, follows = frame.follows, keys = frame.gradientKey;
     this.batchOf = grow(this.batchOf, n);
     this.bound = grow(this.bound, n);
     this.rects = grow(this.rects, n * 4);
+    this.boxes = grow(this.boxes, n * 4);
+    this.tested = grow(this.tested, n);
+    this.wind = grow(this.wind, n);
+    this.positionOf = grow(this.positionOf, n);
     this.sizes = grow(this.sizes, n + 1);
     this.members = grow(this.members, n);
     this.start = grow(this.start, n + 1);
-    const rects = this.rects, batchOf = this.batchOf, bound = this.bound;
+    const rects = this.rects, boxes = this.boxes, tested = this.tested, wind = this.wind, batchOf = this.batchOf, bound = this.bound, positionOf = this.positionOf;
     let size = this.tableStamp.length;
     if (size < n * 2) {
       while (size < n * 2) size *= 2;
@@ -89,12 +127,36 @@ export class Batches {
     const mask = size - 1, shift = this.tableShift, stamp = this.stamp;
     const tf = this.tableFill, ta = this.tableAlpha, tn = this.tableBatch, ts = this.tableStamp;
 
+    // cells about as large as the polygons, so a cell lists a few of them
+    let extent = 0, sized = 0;
+    for (let u = from; u < n; u++) {
+      const p = order[u]!;
+      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+      for (let v = start[p]! * 2, e = start[p + 1]! * 2; v < e; v += 2) {
+        const x = xy[v]!, y = xy[v + 1]!;
+        if (x < x0) x0 = x;
+        if (x > x1) x1 = x;
+        if (y < y0) y0 = y;
+        if (y > y1) y1 = y;
+      }
+      const side = (x1 - x0 + (y1 - y0)) / 2;
+      if (side >= 0 && side < Infinity) { extent += side; sized++; }
+    }
     const longer = Math.max(frame.width, frame.height, 1);
-    const cell = Math.max(MIN_CELL_PX, longer / GRID);
+    const cell = Math.max(MIN_CELL_PX, longer / GRID, sized > 0 ? extent / sized : 0);
     const gx = Math.min(GRID, Math.max(1, Math.ceil(frame.width / cell)));
     const gy = Math.min(GRID, Math.max(1, Math.ceil(frame.height / cell)));
-    const cells = this.cells;
-    cells.fill(0, 0, gx * gy);
+    if (this.listed.length < gx * gy) {
+      this.ring = new Int32Array(gx * gy * LIST_CAP * 2);
+      this.ringStart = new Int32Array(gx * gy);
+      this.listed = new Int32Array(gx * gy);
+      this.barrier = new Int32Array(gx * gy);
+    }
+    const ring = this.ring, ringStart = this.ringStart, listed = this.listed, barrier = this.barrier;
+    ringStart.fill(0, 0, gx * gy);
+    listed.fill(0, 0, gx * gy);
+    barrier.fill(0, 0, gx * gy);
+    tested.fill(-1, from, n);
     let made = 0;
     // unit by unit: a polygon, or a run of one group
     for (let i = from; i < n;) {
@@ -104,10 +166,11 @@ export class Batches {
       // what each may overlap of the polygons before the unit
       for (let u = i; u < j; u++) {
         const p = order[u]!;
-        let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity, sum = 0;
-        for (let v = start[p]! * 2, e = start[p + 1]! * 2; v < e; v += 2) {
+        let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity, sum = 0, area = 0;
+        for (let v = start[p]! * 2, e = start[p + 1]! * 2, w = e - 2; v < e; w = v, v += 2) {
           const x = xy[v]!, y = xy[v + 1]!;
           sum += x + y;
+          area += xy[w]! * y - x * xy[w + 1]!;
           if (x < x0) x0 = x;
           if (x > x1) x1 = x;
           if (y < y0) y0 = y;
@@ -121,25 +184,55 @@ export class Batches {
         const c = r0 >= 0 && finite ? Math.min(gy - 1, Math.floor(r0)) : 0, d = r1 < gy && finite ? Math.max(0, Math.floor(r1)) : gy - 1;
         const o = u * 4;
         rects[o] = a; rects[o + 1] = c; rects[o + 2] = b; rects[o + 3] = d;
-        let top = 0;
-        for (let r = c; r <= d; r++) {
-          for (let q = r * gx + a, e = r * gx + b; q <= e; q++) if (cells[q]! > top) top = cells[q]!;
+        boxes[o] = x0; boxes[o + 1] = y0; boxes[o + 2] = x1; boxes[o + 3] = y1;
+        wind[u] = area >= 0 ? 1 : -1;
+        if (!finite) { bound[u] = -1; continue; }
+        // A gradient's polygon is a batch of its own, last so far, whatever it
+        // overlaps. Otherwise what matters is whether it may join the latest
+        // batch of its paint before the unit: whether it overlaps anything
+        // painted after that batch began (then the bound is past it).
+        const kind = paint[p]!, own = kind === 1 && keys[p]! < 0, opaque = alpha[p]! >= 1 || layer[p]! >= 0;
+        const latest = own ? -1 : this.latest(paintKey(kind, color[p]!, pattern[p]!, keys[p]!), alphaKey(layer[p]!, alpha[p]!), mask, shift, stamp);
+        let blocked = false;
+        if (latest >= 0) {
+          scan: for (let r = c; r <= d; r++) {
+            for (let q = r * gx + a, e = r * gx + b; q <= e; q++) {
+              if (barrier[q]! > latest) { blocked = true; break scan; }
+              for (let k = 0, m = listed[q]!, base = q * LIST_CAP; k < m; k++) {
+                const slot = (base + k) * 2;
+                // only a polygon in a later batch matters, and each is tested once
+                if (ring[slot + 1]! <= latest) continue;
+                const at = ring[slot]!;
+                // one of the batch it would join: overlapping it there paints the same, opaque and wound alike (one path, nonzero)
+                if (ring[slot + 1] === latest + 1 && opaque && wind[at] === wind[u]) continue;
+                if (tested[at] === u) continue;
+                tested[at] = u;
+                const ob = at * 4;
+                if (boxes[ob]! > x1 || boxes[ob + 2]! < x0 || boxes[ob + 1]! > y1 || boxes[ob + 3]! < y0) continue;
+                if (!apart(xy, start, p, order[at]!) && !apart(xy, start, order[at]!, p)) { blocked = true; break scan; }
+              }
+            }
+          }
         }
-        bound[u] = finite ? top : -1;
+        bound[u] = blocked ? latest + 1 : 0;
       }
       // a batch for each: the latest of its paint if that comes late enough, else a new one
       for (let u = i; u < j; u++) {
         const p = order[u]!, kind = paint[p]!;
-        if (kind === 1 || bound[u]! < 0) {
+        positionOf[p] = u;
+        if ((kind === 1 && keys[p]! < 0) || bound[u]! < 0) {
           batchOf[u] = made++;
           continue;
         }
         let low = bound[u]!;
+        // after the batches of the polygons of the run it must follow
+        for (let k = followStart[p]!, e = followStart[p + 1]!; k < e; k++) {
+          const q = follows[k]!, at = positionOf[q]!;
+          if (at >= i && at < u && order[at] === q && batchOf[at]! > low) low = batchOf[at]!;
+        }
         // hatching over the face just before it in the run
         if (kind === 2 && u > i && paint[order[u - 1]!] !== 2) low = Math.max(low, batchOf[u - 1]! + 1);
-        const fill = kind === 2 ? 0x1000000 + pattern[p]! : color[p]!;
-        // a see-through layer's polygons share batches with their own layer's only (the writer wraps the layer's batches)
-        const a = layer[p]! >= 0 ? 2000 + layer[p]! : alpha[p]! >= 1 ? 1000 : Math.round(alpha[p]! * 1000);
+        const fill = paintKey(kind, color[p]!, pattern[p]!, keys[p]!), a = alphaKey(layer[p]!, alpha[p]!);
         // the hash's high bits: colours such as 0xRR0000 differ in none of the low ones
         for (let h = (Math.imul(fill ^ Math.imul(a, 0x85ebca6b), 0x9e3779b1) >>> shift); ; h++) {
           const s = h & mask;
@@ -155,10 +248,28 @@ export class Batches {
           }
         }
       }
+      // the unit into the cells it touches
       for (let u = i; u < j; u++) {
         const o = u * 4, a = rects[o]!, c = rects[o + 1]!, b = rects[o + 2]!, d = rects[o + 3]!, mark = batchOf[u]! + 1;
+        const finite = bound[u]! >= 0;
         for (let r = c; r <= d; r++) {
-          for (let q = r * gx + a, e = r * gx + b; q <= e; q++) if (cells[q]! < mark) cells[q] = mark;
+          for (let q = r * gx + a, e = r * gx + b; q <= e; q++) {
+            if (!finite) {
+              if (barrier[q]! < mark) barrier[q] = mark;
+              continue;
+            }
+            const base = q * LIST_CAP;
+            if (listed[q]! < LIST_CAP) {
+              const slot = (base + listed[q]!++) * 2;
+              ring[slot] = u; ring[slot + 1] = mark;
+              continue;
+            }
+            // a full cell forgets its oldest polygon, which then bounds what comes after it there
+            const slot = (base + ringStart[q]!) * 2;
+            if (barrier[q]! < ring[slot + 1]!) barrier[q] = ring[slot + 1]!;
+            ring[slot] = u; ring[slot + 1] = mark;
+            ringStart[q] = ringStart[q]! + 1 < LIST_CAP ? ringStart[q]! + 1 : 0;
+          }
         }
       }
       i = j;
@@ -176,4 +287,56 @@ export class Batches {
     for (let i = from; i < n; i++) members[sizes[batchOf[i]!]!++] = order[i]!;
     this.count = made;
   }
+
+  /** The latest batch this frame of the paint (fill, a), or −1. */
+  private latest(fill: number, a: number, mask: number, shift: number, stamp: number): number {
+    for (let h = (Math.imul(fill ^ Math.imul(a, 0x85ebca6b), 0x9e3779b1) >>> shift); ; h++) {
+      const s = h & mask;
+      if (this.tableStamp[s] !== stamp) return -1;
+      if (this.tableFill[s] === fill && this.tableAlpha[s] === a) return this.tableBatch[s]!;
+    }
+  }
+
+}
+
+/** What a polygon is painted with: its colour, its pattern, or the gradient it shares (see Frame.gradientKey). */
+function paintKey(kind: number, color: number, pattern: number, key: number): number {
+  return kind === 2 ? 0x1000000 + pattern : kind === 1 ? 0x2000000 + key : color;
+}
+
+/** Its opacity, in thousandths; a see-through layer's polygons share batches with their own layer's only (the writer wraps the layer's batches). */
+function alphaKey(layer: number, alpha: number): number {
+  return layer >= 0 ? 2000 + layer : alpha >= 1 ? 1000 : Math.round(alpha * 1000);
+}
+
+/**
+ * Some edge of polygon p has every corner of polygon q on its outer side
+ * (within TOUCH): a line between them. Either winding: the outer side is
+ * the one away from p's other corners.
+ */
+function apart(xy: Float64Array, start: Uint32Array, p: number, q: number): boolean {
+  const a = start[p]!, b = start[p + 1]!, qa = start[q]!, qb = start[q + 1]!;
+  for (let k = a; k < b; k++) {
+    const m = k + 1 < b ? k + 1 : a;
+    const px = xy[k * 2]!, py = xy[k * 2 + 1]!;
+    let nx = xy[m * 2 + 1]! - py, ny = px - xy[m * 2]!;
+    const l = Math.sqrt(nx * nx + ny * ny);
+    if (!(l > 1e-12)) continue;
+    nx /= l; ny /= l;
+    // p's extent along the normal from this edge, and q's
+    let pMin = 0, pMax = 0;
+    for (let v = a; v < b; v++) {
+      const t = (xy[v * 2]! - px) * nx + (xy[v * 2 + 1]! - py) * ny;
+      if (t < pMin) pMin = t;
+      if (t > pMax) pMax = t;
+    }
+    let qMin = Infinity, qMax = -Infinity;
+    for (let v = qa; v < qb; v++) {
+      const t = (xy[v * 2]! - px) * nx + (xy[v * 2 + 1]! - py) * ny;
+      if (t < qMin) qMin = t;
+      if (t > qMax) qMax = t;
+    }
+    if (qMin >= pMax - TOUCH || qMax <= pMin + TOUCH) return true;
+  }
+  return false;
 }

@@ -88,6 +88,13 @@ export class Frame {
   /** Per gradient-filled polygon: the gradient vector x1 y1 x2 y2 in pixels, and its end colours. */
   gradient = new Float64Array(1024);
   stops = new Uint32Array(512);
+  /**
+   * Per gradient-filled polygon: −1 when its gradient is its own, else a key
+   * it shares with the other polygons of one patch (shade/patches.ts), whose
+   * gradients are the same: they may share a gradient and an element.
+   */
+  gradientKey = new Int32Array(256);
+  private keys = 0;
   /** Fill opacity per polygon. */
   alpha = new Float32Array(256);
   /** View depth of the polygon's centre (larger is farther). */
@@ -115,6 +122,16 @@ export class Frame {
   layer = new Int32Array(256);
   private currentLayer = -1;
   /**
+   * Per polygon p of a group: the polygons of its group it must be painted
+   * after, follows[followStart[p] .. followStart[p + 1]) — a neighbour that
+   * reaches under it (the seam overlap), where the two are of different
+   * fills. Batching keeps these orders and no other within a group.
+   */
+  followStart = new Uint32Array(257);
+  follows = new Int32Array(256);
+  private followCount = 0;
+  private followsClosed = 0;
+  /**
    * The opacity the sky and ground (the first stats.backdrop polygons, shape
    * −1) are composited with as one group: a see-through Background's. Its
    * polygons overlap (nested caps), so writers apply this to the group, not
@@ -134,10 +151,13 @@ export class Frame {
     this.count = 0;
     this.vertices = 0;
     this.patterns = 0;
+    this.keys = 0;
     this.currentGroup = -1;
     this.currentLayer = -1;
     this.backdropAlpha = 1;
     this.start[0] = 0;
+    this.followStart[0] = 0;
+    this.followCount = this.followsClosed = 0;
     const s = this.stats;
     s.shapes = s.shapesCulled = s.polygonsIn = s.culledBackface = s.culledFrustum = s.culledOccluded = s.clipped = 0;
     s.gradients = s.shadingPieces = s.hatches = s.backdrop = 0;
@@ -171,6 +191,7 @@ export class Frame {
       this.pattern = grow(this.pattern, n);
       this.gradient = grow(this.gradient, n * 4);
       this.stops = grow(this.stops, n * 2);
+      this.gradientKey = grow(this.gradientKey, n);
       this.alpha = grow(this.alpha, n);
       this.depth = grow(this.depth, n);
       this.shape = grow(this.shape, n);
@@ -178,6 +199,7 @@ export class Frame {
       this.order = grow(this.order, n);
       this.group = grow(this.group, n);
       this.layer = grow(this.layer, n);
+      this.followStart = grow(this.followStart, n);
     }
     this.color[p] = color;
     this.paint[p] = 0;
@@ -188,13 +210,32 @@ export class Frame {
     this.group[p] = this.currentGroup;
     this.layer[p] = alpha < 1 ? this.currentLayer : -1;
     this.start[p + 1] = this.vertices;
+    this.followsClosed = this.followCount;
+    this.followStart[p + 1] = this.followCount;
     this.count = p + 1;
   }
 
-  /** Fills the polygon just closed with the gradient from (x1, y1) in colour c1 to (x2, y2) in c2. */
-  shadeLast(x1: number, y1: number, x2: number, y2: number, c1: number, c2: number): void {
+  /** A key for a gradient polygons of this frame share (see gradientKey). */
+  newGradientKey(): number {
+    return this.keys++;
+  }
+
+  /** The next polygon closed is painted after polygon q (of its group): see `follows`. */
+  mustFollow(q: number): void {
+    this.follows = grow(this.follows, this.followCount + 1);
+    this.follows[this.followCount++] = q;
+  }
+
+  /** Forgets the orders asked for since the last polygon closed (its face drew nothing). */
+  dropFollows(): void {
+    this.followCount = this.followsClosed;
+  }
+
+  /** Fills the polygon just closed with the gradient from (x1, y1) in colour c1 to (x2, y2) in c2, shared under `key` (−1: its own). */
+  shadeLast(x1: number, y1: number, x2: number, y2: number, c1: number, c2: number, key = -1): void {
     const p = this.count - 1;
     this.paint[p] = 1;
+    this.gradientKey[p] = key;
     this.gradient[p * 4] = x1;
     this.gradient[p * 4 + 1] = y1;
     this.gradient[p * 4 + 2] = x2;

@@ -88,7 +88,8 @@ export function fieldAt(field: Float64Array, x: number, y: number, out: Float64A
 export interface Direction { ux: number; uy: number; rest: number }
 const dir: Direction = { ux: 1, uy: 0, rest: 0 };
 
-function directionOf(field: Float64Array): Direction {
+/** The field's direction of fastest change and what a gradient along it leaves out (a shared object, read at once). */
+export function directionOf(field: Float64Array): Direction {
   let a = 0, b = 0, c = 0;
   for (let ch = 0; ch < 3; ch++) {
     const gx = field[5 + ch]!, gy = field[8 + ch]!;

@@ -203,7 +203,7 @@ export class SvgDomWriter {
         el.setAttribute('d', text);
         written++;
       }
-      // a batch's fill is that of each of its polygons; a gradient's batch is its polygon alone
+      // a batch's fill is that of each of its polygons (a gradient's batch is its polygon alone, or a patch's polygons, which share it)
       const p = members[first[i]!]!;
       const paint = frame.paint[p]!;
       if (paint === 1) {

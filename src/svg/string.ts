@@ -1,9 +1,10 @@
 /**
  * A frame as a standalone SVG document: the painter's order becomes
  * document order, one <polygon> per visible polygon (a run of one group's
- * polygons of one plain fill, as a Text's letters, one <path>). Gradients (one per
- * polygon that has one) and hatch patterns (one per style and colour) are
- * defined first, in <defs>.
+ * polygons of one plain fill, as a Text's letters, one <path>; so is a run
+ * of opaque polygons of one shared gradient, a patch's). Gradients (one per
+ * polygon that has its own, one per patch) and hatch patterns (one per
+ * style and colour) are defined first, in <defs>.
  */
 
 import type { Frame } from '../pipeline/frame.js';
@@ -43,12 +44,14 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
   if (o.background !== null) parts.push(`<rect width="${w}" height="${h}" fill="${escapeXml(o.background)}"/>`);
   const order = frame.order, prefix = o.idPrefix ?? defaultPrefix(frame, o.precision);
   let defs = false;
+  const shared = new Set<number>();
   for (let i = 0; i < frame.count; i++) {
-    const p = order[i]!;
-    if (frame.paint[p] !== 1) continue;
+    const p = order[i]!, key = frame.gradientKey[p]!;
+    if (frame.paint[p] !== 1 || (key >= 0 && shared.has(key))) continue;
+    if (key >= 0) shared.add(key);
     if (!defs) { parts.push('<defs>'); defs = true; }
     const g = frame.gradient, d = o.precision, c = frame.stops;
-    parts.push(`<linearGradient id="${prefix}${i}" gradientUnits="userSpaceOnUse" x1="${formatNumber(g[p * 4]!, d)}" y1="${
+    parts.push(`<linearGradient id="${gradientId(frame, prefix, p, i)}" gradientUnits="userSpaceOnUse" x1="${formatNumber(g[p * 4]!, d)}" y1="${
       formatNumber(g[p * 4 + 1]!, d)}" x2="${formatNumber(g[p * 4 + 2]!, d)}" y2="${formatNumber(g[p * 4 + 3]!, d)
     }"><stop offset="0" stop-color="${hexColor(c[p * 2]!)}"/><stop offset="1" stop-color="${hexColor(c[p * 2 + 1]!)}"/></linearGradient>`);
   }
@@ -84,15 +87,17 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
     // in a layer each polygon is opaque: the group has the opacity
     const op = lay >= 0 ? '' : opacityText(frame.alpha[p]!);
     const paint = frame.paint[p]!;
-    const fill = paint === 1 ? `url(#${prefix}${i})` : paint === 2 ? `url(#${prefix}h${frame.pattern[p]})` : hexColor(frame.color[p]!);
+    const fill = paint === 1 ? `url(#${gradientId(frame, prefix, p, i)})` : paint === 2 ? `url(#${prefix}h${frame.pattern[p]})` : hexColor(frame.color[p]!);
     // polygons of one group (pipeline/frame.ts: painted in any order, nowhere over one another, as a Text's
     // glyph triangles) that share a plain fill are one <path>: no anti-aliased seam shows between them
+    // (a patch's faces face one way, so one path paints their union as the polygons would, where opaque)
+    const key = paint === 1 ? frame.gradientKey[p]! : -1, patch = key >= 0 && (frame.alpha[p]! >= 1 || lay >= 0);
     let run = i;
-    while (paint === 0 && frame.group[p]! >= 0 && run + 1 < frame.count) {
+    while (((paint === 0 && frame.group[p]! >= 0) || patch) && run + 1 < frame.count) {
       const q = order[run + 1]!;
-      if (frame.group[q] !== frame.group[p] || frame.paint[q] !== 0 || frame.color[q] !== frame.color[p] || frame.alpha[q] !== frame.alpha[p]
-        || frame.layer[q] !== lay
-        || (o.links?.[frame.shape[q]!] ?? null) !== link) break;
+      const same = patch ? frame.paint[q] === 1 && frame.gradientKey[q] === key
+        : frame.group[q] === frame.group[p] && frame.paint[q] === 0 && frame.color[q] === frame.color[p];
+      if (!same || frame.alpha[q] !== frame.alpha[p] || frame.layer[q] !== lay || (o.links?.[frame.shape[q]!] ?? null) !== link) break;
       run++;
     }
     if (run > i) {
@@ -115,6 +120,12 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
   if (labels) parts.push(labels);
   parts.push('</g>', '</svg>');
   return parts.join('\n') + '\n';
+}
+
+/** The id of polygon p's gradient (drawn i-th): its own, or its patch's. */
+function gradientId(frame: Frame, prefix: string, p: number, i: number): string {
+  const key = frame.gradientKey[p]!;
+  return key >= 0 ? `${prefix}k${key}` : `${prefix}${i}`;
 }
 
 function linkOpen(l: SvgLink): string {

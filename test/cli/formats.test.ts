@@ -105,12 +105,15 @@ describe('x3d-svg PDF output', () => {
     const title = /\/Title (\d+) 0 R/.exec(text)![1];
     expect(text).toContain(`\n${title} 0 obj\n(Sphere, cone, box and cylinder)\nendobj`);
     const svg = (await run(['scenes/seed.x3d', '--width', '640', '--height', '480'])).out;
-    const gradients = svg.match(/<linearGradient /g)!.length;
-    expect(gradients).toBeGreaterThan(100);
+    // an axial shading for each element a gradient fills (a patch's gradient fills several)
+    const ids = new Set([...svg.matchAll(/<linearGradient id="([^"]+)"/g)].map((m) => m[1]));
+    const gradients = [...svg.matchAll(/fill="url\(#([^)]+)\)"/g)].filter((m) => ids.has(m[1])).length;
+    expect(ids.size).toBeGreaterThan(100);
     expect(text.match(/\/ShadingType 2\b/g)).toHaveLength(gradients);
     // vector, not a picture of one
     expect(text).not.toMatch(/\/Subtype \/Image/);
-    expect(operators(content, 'f')).toBe(svg.match(/<polygon /g)!.length + 1); // and the background
+    // a fill per element (a <path> of several polygons of one fill is one), and the background
+    expect(operators(content, 'f')).toBe(svg.match(/<(polygon|path) /g)!.length + 1);
   });
 
   it('makes each visible area of the regions style one filled object', async () => {

@@ -8,17 +8,21 @@ export interface DrawnPolygon {
 export function polygonsOf(svg: string): DrawnPolygon[] {
   const out: DrawnPolygon[] = [];
   // a polygon's opacity is its own times that of the groups it is in (a see-through layer's)
-  const re = /<polygon points="([^"]*)" fill="([^"]*)"(?: fill-opacity="([^"]*)")?\/>|<g(?: opacity="([^"]*)")?>|<\/g>/g;
+  // (a <path> of several polygons of one fill, "M…Z" each, is each of them)
+  const re = /<(polygon points|path d)="([^"]*)" fill="([^"]*)"(?: fill-opacity="([^"]*)")?\/>|<g(?: opacity="([^"]*)")?>|<\/g>/g;
   const groups: number[] = [1];
   let m: RegExpExecArray | null;
   while ((m = re.exec(svg)) !== null) {
     if (m[0] === '</g>') { groups.pop(); continue; }
-    if (m[0].startsWith('<g')) { groups.push(groups[groups.length - 1]! * (m[4] === undefined ? 1 : Number(m[4]))); continue; }
-    out.push({
-      points: m[1]!.split(' ').map((p) => p.split(',').map(Number) as [number, number]),
-      fill: m[2]!,
-      opacity: (m[3] === undefined ? 1 : Number(m[3])) * groups[groups.length - 1]!,
-    });
+    if (m[0].startsWith('<g')) { groups.push(groups[groups.length - 1]! * (m[5] === undefined ? 1 : Number(m[5]))); continue; }
+    const rings = m[1] === 'path d' ? m[2]!.split('Z').filter((r) => r.startsWith('M')).map((r) => r.slice(1)) : [m[2]!];
+    for (const ring of rings) {
+      out.push({
+        points: ring.split(' ').map((p) => p.split(',').map(Number) as [number, number]),
+        fill: m[3]!,
+        opacity: (m[4] === undefined ? 1 : Number(m[4])) * groups[groups.length - 1]!,
+      });
+    }
   }
   return out;
 }

@@ -31,15 +31,16 @@ function inside(f: Frame, p: number, x: number, y: number): boolean {
  * Per sample (a pixel centre), the sequence of paints laid over it when the
  * polygons are painted in `sequence`, hashed: equal hashes everywhere mean
  * the two orders paint the same picture, translucency included. With
- * `batches`, also counts the samples one batch covers twice (one path: a
- * translucent fill would be laid once, and opposite windings cancel).
+ * `batches`, also counts the samples one batch covers twice where that
+ * would show (one path: a translucent fill would be laid once, and
+ * opposite windings cancel; an opaque one of one winding paints the same).
  */
 function layers(f: Frame, sequence: ArrayLike<number>, ids: Map<string, number>, batches?: Batches): { out: Int32Array; twice: number } {
-  const out = new Int32Array(W * H), last = new Int32Array(W * H).fill(-1);
+  const out = new Int32Array(W * H), last = new Int32Array(W * H).fill(-1), wound = new Int8Array(W * H);
   let twice = 0;
   for (let k = 0, b = 0; k < sequence.length; k++) {
     while (batches && k >= batches.start[b + 1]!) b++;
-    const p = sequence[k]!, key = paintOf(f, p);
+    const p = sequence[k]!, key = paintOf(f, p), winding = windingOf(f, p);
     if (!ids.has(key)) ids.set(key, ids.size + 1);
     const id = ids.get(key)!;
     let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
@@ -51,12 +52,20 @@ function layers(f: Frame, sequence: ArrayLike<number>, ids: Map<string, number>,
       for (let x = Math.max(0, Math.floor(x0)); x <= Math.min(W - 1, Math.ceil(x1)); x++) {
         if (!inside(f, p, x + 0.5, y + 0.5)) continue;
         out[y * W + x] = (Math.imul(out[y * W + x]!, 31) + id) | 0;
-        if (batches && last[y * W + x] === b) twice++;
+        if (batches && last[y * W + x] === b && (f.alpha[p]! < 1 || wound[y * W + x] !== winding)) twice++;
         last[y * W + x] = b;
+        wound[y * W + x] = winding;
       }
     }
   }
   return { out, twice };
+}
+
+/** The polygon's winding on screen: 1 or −1. */
+function windingOf(f: Frame, p: number): number {
+  let area = 0;
+  for (let i = f.start[p]!, j = f.start[p + 1]! - 1; i < f.start[p + 1]!; j = i++) area += f.xy[j * 2]! * f.xy[i * 2 + 1]! - f.xy[i * 2]! * f.xy[j * 2 + 1]!;
+  return area >= 0 ? 1 : -1;
 }
 
 /** Checks one frame's batches: every polygon once, one paint each, the same picture, no sample twice in a batch. */

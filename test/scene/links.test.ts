@@ -5,6 +5,7 @@ import { renderSvg } from '../../src/render-to-string.js';
 import { anchorLink } from '../../src/scene/links.js';
 import type { AnchorNode } from '../../src/x3d/graph.js';
 import { urlKind } from '../../src/x3d/urls.js';
+import { polygonsOf } from '../helpers/svg.js';
 import { parseXml, x3d } from '../helpers/parse.js';
 
 describe('Anchor links', () => {
@@ -37,8 +38,8 @@ describe('Anchor links', () => {
     expect(links).toEqual([['https://example.org/?a=1&amp;b=2', ' target="_top"', '<title>Example &lt;site&gt;</title>']]);
     // the box's two faces seen (front and right) are inside the one <a>; the sphere, cone and cylinder are outside it
     const inside = svg.slice(svg.indexOf('<a '), svg.indexOf('</a>'));
-    expect(inside.match(/<polygon/g)!.length).toBe(2);
-    expect(svg.match(/<polygon/g)!.length).toBeGreaterThan(30);
+    expect(polygonsOf(inside)).toHaveLength(2);
+    expect(polygonsOf(svg).length).toBeGreaterThan(30);
     expect(svg).not.toMatch(/javascript|#Home/);
   });
 

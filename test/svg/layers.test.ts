@@ -47,7 +47,7 @@ describe('see-through layers', () => {
     // inside the group the polygons are opaque
     const group = svg.slice(svg.indexOf('<g opacity="0.5">'), svg.indexOf('</g>', svg.indexOf('<g opacity="0.5">')));
     expect(group).not.toMatch(/fill-opacity/);
-    expect((group.match(/<polygon/g) ?? []).length).toBe(36);
+    expect(polygonsOf(group)).toHaveLength(36);
     // no lattice: every pixel the blend of the material over white (to rounding, and the anti-aliasing where four corners meet)
     expect(worstInside(svg)).toBeLessThanOrEqual(3);
   });
@@ -110,7 +110,7 @@ describe('see-through layers', () => {
     v.scene!.setField(material, 'transparency', 0);
     v.render();
     expect(groups()).toHaveLength(0);
-    expect(v.svg.querySelectorAll('polygon, path').length).toBeGreaterThan(20);
+    expect(livePolygons(v.svg).length).toBeGreaterThan(20);
     v.destroy();
   });
 });
