@@ -58,10 +58,13 @@ const shading = JSON.parse(readFileSync('bench/results/shading.json', 'utf8'));
 const seams = JSON.parse(readFileSync('bench/results/seams.json', 'utf8'));
 const styles = JSON.parse(readFileSync('bench/results/styles.json', 'utf8'));
 const parallel = JSON.parse(readFileSync('bench/results/parallel.json', 'utf8'));
+/** The browser table's rows of meshes (scenes other than the timing table and the sphere grids). */
+const MESH_ROW = /^(lumpy|blob|cad|bushes)/;
 {
-  const rows = br.rows;
+  // the timing table and the sphere grids: one scene family along the polygon axis
+  const rows = br.rows.filter((r) => !MESH_ROW.test(r.label));
   const all = rows.flatMap((r) => [r.frame, r.threeFrame, r.floorFrame, r.shippedFrame ?? r.frame]);
-  const { svg: head, X, Y } = axes(`Frame time against polygons (bench:browser, Chromium ${br.chromium})`, 'polygons', 'ms per camera change',
+  const { svg: head, X, Y } = axes(`Frame time against polygons: the timing table and grids of spheres (bench:browser, Chromium ${br.chromium})`, 'polygons', 'ms per camera change',
     rows.map((r) => r.polygons), all, true, true);
   let svg = head;
   const series = [['x3d-svg, flat', 'frame', '#c33'], ['x3d-svg as shipped (Gouraud, seams)', 'shippedFrame', '#e90'], ['three.js SVGRenderer', 'threeFrame', '#36c'], ['raw-DOM floor', 'floorFrame', '#777']];
@@ -77,7 +80,7 @@ console.log('wrote bench/plots/time-vs-error.svg and bench/plots/frame-vs-polygo
 
 // The README's headline figures, from the same results, with the targets and whether they are met.
 {
-  const rows = br.rows;
+  const rows = br.rows.filter((r) => !MESH_ROW.test(r.label)), meshes = br.rows.filter((r) => MESH_ROW.test(r.label));
   const seedRows = rows.filter((r) => /^(cone|spheres-)/.test(r.label));
   const big = rows.filter((r) => r.polygons >= 9000);
   const small = rows.filter((r) => r.polygons <= 1100);
@@ -91,7 +94,15 @@ console.log('wrote bench/plots/time-vs-error.svg and bench/plots/frame-vs-polygo
   const floorMax = Math.max(...rows.map(floor));
   const lines = [
     `- **The original translator's timing table** (32 to 672 polygons, its tessellation): a whole camera change — compute, DOM update and paint — takes ${range(seedRows.map((r) => r.frame))} ms flat-shaded (target: one 60 Hz frame, 16.7 ms — ${seedMax <= 16.7 ? 'met' : 'not met'}); as shipped, with Gouraud gradients and seam overlap, ${range(seedRows.map((r) => r.shippedFrame))} ms (${seedRows.filter((r) => r.shippedFrame <= 16.7).length} of ${seedRows.length} rows within 16.7 ms). The original took ~30–60 ms for 32 polygons and up to a second for 672, on a 2003 PC.`,
-    `- **Against three.js's SVGRenderer**, same meshes and camera path, both flat-shaded: ${range(seedRows.map(ratio), 2)}× the speed per frame across the table, ${ratio(k10).toFixed(2)}× at 10k polygons, ${range(rows.filter((r) => r.polygons >= 45000).map(ratio), 2)}× at 50k–100k. Target: 3× at ~10k with exact visibility on (x3d-svg's default; three.js only sorts) — ${ratio(k10) >= 3 ? 'met in this run' : 'not met in this run'}.`,
+    `- **Against three.js's SVGRenderer**, same meshes and camera path, both flat-shaded: ${range(seedRows.map(ratio), 2)}× the speed per frame across the timing table, ${ratio(k10).toFixed(2)}× on the grid of 78 spheres (10k polygons), ${range(rows.filter((r) => r.polygons >= 45000).map(ratio), 2)}× on the grids of 50k–100k. Target: 3× at ~10k with exact visibility on (x3d-svg's default; three.js only sorts) — ${ratio(k10) >= 3 ? 'met in this run' : 'not met in this run'}.`,
+    ...(() => {
+      const m = (label) => meshes.find((r) => r.label === label);
+      const l10 = m('lumpy 10k');
+      if (!l10) return [];
+      const shipped = (r) => r.threeFrame / r.shippedFrame;
+      const list = meshes.map((r) => `${r.label} ${ratio(r).toFixed(2)}× flat, ${shipped(r).toFixed(2)}× as shipped (${r.elements} and ${r.shippedElements} elements for ${r.drawn} polygons)`).join('; ');
+      return [`- **On meshes as users bring them** (lumpy: a closed mesh whose every vertex has its own radius and every face its own normal, 1k–100k triangles; blob: a smooth closed mesh of broad lumps; cad: an L-bracket of coplanar triangles; bushes: a modelled scene from the Web3D examples), against three.js SVGRenderer in the same run: ${list}. Targets at lumpy 10k: flat ≥ 4× three.js — ${ratio(l10) >= 4 ? 'met' : 'not met'} (${ratio(l10).toFixed(2)}×); as shipped ≥ 2× — ${shipped(l10) >= 2 ? 'met' : 'not met'} (${shipped(l10).toFixed(2)}×); as shipped within 1.5× of flat — ${l10.shippedFrame <= 1.5 * l10.frame ? 'met' : 'not met'} (${(l10.shippedFrame / l10.frame).toFixed(2)}×).`];
+    })(),
     `- **Against the raw-DOM floor** (writing and painting the same precomputed polygons, an element each, as three.js draws them; x3d-svg draws the polygons of one fill that may be painted in any order among themselves as one path; medians of ratios taken turn by turn): ${range(small.map(floor), 2)}× up to 1k polygons, ${range(big.map(floor), 2)}× from 10k to 100k. Target: within 1.3× at every size — ${floorMax <= 1.3 ? 'met' : 'not met yet'}.`,
     `- **Memory**: JS heap after 10, 1000 and 10,000 camera changes of the seed scene (after a full garbage collection): ${(br.memory.after10 / 1e6).toFixed(3)}, ${(br.memory.after1000 / 1e6).toFixed(3)} and ${(br.memory.after10000 / 1e6).toFixed(3)} MB — the caches fill during the first changes (coordinate texts, one per position the picture has used), then the heap ${Math.abs(br.memory.after10000 - br.memory.after1000) < 0.01 * br.memory.after1000 ? 'stays flat' : 'keeps changing'}.`,
     `- **Accuracy**: the default tessellation keeps outlines ${def.silhouettePx.toFixed(2)} px from the exact ones on average (analytic reference, nine scenes with meshes and point and spot lights among them, three views each) and ${def.front ? 'sits on' : 'is off'} the Pareto front of compute time against image error. (The analytic reference lights every pixel; Gouraud shading, the default, interpolates between vertices.)`,

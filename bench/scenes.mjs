@@ -68,6 +68,39 @@ export function blob(triangles, smooth = false) {
     + `<IndexedFaceSet solid="true" creaseAngle="${smooth ? 3.14 : 0}" coordIndex="${idx.join(' ')}"><Coordinate point="${points.join(', ')}"/></IndexedFaceSet></Shape></Scene></X3D>`;
 }
 
+/**
+ * A CAD-like part of about `triangles` triangles: an L-shaped bracket of
+ * three plates with a rib, each face cut into a grid of coplanar triangles
+ * of one colour, as CAD exports write flat faces; one IndexedFaceSet,
+ * creaseAngle 0.5 (its flat faces flat, its edges sharp).
+ */
+export function cad(triangles) {
+  const plates = [[-2, -1.6, -1, 2, -1.2, 1], [-2, -1.2, -1, -1.6, 1.6, 1], [-1.6, -1.2, -0.15, 2, 0.2, 0.15], [1.2, -1.2, -1, 1.6, 0.8, 1]];
+  // faces per plate 6, each cut k × k into two triangles per cell
+  const k = Math.max(1, Math.round(Math.sqrt(triangles / (plates.length * 6 * 2))));
+  const points = [], idx = [];
+  for (const [x0, y0, z0, x1, y1, z1] of plates) {
+    // each face as origin + a·U + b·V, wound outwards
+    const faces = [
+      [[x0, y0, z1], [x1 - x0, 0, 0], [0, y1 - y0, 0]], [[x1, y0, z0], [x0 - x1, 0, 0], [0, y1 - y0, 0]],
+      [[x0, y0, z0], [0, 0, z1 - z0], [0, y1 - y0, 0]], [[x1, y0, z1], [0, 0, z0 - z1], [0, y1 - y0, 0]],
+      [[x0, y1, z1], [x1 - x0, 0, 0], [0, 0, z0 - z1]], [[x0, y0, z0], [x1 - x0, 0, 0], [0, 0, z1 - z0]],
+    ];
+    for (const [o, u, v] of faces) {
+      const first = points.length;
+      for (let j = 0; j <= k; j++) for (let i = 0; i <= k; i++) points.push([0, 1, 2].map((c) => (o[c] + (u[c] * i) / k + (v[c] * j) / k).toFixed(4)).join(' '));
+      for (let j = 0; j < k; j++) {
+        for (let i = 0; i < k; i++) {
+          const a = first + j * (k + 1) + i, b = a + 1, c = a + k + 2, d = a + k + 1;
+          idx.push(`${a} ${b} ${c} -1`, `${a} ${c} ${d} -1`);
+        }
+      }
+    }
+  }
+  return `<X3D><Scene><Viewpoint position="2.5 2 6.5" orientation="-0.6 0.75 0.1 0.55"/><Shape><Appearance><Material diffuseColor="0.55 0.6 0.7" specularColor="0.2 0.2 0.2"/></Appearance>`
+    + `<IndexedFaceSet solid="true" creaseAngle="0.5" coordIndex="${idx.join(' ')}"><Coordinate point="${points.join(', ')}"/></IndexedFaceSet></Shape></Scene></X3D>`;
+}
+
 function random(seed) {
   let s = seed >>> 0;
   return () => ((s = (Math.imul(s, 1664525) + 1013904223) >>> 0) / 2 ** 32);

@@ -18,9 +18,13 @@ import { rasterize } from '../test/reference/compare.mjs';
 import { zbufferGouraud } from '../test/reference/zbuffer.mjs';
 import { median, orbitTiming } from './timing.mjs';
 import { writeResults, writeSection } from './report.mjs';
+import { Batches } from '../dist/pipeline/batch.js';
+import { blob, lumpy } from './scenes.mjs';
 
 const W = 400, H = 400, STEPS = 40;
 const SCENES = ['seed', 'highlights', 'vertex-colors', 'creased-and-smooth', 'concave-face', 'point-and-spot-lights', 'golf'];
+// meshes as users bring them (bench/scenes.mjs): every face its own normal, and a smooth blob
+const MADE = { 'lumpy 10k': lumpy(10000), 'blob 10k': blob(10000, true) };
 
 
 /** The vertex colour the renderer lights corner k of face f with (its own lighting, written out once). */
@@ -62,16 +66,21 @@ function errors(state, options) {
   }
   all.sort((a, b) => a - b);
   const s = r.frame.stats;
+  // what the picture costs a browser: its elements (pipeline/batch.ts) and its gradient definitions (a patch's shared)
+  const batches = new Batches();
+  batches.build(r.frame);
+  const defs = new Set();
+  for (let i = 0; i < r.frame.count; i++) if (r.frame.paint[i] === 1) defs.add(r.frame.gradientKey[i] >= 0 ? `k${r.frame.gradientKey[i]}` : i);
   return {
     pixels: all.length / 3, mean: all.reduce((a, b) => a + b, 0) / all.length, p99: all[Math.floor(all.length * 0.99)], max: all[all.length - 1],
-    polygonsIn: s.polygonsIn, drawn: s.drawn, gradients: s.gradients, pieces: s.shadingPieces,
+    polygonsIn: s.polygonsIn, drawn: s.drawn, gradients: s.gradients, pieces: s.shadingPieces, elements: batches.count, defs: defs.size,
   };
 }
 
 
 const rows = [];
-for (const name of SCENES) {
-  const state = new SceneState(parseX3D(readFileSync(`scenes/${name}.x3d`, 'utf8'), { parser: 'xml' }));
+for (const name of [...SCENES, ...Object.keys(MADE)]) {
+  const state = new SceneState(parseX3D(MADE[name] ?? readFileSync(`scenes/${name}.x3d`, 'utf8'), { parser: 'xml' }));
   const gouraud = errors(state, {}), flat = errors(state, { shading: 'flat' });
   const tg = [], tf = [];
   for (let k = 0; k < 3; k++) { tg.push(orbitTiming(state, {}, W, H, STEPS)); tf.push(orbitTiming(state, { shading: 'flat' }, W, H, STEPS)); }
@@ -82,11 +91,13 @@ const lines = [];
 lines.push(`${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}, Node ${process.version}; ${W} × ${H} px from each scene's first Viewpoint; output rasterized by resvg at the default precision (0.1 px).`);
 lines.push('Error against Gouraud shading of the same vertex colours (z-buffer, each face a fan of triangles), in 0–255 steps per channel, over pixels well inside a face.');
 lines.push('');
-lines.push('| scene | polygons in → drawn (gradients, pieces added) | Gouraud: error mean / p99 / max | flat: error mean / p99 / max | compute ms, flat → Gouraud |');
-lines.push('|---|---:|---:|---:|---:|');
+lines.push('Elements: what the live picture writes (polygons of one paint that may be painted in any order among themselves share one), and the gradient definitions (the faces of a patch share one).');
+lines.push('');
+lines.push('| scene | polygons in → drawn (gradients, pieces added) | Gouraud: elements, gradient definitions | Gouraud: error mean / p99 / max | flat: elements | flat: error mean / p99 / max | compute ms, flat → Gouraud |');
+lines.push('|---|---:|---:|---:|---:|---:|---:|');
 for (const r of rows) {
   const g = r.gouraud, f = r.flat;
-  lines.push(`| ${r.name}.x3d | ${g.polygonsIn} → ${g.drawn} (${g.gradients}, ${g.pieces}) | ${g.mean.toFixed(2)} / ${g.p99.toFixed(1)} / ${g.max.toFixed(1)} | ${f.mean.toFixed(2)} / ${f.p99.toFixed(1)} / ${f.max.toFixed(1)} | ${r.msFlat.toFixed(2)} → ${r.msGouraud.toFixed(2)} (${(r.msGouraud / r.msFlat).toFixed(2)}×) |`);
+  lines.push(`| ${MADE[r.name] ? r.name : `${r.name}.x3d`} | ${g.polygonsIn} → ${g.drawn} (${g.gradients}, ${g.pieces}) | ${g.elements}, ${g.defs} | ${g.mean.toFixed(2)} / ${g.p99.toFixed(1)} / ${g.max.toFixed(1)} | ${f.elements} | ${f.mean.toFixed(2)} / ${f.p99.toFixed(1)} / ${f.max.toFixed(1)} | ${r.msFlat.toFixed(2)} → ${r.msGouraud.toFixed(2)} (${(r.msGouraud / r.msFlat).toFixed(2)}×) |`);
 }
 const text = lines.join('\n');
 console.log(text);

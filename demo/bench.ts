@@ -26,7 +26,8 @@ import { formatNumber } from '../src/svg/format.js';
 import { unitBox, unitCone, unitCylinder, unitSphere } from '../src/tessellate/unit-meshes.js';
 import { detailOf } from '../src/tessellate/detail.js';
 import { orbit } from '../src/ui/navigate.js';
-import { spheres } from '../bench/scenes.mjs';
+import { blob, cad, lumpy, spheres } from '../bench/scenes.mjs';
+import bushes from '../bench/models/bushes.x3d?raw';
 
 const W = 640, H = 480;
 const timing = import.meta.glob('../scenes/timing-*.x3d', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
@@ -45,6 +46,16 @@ const rows: Row[] = [
   { label: '10k', text: spheres(78), tessellation: { segments: 16 }, seedMs: '', frames: 20, turns: 11 },
   { label: '50k', text: spheres(391), tessellation: { segments: 16 }, seedMs: '', frames: 10, turns: 5 },
   { label: '100k', text: spheres(782), tessellation: { segments: 16 }, seedMs: '', frames: 8, turns: 4 },
+  // meshes as users bring them: every face its own normal (lumpy: the radius of each vertex its own, ±15 %), a smooth
+  // blob (broad lumps, one normal per vertex), a CAD part of coplanar triangles, and a modelled scene (Web3D examples)
+  { label: 'lumpy 1k', text: lumpy(1000), tessellation: { segments: 16 }, seedMs: '', frames: 30, turns: 30 },
+  { label: 'lumpy 10k', text: lumpy(10000), tessellation: { segments: 16 }, seedMs: '', frames: 20, turns: 11 },
+  { label: 'lumpy 50k', text: lumpy(50000), tessellation: { segments: 16 }, seedMs: '', frames: 10, turns: 5 },
+  { label: 'lumpy 100k', text: lumpy(100000), tessellation: { segments: 16 }, seedMs: '', frames: 8, turns: 4 },
+  { label: 'blob 10k', text: blob(10000, true), tessellation: { segments: 16 }, seedMs: '', frames: 20, turns: 11 },
+  { label: 'blob 100k', text: blob(100000, true), tessellation: { segments: 16 }, seedMs: '', frames: 8, turns: 4 },
+  { label: 'cad 10k', text: cad(10000), tessellation: { segments: 16 }, seedMs: '', frames: 20, turns: 11 },
+  { label: 'bushes', text: bushes, tessellation: { segments: 16 }, seedMs: '', frames: 30, turns: 30 },
 ];
 // 'cone', 'spheres-01' … sort the cone first, the combined scene last
 rows.sort((a, b) => order(a.label) - order(b.label));
@@ -212,9 +223,12 @@ function three(state: SceneState, row: Row, path: Camera[]): Method {
   camera.add(headlight);
   scene.add(camera);
   let triangles = 0;
+  // a mesh's faces as the renderer builds them from the file (a primitive's from the unit meshes)
+  const built = new Renderer(state, { tessellation: row.tessellation });
+  built.render(path[0]!, W, H);
   for (const s of state.shapes) {
-    if (!s.drawable) continue;
-    const m = meshOf(s.kind, s.geometry as never, row.tessellation);
+    const m = s.kind === 'mesh' ? built.meshOf(s.id) : s.drawable ? meshOf(s.kind, s.geometry as never, row.tessellation) : null;
+    if (!m) continue;
     const pos: number[] = [];
     for (let f = 0; f < m.faceCount; f++) {
       const a = m.faceStart[f]!, b = m.faceStart[f + 1]!;
@@ -233,6 +247,7 @@ function three(state: SceneState, row: Row, path: Camera[]): Method {
     scene.add(mesh);
   }
   const renderer = new SVGRenderer();
+  let drawn = 0; // the triangles it drew in the last frame (its back faces culled, as ours)
   renderer.setPrecision(1); // one decimal, as ours (its overdraw stays at its default, 0.5 px)
   renderer.setSize(W, H);
   renderer.setClearColor(new THREE.Color(0, 0, 0), 1);
@@ -243,8 +258,9 @@ function three(state: SceneState, row: Row, path: Camera[]): Method {
       camera.position.set(cam.position[0]!, cam.position[1]!, cam.position[2]!);
       camera.quaternion.set(cam.orientation[0]!, cam.orientation[1]!, cam.orientation[2]!, cam.orientation[3]!);
       renderer.render(scene, camera);
+      drawn = renderer.info.render.faces;
     },
-    stats: () => ({ triangles }),
+    stats: () => ({ triangles, drawn }),
   };
 }
 
@@ -350,7 +366,7 @@ async function run(): Promise<void> {
     // x3d-svg next to the floor, the pair the closest ratio is taken of
     const [ourTurns, floorTurns, threeTurns, shippedTurns] = await sideBySide([a, c, b, d], row.frames, turnsFor(row));
     const r = { label: row.label, seedMs: row.seedMs, framesPerTurn: row.frames, ...(a.stats!() as { polygons: number; drawn: number; elements: number; compute: number; dom: number }),
-      frame: median(ourTurns!), threeTriangles: b.stats!().triangles!, threeFrame: median(threeTurns!), floorFrame: median(floorTurns!),
+      frame: median(ourTurns!), threeTriangles: b.stats!().triangles!, threeDrawn: b.stats!().drawn!, threeFrame: median(threeTurns!), floorFrame: median(floorTurns!),
       floorDom: c.stats!().dom!, writes: a.stats!().writes!, floorWrites: c.stats!().writes!, shippedDrawn: d.stats!().drawn!, shippedElements: d.stats!().elements!, shippedFrame: median(shippedTurns!),
       // ratios turn by turn: median and quartiles
       threeRatio: paired(threeTurns!, ourTurns!), floorRatio: paired(ourTurns!, floorTurns!),

@@ -411,7 +411,6 @@ export function drawFragments(
   return kept;
 }
 
-
 /**
  * The colours at fragment vertices a … a + n − 1 (world positions in pos,
  * or object positions when `local`) into the clip records: each the face's

@@ -226,8 +226,21 @@ export class Strips {
       return;
     }
     fieldAt(this.field, (g[0]! + g[2]!) / 2, (g[1]! + g[3]!) / 2, this.rgb, 0);
-    sink.piece(buf, m, packRgb(this.rgb, 0), g);
+    const mid = packRgb(this.rgb, 0);
+    // A piece whose ends differ by a step at most in each channel is filled
+    // flat in its middle colour, which is then within a step of every point
+    // of it: an element and a gradient fewer, within the tolerance.
+    if (this.tolerance * 255 >= 1.5 && near(c1, c2)) {
+      sink.piece(buf, m, mid, null);
+      return;
+    }
+    sink.piece(buf, m, mid, g);
   }
+}
+
+/** Two colours 0xRRGGBB within one step in every channel. */
+function near(a: number, b: number): boolean {
+  return Math.abs((a >>> 16) - (b >>> 16)) <= 1 && Math.abs(((a >>> 8) & 255) - ((b >>> 8) & 255)) <= 1 && Math.abs((a & 255) - (b & 255)) <= 1;
 }
 
 /**

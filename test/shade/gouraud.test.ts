@@ -129,6 +129,18 @@ describe('Gouraud shading in the pipeline', () => {
     r.render(cameraFor(state), 200, 200);
     expect(r.frame.stats.gradients).toBe(0);
     expect(r.frame.paint[0]).toBe(0);
+    // a triangle whose corners differ by a step: flat in its middle colour (within the tolerance), unless asked for less
+    const step = (options: { shadingTolerance?: number }): Renderer => {
+      const t = new SceneState(parseXml(x3d(`<Shape><IndexedFaceSet coordIndex="0 1 2" solid="false"><Coordinate point="-3 -2 0, 3 -2 0, 0 3 0"/>
+        <Color color="${[128, 129, 128].map((c) => `${c / 255} ${c / 255} ${c / 255}`).join(', ')}"/></IndexedFaceSet></Shape>`)));
+      const rr = new Renderer(t, options);
+      rr.render(cameraFor(t), 200, 200);
+      return rr;
+    };
+    const one = step({});
+    expect(one.frame.paint[0]).toBe(0);
+    expect(Math.abs((one.frame.color[0]! & 255) - 128.5)).toBeLessThanOrEqual(1);
+    expect(step({ shadingTolerance: 0.5 }).frame.paint[0]).toBe(1);
     expect(() => new Renderer(state, { shading: 'phong' as 'flat' })).toThrow(/shading must be 'gouraud' or 'flat' \(got "phong"\)/);
     expect(() => new Renderer(state, { seamOverlap: -1 })).toThrow(/seamOverlap/);
     expect(() => new Renderer(state, { normals: 'mean' as 'max' })).toThrow(/normals must be one of 'uniform', 'area', 'angle', 'max'/);
