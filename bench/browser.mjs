@@ -4,6 +4,7 @@
 //
 //   npm run bench:browser [-- --write] [-- --rows=label,label]
 //   node bench/browser.mjs --report   (the section again from bench/results/browser.json, no browser)
+//   node bench/browser.mjs --memory --write   (the heap measured again, the table's rows kept from the last run)
 import { readFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import { execFileSync } from 'node:child_process';
@@ -17,7 +18,7 @@ const ARGS = [
   '--enable-precise-memory-info', '--js-flags=--expose-gc',
 ];
 
-const REPORT = process.argv.includes('--report');
+const REPORT = process.argv.includes('--report'), MEMORY = process.argv.includes('--memory');
 const { rows, memory, version } = REPORT ? reported() : await measured();
 
 /** The figures of the last run with --write. */
@@ -52,6 +53,11 @@ async function measured() {
   await page.evaluate(() => window.__step(9000));
   const after10000 = await heapNow();
   const memory = { after10, after1000, after10000 };
+  if (MEMORY) {
+    await browser.close();
+    await site.close();
+    return { ...reported(), memory: { ...memory, apart: true }, version };
+  }
 
   await page.goto(`${site.url}/bench.html?auto&noheap${only ? `&rows=${only.slice(7)}` : ''}`);
   await page.waitForFunction(() => window.__results, null, { timeout: 80 * 60_000, polling: 1000 });
@@ -74,7 +80,7 @@ const lines = [
   '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
   ...rows.map((r) => `| ${r.label} | ${r.polygons} (${r.drawn}) | ${r.elements} | ${r.seedMs} | ${f(r.compute)} | ${f(r.dom)} | ${f(r.frame)} | ${r.threeTriangles}${r.threeDrawn === undefined ? '' : ` (${r.threeDrawn})`} | ${f(r.threeFrame)} | ${f(r.floorDom)} | ${f(r.floorFrame)} | ${q(r.threeRatio)} | ${q(r.floorRatio)} | ${r.shippedDrawn} (${r.shippedElements}) | ${f(r.shippedFrame)} |`),
   '',
-  `JS heap, each after a full garbage collection (DevTools protocol), along an orbit of the seed scene: ${memory.after10} bytes after 10 camera changes, ${memory.after1000} after 1000, ${memory.after10000} after 10,000.`,
+  `JS heap, each after a full garbage collection (DevTools protocol), along an orbit of the seed scene: ${memory.after10} bytes after 10 camera changes, ${memory.after1000} after 1000, ${memory.after10000} after 10,000${memory.apart ? ' (measured in a run of its own, `node bench/browser.mjs --memory`)' : ''}.`,
 ];
 const text = lines.join('\n');
 console.log(text);

@@ -33,29 +33,29 @@ const W = 640, H = 480;
 const timing = import.meta.glob('../scenes/timing-*.x3d', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 const seed = import.meta.glob('../scenes/seed.x3d', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 
-/** A row of the table: its scene, and the frames of one orbit and the orbits (turns) per way. */
-interface Row { label: string; text: string; tessellation: TessellationOption; seedMs: string; frames: number; turns: number }
+/** A row of the table: its scene (made when the row is measured, so the page holds one at a time), and the frames of one orbit and the orbits (turns) per way. */
+interface Row { label: string; scene: () => string; tessellation: TessellationOption; seedMs: string; frames: number; turns: number }
 
 const SEED_MS: Record<string, string> = { 'timing-cone.x3d': '~30–60', 'timing-spheres-10-cone.x3d': '< 1000' };
 const rows: Row[] = [
   ...Object.keys(timing).sort().map((path) => {
     const name = path.replace(/^.*\//, '');
-    return { label: name.replace(/^timing-|\.x3d$/g, ''), text: timing[path]!, tessellation: 'seed' as const, seedMs: SEED_MS[name] ?? '—', frames: 30, turns: 30 };
+    return { label: name.replace(/^timing-|\.x3d$/g, ''), scene: () => timing[path]!, tessellation: 'seed' as const, seedMs: SEED_MS[name] ?? '—', frames: 30, turns: 30 };
   }),
-  { label: '1k', text: spheres(8), tessellation: { segments: 16 }, seedMs: '', frames: 30, turns: 30 },
-  { label: '10k', text: spheres(78), tessellation: { segments: 16 }, seedMs: '', frames: 20, turns: 11 },
-  { label: '50k', text: spheres(391), tessellation: { segments: 16 }, seedMs: '', frames: 10, turns: 5 },
-  { label: '100k', text: spheres(782), tessellation: { segments: 16 }, seedMs: '', frames: 8, turns: 4 },
+  { label: '1k', scene: () => spheres(8), tessellation: { segments: 16 }, seedMs: '', frames: 30, turns: 30 },
+  { label: '10k', scene: () => spheres(78), tessellation: { segments: 16 }, seedMs: '', frames: 20, turns: 11 },
+  { label: '50k', scene: () => spheres(391), tessellation: { segments: 16 }, seedMs: '', frames: 10, turns: 5 },
+  { label: '100k', scene: () => spheres(782), tessellation: { segments: 16 }, seedMs: '', frames: 8, turns: 4 },
   // meshes as users bring them: every face its own normal (lumpy: the radius of each vertex its own, ±15 %), a smooth
   // blob (broad lumps, one normal per vertex), a CAD part of coplanar triangles, and a modelled scene (Web3D examples)
-  { label: 'lumpy 1k', text: lumpy(1000), tessellation: { segments: 16 }, seedMs: '', frames: 30, turns: 30 },
-  { label: 'lumpy 10k', text: lumpy(10000), tessellation: { segments: 16 }, seedMs: '', frames: 20, turns: 11 },
-  { label: 'lumpy 50k', text: lumpy(50000), tessellation: { segments: 16 }, seedMs: '', frames: 10, turns: 5 },
-  { label: 'lumpy 100k', text: lumpy(100000), tessellation: { segments: 16 }, seedMs: '', frames: 8, turns: 4 },
-  { label: 'blob 10k', text: blob(10000, true), tessellation: { segments: 16 }, seedMs: '', frames: 20, turns: 11 },
-  { label: 'blob 100k', text: blob(100000, true), tessellation: { segments: 16 }, seedMs: '', frames: 8, turns: 4 },
-  { label: 'cad 10k', text: cad(10000), tessellation: { segments: 16 }, seedMs: '', frames: 20, turns: 11 },
-  { label: 'bushes', text: bushes, tessellation: { segments: 16 }, seedMs: '', frames: 30, turns: 30 },
+  { label: 'lumpy 1k', scene: () => lumpy(1000), tessellation: { segments: 16 }, seedMs: '', frames: 30, turns: 30 },
+  { label: 'lumpy 10k', scene: () => lumpy(10000), tessellation: { segments: 16 }, seedMs: '', frames: 20, turns: 11 },
+  { label: 'lumpy 50k', scene: () => lumpy(50000), tessellation: { segments: 16 }, seedMs: '', frames: 10, turns: 5 },
+  { label: 'lumpy 100k', scene: () => lumpy(100000), tessellation: { segments: 16 }, seedMs: '', frames: 8, turns: 4 },
+  { label: 'blob 10k', scene: () => blob(10000, true), tessellation: { segments: 16 }, seedMs: '', frames: 20, turns: 11 },
+  { label: 'blob 100k', scene: () => blob(100000, true), tessellation: { segments: 16 }, seedMs: '', frames: 8, turns: 4 },
+  { label: 'cad 10k', scene: () => cad(10000), tessellation: { segments: 16 }, seedMs: '', frames: 20, turns: 11 },
+  { label: 'bushes', scene: () => bushes, tessellation: { segments: 16 }, seedMs: '', frames: 30, turns: 30 },
 ];
 // 'cone', 'spheres-01' … sort the cone first, the combined scene last
 rows.sort((a, b) => order(a.label) - order(b.label));
@@ -360,7 +360,7 @@ async function run(): Promise<void> {
   for (const row of rows) {
     if (only && !only.includes(row.label)) continue;
     statusEl.textContent = `measuring ${row.label}…`;
-    const state = new SceneState(parseX3D(row.text));
+    const state = new SceneState(parseX3D(row.scene()));
     const path = cameraPath(state, row.frames);
     const a = ours(state, row, path, FLAT), b = three(state, row, path), c = floor(state, row, path), d = ours(state, row, path, {});
     // x3d-svg next to the floor, the pair the closest ratio is taken of
