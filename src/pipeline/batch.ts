@@ -127,18 +127,24 @@ export class Batches {
     const mask = size - 1, shift = this.tableShift, stamp = this.stamp;
     const tf = this.tableFill, ta = this.tableAlpha, tn = this.tableBatch, ts = this.tableStamp;
 
+    // each polygon's box and winding (a NaN box for a corner that is not a finite number);
     // cells about as large as the polygons, so a cell lists a few of them
     let extent = 0, sized = 0;
     for (let u = from; u < n; u++) {
       const p = order[u]!;
-      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-      for (let v = start[p]! * 2, e = start[p + 1]! * 2; v < e; v += 2) {
+      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity, sum = 0, area = 0;
+      for (let v = start[p]! * 2, e = start[p + 1]! * 2, w = e - 2; v < e; w = v, v += 2) {
         const x = xy[v]!, y = xy[v + 1]!;
+        sum += x + y;
+        area += xy[w]! * y - x * xy[w + 1]!;
         if (x < x0) x0 = x;
         if (x > x1) x1 = x;
         if (y < y0) y0 = y;
         if (y > y1) y1 = y;
       }
+      const o = u * 4;
+      if (sum - sum === 0) { boxes[o] = x0; boxes[o + 1] = y0; boxes[o + 2] = x1; boxes[o + 3] = y1; } else boxes[o] = NaN;
+      wind[u] = area >= 0 ? 1 : -1;
       const side = (x1 - x0 + (y1 - y0)) / 2;
       if (side >= 0 && side < Infinity) { extent += side; sized++; }
     }
@@ -166,26 +172,14 @@ export class Batches {
       // what each may overlap of the polygons before the unit
       for (let u = i; u < j; u++) {
         const p = order[u]!;
-        let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity, sum = 0, area = 0;
-        for (let v = start[p]! * 2, e = start[p + 1]! * 2, w = e - 2; v < e; w = v, v += 2) {
-          const x = xy[v]!, y = xy[v + 1]!;
-          sum += x + y;
-          area += xy[w]! * y - x * xy[w + 1]!;
-          if (x < x0) x0 = x;
-          if (x > x1) x1 = x;
-          if (y < y0) y0 = y;
-          if (y > y1) y1 = y;
-        }
+        const o = u * 4, x0 = boxes[o]!, y0 = boxes[o + 1]!, x1 = boxes[o + 2]!, y1 = boxes[o + 3]!;
         // the cells of the pixels the box touches, clamped to the grid (the guard band lies beyond it)
         const c0 = Math.floor(x0) / cell, c1 = (Math.ceil(x1) - 1e-6) / cell, r0 = Math.floor(y0) / cell, r1 = (Math.ceil(y1) - 1e-6) / cell;
         // a corner that is not a finite number spoils the path it is in: such a polygon is a batch alone, over the whole grid
-        const finite = sum - sum === 0;
+        const finite = x0 === x0;
         const a = c0 >= 0 && finite ? Math.min(gx - 1, Math.floor(c0)) : 0, b = c1 < gx && finite ? Math.max(0, Math.floor(c1)) : gx - 1;
         const c = r0 >= 0 && finite ? Math.min(gy - 1, Math.floor(r0)) : 0, d = r1 < gy && finite ? Math.max(0, Math.floor(r1)) : gy - 1;
-        const o = u * 4;
         rects[o] = a; rects[o + 1] = c; rects[o + 2] = b; rects[o + 3] = d;
-        boxes[o] = x0; boxes[o + 1] = y0; boxes[o + 2] = x1; boxes[o + 3] = y1;
-        wind[u] = area >= 0 ? 1 : -1;
         if (!finite) { bound[u] = -1; continue; }
         // A gradient's polygon is a batch of its own, last so far, whatever it
         // overlaps. Otherwise what matters is whether it may join the latest
