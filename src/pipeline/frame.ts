@@ -124,8 +124,8 @@ export class Frame {
   /**
    * Per polygon p of a group: the polygons of its group it must be painted
    * after, follows[followStart[p] .. followStart[p + 1]) — a neighbour that
-   * reaches under it (the seam overlap), where the two are of different
-   * fills. Batching keeps these orders and no other within a group.
+   * reaches under it (the seam overlap). Batching keeps these orders and no
+   * other within a group (one of the same fill may share its element).
    */
   followStart = new Uint32Array(257);
   follows = new Int32Array(256);
