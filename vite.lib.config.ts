@@ -5,7 +5,10 @@
 //   x3d-svg.styles.js  the regions and pen-and-ink styles and the polygon
 //                      clipper they need, loaded likewise (`--mode styles`);
 //   x3d-svg.worker.js  the drawing worker of Viewer's `worker` option
-//                      (`--mode worker`).
+//                      (`--mode worker`);
+//   x3d-svg.simplify.js  meshoptimizer's mesh simplifier, loaded the first
+//                      time a moving camera asks for a coarser mesh
+//                      (`--mode simplify`).
 //
 // A script cannot import modules, split into chunks or hold Node code, so a
 // few modules have a twin in src/iife/ (or, for the XML front end, beside
@@ -27,6 +30,8 @@ const TWINS: Record<string, string> = {
   [here('./src/parallel/spawn.ts')]: here('./src/iife/spawn.ts'),
   // glyph data is fetched from fonts/ beside the bundle, not read from files
   [here('./src/text/font-files.ts')]: here('./src/iife/font-files.ts'),
+  // the mesh simplifier is a script of its own, loaded by the first two likewise
+  [here('./src/tessellate/simplifier.ts')]: here('./src/iife/simplifier.ts'),
   // synchronous drawing borrows the styles script once it is loaded
   [here('./src/style/link.ts')]: here('./src/iife/link.ts'),
 };
@@ -50,6 +55,7 @@ export default defineConfig(({ mode }) => {
   const part = mode === 'travel' ? { entry: './src/ui/travel.ts', name: 'X3DSVGTravel', file: 'x3d-svg.travel.js' }
     : mode === 'styles' ? { entry: './src/style/styles.ts', name: 'X3DSVGStyles', file: 'x3d-svg.styles.js' }
       : mode === 'worker' ? { entry: './src/parallel/worker.ts', name: 'X3DSVGWorker', file: 'x3d-svg.worker.js' }
+      : mode === 'simplify' ? { entry: './src/iife/simplify.ts', name: 'X3DSVGSimplify', file: 'x3d-svg.simplify.js' }
       : { entry: './src/iife/iife.ts', name: 'X3DSVG', file: 'x3d-svg.iife.js' };
   return {
     publicDir: false, // the site's public files are not part of the library

@@ -24,7 +24,8 @@ export async function openViewerPage() {
  * these options, dragged twice — a first drag (from a fresh Viewer, which
  * has to find its draft level) and a second one (starting where the first
  * left off, as every later drag does). Returns each drag's frames per
- * second, 95th-percentile frame interval, coarsest draft level, polygons
+ * second, 95th-percentile frame interval, coarsest draft level, the
+ * largest screen error of a mesh drawn simplified (pixels), polygons
  * drawn in the last draft frame and at full quality, the time from
  * letting go to the full-quality frame on screen, and the latency from
  * input to picture (the Viewer's latency — the oldest camera change a
@@ -49,7 +50,7 @@ export async function dragInPage([text, options, duration]) {
     fire('pointerdown', x);
     // the moments a new picture was on screen: with frames from a worker, not every animation frame brings one
     const stamps = [], latencies = [];
-    let maxLevel = 0, seen = v.framesShown;
+    let maxLevel = 0, maxError = 0, seen = v.framesShown;
     const start = performance.now();
     while (performance.now() - start < length) {
       const t = await frame();
@@ -61,6 +62,7 @@ export async function dragInPage([text, options, duration]) {
       x += 3;
       fire('pointermove', x);
       maxLevel = Math.max(maxLevel, v.quality);
+      maxError = Math.max(maxError, v.stats.simplifiedPx ?? 0);
     }
     const draftDrawn = v.stats.drawn;
     fire('pointerup', x);
@@ -75,7 +77,7 @@ export async function dragInPage([text, options, duration]) {
     const lat = latencies.slice(1).sort((p, q) => p - q);
     const frameMs = 1000 / 60;
     return {
-      fps: 1000 / mean, p95: sorted[Math.floor(sorted.length * 0.95)] ?? length, maxLevel, draftDrawn, fullDrawn: v.stats.drawn, settle,
+      fps: 1000 / mean, p95: sorted[Math.floor(sorted.length * 0.95)] ?? length, maxLevel, maxError, draftDrawn, fullDrawn: v.stats.drawn, settle,
       // from the oldest camera change a picture shows to the picture written, plus the paint that shows it (one display frame)
       latency: (lat[Math.floor(lat.length / 2)] ?? length) + frameMs, latencyP95: (lat[Math.floor(lat.length * 0.95)] ?? length) + frameMs,
       inWorker: v.inWorker,

@@ -8,7 +8,7 @@
 import { cpus } from 'node:os';
 import { dragInPage, openViewerPage } from './drag.mjs';
 import { writeResults, writeSection } from './report.mjs';
-import { spheres } from './scenes.mjs';
+import { blob, cad, lumpy, spheres } from './scenes.mjs';
 import { readFileSync } from 'node:fs';
 
 
@@ -18,6 +18,12 @@ const ROWS = [
   { label: '8 spheres', text: spheres(8) },
   { label: '78 spheres', text: spheres(78) },
   { label: '391 spheres', text: spheres(391) },
+  // meshes as users bring them (bench/scenes.mjs): every face its own normal, a smooth one, coplanar CAD triangles
+  { label: 'lumpy mesh, 10k triangles', text: lumpy(10_000) },
+  { label: 'lumpy mesh, 100k triangles', text: lumpy(100_000) },
+  { label: 'smooth blob, 10k triangles', text: blob(10_000, true) },
+  { label: 'smooth blob, 100k triangles', text: blob(100_000, true) },
+  { label: 'CAD bracket, 10k triangles', text: cad(10_000) },
 ];
 const DRAG_MS = 3000;
 const ROUNDS = 2;
@@ -29,8 +35,10 @@ function drags(text, adaptive, ms) {
   return page.evaluate(dragInPage, [text, { adaptive }, ms]);
 }
 
+// --rows=label,label: only those rows (to look at a few; not for --write)
+const only = process.argv.find((a) => a.startsWith('--rows='))?.slice(7).split(',');
 const results = [];
-for (const row of ROWS) {
+for (const row of ROWS.filter((r) => !only || only.some((o) => r.label.includes(o)))) {
   const best = { on: null, off: null };
   await drags(row.text, true, 300); // warm-up
   // alternate on and off; keep each one's round with the faster later drag
@@ -48,11 +56,11 @@ await close();
 const f1 = (x) => x.toFixed(1);
 const lines = [
   `${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}; headless Chromium ${version} (software rendering, normal 60 Hz frame clock); 640 × 480, shipped defaults (auto tessellation, Gouraud shading, exact visibility).`,
-  `Two ${DRAG_MS / 1000} s drags of one Viewer, one pointer move of 3 px per animation frame: the first from a fresh Viewer, which has to find its draft level, and a later one, which starts where the first left off. Adaptive quality off and on in alternating rounds in one run (the better of ${ROUNDS} rounds each). Frames/s: animation frames per second while dragging (paint included); p95: the 95th-percentile frame interval. Draft level: the coarsest level reached (1 flat shading, 2 also 4× coarser tessellation, 3 also 16× coarser). Polygons drawn are counted at the end of the later drag, in the last draft frame and in the full-quality frame that follows it from the same camera. Settle: from letting go to that full-quality frame on screen.`,
+  `Two ${DRAG_MS / 1000} s drags of one Viewer, one pointer move of 3 px per animation frame: the first from a fresh Viewer, which has to find its draft level, and a later one, which starts where the first left off. Adaptive quality off and on in alternating rounds in one run (the better of ${ROUNDS} rounds each). Frames/s: animation frames per second while dragging (paint included); p95: the 95th-percentile frame interval. Draft level: the coarsest level reached (1 flat shading and meshes simplified within 1 px, 2 also 4× coarser tessellation and meshes within 2 px, 3 also 16× coarser and meshes within 8 px). Mesh error: the largest screen error, in pixels, of a mesh drawn simplified in the later drag, as the simplifier bounds it (tessellate/simplify.ts); – where none was. Polygons drawn are counted at the end of the later drag, in the last draft frame and in the full-quality frame that follows it from the same camera. Settle: from letting go to that full-quality frame on screen.`,
   '',
-  '| scene | polygons drawn, full quality | adaptive off: frames/s | p95 ms | adaptive on, first drag: frames/s | later drag: frames/s | p95 ms | draft level | polygons drawn, draft | settle ms |',
-  '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
-  ...results.map((r) => `| ${r.label} | ${r.on.later.fullDrawn} | ${f1(r.off.later.fps)} | ${f1(r.off.later.p95)} | ${f1(r.on.first.fps)} | ${f1(r.on.later.fps)} | ${f1(r.on.later.p95)} | ${r.on.later.maxLevel} | ${r.on.later.draftDrawn} | ${Math.round(r.on.later.settle)} |`),
+  '| scene | polygons drawn, full quality | adaptive off: frames/s | p95 ms | adaptive on, first drag: frames/s | later drag: frames/s | p95 ms | draft level | mesh error px | polygons drawn, draft | settle ms |',
+  '|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
+  ...results.map((r) => `| ${r.label} | ${r.on.later.fullDrawn} | ${f1(r.off.later.fps)} | ${f1(r.off.later.p95)} | ${f1(r.on.first.fps)} | ${f1(r.on.later.fps)} | ${f1(r.on.later.p95)} | ${r.on.later.maxLevel} | ${r.on.later.maxError > 0 ? r.on.later.maxError.toFixed(2) : '–'} | ${r.on.later.draftDrawn} | ${Math.round(r.on.later.settle)} |`),
 ];
 const text = lines.join('\n');
 console.log(text);

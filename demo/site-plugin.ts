@@ -18,7 +18,7 @@ import { renderSvg } from '../dist/index.js';
 /** The files of dist/ that a page with the script tag needs, by the name it asks for them. */
 export const BUNDLES = [
   'x3d-svg.iife.js', 'x3d-svg.iife.js.map', 'x3d-svg.travel.js', 'x3d-svg.travel.js.map', 'x3d-svg.styles.js', 'x3d-svg.styles.js.map',
-  'x3d-svg.worker.js', 'x3d-svg.worker.js.map',
+  'x3d-svg.worker.js', 'x3d-svg.worker.js.map', 'x3d-svg.simplify.js', 'x3d-svg.simplify.js.map',
 ];
 
 /** Picture size of each scene in the gallery, in CSS pixels. */

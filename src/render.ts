@@ -59,6 +59,7 @@ import { MeshBuilder } from './geometry/mesh.js';
 import { solidOf } from './scene/bounds.js';
 import { highlightTurn } from './shade/probe.js';
 import { Refinements } from './shade/refined.js';
+import { DraftMeshes } from './tessellate/simplify.js';
 
 /** What a Text draws while its face is not read yet. */
 const EMPTY_TEXT = new MeshBuilder().build({ convex: false });
@@ -97,6 +98,10 @@ export class Renderer {
   private meshes: (Mesh | null)[] = [];
   private bases: (Mesh | null)[] = [];
   private readonly refined = new Refinements();
+  /** Meshes read from files, simplified for draft frames (tessellate/simplify.ts). */
+  private readonly drafts = new DraftMeshes((base, m) => this.prepareDraft(base, m));
+  /** This frame's largest screen error, in pixels, of a mesh drawn simplified. */
+  private simplifiedPx = 0;
   private levels = new Int32Array(0);
   private versions = new Int32Array(0);
   /** Per shape instance: 1 when it passed frustum culling this frame. */
@@ -127,9 +132,12 @@ export class Renderer {
 
   /**
    * Draft quality for frames drawn while the user moves the camera:
-   * 0 renders as configured; 1 shades flat; 2 also makes 'auto'
-   * tessellation 4× coarser (fewer polygons); 3 makes it 16× coarser, with
-   * at most 32 segments. The next render() recomputes.
+   * 0 renders as configured; 1 shades flat and draws meshes of
+   * MIN_SIMPLIFIED_FACES faces or more simplified within a pixel; 2 also
+   * makes 'auto' tessellation 4× coarser (fewer polygons) and meshes within
+   * 4 × tolerancePx (2 px by default); 3 makes the tessellation 16×
+   * coarser, with at most 32 segments, and meshes within 16 × tolerancePx.
+   * The next render() recomputes.
    */
   setDraft(level: number): void {
     const l = Math.max(0, Math.min(DRAFT_LEVELS, Math.floor(level) || 0));
@@ -233,6 +241,7 @@ export class Renderer {
       this.boxOut[b] = view.sphereOutside(q[0]!, q[1]!, q[2]!, q[3]!) || view.sphereBeyond(q) ? 1 : 0;
     }
     let polygons = 0, culled = 0;
+    this.simplifiedPx = 0;
     const refine = this.options.shading === 'gouraud' && this.draftLevel === 0;
     for (const s of shapes) {
       this.visible[s.id] = 0;
@@ -278,6 +287,7 @@ export class Renderer {
       stats.clustersSorted = 1;
     }
     stats.drawn = this.frame.count;
+    stats.simplifiedPx = this.simplifiedPx;
     stats.computeMs = now() - t0;
   }
 
@@ -451,12 +461,34 @@ export class Renderer {
     if (g.nodeType === 'Text') return this.textMeshFor(s, g);
     const id = s.id;
     const cached = this.bases[id];
-    if (cached && this.levels[id] === level && this.versions[id] === s.geometryVersion) return cached;
-    const mesh = s.kind === 'mesh' ? meshOfGeometry(g as MeshGeometryNode, this.options.normals)
-      : unitMesh(g as PrimitiveNode, (s.kind === 'sphere' ? this.sphereDetail : this.roundDetail)[level]!, 2 ** level);
-    this.bases[id] = mesh;
-    this.levels[id] = level;
-    this.versions[id] = s.geometryVersion;
+    if (!cached || this.levels[id] !== level || this.versions[id] !== s.geometryVersion) {
+      this.bases[id] = s.kind === 'mesh' ? meshOfGeometry(g as MeshGeometryNode, this.options.normals)
+        : unitMesh(g as PrimitiveNode, (s.kind === 'sphere' ? this.sphereDetail : this.roundDetail)[level]!, 2 ** level);
+      this.levels[id] = level;
+      this.versions[id] = s.geometryVersion;
+    }
+    const mesh = this.bases[id]!;
+    return s.kind === 'mesh' && this.draftLevel > 0 ? this.draftOf(s, mesh) : mesh;
+  }
+
+  /** A simplified mesh just made (in a task of its own): its exact-visibility order built there too, not in the next frame. */
+  private prepareDraft(base: Mesh, m: Mesh): void {
+    if (!this.exact || m.convex) return;
+    for (const s of this.scene.shapes) {
+      if (this.bases[s.id] === base) {
+        this.exact.prepareMesh(s, m);
+        return;
+      }
+    }
+  }
+
+  /** A file's mesh while the camera moves: simplified within the draft's tolerance where that saves faces. */
+  private draftOf(s: ShapeInstance, base: Mesh): Mesh {
+    const v = this.view, o = this.options;
+    // pixels per unit of the shape's own space at the nearest point of its bounding sphere
+    const distance = Math.max(Math.hypot(s.bounds[0]! - v.eye[0]!, s.bounds[1]! - v.eye[1]!, s.bounds[2]! - v.eye[2]!) - s.bounds[3]!, v.near);
+    const mesh = this.drafts.meshFor(base, (v.focal * mat4.maxScale(s.object)) / distance, Math.max(1, o.tolerancePx));
+    this.simplifiedPx = Math.max(this.simplifiedPx, this.drafts.lastErrorPx);
     return mesh;
   }
 }

@@ -2,7 +2,9 @@
  * ui/lazy.ts for the script-tag bundle, which cannot split into chunks: the
  * travelling modes and the regions and pen-and-ink styles are scripts of
  * their own, dist/x3d-svg.travel.js and dist/x3d-svg.styles.js, fetched from
- * beside x3d-svg.iife.js the first time a page uses them.
+ * beside x3d-svg.iife.js the first time a page uses them. In the drawing
+ * worker (no document) a script is read with importScripts, from beside
+ * x3d-svg.worker.js.
  */
 
 import type { StylesModule, TravelModule } from '../ui/lazy.js';
@@ -12,11 +14,23 @@ const HERE = typeof document !== 'undefined' && document.currentScript && 'src' 
   ? (document.currentScript as HTMLScriptElement).src : '';
 
 /** Loads `file` from beside this bundle once and resolves to the global it defines. */
-function loader<T>(file: string, global: string, what: string): () => Promise<T> {
+export function loader<T>(file: string, global: string, what: string): () => Promise<T> {
   let pending: Promise<T> | null = null;
   return () => pending ??= new Promise<T>((resolve, reject) => {
     const g = globalThis as Record<string, unknown>;
     if (g[global]) return resolve(g[global] as T);
+    if (typeof document === 'undefined') {
+      // a classic worker: read the script now, from beside the worker's own
+      try {
+        (globalThis as unknown as { importScripts(url: string): void }).importScripts(new URL(file, location.href).href);
+      } catch (e) {
+        pending = null;
+        return reject(new Error(`could not load ${file}, which ${what} need (${String(e)})`));
+      }
+      if (g[global]) resolve(g[global] as T);
+      else reject(new Error(`${file} did not define ${what}`));
+      return;
+    }
     const script = document.createElement('script');
     script.src = new URL(file, HERE || document.baseURI).href;
     script.async = true;

@@ -211,7 +211,7 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
     o += p.followStart[p.count]!;
     for (const k of Object.keys(stats) as (keyof FrameStats)[]) {
       // the groups work side by side: the frame took as long as the slowest; counts add up
-      stats[k] = k === 'computeMs' || k === 'writeMs' ? Math.max(stats[k], p.stats[k]) : stats[k] + p.stats[k];
+      stats[k] = k === 'computeMs' || k === 'writeMs' || k === 'simplifiedPx' ? Math.max(stats[k], p.stats[k]) : stats[k] + p.stats[k];
     }
     q += p.count;
     w += vp;

@@ -7,7 +7,8 @@
  * one very slow frame (over 3 × SLOW_MS) by two. A single slow frame may be
  * the machine's noise, and is forgiven; so is a single stall (over
  * STALL_MS: a garbage collection, a file loading), which counts as one slow
- * frame only. When the
+ * frame only; two stalls in a row are the scene's cost, and coarsen by two
+ * levels, as a very slow frame does. When the
  * motion stops the viewer draws full quality. The level reached is where
  * the next motion starts; a motion whose every frame was quick starts the
  * next one a level finer, so the choice follows the scene and the machine.
@@ -26,6 +27,7 @@ export class AdaptiveQuality {
   private quick = true;
   private frames = 0;
   private slow = 0;
+  private lastMs = 0;
 
   constructor(private readonly max: number) {}
 
@@ -34,6 +36,7 @@ export class AdaptiveQuality {
     this.quick = true;
     this.frames = 0;
     this.slow = 0;
+    this.lastMs = 0;
     return this.level;
   }
 
@@ -41,8 +44,10 @@ export class AdaptiveQuality {
   frame(ms: number): number {
     this.frames++;
     if (ms >= QUICK_MS) this.quick = false;
+    const stalls = ms > STALL_MS && this.lastMs > STALL_MS;
+    this.lastMs = ms;
     this.slow = ms > SLOW_MS ? this.slow + 1 : 0;
-    const verySlow = ms > 3 * SLOW_MS && ms <= STALL_MS;
+    const verySlow = (ms > 3 * SLOW_MS && ms <= STALL_MS) || stalls;
     if (this.level < this.max && (verySlow || this.slow >= 2)) {
       this.level = Math.min(this.max, this.level + (verySlow ? 2 : 1));
       this.slow = 0;

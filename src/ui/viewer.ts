@@ -14,6 +14,7 @@
  */
 
 import { onFace } from '../text/fonts.js';
+import { onSimplified } from '../tessellate/simplify.js';
 import type { FrameStats } from '../pipeline/frame.js';
 import {
   AUTO_WORKER_MS, NAVIGATION_MODES as MODES, checkMode, checkSize, limitOf, renderOptionsFor, resolveViewer,
@@ -114,6 +115,7 @@ export class Viewer {
   /** The transition between views under way. */
   private transition: Transition | null = null;
   private readonly stopFaces: () => void;
+  private readonly stopSimplified: () => void;
   /** Whether the <svg> is this viewer's own (made in the target element): destroy() removes it then. */
   private readonly ownsSvg: boolean;
 
@@ -160,6 +162,12 @@ export class Viewer {
     this.stopFaces = onFace(() => {
       this.state?.facesArrived();
       this.renderer?.invalidate();
+      this.requestRender();
+    });
+    // a coarser mesh made for the moving camera: the draft frames draw it from now on
+    this.stopSimplified = onSimplified(() => {
+      if (!this.renderer || this.renderer.draft === 0) return;
+      this.renderer.invalidate();
       this.requestRender();
     });
     this.styleReady = this.style === 'shaded' ? Promise.resolve() : loadStyles().then((m) => {
@@ -597,6 +605,7 @@ export class Viewer {
   destroy(): void {
     this.destroyed = true;
     this.stopFaces();
+    this.stopSimplified();
     this.workers.destroy();
     if (this.pending) cancelFrame(this.pending);
     if (this.partPending) cancelFrame(this.partPending);

@@ -306,18 +306,28 @@ export class ExactVisibility {
    * a moving shape whose mesh is not convex; returns the values written.
    */
   shapeOrder(s: ShapeInstance, mesh: Mesh, view: View): number {
-    let bsp = this.meshBsps.get(mesh);
-    if (!bsp) {
-      const h = s.hullBounds;
-      bsp = new ClusterBsp([{ shape: s, mesh }], EPS * (h[3]! + Math.hypot(h[0]!, h[1]!, h[2]!)), { budget: this.budget, objectSpace: true });
-      this.meshBsps.set(mesh, bsp);
-    }
+    const bsp = this.prepareMesh(s, mesh);
     this.fragments = room(this.fragments, bsp.fragments * 2);
     this.fragmentStack = room(this.fragmentStack, bsp.stackSize);
     const e = view.eye;
     mat4.transformPointInto(this.eye, 0, s.inverse, e[0]!, e[1]!, e[2]!);
     this.lastShapeBsp = bsp;
     return bsp.traverse(this.eye, this.fragments, 0, this.fragmentStack);
+  }
+
+  /**
+   * The object-space BSP of a mesh that is a cluster of its own (or a
+   * moving shape's), built now if it is not yet: a mesh the renderer knows
+   * it will draw soon is prepared between frames.
+   */
+  prepareMesh(s: ShapeInstance, mesh: Mesh): ClusterBsp {
+    let bsp = this.meshBsps.get(mesh);
+    if (!bsp) {
+      const h = s.hullBounds;
+      bsp = new ClusterBsp([{ shape: s, mesh }], EPS * (h[3]! + Math.hypot(h[0]!, h[1]!, h[2]!)), { budget: this.budget, objectSpace: true });
+      this.meshBsps.set(mesh, bsp);
+    }
+    return bsp;
   }
 
   /** A world-space BSP's fragments in draw order from the eye into `fragments`; returns the values written. */

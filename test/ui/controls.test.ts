@@ -300,7 +300,7 @@ describe('adaptive quality', () => {
     expect(b.frame(STALL_MS + 500)).toBe(0); // one stall (a collection, a file loading) is forgiven
     expect(b.frame(16)).toBe(0);
     expect(b.frame(STALL_MS + 500)).toBe(0);
-    expect(b.frame(STALL_MS + 500)).toBe(1); // a scene that slow, frame after frame, is not
+    expect(b.frame(STALL_MS + 500)).toBe(2); // a scene that slow, frame after frame, is not: two levels at once
     a.end();
     expect(a.begin()).toBe(3); // the next motion starts where this one ended
   });
