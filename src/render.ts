@@ -484,12 +484,33 @@ export class Renderer {
 
   /** A file's mesh while the camera moves: simplified within the draft's tolerance where that saves faces. */
   private draftOf(s: ShapeInstance, base: Mesh): Mesh {
-    const v = this.view, o = this.options;
-    // pixels per unit of the shape's own space at the nearest point of its bounding sphere
-    const distance = Math.max(Math.hypot(s.bounds[0]! - v.eye[0]!, s.bounds[1]! - v.eye[1]!, s.bounds[2]! - v.eye[2]!) - s.bounds[3]!, v.near);
-    const mesh = this.drafts.meshFor(base, (v.focal * mat4.maxScale(s.object)) / distance, Math.max(1, o.tolerancePx));
+    const mesh = this.drafts.meshFor(base, this.pixelsPerUnit(s), Math.max(1, this.options.tolerancePx));
     this.simplifiedPx = Math.max(this.simplifiedPx, this.drafts.lastErrorPx);
     return mesh;
+  }
+
+  /** Pixels per unit of the shape's own space at the nearest point of its bounding sphere, in the last frame's view. */
+  private pixelsPerUnit(s: ShapeInstance): number {
+    const v = this.view;
+    const distance = Math.max(Math.hypot(s.bounds[0]! - v.eye[0]!, s.bounds[1]! - v.eye[1]!, s.bounds[2]! - v.eye[2]!) - s.bounds[3]!, v.near);
+    return (v.focal * mat4.maxScale(s.object)) / distance;
+  }
+
+  /**
+   * Asks for the simplified meshes the draft levels would draw from the
+   * last frame's view, to be made between frames (tessellate/simplify.ts):
+   * a viewer calls this after its first picture, so that the first motion
+   * is as quick as the later ones.
+   */
+  prepareDrafts(): void {
+    for (const s of this.scene.shapes) {
+      const base = this.bases[s.id];
+      if (s.kind !== 'mesh' || this.visible[s.id] !== 1 || !base) continue;
+      const px = this.pixelsPerUnit(s);
+      // the tolerances of draft levels 1, 2 and 3 (setDraft); the last asked is made first, so the coarsest,
+      // which serves the slowest scenes, is asked last
+      for (const f of [1, 4, 16]) this.drafts.prefetch(base, px, Math.max(1, this.full.tolerancePx * f));
+    }
   }
 }
 

@@ -101,6 +101,19 @@ export class DraftMeshes {
   }
 
   /**
+   * Asks for the level meshFor() would want with these figures, to be made
+   * between frames, without drawing anything: a viewer prepares the levels
+   * of its draft frames before the first motion, so that one is quick too.
+   */
+  prefetch(base: Mesh, pxPerUnit: number, allowedPx: number): void {
+    if (base.faceCount < MIN_SIMPLIFIED_FACES || failed || !(pxPerUnit > 0) || !Number.isFinite(pxPerUnit)) return;
+    let e = this.cache.get(base);
+    if (!e) this.cache.set(base, e = levelsOf(base));
+    const want = levelFor(allowedPx / (pxPerUnit * e.scale));
+    if (want >= 0 && e.state[want] === NONE) this.request(base, e, want);
+  }
+
+  /**
    * Makes the levels asked for that are not made yet, now (tests, and a
    * caller that would rather wait than draw the full mesh meanwhile).
    */

@@ -31,6 +31,16 @@ export class AdaptiveQuality {
 
   constructor(private readonly max: number) {}
 
+  /**
+   * A scene was loaded and its first picture took `ms` (computed and
+   * written): the first motion starts at the level that cost suggests — a
+   * frame over 3 × SLOW_MS at level 2, over 10 × SLOW_MS at the coarsest
+   * — rather than spend its first frames finding it.
+   */
+  loaded(ms: number): void {
+    this.level = Math.min(this.max, ms > 10 * SLOW_MS ? 3 : ms > 3 * SLOW_MS ? 2 : ms > SLOW_MS ? 1 : 0);
+  }
+
   /** A motion begins; returns its first draft level. */
   begin(): number {
     this.quick = true;

@@ -47,6 +47,11 @@ export class Motion {
     this.host.requestRender();
   }
 
+  /** A scene's first picture took `ms`: where its first motion starts (AdaptiveQuality.loaded). */
+  loaded(ms: number): void {
+    if (this.enabled) this.adaptive.loaded(ms);
+  }
+
   /** The motion stopped: full quality. */
   settle(): void {
     if (this.settleTimer) clearTimeout(this.settleTimer);

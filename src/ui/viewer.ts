@@ -108,6 +108,8 @@ export class Viewer {
   private readonly host: NavigationHost;
   /** Draft frames while the camera moves, full quality when it stops. */
   private readonly motion: Motion;
+  /** Adaptive quality is on (ViewerOptions.adaptive): draft frames are drawn while moving. */
+  private readonly adaptive: boolean;
   /** The message of the last error reported to onError, cleared by a good frame. */
   private lastReported = '';
   /** Attributes this viewer set on the <svg>, removed again by destroy(). */
@@ -150,6 +152,7 @@ export class Viewer {
       get transitioning() { return viewer.transition !== null; },
       requestRender: () => this.requestRender(),
     }, out.adaptive);
+    this.adaptive = out.adaptive && out.interactive;
     this.workers = new WorkerLink(this.options, out, {
       frame: (frame, styled, askedAt) => this.show(() => pictureOf(this.style, frame, styled), askedAt),
       report: (e) => this.report(e),
@@ -353,8 +356,11 @@ export class Viewer {
     const first = (types.find((t) => (MODES as readonly string[]).includes(t)) as NavigationMode | undefined) ?? 'EXAMINE';
     this.setMode(this.options.navigation ?? first).catch((e: unknown) => this.report(e));
     this.show(() => picture, t0);
+    this.motion.loaded(now() - t0);
     const ink = picture?.layers ? picture.layers.stats.mapMs + picture.layers.stats.inkMs : 0;
     this.workers.start(scene, state, renderer, renderer.frame.stats.computeMs + ink);
+    // the simplified meshes of the draft frames, made between frames from now on (a worker makes its own on demand)
+    if (this.adaptive && !this.workers.active) renderer.prepareDrafts();
     this.readInlines(scene, options.file, options.base);
     return scene;
   }

@@ -182,4 +182,27 @@ describe('a Renderer at a draft level', () => {
     expect(r.frame.stats.drawn).toBe(full);
     expect(r.frame.stats.simplifiedPx).toBe(0);
   });
+
+  it('prepares the draft levels between frames when asked, so the first draft frame draws them', async () => {
+    const scene = sceneOf(blob(96, 60));
+    const r = new Renderer(scene), camera = cameraFor(scene);
+    r.render(camera, 480, 360);
+    let made = 0;
+    const stop = onSimplified(() => made++);
+    r.prepareDrafts();
+    // three levels at most (1, 2 and 8 px may fall on fewer), each in a task of its own
+    for (let k = 0; k < 200 && made < 3; k++) await new Promise((resolve) => setTimeout(resolve, 10));
+    stop();
+    expect(made).toBeGreaterThan(0);
+    const errors: number[] = [];
+    for (const level of [1, 2, 3]) {
+      r.setDraft(level);
+      r.render(camera, 480, 360);
+      errors.push(r.frame.stats.simplifiedPx);
+    }
+    for (const [i, limit] of [1, 2, 8].entries()) {
+      expect(errors[i]).toBeGreaterThan(0);
+      expect(errors[i]).toBeLessThanOrEqual(limit);
+    }
+  });
 });

@@ -305,6 +305,21 @@ describe('adaptive quality', () => {
     expect(a.begin()).toBe(3); // the next motion starts where this one ended
   });
 
+  it('starts a scene\'s first motion at the level its first picture\'s cost suggests', () => {
+    const a = new AdaptiveQuality(3);
+    a.loaded(SLOW_MS / 2);
+    expect(a.begin()).toBe(0);
+    a.loaded(SLOW_MS * 2);
+    expect(a.begin()).toBe(1);
+    a.loaded(SLOW_MS * 5);
+    expect(a.begin()).toBe(2);
+    a.loaded(SLOW_MS * 20);
+    expect(a.begin()).toBe(3);
+    const two = new AdaptiveQuality(2);
+    two.loaded(SLOW_MS * 20);
+    expect(two.begin()).toBe(2); // no coarser level than it has
+  });
+
   it('starts the next motion a level finer after a motion of quick frames', () => {
     const a = new AdaptiveQuality(3);
     a.begin();
