@@ -7,8 +7,8 @@
 //   x3d-svg.worker.js  the drawing worker of Viewer's `worker` option
 //                      (`--mode worker`);
 //   x3d-svg.simplify.js  meshoptimizer's mesh simplifier, loaded the first
-//                      time a moving camera asks for a coarser mesh
-//                      (`--mode simplify`).
+//                      time a coarser mesh is asked for, for the frames
+//                      drawn while the camera moves (`--mode simplify`).
 //
 // A script cannot import modules, split into chunks or hold Node code, so a
 // few modules have a twin in src/iife/ (or, for the XML front end, beside

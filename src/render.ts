@@ -133,11 +133,13 @@ export class Renderer {
   /**
    * Draft quality for frames drawn while the user moves the camera:
    * 0 renders as configured; 1 shades flat and draws meshes of
-   * MIN_SIMPLIFIED_FACES faces or more simplified within a pixel; 2 also
-   * makes 'auto' tessellation 4× coarser (fewer polygons) and meshes within
-   * 4 × tolerancePx (2 px by default); 3 makes the tessellation 16×
-   * coarser, with at most 32 segments, and meshes within 16 × tolerancePx.
-   * The next render() recomputes.
+   * MIN_SIMPLIFIED_FACES faces or more simplified within max(1 px,
+   * tolerancePx); 2 also makes 'auto' tessellation 4× coarser (fewer
+   * polygons) and meshes within max(1 px, 4 × tolerancePx), 2 px by
+   * default; 3 makes the tessellation 16× coarser, with at most 32
+   * segments, and meshes within max(1 px, 16 × tolerancePx), 8 px by
+   * default (errors as the simplifier estimates them:
+   * tessellate/simplify.ts). The next render() recomputes.
    */
   setDraft(level: number): void {
     const l = Math.max(0, Math.min(DRAFT_LEVELS, Math.floor(level) || 0));
@@ -473,7 +475,8 @@ export class Renderer {
 
   /** A simplified mesh just made (in a task of its own): its exact-visibility order built there too, not in the next frame. */
   private prepareDraft(base: Mesh, m: Mesh): void {
-    if (!this.exact || m.convex) return;
+    // a shape whose mesh is not convex is a cluster of its own, ordered by its mesh's BSP, whatever mesh it draws
+    if (!this.exact || base.convex) return;
     for (const s of this.scene.shapes) {
       if (this.bases[s.id] === base) {
         this.exact.prepareMesh(s, m);
@@ -489,11 +492,21 @@ export class Renderer {
     return mesh;
   }
 
-  /** Pixels per unit of the shape's own space at the nearest point of its bounding sphere, in the last frame's view. */
+  /**
+   * Pixels per unit of the shape's own space at the nearest depth of its
+   * bounding sphere, in the last frame's view: a length l at depth z spans
+   * focal · l / z pixels, and z is at most the distance, so off the axis
+   * this is more than the distance would give.
+   */
   private pixelsPerUnit(s: ShapeInstance): number {
-    const v = this.view;
-    const distance = Math.max(Math.hypot(s.bounds[0]! - v.eye[0]!, s.bounds[1]! - v.eye[1]!, s.bounds[2]! - v.eye[2]!) - s.bounds[3]!, v.near);
-    return (v.focal * mat4.maxScale(s.object)) / distance;
+    const v = this.view, e = v.eye, f = v.forward;
+    const depth = (s.bounds[0]! - e[0]!) * f[0]! + (s.bounds[1]! - e[1]!) * f[1]! + (s.bounds[2]! - e[2]!) * f[2]! - s.bounds[3]!;
+    return (v.focal * mat4.maxScale(s.object)) / Math.max(depth, v.near);
+  }
+
+  /** Stops the work this renderer left for later (simplified meshes still to be made): a viewer lets it go. */
+  release(): void {
+    this.drafts.stop();
   }
 
   /**

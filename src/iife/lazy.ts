@@ -20,15 +20,21 @@ export function loader<T>(file: string, global: string, what: string): () => Pro
     const g = globalThis as Record<string, unknown>;
     if (g[global]) return resolve(g[global] as T);
     if (typeof document === 'undefined') {
-      // a classic worker: read the script now, from beside the worker's own
-      try {
-        (globalThis as unknown as { importScripts(url: string): void }).importScripts(new URL(file, location.href).href);
-      } catch (e) {
-        pending = null;
-        return reject(new Error(`could not load ${file}, which ${what} need (${String(e)})`));
-      }
-      if (g[global]) resolve(g[global] as T);
-      else reject(new Error(`${file} did not define ${what}`));
+      // a classic worker: read the script from beside the worker's own (a worker
+      // started from a blob: URL is told where that is: iife/spawn.ts), after this
+      // call has returned, so that a failure can be tried again later
+      queueMicrotask(() => {
+        try {
+          const base = typeof g.X3DSVGBase === 'string' ? g.X3DSVGBase : location.href;
+          (globalThis as unknown as { importScripts(url: string): void }).importScripts(new URL(file, base).href);
+        } catch (e) {
+          pending = null;
+          reject(new Error(`could not load ${file}, which ${what} need (${String(e)})`));
+          return;
+        }
+        if (g[global]) resolve(g[global] as T);
+        else reject(new Error(`${file} did not define ${what}`));
+      });
       return;
     }
     const script = document.createElement('script');

@@ -1,8 +1,8 @@
 /**
  * tessellate/simplifier.ts for the script-tag bundles: meshoptimizer's
  * simplifier is dist/x3d-svg.simplify.js (built from iife/simplify.ts),
- * loaded from beside the bundle the first time a moving camera asks for a
- * coarser mesh.
+ * loaded from beside the bundle the first time a coarser mesh is asked for
+ * (tessellate/simplifier.ts says when).
  */
 
 import type { Simplifier } from '../tessellate/simplifier.js';

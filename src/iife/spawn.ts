@@ -12,6 +12,7 @@ const HERE = typeof document !== 'undefined' && document.currentScript && 'src' 
 export function spawnWorker(): Worker {
   const url = new URL('x3d-svg.worker.js', HERE || document.baseURI);
   if (url.origin === location.origin) return new Worker(url.href);
-  const source = new Blob([`importScripts(${JSON.stringify(url.href)});`], { type: 'text/javascript' });
+  // the worker's own location is then a blob: URL; it finds the scripts beside it (iife/lazy.ts) from this one
+  const source = new Blob([`self.X3DSVGBase = ${JSON.stringify(url.href)}; importScripts(self.X3DSVGBase);`], { type: 'text/javascript' });
   return new Worker(URL.createObjectURL(source));
 }

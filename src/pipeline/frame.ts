@@ -51,7 +51,11 @@ export interface FrameStats {
   dots: number;
   strokeTests: number;
   strokesUnhidden: number;
-  /** Draft frames: the largest error on screen, in pixels, of a mesh drawn simplified (0: none was; tessellate/simplify.ts). */
+  /**
+   * Draft frames: the largest error on screen, in pixels, of the meshes
+   * chosen simplified for this view (those out of view too), as the
+   * simplifier estimates it (0: none was; tessellate/simplify.ts).
+   */
   simplifiedPx: number;
   /** Attributes the DOM writer changed (0 for string output). */
   attributesWritten: number;

@@ -1,6 +1,7 @@
 /**
  * The mesh simplifier (meshoptimizer's, WebAssembly), loaded the first time
- * a moving camera asks for a coarser mesh. As an ES module this is a
+ * a coarser mesh is asked for (tessellate/simplify.ts): after a viewer's
+ * first picture of a scene with a large mesh, or by a draft frame. As an ES module this is a
  * dynamic import, which bundlers put in a chunk of its own; the
  * script-tag bundles swap this file for iife/simplifier.ts.
  */

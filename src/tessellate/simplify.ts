@@ -11,9 +11,13 @@
  * and reported relative to the mesh's extent. Levels are powers of two of
  * that error, LEVEL_ERROR × 2^k; a frame picks the coarsest level whose
  * error, on screen at the shape's nearest distance, is within the allowed
- * pixels. Each level is made once per mesh, on first demand, after the
- * frame that asked for it (the simplifier loads then too); until it is
- * there the nearest finer level made so far is drawn, or the full mesh.
+ * pixels. Each level is made once per mesh, in a task of its own after the
+ * frame that asked for it (the simplifier loads then too; a viewer asks for
+ * its draft levels after its first picture, Renderer.prepareDrafts); until
+ * it is there the nearest finer level made so far is drawn, or the full
+ * mesh. The error is the simplifier's own estimate of how far the surface
+ * moved (its quadric error), not a measured bound; test/tessellate/
+ * simplify.test.ts measures it on a smooth mesh, within 1.5× of it.
  *
  * The simplifier works on positions: a mesh's vertices are split where its
  * normals crease (flat faces each have their own), which it would take for
@@ -52,7 +56,10 @@ interface Levels {
 /** The simplifier, once loaded (shared by every renderer of the page), and the wait for it. */
 let simplifier: Simplifier | null = null;
 let loading: Promise<Simplifier> | null = null;
-let failed = false;
+/** After a failed load, meshes are drawn whole until this time (ms, Date.now()), and then it is tried again. */
+let failedUntil = 0;
+const RETRY_MS = 30_000;
+const failed = (): boolean => failedUntil > 0 && Date.now() < failedUntil;
 const arrivals = new Set<() => void>();
 
 /** Calls `f` whenever a simplified level has been made (a moving view may draw it); returns the call that stops it. */
@@ -84,7 +91,7 @@ export class DraftMeshes {
    */
   meshFor(base: Mesh, pxPerUnit: number, allowedPx: number): Mesh {
     this.lastErrorPx = 0;
-    if (base.faceCount < MIN_SIMPLIFIED_FACES || failed || !(pxPerUnit > 0) || !Number.isFinite(pxPerUnit)) return base;
+    if (base.faceCount < MIN_SIMPLIFIED_FACES || failed() || !(pxPerUnit > 0) || !Number.isFinite(pxPerUnit)) return base;
     let e = this.cache.get(base);
     if (!e) this.cache.set(base, e = levelsOf(base));
     const want = levelFor(allowedPx / (pxPerUnit * e.scale));
@@ -106,7 +113,7 @@ export class DraftMeshes {
    * of its draft frames before the first motion, so that one is quick too.
    */
   prefetch(base: Mesh, pxPerUnit: number, allowedPx: number): void {
-    if (base.faceCount < MIN_SIMPLIFIED_FACES || failed || !(pxPerUnit > 0) || !Number.isFinite(pxPerUnit)) return;
+    if (base.faceCount < MIN_SIMPLIFIED_FACES || failed() || !(pxPerUnit > 0) || !Number.isFinite(pxPerUnit)) return;
     let e = this.cache.get(base);
     if (!e) this.cache.set(base, e = levelsOf(base));
     const want = levelFor(allowedPx / (pxPerUnit * e.scale));
@@ -123,7 +130,16 @@ export class DraftMeshes {
     while (this.queue.length > 0) this.make(s, this.queue.pop()!);
   }
 
+  /** Drops what is still to be made and makes nothing more (the renderer is let go). */
+  stop(): void {
+    this.stopped = true;
+    this.queue.length = 0;
+  }
+
+  private stopped = false;
+
   private request(base: Mesh, e: Levels, level: number): void {
+    if (this.stopped) return;
     e.state[level] = PENDING;
     this.queue.push({ base, level });
     if (this.scheduled) return;
@@ -131,20 +147,34 @@ export class DraftMeshes {
     // after the frame that asked: one level per task, so a drag goes on between them, the
     // newest first (a slow drag asks for coarser levels as it goes: the latest is the one it needs)
     const next = (): void => {
-      const job = this.queue.pop();
+      const job = this.stopped ? undefined : this.queue.pop();
       if (!job) {
         this.scheduled = false;
         return;
       }
       if (simplifier) {
-        this.make(simplifier, job);
+        try {
+          this.make(simplifier, job);
+        } catch (e) {
+          // this level is not made (drawn from a finer one or whole); the others still are
+          console.warn(`x3d-svg: a mesh could not be simplified (${String(e)}); it is drawn whole while the camera moves`);
+        } finally {
+          setTimeout(next, 0);
+        }
         for (const f of arrivals) f();
-        setTimeout(next, 0);
       } else {
         this.queue.push(job);
         void ensureSimplifier().then((s) => {
-          if (s) setTimeout(next, 0);
-          else this.scheduled = false;
+          if (s && !this.stopped) {
+            setTimeout(next, 0);
+            return;
+          }
+          // not loaded: what was asked for is asked again after the wait (failedUntil)
+          for (const j of this.queue.splice(0)) {
+            const e = this.cache.get(j.base);
+            if (e && e.state[j.level] === PENDING) e.state[j.level] = NONE;
+          }
+          this.scheduled = false;
         });
       }
     };
@@ -157,11 +187,13 @@ export class DraftMeshes {
     if (!e.positions) prepare(job.base, e);
     const k = job.level;
     const [kept, error] = s.simplify(e.triangles!, e.positions!, 3, 0, LEVEL_ERROR * 2 ** k, ['Prune']);
-    // the finer level this one must improve on: the finest made below it, else the full mesh
+    // what this level must improve on: the mesh drawn in its place until now, the nearest
+    // finer level made with a mesh of its own, else the full mesh
     let finer = job.base.faceCount;
     for (let j = k - 1; j >= 0; j--) {
-      if (e.state[j] === MADE) {
-        finer = e.meshes[j]?.faceCount ?? job.base.faceCount;
+      const m = e.meshes[j];
+      if (e.state[j] === MADE && m) {
+        finer = m.faceCount;
         break;
       }
     }
@@ -175,14 +207,17 @@ export class DraftMeshes {
 
 async function ensureSimplifier(): Promise<Simplifier | null> {
   if (simplifier) return simplifier;
-  if (failed) return null;
+  if (failed()) return null;
   loading ??= loadSimplifier();
   try {
     simplifier = await loading;
   } catch (e) {
-    // drawn whole from then on: a draft frame is slower, never wrong
-    failed = true;
-    console.warn(`x3d-svg: the mesh simplifier could not be loaded (${String(e)}); meshes are drawn whole while the camera moves`);
+    // drawn whole meanwhile: a draft frame is slower, never wrong
+    if (!failed()) {
+      failedUntil = Date.now() + RETRY_MS;
+      console.warn(`x3d-svg: the mesh simplifier could not be loaded (${String(e)}); meshes are drawn whole while the camera moves`);
+    }
+    loading = null;
     return null;
   }
   return simplifier;

@@ -348,6 +348,7 @@ export class Viewer {
     this.base = options.base ?? options.file;
     this.bound = bound;
     this.boundIndex = indexOf(state, bound);
+    this.renderer?.release();
     this.renderer = renderer;
     this.camera = camera;
     this.transition = null;
@@ -612,6 +613,7 @@ export class Viewer {
     this.destroyed = true;
     this.stopFaces();
     this.stopSimplified();
+    this.renderer?.release();
     this.workers.destroy();
     if (this.pending) cancelFrame(this.pending);
     if (this.partPending) cancelFrame(this.partPending);

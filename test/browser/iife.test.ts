@@ -32,6 +32,55 @@ afterAll(async () => {
   await site?.close();
 });
 
+/**
+ * Runs in a page with the bundle: a Viewer (in a worker or not) of a smooth
+ * lumpy ball of 5,000 triangles, dragged until a frame shows the mesh
+ * simplified (up to 20 s: the simplifier loads and makes its level
+ * meanwhile), then let go until full quality is back.
+ */
+async function dragLargeMesh(worker: boolean): Promise<{
+  full: number; draft: number; error: number; after: number; afterError: number; inWorker: boolean; loaded: number;
+}> {
+  const m = 64, n = 40, points: string[] = [], idx: string[] = [];
+  for (let i = 0; i <= n; i++) {
+    for (let j = 0; j < m; j++) {
+      const phi = (Math.PI * i) / n, th = (2 * Math.PI * j) / m, r = 2 * (1 + 0.08 * Math.sin(3 * th) * Math.sin(2 * phi));
+      points.push(`${r * Math.sin(phi) * Math.cos(th)} ${r * Math.cos(phi)} ${r * Math.sin(phi) * Math.sin(th)}`);
+    }
+  }
+  for (let i = 0; i < n; i++) {
+    for (let j = 0; j < m; j++) {
+      const a = i * m + j, b = i * m + ((j + 1) % m), c = b + m, d = a + m;
+      idx.push(`${a} ${b} ${c} -1 ${a} ${c} ${d} -1`);
+    }
+  }
+  const text = `<X3D><Scene><Viewpoint position="0 0 7"/><Shape><Appearance><Material/></Appearance><IndexedFaceSet creaseAngle="3" coordIndex="${idx.join(' ')}"><Coordinate point="${points.join(', ')}"/></IndexedFaceSet></Shape></Scene></X3D>`;
+  const api = (window as any).X3DSVG;
+  const frame = () => new Promise((r) => requestAnimationFrame(r));
+  const host = document.createElement('div');
+  document.body.append(host);
+  const v = new api.Viewer(host, { width: 480, height: 360, worker });
+  v.load(text);
+  for (let k = 0; k < 600 && !v.stats; k++) await frame();
+  const full = v.stats.drawn;
+  const fire = (type: string, x: number) => v.svg.dispatchEvent(new PointerEvent(type, { pointerId: 1, clientX: x, clientY: 180, bubbles: true, isPrimary: true }));
+  let x = 100;
+  fire('pointerdown', x);
+  const t0 = performance.now();
+  while (!(v.stats.simplifiedPx > 0) && performance.now() - t0 < 20_000) {
+    await frame();
+    fire('pointermove', x += 2);
+  }
+  const draft = v.stats.drawn, error = v.stats.simplifiedPx;
+  fire('pointerup', x);
+  for (let k = 0; k < 600 && (v.quality !== 0 || v.stats.simplifiedPx > 0); k++) await frame();
+  const result = { full, draft, error, after: v.stats.drawn, afterError: v.stats.simplifiedPx, inWorker: v.inWorker };
+  v.destroy();
+  host.remove();
+  const loaded = performance.getEntriesByType('resource').filter((e) => e.name.endsWith('/dist/x3d-svg.simplify.js')).length;
+  return { ...result, loaded };
+}
+
 describe('x3d-svg.iife.js in Chromium', () => {
   it('renders the seed scene into a live SVG, and dragging orbits it in place', async () => {
     const result = await page.evaluate(async () => {
@@ -172,54 +221,9 @@ describe('x3d-svg.iife.js in Chromium', () => {
   });
 
   it('draws a large mesh simplified while it is dragged (x3d-svg.simplify.js beside the bundle), in the page and in a worker, and whole when it stops', async () => {
-    const result = await page.evaluate(async () => {
-      // a smooth lumpy ball of 5,000 triangles
-      const m = 64, n = 40, points: string[] = [], idx: string[] = [];
-      for (let i = 0; i <= n; i++) {
-        for (let j = 0; j < m; j++) {
-          const phi = (Math.PI * i) / n, th = (2 * Math.PI * j) / m, r = 2 * (1 + 0.08 * Math.sin(3 * th) * Math.sin(2 * phi));
-          points.push(`${r * Math.sin(phi) * Math.cos(th)} ${r * Math.cos(phi)} ${r * Math.sin(phi) * Math.sin(th)}`);
-        }
-      }
-      for (let i = 0; i < n; i++) {
-        for (let j = 0; j < m; j++) {
-          const a = i * m + j, b = i * m + ((j + 1) % m), c = b + m, d = a + m;
-          idx.push(`${a} ${b} ${c} -1 ${a} ${c} ${d} -1`);
-        }
-      }
-      const text = `<X3D><Scene><Viewpoint position="0 0 7"/><Shape><Appearance><Material/></Appearance><IndexedFaceSet creaseAngle="3" coordIndex="${idx.join(' ')}"><Coordinate point="${points.join(', ')}"/></IndexedFaceSet></Shape></Scene></X3D>`;
-      const api = (window as any).X3DSVG;
-      const frame = () => new Promise((r) => requestAnimationFrame(r));
-      const out: Record<string, { full: number; draft: number; error: number; after: number; afterError: number; inWorker: boolean }> = {};
-      for (const worker of [false, true]) {
-        const host = document.createElement('div');
-        document.body.append(host);
-        const v = new api.Viewer(host, { width: 480, height: 360, worker });
-        v.load(text);
-        for (let k = 0; k < 600 && !v.stats; k++) await frame();
-        const full = v.stats.drawn;
-        const fire = (type: string, x: number) => v.svg.dispatchEvent(new PointerEvent(type, { pointerId: 1, clientX: x, clientY: 180, bubbles: true, isPrimary: true }));
-        let x = 100;
-        fire('pointerdown', x);
-        // drag until a frame shows the mesh simplified (the simplifier loads and makes its level meanwhile), up to 20 s
-        const t0 = performance.now();
-        while (!(v.stats.simplifiedPx > 0) && performance.now() - t0 < 20_000) {
-          await frame();
-          fire('pointermove', x += 2);
-        }
-        const draft = v.stats.drawn, error = v.stats.simplifiedPx;
-        fire('pointerup', x);
-        for (let k = 0; k < 600 && (v.quality !== 0 || v.stats.simplifiedPx > 0); k++) await frame();
-        out[String(worker)] = { full, draft, error, after: v.stats.drawn, afterError: v.stats.simplifiedPx, inWorker: v.inWorker };
-        v.destroy();
-        host.remove();
-      }
-      const loaded = performance.getEntriesByType('resource').filter((e) => e.name.endsWith('/dist/x3d-svg.simplify.js')).length;
-      return { out, loaded };
-    });
-    for (const worker of ['false', 'true']) {
-      const r = result.out[worker]!;
-      expect(r.inWorker).toBe(worker === 'true');
+    const out = { page: await page.evaluate(dragLargeMesh, false), worker: await page.evaluate(dragLargeMesh, true) };
+    for (const [name, r] of Object.entries(out)) {
+      expect(r.inWorker).toBe(name === 'worker');
       expect(r.error).toBeGreaterThan(0);
       expect(r.error).toBeLessThanOrEqual(8); // the coarsest draft level's tolerance, 16 × 0.5 px
       expect(r.draft).toBeLessThan(r.full / 2);
@@ -228,7 +232,7 @@ describe('x3d-svg.iife.js in Chromium', () => {
       expect(r.after).toBeGreaterThan(0.9 * r.full);
     }
     // fetched once by the page; the worker reads it with importScripts, which the page's resource list does not show
-    expect(result.loaded).toBe(1);
+    expect(out.worker.loaded).toBe(1);
   }, 90_000);
 
   it('draws the same polygons with object groups in two workers', async () => {
@@ -287,6 +291,11 @@ describe('x3d-svg.iife.js served from another origin', () => {
         return { inWorker: v.inWorker, shown: v.framesShown - before, messages };
       });
       expect(result).toEqual({ inWorker: true, shown: 1, messages: [] });
+      // the worker, started from a blob: URL, still finds the simplifier beside itself
+      const drag = await p.evaluate(dragLargeMesh, true);
+      expect(drag.inWorker).toBe(true);
+      expect(drag.error).toBeGreaterThan(0);
+      expect(drag.draft).toBeLessThan(drag.full / 2);
       expect(errors).toEqual([]);
       await p.close();
     } finally {
