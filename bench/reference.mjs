@@ -79,6 +79,9 @@ function differ(a, b) {
 
 // --held-out: only the scenes of bench/held-out, which the renderer was not tuned on (and --save: their pictures to test-output/held-out/)
 const HELD_OUT_ONLY = process.argv.includes('--held-out'), SAVE = process.argv.includes('--save');
+// --options='{"seamOverlap":0}': render options for x3d-svg's held-out pictures (to see what a setting does to the figures; not for --write)
+const OPTIONS = JSON.parse(process.argv.find((a) => a.startsWith('--options='))?.slice(10) ?? '{}');
+if (Object.keys(OPTIONS).length > 0 && process.argv.includes('--write')) throw new Error('--options is for looking, not for --write');
 const rows = [];
 for (const file of HELD_OUT_ONLY ? [] : SCENES) {
   await page.evaluate(async (url) => {
@@ -164,10 +167,10 @@ async function pictures(url, text) {
   }, url);
   await page.waitForTimeout(300);
   const xite = decode(await page.locator('#xite').screenshot());
-  await page.evaluate(async ([t, w, h]) => {
+  await page.evaluate(async ([t, w, h, o]) => {
     await X3DSVG.loadFonts(X3DSVG.parseX3D(t)); // a Text's face, fetched before the string is drawn
-    document.getElementById('ours').innerHTML = X3DSVG.renderToString(t, { width: w, height: h });
-  }, [text, W, H]);
+    document.getElementById('ours').innerHTML = X3DSVG.renderToString(t, { width: w, height: h, ...o });
+  }, [text, W, H, OPTIONS]);
   return { xite, ours: decode(await page.locator('#ours svg').screenshot()) };
 }
 
@@ -195,7 +198,7 @@ for (const file of HELD_OUT) {
   }
   held.push({
     file, d: differ(ours, xite), off: offBy(ours, xite, 20), area: cover(area.ours, area.xite),
-    oursExact: exact && cover(area.ours, exact), xiteExact: exact && cover(area.xite, exact),
+    oursExact: exact && cover(area.ours, exact), xiteExact: exact && cover(area.xite, exact), where: exact && whereDiffers(area.ours, exact),
   });
   if (SAVE) {
     for (const [name, rgba] of [['ours', ours], ['xite', xite]]) {
@@ -233,6 +236,25 @@ function alpha(onBlack, onWhite) {
     a[i] = Math.min(1, Math.max(0, 1 - d / (3 * 255)));
   }
   return a;
+}
+
+/**
+ * Where x3d-svg's coverage differs from the exact one, as shares of the area
+ * either covers (they add up to cover()): more or less than the exact
+ * coverage inside (pixels it covers whole), on the rim (pixels it covers in
+ * part) and outside.
+ */
+function whereDiffers(ours, exact) {
+  const parts = { overInside: 0, underInside: 0, overRim: 0, underRim: 0, overOutside: 0 };
+  let union = 0;
+  for (let i = 0; i < W * H; i++) {
+    const d = ours[i] - exact[i], where = exact[i] >= 0.999 ? 'Inside' : exact[i] <= 0.001 ? 'Outside' : 'Rim';
+    union += Math.max(ours[i], exact[i]);
+    if (d > 0) parts[`over${where}`] += d;
+    else if (where !== 'Outside') parts[`under${where}`] -= d;
+  }
+  for (const k of Object.keys(parts)) parts[k] = union ? parts[k] / union : 0;
+  return parts;
 }
 
 /** Covered area only one of two coverage maps has, as a share of the area either covers: Σ|a − b| / Σ max(a, b). */
@@ -400,8 +422,18 @@ const heldLines = [
   ...held.map((r) => `| ${r.file} | ${r.d.mean.toFixed(2)} | ${pct(r.off)} | ${pct(r.area)} | ${r.oursExact === null ? '—' : pct(r.oursExact)} | ${r.xiteExact === null ? '—' : pct(r.xiteExact)} |`),
   `| **mean** | **${mean((r) => r.d.mean).toFixed(2)}** | **${pct(mean((r) => r.off))}** | **${pct(mean((r) => r.area))}** | **${pct(meanOf('oursExact'))}** | **${pct(meanOf('xiteExact'))}** |`,
 ];
+// where x3d-svg's coverage differs from the exact silhouettes (--held-out only)
+const whereLines = [
+  '',
+  `Where x3d-svg's coverage differs from the exact one (shares of the area either covers; they add up to "x3d-svg vs exact")${Object.keys(OPTIONS).length ? `, with ${JSON.stringify(OPTIONS)}` : ''}:`,
+  'inside: pixels the exact silhouette covers whole; rim: pixels it covers in part; outside: pixels it does not cover.',
+  '',
+  '| scene | more inside | less inside | more on the rim | less on the rim | more outside |',
+  '|---|---:|---:|---:|---:|---:|',
+  ...held.filter((r) => r.where).map((r) => `| ${r.file} | ${pct(r.where.overInside)} | ${pct(r.where.underInside)} | ${pct(r.where.overRim)} | ${pct(r.where.underRim)} | ${pct(r.where.overOutside)} |`),
+];
 if (HELD_OUT_ONLY) {
-  console.log([lines[0], '', ...heldLines].join('\n'));
+  console.log([lines[0], '', ...heldLines, ...whereLines].join('\n'));
   process.exit(process.exitCode ?? 0);
 }
 lines.push('', ...heldLines);
