@@ -191,6 +191,7 @@ export class Renderer {
     // before the frame is begun, so a view past maxPolygons leaves the last frame whole
     const culled = this.chooseMeshes();
     frame.begin(width, height);
+    frame.overlap = this.faces.overlap;
     // 4. sky: the Background behind everything
     const bg = scene.background;
     if (bg && this.options.backdrop) {

@@ -61,6 +61,7 @@ export type ToWorker = LoadMessage | FrameRequest;
 export interface PackedFrame {
   width: number;
   height: number;
+  overlap: number;
   count: number;
   patterns: number;
   xy: Float64Array<ArrayBuffer>;
@@ -120,7 +121,7 @@ function unpackStrokes(p: PackedStrokes, into: Strokes): void {
 export function packFrame(f: Frame): { packed: PackedFrame; transfer: ArrayBuffer[] } {
   const n = f.count, v = f.start[n]!;
   const packed: PackedFrame = {
-    width: f.width, height: f.height, count: n, patterns: f.patterns,
+    width: f.width, height: f.height, overlap: f.overlap, count: n, patterns: f.patterns,
     xy: f.xy.slice(0, v * 2), start: f.start.slice(0, n + 1), color: f.color.slice(0, n), paint: f.paint.slice(0, n),
     pattern: f.pattern.slice(0, n), patternStyle: f.patternStyle.slice(0, f.patterns), patternColor: f.patternColor.slice(0, f.patterns),
     gradient: f.gradient.slice(0, n * 4), stops: f.stops.slice(0, n * 2), gradientKey: f.gradientKey.slice(0, n), alpha: f.alpha.slice(0, n), depth: f.depth.slice(0, n),
@@ -169,6 +170,7 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
   into.followStart[0] = 0;
   into.width = parts[0]!.width;
   into.height = parts[0]!.height;
+  into.overlap = parts[0]!.overlap;
   into.patterns = 0;
   // the first group draws the sky and ground
   into.backdropAlpha = parts[0]!.backdropAlpha;
@@ -245,6 +247,7 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
 /** A Frame made of the arrays that came back (its arrays are the packed ones). */
 export function unpackFrame(p: PackedFrame, into = new Frame()): Frame {
   into.width = p.width;
+  into.overlap = p.overlap;
   into.height = p.height;
   into.count = p.count;
   into.patterns = p.patterns;

@@ -23,9 +23,18 @@
  * separating axis theorem, with the polygons' own edges as the axes: a
  * gap along any axis proves them apart, whatever their shape, and for
  * convex ones some edge always shows it). Polygons that only touch, as
- * neighbouring faces of a mesh along their shared edge, are apart; where
- * the seam overlap makes one reach under its neighbour they overlap, so
- * that order is kept too (or both are in one batch). The earlier polygons a polygon is tested
+ * neighbouring faces of a mesh along their shared edge, are apart. The
+ * seam overlap makes a face reach under its neighbour by Frame.overlap
+ * pixels (both ways where the colour runs on across the edge), so two
+ * polygons of one shape whose fills differ by NEAR steps at most count as
+ * apart when some axis shows them reaching into each other by less than
+ * twice that: painted in either order, such a pair differs only within
+ * that band along where they meet, where one of them covers the other's
+ * seam strip or the other way round, by NEAR steps at most. Polygons of
+ * different shapes, or of fills further apart, are tested exactly (an
+ * occluding edge, or a crease between faces of different light, stays
+ * where the draw order puts it). bench/batching.mjs measures what this
+ * does to the picture. The earlier polygons a polygon is tested
  * against come from the cells of a grid over the picture that its box
  * touches; a cell lists its latest LIST_CAP polygons, and of the older ones
  * only their latest batch, which then bounds every later polygon there (in
@@ -56,6 +65,13 @@ const MIN_CELL_PX = 2;
 const LIST_CAP = 24;
 /** How far (px) two polygons may reach into each other along a separating axis and still count as apart: rounding. */
 const TOUCH = 1e-4;
+/**
+ * Polygons of one shape may be painted either way round within the seam
+ * strips' reach only when their fills differ by at most this many steps
+ * of 255 in each channel: the band where they meet then shows a colour
+ * that close to the one the draw order gives.
+ */
+export const NEAR = 8;
 export class Batches {
   /** Batches this frame, in paint order. */
   count = 0;
@@ -97,7 +113,9 @@ export class Batches {
   /** Gathers frame's polygons, in frame.order from position `from` on, into batches. */
   build(frame: Frame, from = 0): void {
     const n = frame.count, order = frame.order, group = frame.group, xy = frame.xy, start = frame.start;
-    const paint = frame.paint, color = frame.color, pattern = frame.pattern, alpha = frame.alpha, layer = frame.layer;
+    const paint = frame.paint, color = frame.color, pattern = frame.pattern, alpha = frame.alpha, layer = frame.layer, shape = frame.shape;
+    // how far two polygons of one shape may reach into each other and still count as apart (see above)
+    const strip = 2 * Math.max(0, frame.overlap) + TOUCH;
     const followStart = frame.followStart, follows = frame.follows, keys = frame.gradientKey;
     this.batchOf = grow(this.batchOf, n);
     this.bound = grow(this.bound, n);
@@ -203,7 +221,12 @@ export class Batches {
                 tested[at] = u;
                 const ob = at * 4;
                 if (boxes[ob]! > x1 || boxes[ob + 2]! < x0 || boxes[ob + 1]! > y1 || boxes[ob + 3]! < y0) continue;
-                if (!apart(xy, start, p, order[at]!) && !apart(xy, start, order[at]!, p)) { blocked = true; break scan; }
+                // within the seam strips' reach, a polygon of its own shape in a later batch may be painted
+                // before it; one in the very batch it would join may not (one path blends a see-through
+                // fill once and cancels opposite windings where the two meet)
+                const q = order[at]!;
+                const slack = shape[q] === shape[p] && ring[slot + 1] !== latest + 1 && near(color[p]!, color[q]!) ? strip : TOUCH;
+                if (!apart(xy, start, p, q, slack) && !apart(xy, start, q, p, slack)) { blocked = true; break scan; }
               }
             }
           }
@@ -293,6 +316,11 @@ export class Batches {
 
 }
 
+/** Two fills (0xRRGGBB; a gradient's mean colour) within NEAR steps of 255 in every channel. */
+function near(a: number, b: number): boolean {
+  return Math.abs((a >>> 16) - (b >>> 16)) <= NEAR && Math.abs(((a >>> 8) & 255) - ((b >>> 8) & 255)) <= NEAR && Math.abs((a & 255) - (b & 255)) <= NEAR;
+}
+
 /** What a polygon is painted with: its colour, its pattern, or the gradient it shares (see Frame.gradientKey). */
 function paintKey(kind: number, color: number, pattern: number, key: number): number {
   return kind === 2 ? 0x1000000 + pattern : kind === 1 ? 0x2000000 + key : color;
@@ -308,7 +336,7 @@ function alphaKey(layer: number, alpha: number): number {
  * (within TOUCH): a line between them. Either winding: the outer side is
  * the one away from p's other corners.
  */
-function apart(xy: Float64Array, start: Uint32Array, p: number, q: number): boolean {
+function apart(xy: Float64Array, start: Uint32Array, p: number, q: number, slack: number): boolean {
   const a = start[p]!, b = start[p + 1]!, qa = start[q]!, qb = start[q + 1]!;
   for (let k = a; k < b; k++) {
     const m = k + 1 < b ? k + 1 : a;
@@ -330,7 +358,7 @@ function apart(xy: Float64Array, start: Uint32Array, p: number, q: number): bool
       if (t < qMin) qMin = t;
       if (t > qMax) qMax = t;
     }
-    if (qMin >= pMax - TOUCH || qMax <= pMin + TOUCH) return true;
+    if (qMin >= pMax - slack || qMax <= pMin + slack) return true;
   }
   return false;
 }

@@ -76,6 +76,11 @@ export function emptyStats(): FrameStats {
 export class Frame {
   width = 0;
   height = 0;
+  /**
+   * The seam overlap the faces were drawn with, in pixels (RenderOptions.seamOverlap;
+   * 0 for none): how far a polygon may reach under a neighbour of its surface.
+   */
+  overlap = 0;
   /** Polygons written this frame. */
   count = 0;
   /** Screen vertices, x y pairs; polygon p owns [start[p], start[p+1]). */

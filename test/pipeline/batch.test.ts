@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { Batches } from '../../src/pipeline/batch.js';
+import { Batches, NEAR } from '../../src/pipeline/batch.js';
 import { Frame } from '../../src/pipeline/frame.js';
 import { mergeFrames, packFrame } from '../../src/parallel/protocol.js';
 import type { RenderOptions } from '../../src/options.js';
@@ -85,10 +85,40 @@ function checkFrame(f: Frame, batches: Batches): void {
   const ids = new Map<string, number>();
   const drawn = layers(f, f.order.subarray(0, f.count), ids).out;
   const batched = layers(f, batches.members.subarray(0, f.count), ids, batches);
-  let differ = 0;
-  for (let i = 0; i < drawn.length; i++) if (drawn[i] !== batched.out[i]) differ++;
-  expect(differ).toBe(0);
+  // Where the two orders paint a sample differently, every pair of polygons over it that the
+  // batches paint the other way round is of one shape, of fills within NEAR steps, and the
+  // sample lies within the seam strips' reach (twice Frame.overlap) of where one of the two ends.
+  const strip = 2 * f.overlap + 1e-3;
+  const atDrawn = new Int32Array(f.count), atBatched = new Int32Array(f.count);
+  for (let k = 0; k < f.count; k++) { atDrawn[f.order[k]!] = k; atBatched[batches.members[k]!] = k; }
+  let wrong = 0;
+  for (let i = 0; i < drawn.length; i++) {
+    if (drawn[i] === batched.out[i]) continue;
+    const x = (i % W) + 0.5, y = Math.floor(i / W) + 0.5, over: number[] = [];
+    for (let p = 0; p < f.count; p++) if (inside(f, p, x, y)) over.push(p);
+    for (const a of over) {
+      for (const b of over) {
+        if (atDrawn[a]! >= atDrawn[b]! || atBatched[a]! < atBatched[b]!) continue;
+        const step = (k: number): number => Math.abs(((f.color[a]! >>> k) & 255) - ((f.color[b]! >>> k) & 255));
+        if (f.shape[a] !== f.shape[b] || Math.max(step(16), step(8), step(0)) > NEAR
+          || Math.min(edgeDistance(f, a, x, y), edgeDistance(f, b, x, y)) > strip) wrong++;
+      }
+    }
+  }
+  expect(wrong).toBe(0);
   expect(batched.twice).toBe(0);
+}
+
+/** Distance from (x, y) to polygon p's outline, in pixels. */
+function edgeDistance(f: Frame, p: number, x: number, y: number): number {
+  let best = Infinity;
+  const a = f.start[p]!, b = f.start[p + 1]!;
+  for (let i = a, j = b - 1; i < b; j = i++) {
+    const x0 = f.xy[j * 2]!, y0 = f.xy[j * 2 + 1]!, dx = f.xy[i * 2]! - x0, dy = f.xy[i * 2 + 1]! - y0;
+    const t = Math.max(0, Math.min(1, ((x - x0) * dx + (y - y0) * dy) / (dx * dx + dy * dy || 1)));
+    best = Math.min(best, Math.hypot(x - x0 - t * dx, y - y0 - t * dy));
+  }
+  return best;
 }
 
 /** Renders the scene along a short orbit and checks each frame's batches against its draw order. */
