@@ -22,8 +22,9 @@
  * The simplifier works on positions: a mesh's vertices are split where its
  * normals crease (flat faces each have their own), which it would take for
  * seams it may not collapse across. So vertices are merged by place (and by
- * colour, where the mesh has colours: a colour boundary stays a seam), and
- * the draft frames shade flat, from the faces' planes.
+ * colour, where the mesh has colours: a colour boundary stays a seam) for
+ * the simplifier, and split again by normal in the mesh it gives
+ * (meshOfTriangles); the draft frames shade flat, from the faces' planes.
  */
 
 import { MeshBuilder, type Mesh } from '../geometry/mesh.js';
@@ -41,10 +42,11 @@ const WORTH = 0.85;
 const NONE = 0, PENDING = 1, MADE = 2;
 
 interface Levels {
-  /** The simplifier's input: merged vertices' positions, the faces as triangles of them, and each merged vertex's first vertex. */
+  /** The simplifier's input: merged vertices' positions and the faces as triangles of them; each merged vertex's own vertices, members[memberStart[i] .. memberStart[i + 1]). */
   positions: Float32Array | null;
   triangles: Uint32Array | null;
-  first: Uint32Array | null;
+  memberStart: Uint32Array | null;
+  members: Uint32Array | null;
   /** The mesh's extent, as the simplifier measures it (its errors are relative to it). */
   scale: number;
   state: Uint8Array;
@@ -200,7 +202,7 @@ export class DraftMeshes {
     const faces = kept.length / 3;
     e.state[k] = MADE;
     e.errors[k] = error;
-    const m = e.meshes[k] = faces > 0 && faces <= WORTH * finer ? meshOfTriangles(job.base, e.first!, kept) : null;
+    const m = e.meshes[k] = faces > 0 && faces <= WORTH * finer ? meshOfTriangles(job.base, e, kept) : null;
     if (m && this.made) this.made(job.base, m);
   }
 }
@@ -234,7 +236,7 @@ function levelsOf(m: Mesh): Levels {
     if (z < z0) z0 = z; if (z > z1) z1 = z;
   }
   return {
-    positions: null, triangles: null, first: null,
+    positions: null, triangles: null, memberStart: null, members: null,
     scale: Math.max(x1 - x0, y1 - y0, z1 - z0, 0),
     state: new Uint8Array(LEVEL_COUNT), meshes: new Array<Mesh | null>(LEVEL_COUNT).fill(null), errors: new Float64Array(LEVEL_COUNT),
   };
@@ -283,26 +285,51 @@ function prepare(m: Mesh, e: Levels): void {
       triangles[t++] = merged[m.indices[k + 1]!]!;
     }
   }
+  // each merged vertex's own vertices (counting sort by merged id)
+  const memberStart = new Uint32Array(first.length + 1), members = new Uint32Array(n);
+  for (let v = 0; v < n; v++) memberStart[merged[v]! + 1]!++;
+  for (let i = 0; i < first.length; i++) memberStart[i + 1]! += memberStart[i]!;
+  const fill = memberStart.slice(0, first.length);
+  for (let v = 0; v < n; v++) members[fill[merged[v]!]!++] = v;
   e.positions = positions;
   e.triangles = triangles;
-  e.first = Uint32Array.from(first);
+  e.memberStart = memberStart;
+  e.members = members;
 }
 
-/** A mesh of the triangles the simplifier kept, each merged vertex drawn as the first of the base's vertices merged into it. */
-function meshOfTriangles(base: Mesh, first: Uint32Array, kept: Uint32Array): Mesh {
-  const b = new MeshBuilder(), made = new Int32Array(first.length).fill(-1);
-  const p = base.positions, nrm = base.normals, col = base.colors;
+/**
+ * A mesh of the triangles the simplifier kept. A merged vertex stands for
+ * the base's vertices at its place (one per side of a crease, or per face
+ * of a flat-faced mesh); each corner of a kept triangle is the one whose
+ * normal is nearest the triangle's own, so faces on one side of a crease
+ * share vertices and faces across it do not, as in the base: the crease
+ * stays a crease (the drawing styles' outlines follow it), and the draft
+ * mesh's normals are the base's.
+ */
+function meshOfTriangles(base: Mesh, e: Levels, kept: Uint32Array): Mesh {
+  const b = new MeshBuilder(), made = new Int32Array(base.vertexCount).fill(-1);
+  const p = base.positions, nrm = base.normals, col = base.colors, start = e.memberStart!, members = e.members!;
   const corner = [0, 0, 0];
   for (let t = 0; t < kept.length; t += 3) {
-    for (let c = 0; c < 3; c++) {
-      const id = kept[t + c]!;
-      if (made[id]! < 0) {
-        const v = first[id]! * 3;
-        made[id] = col
+    // the triangle's normal (unnormalised: only its direction is compared)
+    const a = members[start[kept[t]!]!]! * 3, bb = members[start[kept[t + 1]!]!]! * 3, c = members[start[kept[t + 2]!]!]! * 3;
+    const ux = p[bb]! - p[a]!, uy = p[bb + 1]! - p[a + 1]!, uz = p[bb + 2]! - p[a + 2]!;
+    const vx = p[c]! - p[a]!, vy = p[c + 1]! - p[a + 1]!, vz = p[c + 2]! - p[a + 2]!;
+    const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+    for (let k = 0; k < 3; k++) {
+      const id = kept[t + k]!;
+      let best = members[start[id]!]!, score = -Infinity;
+      for (let m = start[id]!; m < start[id + 1]!; m++) {
+        const w = members[m]! * 3, d = nrm[w]! * nx + nrm[w + 1]! * ny + nrm[w + 2]! * nz;
+        if (d > score) { score = d; best = members[m]!; }
+      }
+      if (made[best]! < 0) {
+        const v = best * 3;
+        made[best] = col
           ? b.coloredVertex(p[v]!, p[v + 1]!, p[v + 2]!, nrm[v]!, nrm[v + 1]!, nrm[v + 2]!, col[v]!, col[v + 1]!, col[v + 2]!)
           : b.vertex(p[v]!, p[v + 1]!, p[v + 2]!, nrm[v]!, nrm[v + 1]!, nrm[v + 2]!);
       }
-      corner[c] = made[id]!;
+      corner[k] = made[best]!;
     }
     b.face(corner);
   }

@@ -14,17 +14,23 @@ function blob(m: number, n: number, options: { flat?: boolean; colour?: (x: numb
     return [r * Math.sin(phi) * Math.cos(th), r * Math.cos(phi), r * Math.sin(phi) * Math.sin(th)];
   };
   const shared = new Map<string, number>();
-  /** Corner (i, j) of a face coloured `c`: shared with the faces around it unless `flat`. */
-  const vertex = (i: number, j: number, c: number[] | undefined): number => {
+  /** Corner (i, j) of a face coloured `c`: shared with the faces around it unless `flat`, where it has the face's normal. */
+  const vertex = (i: number, j: number, c: number[] | undefined, normal: number[]): number => {
     const [x, y, z] = at(i, j) as [number, number, number];
-    const make = (): number => c ? b.coloredVertex(x, y, z, x, y, z, c[0]!, c[1]!, c[2]!) : b.vertex(x, y, z, x, y, z);
+    const [nx, ny, nz] = options.flat ? normal as [number, number, number] : [x, y, z];
+    const make = (): number => c ? b.coloredVertex(x, y, z, nx, ny, nz, c[0]!, c[1]!, c[2]!) : b.vertex(x, y, z, nx, ny, nz);
     if (options.flat) return make();
     const k = `${i === 0 ? 0 : i === n ? n : `${i},${j % m}`} ${String(c)}`;
     let v = shared.get(k);
     if (v === undefined) shared.set(k, v = make());
     return v;
   };
-  const face = (corners: number[][], c: number[] | undefined): void => b.face(corners.map(([i, j]) => vertex(i!, j!, c)));
+  const face = (corners: number[][], c: number[] | undefined): void => {
+    const [p, q, r] = corners.map(([i, j]) => at(i!, j!)) as [number[], number[], number[]];
+    const u = [q[0]! - p[0]!, q[1]! - p[1]!, q[2]! - p[2]!], v = [r[0]! - p[0]!, r[1]! - p[1]!, r[2]! - p[2]!];
+    const n = [u[1]! * v[2]! - u[2]! * v[1]!, u[2]! * v[0]! - u[0]! * v[2]!, u[0]! * v[1]! - u[1]! * v[0]!];
+    b.face(corners.map(([i, j]) => vertex(i!, j!, c, n)));
+  };
   for (let i = 0; i < n; i++) {
     for (let j = 0; j < m; j++) {
       const c = options.colour?.(...(at(i + 0.5, j + 0.5) as [number, number, number]));
@@ -123,6 +129,30 @@ describe('meshes simplified for draft frames', () => {
     const a = drafts.meshFor(smooth, 100, 2).faceCount, b = drafts.meshFor(flat, 100, 2).faceCount;
     expect(b).toBeLessThan(flat.faceCount / 3);
     expect(Math.abs(a - b)).toBeLessThan(0.2 * a);
+  });
+
+  it('keeps creases where the mesh has them: a smooth mesh stays smooth, a flat-faced one creased at every edge', async () => {
+    const smooth = blob(64, 40), flat = blob(64, 40, { flat: true }), drafts = new DraftMeshes();
+    const sharedShare = (m: Mesh): number => {
+      let shared = 0, inner = 0;
+      for (let k = 0; k < m.neighbors.length; k++) {
+        if (m.neighbors[k]! < 0) continue;
+        inner++;
+        if (m.sharedEdges[k] === 1) shared++;
+      }
+      return shared / inner;
+    };
+    drafts.meshFor(smooth, 100, 2);
+    drafts.meshFor(flat, 100, 2);
+    await drafts.settle();
+    const a = drafts.meshFor(smooth, 100, 2), b = drafts.meshFor(flat, 100, 2);
+    expect(a).not.toBe(smooth);
+    expect(b).not.toBe(flat);
+    expect(sharedShare(smooth)).toBe(1);
+    expect(sharedShare(a)).toBeGreaterThan(0.99);
+    expect(sharedShare(flat)).toBe(0);
+    // most edges stay creases; faces whose normals both come nearest one face of the base share its vertices
+    expect(sharedShare(b)).toBeLessThan(0.25);
   });
 
   it('keeps a boundary between colours: no simplified face spans two', async () => {
