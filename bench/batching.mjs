@@ -2,8 +2,10 @@
 // each scene drawn by a Viewer (the DOM writer, polygons of one paint that
 // may be painted in any order among themselves in one <path>; within the
 // seam strips' reach, two polygons of one shape may be painted either way
-// round: pipeline/batch.ts) and by renderToString (one element per polygon,
-// in draw order), same size and camera, both screenshotted. The elements
+// round: pipeline/batch.ts) and by renderToString (an element per polygon in
+// draw order, but one <path> for a run that cannot overlap itself or a
+// gradient patch), same size and camera, both screenshotted. The difference
+// includes what drawing a batch as one path changes at anti-aliased edges. The elements
 // each writes beside the difference between the two pictures: mean |ΔRGB|
 // (0–255) over pixels either covers, and the share of those off by more
 // than 20. Shipped defaults and flat shading.
@@ -54,8 +56,10 @@ for (const scene of SCENES) {
       const v = new window.X3DSVG.Viewer(host, { width: w, height: h, adaptive: false, background: '#000', ...options });
       v.load(text);
       await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-      document.getElementById('string').innerHTML = window.X3DSVG.renderToString(text, { width: w, height: h, background: '#000', ...options });
-      const s = { drawn: v.stats.drawn, elements: v.stats.elements };
+      const svg = window.X3DSVG.renderToString(text, { width: w, height: h, background: '#000', ...options });
+      document.getElementById('string').innerHTML = svg;
+      // the document's polygon elements: one per polygon, but a run that cannot overlap itself or a patch is one <path>
+      const s = { drawn: v.stats.drawn, elements: v.stats.elements, documentElements: (svg.match(/<(polygon|path)\b/g) ?? []).length };
       window.lastViewer = v;
       return s;
     }, [scene.text, mode.options, W, H]);
@@ -71,12 +75,12 @@ await close();
 
 const lines = [
   `${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}; headless Chromium ${version}; ${W} × ${H}, the scene's first Viewpoint.`,
-  'Live picture (a Viewer: batched paths) against the same frame as a document (renderToString: an element per polygon, in draw order), both in Chromium.',
+  'Live picture (a Viewer: batched paths) against the same frame as a document (renderToString: an element per polygon in draw order, one path per run that cannot overlap itself or per gradient patch), both in Chromium.',
   'Mean |ΔRGB| (0–255) over the pixels either picture covers; off by > 20: the share of those pixels off by more than 20.',
   '',
   '| scene | shading | polygons | elements, live | elements, document | mean |Δ| | off by > 20 |',
   '|---|---|---:|---:|---:|---:|---:|',
-  ...rows.map((r) => `| ${r.scene} | ${r.mode} | ${r.drawn} | ${r.elements} | ${r.drawn} | ${r.mean.toFixed(2)} | ${(r.off * 100).toFixed(2)} % |`),
+  ...rows.map((r) => `| ${r.scene} | ${r.mode} | ${r.drawn} | ${r.elements} | ${r.documentElements} | ${r.mean.toFixed(2)} | ${(r.off * 100).toFixed(2)} % |`),
 ];
 const text = lines.join('\n');
 console.log(text);

@@ -26,15 +26,18 @@
  * neighbouring faces of a mesh along their shared edge, are apart. The
  * seam overlap makes a face reach under its neighbour by Frame.overlap
  * pixels (both ways where the colour runs on across the edge), so two
- * polygons of one shape whose fills differ by NEAR steps at most count as
- * apart when some axis shows them reaching into each other by less than
- * twice that: painted in either order, such a pair differs only within
- * that band along where they meet, where one of them covers the other's
+ * flat-filled polygons of one shape whose fills differ by NEAR steps at
+ * most count as apart when some axis shows them reaching into each other
+ * by less than twice that (at most MAX_STRIP), each reaching out of that
+ * band on its own side: painted in either order, such a pair differs only
+ * within the band where they meet, where one of them covers the other's
  * seam strip or the other way round, by NEAR steps at most. Polygons of
- * different shapes, or of fills further apart, are tested exactly (an
- * occluding edge, or a crease between faces of different light, stays
- * where the draw order puts it). bench/batching.mjs measures what this
- * does to the picture. The earlier polygons a polygon is tested
+ * different shapes, gradients, polygons thinner than the band, and fills
+ * further apart are tested exactly (an occluding edge, or a crease
+ * between faces of different light, stays where the draw order puts it).
+ * The seam strips of a convex body's faces (a group run, below) keep
+ * their order through Frame.follows. bench/batching.mjs measures the
+ * batched picture against the document. The earlier polygons a polygon is tested
  * against come from the cells of a grid over the picture that its box
  * touches; a cell lists its latest LIST_CAP polygons, and of the older ones
  * only their latest batch, which then bounds every later polygon there (in
@@ -72,6 +75,8 @@ const TOUCH = 1e-4;
  * that close to the one the draw order gives.
  */
 export const NEAR = 8;
+/** The widest band (px) in which two polygons may be painted either way round, whatever the seam overlap. */
+const MAX_STRIP = 1;
 export class Batches {
   /** Batches this frame, in paint order. */
   count = 0;
@@ -115,7 +120,7 @@ export class Batches {
     const n = frame.count, order = frame.order, group = frame.group, xy = frame.xy, start = frame.start;
     const paint = frame.paint, color = frame.color, pattern = frame.pattern, alpha = frame.alpha, layer = frame.layer, shape = frame.shape;
     // how far two polygons of one shape may reach into each other and still count as apart (see above)
-    const strip = 2 * Math.max(0, frame.overlap) + TOUCH;
+    const strip = Math.min(MAX_STRIP, 2 * Math.max(0, frame.overlap)) + TOUCH;
     const followStart = frame.followStart, follows = frame.follows, keys = frame.gradientKey;
     this.batchOf = grow(this.batchOf, n);
     this.bound = grow(this.bound, n);
@@ -224,8 +229,10 @@ export class Batches {
                 // within the seam strips' reach, a polygon of its own shape in a later batch may be painted
                 // before it; one in the very batch it would join may not (one path blends a see-through
                 // fill once and cancels opposite windings where the two meet)
+                // (flat fills only: a gradient's colour at the edge is not its mean; and not the sky's, shape −1)
                 const q = order[at]!;
-                const slack = shape[q] === shape[p] && ring[slot + 1] !== latest + 1 && near(color[p]!, color[q]!) ? strip : TOUCH;
+                const slack = shape[q] === shape[p] && shape[p]! >= 0 && kind === 0 && paint[q] === 0
+                  && ring[slot + 1] !== latest + 1 && near(color[p]!, color[q]!) ? strip : TOUCH;
                 if (!apart(xy, start, p, q, slack) && !apart(xy, start, q, p, slack)) { blocked = true; break scan; }
               }
             }
@@ -358,7 +365,10 @@ function apart(xy: Float64Array, start: Uint32Array, p: number, q: number, slack
       if (t < qMin) qMin = t;
       if (t > qMax) qMax = t;
     }
-    if (qMin >= pMax - slack || qMax <= pMin + slack) return true;
+    if (qMin >= pMax - TOUCH || qMax <= pMin + TOUCH) return true;
+    // reaching into each other by less than the slack, each reaching out of the band on its own side:
+    // neither lies within the band whole (a sliver, an edge-on face), so the band is where they meet
+    if (slack > TOUCH && pMax - pMin > slack && qMax - qMin > slack && (qMin >= pMax - slack || qMax <= pMin + slack)) return true;
   }
   return false;
 }

@@ -88,7 +88,7 @@ function checkFrame(f: Frame, batches: Batches): void {
   // Where the two orders paint a sample differently, every pair of polygons over it that the
   // batches paint the other way round is of one shape, of fills within NEAR steps, and the
   // sample lies within the seam strips' reach (twice Frame.overlap) of where one of the two ends.
-  const strip = 2 * f.overlap + 1e-3;
+  const strip = Math.min(1, 2 * f.overlap) + 1e-3;
   const atDrawn = new Int32Array(f.count), atBatched = new Int32Array(f.count);
   for (let k = 0; k < f.count; k++) { atDrawn[f.order[k]!] = k; atBatched[batches.members[k]!] = k; }
   let wrong = 0;
@@ -100,7 +100,7 @@ function checkFrame(f: Frame, batches: Batches): void {
       for (const b of over) {
         if (atDrawn[a]! >= atDrawn[b]! || atBatched[a]! < atBatched[b]!) continue;
         const step = (k: number): number => Math.abs(((f.color[a]! >>> k) & 255) - ((f.color[b]! >>> k) & 255));
-        if (f.shape[a] !== f.shape[b] || Math.max(step(16), step(8), step(0)) > NEAR
+        if (f.shape[a] !== f.shape[b] || f.shape[a]! < 0 || f.paint[a] !== 0 || f.paint[b] !== 0 || Math.max(step(16), step(8), step(0)) > NEAR
           || Math.min(edgeDistance(f, a, x, y), edgeDistance(f, b, x, y)) > strip) wrong++;
       }
     }
@@ -168,6 +168,35 @@ describe('Batches', () => {
       const r = check(scene, options);
       expect(r.polygons).toBeGreaterThan(100);
     }
+  });
+
+  it('paints faces of one mesh either way round where only their seam strips meet, and no more', () => {
+    // a lumpy ball as an IndexedFaceSet, flat-shaded with the seam overlap: neighbours' fills a few steps apart
+    const m = 24, n = 12, points: string[] = [], idx: string[] = [];
+    for (let i = 0; i <= n; i++) {
+      for (let j = 0; j < m; j++) {
+        const phi = (Math.PI * i) / n, th = (2 * Math.PI * j) / m, r = 1.6 * (1 + 0.06 * Math.sin(3 * th) * Math.sin(2 * phi));
+        points.push(`${(r * Math.sin(phi) * Math.cos(th)).toFixed(4)} ${(r * Math.cos(phi)).toFixed(4)} ${(r * Math.sin(phi) * Math.sin(th)).toFixed(4)}`);
+      }
+    }
+    for (let i = 0; i < n; i++) {
+      for (let j = 0; j < m; j++) {
+        const a = i * m + j, b = i * m + ((j + 1) % m), c = b + m, d = a + m;
+        idx.push(`${a} ${b} ${c} -1 ${a} ${c} ${d} -1`);
+      }
+    }
+    const scene = `<Shape><Appearance><Material diffuseColor="0.8 0.7 0.5"/></Appearance><IndexedFaceSet creaseAngle="0" coordIndex="${idx.join(' ')}"><Coordinate point="${points.join(', ')}"/></IndexedFaceSet></Shape>`;
+    const state = new SceneState(parseXml(x3d(scene)));
+    const renderer = new Renderer(state, { shading: 'flat' }), camera = cameraFor(state), batches = new Batches();
+    renderer.render(camera, W, H);
+    const f = renderer.frame;
+    expect(f.overlap).toBe(0.5);
+    checkFrame(f, batches);
+    const relaxed = batches.count;
+    // the same frame with no band to reorder in: every overlap kept in order
+    f.overlap = 0;
+    batches.build(f);
+    expect(relaxed).toBeLessThan(batches.count);
   });
 
   it('keeps a mesh that is not convex in order (an L-shaped IndexedFaceSet, folded over itself from some views)', () => {
