@@ -54,3 +54,16 @@ export function keysSentence(help = false): string {
   return 'Drag to turn, scroll or pinch to zoom; arrow keys turn, + and − zoom, Home resets, Page Up and Page Down change Viewpoint, A shows all'
     + (help ? ', ? lists the keys.' : '.');
 }
+
+/**
+ * The picture's description for assistive technology: the WorldInfo
+ * title's info, the Viewpoints by name and, where the reader navigates,
+ * the keys.
+ */
+export function sceneDescription(info: readonly string[], viewpoints: readonly string[], interactive: boolean): string {
+  const parts: string[] = [];
+  if (info.length) parts.push(info.join(' '));
+  if (viewpoints.length) parts.push(`Viewpoints: ${viewpoints.join(', ')}.`);
+  if (interactive) parts.push(keysSentence());
+  return parts.join(' ');
+}

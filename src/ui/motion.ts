@@ -7,6 +7,7 @@
 import { now } from '../base/clock.js';
 import { DRAFT_LEVELS, type Renderer } from '../render.js';
 import { AdaptiveQuality } from './adaptive.js';
+import { onSimplified } from '../tessellate/simplify.js';
 
 /** A motion has stopped when the camera has not changed for this long. */
 export const SETTLE_MS = 150;
@@ -31,8 +32,18 @@ export class Motion {
   /** A draft frame has been drawn and not yet timed. */
   private inFlight = false;
 
+  private readonly stopSimplified: () => void;
+
   /** `enabled` false: every frame at full quality (ViewerOptions.adaptive). */
-  constructor(private readonly host: MotionHost, private readonly enabled: boolean) {}
+  constructor(private readonly host: MotionHost, private readonly enabled: boolean) {
+    // a coarser mesh made for the moving camera: the draft frames draw it from now on
+    this.stopSimplified = onSimplified(() => {
+      const r = host.renderer;
+      if (!r || r.draft === 0) return;
+      r.invalidate();
+      host.requestRender();
+    });
+  }
 
   /** The camera is moving: draw drafts until it has been still for SETTLE_MS. */
   moved(): void {
@@ -47,9 +58,16 @@ export class Motion {
     this.host.requestRender();
   }
 
-  /** A scene's first picture took `ms`: where its first motion starts (AdaptiveQuality.loaded). */
-  loaded(ms: number): void {
-    if (this.enabled) this.adaptive.loaded(ms);
+  /**
+   * A scene's first picture took `ms`: where its first motion starts
+   * (AdaptiveQuality.loaded); with `prepare` (a viewer the reader moves,
+   * drawing on the page), the draft frames' simplified meshes are asked for
+   * now, to be made between frames (a worker makes its own on demand).
+   */
+  loaded(ms: number, prepare: boolean): void {
+    if (!this.enabled) return;
+    this.adaptive.loaded(ms);
+    if (prepare) this.host.renderer?.prepareDrafts();
   }
 
   /** The motion stopped: full quality. */
@@ -79,6 +97,7 @@ export class Motion {
   stop(): void {
     if (this.settleTimer) clearTimeout(this.settleTimer);
     this.settleTimer = 0;
+    this.stopSimplified();
   }
 
   /** Times the draft frame just painted (runs on the animation frame after it). */

@@ -14,7 +14,6 @@
  */
 
 import { onFace } from '../text/fonts.js';
-import { onSimplified } from '../tessellate/simplify.js';
 import type { FrameStats } from '../pipeline/frame.js';
 import {
   AUTO_WORKER_MS, NAVIGATION_MODES as MODES, checkMode, checkSize, limitOf, renderOptionsFor, resolveViewer,
@@ -25,7 +24,7 @@ import { Renderer, cameraFor } from '../render.js';
 import { Camera } from '../scene/camera.js';
 import { svgWithStyles } from '../render-to-string.js';
 import { rasterize, type ImageOptions } from './export.js';
-import { keysSentence } from './keys.js';
+import { sceneDescription } from './keys.js';
 import { SceneState } from '../scene/state.js';
 import { drawPicture, pictureOf, pictureWriter } from '../style/draw.js';
 import type { Picture, PictureWriter, StyleStats } from '../style/picture.js';
@@ -108,8 +107,6 @@ export class Viewer {
   private readonly host: NavigationHost;
   /** Draft frames while the camera moves, full quality when it stops. */
   private readonly motion: Motion;
-  /** Adaptive quality is on (ViewerOptions.adaptive): draft frames are drawn while moving. */
-  private readonly adaptive: boolean;
   /** The message of the last error reported to onError, cleared by a good frame. */
   private lastReported = '';
   /** Attributes this viewer set on the <svg>, removed again by destroy(). */
@@ -117,7 +114,6 @@ export class Viewer {
   /** The transition between views under way. */
   private transition: Transition | null = null;
   private readonly stopFaces: () => void;
-  private readonly stopSimplified: () => void;
   /** Whether the <svg> is this viewer's own (made in the target element): destroy() removes it then. */
   private readonly ownsSvg: boolean;
 
@@ -152,7 +148,6 @@ export class Viewer {
       get transitioning() { return viewer.transition !== null; },
       requestRender: () => this.requestRender(),
     }, out.adaptive);
-    this.adaptive = out.adaptive && out.interactive;
     this.workers = new WorkerLink(this.options, out, {
       frame: (frame, styled, askedAt) => this.show(() => pictureOf(this.style, frame, styled), askedAt),
       report: (e) => this.report(e),
@@ -165,12 +160,6 @@ export class Viewer {
     this.stopFaces = onFace(() => {
       this.state?.facesArrived();
       this.renderer?.invalidate();
-      this.requestRender();
-    });
-    // a coarser mesh made for the moving camera: the draft frames draw it from now on
-    this.stopSimplified = onSimplified(() => {
-      if (!this.renderer || this.renderer.draft === 0) return;
-      this.renderer.invalidate();
       this.requestRender();
     });
     this.styleReady = this.style === 'shaded' ? Promise.resolve() : loadStyles().then((m) => {
@@ -357,11 +346,9 @@ export class Viewer {
     const first = (types.find((t) => (MODES as readonly string[]).includes(t)) as NavigationMode | undefined) ?? 'EXAMINE';
     this.setMode(this.options.navigation ?? first).catch((e: unknown) => this.report(e));
     this.show(() => picture, t0);
-    this.motion.loaded(now() - t0);
     const ink = picture?.layers ? picture.layers.stats.mapMs + picture.layers.stats.inkMs : 0;
     this.workers.start(scene, state, renderer, renderer.frame.stats.computeMs + ink);
-    // the simplified meshes of the draft frames, made between frames from now on (a worker makes its own on demand)
-    if (this.adaptive && !this.workers.active) renderer.prepareDrafts();
+    this.motion.loaded(now() - t0, this.interactive && !this.workers.active);
     this.readInlines(scene, options.file, options.base);
     return scene;
   }
@@ -612,7 +599,6 @@ export class Viewer {
   destroy(): void {
     this.destroyed = true;
     this.stopFaces();
-    this.stopSimplified();
     this.renderer?.release();
     this.workers.destroy();
     if (this.pending) cancelFrame(this.pending);
@@ -690,15 +676,7 @@ export class Viewer {
   private describe(file: string | undefined): void {
     const s = this.state!;
     this.svg.setAttribute('aria-label', s.title || file || 'X3D scene');
-    const parts: string[] = [];
-    const info = s.worldInfo;
-    if (info.length) parts.push(info.join(' '));
-    const vps = this.viewpoints;
-    if (vps.length) parts.push(`Viewpoints: ${vps.join(', ')}.`);
-    if (this.interactive) {
-      parts.push(keysSentence());
-    }
-    this.desc.textContent = parts.join(' ');
+    this.desc.textContent = sceneDescription(s.worldInfo, this.viewpoints, this.interactive);
   }
 
   private toPicture(clientX: number, clientY: number, out: Float64Array): void {
