@@ -116,6 +116,14 @@ export interface RenderOptions {
    * (default 0.5; 0 turns it off). Outlines do not move.
    */
   seamOverlap?: number;
+  /**
+   * Draw each convex shape up to MASK_MAX_PX across on screen as one group
+   * masked by its outline (default true; with a seam overlap, not in draft
+   * frames): its faces reach past the outline, which is then anti-aliased
+   * once, as one path, instead of once per face, where the faces' partial
+   * coverages of the rim pixels would add up (pipeline/outlines.ts).
+   */
+  outlineMasks?: boolean;
   /** Largest colour error a gradient may leave, in 0–255 steps (default 1.5). */
   shadingTolerance?: number;
   /**
@@ -141,6 +149,7 @@ export const DEFAULT_RENDER: Readonly<Required<Omit<RenderOptions, 'maxPolygons'
   visibility: 'exact',
   shading: 'gouraud',
   seamOverlap: 0.5,
+  outlineMasks: true,
   shadingTolerance: 1.5,
   normals: 'max',
   backdrop: true,
@@ -171,6 +180,9 @@ export function resolveRender(o: RenderOptions): ResolvedRenderOptions {
   if (o.seamOverlap !== undefined && !(typeof o.seamOverlap === 'number' && o.seamOverlap >= 0 && o.seamOverlap <= 4)) {
     throw new OptionError(`seamOverlap must be a number of pixels 0–4 (got ${String(o.seamOverlap)})`);
   }
+  if (o.outlineMasks !== undefined && typeof o.outlineMasks !== 'boolean') {
+    throw new OptionError(`outlineMasks must be true or false (got ${JSON.stringify(o.outlineMasks)})`);
+  }
   if (o.shadingTolerance !== undefined
     && !(typeof o.shadingTolerance === 'number' && o.shadingTolerance >= 0.25 && o.shadingTolerance <= 255)) {
     throw new OptionError(`shadingTolerance must be a number of colour steps 0.25–255 (got ${String(o.shadingTolerance)})`);
@@ -189,6 +201,7 @@ export function resolveRender(o: RenderOptions): ResolvedRenderOptions {
     visibility: o.visibility ?? d.visibility,
     shading: o.shading ?? d.shading,
     seamOverlap: o.seamOverlap ?? d.seamOverlap,
+    outlineMasks: o.outlineMasks ?? d.outlineMasks,
     shadingTolerance: o.shadingTolerance ?? d.shadingTolerance,
     normals: o.normals ?? d.normals,
     backdrop: o.backdrop ?? d.backdrop,

@@ -122,6 +122,11 @@ export class Renderer {
     this.faces.gouraud = this.options.shading === 'gouraud';
     this.faces.meshOrder = this.options.visibility === 'exact';
     this.faces.overlap = this.options.seamOverlap;
+    this.faces.masks = this.options.outlineMasks;
+    // every pixel the true outline crosses covered: √2 past it, which lies past the polygonal outline by up to
+    // twice the tessellation's tolerance (its corners lie inside the true outline, and its edges inside them)
+    this.faces.rimReach = this.frame.outlines.reach = 1.5 + 2 * this.options.tolerancePx;
+    this.faces.trueOutlines = this.options.tessellation === 'auto';
     this.faces.tolerance = this.options.shadingTolerance / 255;
     this.exact = this.options.visibility === 'exact' ? new ExactVisibility() : null;
     const t = this.options.tessellation;
@@ -150,6 +155,7 @@ export class Renderer {
     o.tolerancePx = f.tolerancePx * (l >= 3 ? 16 : l >= 2 ? 4 : 1);
     o.maxSegments = l >= 3 ? Math.min(32, f.maxSegments) : f.maxSegments;
     this.faces.gouraud = o.shading === 'gouraud';
+    this.faces.masks = f.outlineMasks && l === 0;
     this.invalidate();
   }
 

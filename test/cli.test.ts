@@ -136,7 +136,7 @@ describe('x3d-svg command', () => {
     const gouraud = (await run(['scenes/seed.x3d'])).out, flat = (await run(['scenes/seed.x3d', '--shading', 'flat'])).out;
     expect(gouraud).toMatch(/<linearGradient id="x3d[0-9a-z]+-\d+" gradientUnits="userSpaceOnUse"/);
     expect(gouraud).toMatch(/fill="url\(#x3d[0-9a-z]+-\d+\)"/);
-    expect(flat).not.toMatch(/linearGradient|url\(/);
+    expect(flat).not.toMatch(/linearGradient|fill="url\(/);
     const bad = (await run(['scenes/seed.x3d', '--shading', 'phong']));
     expect(bad.code).toBe(2);
     expect(bad.err).toMatch(/shading must be 'gouraud' or 'flat' \(got "phong"\)/);

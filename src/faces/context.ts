@@ -137,6 +137,16 @@ export class FacePass {
   gouraud = true;
   overlap = 0.5;
   meshOrder = true;
+  /**
+   * Whether small convex shapes are drawn masked by their outlines
+   * (RenderOptions.outlineMasks; off in draft frames); how far past their
+   * polygonal outline their faces then reach, in pixels; whether a round
+   * primitive's mask is its true outline (with 'auto' tessellation, whose
+   * outline is within the tolerance of it: faces/outline.ts).
+   */
+  masks = true;
+  rimReach = 2;
+  trueOutlines = true;
   /** This frame's view and lights, and whether the headlight is on. */
   view!: View;
   lights!: LightSet;

@@ -39,8 +39,9 @@ import { fitField, GRADIENT, packRgb } from '../shade/gouraud.js';
 import { shade, shadeInto } from '../shade/lighting.js';
 import type { ClusterBsp } from '../visibility/bsp.js';
 import { FacePass, shows, type FaceScratch, type FaceTarget } from './context.js';
-import { fragmentWedges, reachUnder, roomOnEdges, surface, wedges, writePiece } from './seams.js';
+import { fragmentWedges, reachPastOutline, reachUnder, roomOnEdges, surface, wedges, writePiece } from './seams.js';
 import { solidOf } from '../scene/bounds.js';
+import { closedConvex, roundOutline } from './outline.js';
 
 // The record slots (pipeline/record.ts) as this module's own constants: the
 // hot loops read them as constants, where an imported binding is loaded anew
@@ -154,11 +155,15 @@ export function drawShape(c: FacePass, s: ShapeInstance, mesh: Mesh, solid: bool
   const grouped = order === BACK_THEN_FRONT && (flat || s.kind !== 'mesh');
   // a see-through convex body: each side one layer, composited whole (pipeline/frame.ts); with exact
   // visibility only, where a body's faces are drawn together (painter's order mixes them with others')
-  const layered = s.material.transparency > 0 && mesh.convex && (solid || passes === 2) && c.meshOrder;
+  const body = mesh.convex && (solid || passes === 2) && c.meshOrder;
+  // a small convex body: each side one group masked by its outline (pipeline/outlines.ts)
+  const masked = body && c.masks && c.overlap > 0 && !flat && fitsMask(t.screen, mesh.vertexCount) && closedConvex(s, mesh);
+  const layered = masked || (body && s.material.transparency > 0);
   for (let pass = 0; pass < passes; pass++) {
     if (grouped) frame.beginGroup();
     // as in drawFragments: the front side 2·id, the back 2·id + 1 (two passes: the back first)
-    if (layered) frame.setLayer(s.id * 2 + (passes === 2 && pass === 0 ? 1 : 0));
+    if (layered) frame.setLayer(s.id * 2 + (passes === 2 && pass === 0 ? 1 : 0), masked);
+    if (masked && c.trueOutlines) roundOutline(c, s);
     for (let f = 0; f < mesh.faceCount; f++) {
       const back = side[f]! < 0;
       t.polyOf[f] = -1;
@@ -171,6 +176,23 @@ export function drawShape(c: FacePass, s: ShapeInstance, mesh: Mesh, solid: bool
     if (grouped) frame.endGroup();
   }
   frame.setLayer(-1);
+}
+
+/** The most pixels across, each way, a shape drawn masked by its outline may cover (a mask's cost grows with its area, its gain with the outline's share of it). */
+export const MASK_MAX_PX = 256;
+
+/** Whether the shape's n vertices (screen x y pairs, NaN behind the eye) lie within MASK_MAX_PX by MASK_MAX_PX. */
+function fitsMask(xy: Float64Array, n: number): boolean {
+  let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+  for (let v = 0; v < n; v++) {
+    const x = xy[v * 2]!, y = xy[v * 2 + 1]!;
+    if (!(x === x && y === y)) return false;
+    if (x < x0) x0 = x;
+    if (x > x1) x1 = x;
+    if (y < y0) y0 = y;
+    if (y > y1) y1 = y;
+  }
+  return x1 - x0 <= MASK_MAX_PX && y1 - y0 <= MASK_MAX_PX;
 }
 
 /**
@@ -253,6 +275,7 @@ function drawFace(c: FacePass, s: ShapeInstance, mesh: Mesh, f: number, back: bo
     p[o + ROOM] = Infinity;
   }
   if (seams) wedges(mesh, f, b - a, p, t.screen, nb, places, t);
+  if (seams && frame.masking) reachPastOutline(p, b - a, c.rimReach);
   t.strips.inner = seams ? Math.min(overlap, t.thickness[f]! / 2) : 0;
   const first = frame.count;
   emitFace(c, s, mesh, f, back, b - a, any, OWN);

@@ -36,7 +36,7 @@ import type { FacePass, FaceScratch } from './context.js';
 // hot loops read them as constants, where an imported binding is loaded anew
 // at every use, which a Gouraud frame feels (node bench/builds.mjs shows it).
 const {
-  CLIP_STRIDE, IN_X, IN_Y, OUT_X, OUT_Y, PV, S_IN_X, S_IN_Y, S_OUT_X, S_OUT_Y, S_PIN, S_ROOM, S_TAG, SX, SY,
+  CLIP_STRIDE, IN_X, IN_Y, OUT_X, OUT_Y, OUTLINE, PIN, PV, RIM_PIN, S_IN_X, S_IN_Y, S_OUT_X, S_OUT_Y, S_PIN, S_ROOM, S_TAG, SX, SY,
   TAG, UNKNOWN_BEND, W, X, Y,
 } = record;
 
@@ -312,6 +312,23 @@ export function reachUnder(g: number, overlap: number, t: FaceScratch, base: num
 }
 
 /**
+ * A face of a shape drawn masked by its outline (Frame.setLayer): its
+ * outline edges (clip record p, n corners) reach `reach` pixels past the
+ * outline — enough that every pixel the mask's outline crosses is covered
+ * whole (FacePass.rimReach), so the mask alone decides how much of it the
+ * shape covers — and its corners there move freely; writePiece hands
+ * those corners, as they were, to the frame's outline.
+ */
+export function reachPastOutline(p: Float64Array, n: number, reach: number): void {
+  for (let k = 0; k < n; k++) {
+    const o = k * CLIP_STRIDE;
+    if (p[o + TAG] === OUTLINE) p[o + TAG] = reach;
+    const pin = p[o + PIN]!;
+    if (pin >= 1 && pin <= 2) p[o + PIN] = RIM_PIN;
+  }
+}
+
+/**
  * Writes the polygon's vertices (screen records in buf) to the frame, each
  * tagged edge pushed outwards by its overlap: an edge with wedge points by
  * the strip they close off, any other by moving its corners. A corner moves to where its two
@@ -323,14 +340,22 @@ export function reachUnder(g: number, overlap: number, t: FaceScratch, base: num
  * instead of a spike; no corner moves more than twice its overlap.
  */
 export function writePiece(buf: Float64Array, n: number, frame: Frame): void {
+  // on a masked shape's outline: its corners there are the outline's points, and may move (a sliver's tip)
   let tagged = false;
+  if (frame.masking) {
+    for (let k = 0; k < n; k++) {
+      if (buf[k * PV + S_PIN] !== RIM_PIN) continue;
+      frame.outlinePoint(buf[k * PV + SX]!, buf[k * PV + SY]!);
+      tagged = true;
+    }
+  }
   for (let k = 0; k < n; k++) if (buf[k * PV + S_TAG]! > 0) { tagged = true; break; }
   if (!tagged) {
     frame.reserve(n);
     for (let k = 0; k < n; k++) frame.vertex(buf[k * PV + SX]!, buf[k * PV + SY]!);
     return;
   }
-  frame.reserve(3 * n); // a corner may become two points (a bevel) and an edge adds two (its wedge points)
+  frame.reserve(4 * n); // a corner may become two points (a bevel) or three (a tip) and an edge adds two (its wedge points)
   let area = 0;
   for (let k = 0; k < n; k++) {
     const j = k + 1 < n ? k + 1 : 0;
@@ -375,7 +400,15 @@ export function writePiece(buf: Float64Array, n: number, frame: Frame): void {
         if (limit < most) most = limit;
       } else move = !outline;
     } else move = false;
-    if (!move) frame.vertex(x, y);
+    if (pin === RIM_PIN && cos < -0.5) {
+      // the sharp tip of a sliver on a masked shape's outline (a fan's apex: a cone's tip, a sphere's
+      // pole), between its neighbours': it reaches on past the outline, which its neighbours' edges,
+      // pushed, would leave uncovered there
+      const bx = pnx + nx, by = pny + ny, bl = Math.sqrt(bx * bx + by * by), reach = 2 * frame.outlines.reach;
+      frame.vertex(x + pnx * d1, y + pny * d1);
+      if (bl > 1e-9) frame.vertex(x + (bx / bl) * reach, y + (by / bl) * reach);
+      frame.vertex(x + nx * d2, y + ny * d2);
+    } else if (!move) frame.vertex(x, y);
     else if (d1 > 0 && d2 > 0 && cos < -0.5) {
       frame.vertex(x + pnx * d1, y + pny * d1);
       frame.vertex(x + nx * d2, y + ny * d2);
@@ -383,7 +416,8 @@ export function writePiece(buf: Float64Array, n: number, frame: Frame): void {
       // nearly straight on: δ·(n₁ + n₂)/(1 + n₁·n₂) lies δ from both moved edges;
       // nearly turning back (a sliver's tip): stay
       if (cos > 0) {
-        const m = (d1 + d2) / 2 / (1 + cos);
+        // (on a masked shape's outline the two edges run on past it: the farther reach, so the outline's pixels are covered)
+        const m = (pin === RIM_PIN ? (d1 > d2 ? d1 : d2) : (d1 + d2) / 2) / (1 + cos);
         frame.vertex(x + (pnx + nx) * m, y + (pny + ny) * m);
       } else frame.vertex(x, y);
     } else {

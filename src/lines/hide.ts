@@ -38,6 +38,7 @@
 import { grow, room } from '../base/buffers.js';
 import type { Mesh } from '../geometry/mesh.js';
 import type { Frame } from '../pipeline/frame.js';
+import type { Outlines } from '../pipeline/outlines.js';
 import type { View } from '../pipeline/view.js';
 import type { ShapeInstance } from '../scene/state.js';
 
@@ -58,6 +59,9 @@ export class Hiders {
   private outline = new Float64Array(1024);
   private outlineStart = new Uint32Array(257);
   private sortBuf = new Uint32Array(64);
+  /** Scratch of clipToOutline. */
+  private clipA = new Float64Array(64);
+  private clipB = new Float64Array(64);
   /** The grid: cells × rows of `cell` px; polygons of cell c are cellItems[cellStart[c] … cellStart[c + 1]). */
   private cell = 1;
   private cols = 0;
@@ -109,7 +113,9 @@ export class Hiders {
       // the outline's hull and its screen box
       const a = start[p]!, b = start[p + 1]!;
       if (b - a < 3) continue;
-      const m = this.hull(xy, a, b, o);
+      let m = this.hull(xy, a, b, o);
+      // a face of a shape drawn masked by its outline reaches past it, under the mask: it hides only within it
+      if (m >= 3 && frame.mask[p]! >= 0) m = this.clipToOutline(o, m, frame.outlines, frame.mask[p]!);
       if (m < 3) continue;
       let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
       for (let i = o; i < o + m; i++) {
@@ -134,6 +140,42 @@ export class Hiders {
   }
 
   /**
+   * The hull at outline[o …] (m corners, positive signed area) cut to the
+   * inside of outline `k` of `outlines` (convex, the same way round), each
+   * of whose edges cuts it in turn (Sutherland–Hodgman); returns its corners.
+   */
+  private clipToOutline(o: number, m: number, outlines: Outlines, k: number): number {
+    const oxy = outlines.xy, a = outlines.start[k]!, b = outlines.start[k + 1]!;
+    if (b - a < 3) return m;
+    this.clipA = room(this.clipA, 2 * (m + b - a));
+    this.clipB = room(this.clipB, 2 * (m + b - a));
+    let src = this.clipA, dst = this.clipB;
+    src.set(this.outline.subarray(o * 2, (o + m) * 2));
+    for (let e = a; e < b && m >= 3; e++) {
+      const f = e + 1 < b ? e + 1 : a;
+      const ex = oxy[e * 2]!, ey = oxy[e * 2 + 1]!, dx = oxy[f * 2]! - ex, dy = oxy[f * 2 + 1]! - ey;
+      // inside: to the left of the edge, as the hull's own corners are of its edges
+      let out = 0, px = src[(m - 1) * 2]!, py = src[(m - 1) * 2 + 1]!, ps = dx * (py - ey) - dy * (px - ex), all = true;
+      for (let i = 0; i < m; i++) if (dx * (src[i * 2 + 1]! - ey) - dy * (src[i * 2]! - ex) < 0) { all = false; break; }
+      if (all) continue;
+      for (let i = 0; i < m; i++) {
+        const x = src[i * 2]!, y = src[i * 2 + 1]!, cs = dx * (y - ey) - dy * (x - ex);
+        if ((cs >= 0) !== (ps >= 0)) {
+          const t = ps / (ps - cs);
+          dst[out * 2] = px + t * (x - px); dst[out * 2 + 1] = py + t * (y - py); out++;
+        }
+        if (cs >= 0) { dst[out * 2] = x; dst[out * 2 + 1] = y; out++; }
+        px = x; py = y; ps = cs;
+      }
+      const swap = src; src = dst; dst = swap;
+      m = out;
+    }
+    this.outline = grow(this.outline, (o + m) * 2);
+    this.outline.set(src.subarray(0, m * 2), o * 2);
+    return m;
+  }
+
+  /**
    * The convex hull of vertices a … b − 1 of xy (Andrew's monotone chain),
    * written at outline[o …] with positive signed area; returns its corners.
    */
@@ -149,6 +191,8 @@ export class Hiders {
       while (j >= 0 && (xy[idx[j]! * 2]! > vx || (xy[idx[j]! * 2]! === vx && xy[idx[j]! * 2 + 1]! > vy))) { idx[j + 1] = idx[j]!; j--; }
       idx[j + 1] = v;
     }
+    // clipToOutline may have left the hulls before more corners than their faces
+    this.outline = grow(this.outline, (o + n + 1) * 2);
     const out = this.outline;
     let m = 0;
     const cross = (i: number, j: number, v: number): number => {

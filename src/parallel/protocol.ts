@@ -81,6 +81,10 @@ export interface PackedFrame {
   order: Uint32Array<ArrayBuffer>;
   group: Int32Array<ArrayBuffer>;
   layer: Int32Array<ArrayBuffer>;
+  mask: Int32Array<ArrayBuffer>;
+  outlines: number;
+  outlineStart: Uint32Array<ArrayBuffer>;
+  outlineXY: Float64Array<ArrayBuffer>;
   followStart: Uint32Array<ArrayBuffer>;
   follows: Int32Array<ArrayBuffer>;
   backdropAlpha: number;
@@ -126,6 +130,8 @@ export function packFrame(f: Frame): { packed: PackedFrame; transfer: ArrayBuffe
     pattern: f.pattern.slice(0, n), patternStyle: f.patternStyle.slice(0, f.patterns), patternColor: f.patternColor.slice(0, f.patterns),
     gradient: f.gradient.slice(0, n * 4), stops: f.stops.slice(0, n * 2), gradientKey: f.gradientKey.slice(0, n), alpha: f.alpha.slice(0, n), depth: f.depth.slice(0, n),
     shape: f.shape.slice(0, n), face: f.face.slice(0, n), order: f.order.slice(0, n), group: f.group.slice(0, n), layer: f.layer.slice(0, n),
+    mask: f.mask.slice(0, n), outlines: f.outlines.count, outlineStart: f.outlines.start.slice(0, f.outlines.count + 1),
+    outlineXY: f.outlines.xy.slice(0, f.outlines.start[f.outlines.count]! * 2),
     followStart: f.followStart.slice(0, n + 1), follows: f.follows.slice(0, f.followStart[n]!),
     backdropAlpha: f.backdropAlpha,
     strokes: packStrokes(f.strokes), stats: { ...f.stats },
@@ -133,7 +139,7 @@ export function packFrame(f: Frame): { packed: PackedFrame; transfer: ArrayBuffe
   const st = packed.strokes;
   const transfer = [packed.xy, packed.start, packed.color, packed.paint, packed.pattern, packed.patternStyle, packed.patternColor,
     packed.gradient, packed.stops, packed.gradientKey, packed.alpha, packed.depth, packed.shape, packed.face, packed.order, packed.group, packed.layer,
-    packed.followStart, packed.follows, st.xy, st.style, st.shape, st.styleColor, st.styleAlpha, st.styleWidth, st.styleType, st.order, st.styleStart].map((a) => a.buffer as ArrayBuffer);
+    packed.mask, packed.outlineStart, packed.outlineXY, packed.followStart, packed.follows, st.xy, st.style, st.shape, st.styleColor, st.styleAlpha, st.styleWidth, st.styleType, st.order, st.styleStart].map((a) => a.buffer as ArrayBuffer);
   return { packed, transfer };
 }
 
@@ -163,6 +169,8 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
   into.order = cap(into.order, n, (k) => new Uint32Array(k));
   into.group = cap(into.group, n, (k) => new Int32Array(k));
   into.layer = cap(into.layer, n, (k) => new Int32Array(k));
+  into.mask = cap(into.mask, n, (k) => new Int32Array(k));
+  into.outlines.begin();
   let follows = 0;
   for (const p of parts) follows += p.followStart[p.count]!;
   into.followStart = cap(into.followStart, n + 1, (k) => new Uint32Array(k));
@@ -205,6 +213,8 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
     into.shape.set(p.shape, q);
     into.face.set(p.face, q);
     into.layer.set(p.layer, q); // a layer number is made from the shape's id: the same in every group
+    const first = into.outlines.append(p.outlines, p.outlineStart, p.outlineXY);
+    for (let i = 0; i < p.count; i++) into.mask[q + i] = p.mask[i]! < 0 ? -1 : first + p.mask[i]!;
     // a group number is the frame index of the group's first polygon: moved with it, it stays the group's own
     for (let i = 0; i < p.count; i++) into.group[q + i] = p.group[i]! < 0 ? -1 : q + p.group[i]!;
     // the orders within a group, moved with their polygons
@@ -268,6 +278,9 @@ export function unpackFrame(p: PackedFrame, into = new Frame()): Frame {
   into.order = p.order;
   into.group = p.group;
   into.layer = p.layer;
+  into.mask = p.mask;
+  into.outlines.begin();
+  into.outlines.append(p.outlines, p.outlineStart, p.outlineXY);
   into.followStart = p.followStart;
   into.follows = p.follows;
   into.backdropAlpha = p.backdropAlpha;

@@ -13,6 +13,7 @@
 
 import { grow } from '../base/buffers.js';
 import { Labels } from './labels.js';
+import { Outlines } from './outlines.js';
 import { Strokes } from './strokes.js';
 
 export interface FrameStats {
@@ -133,6 +134,16 @@ export class Frame {
   layer = new Int32Array(256);
   private currentLayer = -1;
   /**
+   * Per polygon of a layer drawn masked: its layer's outline, an index into
+   * `outlines` (−1: none). Such a layer's faces reach past its outline, and
+   * writers draw the layer as one group masked by the outline (outlines.ts).
+   * A layer is masked opaque or see-through.
+   */
+  mask = new Int32Array(256);
+  private currentMask = -1;
+  /** The outlines of this frame's masked layers. */
+  readonly outlines = new Outlines();
+  /**
    * Per polygon p of a group: the polygons of its group it must be painted
    * after, follows[followStart[p] .. followStart[p + 1]) — a neighbour that
    * reaches under it (the seam overlap). Batching keeps these orders and no
@@ -165,6 +176,8 @@ export class Frame {
     this.keys = 0;
     this.currentGroup = -1;
     this.currentLayer = -1;
+    this.currentMask = -1;
+    this.outlines.begin();
     this.backdropAlpha = 1;
     this.start[0] = 0;
     this.followStart[0] = 0;
@@ -210,6 +223,7 @@ export class Frame {
       this.order = grow(this.order, n);
       this.group = grow(this.group, n);
       this.layer = grow(this.layer, n);
+      this.mask = grow(this.mask, n);
       this.followStart = grow(this.followStart, n);
     }
     this.color[p] = color;
@@ -219,7 +233,8 @@ export class Frame {
     this.shape[p] = shape;
     this.face[p] = face;
     this.group[p] = this.currentGroup;
-    this.layer[p] = alpha < 1 ? this.currentLayer : -1;
+    this.layer[p] = alpha < 1 || this.currentMask >= 0 ? this.currentLayer : -1;
+    this.mask[p] = this.currentMask;
     this.start[p + 1] = this.vertices;
     this.followsClosed = this.followCount;
     this.followStart[p + 1] = this.followCount;
@@ -304,9 +319,26 @@ export class Frame {
     this.currentGroup = -1;
   }
 
-  /** The see-through polygons closed from now until the next call are layer `id` (−1: none); see `layer`. */
-  setLayer(id: number): void {
+  /**
+   * The see-through polygons closed from now until the next call are layer
+   * `id` (−1: none); see `layer`. `masked`: all of them are, see-through or
+   * not, and the layer is drawn masked by the hull of the points given to
+   * outlinePoint() meanwhile (see `mask`).
+   */
+  setLayer(id: number, masked = false): void {
+    if (this.currentMask >= 0) this.outlines.close();
     this.currentLayer = id;
+    this.currentMask = masked && id >= 0 ? this.outlines.openHull() : -1;
+  }
+
+  /** Whether the polygons being closed are a masked layer's, whose outline points outlinePoint() takes. */
+  get masking(): boolean {
+    return this.currentMask >= 0;
+  }
+
+  /** A point of the outline of the masked layer being drawn: a corner of one of its faces on the outline, before it moves. */
+  outlinePoint(x: number, y: number): void {
+    this.outlines.point(x, y);
   }
 
   /** Drops vertices written since the last polygon (a polygon clipped away). */

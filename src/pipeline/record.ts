@@ -41,6 +41,11 @@ export const OUTLINE = -1, EDGE_INSIDE = 0;
  * an outline edge it may slide as far as its room.
  */
 export const UNKNOWN_BEND = 3;
+/**
+ * The pin of a vertex on the outline of a shape drawn masked by it
+ * (pipeline/outlines.ts): it moves freely, and is a point of the outline.
+ */
+export const RIM_PIN = 4;
 
 /**
  * The clip record for the clipper: a point cut at a clipping plane keeps

@@ -28,7 +28,7 @@ import { Batches } from '../pipeline/batch.js';
 import { SvgChrome } from './chrome.js';
 import { LabelLayer, StrokeLayer } from './strokes-dom.js';
 import { LayerGroups } from './layer-groups.js';
-import { CoordinateTexts, HATCH_TILE, POW10, hatchPath, hatchTransform, hexColor, opacityText, pointsText } from './format.js';
+import { CoordinateTexts, HATCH_TILE, POW10, hatchPath, hatchTransform, hexColor, opacityText, outlineText, pointsText } from './format.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 /** Writers made so far: each takes the next number for its gradient ids. */
@@ -62,7 +62,7 @@ export class SvgDomWriter {
   private readonly pool: (SVGPolygonElement | SVGPathElement)[] = [];
   private readonly others: (SVGPolygonElement | SVGPathElement | null)[] = [];
   private readonly batches = new Batches();
-  private readonly layers = new LayerGroups();
+  private readonly layers: LayerGroups;
   private hidden: boolean[] = [];
   /** Per pool slot: fill as 0xRRGGBB, GRADIENT_FILL or PATTERN_FILL − k (−1: none yet), and opacity in thousandths (−1: none yet). */
   private colors = new Float64Array(0);
@@ -99,6 +99,7 @@ export class SvgDomWriter {
     this.defs = doc.createElementNS(SVG_NS, 'defs') as SVGDefsElement;
     // a number per writer, and a random part for writers from other copies of this module on the page
     this.idPrefix = `x3dsvg${PAGE_TAG}${++writers}-g`;
+    this.layers = new LayerGroups(this.defs, this.idPrefix);
     this.strokes = new StrokeLayer(svg);
     this.labels = new LabelLayer(svg);
     svg.append(this.chrome.titleEl, this.defs, this.chrome.backgroundEl, this.group);
@@ -239,8 +240,13 @@ export class SvgDomWriter {
       }
     }
     keyStart[n] = k;
-    written += this.layers.place(this.group, this.pool, n, layered, (i) => frame.layer[members[first[i]!]!]!,
-      (i) => opacityText(frame.alpha[members[first[i]!]!]!) || '0');
+    written += this.layers.place(this.group, this.pool, n, layered, (i) => frame.layer[members[first[i]!]!]!, (i) => {
+      const a = frame.alpha[members[first[i]!]!]!;
+      return a < 1 ? opacityText(a) || '0' : '';
+    }, (i) => {
+      const m = frame.mask[members[first[i]!]!]!;
+      return m >= 0 ? outlineText(frame.outlines, m, precision) : '';
+    });
     // this frame's keys become the next frame's old ones (buffers swap, none made)
     this.keys = old;
     this.oldKeys = keys;

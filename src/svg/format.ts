@@ -6,6 +6,7 @@
 
 import type { Frame } from '../pipeline/frame.js';
 import type { Labels } from '../pipeline/labels.js';
+import type { Outlines } from '../pipeline/outlines.js';
 import { DASHES, type Strokes } from '../pipeline/strokes.js';
 
 /**
@@ -82,6 +83,24 @@ export function pointsText(frame: Frame, p: number, digits: number): string {
     s += ' ' + formatNumber(xy[i]!, digits) + ',' + formatNumber(xy[i + 1]!, digits);
   }
   return s;
+}
+
+/** Outline m of a frame's masked layers (pipeline/outlines.ts) as path data ('' when it has no area). */
+export function outlineText(outlines: Outlines, m: number, digits: number): string {
+  const xy = outlines.xy, a = outlines.start[m]! * 2, b = outlines.start[m + 1]! * 2;
+  if (b - a < 6) return '';
+  let s = 'M' + formatNumber(xy[a]!, digits) + ' ' + formatNumber(xy[a + 1]!, digits);
+  for (let i = a + 2; i < b; i += 2) s += ' ' + formatNumber(xy[i]!, digits) + ' ' + formatNumber(xy[i + 1]!, digits);
+  return s + 'Z';
+}
+
+/**
+ * A mask that shows what its group paints inside one outline, anti-aliased
+ * once (the mask region: the default, a tenth of the group's bounding box
+ * around it, which holds the outline).
+ */
+export function outlineMask(id: string, d: string): string {
+  return `<mask id="${id}"><path d="${d}" fill="#fff"/></mask>`;
 }
 
 /**

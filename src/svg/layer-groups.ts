@@ -1,8 +1,10 @@
 /**
- * The live writer's see-through layers (pipeline/frame.ts, Frame.layer):
- * each run of element slots that paints one layer goes in a <g> with the
- * layer's opacity, its elements opaque inside it, so the layer is blended
- * once however its polygons overlap at their seams. Only the elements that
+ * The live writer's layers (pipeline/frame.ts, Frame.layer): each run of
+ * element slots that paints one layer goes in a <g> with the layer's
+ * opacity, its elements opaque inside it, so a see-through layer is
+ * blended once however its polygons overlap at their seams; a masked
+ * layer's group is masked by its outline (pipeline/outlines.ts), a <mask>
+ * of the run's own in the writer's <defs>. Only the elements that
  * are not where the runs put them move (a run that shifts by a slot moves
  * the slots at its ends); a frame with the same runs as the last moves
  * nothing.
@@ -13,16 +15,27 @@ const SVG_NS = 'http://www.w3.org/2000/svg';
 export class LayerGroups {
   private readonly groups: SVGGElement[] = [];
   private readonly opacities: string[] = [];
+  /** Per run: its mask's path and that path's data, and the group's mask attribute ('' none). */
+  private readonly maskPaths: (SVGPathElement | null)[] = [];
+  private readonly outlines: string[] = [];
+  private readonly maskRefs: string[] = [];
+
+  /** Masks go in `defs`, with ids made from `idPrefix`. */
+  constructor(private readonly defs: SVGDefsElement | null = null, private readonly idPrefix = '') {}
   /** Per slot: the run it goes in this frame (−1: the root). */
   private wanted = new Int32Array(0);
   private runs = 0;
 
   /**
    * Puts slots 0 … n − 1 of `pool` in the root or in their layer's group:
-   * layerOf(i) is slot i's layer (−1: none), opacityOf(i) its opacity text.
+   * layerOf(i) is slot i's layer (−1: none), opacityOf(i) its opacity text
+   * ('' opaque), outlineOf(i) its outline's path data ('' unmasked).
    * `any`: some slot has a layer. Returns the elements moved and attributes written.
    */
-  place(root: SVGGElement, pool: readonly Element[], n: number, any: boolean, layerOf: (i: number) => number, opacityOf: (i: number) => string): number {
+  place(
+    root: SVGGElement, pool: readonly Element[], n: number, any: boolean, layerOf: (i: number) => number, opacityOf: (i: number) => string,
+    outlineOf: (i: number) => string = () => '',
+  ): number {
     if (!any && this.runs === 0) return 0;
     if (this.wanted.length < pool.length) this.wanted = new Int32Array(pool.length * 2);
     const wanted = this.wanted;
@@ -34,8 +47,18 @@ export class LayerGroups {
         if (runs >= this.groups.length) {
           this.groups.push(root.ownerDocument.createElementNS(SVG_NS, 'g') as SVGGElement);
           this.opacities.push('');
+          this.maskPaths.push(null);
+          this.outlines.push('');
+          this.maskRefs.push('');
         }
-        if (this.opacities[runs] !== o) { this.groups[runs]!.setAttribute('opacity', o); this.opacities[runs] = o; written++; }
+        const g = this.groups[runs]!;
+        if (this.opacities[runs] !== o) {
+          if (o) g.setAttribute('opacity', o);
+          else g.removeAttribute('opacity');
+          this.opacities[runs] = o;
+          written++;
+        }
+        written += this.mask(runs, g, this.defs ? outlineOf(i) : '');
         runs++;
       }
       wanted[i] = l >= 0 ? runs - 1 : -1;
@@ -64,6 +87,33 @@ export class LayerGroups {
     }
     for (let r = runs; r < this.runs; r++) this.groups[r]!.remove();
     this.runs = runs;
+    return written;
+  }
+
+  /** Run r's group g masked by the outline of path data d ('' none); returns the attributes written. */
+  private mask(r: number, g: SVGGElement, d: string): number {
+    let written = 0;
+    if (d) {
+      let path = this.maskPaths[r];
+      if (!path) {
+        const doc = g.ownerDocument, mask = doc.createElementNS(SVG_NS, 'mask');
+        mask.setAttribute('id', `${this.idPrefix}m${r}`);
+        path = doc.createElementNS(SVG_NS, 'path') as SVGPathElement;
+        path.setAttribute('fill', '#fff');
+        mask.appendChild(path);
+        this.defs!.appendChild(mask);
+        this.maskPaths[r] = path;
+        written += 2;
+      }
+      if (this.outlines[r] !== d) { path.setAttribute('d', d); this.outlines[r] = d; written++; }
+    }
+    const ref = d ? `url(#${this.idPrefix}m${r})` : '';
+    if (this.maskRefs[r] !== ref) {
+      if (ref) g.setAttribute('mask', ref);
+      else g.removeAttribute('mask');
+      this.maskRefs[r] = ref;
+      written++;
+    }
     return written;
   }
 }

@@ -8,7 +8,9 @@
  */
 
 import type { Frame } from '../pipeline/frame.js';
-import { escapeXml, formatNumber, hatchPattern, hexColor, labelsText, opacityText, pointsText, strokesText } from './format.js';
+import {
+  escapeXml, formatNumber, hatchPattern, hexColor, labelsText, opacityText, outlineMask, outlineText, pointsText, strokesText,
+} from './format.js';
 
 export interface SvgTextOptions {
   /** Decimals in coordinates. */
@@ -59,6 +61,15 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
     if (!defs) { parts.push('<defs>'); defs = true; }
     parts.push(hatchPattern(`${prefix}h${k}`, frame.patternStyle[k]!, frame.patternColor[k]!));
   }
+  // the outlines of the masked layers (pipeline/outlines.ts), those with an area
+  const masks = frame.outlines, masked: boolean[] = [];
+  for (let m = 0; m < masks.count; m++) {
+    const d = outlineText(masks, m, o.precision);
+    masked.push(d !== '');
+    if (!d) continue;
+    if (!defs) { parts.push('<defs>'); defs = true; }
+    parts.push(outlineMask(`${prefix}m${m}`, d));
+  }
   if (defs) parts.push('</defs>');
   parts.push('<g>');
   // a run of polygons of one link (in draw order) is one <a>: what paints over it is outside it, so a click goes to what is seen
@@ -81,7 +92,12 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
         if (next) parts.push(linkOpen(next));
         link = next;
       }
-      if (lay >= 0) parts.push(`<g opacity="${opacityText(frame.alpha[p]!) || '0'}">`);
+      if (lay >= 0) {
+        // a see-through layer's group has its opacity; a masked one's, its outline's mask
+        const m = frame.mask[p]!;
+        const opacity = frame.alpha[p]! < 1 ? ` opacity="${opacityText(frame.alpha[p]!) || '0'}"` : '';
+        parts.push(`<g${opacity}${m >= 0 && masked[m] ? ` mask="url(#${prefix}m${m})"` : ''}>`);
+      }
       layer = lay;
     }
     // in a layer each polygon is opaque: the group has the opacity

@@ -98,7 +98,7 @@ beforeAll(async () => {
   await page.goto(`${site.url}/page.html`);
   await page.waitForFunction(() => {
     const el = document.getElementById('seed') as any;
-    return el?.viewer && el.viewer.stats?.drawn > 50 && el.shadowRoot.querySelectorAll('svg > g > path, svg > g > polygon').length > 0;
+    return el?.viewer && el.viewer.stats?.drawn > 50 && el.shadowRoot.querySelectorAll('svg > g > path, svg > g > polygon, svg > g > g > path, svg > g > g > polygon').length > 0;
   });
   await page.waitForFunction(() => (document.getElementById('missing') as any)?.error);
 }, 60_000);
@@ -215,7 +215,7 @@ describe('the script tag alone', () => {
     const r = await page.evaluate(() => {
       const x3d = document.getElementById('inline')!;
       const el = x3d.querySelector('x3d-svg') as any;
-      const fills = [...el.shadowRoot.querySelectorAll('svg > g > path, svg > g > polygon')].map((p: Element) => p.getAttribute('fill'));
+      const fills = [...el.shadowRoot.querySelectorAll('svg > g > path, svg > g > polygon, svg > g > g > path, svg > g > g > polygon')].map((p: Element) => p.getAttribute('fill'));
       return { parent: el.parentElement === x3d, shapes: el.viewer.scene.shapes.length, warnings: el.warnings.length, fills, title: el.viewer.svg.getAttribute('aria-label'), desc: el.viewer.svg.querySelector('desc').textContent };
     });
     expect(r.parent).toBe(true);
@@ -231,7 +231,7 @@ describe('the script tag alone', () => {
     const r = await page.evaluate(() => {
       const el = document.getElementById('x3domstyle')!.querySelector('x3d-svg') as any;
       const shapes = el.viewer.scene.shapes.map((s: any) => [s.geometry.nodeType, ...s.material.diffuse]);
-      const drawn = el.shadowRoot.querySelectorAll('svg > g > path, svg > g > polygon').length;
+      const drawn = el.shadowRoot.querySelectorAll('svg > g > path, svg > g > polygon, svg > g > g > path, svg > g > g > polygon').length;
       return { shapes, drawn, codes: el.warnings.map((w: { code: string; node: string }) => `${w.code} ${w.node}`) };
     });
     // the box after <Background/> <TimeSensor/> <Fog/> and the sphere after <ROUTE/>, each with its own Appearance

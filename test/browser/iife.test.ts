@@ -90,7 +90,7 @@ describe('x3d-svg.iife.js in Chromium', () => {
       (window as any).viewer = viewer;
       const scene = viewer.load(text, { file: 'seed.x3d' });
       // an element per batch: a polygon, or a path with a subpath per polygon
-      const paths = [...document.querySelectorAll('#host svg > g > path, #host svg > g > polygon')].filter((p) => p.getAttribute('display') !== 'none');
+      const paths = [...document.querySelectorAll('#host svg > g > path, #host svg > g > polygon, #host svg > g > g > path, #host svg > g > g > polygon')].filter((p) => p.getAttribute('display') !== 'none');
       const subpaths = paths.reduce((n, p) => n + (p.localName === 'polygon' ? 1 : p.getAttribute('d')!.split('M').length - 1), 0);
       return { warnings: scene.warnings.length, drawn: viewer.stats.drawn, polygons: subpaths, elements: paths.length, batches: viewer.stats.elements };
     });
@@ -100,7 +100,7 @@ describe('x3d-svg.iife.js in Chromium', () => {
     expect(result.elements).toBe(result.batches);
 
     const before = await page.evaluate(() => document.querySelector('#host svg')!.innerHTML);
-    const first = await page.evaluate(() => document.querySelector('#host svg > g > path, #host svg > g > polygon'));
+    const first = await page.evaluate(() => document.querySelector('#host svg > g > path, #host svg > g > polygon, #host svg > g > g > path, #host svg > g > g > polygon'));
     expect(first).not.toBeNull();
     const box = (await page.locator('#host svg').boundingBox())!;
     await page.mouse.move(box.x + 300, box.y + 240);
@@ -254,7 +254,7 @@ describe('x3d-svg.iife.js in Chromium', () => {
           if (k >= 2 && !(v as any).workers.remote?.busy) break;
         }
         await frame();
-        out.push([...host.querySelectorAll('svg > g > path, svg > g > polygon')].filter((p) => p.getAttribute('display') !== 'none')
+        out.push([...host.querySelectorAll('svg > g > path, svg > g > polygon, svg > g > g > path, svg > g > g > polygon')].filter((p) => p.getAttribute('display') !== 'none')
           .flatMap((p) => (p.localName === 'polygon' ? [p.getAttribute('points')!] : p.getAttribute('d')!.split('Z').filter((d) => d).map((d) => d.slice(1)))
             .map((points) => `${points} ${p.getAttribute('fill')}`.replace(/x3dsvg[\w.-]*?-g/g, 'ID'))).sort());
         v.destroy();

@@ -39,13 +39,13 @@ async function open(path: string): Promise<{ page: Page; errors: string[] }> {
 describe('demo site', () => {
   it('shows the seed scene, and the perspective buttons change the picture', async () => {
     const { page, errors } = await open('index.html');
-    await page.waitForSelector('#stage svg > g > path, #stage svg > g > polygon');
+    await page.waitForSelector('#stage svg > g > path, #stage svg > g > polygon, #stage svg > g > g > path, #stage svg > g > g > polygon');
     expect(await page.inputValue('#scene')).toMatch(/seed\.x3d$/);
     const front = await page.locator('#stage svg').innerHTML();
     await page.click('[data-view=top]');
     await page.waitForFunction((before) => document.querySelector('#stage svg')!.innerHTML !== before, front);
     await page.click('[data-view=reset]');
-    await page.waitForFunction(() => [...document.querySelectorAll('#stage svg > g > path, #stage svg > g > polygon')].filter((p) => p.getAttribute('display') !== 'none')
+    await page.waitForFunction(() => [...document.querySelectorAll('#stage svg > g > path, #stage svg > g > polygon, #stage svg > g > g > path, #stage svg > g > g > polygon')].filter((p) => p.getAttribute('display') !== 'none')
       .reduce((n, p) => n + (p.localName === 'polygon' ? 1 : p.getAttribute('d')!.split('M').length - 1), 0) > 50);
     expect(await page.textContent('#stats')).toMatch(/\d+ polygons in/);
     await page.screenshot({ path: 'test-output/demo.png' });
@@ -55,7 +55,7 @@ describe('demo site', () => {
 
   it('draws a picture after every change of Drawing, Shading, Tessellation and Visibility, alone on the stage', async () => {
     const { page, errors } = await open('index.html');
-    await page.waitForSelector('#stage svg > g > path, #stage svg > g > polygon');
+    await page.waitForSelector('#stage svg > g > path, #stage svg > g > polygon, #stage svg > g > g > path, #stage svg > g > g > polygon');
     const menus = await page.evaluate(() => ['drawing', 'shading', 'tessellation', 'visibility']
       .map((id) => [id, [...(document.getElementById(id) as HTMLSelectElement).options].map((o) => o.value)] as [string, string[]]));
     for (const [id, values] of menus) {
@@ -90,7 +90,7 @@ describe('demo site', () => {
     page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
     page.on('pageerror', (e) => errors.push(String(e)));
     await page.goto(`${site.url}/dist-site/index.html`);
-    await page.waitForSelector('#stage svg > g > path, #stage svg > g > polygon');
+    await page.waitForSelector('#stage svg > g > path, #stage svg > g > polygon, #stage svg > g > g > path, #stage svg > g > g > polygon');
     const layout = () => page.evaluate(() => {
       const stage = document.getElementById('stage')!.getBoundingClientRect();
       const help = document.getElementById('help')!.getBoundingClientRect();
@@ -154,7 +154,7 @@ describe('demo site', () => {
 
   it('keeps the menus unfolded on a wide screen, with no fold button', async () => {
     const { page, errors } = await open('index.html');
-    await page.waitForSelector('#stage svg > g > path, #stage svg > g > polygon');
+    await page.waitForSelector('#stage svg > g > path, #stage svg > g > polygon, #stage svg > g > g > path, #stage svg > g > g > polygon');
     expect(await page.locator('#fold').isVisible()).toBe(false);
     expect(await page.locator('#controls').isVisible()).toBe(true);
     expect(await page.locator('#help').isVisible()).toBe(true);
@@ -189,7 +189,7 @@ describe('demo site', () => {
 
   it('switches scenes with the picker and shows warnings and errors in place', async () => {
     const { page, errors } = await open('index.html');
-    await page.waitForSelector('#stage svg > g > path, #stage svg > g > polygon');
+    await page.waitForSelector('#stage svg > g > path, #stage svg > g > polygon, #stage svg > g > g > path, #stage svg > g > g > polygon');
     await page.selectOption('#scene', { label: 'timing-spheres-10.x3d' });
     await page.waitForFunction(() => /\d+ polygons in/.test(document.getElementById('stats')!.textContent ?? ''));
     expect(await page.locator('.messages .error').count()).toBe(0);

@@ -42,7 +42,8 @@ describe('seams', () => {
         for (let i = 0; i < out.length; i++) out[i] = px[i * 4 + 3]! > 0 ? 1 : 0;
         return out;
       };
-      const bare = covered({ seamOverlap: 0 }), seamless = covered({});
+      // the faces' own outline (a shape drawn masked by its outline is measured in test/pipeline/outlines.test.ts)
+      const bare = covered({ seamOverlap: 0 }), seamless = covered({ outlineMasks: false });
       let gained = 0, lost = 0, rim = 0;
       for (let i = 401; i < bare.length - 401; i++) {
         // gained next to the outside, not one of the pixel centres that rounding to 0.1 px leaves between polygons

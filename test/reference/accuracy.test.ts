@@ -135,11 +135,17 @@ describe('x3d-svg against the reference', () => {
     // small far spheres and a large near one: auto tessellates each for its size
     const far = [-3, -1.5, 0, 1.5, 3].map((x) => `<Transform translation="${x} -2 -30">${lit('<Sphere/>')}</Transform>`).join('');
     const scene = far + '<Transform translation="1 0 4">' + lit('<Sphere radius="1.5"/>') + '</Transform>';
-    const auto = measure(scene);
+    // the tessellations' own outlines (a round primitive's mask is its true outline: see below)
+    const auto = measure(scene, 256, 192, { outlineMasks: false });
     expect(auto.metrics.silhouettePx).toBeLessThan(0.38);
-    const fixed = [8, 12, 16, 24, 32, 48, 64, 96].map((n) => measure(scene, 256, 192, { tessellation: { segments: n } }));
+    const fixed = [8, 12, 16, 24, 32, 48, 64, 96].map((n) => measure(scene, 256, 192, { tessellation: { segments: n }, outlineMasks: false }));
     const asGood = fixed.find((f) => f.metrics.silhouettePx <= auto.metrics.silhouettePx)!;
     expect(asGood).toBeDefined();
     expect(auto.stats.polygonsIn).toBeLessThan(asGood.stats.polygonsIn * 0.75);
+    // drawn masked by their true outlines (pipeline/outlines.ts), the small spheres' outlines are exact, from as many polygons
+    const masked = measure(scene);
+    expect(masked.stats.polygonsIn).toBe(auto.stats.polygonsIn);
+    expect(masked.metrics.silhouettePx).toBeLessThan(0.1);
+    expect(masked.metrics.silhouettePx).toBeLessThan(auto.metrics.silhouettePx / 2);
   });
 });

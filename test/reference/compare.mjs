@@ -31,16 +31,41 @@ export function rasterize(svg) {
  */
 export function idSvg(frame, precision = 1) {
   const k = 10 ** precision;
-  const parts = [`<svg xmlns="http://www.w3.org/2000/svg" width="${frame.width}" height="${frame.height}" viewBox="0 0 ${frame.width} ${frame.height}"><g shape-rendering="crispEdges">`];
+  const parts = [`<svg xmlns="http://www.w3.org/2000/svg" width="${frame.width}" height="${frame.height}" viewBox="0 0 ${frame.width} ${frame.height}">${outlineClips(frame, precision)}<g shape-rendering="crispEdges">`];
+  let mask = -1;
   for (let i = 0; i < frame.count; i++) {
     const p = frame.order[i];
+    mask = maskRun(parts, frame, p, mask);
     const code = frame.shape[p] + 1;
     let pts = '';
     for (let v = frame.start[p]; v < frame.start[p + 1]; v++) pts += `${Math.round(frame.xy[v * 2] * k) / k},${Math.round(frame.xy[v * 2 + 1] * k) / k} `;
     parts.push(`<polygon points="${pts}" fill="rgb(${code & 255},${(code >> 8) & 255},${(code >> 16) & 255})"/>`);
   }
+  if (mask >= 0) parts.push('</g>');
   parts.push('</g></svg>');
   return parts.join('');
+}
+
+/** The frame's outline masks (pipeline/outlines.ts) as clip paths: what a masked layer covers is its polygons within its outline. */
+function outlineClips(frame, precision) {
+  const o = frame.outlines, k = 10 ** precision;
+  if (!o || o.count === 0) return '';
+  let defs = '<defs>';
+  for (let m = 0; m < o.count; m++) {
+    let d = '';
+    for (let v = o.start[m]; v < o.start[m + 1]; v++) d += `${v === o.start[m] ? 'M' : 'L'}${Math.round(o.xy[v * 2] * k) / k} ${Math.round(o.xy[v * 2 + 1] * k) / k}`;
+    defs += `<clipPath id="outline${m}"><path d="${d}Z"/></clipPath>`;
+  }
+  return `${defs}</defs>`;
+}
+
+/** Opens and closes the clipped groups of masked runs as the draw order goes from one to the next; returns polygon p's mask. */
+function maskRun(parts, frame, p, open) {
+  const m = frame.mask ? frame.mask[p] : -1;
+  if (m === open) return open;
+  if (open >= 0) parts.push('</g>');
+  if (m >= 0) parts.push(`<g clip-path="url(#outline${m})">`);
+  return m;
 }
 
 /**
@@ -50,15 +75,18 @@ export function idSvg(frame, precision = 1) {
  */
 export function coverageSvg(frame, precision = 1) {
   const k = 10 ** precision;
-  let d = '';
+  // one path of the unmasked polygons, and one per masked layer clipped by its outline
+  const paths = new Map();
   for (let i = 0; i < frame.count; i++) {
-    const p = frame.order[i];
+    const p = frame.order[i], m = frame.mask ? frame.mask[p] : -1;
+    let d = paths.get(m) ?? '';
     for (let v = frame.start[p]; v < frame.start[p + 1]; v++) {
       d += `${v === frame.start[p] ? 'M' : 'L'}${Math.round(frame.xy[v * 2] * k) / k} ${Math.round(frame.xy[v * 2 + 1] * k) / k}`;
     }
-    d += 'Z';
+    paths.set(m, `${d}Z`);
   }
-  return `<svg xmlns="http://www.w3.org/2000/svg" width="${frame.width}" height="${frame.height}"><path d="${d}" fill="#fff" fill-rule="nonzero"/></svg>`;
+  const body = [...paths].map(([m, d]) => `<path d="${d}" fill="#fff" fill-rule="nonzero"${m >= 0 ? ` clip-path="url(#outline${m})"` : ''}/>`).join('');
+  return `<svg xmlns="http://www.w3.org/2000/svg" width="${frame.width}" height="${frame.height}">${outlineClips(frame, precision)}${body}</svg>`;
 }
 
 /**

@@ -103,11 +103,22 @@ const faceId = (shape, face) => shape * 1048576 + face + 1;
 /** The frame's polygons filled in draw order at the same pixel centres. */
 export function frameIds(frame, { faces = false } = {}) {
   const { width, height } = frame;
-  const ids = new Int32Array(width * height);
+  const ids = new Int32Array(width * height), outlines = new Map();
   for (let i = 0; i < frame.count; i++) {
     const p = frame.order[i], a = frame.start[p], b = frame.start[p + 1];
     const id = faces ? faceId(frame.shape[p], frame.face[p]) : frame.shape[p] + 1;
-    polygon(width, height, frame.xy, a, b, (j) => { ids[j] = id; });
+    // a masked layer's polygon shows within its outline only (pipeline/outlines.ts)
+    const m = frame.mask ? frame.mask[p] : -1;
+    if (m >= 0) {
+      let inside = outlines.get(m);
+      if (!inside) {
+        const o = frame.outlines;
+        inside = new Uint8Array(width * height);
+        polygon(width, height, o.xy, o.start[m], o.start[m + 1], (j) => { inside[j] = 1; });
+        outlines.set(m, inside);
+      }
+      polygon(width, height, frame.xy, a, b, (j) => { if (inside[j]) ids[j] = id; });
+    } else polygon(width, height, frame.xy, a, b, (j) => { ids[j] = id; });
   }
   return ids;
 }

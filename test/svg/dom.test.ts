@@ -205,10 +205,7 @@ describe('hatch patterns in place', () => {
     }
     return attrs(el, ['x1', 'y1', 'x2', 'y2', 'gradientUnits']) + [...el.querySelectorAll('stop')].map((s) => attrs(s, ['offset', 'stop-color'])).join(',');
   };
-  const picture = (root: Element | Document): string[] => (root instanceof Document
-    ? [...root.querySelectorAll('polygon')].map((p) => ({ points: p.getAttribute('points')!, fill: p.getAttribute('fill')!, opacity: p.getAttribute('fill-opacity') ?? '' }))
-    : livePolygons(root))
-    .map((p) => `${p.points}|${paint(root, p.fill)}|${p.opacity}`).sort();
+  const picture = (root: Element | Document): string[] => livePolygons(root).map((p) => `${p.points}|${paint(root, p.fill)}|${p.opacity}`).sort();
 
   function setup(): { svg: SVGSVGElement; writer: SvgDomWriter; renderer: Renderer; scene: SceneState } {
     const svg = document.createElementNS(NS, 'svg');

@@ -60,7 +60,7 @@ describe('see-through layers', () => {
 
   it('composite the back of a see-through body under its front, each once (solid FALSE)', () => {
     const svg = renderToString(scene(0.6, '<Sphere solid="false"/>'), { width: 200, height: 200 });
-    expect((svg.match(/<g opacity="0\.4">/g) ?? []).length).toBe(2);
+    expect((svg.match(/<g opacity="0\.4"[ >]/g) ?? []).length).toBe(2);
   });
 
   it('in the live picture, frame after frame as the view turns, paints what the string writer writes, moving only what changed layer', () => {

@@ -95,7 +95,7 @@ describe('hatching in the SVG text', () => {
     // a hatched shape outside the view defines nothing either
     const away = render('<Viewpoint position="0 0 10"/>' + '<Transform translation="0 40 0">'
       + shape('<Box/>', '<FillProperties/>') + '</Transform>' + shape('<Box/>'), { shading: 'flat' });
-    expect(away.svg).not.toMatch(/<defs>/);
+    expect(away.svg).not.toMatch(/<pattern/);
     expect(away.stats.hatches).toBe(0);
   });
 

@@ -38,11 +38,11 @@ describe('a drawing style whose code cannot load', () => {
     el.source = seed;
     await el.ready;
     const root = el.shadowRoot!;
-    const before = root.querySelectorAll('svg > g > path, svg > g > polygon').length;
+    const before = root.querySelectorAll('svg > g > path, svg > g > polygon, svg > g > g > path, svg > g > g > polygon').length;
     expect(before).toBeGreaterThan(50);
     el.setAttribute('drawing', 'pen-and-ink');
     await el.ready;
-    expect(root.querySelectorAll('svg > g > path, svg > g > polygon').length).toBe(before);
+    expect(root.querySelectorAll('svg > g > path, svg > g > polygon, svg > g > g > path, svg > g > g > polygon').length).toBe(before);
     expect(el.error?.message).toMatch(/could not load x3d-svg\.styles\.js/);
     expect(root.textContent).toMatch(/could not load x3d-svg\.styles\.js/);
   });
