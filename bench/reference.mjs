@@ -414,8 +414,9 @@ const heldLines = [
   'Coverage: each picture drawn again before a white sky; a pixel\'s covered share is 1 − (its change)/255, so a dark surface counts and an edge pixel counts in part.',
   'Coverage mismatch: Σ|a − b| / Σ max(a, b) over the two maps. The exact silhouettes are cast (primitives exactly, meshes as tessellated, 4×4 samples a pixel),',
   'for the scenes with nothing see-through. X_ITE draws round primitives as fixed polygons (its outline is not the exact one either) and resolves coverage by',
-  'multisampling; each SVG polygon is anti-aliased on its own, so where several faces seen nearly edge-on share a rim pixel their partial coverages add up to more',
-  'than the pixel\'s (the small spheres and cylinders of the shininess and specularColor rows: most of x3d-svg\'s mismatch there is on the rim, outward).',
+  'multisampling. Each SVG polygon is anti-aliased on its own, so where several faces seen nearly edge-on share a rim pixel their partial coverages add up to more',
+  'than the pixel\'s; small closed convex shapes are drawn masked by their outline, anti-aliased once (pipeline/outlines.ts; for round primitives their true',
+  'outline). `node bench/reference.mjs --held-out --options=\'{"outlineMasks":false}\'` gives the figures drawn face by face.',
   '',
   '| scene | colour error | off by > 20 | coverage mismatch | x3d-svg vs exact | X_ITE vs exact |',
   '|---|---:|---:|---:|---:|---:|',
@@ -436,7 +437,7 @@ if (HELD_OUT_ONLY) {
   console.log([lines[0], '', ...heldLines, ...whereLines].join('\n'));
   process.exit(process.exitCode ?? 0);
 }
-lines.push('', ...heldLines);
+lines.push('', ...heldLines, ...whereLines);
 const text = lines.join('\n');
 console.log(text);
 if (process.argv.includes('--write')) writeSection('BENCHMARKS.md', 'reference', text);
