@@ -219,8 +219,9 @@ export class Renderer {
   /** Whether the camera, the size or the scene changed since the last frame (and remembers them). */
   private changed(camera: Camera, width: number, height: number): boolean {
     camera.snapshot(this.current);
+    // a frame that held refinements back is drawn again, refined, when nothing changes (FrameStats.refinementsHeld)
     if (this.scene.version === this.lastVersion && width === this.lastSize[0] && height === this.lastSize[1]
-      && sameNumbers(this.current, this.last)) {
+      && sameNumbers(this.current, this.last) && this.frame.stats.refinementsHeld === 0) {
       return false;
     }
     this.last.set(this.current);
@@ -271,12 +272,14 @@ export class Renderer {
       this.visible[s.id] = 1;
     }
     // the shapes in view, refined where their lighting needs it (Gouraud, full quality), within what maxPolygons leaves
+    this.refined.beginFrame();
     if (refine) {
       let room = this.options.maxPolygons - polygons;
       for (const s of shapes) {
         const mesh = this.meshes[s.id];
         if (this.visible[s.id] !== 1 || !mesh) continue;
-        const fine = this.refined.meshFor(s, mesh, solidOf(s.geometry), s.kind === 'mesh', view, this.lights, mesh.faceCount + room);
+        const fine = this.refined.meshFor(s, mesh, solidOf(s.geometry), s.kind === 'mesh', view, this.lights, mesh.faceCount + room,
+          this.scene.navigationInfo?.headlight ?? true);
         if (fine !== mesh && fine.faceCount - mesh.faceCount <= room) {
           this.meshes[s.id] = fine;
           room -= fine.faceCount - mesh.faceCount;
@@ -297,6 +300,7 @@ export class Renderer {
     }
     stats.drawn = this.frame.count;
     stats.simplifiedPx = this.simplifiedPx;
+    stats.refinementsHeld = this.refined.held;
     stats.computeMs = now() - t0;
   }
 

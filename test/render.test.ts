@@ -7,6 +7,7 @@ import { frameToSvg } from '../src/svg/string.js';
 import { parseXml, x3d } from './helpers/parse.js';
 import { rasterize } from './reference/compare.mjs';
 import { numbersOf, polygonsOf, rgb } from './helpers/svg.js';
+import { orbit } from '../src/ui/navigate.js';
 
 const FLAT = { shading: 'flat' } as const;
 const render = (scene: string, options = {}): string => renderToString(parseXml(x3d(scene)), options);
@@ -200,6 +201,23 @@ describe('renderToString', () => {
 });
 
 describe('Renderer', () => {
+  it('draws a view the same whatever it drew before (regression: a vertex of an earlier shape\'s outline stayed pinned)', () => {
+    // the seed scene turned: its shiny sphere is refined for each eye, a mesh of more faces than the one before it
+    const text = readFileSync('scenes/seed.x3d', 'utf8');
+    const view = (history: boolean, visibility: 'painter' | 'exact'): string => {
+      const state = new SceneState(parseXml(text));
+      const r = new Renderer(state, { visibility }), camera = cameraFor(state);
+      if (history) r.render(camera, 320, 240);
+      orbit(camera, camera.centerOfRotation, 0.7, 0.2);
+      r.render(camera, 320, 240);
+      // (after another view the sphere is drawn unrefined first, the frame before having seen it elsewhere)
+      if (r.frame.stats.refinementsHeld > 0) r.render(camera, 320, 240);
+      expect(r.frame.stats.refinementsHeld).toBe(0);
+      return frameToSvg(r.frame, { precision: 2, background: null, title: '' });
+    };
+    for (const visibility of ['painter', 'exact'] as const) expect(view(true, visibility)).toBe(view(false, visibility));
+  });
+
   it('keeps its tessellation to itself when renderers share a scene (regression: the first one\'s meshes were reused)', () => {
     const scene = new SceneState(parseXml(x3d(lit('<Sphere/>'))));
     const counts = [{ tessellation: 'seed' as const }, { tessellation: { segments: 16 } }, {}].map((o) => {

@@ -82,18 +82,19 @@ export class FaceScratch {
 
   /** Room for the faces and vertices of a shape or a whole cluster in the per-face and per-position arrays. */
   reserveSurface(faces: number, vertices: number): void {
+    // new arrays hold no stamp (0); the stamp goes on counting, for the arrays kept hold the ones it gave
+    // (starting it again with one of them new would find old stamps in the other: a vertex pinned to the
+    // outline of a shape drawn before)
     if (this.side.length < faces) {
       this.side = room(this.side, faces);
       this.thickness = room(this.thickness, faces);
       this.rim = room(this.rim, faces);
-      this.pinStamp = 0; // the new arrays hold no stamps
     }
     if (this.pins.length < vertices) {
       this.pins = room(this.pins, vertices);
       this.ends = room(this.ends, vertices);
       this.directions = room(this.directions, 4 * vertices);
       this.bends = room(this.bends, vertices);
-      this.pinStamp = 0;
     }
     if (++this.pinStamp >= 0xffffffff) {
       this.pins.fill(0);

@@ -58,6 +58,12 @@ export interface FrameStats {
    * simplifier estimates it (0: none was; tessellate/simplify.ts).
    */
   simplifiedPx: number;
+  /**
+   * Shapes drawn from their unrefined meshes because what their lighting
+   * refinement depends on changed since the frame before (shade/refined.ts):
+   * the next render() of the same view draws them refined.
+   */
+  refinementsHeld: number;
   /** Attributes the DOM writer changed (0 for string output). */
   attributesWritten: number;
   /** Elements the DOM writer drew the polygons with, one per batch (pipeline/batch.ts; 0 for string output, which writes one per polygon). */
@@ -70,7 +76,7 @@ export interface FrameStats {
 export function emptyStats(): FrameStats {
   return {
     shapes: 0, shapesCulled: 0, polygonsIn: 0, culledBackface: 0, culledFrustum: 0, culledOccluded: 0, clipped: 0, gradients: 0, shadingPieces: 0,
-    hatches: 0, backdrop: 0, segments: 0, dots: 0, strokeTests: 0, strokesUnhidden: 0, drawn: 0, clusters: 0, splits: 0, clustersSorted: 0, rebuilds: 0, occluded: 0, moving: 0, movingConflicts: 0, simplifiedPx: 0, attributesWritten: 0, elements: 0, computeMs: 0, writeMs: 0,
+    hatches: 0, backdrop: 0, segments: 0, dots: 0, strokeTests: 0, strokesUnhidden: 0, drawn: 0, clusters: 0, splits: 0, clustersSorted: 0, rebuilds: 0, occluded: 0, moving: 0, movingConflicts: 0, simplifiedPx: 0, refinementsHeld: 0, attributesWritten: 0, elements: 0, computeMs: 0, writeMs: 0,
   };
 }
 

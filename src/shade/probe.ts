@@ -3,11 +3,15 @@
  * colour at any point of one shape, whether a light's peak — where a
  * spot's axis meets a face, where a near light's pool is brightest — falls
  * on a face, and how far normals may turn along an edge for a highlight to
- * be followed. All of it is the same from wherever the shape is seen: the
- * colour is the diffuse and ambient light of the scene's lights (no
- * headlight, no highlight), so a refined mesh holds while the viewer moves.
- * A highlight's size is the material's, so the turn allowed comes from the
- * shininess alone. Set up once per shape; it allocates nothing per call.
+ * be followed. Without an eye all of it is the same from wherever the
+ * shape is seen: the colour is the diffuse and ambient light of the
+ * scene's lights (no headlight, no highlight), so a refined mesh holds
+ * while the viewer moves; a highlight's size is the material's, so the
+ * turn allowed comes from the shininess alone. With an eye (follow()), the
+ * colour is the whole lighting equation seen from there, headlight and
+ * highlights too: a broad highlight that saturates to white has an edge
+ * no interpolation of vertex colours draws round unless vertices follow
+ * it. Set up once per shape; it allocates nothing per call.
  */
 
 import * as mat4 from '../math/mat4.js';
@@ -42,6 +46,9 @@ export class LightingProbe implements RefineProbe {
   private lights: LightSet | null = null;
   private twoSided = false;
   private specular = false;
+  /** The eye the highlights are followed for (world space), and whether the headlight is on; null: the matte colour alone. */
+  private eye: Float64Array | null = null;
+  private headlight = false;
   /** The material without its highlight: refinement follows the light that does not depend on the eye. */
   private readonly matte: ResolvedMaterial = {
     lit: true, diffuse: new Float64Array(3), emissive: new Float64Array(3), specular: new Float64Array(3), ambientIntensity: 0, shininess: 0, transparency: 0,
@@ -62,7 +69,19 @@ export class LightingProbe implements RefineProbe {
     this.twoSided = twoSided;
     const sp = s.material.specular;
     this.specular = s.material.lit && (sp[0]! > 0 || sp[1]! > 0 || sp[2]! > 0);
+    this.eye = null;
     return this;
+  }
+
+  /** Whether the shape has a highlight, which is seen only from an eye. */
+  get highlights(): boolean {
+    return this.specular;
+  }
+
+  /** From now on the colour is the whole lighting equation seen from `eye` (world space), with the headlight if it is on. */
+  follow(eye: Float64Array, headlight: boolean): void {
+    this.eye = eye;
+    this.headlight = headlight;
   }
 
   /** Ready to refine shape s, `perUnit` pixels on screen per object unit: its matte material, its highlight's turn, its lights in its own space. */
@@ -98,12 +117,13 @@ export class LightingProbe implements RefineProbe {
     mat4.transformDirectionInto(w, 0, s.normal, nx, ny, nz);
     mat4.transformPointInto(w, 3, s.object, px, py, pz);
     const len = 1 / (Math.hypot(w[0]!, w[1]!, w[2]!) || 1);
-    // the eye only matters to highlights, which the matte material has none of
-    shadeInto(out, 0, this.matte, w[0]! * len, w[1]! * len, w[2]! * len, w[3]!, w[4]!, w[5]!, w, this.lights!, false, s.lights, col, ci);
+    // without an eye, the matte material, which has no highlight: the eye does not matter (w stands in)
+    const eye = this.eye, m = eye ? s.material : this.matte, at = eye ?? w, head = eye !== null && this.headlight;
+    shadeInto(out, 0, m, w[0]! * len, w[1]! * len, w[2]! * len, w[3]!, w[4]!, w[5]!, at, this.lights!, head, s.lights, col, ci);
     if (!this.twoSided) return;
     // a two-sided surface: the brighter of its two sides, each channel (the side lit is the one that needs its pool followed)
     const back = this.back;
-    shadeInto(back, 0, this.matte, -w[0]! * len, -w[1]! * len, -w[2]! * len, w[3]!, w[4]!, w[5]!, w, this.lights!, false, s.lights, col, ci);
+    shadeInto(back, 0, m, -w[0]! * len, -w[1]! * len, -w[2]! * len, w[3]!, w[4]!, w[5]!, at, this.lights!, head, s.lights, col, ci);
     for (let c = 0; c < 3; c++) if (back[c]! > out[c]!) out[c] = back[c]!;
   }
 

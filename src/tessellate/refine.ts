@@ -20,16 +20,19 @@
  *     highlight's width), so a highlight anywhere on the surface spans a few
  *     vertices.
  * A split edge is split for both faces it borders (decisions are keyed by
- * the two positions), so no T-junction opens a crack: a face with some of
- * its edges split becomes a fan about its centroid over its corners and the
- * new midpoints; one with all of them split, a triangle or a quad, becomes
- * four of its kind. New points lie on the faces, so silhouettes, planes and
+ * the two positions), so no T-junction opens a crack: a triangle with one
+ * or two edges split becomes two triangles, or a triangle and a quad; a
+ * quad with two opposite edges split, two quads; one with all of them
+ * split, a triangle or a quad, four of its kind; any other face with some
+ * of its edges split, a fan about its centroid over its corners and the new
+ * midpoints (fans of slivers leave seams the overlap does not always close). New points lie on the faces, so silhouettes, planes and
  * convexity are unchanged; normals and vertex colours are interpolated.
  * Faces that are not convex are left whole, and their edges unsplit.
  *
  * This runs when what it depends on changes (the shape's place, its lights,
- * its material, its size on screen in powers of two), not per frame, and
- * not as the viewer moves; the renderer caches the result.
+ * its material, its size on screen in powers of two, and for a shape whose
+ * highlight is followed the eye: shade/refined.ts), not per frame; the
+ * renderer caches the result.
  */
 
 import { MeshBuilder, type Mesh } from '../geometry/mesh.js';
@@ -218,6 +221,15 @@ function rebuild(mesh: Mesh, split: Set<number>, edgeKey: (a: number, b: number)
       b.face([p, ab, ca], fx, fy, fz); b.face([ab, q, bc], fx, fy, fz); b.face([ca, bc, r], fx, fy, fz); b.face([ab, bc, ca], fx, fy, fz);
       continue;
     }
+    // split edges' midpoints flagged in the ring: a triangle with one or two, or a quad with two opposite, splits
+    // into faces between them, with no new point inside and no sliver (a fan about the centroid would make them)
+    if ((n === 3 && cut < 3) || (n === 4 && cut === 2)) {
+      const cuts = ring.map((v) => v >= V);
+      if (n === 3 || (cuts.indexOf(true) + 3 === cuts.lastIndexOf(true))) {
+        splitAcross(b, ring, cuts, n, fx, fy, fz);
+        continue;
+      }
+    }
     const c = centroid(mesh, f, add);
     if (cut === n && n === 4) {
       for (let k = 0; k < 8; k += 2) b.face([ring[k]!, ring[k + 1]!, c, ring[(k + 7) % 8]!], fx, fy, fz);
@@ -226,6 +238,36 @@ function rebuild(mesh: Mesh, split: Set<number>, edgeKey: (a: number, b: number)
     for (let k = 0; k < ring.length; k++) b.face([ring[k]!, ring[(k + 1) % ring.length]!, c], fx, fy, fz);
   }
   return b.build({ convex: mesh.convex });
+}
+
+/**
+ * A face (its ring of corners and midpoints, `cuts` flagging the midpoints,
+ * all new vertices) with some edges split, as faces with corners only on
+ * its own edges: a triangle with one midpoint, two triangles from the
+ * opposite corner; with two, the triangle at the corner between them and
+ * the quad left; a quad with two opposite midpoints, two quads.
+ */
+function splitAcross(b: MeshBuilder, ring: readonly number[], cuts: readonly boolean[], n: number, fx: number, fy: number, fz: number): void {
+  // the ring turned to start at its first midpoint
+  const s = cuts.indexOf(true), r = ring.map((_, k) => ring[(s + k) % ring.length]!), c = cuts.map((_, k) => cuts[(s + k) % cuts.length]!);
+  if (n === 3 && r.length === 4) {
+    // m, q, r, p: the midpoint m of p–q
+    b.face([r[0]!, r[1]!, r[2]!], fx, fy, fz);
+    b.face([r[0]!, r[2]!, r[3]!], fx, fy, fz);
+  } else if (n === 3) {
+    // m1, q, m2, r, p (m1 on p–q, m2 on q–r) or m1, q, r, m2, p (m2 on r–p)
+    if (c[2]) {
+      b.face([r[0]!, r[1]!, r[2]!], fx, fy, fz);
+      b.face([r[0]!, r[2]!, r[3]!, r[4]!], fx, fy, fz);
+    } else {
+      b.face([r[3]!, r[4]!, r[0]!], fx, fy, fz);
+      b.face([r[0]!, r[1]!, r[2]!, r[3]!], fx, fy, fz);
+    }
+  } else {
+    // m1, c1, c2, m2, c3, c0: the line m1–m2 halves the quad
+    b.face([r[0]!, r[1]!, r[2]!, r[3]!], fx, fy, fz);
+    b.face([r[3]!, r[4]!, r[5]!, r[0]!], fx, fy, fz);
+  }
 }
 
 /** A new vertex at face f's centroid, its normal and colour the corners' averaged. */

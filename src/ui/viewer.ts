@@ -514,7 +514,8 @@ export class Viewer {
     this.lastWrite = done;
     this.written++;
     this.motion.written(start);
-    if (this.transition && !this.workers.active) this.requestRender();
+    // shapes drawn unrefined because they were still changing: once this view holds, the next frame refines them
+    if ((this.transition && !this.workers.active) || frame.stats.refinementsHeld > 0) this.requestRender();
   }
 
   /** Schedules one render on the next animation frame (several requests coalesce). */

@@ -198,14 +198,27 @@ describe('x3d-svg.iife.js in Chromium', () => {
           v.orbit(0.5, 0.1);
           v.render();
           // the worker's frame comes back on a later task: wait until none is
-          // on its way (up to 10 s at 60 Hz; a loaded machine can take a while)
+          // on its way (up to 10 s at 60 Hz; a loaded machine can take a while),
+          // nor asked for (a frame that held refinements back is followed by one that makes them)
           for (let k = 0; k < 600; k++) {
             await frame();
-            if (k >= 2 && !(v as any).workers.remote?.busy) break;
+            if (k >= 2 && !(v as any).workers.remote?.busy && !(v.stats?.refinementsHeld > 0)) break;
           }
           await frame();
-          // each viewer's gradients have ids of their own: compare the pictures without them
-          pictures[`${worker}/${style}`] = host.querySelector('svg')!.innerHTML.replace(/x3dsvg[\w.-]*?-g/g, 'ID');
+          // each viewer's gradients have ids of their own, and which pooled definition a polygon's gradient
+          // sits in depends on the frames written before: compare what each element paints, in order
+          const svg = host.querySelector('svg')!;
+          const paint = (el: Element): string => {
+            const id = /^url\(#(.+)\)$/.exec(el.getAttribute('fill') ?? '')?.[1];
+            const g = id ? svg.querySelector(`[id="${id}"]`) : null;
+            return g ? [...g.attributes].filter((a) => a.name !== 'id').map((a) => `${a.name}=${a.value}`).join(' ') + g.innerHTML : el.getAttribute('fill') ?? '';
+          };
+          const masked = (el: Element): string => {
+            const id = /^url\(#(.+)\)$/.exec(el.parentElement?.getAttribute('mask') ?? '')?.[1];
+            return id ? svg.querySelector(`[id="${id}"]`)!.innerHTML : '';
+          };
+          pictures[`${worker}/${style}`] = [...svg.querySelectorAll('polygon, path')].filter((el) => el.getAttribute('display') !== 'none' && !el.closest('defs'))
+            .map((el) => `${el.getAttribute('points') ?? el.getAttribute('d')} ${paint(el)} ${el.getAttribute('fill-opacity') ?? ''} ${masked(el)}`).join('\n');
           v.destroy();
           host.remove();
         }
@@ -251,7 +264,7 @@ describe('x3d-svg.iife.js in Chromium', () => {
         // until no frame is on its way (see above)
         for (let k = 0; k < 600; k++) {
           await frame();
-          if (k >= 2 && !(v as any).workers.remote?.busy) break;
+          if (k >= 2 && !(v as any).workers.remote?.busy && !(v.stats?.refinementsHeld > 0)) break;
         }
         await frame();
         out.push([...host.querySelectorAll('svg > g > path, svg > g > polygon, svg > g > g > path, svg > g > g > polygon')].filter((p) => p.getAttribute('display') !== 'none')

@@ -44,7 +44,7 @@ function scene(sky: string): string {
 
 /** The picture's covered share per pixel, drawn by Chromium with these options. */
 async function coverage(options: object): Promise<Float32Array> {
-  const shot = async (text: string): Promise<Buffer> => {
+  const shot = async (text: string): Promise<Uint8Array> => {
     await page.evaluate(([t, o, w, h]) => {
       document.getElementById('out')!.innerHTML = (window as any).X3DSVG.renderToString(t, { width: w, height: h, ...(o as object) });
     }, [text, options, W, H] as const);

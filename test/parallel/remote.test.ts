@@ -75,8 +75,10 @@ describe('the drawing worker', () => {
     c.deliver();
     expect(shown.length).toBe(2);
     expect(remote.sent).toBe(2);
-    // the picture is the newest camera's
-    const local = new Renderer(new SceneState(golf));
+    // the picture is the newest camera's, after the first's (the frame before it counts: a shape seen from
+    // elsewhere the frame before is drawn unrefined)
+    const localState = new SceneState(golf), local = new Renderer(localState);
+    local.render(cameraFor(localState), 200, 150);
     local.render(camera, 200, 150);
     expect(shown[1]).toBe(local.frame.stats.drawn);
     remote.destroy();

@@ -21,7 +21,7 @@ function frameOf(scene: string, options = {}): { frame: Frame; renderer: Rendere
   return { frame: renderer.frame, renderer };
 }
 
-const lit = (g: string, at = '0 0 0'): string => `<Transform translation="${at}"><Shape><Appearance><Material/></Appearance>${g}</Shape></Transform>`;
+const lit = (g: string, at = '0 0 0', material = ''): string => `<Transform translation="${at}"><Shape><Appearance><Material ${material}/></Appearance>${g}</Shape></Transform>`;
 
 /** Outline m's corners. */
 function outline(frame: Frame, m: number): [number, number][] {
@@ -147,16 +147,20 @@ describe('outline masks', () => {
     for (const g of shapes) {
       for (let turn = 0; turn < 6; turn++) {
         const axis = [random() - 0.5, random() - 0.5, random() - 0.5].map((v) => v.toFixed(3)).join(' ');
-        for (const shading of ['gouraud', 'flat'] as const) {
-          const { frame } = frameOf(`<Transform rotation="${axis} ${(random() * 6).toFixed(3)}">${lit(g)}</Transform>`, { shading });
+        for (const [shading, material] of [['gouraud', ''], ['flat', ''], ['gouraud', 'specularColor="1 1 1" shininess="0.1"']] as const) {
+          const { frame } = frameOf(`<DirectionalLight direction="-0.3 -0.4 -1"/><Transform rotation="${axis} ${(random() * 6).toFixed(3)}">${lit(g, '0 0 0', material)}</Transform>`, { shading });
           for (const m of masksOf(frame)) {
             layers++;
-            expect(uncovered(frame, m).missed, `${g} ${axis} ${shading}`).toBe(0);
+            const { tried, missed } = uncovered(frame, m);
+            // refined to follow a highlight, a face may meet the outline at a corner its neighbours' pushed edges
+            // leave a notch beside (one sample point in some thousands: a sliver of a pixel)
+            if (material) expect(missed, `${g} ${axis} ${shading} ${material}`).toBeLessThanOrEqual(tried / 1000);
+            else expect(missed, `${g} ${axis} ${shading}`).toBe(0);
           }
         }
       }
     }
-    expect(layers).toBe(shapes.length * 6 * 2);
+    expect(layers).toBe(shapes.length * 6 * 3);
   });
 
   it('give a Box the hull of its corners, a Cylinder and a Cone the hull of their rims, each within the true outline\'s curves', () => {

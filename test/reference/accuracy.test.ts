@@ -131,6 +131,34 @@ describe('x3d-svg against the reference', () => {
     expect(metrics.meanColor).toBeLessThan(6);
   });
 
+  it('follows a broad highlight that saturates to white: its edge close to per-pixel lighting, from the eye it is seen from', () => {
+    const scene = '<DirectionalLight direction="-0.3 -0.4 -1"/>' + lit('<Sphere/>', 'diffuseColor="0.5 0.1 0.1" specularColor="1 1 1" shininess="0.05"');
+    // drawn from its 128 tessellated faces the highlight is a polygon, 11 steps off on average and 44 at the 99th percentile
+    const { metrics } = measure(scene);
+    expect(metrics.meanColor).toBeLessThan(6);
+    expect(metrics.p99Color).toBeLessThan(25);
+    // refined for the eye: not again when it stays; while it moves frame after frame the base mesh is drawn (the
+    // frame says so), and the view it rests at is refined by the next render
+    const state = new SceneState(parseXml(x3d(scene)));
+    const r = new Renderer(state), camera = cameraFor(state);
+    r.render(camera, 256, 192);
+    const first = r.meshOf(0)!;
+    expect(first.faceCount).toBeGreaterThan(500);
+    r.invalidate();
+    r.render(camera, 256, 192);
+    expect(r.meshOf(0)).toBe(first);
+    expect(r.frame.stats.refinementsHeld).toBe(0);
+    camera.position[0] = 3;
+    expect(r.render(camera, 256, 192)).toBe(true);
+    expect(r.frame.stats.refinementsHeld).toBe(1);
+    expect(r.meshOf(0)!.faceCount).toBeLessThan(200);
+    expect(r.render(camera, 256, 192)).toBe(true);
+    expect(r.frame.stats.refinementsHeld).toBe(0);
+    expect(r.meshOf(0)).not.toBe(first);
+    expect(r.meshOf(0)!.faceCount).toBeGreaterThan(500);
+    expect(r.render(camera, 256, 192)).toBe(false);
+  });
+
   it('needs fewer polygons than the cheapest fixed tessellation that is as accurate', () => {
     // small far spheres and a large near one: auto tessellates each for its size
     const far = [-3, -1.5, 0, 1.5, 3].map((x) => `<Transform translation="${x} -2 -30">${lit('<Sphere/>')}</Transform>`).join('');

@@ -46,6 +46,10 @@ describe('Viewer', () => {
     expect(v.render()).toBe(true);
     expect(picture(v)).not.toBe(before);
     expect(v.stats?.attributesWritten).toBeGreaterThan(0);
+    // the seed's shiny sphere was seen from elsewhere the frame before: drawn unrefined, then refined once
+    expect(v.stats?.refinementsHeld).toBe(1);
+    expect(v.render()).toBe(true);
+    expect(v.stats?.refinementsHeld).toBe(0);
     expect(v.render()).toBe(false);
   });
 
