@@ -92,7 +92,10 @@ for (const shading of ['gouraud', 'flat']) {
 const lines = [];
 lines.push(`${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length}, Node ${process.version}; ${W} × ${H} px from each scene's first Viewpoint, rasterized by resvg.`);
 lines.push('A crack pixel lies on an edge two polygons of one shape share and is darker than the picture 2 px to either side by more than 3 of 255 (on black).');
-lines.push('Outline moved: pixel centres at the outside covered with the overlap and not without it (and those lost), per pixel of the outline.');
+lines.push('Outline moved: pixel centres at the outside covered with the overlap and not without it (and those lost), per pixel of the outline. With the overlap,',
+  'small closed convex shapes are drawn masked by their outline (pipeline/outlines.ts), and a Sphere\'s, Cylinder\'s or Cone\'s is its true outline, outside',
+  'the tessellated one by up to the tolerance: that is the sphere\'s, cylinder\'s and cone\'s "out"; the faces\' own outline moves by 0.05 px or less (test/pipeline/seams.test.ts).',
+  'The compute time at 0.5 px includes the masks\' outlines.');
 lines.push('');
 lines.push(`| shading | scene | edge pixels | crack pixels at overlap ${OVERLAPS.map((o) => `${o} px`).join(' / ')} | outline moved at 0.5 px: out / in (px per outline pixel) | compute ms, overlap 0 → 0.5 px |`);
 lines.push('|---|---|---:|---:|---:|---:|');

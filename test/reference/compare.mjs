@@ -31,7 +31,7 @@ export function rasterize(svg) {
  */
 export function idSvg(frame, precision = 1) {
   const k = 10 ** precision;
-  const parts = [`<svg xmlns="http://www.w3.org/2000/svg" width="${frame.width}" height="${frame.height}" viewBox="0 0 ${frame.width} ${frame.height}">${outlineClips(frame, precision)}<g shape-rendering="crispEdges">`];
+  const parts = [`<svg xmlns="http://www.w3.org/2000/svg" width="${frame.width}" height="${frame.height}" viewBox="0 0 ${frame.width} ${frame.height}">${outlineClips(frame, precision, true)}<g shape-rendering="crispEdges">`];
   let mask = -1;
   for (let i = 0; i < frame.count; i++) {
     const p = frame.order[i];
@@ -46,15 +46,15 @@ export function idSvg(frame, precision = 1) {
   return parts.join('');
 }
 
-/** The frame's outline masks (pipeline/outlines.ts) as clip paths: what a masked layer covers is its polygons within its outline. */
-function outlineClips(frame, precision) {
+/** The frame's outline masks (pipeline/outlines.ts) as clip paths (`crisp`: not anti-aliased): what a masked layer covers is its polygons within its outline. */
+function outlineClips(frame, precision, crisp) {
   const o = frame.outlines, k = 10 ** precision;
   if (!o || o.count === 0) return '';
   let defs = '<defs>';
   for (let m = 0; m < o.count; m++) {
     let d = '';
     for (let v = o.start[m]; v < o.start[m + 1]; v++) d += `${v === o.start[m] ? 'M' : 'L'}${Math.round(o.xy[v * 2] * k) / k} ${Math.round(o.xy[v * 2 + 1] * k) / k}`;
-    defs += `<clipPath id="outline${m}"><path d="${d}Z"/></clipPath>`;
+    defs += `<clipPath id="outline${m}"><path d="${d}Z"${crisp ? ' shape-rendering="crispEdges"' : ''}/></clipPath>`;
   }
   return `${defs}</defs>`;
 }
@@ -86,7 +86,7 @@ export function coverageSvg(frame, precision = 1) {
     paths.set(m, `${d}Z`);
   }
   const body = [...paths].map(([m, d]) => `<path d="${d}" fill="#fff" fill-rule="nonzero"${m >= 0 ? ` clip-path="url(#outline${m})"` : ''}/>`).join('');
-  return `<svg xmlns="http://www.w3.org/2000/svg" width="${frame.width}" height="${frame.height}">${outlineClips(frame, precision)}${body}</svg>`;
+  return `<svg xmlns="http://www.w3.org/2000/svg" width="${frame.width}" height="${frame.height}">${outlineClips(frame, precision, false)}${body}</svg>`;
 }
 
 /**
