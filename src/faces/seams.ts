@@ -5,7 +5,9 @@
  * pixels under that neighbour: the polygon gains the strip along the edge
  * that the neighbour's own edges at the edge's two ends close off (the
  * "wedge points"), so the overlap never leaves the neighbour and no corner
- * moves. Outline edges stay where they are, so outlines do not grow. Where
+ * moves. Outline edges stay where they are, so outlines do not grow — but
+ * on a shape drawn masked by its outline (pipeline/outlines.ts), whose
+ * outline the mask draws, they reach past it (reachPastOutline). Where
  * the colour runs on smoothly across the edge (Gouraud, the faces sharing
  * the edge's vertices) both sides reach over, which cannot be seen; at a
  * crease only the face drawn first does (the lower face number: with exact

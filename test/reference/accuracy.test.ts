@@ -133,7 +133,7 @@ describe('x3d-svg against the reference', () => {
 
   it('follows a broad highlight that saturates to white: its edge close to per-pixel lighting, from the eye it is seen from', () => {
     const scene = '<DirectionalLight direction="-0.3 -0.4 -1"/>' + lit('<Sphere/>', 'diffuseColor="0.5 0.1 0.1" specularColor="1 1 1" shininess="0.05"');
-    // drawn from its 128 tessellated faces the highlight is a polygon, 11 steps off on average and 44 at the 99th percentile
+    // drawn from its 128 tessellated faces alone the highlight is a polygon, more than these bounds off
     const { metrics } = measure(scene);
     expect(metrics.meanColor).toBeLessThan(6);
     expect(metrics.p99Color).toBeLessThan(25);
