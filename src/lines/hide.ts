@@ -36,6 +36,7 @@
  */
 
 import { grow, room } from '../base/buffers.js';
+import { convexHull } from '../math/hull.js';
 import type { Mesh } from '../geometry/mesh.js';
 import type { Frame } from '../pipeline/frame.js';
 import type { Outlines } from '../pipeline/outlines.js';
@@ -58,7 +59,8 @@ export class Hiders {
   /** Each hider's convex hull on screen, counter-clockwise as x y pairs: hider q's are outline[outlineStart[q] … outlineStart[q + 1]). */
   private outline = new Float64Array(1024);
   private outlineStart = new Uint32Array(257);
-  private sortBuf = new Uint32Array(64);
+  /** Scratch of hull(): a face's corners, sorted there. */
+  private hullPts = new Float64Array(64);
   /** Scratch of clipToOutline. */
   private clipA = new Float64Array(64);
   private clipB = new Float64Array(64);
@@ -181,36 +183,11 @@ export class Hiders {
    */
   private hull(xy: Float64Array, a: number, b: number, o: number): number {
     const n = b - a;
-    this.sortBuf = room(this.sortBuf, n);
-    const idx = this.sortBuf;
-    for (let i = 0; i < n; i++) idx[i] = a + i;
-    // by x, then y (insertion sort: faces have few corners)
-    for (let i = 1; i < n; i++) {
-      const v = idx[i]!, vx = xy[v * 2]!, vy = xy[v * 2 + 1]!;
-      let j = i - 1;
-      while (j >= 0 && (xy[idx[j]! * 2]! > vx || (xy[idx[j]! * 2]! === vx && xy[idx[j]! * 2 + 1]! > vy))) { idx[j + 1] = idx[j]!; j--; }
-      idx[j + 1] = v;
-    }
+    this.hullPts = room(this.hullPts, 2 * n);
+    this.hullPts.set(xy.subarray(a * 2, b * 2));
     // clipToOutline may have left the hulls before more corners than their faces
     this.outline = grow(this.outline, (o + n + 1) * 2);
-    const out = this.outline;
-    let m = 0;
-    const cross = (i: number, j: number, v: number): number => {
-      const ox = out[(o + i) * 2]!, oy = out[(o + i) * 2 + 1]!;
-      return (out[(o + j) * 2]! - ox) * (xy[v * 2 + 1]! - oy) - (out[(o + j) * 2 + 1]! - oy) * (xy[v * 2]! - ox);
-    };
-    const push = (v: number): void => { out[(o + m) * 2] = xy[v * 2]!; out[(o + m) * 2 + 1] = xy[v * 2 + 1]!; m++; };
-    // lower chain, then upper; a corner that does not turn left is dropped
-    for (let i = 0; i < n; i++) {
-      while (m >= 2 && cross(m - 2, m - 1, idx[i]!) <= 0) m--;
-      push(idx[i]!);
-    }
-    const lower = m + 1;
-    for (let i = n - 2; i >= 0; i--) {
-      while (m >= lower && cross(m - 2, m - 1, idx[i]!) <= 0) m--;
-      push(idx[i]!);
-    }
-    return m - 1; // the last repeats the first
+    return convexHull(this.hullPts, n, this.outline, o);
   }
 
   /** Shape s's pixel map inverse-transposed and its translation, at an offset into shapeMap (computed once per build). */

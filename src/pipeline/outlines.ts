@@ -18,6 +18,7 @@
  */
 
 import { grow } from '../base/buffers.js';
+import { convexHull } from '../math/hull.js';
 
 export class Outlines {
   /** Hulls this frame. */
@@ -84,63 +85,17 @@ export class Outlines {
     return m;
   }
 
-  /** Closes the hull being collected: the convex hull of its points, counter-clockwise in screen axes (Andrew's monotone chain). */
+  /** Closes the hull being collected: the convex hull of its points (math/hull.ts). */
   close(): void {
     if (!this.open) return;
     this.open = false;
     this.fixed = false;
-    const pts = this.pts, n = this.n, m = this.count;
-    sortPairs(pts, n);
+    const m = this.count;
     this.start = grow(this.start, m + 2);
     const base = this.start[m]!;
-    this.xy = grow(this.xy, (base + 2 * n + 2) * 2);
-    const xy = this.xy;
-    let h = 0;
-    // lower chain left to right, then upper chain right to left; a turn that is not strictly left is dropped
-    for (let pass = 0; pass < 2; pass++) {
-      const floor = h;
-      for (let s = 0; s < n; s++) {
-        const i = pass === 0 ? s : n - 1 - s, x = pts[i * 2]!, y = pts[i * 2 + 1]!;
-        while (h >= floor + 2) {
-          const ax = xy[(base + h - 2) * 2]!, ay = xy[(base + h - 2) * 2 + 1]!, bx = xy[(base + h - 1) * 2]!, by = xy[(base + h - 1) * 2 + 1]!;
-          if ((bx - ax) * (y - ay) - (by - ay) * (x - ax) > 0) break;
-          h--;
-        }
-        xy[(base + h) * 2] = x;
-        xy[(base + h) * 2 + 1] = y;
-        h++;
-      }
-      // the chain's last point is the next chain's first
-      if (h > floor) h--;
-    }
+    this.xy = grow(this.xy, (base + this.n + 1) * 2);
+    const h = convexHull(this.pts, this.n, this.xy, base);
     this.start[m + 1] = base + (h >= 3 ? h : 0);
     this.count = m + 1;
-  }
-}
-
-/** Sorts n x y pairs by x, then y, in place (heap sort: no allocation, n log n). */
-function sortPairs(a: Float64Array, n: number): void {
-  for (let i = (n >> 1) - 1; i >= 0; i--) sift(a, i, n);
-  for (let end = n - 1; end > 0; end--) { swap(a, 0, end); sift(a, 0, end); }
-}
-
-function less(a: Float64Array, i: number, j: number): boolean {
-  return a[i * 2]! < a[j * 2]! || (a[i * 2] === a[j * 2] && a[i * 2 + 1]! < a[j * 2 + 1]!);
-}
-
-function swap(a: Float64Array, i: number, j: number): void {
-  const x = a[i * 2]!, y = a[i * 2 + 1]!;
-  a[i * 2] = a[j * 2]!; a[i * 2 + 1] = a[j * 2 + 1]!;
-  a[j * 2] = x; a[j * 2 + 1] = y;
-}
-
-function sift(a: Float64Array, i: number, end: number): void {
-  for (;;) {
-    let c = 2 * i + 1;
-    if (c >= end) return;
-    if (c + 1 < end && less(a, c, c + 1)) c++;
-    if (!less(a, i, c)) return;
-    swap(a, i, c);
-    i = c;
   }
 }
