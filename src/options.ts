@@ -68,6 +68,18 @@ export interface ParseOptions extends Pick<Limits, 'maxBytes' | 'maxDepth' | 'ma
   parser?: 'auto' | 'dom' | 'xml';
   /** A DOMParser class to use instead of the global one (e.g. jsdom's). */
   DOMParser?: typeof DOMParser;
+  /**
+   * The document's encoding: 'xml' (.x3d), 'classic' (ClassicVRML .x3dv and
+   * VRML97 .wrl), 'json' (.x3dj), or 'auto' (default): told from its first
+   * characters.
+   */
+  encoding?: 'auto' | 'xml' | 'classic' | 'json';
+  /**
+   * Reads the file an EXTERNPROTO's url names (as written, without its
+   * #name): its text, or null when it cannot be read. Absent: EXTERNPROTO
+   * instances are left out with a warning.
+   */
+  externProtos?: (url: string) => string | null;
 }
 
 // ── The renderer ──────────────────────────────────────────────────────────

@@ -54,10 +54,19 @@ export function decodeX3D(bytes: Uint8Array, file?: string, fallback?: string, l
       encoding = named;
     }
   }
-  const body = bytes.subarray(skip);
+  let body = bytes.subarray(skip);
   try {
     return new TextDecoder(encoding, { fatal: true }).decode(body);
   } catch {
+    // A ClassicVRML or VRML97 comment is never read: bytes of another encoding there (a Shift_JIS
+    // note in a "utf8" file) are blanked; anywhere else they are still an error.
+    const vrml = encoding === 'utf-8' && /^#(VRML|X3D) V/.test(String.fromCharCode(...body.subarray(0, 8)));
+    if (vrml) {
+      body = blankComments(body);
+      try {
+        return new TextDecoder(encoding, { fatal: true }).decode(body);
+      } catch { /* a bad byte outside the comments: said below */ }
+    }
     // find the first bad byte, to say where it is
     const at = encoding === 'utf-8' ? firstBadUtf8(body) : encoding.startsWith('utf-16') ? firstBadUtf16(body, encoding === 'utf-16le') : 0;
     const before = new TextDecoder(encoding).decode(body.subarray(0, at));
@@ -65,9 +74,27 @@ export function decodeX3D(bytes: Uint8Array, file?: string, fallback?: string, l
     const b = body[at] ?? 0;
     throw new X3DParseError(
       `byte 0x${b.toString(16).toUpperCase().padStart(2, '0')} is not ${encoding === 'utf-8' ? 'UTF-8' : encoding.toUpperCase()} text` +
-      (encoding === 'utf-8' ? ' (a file in another encoding must say so in <?xml … encoding="…"?>)' : ''),
+      (encoding !== 'utf-8' ? '' : vrml ? ' (ClassicVRML and VRML97 files are UTF-8)' : ' (a file in another encoding must say so in <?xml … encoding="…"?>)'),
       line, column, file);
   }
+}
+
+/** A copy of ClassicVRML bytes with every byte past 0x7F inside a # comment (outside strings) made a space. */
+function blankComments(b: Uint8Array): Uint8Array {
+  const out = b.slice();
+  let inString = false, inComment = false;
+  for (let i = 0; i < out.length; i++) {
+    const c = out[i]!;
+    if (inComment) {
+      if (c === 10 || c === 13) inComment = false;
+      else if (c >= 0x80) out[i] = 0x20;
+    } else if (inString) {
+      if (c === 0x5c) i++;
+      else if (c === 0x22) inString = false;
+    } else if (c === 0x22) inString = true;
+    else if (c === 0x23) inComment = true;
+  }
+  return out;
 }
 
 /** Throws the maxBytes LimitError when `length` bytes are more than the limit. */

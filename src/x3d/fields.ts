@@ -152,6 +152,11 @@ function parseBool(tok: string): boolean | null {
   return null;
 }
 
+/** One string as an item of an MFString in XML: quoted, with \" and \\ escaped (the inverse of parseMFString). */
+export function quoteString(s: string): string {
+  return `"${s.replace(/[\\"]/g, (c) => `\\${c}`)}"`;
+}
+
 /**
  * MFString in XML: `"EXAMINE" "ANY"` with \" and \\ escapes inside quotes.
  * A value with no quotes at all is taken as one string, as browsers do.

@@ -482,6 +482,8 @@ export type WarningCode =
   | 'out-of-range'
   | 'duplicate-def'
   | 'costly-faces'        // faces of so many corners that cutting them all exactly costs too much: some are fanned
+  | 'unknown-proto'       // a ProtoInstance naming no prototype declared before it
+  | 'no-header'           // a ClassicVRML or VRML97 file without its first line, read as such by its name
   | 'more-warnings'       // the file gave more warnings than are kept (parse.ts, MAX_WARNINGS): how many more
   | 'unknown-use'
   | 'use-cycle'
@@ -515,6 +517,8 @@ export interface X3DScene {
   readonly file?: string;
   /** Elements the document holds (counted against maxElements across Inlines). */
   readonly elements?: number;
+  /** The encoding the document was read from. */
+  readonly encoding?: 'xml' | 'classic' | 'json';
   /** EXPORT statements: the name each exports AS, and the node it names. */
   readonly exports?: ReadonlyMap<string, X3DNode>;
   /** IMPORT statements: the Inline (by DEF), the name it exports, the local name. */

@@ -21,7 +21,10 @@ import { X3DParseError, assignPositions, blankMarkup, scanXml, type XmlElement }
 import { LimitError, count } from '../limits.js';
 import { limitOf, type ParseOptions } from '../options.js';
 import { declaredPolygons, isMeshGeometry } from './indices.js';
-import { formatOfText } from './sniff.js';
+import { encodingOfText, formatOfText, type Encoding } from './sniff.js';
+import { parseVrml, vrmlByName, type VrmlWarning } from './vrml.js';
+import { parseX3DJson } from './json.js';
+import { expandPrototypes, hasPrototypes } from './protos.js';
 
 export { X3DParseError };
 
@@ -336,24 +339,22 @@ function readXml(text: string, options: ParseOptions, maxDepth: number, blanks: 
   return parseXmlWithoutDom(blankMarkup(text, blanks), options.file, maxDepth);
 }
 
-/**
- * Parses X3D XML. Throws X3DParseError for malformed XML or a root that is
- * not <X3D>; returns the scene with `warnings` for everything else.
- */
-export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
+/** The document's element tree, from the front end of its encoding, and how many elements it holds. */
+function readTree(text: string, options: ParseOptions, encoding: Encoding): { root: XmlElement; elements: number; notes?: VrmlWarning[] } {
   const file = options.file;
-  const maxBytes = limitOf(options, 'maxBytes');
-  if (text.length > maxBytes) {
-    throw new LimitError(`the document is ${count(text.length)} characters long, more than the limit of ${count(maxBytes)} (maxBytes)`,
-      'maxBytes', maxBytes);
-  }
-  if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
-  if (text.trim() === '') throw new X3DParseError('the document is empty', 1, 1, file);
-  const other = formatOfText(text);
-  if (other) throw new X3DParseError(other, 1, 1, file);
   const maxDepth = limitOf(options, 'maxDepth');
-  // One scan first: both front ends then see only input they agree on.
-  const tags = scanXml(text, { maxDepth, maxElements: limitOf(options, 'maxElements'), maxValues: limitOf(options, 'maxValues') }, file);
+  const limits = { maxDepth, maxElements: limitOf(options, 'maxElements'), maxValues: limitOf(options, 'maxValues') };
+  if (encoding === 'classic') {
+    const notes: VrmlWarning[] = [];
+    const root = parseVrml(text, file, limits, notes);
+    return { root, elements: countElements(root), notes };
+  }
+  if (encoding === 'json') {
+    const root = parseX3DJson(text, file, limits);
+    return { root, elements: countElements(root) };
+  }
+  // One scan first: both XML front ends then see only input they agree on.
+  const tags = scanXml(text, limits, file);
   let root: XmlElement;
   try {
     root = readXml(text, options, maxDepth, tags.blanks);
@@ -364,11 +365,62 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
     throw e;
   }
   assignPositions(root, text, tags);
+  return { root, elements: tags.offsets.length };
+}
+
+/** The element trees of the files EXTERNPROTOs name, read through options.externProtos and parsed in their own encoding. */
+function externalReader(options: ParseOptions, maxDepth: number): (url: string) => XmlElement | null {
+  const read = options.externProtos!;
+  const trees = new Map<string, XmlElement | null>();
+  return (url) => {
+    if (trees.has(url)) return trees.get(url)!;
+    let tree: XmlElement | null = null;
+    try {
+      const text = read(url);
+      if (text !== null) tree = readTree(text.charCodeAt(0) === 0xfeff ? text.slice(1) : text, { ...options, file: url, maxDepth }, encodingOfText(text)).root;
+    } catch {
+      tree = null; // the declaration's warning names the urls that could not be used
+    }
+    trees.set(url, tree);
+    return tree;
+  };
+}
+
+function countElements(el: XmlElement): number {
+  let n = 1;
+  for (const c of el.children) n += countElements(c);
+  return n;
+}
+
+/**
+ * Parses an X3D document in any of its text encodings — XML, ClassicVRML
+ * (and VRML97), JSON — told from its first characters unless
+ * `options.encoding` names one. Throws X3DParseError for text that does
+ * not parse or a root that is not <X3D>; returns the scene with `warnings`
+ * for everything else.
+ */
+export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
+  const file = options.file;
+  const maxBytes = limitOf(options, 'maxBytes');
+  if (text.length > maxBytes) {
+    throw new LimitError(`the document is ${count(text.length)} characters long, more than the limit of ${count(maxBytes)} (maxBytes)`,
+      'maxBytes', maxBytes);
+  }
+  if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
+  if (text.trim() === '') throw new X3DParseError('the document is empty', 1, 1, file);
+  const sniffed = encodingOfText(text);
+  const encoding = options.encoding === undefined || options.encoding === 'auto' ? (sniffed === 'xml' && vrmlByName(text, file) ? 'classic' : sniffed) : options.encoding;
+  if (options.encoding === undefined || options.encoding === 'auto') {
+    const other = formatOfText(text);
+    if (other) throw new X3DParseError(other, 1, 1, file);
+  }
+  const { root, elements, notes } = readTree(text, options, encoding);
   if (root.name !== 'X3D') {
     throw new X3DParseError(`the root element is <${root.name}>; an X3D document starts with <X3D>`,
       root.line || 1, root.column || 1, file);
   }
   const reader = new Reader(limitOf(options, 'maxValues'), limitOf(options, 'maxPolygons'), file);
+  for (const n of notes ?? []) reader.warnings.push({ code: 'no-header', node: 'X3D', line: n.line, column: n.column, message: n.message });
   const meta: Record<string, string> = {};
   const children: ChildNode[] = [];
   let scenes = 0;
@@ -387,7 +439,12 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
         reader.warn('misplaced-node', el, 'Scene', 'a second <Scene> is ignored');
         continue;
       }
-      reader.readChildren(el, null, 'Scene', children);
+      const body = hasPrototypes(el)
+        ? expandPrototypes(el, { file, maxDepth: limitOf(options, 'maxDepth'), maxElements: limitOf(options, 'maxElements'), elements,
+          warn: (code, at, node, message, field) => reader.warn(code, at, node, message, field),
+          ...(options.externProtos ? { external: externalReader(options, limitOf(options, 'maxDepth')) } : {}) })
+        : el.children;
+      reader.readChildren({ ...el, children: body }, null, 'Scene', children);
     } else {
       reader.warn('misplaced-node', el, el.name, `<${el.name}> cannot be a child of <X3D>; it is ignored`);
     }
@@ -404,7 +461,8 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
     meta,
     children,
     warnings: reader.warnings,
-    elements: tags.offsets.length,
+    elements,
+    encoding,
     ...(reader.exports.size > 0 ? { exports: reader.exports } : {}),
     ...(reader.imports.length > 0 ? { imports: reader.imports } : {}),
   };

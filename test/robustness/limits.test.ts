@@ -331,20 +331,36 @@ describe('class 7: one bad index costs the faces it touches, not the mesh', () =
   });
 });
 
+/** Prototype P0 is a Box; Pk's body holds `fan` instances of P(k−1): `levels` levels make fan^levels Boxes from a few hundred bytes. */
+function protoBomb(levels: number, fan: number): string {
+  let decls = '<ProtoDeclare name="P0"><ProtoBody><Shape><Box/></Shape></ProtoBody></ProtoDeclare>';
+  for (let k = 1; k <= levels; k++) {
+    decls += `<ProtoDeclare name="P${k}"><ProtoBody><Group>${`<ProtoInstance name="P${k - 1}"/>`.repeat(fan)}</Group></ProtoBody></ProtoDeclare>`;
+  }
+  return scene(`${decls}<ProtoInstance name="P${levels}"/>`);
+}
+
 describe('class 8: other formats are named', () => {
   for (const [text, message] of [
-    ['#X3D V3.3 utf8\nPROFILE Interchange\nShape { geometry Box {} }', "the file is in X3D's ClassicVRML encoding (#X3D V3.3, a .x3dv file); x3d-svg reads only X3D's XML encoding (.x3d) so far"],
-    ['#VRML V2.0 utf8\nShape { geometry Box {} }', "the file is in VRML97 (#VRML V2.0, a .wrl file); x3d-svg reads only X3D's XML encoding (.x3d) so far"],
-    ['#VRML V1.0 ascii\nSeparator {}', "the file is in VRML 1.0 (#VRML V1.0), which is not X3D; x3d-svg reads only X3D's XML encoding (.x3d) so far"],
-    ['\n { "X3D": { "@version": "3.3", "Scene": {} } }', "the file is in X3D's JSON encoding (a .x3dj or .json file); x3d-svg reads only X3D's XML encoding (.x3d) so far"],
-    ['{ "asset": { "version": "2.0" } }', "the file is in JSON, not an X3D document; x3d-svg reads only X3D's XML encoding (.x3d) so far"],
+    ['#VRML V1.0 ascii\nSeparator {}', 'the file is in VRML 1.0 (#VRML V1.0), which is not X3D; x3d-svg reads VRML97 (V2.0) and X3D'],
+    ['[ { "X3D": {} } ]', 'the file is JSON, not an X3D document (X3D JSON is an object: { "X3D": … })'],
+    ['{ "asset": { "version": "2.0" } }', 'the document has no "X3D" object'],
   ] as const) {
     it(text.trim().slice(0, 16), () => expect(refusal(text)).toBe(`f.x3d:1:1: ${message}`));
   }
 
+  it('the other text encodings of X3D are read, not refused', () => {
+    for (const text of ['#X3D V3.3 utf8\nPROFILE Interchange\nShape { geometry Box {} }', '#VRML V2.0 utf8\nShape { geometry Box {} }',
+      '\n { "X3D": { "@version": "3.3", "Scene": { "-children": [ { "Shape": { "-geometry": { "Box": {} } } } ] } } }']) {
+      const s = parseX3D(text, { file: 'f' });
+      expect(s.warnings, text).toEqual([]);
+      expect((s.children[0] as ShapeNode).geometry?.nodeType, text).toBe('Box');
+    }
+  });
+
   it('compressed and binary files, from their bytes', () => {
     expect(() => decodeX3D(Uint8Array.of(0x1f, 0x8b, 8, 0, 0, 0), 'f.x3dz')).toThrow(
-      'f.x3dz:1:1: the file is compressed with gzip (as .x3dz, .x3dvz and .wrz files are); x3d-svg does not read compressed files yet: decompress it first (gunzip)');
+      'f.x3dz:1:1: the file is compressed with gzip (as .x3dz, .x3dvz and .wrz files are); decompress it first (inflateX3D, or gunzip)');
     expect(() => decodeX3D(Uint8Array.of(0x50, 0x4b, 3, 4), 'f.zip')).toThrow('f.zip:1:1: the file is a ZIP archive');
     expect(() => decodeX3D(Uint8Array.of(0xe0, 0, 0, 1, 0), 'f.x3db')).toThrow("f.x3db:1:1: the file is in X3D's compressed binary encoding (Fast Infoset, a .x3db file)");
   });
@@ -357,7 +373,9 @@ describe('the Viewer keeps its picture through every new kind of refusal', () =>
     ['meshes × instances past maxPolygons', useTree(lumpyMesh(32, 32), 3, 10), {}],
     ['a document past maxBytes', scene(`<Shape><Box/></Shape>${' '.repeat(8000)}`), { maxBytes: 6000 }],
     ['a DOCTYPE with a declaration', `<!DOCTYPE X3D [<!-- ' --><!ENTITY t "INJECTED">]>${scene('<WorldInfo title="&amp;"/>')}`, {}],
-    ['ClassicVRML', '#X3D V3.3 utf8\n', {}],
+    ['ClassicVRML that does not parse', '#X3D V3.3 utf8\nShape { geometry Box { size 1 2 } ', {}],
+    ['a prototype that instantiates itself', scene('<ProtoDeclare name="B"><ProtoBody><Group><ProtoInstance name="B"/></Group></ProtoBody></ProtoDeclare><ProtoInstance name="B"/>'), {}],
+    ['prototypes that multiply their nodes at every level', protoBomb(9, 10), {}],
   ] as const) {
     it(what, () => {
       const host = document.createElement('div');
@@ -365,7 +383,7 @@ describe('the Viewer keeps its picture through every new kind of refusal', () =>
       const v = new Viewer(host, { width: 120, height: 90, ...options });
       v.load(readFileSync('scenes/seed.x3d', 'utf8').replace(/^<\?xml[^>]*>\s*/, ''));
       const before = v.svg.innerHTML;
-      expect(() => v.load(text)).toThrow(/limit|not supported|reads only/);
+      expect(() => v.load(text)).toThrow(/limit|not supported|reads only|expected|not closed/);
       expect(v.svg.innerHTML).toBe(before);
       v.orbit(0.1, 0);
       expect(v.render()).toBe(true);
