@@ -1,7 +1,7 @@
 /**
  * x3d-svg: X3D scenes as live SVG, with no plugin and no WebGL.
  *
- *   parseX3D(text)            X3D XML → typed scene graph (+ warnings)
+ *   parseX3D(text)            X3D (XML, ClassicVRML, VRML97, JSON) → typed scene graph (+ warnings)
  *   renderToString(scene)     → a standalone SVG document
  *   new Viewer(el).load(text) → a live <svg>, re-rendered in place
  *
@@ -21,6 +21,7 @@ export {
 } from './options.js';
 export { LimitError } from './limits.js';
 export { decodeX3D } from './x3d/decode.js';
+export { inflateX3D, isGzip } from './x3d/inflate.js';
 export { Renderer, cameraFor } from './render.js';
 export type { FrameStats } from './pipeline/frame.js';
 export type { RegionMap, Region, Boundary } from './regions/map.js';

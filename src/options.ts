@@ -76,10 +76,11 @@ export interface ParseOptions extends Pick<Limits, 'maxBytes' | 'maxDepth' | 'ma
   encoding?: 'auto' | 'xml' | 'classic' | 'json';
   /**
    * Reads the file an EXTERNPROTO's url names (as written, without its
-   * #name): its text, or null when it cannot be read. Absent: EXTERNPROTO
-   * instances are left out with a warning.
+   * #name; relative to `from`, the file being parsed): its text, or null
+   * when it cannot be read. Absent: EXTERNPROTO instances are left out
+   * with a warning.
    */
-  externProtos?: (url: string) => string | null;
+  externProtos?: (url: string, from: string | undefined) => string | null;
 }
 
 // ── The renderer ──────────────────────────────────────────────────────────

@@ -8,7 +8,28 @@
 import { closeSync, fstatSync, mkdirSync, openSync, readSync, renameSync, rmdirSync, statSync, unlinkSync, writeFileSync } from 'node:fs';
 import { open } from 'node:fs/promises';
 import { basename, dirname, join, resolve } from 'node:path';
-import { checkBytes } from '../x3d/decode.js';
+import { gunzipSync } from 'node:zlib';
+import { checkBytes, decodeX3D } from '../x3d/decode.js';
+import { inflatedTooLarge, isGzip } from '../x3d/inflate.js';
+import { X3DParseError } from '../x3d/xml.js';
+import { limitOf, type Limits } from '../options.js';
+
+/**
+ * A file's bytes as text: inflated first when they are gzip-compressed
+ * (x3d/inflate.ts; at most maxBytes come out), then decoded (x3d/decode.ts).
+ */
+export function textOfBytes(bytes: Uint8Array, label: string, limits: Pick<Limits, 'maxBytes'>): string {
+  if (isGzip(bytes)) {
+    const maxBytes = limitOf(limits, 'maxBytes');
+    try {
+      bytes = gunzipSync(bytes, { maxOutputLength: maxBytes });
+    } catch (e) {
+      if ((e as NodeJS.ErrnoException).code === 'ERR_BUFFER_TOO_LARGE') throw inflatedTooLarge(maxBytes);
+      throw new X3DParseError(`the file is gzip-compressed, but its data is damaged (${(e as Error).message})`, 1, 1, label);
+    }
+  }
+  return decodeX3D(bytes, label, undefined, limits);
+}
 
 /** A read that asks for more than maxBytes stops at the first byte past it. */
 const CHUNK = 1 << 20;

@@ -12,7 +12,7 @@ import { execFileSync } from 'node:child_process';
 import { pathToFileURL, fileURLToPath } from 'node:url';
 import { relative, resolve, sep } from 'node:path';
 import { statSync } from 'node:fs';
-import { readLimited } from './files.js';
+import { readLimited, textOfBytes } from './files.js';
 import { encoderFor, type EncodeSettings, type Encoder, type Format } from './formats.js';
 import { now } from '../base/clock.js';
 import { LimitError } from '../limits.js';
@@ -22,7 +22,6 @@ import { renderSvg, renderSvgFrom, type StringOptions } from '../render-to-strin
 import type { Camera } from '../scene/camera.js';
 import { SceneState } from '../scene/state.js';
 import { rotateAbout } from '../ui/navigate.js';
-import { decodeX3D } from '../x3d/decode.js';
 import type { X3DScene, X3DWarning } from '../x3d/graph.js';
 import { loadInlinesSync } from '../x3d/inlines.js';
 import { parseX3D, X3DParseError } from '../x3d/parse.js';
@@ -219,7 +218,7 @@ function read(file: string, settings: FrameSettings): Loaded {
   }
   let warnings: string[] = [];
   try {
-    const scene = parseWithInlines(decodeX3D(bytes, label, undefined, options), label, options, settings.network === true);
+    const scene = parseWithInlines(textOfBytes(bytes, label, options), label, options, settings.network === true);
     warnings = scene.warnings.map((w) => warningLine(label, w));
     const state = new SceneState(scene, options);
     return { state, camera: cameraFor(state, options.viewpoint), warnings };
@@ -237,12 +236,11 @@ function read(file: string, settings: FrameSettings): Loaded {
  */
 export function parseWithInlines(text: string, file: string, options: StringOptions, network = false): X3DScene {
   const limits = limitsOf(options), maxBytes = limitOf(options, 'maxBytes');
-  const scene = parseX3D(text, { file, parser: 'xml', ...limits });
   const name = (url: string): string => (url.startsWith('file:') ? relative(process.cwd(), fileURLToPath(url)) || url : url);
-  return loadInlinesSync(scene, (url) => {
+  const read = (url: string): string => {
     if (/^https?:/.test(url)) {
       if (!network) throw new Error('the command reads local files only; --network reads http and https files');
-      return decodeX3D(fetchSync(url, maxBytes), url, undefined, options);
+      return textOfBytes(fetchSync(url, maxBytes), url, options);
     }
     if (!url.startsWith('file:')) throw new Error(`${url.slice(0, url.indexOf(':') + 1)} urls are not read`);
     const path = fileURLToPath(url);
@@ -255,8 +253,18 @@ export function parseWithInlines(text: string, file: string, options: StringOpti
       if ((e as NodeJS.ErrnoException).code) throw new Error(`cannot read: ${fileProblem(e)}`);
       throw e;
     }
-    return decodeX3D(bytes, name(url), undefined, options);
-  }, { parser: 'xml', ...limits, base: baseOf(file), name });
+    return textOfBytes(bytes, name(url), options);
+  };
+  // an EXTERNPROTO's file, by the same rules as an Inline's, relative to the file that declares it
+  const externProtos = (url: string, from: string | undefined): string | null => {
+    try {
+      return read(new URL(url, from === undefined || /^[a-z][\w+.-]*:/i.test(from) ? from ?? baseOf(file) : baseOf(from)).href);
+    } catch {
+      return null;
+    }
+  };
+  const scene = parseX3D(text, { file, parser: 'xml', ...limits, externProtos });
+  return loadInlinesSync(scene, read, { parser: 'xml', ...limits, externProtos, base: baseOf(file), name });
 }
 
 /** The URL an input's relative Inline urls resolve against: its own, or the working directory's for standard input. */

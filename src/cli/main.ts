@@ -19,7 +19,7 @@ import { availableParallelism, constants } from 'node:os';
 import { join, parse } from 'node:path';
 import { parseArgs } from 'node:util';
 import { now } from '../base/clock.js';
-import { Interrupted, fileIdentity, makeDirectory, readLimited, readStream, removeEmpty, writeInterruptible } from './files.js';
+import { Interrupted, fileIdentity, makeDirectory, readLimited, readStream, removeEmpty, textOfBytes, writeInterruptible } from './files.js';
 import { FORMATS, MissingDependency, creationDate, encoderFor, formatOfPath, type EncodeSettings, type Encoder, type Format } from './formats.js';
 import {
   STDIN, STDIN_LABEL, encodeStatsLine, fileLabel, fileProblem, parseWithInlines, problem, statsLines, warningLine, type FrameSettings, type FrameTask,
@@ -27,7 +27,7 @@ import {
 import { runBatch } from './pool.js';
 import { DEFAULT_SIZE, OptionError, limitOf, type NormalWeighting, type Style, type Shading, type TessellationOption, type Visibility } from '../options.js';
 import { renderSvg, type StringOptions } from '../render-to-string.js';
-import { checkBytes, decodeX3D } from '../x3d/decode.js';
+import { checkBytes } from '../x3d/decode.js';
 
 const USAGE = `usage: x3d-svg INPUT.x3d [-o OUTPUT.svg|.png|.pdf] [options]
        x3d-svg INPUT.x3d... -d DIR [--format F] [--turntable N] [-j N] [options]
@@ -322,7 +322,7 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
         return 1;
       }
     }
-    const text = decodeX3D(bytes, label, undefined, options);
+    const text = textOfBytes(bytes, label, options);
     const scene = parseWithInlines(text, label, options, o.network === true);
     if (!o.quiet) {
       for (const w of scene.warnings) io.stderr(`${warningLine(label, w)}\n`);

@@ -8,6 +8,7 @@
 import { LimitError } from '../limits.js';
 import { DEFAULT_LIMITS } from '../options.js';
 import { decodeX3D } from '../x3d/decode.js';
+import { inflateX3D } from '../x3d/inflate.js';
 import { readBody } from '../x3d/fetch.js';
 import { parseField } from '../x3d/fields.js';
 import { X3DParseError } from '../x3d/parse.js';
@@ -57,7 +58,9 @@ export async function fetchScene(urls: readonly string[], name: string, baseURI:
         continue;
       }
       const charset = /charset\s*=\s*"?([\w.-]+)/i.exec(res.headers.get('content-type') ?? '')?.[1];
-      return { text: decodeX3D(await readBody(res, DEFAULT_LIMITS.maxBytes, abort), urls.length > 1 ? fileLabel(src) : name, charset), src };
+      const label = urls.length > 1 ? fileLabel(src) : name;
+      const bytes = await inflateX3D(await readBody(res, DEFAULT_LIMITS.maxBytes, abort), DEFAULT_LIMITS.maxBytes, label);
+      return { text: decodeX3D(bytes, label, charset), src };
     } catch (e) {
       if ((e as Error)?.name === 'AbortError' || e instanceof X3DParseError || e instanceof LimitError) throw e;
       const message = e instanceof Error ? e.message : String(e);

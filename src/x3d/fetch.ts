@@ -6,6 +6,7 @@
  */
 
 import { checkBytes, decodeX3D } from './decode.js';
+import { inflateX3D } from './inflate.js';
 
 /** Schemes an Inline in a page may read. */
 const READABLE = new Set(['http:', 'https:', 'file:', 'blob:']);
@@ -22,7 +23,7 @@ export async function fetchX3D(url: string, maxBytes: number): Promise<string> {
   }
   if (!res.ok) throw new Error(`the server answered ${res.status} ${res.statusText}`.trim());
   const charset = /charset\s*=\s*"?([\w.-]+)/i.exec(res.headers.get('content-type') ?? '')?.[1];
-  return decodeX3D(await readBody(res, maxBytes, null), url, charset);
+  return decodeX3D(await inflateX3D(await readBody(res, maxBytes, null), maxBytes, url), url, charset);
 }
 
 /** A response body, refused past maxBytes (from its declared length, or as it streams in). */

@@ -123,7 +123,7 @@ class JsonReader {
         if (text !== null) e.attributes.push([key.slice(1), text]);
       } else if (c === 45) { // '-': nodes of a containerField
         this.nodes(e, key.slice(1), HOLDERS.has(name) && key === '-children' ? null : key.slice(1));
-      } else if (c === 35 || c === 36 || (name === 'X3D' && this.peek() === 34)) {
+      } else if (c === 35 || c === 36 || (name === 'X3D' && key !== 'head' && key !== 'Scene' && this.peek() === 34)) {
         this.skipValue(); // #comment, #sourceCode, $id; the X3D object's "encoding" and "JSON schema" 
       } else {
         // a statement: one object, or an array of them
@@ -153,6 +153,7 @@ class JsonReader {
       });
     };
     if (this.peek() === 91) this.array(one);
+    else if (this.text.startsWith('null', this.i)) this.i += 4; // SFNode null: no node
     else one();
   }
 

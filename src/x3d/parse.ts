@@ -376,7 +376,7 @@ function externalReader(options: ParseOptions, maxDepth: number): (url: string) 
     if (trees.has(url)) return trees.get(url)!;
     let tree: XmlElement | null = null;
     try {
-      const text = read(url);
+      const text = read(url, options.file);
       if (text !== null) tree = readTree(text.charCodeAt(0) === 0xfeff ? text.slice(1) : text, { ...options, file: url, maxDepth }, encodingOfText(text)).root;
     } catch {
       tree = null; // the declaration's warning names the urls that could not be used
