@@ -77,6 +77,8 @@ export function createElementClass(): CustomElementConstructor {
     private live!: HTMLDivElement;
     private current: Viewer | null = null;
     private scene: X3DScene | null = null;
+    /** The text the scene was parsed from (the viewer parses it again once its EXTERNPROTO files arrive). */
+    private sceneText: string | null = null;
     private text: string | null = null;
     private failure: Error | null = null;
     /** The file the scene shown was read from (of `src`, or the first of `url`'s that answered). */
@@ -150,7 +152,7 @@ export function createElementClass(): CustomElementConstructor {
       else if (name === 'viewpoint') this.guard(() => this.current?.setViewpoint(viewpointOf(value) ?? 0));
       else if (DRAWING.has(name) && this.scene) {
         this.drawn = null;
-        this.show(this.scene, this.label());
+        this.show(this.scene, this.label(), this.sceneText);
         // `ready` again waits for the picture in the new drawing style
         if (this.drawn) this.settled = this.drawn;
       }
@@ -301,11 +303,11 @@ export function createElementClass(): CustomElementConstructor {
       }
       // relative urls in the scene (Inlines, Anchors) and a saved picture's name are those of the file read
       this.readFrom = from;
-      this.show(scene, name);
+      this.show(scene, name, text);
     }
 
     /** A new Viewer for the scene with the current attributes. */
-    private show(scene: X3DScene, name: string): void {
+    private show(scene: X3DScene, name: string, text: string | null): void {
       const options = this.options();
       if (!options) return;
       this.guard(() => {
@@ -316,7 +318,7 @@ export function createElementClass(): CustomElementConstructor {
         });
         const vp = viewpointOf(this.getAttribute('viewpoint'));
         const src = this.readFrom ?? undefined;
-        viewer.load(scene, { file: name, ...(src ? { base: src } : {}), ...(vp !== undefined ? { viewpoint: vp } : {}) });
+        viewer.load(scene, { file: name, ...(src ? { base: src } : {}), ...(vp !== undefined ? { viewpoint: vp } : {}), ...(text !== null ? { text } : {}) });
         const styled = options.style !== undefined && options.style !== 'shaded';
         if (styled || !facesReady(scene)) {
           // the style's code or a Text's face may still be on its way: the last picture stays until the new one is drawn whole
@@ -345,6 +347,7 @@ export function createElementClass(): CustomElementConstructor {
       this.current?.destroy();
       this.stage.replaceChildren(viewer.svg);
       this.current = viewer;
+      this.sceneText = viewer.sourceText;
       this.scene = scene;
       this.failure = null;
       this.showStatus('', null);

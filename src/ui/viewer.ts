@@ -16,7 +16,7 @@
 import { onFace } from '../text/fonts.js';
 import type { FrameStats } from '../pipeline/frame.js';
 import {
-  AUTO_WORKER_MS, NAVIGATION_MODES as MODES, checkMode, checkSize, limitOf, renderOptionsFor, resolveViewer,
+  AUTO_WORKER_MS, NAVIGATION_MODES as MODES, checkMode, checkSize, renderOptionsFor, resolveViewer,
   type NavigationMode, type PenOptions, type Style, type ViewerOptions,
 } from '../options.js';
 import { cancelFrame, now, requestFrame } from '../base/clock.js';
@@ -29,8 +29,6 @@ import { SceneState } from '../scene/state.js';
 import { drawPicture, pictureOf, pictureWriter } from '../style/draw.js';
 import type { Picture, PictureWriter, StyleStats } from '../style/picture.js';
 import type { X3DScene } from '../x3d/graph.js';
-import { fetchX3D } from '../x3d/fetch.js';
-import { loadInlines, unloadedInlines } from '../x3d/inlines.js';
 import { parseX3D } from '../x3d/parse.js';
 import { attachControls, examine, none, type ModeHandler, type NavigationHost } from './controls.js';
 import { loadStyles, loadTravel, type StylesModule } from './lazy.js';
@@ -40,6 +38,7 @@ import { pickShape } from './pick.js';
 import { anchorLink, type AnchorLink } from '../scene/links.js';
 import { LinkLayer } from './links.js';
 import { Transition, transitionFor } from './transition.js';
+import { SceneParts } from './parts.js';
 import { WorkerLink } from './worker-link.js';
 
 export type { NavigationMode, ViewerOptions };
@@ -90,10 +89,12 @@ export class Viewer {
   private pending = 0;
   /** The Anchors as links the keyboard reaches (interactive viewers). */
   private links: LinkLayer | null = null;
-  /** An animation frame that draws the inlined files arrived since the last one (0: none asked for). */
-  private partPending = 0;
-  /** Counts load() calls: inlined files read for an earlier one are dropped. */
-  private inlineLoad = 0;
+  /** The EXTERNPROTO and Inline files the scene names, read as they are needed. */
+  /** The text of the scene loaded, when it was loaded from text. */
+  sourceText: string | null = null;
+  private readonly parts = new SceneParts({
+    options: () => this.options, alive: () => !this.destroyed, rebuild: (scene) => this.rebuild(scene), report: (e) => this.report(e),
+  });
   private readonly detach: (() => void)[] = [];
   private lastStats: FrameStats | null = null;
   /** What the scene's relative Anchor urls are relative to: the file it was loaded from, if known. */
@@ -317,10 +318,11 @@ export class Viewer {
    * names the source in messages; `base` is what the scene's relative
    * Anchor urls are relative to (default: `file`, against the page).
    */
-  load(source: string | X3DScene, options: { file?: string; viewpoint?: number | string; base?: string } = {}): X3DScene {
-    const scene = typeof source === 'string'
-      ? parseX3D(source, { ...this.options, file: options.file })
-      : source;
+  load(source: string | X3DScene, options: { file?: string; viewpoint?: number | string; base?: string; text?: string } = {}): X3DScene {
+    const base = SceneParts.base(options.base ?? options.file, this.svg.ownerDocument.baseURI);
+    const text = typeof source === 'string' ? source : options.text;
+    const reparse = text === undefined ? null : () => parseX3D(text, { ...this.options, file: options.file, externProtos: this.parts.reader(base) });
+    const scene = typeof source === 'string' ? reparse!() : source;
     const state = new SceneState(scene, this.options);
     const bound = options.viewpoint ?? this.options.viewpoint;
     const camera = cameraFor(state, bound);
@@ -349,48 +351,9 @@ export class Viewer {
     const ink = picture?.layers ? picture.layers.stats.mapMs + picture.layers.stats.inkMs : 0;
     this.workers.start(scene, state, renderer, renderer.frame.stats.computeMs + ink);
     this.motion.loaded(now() - t0, this.interactive && !this.workers.active);
-    this.readInlines(scene, options.file, options.base);
+    this.sourceText = text ?? null;
+    this.parts.start(scene, base, reparse);
     return scene;
-  }
-
-  /**
-   * Reads the files the scene's Inlines name (x3d/inlines.ts) with the
-   * page's fetch, and draws the scene again, from the same camera, as each
-   * one arrives. A later load() leaves what is still on its way unused.
-   */
-  private readInlines(scene: X3DScene, file: string | undefined, base: string | undefined): void {
-    const load = ++this.inlineLoad;
-    // a frame asked for by the scene before this one is no longer wanted
-    if (this.partPending) { cancelFrame(this.partPending); this.partPending = 0; }
-    if (this.options.inlines === false || typeof fetch !== 'function' || unloadedInlines(scene).length === 0) return;
-    const page = this.svg.ownerDocument.baseURI;
-    const from = base ?? file;
-    let own: string | undefined;
-    try {
-      own = from === undefined ? page : new URL(from, page).href;
-    } catch {
-      own = page;
-    }
-    const maxBytes = limitOf(this.options, 'maxBytes');
-    loadInlines(scene, (url) => fetchX3D(url, maxBytes), {
-      ...this.options, base: own,
-      // parts that arrive together are drawn once, in the next animation frame
-      onPart: () => {
-        if (load !== this.inlineLoad || this.destroyed || this.partPending) return;
-        this.partPending = requestFrame(() => {
-          this.partPending = 0;
-          if (load !== this.inlineLoad || this.destroyed) return;
-          try {
-            this.rebuild(scene);
-          } catch (e) {
-            // past a limit with the new part: the picture so far stays
-            this.report(e);
-          }
-        });
-      },
-    }).catch((e: unknown) => {
-      if (load === this.inlineLoad && !this.destroyed) this.report(e);
-    });
   }
 
   /** The scene flattened again (an inlined file arrived), drawn from the camera it has now. */
@@ -603,7 +566,7 @@ export class Viewer {
     this.renderer?.release();
     this.workers.destroy();
     if (this.pending) cancelFrame(this.pending);
-    if (this.partPending) cancelFrame(this.partPending);
+    this.parts.stop();
     this.motion.stop();
     this.transition = null;
     for (const d of this.detach) d();

@@ -517,6 +517,8 @@ export interface X3DScene {
   readonly file?: string;
   /** Elements the document holds (counted against maxElements across Inlines). */
   readonly elements?: number;
+  /** The urls (as written) of EXTERNPROTO files its instances needed and that were not read (ParseOptions.externProtos). */
+  readonly externProtos?: readonly string[];
   /** The encoding the document was read from. */
   readonly encoding?: 'xml' | 'classic' | 'json';
   /** EXPORT statements: the name each exports AS, and the node it names. */

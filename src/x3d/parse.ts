@@ -420,6 +420,7 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
       root.line || 1, root.column || 1, file);
   }
   const reader = new Reader(limitOf(options, 'maxValues'), limitOf(options, 'maxPolygons'), file);
+  const unread: string[] = [];
   for (const n of notes ?? []) reader.warnings.push({ code: 'no-header', node: 'X3D', line: n.line, column: n.column, message: n.message });
   const meta: Record<string, string> = {};
   const children: ChildNode[] = [];
@@ -440,7 +441,7 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
         continue;
       }
       const body = hasPrototypes(el)
-        ? expandPrototypes(el, { file, maxDepth: limitOf(options, 'maxDepth'), maxElements: limitOf(options, 'maxElements'), elements,
+        ? expandPrototypes(el, { file, maxDepth: limitOf(options, 'maxDepth'), maxElements: limitOf(options, 'maxElements'), elements, unread,
           warn: (code, at, node, message, field) => reader.warn(code, at, node, message, field),
           ...(options.externProtos ? { external: externalReader(options, limitOf(options, 'maxDepth')) } : {}) })
         : el.children;
@@ -465,6 +466,7 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
     encoding,
     ...(reader.exports.size > 0 ? { exports: reader.exports } : {}),
     ...(reader.imports.length > 0 ? { imports: reader.imports } : {}),
+    ...(unread.length > 0 ? { externProtos: unread } : {}),
   };
   if (file !== undefined) (scene as { file?: string }).file = file;
   for (const w of scene.warnings) {

@@ -51,6 +51,8 @@ export interface ProtoContext {
    * file), or null when it cannot be read; absent: EXTERNPROTOs are not read.
    */
   external?: (url: string) => XmlElement | null;
+  /** Collects the urls (as written, without #name) of EXTERNPROTOs with instances whose files were not read. */
+  unread?: string[];
 }
 
 const DECLARATIONS = new Set(['ProtoDeclare', 'ExternProtoDeclare']);
@@ -172,6 +174,10 @@ class Expander {
       }
       delete d.external;
       return;
+    }
+    for (const url of ext.urls) {
+      const path = url.includes('#') ? url.slice(0, url.indexOf('#')) : url;
+      if (path !== '' && !this.ctx.unread?.includes(path)) this.ctx.unread?.push(path);
     }
     this.ctx.warn('inline-failed', ext.at, 'ExternProtoDeclare', read
       ? `EXTERNPROTO '${d.name}': none of its urls could be read (${tried.join(', ') || 'none given'}); its instances are left out`

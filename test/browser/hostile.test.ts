@@ -6,6 +6,7 @@
 // against Chromium's own XML parser, on random documents made to trip
 // scanners up: whatever the scan lets through, Chromium reads to the same
 // elements and attributes as fast-xml-parser.
+import { gzipSync } from 'node:zlib';
 import { createServer, type Server } from 'node:http';
 import fc from 'fast-check';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -35,7 +36,7 @@ beforeAll(async () => {
     '/grid.x3d': grid(3000, 3000),
     '/chain.x3d': useChain(600),
     '/instances.x3d': useTree(lumpyMesh(32, 32), 3, 10),
-    '/classic.x3dv': '#X3D V3.3 utf8\nPROFILE Interchange\nShape { geometry Box {} }\n',
+    '/classic.x3dv': '#X3D V3.3 utf8\nPROFILE Interchange\nShape { geometry Box { size 1 2 } }\n',
     '/injection.x3d': INJECTION,
   });
   streams = createServer((req, res) => {
@@ -51,8 +52,16 @@ beforeAll(async () => {
       res.write('<X3D>');
       // and then nothing: the declared length alone is refused
     } else if (req.url === '/gzipped.x3dz') {
+      // a gzip header and nothing after it
       res.writeHead(200, headers);
       res.end(Buffer.from([0x1f, 0x8b, 8, 0, 0, 0, 0, 0, 0, 3]));
+    } else if (req.url === '/bomb.x3dz') {
+      // 200 MiB of spaces in about 200 KB
+      res.writeHead(200, headers);
+      res.end(gzipSync(Buffer.concat([Buffer.from('<X3D><Scene>'), Buffer.alloc(200 << 20, 0x20), Buffer.from('</Scene></X3D>')]), { level: 1 }));
+    } else if (req.url === '/seed.x3dz') {
+      res.writeHead(200, headers);
+      res.end(gzipSync(Buffer.from(SEED)));
     } else {
       res.writeHead(404, headers);
       res.end();
@@ -106,7 +115,7 @@ describe('the element on hostile files keeps its last good picture and says what
     ['a 93-byte grid of nine million points', 'grid.x3d', /<ElevationGrid> declares 17,988,002 polygons .*\(maxPolygons\)/],
     ['a USE chain 600 deep', 'chain.x3d', /the scene nests deeper than 512 levels through DEF\/USE .* the limit is maxDepth/],
     ['a mesh USEd 1,111 times', 'instances.x3d', /the scene's meshes declare more than 1,000,000 polygons/],
-    ['ClassicVRML', 'classic.x3dv', /X3D's ClassicVRML encoding .* reads only X3D's XML encoding/],
+    ['ClassicVRML that does not parse', 'classic.x3dv', /expected value 3 of 3 of field 'size' of 'Box' \(a number\), found '}'/],
     ['a DOCTYPE that declares an entity behind a quote in a comment', 'injection.x3d', /entity declarations are not supported/],
   ] as const) {
     it(what, async () => {
@@ -129,10 +138,39 @@ describe('the element on hostile files keeps its last good picture and says what
     expect(r.error).toBe('the file is more than 134,217,728 bytes long (the limit maxBytes)');
   });
 
-  it('a gzip-compressed file is named as one', async () => {
+  it('a gzip file whose data is cut off is named as one', async () => {
     const r = await loadOver(`${streamsUrl}/gzipped.x3dz`);
-    expect(r.error).toMatch(/compressed with gzip/);
+    expect(r.error).toMatch(/gzipped\.x3dz:1:1: the file is gzip-compressed, but its data is damaged/);
     expect(r.kept).toBe(true);
+  });
+
+  it('a gzip file that inflates past maxBytes stops there', async () => {
+    const r = await loadOver(`${streamsUrl}/bomb.x3dz`);
+    expect(r.error).toBe('the file inflates to more than 134,217,728 bytes (the limit maxBytes)');
+    expect(r.kept).toBe(true);
+    expect(r.responsive).toBe(true);
+  });
+
+  it('a gzip file that is an X3D file is drawn as the file itself is', async () => {
+    const drawn = await page.evaluate(async (urls) => {
+      const pictures: string[] = [];
+      for (const url of urls) {
+        const el = document.createElement('x3d-svg') as HTMLElement & { ready: Promise<void>; error: Error | null };
+        el.setAttribute('width', '160');
+        el.setAttribute('height', '120');
+        el.setAttribute('src', url);
+        document.body.append(el);
+        await el.ready;
+        pictures.push(el.error ? `error: ${el.error.message}` : el.shadowRoot!.querySelector('svg')!.innerHTML);
+        el.remove();
+      }
+      return pictures;
+    }, [`${streamsUrl}/seed.x3dz`, 'seed.x3d']);
+    expect(drawn[0]).not.toMatch(/^error/);
+    expect(drawn[0]).toMatch(/<path /);
+    // the same picture, but for the element's own id prefix
+    const own = (svg: string): string => svg.replace(/x3dsvg[0-9a-z]+-\d+/g, 'id');
+    expect(own(drawn[0]!)).toBe(own(drawn[1]!));
   });
 
   it('the injected entity never reaches the page, through the DOM front end either', async () => {
