@@ -22,6 +22,7 @@ import { LimitError, count } from '../limits.js';
 import { limitOf, type ParseOptions } from '../options.js';
 import { declaredPolygons, isMeshGeometry } from './indices.js';
 import { encodingOfText, formatOfText, type Encoding } from './sniff.js';
+import { BASE_UNITS, inBaseUnits, type Units } from './units.js';
 import { parseVrml, vrmlByName, type VrmlWarning } from './vrml.js';
 import { parseX3DJson } from './json.js';
 import { expandPrototypes, hasPrototypes } from './protos.js';
@@ -62,6 +63,19 @@ class Reader {
     if (this.warnings.length < MAX_WARNINGS) return false;
     this.dropped++;
     return true;
+  }
+
+  /** A <unit> (UNIT statement): length and angle convert the file's values; mass and force have no field here. */
+  unit(el: XmlElement): void {
+    const category = attr(el, 'category') ?? '', factor = Number(attr(el, 'conversionFactor'));
+    if (!(factor > 0) || !Number.isFinite(factor)) {
+      this.warn('bad-value', el, 'unit', `the unit '${attr(el, 'name') ?? ''}' has no positive conversionFactor; it is ignored`, 'conversionFactor');
+      return;
+    }
+    if (category === 'length' || category === 'angle') this.units = { ...this.units, [category]: factor };
+    else if (category !== 'mass' && category !== 'force') {
+      this.warn('bad-value', el, 'unit', `'${category}' is not a unit category (angle, force, length, mass); it is ignored`, 'category');
+    }
   }
 
   /** One warning per unsupported node type, with a running count. */
@@ -105,6 +119,9 @@ class Reader {
     }
     for (const c of el.children) this.skip(c);
   }
+
+  /** The file's units of length and angle (UNIT statements), which its field values are converted from. */
+  units: Units = BASE_UNITS;
 
   /** EXPORT statements (AS name → node) and IMPORT statements of the file (4.4.6). */
   readonly exports = new Map<string, X3DNode>();
@@ -290,6 +307,7 @@ class Reader {
         this.warn('bad-value', el, spec.name,
           `field '${name}' of <${spec.name}>: "${r.bad.slice(0, 40)}" is not an integer${more}; what uses such an entry is skipped`, name);
       }
+      if (this.units !== BASE_UNITS) r.value = inBaseUnits(spec.name, name, r.value, this.units) as FieldValue;
       if (fs.range) {
         const bad = outOfRange(r.value, fs.range, tupleSize(fs.type));
         if (bad !== null) {
@@ -431,7 +449,9 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
         if (h.name === 'meta') {
           const name = attr(h, 'name');
           if (name !== undefined) meta[name] = attr(h, 'content') ?? '';
-        } else if (h.name !== 'component' && h.name !== 'unit') {
+        } else if (h.name === 'unit') {
+          reader.unit(h);
+        } else if (h.name !== 'component') {
           reader.warn('unknown-node', h, h.name, `<${h.name}> does not belong in <head>; it is ignored`);
         }
       }

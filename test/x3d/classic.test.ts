@@ -74,6 +74,39 @@ describe('ClassicVRML', () => {
     expect(s.meta).toEqual({ title: 'A title' });
   });
 
+  it('UNIT converts the lengths and angles the file gives to metres and radians; defaults stay', () => {
+    const header = '#X3D V3.3 utf8\nPROFILE Interchange\nUNIT length centimetre 0.01\nUNIT angle degree 0.017453292519943295\n';
+    const s = classic(`Transform { translation 100 0 -50 rotation 0 1 0 90 children [ Shape { geometry Box { size 200 100 50 } } Shape { geometry Sphere {} } ] }
+      Viewpoint { fieldOfView 60 position 0 0 1000 }
+      Shape { geometry IndexedFaceSet { creaseAngle 180 coord Coordinate { point [ 0 0 0, 100 0 0, 0 100 0 ] } coordIndex [ 0 1 2 ] } }
+      Background { skyColor [ 0 0 1, 1 1 1 ] skyAngle [ 90 ] }`, header);
+    const t = s.children[0] as TransformNode;
+    expect(t.translation).toEqual([1, 0, -0.5]);
+    expect(t.rotation[3]).toBeCloseTo(Math.PI / 2, 12);
+    expect(t.scale).toEqual([1, 1, 1]);
+    expect(((t.children[0] as ShapeNode).geometry as { size: number[] }).size).toEqual([2, 1, 0.5]);
+    // a default is in base units already
+    expect(((t.children[1] as ShapeNode).geometry as { radius: number }).radius).toBe(1);
+    expect(s.children[1]).toMatchObject({ position: [0, 0, 10] });
+    expect((s.children[1] as unknown as { fieldOfView: number }).fieldOfView).toBeCloseTo(Math.PI / 3, 12);
+    const ifs = (s.children[2] as ShapeNode).geometry as unknown as { creaseAngle: number; coord: { point: number[] } };
+    expect(ifs.creaseAngle).toBeCloseTo(Math.PI, 12);
+    expect(ifs.coord.point).toEqual([0, 0, 0, 1, 0, 0, 0, 1, 0]);
+    // 90 degrees is within skyAngle's range once converted
+    expect((s.children[3] as unknown as { skyAngle: number[] }).skyAngle[0]).toBeCloseTo(Math.PI / 2, 12);
+    expect(s.warnings).toEqual([]);
+    // the XML encoding's <unit> says the same
+    const x = parseX3D(`<X3D><head><unit category="length" name="centimetre" conversionFactor="0.01"/><unit category="angle" name="degree" conversionFactor="0.017453292519943295"/></head>
+      <Scene><Transform translation="100 0 -50" rotation="0 1 0 90"/></Scene></X3D>`, { parser: 'xml' });
+    expect(graph(x)[0]).toEqual({ ...(graph(s) as object[])[0], children: [] });
+  });
+
+  it('a UNIT without a usable factor or category is warned of and ignored', () => {
+    const s = classic('Transform { translation 1 2 3 }', '#X3D V3.3 utf8\nUNIT length inch 0\nUNIT colour red 2\n');
+    expect((s.children[0] as TransformNode).translation).toEqual([1, 2, 3]);
+    expect(s.warnings.map((w) => w.field)).toEqual(['conversionFactor', 'category']);
+  });
+
   it('ROUTE, IMPORT and EXPORT are read as statements', () => {
     const s = classic('DEF T TimeSensor {} DEF G Group {} ROUTE T.fraction_changed TO G.set_x EXPORT G AS H DEF I Inline { url "x.x3dv" } IMPORT I.E AS F');
     expect(s.exports?.get('H')?.nodeType).toBe('Group');
