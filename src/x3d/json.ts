@@ -49,7 +49,7 @@ class JsonReader {
     const t = this.text;
     while (this.i < t.length) {
       const c = t.charCodeAt(this.i);
-      if (c === 32 || c === 10 || c === 13 || c === 9 || c === 0xfeff) this.i++;
+      if (c === 32 || c === 10 || c === 13 || c === 9) this.i++;
       else break;
     }
   }

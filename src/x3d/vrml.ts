@@ -408,7 +408,7 @@ class VrmlParser {
       if (this.kind === STR) return void e.attributes.push([attr, this.string(what)]);
       if (this.kind === NUM) {
         const parts: string[] = [];
-        while (this.kind === NUM) parts.push(this.scalar(what));
+        while (this.kind === NUM) { parts.push(this.scalar(what)); this.limitValues(parts.length, what); }
         return void e.attributes.push([attr, parts.join(' ')]);
       }
       return void e.attributes.push([attr, this.scalar(what)]);

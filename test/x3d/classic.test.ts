@@ -98,7 +98,7 @@ describe('ClassicVRML', () => {
     // the XML encoding's <unit> says the same
     const x = parseX3D(`<X3D><head><unit category="length" name="centimetre" conversionFactor="0.01"/><unit category="angle" name="degree" conversionFactor="0.017453292519943295"/></head>
       <Scene><Transform translation="100 0 -50" rotation="0 1 0 90"/></Scene></X3D>`, { parser: 'xml' });
-    expect(graph(x)[0]).toEqual({ ...(graph(s) as object[])[0], children: [] });
+    expect((graph(x) as object[])[0]).toEqual({ ...(graph(s) as object[])[0], children: [] });
   });
 
   it('a UNIT without a usable factor or category is warned of and ignored', () => {
