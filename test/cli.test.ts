@@ -2,6 +2,7 @@ import { execFileSync, spawnSync } from 'node:child_process';
 import { closeSync, existsSync, mkdtempSync, openSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
 import { editDistance, main, nearestOption } from '../src/cli/main.js';
 import { polygonsOf } from './helpers/svg.js';
@@ -240,5 +241,47 @@ describe('x3d-svg command', () => {
     expect(editDistance('widht', 'width')).toBe(1);
     expect(editDistance('kitten', 'sitting')).toBe(3);
     expect(editDistance('', 'abc')).toBe(3);
+  });
+});
+
+describe('x3d-svg command on every encoding', () => {
+  const box = (color: string) => ({
+    wrl: `#VRML V2.0 utf8\nShape { appearance Appearance { material Material { diffuseColor ${color} } } geometry Box {} }\n`,
+    x3dv: `#X3D V3.3 utf8\nPROFILE Interchange\nShape { appearance Appearance { material Material { diffuseColor ${color} } } geometry Box {} }\n`,
+    json: JSON.stringify({ X3D: { Scene: { '-children': [{ Shape: { '-appearance': { Appearance: { '-material': { Material: { '@diffuseColor': color.split(' ').map(Number) } } } }, '-geometry': { Box: {} } } }] } } }),
+    x3d: `<X3D><Scene><Shape><Appearance><Material diffuseColor="${color}"/></Appearance><Box/></Shape></Scene></X3D>`,
+  });
+
+  it('a folder of .wrl, .x3dv, .json and gzip-compressed files, with -d: one picture each, the same picture', async () => {
+    const sub = mkdtempSync(join(tmpdir(), 'x3d-svg-enc-'));
+    const b = box('1 0 0');
+    const inputs = [
+      ['a.wrl', b.wrl], ['b.x3dv', b.x3dv], ['c.json', b.json], ['d.x3d', b.x3d],
+      ['e.wrz', gzipSync(b.wrl)], ['f.x3dvz', gzipSync(b.x3dv)], ['g.x3dz', gzipSync(b.x3d)],
+    ] as const;
+    for (const [name, body] of inputs) writeFileSync(join(sub, name), body);
+    const out = join(sub, 'out');
+    const r = await run([...inputs.map(([n]) => join(sub, n)), '-d', out, '--quiet']);
+    expect(r.code, r.err).toBe(0);
+    const pictures = inputs.map(([n]) => readFileSync(join(out, `${n.replace(/\.[^.]+$/, '')}.svg`), 'utf8').replace(/<title>[^<]*<\/title>\n/, ''));
+    expect(polygonsOf(pictures[0]!).length).toBeGreaterThan(0);
+    for (const p of pictures) expect(p).toBe(pictures[3]);
+  });
+
+  it('a gzip file that inflates past --max-bytes stops there, and leaves no picture', async () => {
+    const bomb = file('bomb.x3dz', '');
+    writeFileSync(bomb, gzipSync(Buffer.alloc(4_000_000, 0x20)));
+    const out = join(dir, 'bomb.svg');
+    const r = await run([bomb, '-o', out, '--max-bytes', '1000000']);
+    expect(r.code).toBe(1);
+    expect(r.err).toMatch(/bomb\.x3dz: the file inflates to more than 1,000,000 bytes \(the limit maxBytes\)/);
+    expect(existsSync(out)).toBe(false);
+  });
+
+  it('a ClassicVRML file that does not parse names its line and column', async () => {
+    const bad = file('bad.x3dv', '#X3D V3.3 utf8\nShape {\n  geometry Box { size 1 2 }\n}\n');
+    const r = await run([bad, '-o', join(dir, 'bad-classic.svg')]);
+    expect(r.code).toBe(1);
+    expect(r.err).toMatch(/bad\.x3dv:3:27: expected value 3 of 3 of field 'size' of 'Box' \(a number\), found '}'/);
   });
 });

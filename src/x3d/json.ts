@@ -15,6 +15,7 @@
  */
 
 import { quoteString } from './fields.js';
+import { scanNumbers } from './numbers.js';
 import { LineIndex } from './positions.js';
 import { X3DParseError, type XmlElement } from './xml.js';
 import { count } from '../limits.js';
@@ -176,6 +177,14 @@ class JsonReader {
   private fieldText(name: string, at: number): string | null {
     const c = this.peek();
     if (c === 91) {
+      // a list of numbers as it lies in the text, when it is plainly one (numbers.ts)
+      const run = scanNumbers(this.text, this.i + 1, true);
+      if (run.count > 0 && this.text.charCodeAt(run.end) === 93 && run.bad < 0) {
+        if (run.count > this.limits.maxValues) this.fail(`field "${name}" holds more than the limit of ${count(this.limits.maxValues)} values (maxValues)`, at, 'maxValues');
+        const text = this.text.slice(this.i + 1, run.end);
+        this.i = run.end + 1;
+        return text;
+      }
       const parts: string[] = [];
       this.array(() => {
         const p = this.peek();

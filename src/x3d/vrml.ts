@@ -21,6 +21,7 @@
 
 import { quoteString } from './fields.js';
 import { fieldSpec } from './nodes.js';
+import { scanNumbers } from './numbers.js';
 import { LineIndex } from './positions.js';
 import { X3DParseError, type XmlElement } from './xml.js';
 import { count } from '../limits.js';
@@ -428,6 +429,17 @@ class VrmlParser {
         for (let k = 0; k < size; k++) items.push(this.number(`${size > 1 ? `value ${k + 1} of ${size} of ` : ''}${what}`));
       }
     };
+    if (many && this.is(PUNCT, '[') && single !== 'SFString' && single !== 'SFBool' && single !== 'SFImage') {
+      // a list of numbers as it lies in the text, when it is plainly one (numbers.ts)
+      const run = scanNumbers(this.text, this.end, false);
+      if (this.text.charCodeAt(run.end) === 93 && run.bad < 0 && run.count % (TUPLE[single] ?? 1) === 0) {
+        this.limitValues(run.count, what);
+        e.attributes.push([attr, this.text.slice(this.end, run.end)]);
+        this.at = run.end + 1;
+        this.next();
+        return;
+      }
+    }
     if (many && this.is(PUNCT, '[')) {
       const open = this.start;
       this.next();
