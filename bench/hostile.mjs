@@ -109,10 +109,10 @@ if (page) {
 for (const [k, bomb] of BOMBS.entries()) {
   if (only && !bomb.name.includes(only)) continue;
   const text = bomb.make();
-  const file = join(dir, `case-${k}.x3d`);
+  const name = `case-${k}.${bomb.ext ?? 'x3d'}`, file = join(dir, name);
   writeFileSync(file, text);
   const cli = command(file);
-  const web = site ? await inPage(site, `case-${k}.x3d`) : null;
+  const web = site ? await inPage(site, name) : null;
   const stopped = /\(the limit (\w+)\)|\((\w+)\)|the limit is (\w+)/.exec(cli.message ?? '');
   const row = { name: bomb.name, cls: bomb.cls, limit: bomb.limit, bytes: Buffer.byteLength(text), cli, web, heavy: bomb.heavy === true };
   rows.push(row);

@@ -10,11 +10,14 @@ export function manyAttributes(n: number): string;
 export function useChain(depth: number): string;
 export function tens(prefix: string, leaf: string, levels: number): string;
 export function powersGrid(n: number): string;
+export function protoBomb(levels: number, fan: number, encoding?: 'classic' | 'xml'): string;
 export interface Bomb {
   name: string;
   cls: number;
   limit: string | null;
   heavy?: boolean;
-  make: () => string;
+  /** The file's extension when it is not .x3d (a gzip file: x3dz). */
+  ext?: string;
+  make: () => string | Uint8Array;
 }
 export const BOMBS: Bomb[];

@@ -5,6 +5,7 @@
 // (bench/hostile.mjs), which times every one at the default limits and
 // measures its peak memory.
 
+import { gzipSync } from 'node:zlib';
 import { rng as random } from '../reference/random-scenes.mjs';
 
 /**
@@ -160,6 +161,18 @@ function manyAngles(n) {
   return `<X3D><Scene><Background skyColor="${colors}" skyAngle="${angles}"/></Scene></X3D>`;
 }
 
+/** `levels` nested prototypes of `fan` instances each, around one Box: fan^levels boxes from a few hundred bytes. */
+export function protoBomb(levels, fan, encoding = 'classic') {
+  if (encoding === 'xml') {
+    let decls = '<ProtoDeclare name="P0"><ProtoBody><Shape><Box/></Shape></ProtoBody></ProtoDeclare>';
+    for (let k = 1; k <= levels; k++) decls += `<ProtoDeclare name="P${k}"><ProtoBody><Group>${`<ProtoInstance name="P${k - 1}"/>`.repeat(fan)}</Group></ProtoBody></ProtoDeclare>`;
+    return `<X3D><Scene>${decls}<ProtoInstance name="P${levels}"/></Scene></X3D>`;
+  }
+  let text = '#X3D V3.3 utf8\nPROTO P0 [] { Shape { geometry Box {} } }\n';
+  for (let k = 1; k <= levels; k++) text += `PROTO P${k} [] { Group { children [ ${`P${k - 1} {} `.repeat(fan)}] } }\n`;
+  return `${text}P${levels} {}\n`;
+}
+
 export const BOMBS = [
   { name: 'grid 3000 × 3000, no heights (93 bytes)', cls: 1, limit: 'maxPolygons', make: () => grid(3000, 3000) },
   { name: 'grid 10⁹ × 10⁹', cls: 1, limit: 'maxPolygons', make: () => grid(1e9, 1e9) },
@@ -194,5 +207,12 @@ export const BOMBS = [
   { name: '10,000 segments behind 2,000 quads filling the view', cls: 1, limit: null, heavy: true, make: () => linesBehindQuads(2000, 10_000) },
   { name: 'a Text of 1,000,000 characters', cls: 1, limit: 'maxPolygons', make: () => `<X3D><Scene><Shape><Text string='"${'a'.repeat(1_000_000)}"'/></Shape></Scene></X3D>` },
   { name: 'a Text of 20,000 characters on 200 lines', cls: 1, limit: null, heavy: true, make: () => `<X3D><Scene><Viewpoint position="0 0 300"/><Shape><Text string='${Array.from({ length: 200 }, (_, i) => `"${`line ${i} `.repeat(12).slice(0, 100)}"`).join(' ')}'/></Shape></Scene></X3D>` },
+  { name: 'ClassicVRML: ten levels of ten PROTO instances, 10¹⁰ boxes (1 kB)', cls: 2, limit: 'maxElements', make: () => protoBomb(10, 10) },
+  { name: 'XML: ten levels of ten ProtoInstances, 10¹⁰ boxes (2 kB)', cls: 2, limit: 'maxElements', make: () => protoBomb(10, 10, 'xml') },
+  { name: 'a ProtoDeclare that contains itself', cls: 2, limit: 'maxDepth', make: () => '<X3D><Scene><ProtoDeclare name="B"><ProtoBody><Group><ProtoInstance name="B"/></Group></ProtoBody></ProtoDeclare><ProtoInstance name="B"/></Scene></X3D>' },
+  { name: 'ClassicVRML: Groups nested 1,000,000 deep', cls: 3, limit: 'maxDepth', make: () => `#X3D V3.3 utf8\n${'Group { children [ '.repeat(1_000_000)}` },
+  { name: 'JSON: objects nested 1,000,000 deep', cls: 3, limit: 'maxDepth', make: () => `{"X3D":{"Scene":{"-children":[${'{"Group":{"-children":['.repeat(1_000_000)}` },
+  { name: 'ClassicVRML: a point list of 25,000,002 values', cls: 1, limit: 'maxValues', make: () => `#X3D V3.3 utf8\nShape { geometry PointSet { coord Coordinate { point [ ${'1 '.repeat(25_000_002)}] } } }` },
+  { name: 'gzip: 256 MiB of spaces in 256 kB', cls: 6, limit: 'maxBytes', ext: 'x3dz', make: () => gzipSync(Buffer.concat([Buffer.from('<X3D><Scene>'), Buffer.alloc(256 << 20, 0x20), Buffer.from('</Scene></X3D>')]), { level: 9 }) },
   { name: 'an Inline naming 5,000 files that are not there', cls: 4, limit: 'maxFiles', make: () => `<X3D><Scene><Inline url='${Array.from({ length: 5000 }, (_, i) => `"missing-${i}.x3d"`).join(' ')}'/></Scene></X3D>` },
 ];
