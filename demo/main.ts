@@ -1,11 +1,11 @@
 // The demo page: every scene in scenes/ in one live Viewer, the original
 // translator's perspective buttons, and the counts of the last frame; on a
 // phone the menus fold behind a button, and `?` lists the keys.
-import { Viewer, X3DParseError, type NavigationMode, type Style, type TessellationOption, type ViewName, type X3DScene } from '../src/index.js';
+import { Viewer, X3DParseError, decodeX3D, inflateX3D, type NavigationMode, type Style, type TessellationOption, type ViewName, type X3DScene } from '../src/index.js';
 import { keysPanel } from '../src/element/keys-panel.js';
 import { keysSentence } from '../src/ui/keys.js';
 
-const scenes = import.meta.glob('../scenes/*.x3d', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
+const scenes = import.meta.glob('../scenes/*.{x3d,x3dv}', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 const names = Object.keys(scenes).sort((a, b) => (a.endsWith('/seed.x3d') ? -1 : b.endsWith('/seed.x3d') ? 1 : a.localeCompare(b)));
 
 const $ = <T extends HTMLElement>(id: string): T => document.getElementById(id) as T;
@@ -110,7 +110,14 @@ picker.addEventListener('change', () => {
 $<HTMLInputElement>('file').addEventListener('change', async (e) => {
   const f = (e.target as HTMLInputElement).files?.[0];
   if (!f) return;
-  current = { text: await f.text(), file: f.name };
+  try {
+    // any encoding, gzip-compressed or not: inflated within the byte limit, then decoded as the file says
+    const bytes = await inflateX3D(new Uint8Array(await f.arrayBuffer()), 128 << 20, f.name);
+    current = { text: decodeX3D(bytes, f.name), file: f.name };
+  } catch (err) {
+    showMessages(null, err);
+    return;
+  }
   load();
 });
 tessellation.addEventListener('change', build);

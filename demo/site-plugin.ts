@@ -51,18 +51,29 @@ function attribute(text: string, tag: string, name: string, where?: RegExp): str
   return '';
 }
 
+/** A ClassicVRML file's META value for `key` (a cheap read, not a parse). */
+function meta(text: string, key: string): string {
+  const m = new RegExp(`^META\\s+"${key}"\\s+"((?:[^"\\\\]|\\\\.)*)"`, 'm').exec(text);
+  return m ? m[1]!.replace(/\\(.)/g, '$1') : '';
+}
+
+/** The scene files of scenes/: XML and ClassicVRML. */
+export const isScene = (f: string): boolean => /\.(x3d|x3dv)$/.test(f);
+
 /** The scenes in `dir`, sorted: seed.x3d first, then by name. */
 export function readScenes(dir: string): SceneInfo[] {
   return readdirSync(dir)
-    .filter((f) => f.endsWith('.x3d'))
+    .filter(isScene)
     .sort((a, b) => (a === 'seed.x3d' ? -1 : b === 'seed.x3d' ? 1 : a.localeCompare(b)))
     .map((file) => {
       const text = readFileSync(join(dir, file), 'utf8');
-      return {
-        file,
-        title: attribute(text, 'WorldInfo', 'title'),
-        description: attribute(text, 'meta', 'content', /\bname\s*=\s*["']description["']/),
-      };
+      return file.endsWith('.x3dv')
+        ? { file, title: meta(text, 'title'), description: meta(text, 'description') }
+        : {
+          file,
+          title: attribute(text, 'WorldInfo', 'title'),
+          description: attribute(text, 'meta', 'content', /\bname\s*=\s*["']description["']/),
+        };
     });
 }
 

@@ -14,6 +14,8 @@ import { parseXml } from './helpers/parse.js';
 
 const ROOT = CONFORMANCE_DIR;
 const STRUCTURE = new Set(['X3D', 'head', 'meta', 'component', 'unit', 'Scene']);
+/** Prototype statements, which are expanded (x3d/protos.ts) rather than read as nodes. */
+const PROTOTYPES = new Set(['ProtoDeclare', 'ProtoInterface', 'ProtoBody', 'ProtoInstance', 'ExternProtoDeclare', 'fieldValue', 'IS', 'connect']);
 
 function walk(dir: string, out: string[] = []): string[] {
   for (const name of readdirSync(dir).sort()) {
@@ -46,7 +48,7 @@ describe.skipIf(!HAVE_CONFORMANCE)('NIST conformance scenes', () => {
     const warned = new Set(scene.warnings.map((w) => w.node));
     const used = new Set(scanStartTags(text).names);
     for (const type of used) {
-      if (STRUCTURE.has(type) || NODE_SPECS.has(type)) continue;
+      if (STRUCTURE.has(type) || NODE_SPECS.has(type) || PROTOTYPES.has(type)) continue;
       expect(warned, `<${type}> in ${name} was skipped without a warning`).toContain(type);
     }
   });

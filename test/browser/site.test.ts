@@ -207,7 +207,7 @@ describe('demo site', () => {
 describe('gallery of scenes/', () => {
   it('has a card for every scene, and draws each, through the script tag, as it scrolls into view', async () => {
     const { page, errors } = await open('gallery.html');
-    const files = readdirSync('scenes').filter((f) => f.endsWith('.x3d')).sort();
+    const files = readdirSync('scenes').filter((f) => /\.(x3d|x3dv)$/.test(f)).sort();
     const cards = await page.$$eval('figure.scene', (els) => els.map((e) => (e as HTMLElement).dataset.scene!));
     expect([...cards].sort()).toEqual(files);
     expect(await page.evaluate(() => typeof (window as unknown as { X3DSVG?: { Viewer?: unknown } }).X3DSVG?.Viewer)).toBe('function');
@@ -335,7 +335,7 @@ describe('the built pages', () => {
     for (const f of BUNDLES) {
       expect(readFileSync(join(SITE, f)).equals(readFileSync(join('dist', f))), f).toBe(true);
     }
-    expect(readdirSync(join(SITE, 'scenes')).filter((f) => f.endsWith('.x3d')).sort()).toEqual(readdirSync('scenes').filter((f) => f.endsWith('.x3d')).sort());
+    expect(readdirSync(join(SITE, 'scenes')).filter((f) => /\.(x3d|x3dv)$/.test(f)).sort()).toEqual(readdirSync('scenes').filter((f) => /\.(x3d|x3dv)$/.test(f)).sort());
     // and the files they inline
     expect(readdirSync(join(SITE, 'scenes/parts')).sort()).toEqual(readdirSync('scenes/parts').sort());
     expect(html('gallery.html')).toMatch(/<script\s+src="\.\/x3d-svg\.iife\.js"><\/script>/);
