@@ -432,7 +432,8 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
     const other = formatOfText(text);
     if (other) throw new X3DParseError(other, 1, 1, file);
   }
-  const { root, elements, notes } = readTree(text, options, encoding);
+  const { root, notes, ...counted } = readTree(text, options, encoding);
+  let elements = counted.elements;
   if (root.name !== 'X3D') {
     throw new X3DParseError(`the root element is <${root.name}>; an X3D document starts with <X3D>`,
       root.line || 1, root.column || 1, file);
@@ -460,11 +461,14 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
         reader.warn('misplaced-node', el, 'Scene', 'a second <Scene> is ignored');
         continue;
       }
-      const body = hasPrototypes(el)
-        ? expandPrototypes(el, { file, maxDepth: limitOf(options, 'maxDepth'), maxElements: limitOf(options, 'maxElements'), elements, unread,
+      let body = el.children;
+      if (hasPrototypes(el)) {
+        const expanded = expandPrototypes(el, { file, maxDepth: limitOf(options, 'maxDepth'), maxElements: limitOf(options, 'maxElements'), elements, unread,
           warn: (code, at, node, message, field) => reader.warn(code, at, node, message, field),
-          ...(options.externProtos ? { external: externalReader(options, limitOf(options, 'maxDepth')) } : {}) })
-        : el.children;
+          ...(options.externProtos ? { external: externalReader(options, limitOf(options, 'maxDepth')) } : {}) });
+        body = expanded.children;
+        elements = expanded.elements;
+      }
       reader.readChildren({ ...el, children: body }, null, 'Scene', children);
     } else {
       reader.warn('misplaced-node', el, el.name, `<${el.name}> cannot be a child of <X3D>; it is ignored`);

@@ -64,13 +64,16 @@ export function hasPrototypes(el: XmlElement): boolean {
   return false;
 }
 
-/** The Scene's children with every prototype expanded (the input is not changed). */
-export function expandPrototypes(scene: XmlElement, ctx: ProtoContext): XmlElement[] {
-  return new Expander(ctx).list(scene.children, { parent: null, protos: new Map() }, 0, new Map());
+/** The Scene's children with every prototype expanded (the input is not changed), and the elements the document holds then. */
+export function expandPrototypes(scene: XmlElement, ctx: ProtoContext): { children: XmlElement[]; elements: number } {
+  const x = new Expander(ctx);
+  const children = x.list(scene.children, { parent: null, protos: new Map() }, 0, new Map());
+  return { children, elements: x.count };
 }
 
 class Expander {
   private elements: number;
+  get count(): number { return this.elements; }
   private instances = 0;
   constructor(private readonly ctx: ProtoContext) {
     this.elements = ctx.elements;
