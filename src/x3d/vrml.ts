@@ -517,23 +517,29 @@ class VrmlParser {
     return f;
   }
 
+  /** A prototype's interface, [ accessType type name value? … ]: its field elements into `into`, and name → type. */
+  private interfaceOf(what: string, withValues: boolean, into: XmlElement[]): Interface {
+    const fields: Interface = new Map();
+    this.expect('[', `after ${what}`);
+    while (!this.is(PUNCT, ']')) {
+      const at = this.start;
+      const access = this.id(`a field declaration of ${what}`);
+      if (ACCESS[access] === undefined) this.fail(`expected an access type (inputOutput, initializeOnly, inputOnly, outputOnly) in ${what}, found '${access}'`, at);
+      const f = this.declaration(access, at, withValues, null);
+      fields.set(f.attributes[0]![1], f.attributes[1]![1]);
+      into.push(f);
+    }
+    this.next();
+    return fields;
+  }
+
   private proto(): El {
     const offset = this.start;
     this.next();
     const name = this.id('a prototype name after PROTO');
     const decl = this.element('ProtoDeclare', offset), iface = this.element('ProtoInterface', offset), body = this.element('ProtoBody', offset);
     decl.attributes.push(['name', name]);
-    const fields: Interface = new Map();
-    this.expect('[', `after PROTO ${name}`);
-    while (!this.is(PUNCT, ']')) {
-      const at = this.start;
-      const access = this.id(`a field declaration of PROTO ${name}`);
-      if (ACCESS[access] === undefined) this.fail(`expected an access type (inputOutput, initializeOnly, inputOnly, outputOnly) in PROTO ${name}, found '${access}'`, at);
-      const f = this.declaration(access, at, true, null);
-      fields.set(f.attributes[0]![1], f.attributes[1]![1]);
-      iface.children.push(f);
-    }
-    this.next();
+    const fields = this.interfaceOf(`PROTO ${name}`, true, iface.children);
     // the body has its own DEF names and prototypes; the prototype is known inside itself only after its body (no recursion)
     this.defs.push(new Map());
     this.protos.push(new Map());
@@ -556,17 +562,7 @@ class VrmlParser {
     const name = this.id('a prototype name after EXTERNPROTO');
     const decl = this.element('ExternProtoDeclare', offset);
     decl.attributes.push(['name', name]);
-    const fields: Interface = new Map();
-    this.expect('[', `after EXTERNPROTO ${name}`);
-    while (!this.is(PUNCT, ']')) {
-      const at = this.start;
-      const access = this.id(`a field declaration of EXTERNPROTO ${name}`);
-      if (ACCESS[access] === undefined) this.fail(`expected an access type in EXTERNPROTO ${name}, found '${access}'`, at);
-      const f = this.declaration(access, at, false, null);
-      fields.set(f.attributes[0]![1], f.attributes[1]![1]);
-      decl.children.push(f);
-    }
-    this.next();
+    const fields = this.interfaceOf(`EXTERNPROTO ${name}`, false, decl.children);
     const urls: string[] = [];
     if (this.is(PUNCT, '[')) {
       this.next();

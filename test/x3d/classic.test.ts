@@ -3,22 +3,15 @@
 // every error with its line and column.
 import { describe, expect, it } from 'vitest';
 import type { AnchorNode, CollisionNode, GroupNode, NavigationInfoNode, ShapeNode, SwitchNode, TextNode, TransformNode, X3DScene } from '../../src/x3d/graph.js';
-import { X3DParseError, parseX3D } from '../../src/x3d/parse.js';
+import { parseX3D } from '../../src/x3d/parse.js';
+import { graphOf, parseErrorOf } from '../helpers/parse.js';
 
 const classic = (body: string, header = '#X3D V3.3 utf8\nPROFILE Interchange\n'): X3DScene => parseX3D(header + body, { file: 'f.x3dv' });
 const vrml97 = (body: string): X3DScene => parseX3D(`#VRML V2.0 utf8\n${body}`, { file: 'f.wrl' });
 const xml = (body: string): X3DScene => parseX3D(`<X3D profile="Interchange" version="3.3"><Scene>${body}</Scene></X3D>`, { parser: 'xml' });
-const graph = (s: X3DScene): unknown => JSON.parse(JSON.stringify(s.children, (k, v) => (k === 'line' || k === 'column' ? undefined : v)));
+const graph = graphOf;
+const error = (text: string, file = 'f.x3dv') => parseErrorOf(text, { file });
 
-function error(text: string, file = 'f.x3dv'): X3DParseError {
-  try {
-    parseX3D(text, { file });
-  } catch (e) {
-    if (e instanceof X3DParseError) return e;
-    throw e;
-  }
-  throw new Error('no error');
-}
 
 describe('ClassicVRML', () => {
   it('reads nodes and fields as the XML encoding of the same scene', () => {

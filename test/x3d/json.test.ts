@@ -2,22 +2,15 @@
 // text that says the same, and every error with its line and column.
 import { describe, expect, it } from 'vitest';
 import type { ShapeNode, TransformNode, X3DScene } from '../../src/x3d/graph.js';
-import { X3DParseError, parseX3D } from '../../src/x3d/parse.js';
+import { parseX3D } from '../../src/x3d/parse.js';
+import { graphOf, parseErrorOf } from '../helpers/parse.js';
 
 const json = (scene: unknown, head?: unknown): X3DScene =>
   parseX3D(JSON.stringify({ X3D: { encoding: 'UTF-8', '@profile': 'Interchange', '@version': '4.0', ...(head ? { head } : {}), Scene: scene } }, null, 2), { file: 'f.x3dj' });
 const xml = (body: string): X3DScene => parseX3D(`<X3D profile="Interchange" version="4.0"><Scene>${body}</Scene></X3D>`, { parser: 'xml' });
-const graph = (s: X3DScene): unknown => JSON.parse(JSON.stringify(s.children, (k, v) => (k === 'line' || k === 'column' ? undefined : v)));
+const graph = graphOf;
+const error = (text: string) => parseErrorOf(text, { file: 'f.json' });
 
-function error(text: string): X3DParseError {
-  try {
-    parseX3D(text, { file: 'f.json' });
-  } catch (e) {
-    if (e instanceof X3DParseError) return e;
-    throw e;
-  }
-  throw new Error('no error');
-}
 
 describe('X3D JSON', () => {
   it('reads fields, node fields and statements as the XML encoding of the same scene', () => {
