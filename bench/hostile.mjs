@@ -29,7 +29,9 @@ function command(file) {
   const runner = `import { main } from ${JSON.stringify(new URL('../dist/cli/main.js', import.meta.url).href)};
 let err = '';
 const code = await main(process.argv.slice(1), { stdout: () => {}, stderr: (t) => { err += t; } });
-process.stdout.write(JSON.stringify({ code, rss: process.resourceUsage().maxRSS, err: err.trim().split('\\n').pop() ?? '' }));`;
+// the peak of this process's own memory (VmHWM): getrusage's maxRSS would count the parent's memory at fork too
+const hwm = Number(/VmHWM:\\s+(\\d+) kB/.exec((await import('node:fs')).readFileSync('/proc/self/status', 'utf8'))?.[1] ?? 0);
+process.stdout.write(JSON.stringify({ code, rss: hwm, err: err.trim().split('\\n').pop() ?? '' }));`;
   const t0 = performance.now();
   const r = spawnSync(process.execPath, ['--input-type=module', '-e', runner, file, '-o', join(dir, 'out.svg'), '-q'],
     { encoding: 'utf8', timeout: TIMEOUT_S * 1000, maxBuffer: 1 << 24 });
