@@ -27,7 +27,8 @@ export async function openViewerPage() {
  * second, 95th-percentile frame interval, coarsest draft level, the
  * largest screen error of a mesh drawn simplified (pixels), polygons
  * drawn in the last draft frame and at full quality, the time from
- * letting go to the full-quality frame on screen, and the latency from
+ * letting go to the full-quality frame on screen (and to the frame with its
+ * lighting refinements, which are made after it), and the latency from
  * input to picture (the Viewer's latency — the oldest camera change a
  * picture shows to the picture written — plus one display frame for the
  * paint). Frames per second count new pictures, not animation frames.
@@ -71,13 +72,16 @@ export async function dragInPage([text, options, duration]) {
     while (v.quality !== 0) await frame();
     await frame();
     const settle = performance.now() - up;
+    // and until its lighting refinements are drawn too (made in a task after that frame: Renderer.deferRefinements)
+    for (const t = performance.now(); v.stats.refinementsHeld > 0 && performance.now() - t < 10_000;) await frame();
+    const refined = performance.now() - up;
     const gaps = stamps.slice(1).map((s, i) => s - stamps[i]);
     const mean = gaps.length ? gaps.reduce((s, g) => s + g, 0) / gaps.length : length;
     const sorted = [...gaps].sort((p, q) => p - q);
     const lat = latencies.slice(1).sort((p, q) => p - q);
     const frameMs = 1000 / 60;
     return {
-      fps: 1000 / mean, p95: sorted[Math.floor(sorted.length * 0.95)] ?? length, maxLevel, maxError, draftDrawn, fullDrawn: v.stats.drawn, settle,
+      fps: 1000 / mean, p95: sorted[Math.floor(sorted.length * 0.95)] ?? length, maxLevel, maxError, draftDrawn, fullDrawn: v.stats.drawn, settle, refined,
       // from the oldest camera change a picture shows to the picture written, plus the paint that shows it (one display frame)
       latency: (lat[Math.floor(lat.length / 2)] ?? length) + frameMs, latencyP95: (lat[Math.floor(lat.length * 0.95)] ?? length) + frameMs,
       inWorker: v.inWorker,

@@ -273,18 +273,23 @@ export class Renderer {
     }
     // the shapes in view, refined where their lighting needs it (Gouraud, full quality), within what maxPolygons leaves
     this.refined.beginFrame();
+    this.frameNumber++;
     if (refine) {
       let room = this.options.maxPolygons - polygons;
+      // a live picture makes a new refinement in a task after the frame (refineLater) and this frame draws the base
+      // mesh — not its first frame, which is drawn whole, nor a frame after one that held, which is there to refine
+      const later = this.deferRefinements && this.exact !== null && this.frameNumber > 1 && this.frame.stats.refinementsHeld === 0;
       for (const s of shapes) {
         const mesh = this.meshes[s.id];
         if (this.visible[s.id] !== 1 || !mesh) continue;
         const fine = this.refined.meshFor(s, mesh, solidOf(s.geometry), s.kind === 'mesh', view, this.lights, mesh.faceCount + room,
-          this.scene.navigationInfo?.headlight ?? true);
+          this.scene.navigationInfo?.headlight ?? true, later);
         if (fine !== mesh && fine.faceCount - mesh.faceCount <= room) {
           this.meshes[s.id] = fine;
           room -= fine.faceCount - mesh.faceCount;
         }
       }
+      if (this.refined.deferred.length > 0) this.refineLater(this.refined.deferred.slice(), room);
     }
     return culled;
   }
@@ -484,6 +489,34 @@ export class Renderer {
     return s.kind === 'mesh' && this.draftLevel > 0 ? this.draftOf(s, mesh) : mesh;
   }
 
+  /**
+   * In a live picture (a Viewer sets it): a shape whose lighting refinement
+   * must be made anew (the camera moved, or a light) is drawn from its base
+   * mesh, and the refinement — the refined mesh and its exact-visibility
+   * order — made in a task after the frame, so letting go of a drag shows
+   * the full-quality picture at once and its refined highlights a moment
+   * later (FrameStats.refinementsHeld asks the viewer for that frame). Off,
+   * as for a picture drawn once, the frame makes it.
+   */
+  deferRefinements = false;
+  private frameNumber = 0;
+  private released = false;
+
+  private refineLater(ids: number[], room: number): void {
+    const at = this.frameNumber;
+    setTimeout(() => {
+      // a frame since (the camera moved on) asked for its own
+      if (this.released || this.frameNumber !== at) return;
+      for (const id of ids) {
+        const s = this.scene.shapes[id], base = s ? this.meshes[id] : null;
+        if (!s || !base) continue;
+        const fine = this.refined.meshFor(s, base, solidOf(s.geometry), s.kind === 'mesh', this.view, this.lights, base.faceCount + room,
+          this.scene.navigationInfo?.headlight ?? true, false);
+        if (fine !== base && this.exact && !base.convex) this.exact.prepareMesh(s, fine);
+      }
+    }, 0);
+  }
+
   /** A simplified mesh just made (in a task of its own): its exact-visibility order built there too, not in the next frame. */
   private prepareDraft(base: Mesh, m: Mesh): void {
     // a shape whose mesh is not convex is a cluster of its own, ordered by its mesh's BSP, whatever mesh it draws
@@ -517,6 +550,7 @@ export class Renderer {
 
   /** Stops the work this renderer left for later (simplified meshes still to be made): a viewer lets it go. */
   release(): void {
+    this.released = true;
     this.drafts.stop();
   }
 

@@ -8,6 +8,7 @@ import { parseXml, x3d } from './helpers/parse.js';
 import { rasterize } from './reference/compare.mjs';
 import { numbersOf, polygonsOf, rgb } from './helpers/svg.js';
 import { orbit } from '../src/ui/navigate.js';
+import { lumpyMesh } from './robustness/bombs.mjs';
 
 const FLAT = { shading: 'flat' } as const;
 const render = (scene: string, options = {}): string => renderToString(parseXml(x3d(scene)), options);
@@ -322,5 +323,50 @@ describe('boxes under point and spot lights', () => {
     // towards a corner, farther from the light: darker than the centre
     const corner = image.pixels[(192 * 512 + 320) * 4]!;
     expect(corner).toBeLessThan(centre - 10);
+  });
+});
+
+describe('refinements made after the frame in a live picture (Renderer.deferRefinements)', () => {
+  const SVG = { precision: 2, background: null, title: '' };
+  // a shiny lumpy mesh (not convex): its highlight is followed from the eye, and its refined mesh needs its own order
+  const text = x3d(lumpyMesh(24, 12).replace('<Material diffuseColor="0.8 0.6 0.4"/>', '<Material diffuseColor="0.8 0.6 0.4" specularColor="0.9 0.9 0.9" shininess="0.3"/>'));
+  const setup = (defer: boolean) => {
+    const state = new SceneState(parseXml(text));
+    const r = new Renderer(state, {}), camera = cameraFor(state);
+    r.deferRefinements = defer;
+    r.render(camera, 320, 240);
+    // a drag: draft frames, then the camera holds still
+    r.setDraft(1);
+    for (let i = 0; i < 3; i++) { orbit(camera, camera.centerOfRotation, 0.1, 0.05); r.render(camera, 320, 240); }
+    r.setDraft(0);
+    return { r, camera };
+  };
+
+  it('the first full-quality frame draws the base mesh and holds; after the task, the same view is the refined frame a picture drawn at once has', async () => {
+    const now = setup(false), later = setup(true);
+    now.r.render(now.camera, 320, 240);
+    expect(now.r.frame.stats.refinementsHeld).toBe(0);
+    later.r.render(later.camera, 320, 240);
+    expect(later.r.frame.stats.refinementsHeld).toBe(1);
+    // drawn from the base mesh: fewer polygons than the refined frame
+    expect(later.r.frame.stats.drawn).toBeLessThan(now.r.frame.stats.drawn);
+    await new Promise((ok) => setTimeout(ok, 0));
+    expect(later.r.render(later.camera, 320, 240)).toBe(true);
+    expect(later.r.frame.stats.refinementsHeld).toBe(0);
+    expect(frameToSvg(later.r.frame, SVG)).toBe(frameToSvg(now.r.frame, SVG));
+  });
+
+  it('a frame before the task ran makes the refinement itself; a task the frames moved on from does nothing', async () => {
+    const now = setup(false), later = setup(true);
+    now.r.render(now.camera, 320, 240);
+    later.r.render(later.camera, 320, 240);
+    expect(later.r.frame.stats.refinementsHeld).toBe(1);
+    // the viewer asks again at once: this frame refines, not waiting for the task
+    expect(later.r.render(later.camera, 320, 240)).toBe(true);
+    expect(later.r.frame.stats.refinementsHeld).toBe(0);
+    expect(frameToSvg(later.r.frame, SVG)).toBe(frameToSvg(now.r.frame, SVG));
+    await new Promise((ok) => setTimeout(ok, 0));
+    // nothing changed since: the task left the frame as it was
+    expect(later.r.render(later.camera, 320, 240)).toBe(false);
   });
 });

@@ -60,8 +60,10 @@ export interface FrameStats {
   simplifiedPx: number;
   /**
    * Shapes drawn from their unrefined meshes because what their lighting
-   * refinement depends on changed since the frame before (shade/refined.ts):
-   * the next render() of the same view draws them refined.
+   * refinement depends on changed since the frame before (shade/refined.ts),
+   * or, in a live picture, because the refined mesh's visibility order is
+   * being built in a task (Renderer.deferRefinements): the next render() of
+   * the same view draws them refined.
    */
   refinementsHeld: number;
   /** Attributes the DOM writer changed (0 for string output). */

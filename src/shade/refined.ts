@@ -70,8 +70,12 @@ export class Refinements {
   beginFrame(): void {
     this.followed = 0;
     this.held = 0;
+    this.deferred.length = 0;
     this.frame++;
   }
+
+  /** Shapes (by id) whose refinement meshFor was asked to make later: drawn from their base mesh this frame, and held. */
+  readonly deferred: number[] = [];
 
   /**
    * The mesh to draw shape s with this frame: `base`, refined when its
@@ -80,11 +84,12 @@ export class Refinements {
    * before (an animation, a light being moved), is drawn from `base` until
    * they hold still for a frame: nothing is refined frame after frame
    * (`held` counts them). The first frame after others that did not ask
-   * (draft frames) is refined.
+   * (draft frames) is refined — now, or with `later` in the caller's task
+   * after the frame (the shape is then in `deferred`, and held).
    */
   meshFor(
-    s: RefinedShape & { readonly moving: boolean }, base: Mesh, solid: boolean, curved: boolean, view: View, lights: LightSet, budget: number,
-    headlight: boolean,
+    s: RefinedShape & { readonly id: number; readonly moving: boolean }, base: Mesh, solid: boolean, curved: boolean, view: View, lights: LightSet,
+    budget: number, headlight: boolean, later = false,
   ): Mesh {
     // `budget`: the most faces the refined mesh may have (what the frame's maxPolygons leaves); no room, no work
     if (base.faceCount === 0 || s.moving || budget <= base.faceCount) return base;
@@ -119,6 +124,11 @@ export class Refinements {
       old.seen.set(key.subarray(0, all));
       old.seenLength = all;
       old.seenFrame = this.frame;
+      this.held++;
+      return base;
+    }
+    if (later) {
+      this.deferred.push(s.id);
       this.held++;
       return base;
     }

@@ -327,6 +327,7 @@ export class Viewer {
     const bound = options.viewpoint ?? this.options.viewpoint;
     const camera = cameraFor(state, bound);
     const renderer = new Renderer(state, renderOptionsFor(this.style, this.options));
+    renderer.deferRefinements = true;
     const t0 = now();
     renderer.render(camera, this.width, this.height);
     // a style's drawing can fail too: made before anything of the old scene is let go
@@ -360,6 +361,7 @@ export class Viewer {
   private rebuild(scene: X3DScene): void {
     const state = new SceneState(scene, this.options);
     const renderer = new Renderer(state, renderOptionsFor(this.style, this.options));
+    renderer.deferRefinements = true;
     renderer.render(this.camera, this.width, this.height);
     // the Viewpoint bound stays bound, whatever number it has in the grown list
     const was = this.state?.viewpoints[this.boundIndex]?.node;

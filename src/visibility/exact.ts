@@ -330,6 +330,11 @@ export class ExactVisibility {
     return bsp;
   }
 
+  /** Whether the object-space BSP of `mesh` is built already (prepareMesh, or a frame that drew it alone). */
+  hasMeshOrder(mesh: Mesh): boolean {
+    return this.meshBsps.has(mesh);
+  }
+
   /** A world-space BSP's fragments in draw order from the eye into `fragments`; returns the values written. */
   orderOf(bsp: ClusterBsp, view: View): number {
     this.fragments = room(this.fragments, bsp.fragments * 2);
