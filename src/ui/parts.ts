@@ -8,7 +8,8 @@
  * drawn without their instances, those files are fetched, and the scene is
  * parsed again and drawn from the same camera once they are here (each url
  * is asked for once, so a file that fails does not loop). Then the Inlines
- * are read, and the scene drawn again as each part arrives: parts that
+ * are read — an inlined file's EXTERNPROTO files before it is parsed — and
+ * the scene drawn again as each part arrives: parts that
  * arrive together are drawn once, in the next animation frame. A later
  * load() leaves whatever is still on its way unused.
  */
@@ -18,6 +19,7 @@ import { limitOf, type ViewerOptions } from '../options.js';
 import type { X3DScene } from '../x3d/graph.js';
 import { fetchX3D } from '../x3d/fetch.js';
 import { loadInlines, unloadedInlines } from '../x3d/inlines.js';
+import { parseX3D } from '../x3d/parse.js';
 
 export interface PartsHost {
   options(): ViewerOptions;
@@ -89,9 +91,23 @@ export class SceneParts {
 
   private inlines(scene: X3DScene, base: string, load: number): void {
     if (unloadedInlines(scene).length === 0) return;
-    const maxBytes = limitOf(this.host.options(), 'maxBytes');
-    loadInlines(scene, (url) => fetchX3D(url, maxBytes), {
-      ...this.host.options(), base,
+    const options = this.host.options(), maxBytes = limitOf(options, 'maxBytes');
+    // an inlined file that declares EXTERNPROTOs: their files are read before the loader parses it
+    const read = async (url: string): Promise<string> => {
+      const text = await fetchX3D(url, maxBytes);
+      if (text.includes('EXTERNPROTO') || text.includes('ExternProtoDeclare')) {
+        try {
+          const first = parseX3D(text, { ...options, file: url, externProtos: this.reader(url) });
+          const wanted = (first.externProtos ?? []).map((u) => absolute(u, undefined, url)).filter((u): u is string => u !== null && !this.protoFiles.has(u));
+          await Promise.all(wanted.map((u) => fetchX3D(u, maxBytes).then((t) => this.protoFiles.set(u, t), () => this.protoFiles.set(u, null))));
+        } catch {
+          // the loader's own parse says what is wrong with the file
+        }
+      }
+      return text;
+    };
+    loadInlines(scene, read, {
+      ...options, base,
       externProtos: this.reader(base),
       onPart: () => {
         if (load !== this.load || !this.host.alive() || this.pending) return;

@@ -28,8 +28,8 @@ beforeAll(async () => {
       Transform { translation -2 0 0 children Tint { color 0 0 1 } }
       Transform { translation 2 0 0 children Inline { url "parts/arm.wrl" } }`,
     '/w/lib/tint.x3dv': '#X3D V3.3 utf8\nPROTO Tint [ inputOutput SFColor color 1 1 1 ] { Shape { appearance Appearance { material Material { diffuseColor IS color } } geometry Sphere {} } }',
-    // a part as CAD exporters write them: no header line
-    '/w/parts/arm.wrl': 'Shape { appearance Appearance { material Material { diffuseColor 0 1 0 } } geometry Cone {} }',
+    // a part as CAD exporters write them: no header line; and a prototype of its own, from the same library
+    '/w/parts/arm.wrl': 'EXTERNPROTO Tint [ exposedField SFColor color ] "../lib/tint.x3dv#Tint"\nTint { color 0 1 0 }',
   });
   browser = await launch();
 }, 60_000);
@@ -80,7 +80,7 @@ describe('<x3d-svg> with ClassicVRML, VRML97 and JSON files, in Chromium', () =>
     await page.close();
   });
 
-  it("a VRML97 world draws its EXTERNPROTO's instances and its headerless Inlined part once they arrive", async () => {
+  it("a VRML97 world draws its EXTERNPROTO's instances and its headerless Inlined part's, once their files arrive", async () => {
     const page = await browser.newPage();
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(String(e)));
@@ -90,7 +90,7 @@ describe('<x3d-svg> with ClassicVRML, VRML97 and JSON files, in Chromium', () =>
     expect(r.error).toBeNull();
     // the sphere from the EXTERNPROTO's file, blue as the instance says (shaded: gradients or blue fills)
     expect(r.svg).toMatch(blue);
-    // the cone of the part, green
+    // the part's own instance, green
     expect(r.svg).toMatch(green);
     // and nothing white: the file's default colour is not the instance's
     expect(r.svg).not.toMatch(/(stop-color|fill)="#(f[0-9a-f]){3}"/i);
