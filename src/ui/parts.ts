@@ -30,6 +30,9 @@ export interface PartsHost {
   report(e: unknown): void;
 }
 
+/** Rounds of EXTERNPROTO files a page reads for one scene: a file's own EXTERNPROTOs are the next round. */
+const MAX_ROUNDS = 8;
+
 export class SceneParts {
   /** Counts loads: what was read for an earlier one is dropped. */
   private load = 0;
@@ -62,25 +65,36 @@ export class SceneParts {
     const load = ++this.load;
     if (this.pending) { cancelFrame(this.pending); this.pending = 0; }
     // the EXTERNPROTO files the scene wanted and did not have, each asked for once
-    const wanted = [...new Set((scene.externProtos ?? []).map((u) => absolute(u, undefined, base)).filter((u): u is string => u !== null))]
-      .filter((u) => !this.protoFiles.has(u));
+    const wanted = this.missing(scene, base);
     if (typeof fetch !== 'function' || this.host.options().inlines === false) return;
     const maxBytes = limitOf(this.host.options(), 'maxBytes');
     if (wanted.length === 0 || !reparse) return this.inlines(scene, base, load);
-    Promise.all(wanted.map((u) => fetchX3D(u, maxBytes).then((t) => this.protoFiles.set(u, t), () => this.protoFiles.set(u, null))))
-      .then(() => {
-        if (load !== this.load || !this.host.alive()) return;
-        let again: X3DScene;
-        try {
-          again = reparse();
-        } catch (e) {
-          this.host.report(e);
-          return;
-        }
-        this.host.rebuild(again);
-        this.inlines(again, base, load);
-      })
-      .catch((e: unknown) => this.host.report(e));
+    // the files, then the scene parsed again; a file they name in turn (an EXTERNPROTO of an EXTERNPROTO's file) is asked for then
+    const round = (urls: string[], rounds: number): void => {
+      Promise.all(urls.map((u) => fetchX3D(u, maxBytes).then((t) => this.protoFiles.set(u, t), () => this.protoFiles.set(u, null))))
+        .then(() => {
+          if (load !== this.load || !this.host.alive()) return;
+          let again: X3DScene;
+          try {
+            again = reparse();
+          } catch (e) {
+            this.host.report(e);
+            return;
+          }
+          const more = this.missing(again, base);
+          if (more.length > 0 && rounds > 1) return round(more, rounds - 1);
+          this.host.rebuild(again);
+          this.inlines(again, base, load);
+        })
+        .catch((e: unknown) => this.host.report(e));
+    };
+    round(wanted, MAX_ROUNDS);
+  }
+
+  /** The EXTERNPROTO files a parse wanted and that were not asked for yet. */
+  private missing(scene: X3DScene, base: string): string[] {
+    return [...new Set((scene.externProtos ?? []).map((u) => absolute(u, undefined, base)).filter((u): u is string => u !== null))]
+      .filter((u) => !this.protoFiles.has(u));
   }
 
   stop(): void {

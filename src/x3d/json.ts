@@ -35,6 +35,7 @@ export function parseX3DJson(text: string, file: string | undefined, limits: Jso
 class JsonReader {
   private i = 0;
   private depth = 0;
+  private elementDepth = 0;
   private elements = 0;
   private readonly lines: LineIndex;
   constructor(private readonly text: string, private readonly file: string | undefined, private readonly limits: JsonLimits) {
@@ -77,8 +78,15 @@ class JsonReader {
     return { name, attributes: [], children: [], line, column };
   }
 
+  /**
+   * One more level of objects and arrays. A node takes three (its object,
+   * its type's object, the array of a field's nodes), so they may nest four
+   * times deeper than maxDepth; elements are held to maxDepth itself (body).
+   */
   private enter(at: number): void {
-    if (++this.depth > this.limits.maxDepth) this.fail(`objects are nested deeper than the limit of ${count(this.limits.maxDepth)} (maxDepth)`, at, 'maxDepth');
+    if (++this.depth > 4 * this.limits.maxDepth + 8) {
+      this.fail(`objects and arrays are nested deeper than the limit of ${count(4 * this.limits.maxDepth + 8)} (4 × maxDepth + 8)`, at, 'maxDepth');
+    }
   }
 
   document(): XmlElement {
@@ -117,6 +125,7 @@ class JsonReader {
   /** The content of an element named `name` (an object of fields, node lists and statements). */
   private body(name: string, at: number): El {
     const e = this.element(name, at);
+    if (++this.elementDepth > this.limits.maxDepth) this.fail(`elements are nested deeper than the limit of ${count(this.limits.maxDepth)} (maxDepth)`, at, 'maxDepth');
     this.object((key, keyAt) => {
       const c = key.charCodeAt(0);
       if (c === 64) { // '@': a field
@@ -138,6 +147,7 @@ class JsonReader {
         else this.fail(`"${key}" holds an object or an array of objects, found ${this.found()}`);
       }
     });
+    this.elementDepth--;
     return e;
   }
 

@@ -36,6 +36,8 @@ interface Decl {
   scope: Scope;
   /** For an EXTERNPROTO not read (yet): its urls, and where it is declared. */
   external?: { urls: string[]; at: XmlElement; tried: boolean };
+  /** Where the file it is declared in is, relative to the scene's file ('' for the scene's own): an EXTERNPROTO's relative urls start there. */
+  dir: string;
 }
 type Scope = { parent: Scope | null; protos: Map<string, Decl> };
 
@@ -67,7 +69,7 @@ export function hasPrototypes(el: XmlElement): boolean {
 /** The Scene's children with every prototype expanded (the input is not changed), and the elements the document holds then. */
 export function expandPrototypes(scene: XmlElement, ctx: ProtoContext): { children: XmlElement[]; elements: number } {
   const x = new Expander(ctx);
-  const children = x.list(scene.children, { parent: null, protos: new Map() }, 0, new Map());
+  const children = x.list(scene.children, { parent: null, protos: new Map() }, 1, new Map());
   return { children, elements: x.count };
 }
 
@@ -75,6 +77,8 @@ class Expander {
   private elements: number;
   get count(): number { return this.elements; }
   private instances = 0;
+  /** Instances being expanded, one inside another. */
+  private nesting = 0;
   constructor(private readonly ctx: ProtoContext) {
     this.elements = ctx.elements;
   }
@@ -92,6 +96,9 @@ class Expander {
   /** A list of sibling elements, expanded; declarations among them join `scope` in document order. */
   list(children: readonly XmlElement[], scope: Scope, depth: number, types: Map<string, string>): XmlElement[] {
     const out: XmlElement[] = [];
+    if (depth > this.ctx.maxDepth && children.length > 0) {
+      this.fail(`prototype instances make the scene nest deeper than the limit of ${count(this.ctx.maxDepth)} (maxDepth)`, children[0]!, 'maxDepth');
+    }
     for (const c of children) {
       if (c.name === 'ProtoDeclare') this.declare(c, scope);
       else if (c.name === 'ExternProtoDeclare') this.declareExternal(c, scope);
@@ -107,7 +114,7 @@ class Expander {
     const def = attr(el, 'DEF');
     if (def !== undefined) types.set(def, el.name);
     if (el.children.length === 0) return el;
-    const children = el.name === 'ProtoBody' || DECLARATIONS.has(el.name) ? el.children : this.list(el.children, scope, depth, types);
+    const children = el.name === 'ProtoBody' || DECLARATIONS.has(el.name) ? el.children : this.list(el.children, scope, depth + 1, types);
     return children === el.children ? el : { ...el, children };
   }
 
@@ -133,22 +140,22 @@ class Expander {
     return fields;
   }
 
-  private declare(el: XmlElement, scope: Scope): void {
+  private declare(el: XmlElement, scope: Scope, dir = ''): void {
     const name = attr(el, 'name');
     if (!name) return void this.ctx.warn('bad-value', el, 'ProtoDeclare', '<ProtoDeclare> has no name; it is ignored', 'name');
     const iface = el.children.find((c) => c.name === 'ProtoInterface');
     const body = el.children.find((c) => c.name === 'ProtoBody');
     if (!body) this.ctx.warn('bad-value', el, 'ProtoDeclare', `prototype '${name}' has no <ProtoBody>; its instances draw nothing`);
     if (scope.protos.has(name)) this.ctx.warn('duplicate-def', el, 'ProtoDeclare', `prototype '${name}' is declared twice; later instances use this one`);
-    scope.protos.set(name, { name, fields: this.interfaceOf(iface?.children ?? [], name), body: body?.children ?? [], scope });
+    scope.protos.set(name, { name, fields: this.interfaceOf(iface?.children ?? [], name), body: body?.children ?? [], scope, dir });
   }
 
-  private declareExternal(el: XmlElement, scope: Scope): void {
+  private declareExternal(el: XmlElement, scope: Scope, dir = ''): void {
     const name = attr(el, 'name');
     if (!name) return void this.ctx.warn('bad-value', el, 'ExternProtoDeclare', '<ExternProtoDeclare> has no name; it is ignored', 'name');
     const urls = [...(attr(el, 'url') ?? '').matchAll(/"((?:[^"\\]|\\.)*)"/g)].map((m) => m[1]!.replace(/\\(.)/g, '$1'));
     if (urls.length === 0 && attr(el, 'url')) urls.push(attr(el, 'url')!);
-    scope.protos.set(name, { name, fields: this.interfaceOf(el.children, name), body: [], scope, external: { urls, at: el, tried: false } });
+    scope.protos.set(name, { name, fields: this.interfaceOf(el.children, name), body: [], scope, dir, external: { urls, at: el, tried: false } });
   }
 
   /** An EXTERNPROTO's declaration from its file, read once: the ProtoDeclare its url's #name (or its own name) names. */
@@ -159,18 +166,25 @@ class Expander {
     const read = this.ctx.external;
     const tried: string[] = [];
     for (const url of ext.urls) {
-      const hash = url.indexOf('#'), path = hash < 0 ? url : url.slice(0, hash), wanted = hash < 0 ? d.name : url.slice(hash + 1);
+      const hash = url.indexOf('#'), path = within(d.dir, hash < 0 ? url : url.slice(0, hash)), wanted = hash < 0 ? d.name : url.slice(hash + 1);
       if (!read || path === '') { tried.push(url); continue; }
       const root = read(path);
       if (!root) { tried.push(url); continue; }
-      const scope: Scope = { parent: null, protos: new Map() };
+      // the file's prototypes, its own EXTERNPROTOs among them (whose urls are relative to it)
+      const scope: Scope = { parent: null, protos: new Map() }, dir = path.slice(0, path.lastIndexOf('/') + 1);
       const scene = root.children.find((c) => c.name === 'Scene') ?? root;
-      for (const c of scene.children) if (c.name === 'ProtoDeclare') this.declare(c, scope);
+      for (const c of scene.children) {
+        if (c.name === 'ProtoDeclare') this.declare(c, scope, dir);
+        else if (c.name === 'ExternProtoDeclare') this.declareExternal(c, scope, dir);
+      }
       const found = scope.protos.get(wanted) ?? (hash < 0 ? [...scope.protos.values()][0] : undefined);
       if (!found) { tried.push(url); continue; }
+      if (found.external) this.resolve(found);
+      if (found.external) { tried.push(url); continue; }
       // the external declaration's defaults are the file's; the local interface names which fields there are
       d.body = found.body;
       d.scope = found.scope;
+      d.dir = found.dir;
       for (const [k, f] of found.fields) {
         const local = d.fields.get(k);
         d.fields.set(k, local ? { ...local, text: f.text, nodes: f.nodes } : f);
@@ -179,7 +193,7 @@ class Expander {
       return;
     }
     for (const url of ext.urls) {
-      const path = url.includes('#') ? url.slice(0, url.indexOf('#')) : url;
+      const path = within(d.dir, url.includes('#') ? url.slice(0, url.indexOf('#')) : url);
       if (path !== '' && !this.ctx.unread?.includes(path)) this.ctx.unread?.push(path);
     }
     this.ctx.warn('inline-failed', ext.at, 'ExternProtoDeclare', read
@@ -202,7 +216,7 @@ class Expander {
     }
     if (d.external) this.resolve(d);
     if (d.external) return null;
-    if (depth + 1 > this.ctx.maxDepth) {
+    if (this.nesting + 1 > this.ctx.maxDepth) {
       this.fail(`prototype instances are nested deeper than the limit of ${count(this.ctx.maxDepth)} (maxDepth): does '${name}' contain itself?`, el, 'maxDepth');
     }
     // the instance's field values: fieldValue children, else the declared defaults
@@ -229,6 +243,8 @@ class Expander {
     if (instanceDef !== undefined && firstDef !== undefined) renames.set(firstDef, instanceDef);
     const bodyTypes = new Map<string, string>();
     const copy = (src: XmlElement): XmlElement => {
+      // a prototype declared in the body is its own: its IS and DEF names are not this instance's
+      if (DECLARATIONS.has(src.name)) return src;
       this.made(src);
       const attributes: [string, string][] = [];
       for (const [a, v] of src.attributes) attributes.push([a, (a === 'DEF' || a === 'USE' || a === 'fromNode' || a === 'toNode') && renames.has(v) ? renames.get(v)! : v]);
@@ -243,10 +259,13 @@ class Expander {
       return out;
     };
     this.placed = new Map();
+    this.instanceMark = `'${k}`;
     const body = d.body.map(copy);
     // nested declarations and instances of the body, in the prototype's own scope
     const inner: Scope = { parent: d.scope, protos: new Map() };
-    const expanded = this.list(body, inner, depth + 1, bodyTypes);
+    this.nesting++;
+    const expanded = this.list(body, inner, depth, bodyTypes);
+    this.nesting--;
     const node = expanded[0];
     if (!node) return null;
     const attributes = node.attributes.filter(([a]) => a !== 'DEF' && a !== 'containerField');
@@ -272,22 +291,25 @@ class Expander {
         continue;
       }
       if (f.access === 'inputOnly' || f.access === 'outputOnly') continue; // events carry no initial value
-      const v = values.get(protoField) ?? { text: f.text, nodes: f.nodes };
+      const given = values.get(protoField);
+      const v = given ?? { text: f.text, nodes: f.nodes };
       const isNodes = f.type === 'SFNode' || f.type === 'MFNode';
+      // a default value is the declaration's: each instance places its own copy, with DEF names of its own
+      const own = given === undefined;
       if (out.name === 'ProtoInstance') {
         // a nested instance: its fieldValue
         out.children = out.children.filter((x) => !(x.name === 'fieldValue' && attr(x, 'name') === nodeField));
-        const fv: El = { name: 'fieldValue', attributes: [['name', nodeField]], children: isNodes ? v.nodes.map((n) => this.reuse(n, null)) : [], line: c.line, column: c.column };
+        const fv: El = { name: 'fieldValue', attributes: [['name', nodeField]], children: isNodes ? v.nodes.map((n) => this.reuse(n, null, own)) : [], line: c.line, column: c.column };
         if (!isNodes && v.text !== undefined) fv.attributes.push(['value', v.text]);
         out.children.push(fv);
       } else if (out.name === 'field') {
         // a Script's own field
         out.attributes = out.attributes.filter(([a]) => a !== 'value');
         if (!isNodes && v.text !== undefined) out.attributes.push(['value', v.text]);
-        if (isNodes) out.children = v.nodes.map((n) => this.reuse(n, null));
+        if (isNodes) out.children = v.nodes.map((n) => this.reuse(n, null, own));
       } else if (isNodes) {
         out.children = out.children.filter((x) => attr(x, 'containerField') !== nodeField);
-        for (const n of v.nodes) out.children.push(this.reuse(n, nodeField));
+        for (const n of v.nodes) out.children.push(this.reuse(n, nodeField, own));
       } else {
         out.attributes = out.attributes.filter(([a]) => a !== nodeField);
         if (v.text !== undefined) out.attributes.push([nodeField, v.text]);
@@ -298,24 +320,43 @@ class Expander {
   /**
    * A node given as a field value, placed in the body of one instance
    * (`container`: the field it fills, null in a fieldValue). The first
-   * place gets a copy; a further place of the same value is a USE of it,
-   * the copy then named if it had no DEF, so one value is one node.
+   * place gets a copy — every element of it counted, as the reader reads
+   * them all — and, for a `fresh` (default) value, DEF names of this
+   * instance's own; a further place of the same value is a USE of it, the
+   * copy then named if it had no DEF, so one value is one node.
    */
   private placed = new Map<XmlElement, El>();
-  private reuse(n: XmlElement, container: string | null): XmlElement {
-    this.made(n);
+  private instanceMark = '';
+  private reuse(n: XmlElement, container: string | null, fresh: boolean): XmlElement {
     const withContainer = (attributes: [string, string][]): [string, string][] => (container === null ? attributes
       : [...attributes.filter(([a]) => a !== 'containerField'), ['containerField', container]]);
     const prior = this.placed.get(n);
     if (prior) {
+      this.made(n);
       let def = attr(prior, 'DEF');
       if (def === undefined) prior.attributes.push(['DEF', def = `${n.name}_${this.instances}_${this.placed.size}`]);
       return { name: n.name, attributes: withContainer([['USE', def]]), children: [], line: n.line, column: n.column };
     }
-    const copy: El = { name: n.name, attributes: withContainer(n.attributes.map(([a, v]): [string, string] => [a, v])), children: n.children as XmlElement[], line: n.line, column: n.column };
+    let renames: Map<string, string> | null = null;
+    if (fresh) {
+      renames = new Map();
+      collectDefs([n], renames, 0);
+      for (const [k] of renames) renames.set(k, `${k}${this.instanceMark}`);
+    }
+    const clone = (e: XmlElement, top: boolean): El => {
+      this.made(e);
+      const attributes = e.attributes.map(([a, v]): [string, string] => [a, renames && (a === 'DEF' || a === 'USE') && renames.has(v) ? renames.get(v)! : v]);
+      return { name: e.name, attributes: top ? withContainer(attributes) : attributes, children: e.children.map((c) => clone(c, false)), line: e.line, column: e.column };
+    };
+    const copy = clone(n, true);
     if (attr(n, 'USE') === undefined) this.placed.set(n, copy);
     return copy;
   }
+}
+
+/** A url as seen from the scene's file: one relative to a file in `dir` starts there; an absolute one is itself. */
+function within(dir: string, url: string): string {
+  return dir === '' || url === '' || /^[a-z][\w+.-]*:|^\//i.test(url) ? url : dir + url;
 }
 
 /** Every DEF name in a prototype body, renamed for instance k (name'k), so instances keep their own. */

@@ -15,7 +15,7 @@
  *
  * VRML97 differs from X3D in a few names and defaults, which X3D's node
  * clauses note (ISO/IEC 19775-1): Collision's collide is X3D's
- * enabled, Switch's choice its children, and a NavigationInfo's type
+ * enabled, Switch's choice and LOD's level its children, and a NavigationInfo's type
  * defaults to "WALK" "ANY" (14772-1 6.29) where X3D's is "EXAMINE" "ANY".
  */
 
@@ -76,6 +76,8 @@ class VrmlParser {
   private elements = 0;
   private depth = 0;
   private vrml97 = false;
+  // block comments, opened by # and slash-star and closed by star-slash and #, exist from ClassicVRML 3.3 on (not in VRML97 or X3D 3.0–3.2)
+  private blockComments = false;
   /** DEF name → node type, per prototype body (USE in ClassicVRML does not name its type). */
   private defs: Map<string, string>[] = [new Map()];
   private protos: Map<string, Interface>[] = [new Map()];
@@ -105,8 +107,10 @@ class VrmlParser {
         if (c <= 32 || c === 44 || c === 0xfeff) i++; // white space, commas
         else break;
       }
-      if (i < n && t.charCodeAt(i) === 35) { // '#' comment to the end of the line
-        while (i < n && t.charCodeAt(i) !== 10 && t.charCodeAt(i) !== 13) i++;
+      if (i < n && t.charCodeAt(i) === 35) {
+        const end = this.commentEnd(i);
+        if (end < 0) this.fail('a block comment (#/* …) is not closed (no */#)', i);
+        i = end;
         continue;
       }
       break;
@@ -137,6 +141,19 @@ class VrmlParser {
     let j = i + 1;
     while (j < n && isIdChar(t.charCodeAt(j))) j++;
     this.kind = ID; this.end = this.at = j;
+  }
+
+  // Where the comment at offset i (a '#') ends: at the end of its line, or for a block comment (# and
+  // slash-star up to star-slash and #: ClassicVRML 3.3 and later, 19776-2 A.1.2) past its end; −1 when
+  // a block comment is not closed.
+  private commentEnd(i: number): number {
+    const t = this.text, n = t.length;
+    if (this.blockComments && t.charCodeAt(i + 1) === 47 && t.charCodeAt(i + 2) === 42) {
+      const close = t.indexOf('*/#', i + 3);
+      return close < 0 ? -1 : close + 3;
+    }
+    while (i < n && t.charCodeAt(i) !== 10 && t.charCodeAt(i) !== 13) i++;
+    return i;
   }
 
   private ended(): boolean { return this.kind === EOF; }
@@ -177,6 +194,7 @@ class VrmlParser {
       header = wrl ? ['', 'VRML', '2.0'] as unknown as RegExpExecArray : ['', 'X3D', '3.3'] as unknown as RegExpExecArray;
     }
     this.vrml97 = header[1] === 'VRML';
+    this.blockComments = !this.vrml97 && Number(header[2]) >= 3.3;
     if (this.vrml97 && !header[2]!.startsWith('2')) this.fail(`#VRML V${header[2]} is not VRML97 (V2.0); it is not read`, 0);
     const root = this.element('X3D', 0), head = this.element('head', 0), scene = this.element('Scene', 0);
     root.attributes.push(['version', this.vrml97 ? '2.0' : header[2]!]);
@@ -189,9 +207,13 @@ class VrmlParser {
       const offset = this.start;
       if (this.is(ID, 'COMPONENT')) {
         this.next();
-        // COMPONENT name:level (the colon and level belong to the one token)
-        const c = this.element('component', offset), word = this.id('a component name'), colon = word.indexOf(':');
-        c.attributes.push(['name', colon < 0 ? word : word.slice(0, colon)], ['level', colon < 0 ? '' : word.slice(colon + 1)]);
+        // COMPONENT name:level, the colon and level in the name's token or apart (name : level)
+        const c = this.element('component', offset);
+        let word = this.id('a component name'), level = '';
+        if (word.includes(':')) [word, level] = [word.slice(0, word.indexOf(':')), word.slice(word.indexOf(':') + 1)];
+        else if (this.is(ID) && this.token.startsWith(':')) { level = this.token.slice(1); this.next(); }
+        if (level === '' && this.is(NUM)) level = this.number('the component level');
+        c.attributes.push(['name', word], ['level', level]);
         head.children.push(c);
       } else if (this.is(ID, 'UNIT')) {
         this.next();
@@ -353,6 +375,7 @@ class VrmlParser {
     if (this.vrml97) {
       if (type === 'Collision' && name === 'collide') fieldName = 'enabled';
       else if (type === 'Switch' && name === 'choice') fieldName = 'children';
+      else if (type === 'LOD' && name === 'level') fieldName = 'children';
     }
     const fieldType = proto ? proto.get(name) : fieldSpec(type, fieldName)?.type;
     if (proto) {
@@ -469,7 +492,7 @@ class VrmlParser {
     const s = this.text;
     for (;;) {
       while (i < s.length && (s.charCodeAt(i) <= 32 || s.charCodeAt(i) === 44)) i++;
-      if (s.charCodeAt(i) === 35) { while (i < s.length && s.charCodeAt(i) !== 10 && s.charCodeAt(i) !== 13) i++; continue; }
+      if (s.charCodeAt(i) === 35) { i = this.commentEnd(i); if (i < 0) return false; continue; }
       break;
     }
     return s.charCodeAt(i) === 123;
@@ -541,6 +564,7 @@ class VrmlParser {
     decl.attributes.push(['name', name]);
     const fields = this.interfaceOf(`PROTO ${name}`, true, iface.children);
     // the body has its own DEF names and prototypes; the prototype is known inside itself only after its body (no recursion)
+    if (++this.depth > this.limits.maxDepth) this.fail(`prototypes are nested deeper than the limit of ${count(this.limits.maxDepth)} (maxDepth)`, offset, 'maxDepth');
     this.defs.push(new Map());
     this.protos.push(new Map());
     this.expect('{', `to open the body of PROTO ${name}`);
@@ -549,6 +573,7 @@ class VrmlParser {
       this.statement(body.children);
     }
     this.next();
+    this.depth--;
     this.defs.pop();
     this.protos.pop();
     this.protos[this.protos.length - 1]!.set(name, fields);

@@ -89,9 +89,10 @@ describe('hostile ClassicVRML and JSON stop at the limits', () => {
   it('nesting far past maxDepth, in nodes, lists and arrays', () => {
     const deep = 200_000;
     expect(refusal(`#X3D V3.3 utf8\n${'Group { children [ '.repeat(deep)}`)).toMatch(/nodes are nested deeper than the limit of 512 \(maxDepth\)/);
-    expect(refusal(`{"X3D":{"Scene":{"-children":[${'{"Group":{"-children":['.repeat(deep)}`)).toMatch(/nested deeper than the limit of 512 \(maxDepth\)/);
+    expect(refusal(`{"X3D":{"Scene":{"-children":[${'{"Group":{"-children":['.repeat(deep)}`)).toMatch(/elements are nested deeper than the limit of 512 \(maxDepth\)/);
     expect(refusal(`{"X3D":{"Scene":{"-children":[{"Group":{"@a":${'['.repeat(deep)}`)).toMatch(/holds values, not arrays|nested deeper/);
-    expect(refusal(`{"X3D":{"Scene":${'{"a":'.repeat(deep)}`)).toMatch(/nested deeper than the limit of 512 \(maxDepth\)/);
+    expect(refusal(`{"X3D":{"Scene":${'{"a":'.repeat(deep)}`)).toMatch(/elements are nested deeper than the limit of 512 \(maxDepth\)/);
+    expect(refusal(`{"X3D":{"x":${'{"#c":'.repeat(deep)}`)).toMatch(/objects and arrays are nested deeper than the limit of 2,056 \(4 × maxDepth \+ 8\)/);
   });
 
   it('values past maxValues, in known and unknown fields', () => {

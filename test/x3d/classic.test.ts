@@ -100,6 +100,21 @@ describe('ClassicVRML', () => {
     expect(s.warnings.map((w) => w.field)).toEqual(['conversionFactor', 'category']);
   });
 
+  it('block comments from ClassicVRML 3.3 on; before, # is a line comment only', () => {
+    const body = '#/* a block\n comment Shape { } */#\nGroup {} #/* one line */# Group {}';
+    expect(classic(body).children.map((n) => n.nodeType)).toEqual(['Group', 'Group']);
+    expect(classic(body, '#X3D V4.0 utf8\n').children).toHaveLength(2);
+    expect(error(`#X3D V3.0 utf8\n${body}`).message).toMatch(/^f\.x3dv:3:10: expected '\{' after the node type 'comment'/);
+    expect(error('#X3D V3.3 utf8\n#/* never closed\nGroup {}').message).toMatch(/^f\.x3dv:2:1: a block comment \(#\/\* …\) is not closed/);
+  });
+
+  it('COMPONENT name:level with or without spaces round the colon', () => {
+    for (const c of ['Navigation:1', 'Navigation : 1', 'Navigation :1']) {
+      const s = classic('Group {}', `#X3D V3.3 utf8\nPROFILE Interchange\nCOMPONENT ${c}\n`);
+      expect(s.children.map((n) => n.nodeType), c).toEqual(['Group']);
+    }
+  });
+
   it('ROUTE, IMPORT and EXPORT are read as statements', () => {
     const s = classic('DEF T TimeSensor {} DEF G Group {} ROUTE T.fraction_changed TO G.set_x EXPORT G AS H DEF I Inline { url "x.x3dv" } IMPORT I.E AS F');
     expect(s.exports?.get('H')?.nodeType).toBe('Group');
@@ -151,10 +166,11 @@ describe('ClassicVRML', () => {
 });
 
 describe('VRML97', () => {
-  it("renamed fields are read by their X3D names: Collision's collide, Switch's choice", () => {
-    const s = vrml97('Collision { collide FALSE children Shape { geometry Box {} } } Switch { whichChoice 0 choice [ Group {} ] }');
+  it("renamed fields are read by their X3D names: Collision's collide, Switch's choice, LOD's level", () => {
+    const s = vrml97('Collision { collide FALSE children Shape { geometry Box {} } } Switch { whichChoice 0 choice [ Group {} ] } LOD { range [ 10 ] level [ Group {} Shape {} ] }');
     expect((s.children[0] as CollisionNode).enabled).toBe(false);
     expect((s.children[1] as SwitchNode).children.map((n) => n.nodeType)).toEqual(['Group']);
+    expect(graph({ children: [s.children[2]!] } as X3DScene)).toEqual(graph(xml('<LOD range="10"><Group/><Shape/></LOD>')));
     expect(s.warnings).toEqual([]);
   });
 

@@ -68,6 +68,13 @@ describe('X3D JSON', () => {
     }
   });
 
+  it('nodes nest as deep as in XML: maxDepth counts elements, not JSON\'s objects and arrays', () => {
+    const deep = (n: number, open: (k: number) => string, close: string) => `${Array.from({ length: n }, (_, k) => open(k)).join('')}${close.repeat(n)}`;
+    const json = `{"X3D":{"Scene":{"-children":[${deep(400, () => '{"Group":{"-children":[', ']}}')}]}}}`;
+    const x = `<X3D><Scene>${'<Group>'.repeat(400)}${'</Group>'.repeat(400)}</Scene></X3D>`;
+    expect(graph(parseX3D(json))).toEqual(graph(xml(x.slice(12, -14))));
+  });
+
   it('elements carry the line and column of their type key', () => {
     const s = parseX3D('{ "X3D": { "Scene": { "-children": [\n  { "Shape": {\n    "-geometry": { "Box": { "@size": [1, 2] } } } } ] } } }');
     expect(s.warnings[0]).toMatchObject({ code: 'bad-value', node: 'Box', line: 3, column: 20 });

@@ -124,7 +124,10 @@ describe('prototypes', () => {
   it('a prototype that contains itself stops at maxDepth; one that multiplies its nodes at maxElements', () => {
     const self = () => xml('<ProtoDeclare name="B"><ProtoBody><Group><ProtoInstance name="B"/></Group></ProtoBody></ProtoDeclare><ProtoInstance name="B"/>');
     expect(self).toThrow(X3DParseError);
-    expect(self).toThrow(/nested deeper than the limit of 512 \(maxDepth\): does 'B' contain itself\?/);
+    expect(self).toThrow(/deeper than the limit of 512 \(maxDepth\)/);
+    // one that is its own body's root does not nest deeper at all: the count of instances in instances stops it
+    expect(() => xml('<ProtoDeclare name="R"><ProtoBody><ProtoInstance name="R"/></ProtoBody></ProtoDeclare><ProtoInstance name="R"/>'))
+      .toThrow(/prototype instances are nested deeper than the limit of 512 \(maxDepth\): does 'R' contain itself\?/);
     let decls = '<ProtoDeclare name="P0"><ProtoBody><Shape><Box/></Shape></ProtoBody></ProtoDeclare>';
     for (let k = 1; k <= 6; k++) decls += `<ProtoDeclare name="P${k}"><ProtoBody><Group>${`<ProtoInstance name="P${k - 1}"/>`.repeat(10)}</Group></ProtoBody></ProtoDeclare>`;
     const bomb = () => xml(`${decls}<ProtoInstance name="P6"/>`, { maxElements: 50_000 });
@@ -140,5 +143,53 @@ describe('prototypes', () => {
     const s = classic('PROTO B [] { Group { children B {} } } B {}');
     expect((s.children[0] as GroupNode).children).toEqual([]);
     expect(s.warnings[0]).toMatchObject({ code: 'unknown-node', node: 'B' });
+  });
+
+  it('a prototype declared in a body keeps its own IS connections, and takes the outer instance\'s values through its own', () => {
+    const text = `PROTO Outer [ inputOutput SFColor oc 0 0 1 ] {
+        PROTO Inner [ inputOutput SFColor c 1 0 0 ] { Shape { appearance Appearance { material Material { diffuseColor IS c } } geometry Box {} } }
+        Inner { c IS oc } }
+      Outer { oc 0 1 0 } Outer {}`;
+    const s = classic(text);
+    expect(s.warnings).toEqual([]);
+    expect(s.children.map((n) => (n as ShapeNode).appearance?.material?.diffuseColor)).toEqual([[0, 1, 0], [0, 0, 1]]);
+  });
+
+  it('a DEF in a default node value is each instance\'s own: no duplicate-def', () => {
+    const s = classic('PROTO P [ inputOutput SFNode g DEF B Box {} ] { Shape { geometry IS g } } P {} P {}');
+    expect(s.warnings).toEqual([]);
+    const [a, b] = s.children as ShapeNode[];
+    expect(a!.geometry).not.toBe(b!.geometry);
+  });
+
+  it('an EXTERNPROTO file may use EXTERNPROTOs of its own, relative to itself', () => {
+    const files: Record<string, string> = {
+      'lib/colours.x3dv': `#X3D V3.3 utf8\nEXTERNPROTO ColorBox [ inputOutput SFColor color initializeOnly SFVec3f size ] "boxes.x3dv#ColorBox"
+        PROTO Red [ initializeOnly SFVec3f size 1 1 1 ] { ColorBox { color 1 0 0 size IS size } }`,
+      'lib/boxes.x3dv': `#X3D V3.3 utf8\n${BOX_CLASSIC}`,
+    };
+    const asked: string[] = [];
+    const s = classic('EXTERNPROTO Red [ initializeOnly SFVec3f size ] "lib/colours.x3dv#Red" Red { size 3 3 3 }',
+      { externProtos: (url) => { asked.push(url); return files[url] ?? null; } });
+    expect(s.warnings).toEqual([]);
+    expect(asked).toEqual(['lib/colours.x3dv', 'lib/boxes.x3dv']);
+    const shape = s.children[0] as ShapeNode;
+    expect(shape.appearance?.material?.diffuseColor).toEqual([1, 0, 0]);
+    expect(shape.geometry).toMatchObject({ size: [3, 3, 3] });
+  });
+
+  it('expansion is held to maxDepth however it nests: a self-instance deep in a body, a chain of deep bodies', () => {
+    const self = () => xml(`<ProtoDeclare name="P"><ProtoBody>${'<Transform>'.repeat(6)}<ProtoInstance name="P"/>${'</Transform>'.repeat(6)}</ProtoBody></ProtoDeclare><ProtoInstance name="P"/>`);
+    expect(self).toThrow(X3DParseError);
+    expect(self).toThrow(/nest deeper than the limit of 512 \(maxDepth\)/);
+    let chain = 'PROTO P0 [] { Group {} }\n';
+    for (let i = 1; i <= 60; i++) chain += `PROTO P${i} [] { ${'Transform { children '.repeat(20)} P${i - 1} {} ${'}'.repeat(20)} }\n`;
+    expect(() => classic(`${chain}P60 {}`)).toThrow(/prototype instances make the scene nest deeper than the limit of 512 \(maxDepth\)/);
+    expect(() => classic(`${'PROTO A [] {'.repeat(3000)} Group {} ${'}'.repeat(3000)}`)).toThrow(/prototypes are nested deeper than the limit of 512 \(maxDepth\)/);
+  });
+
+  it('every element a default value places counts against maxElements', () => {
+    const text = `PROTO P [ inputOutput MFNode k [ Group { children [ ${'Group {} '.repeat(1000)}] } ] ] { Group { children IS k } }\n${'P {} '.repeat(2000)}`;
+    expect(() => classic(text, { maxElements: 20_000 })).toThrow(/prototype instances expand to more than the limit of 20,000 elements \(maxElements\)/);
   });
 });
