@@ -1,12 +1,14 @@
 /**
- * parseX3D: X3D XML text → typed scene graph.
+ * parseX3D: X3D text in any of its encodings → typed scene graph.
  *
- * Two stages: an XML front end (DOMParser in browsers, fast-xml-parser
- * elsewhere) gives a plain element tree; the reader below checks every
- * element and attribute against the node table and builds typed nodes.
- * Only malformed XML or a root that is not <X3D> is fatal (X3DParseError
- * with line and column). Everything else — unknown nodes, bad values,
- * dangling USE — becomes a warning and the rest of the scene survives.
+ * Three stages: a front end gives a plain element tree — for XML,
+ * DOMParser in browsers and fast-xml-parser elsewhere; vrml.ts for
+ * ClassicVRML and VRML97; json.ts for X3D JSON — prototypes are expanded
+ * on it (protos.ts), and the reader below checks every element and
+ * attribute against the node table and builds typed nodes. Only text that
+ * does not parse or a root that is not <X3D> is fatal (X3DParseError with
+ * line and column). Everything else — unknown nodes, bad values, dangling
+ * USE — becomes a warning and the rest of the scene survives.
  */
 
 import { outOfRange, parseField, rangeText, separatesValues, tupleSize, type FieldValue } from './fields.js';
@@ -395,7 +397,10 @@ function externalReader(options: ParseOptions, maxDepth: number): (url: string) 
     let tree: XmlElement | null = null;
     try {
       const text = read(url, options.file);
-      if (text !== null) tree = readTree(text.charCodeAt(0) === 0xfeff ? text.slice(1) : text, { ...options, file: url, maxDepth }, encodingOfText(text)).root;
+      if (text !== null) {
+        const body = text.charCodeAt(0) === 0xfeff ? text.slice(1) : text, sniffed = encodingOfText(body);
+        tree = readTree(body, { ...options, file: url, maxDepth }, sniffed === 'xml' && vrmlByName(body, url) ? 'classic' : sniffed).root;
+      }
     } catch {
       tree = null; // the declaration's warning names the urls that could not be used
     }
