@@ -4,8 +4,9 @@
  *
  * parseX3D is synchronous, so an EXTERNPROTO's file cannot be waited for
  * while the scene is parsed. The Viewer parses with `reader`, which answers
- * from the files read so far and notes the others; the first picture is
- * drawn without their instances, those files are fetched, and the scene is
+ * from the files read so far, and the parse lists the others
+ * (X3DScene.externProtos); the first picture is drawn without their
+ * instances, those files are fetched, and the scene is
  * parsed again and drawn from the same camera once they are here (each url
  * is asked for once, so a file that fails does not loop). Then the Inlines
  * are read — an inlined file's EXTERNPROTO files before it is parsed — and
@@ -71,7 +72,7 @@ export class SceneParts {
     if (wanted.length === 0 || !reparse) return this.inlines(scene, base, load);
     // the files, then the scene parsed again; a file they name in turn (an EXTERNPROTO of an EXTERNPROTO's file) is asked for then
     const round = (urls: string[], rounds: number): void => {
-      Promise.all(urls.map((u) => fetchX3D(u, maxBytes).then((t) => this.protoFiles.set(u, t), () => this.protoFiles.set(u, null))))
+      this.fetchAll(urls, maxBytes)
         .then(() => {
           if (load !== this.load || !this.host.alive()) return;
           let again: X3DScene;
@@ -97,6 +98,11 @@ export class SceneParts {
       .filter((u) => !this.protoFiles.has(u));
   }
 
+  /** Reads EXTERNPROTO files into protoFiles: their text, or null for one that cannot be read (asked for once). */
+  private async fetchAll(urls: readonly string[], maxBytes: number): Promise<void> {
+    await Promise.all(urls.map((u) => fetchX3D(u, maxBytes).then((t) => this.protoFiles.set(u, t), () => this.protoFiles.set(u, null))));
+  }
+
   stop(): void {
     this.load++;
     if (this.pending) cancelFrame(this.pending);
@@ -112,8 +118,7 @@ export class SceneParts {
       if (text.includes('EXTERNPROTO') || text.includes('ExternProtoDeclare')) {
         try {
           const first = parseX3D(text, { ...options, file: url, externProtos: this.reader(url) });
-          const wanted = (first.externProtos ?? []).map((u) => absolute(u, undefined, url)).filter((u): u is string => u !== null && !this.protoFiles.has(u));
-          await Promise.all(wanted.map((u) => fetchX3D(u, maxBytes).then((t) => this.protoFiles.set(u, t), () => this.protoFiles.set(u, null))));
+          await this.fetchAll(this.missing(first, url), maxBytes);
         } catch {
           // the loader's own parse says what is wrong with the file
         }

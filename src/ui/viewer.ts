@@ -89,9 +89,9 @@ export class Viewer {
   private pending = 0;
   /** The Anchors as links the keyboard reaches (interactive viewers). */
   private links: LinkLayer | null = null;
-  /** The EXTERNPROTO and Inline files the scene names, read as they are needed. */
   /** The text of the scene loaded, when it was loaded from text. */
   sourceText: string | null = null;
+  /** The EXTERNPROTO and Inline files the scene names, read as they are needed. */
   private readonly parts = new SceneParts({
     options: () => this.options, alive: () => !this.destroyed, rebuild: (scene) => this.rebuild(scene), report: (e) => this.report(e),
   });

@@ -61,7 +61,7 @@ const DECLARATIONS = new Set(['ProtoDeclare', 'ExternProtoDeclare']);
 
 /** True when the tree holds a prototype declaration or instance anywhere (the common file has none: nothing to copy). */
 export function hasPrototypes(el: XmlElement): boolean {
-  if (el.name === 'ProtoDeclare' || el.name === 'ExternProtoDeclare' || el.name === 'ProtoInstance') return true;
+  if (DECLARATIONS.has(el.name) || el.name === 'ProtoInstance') return true;
   for (const c of el.children) if (hasPrototypes(c)) return true;
   return false;
 }
