@@ -140,6 +140,12 @@ export interface RenderOptions {
   /** Largest colour error a gradient may leave, in 0–255 steps (default 1.5). */
   shadingTolerance?: number;
   /**
+   * How far, in pixels, a texture may fall from where perspective puts it
+   * (default 0.5): each textured face is cut into pieces whose affine maps
+   * are that close to the projective one (faces/texture.ts).
+   */
+  textureTolerance?: number;
+  /**
    * How vertex normals are made for meshes that give none (IndexedFaceSet
    * and friends, within their creaseAngle): 'max' (default; Max 1999),
    * 'angle', 'area' or 'uniform' — see BENCHMARKS.md, "Vertex normals".
@@ -164,6 +170,7 @@ export const DEFAULT_RENDER: Readonly<Required<Omit<RenderOptions, 'maxPolygons'
   seamOverlap: 0.5,
   outlineMasks: true,
   shadingTolerance: 1.5,
+  textureTolerance: 0.5,
   normals: 'max',
   backdrop: true,
 };
@@ -200,6 +207,9 @@ export function resolveRender(o: RenderOptions): ResolvedRenderOptions {
     && !(typeof o.shadingTolerance === 'number' && o.shadingTolerance >= 0.25 && o.shadingTolerance <= 255)) {
     throw new OptionError(`shadingTolerance must be a number of colour steps 0.25–255 (got ${String(o.shadingTolerance)})`);
   }
+  if (o.textureTolerance !== undefined && !(typeof o.textureTolerance === 'number' && o.textureTolerance >= 0.05 && o.textureTolerance <= 64)) {
+    throw new OptionError(`textureTolerance must be a number of pixels 0.05–64 (got ${String(o.textureTolerance)})`);
+  }
   if (o.normals !== undefined && !(NORMAL_WEIGHTINGS as readonly string[]).includes(o.normals)) {
     throw new OptionError(`normals must be one of ${NORMAL_WEIGHTINGS.map((w) => `'${w}'`).join(', ')} (got ${JSON.stringify(o.normals)})`);
   }
@@ -216,6 +226,7 @@ export function resolveRender(o: RenderOptions): ResolvedRenderOptions {
     seamOverlap: o.seamOverlap ?? d.seamOverlap,
     outlineMasks: o.outlineMasks ?? d.outlineMasks,
     shadingTolerance: o.shadingTolerance ?? d.shadingTolerance,
+    textureTolerance: o.textureTolerance ?? d.textureTolerance,
     normals: o.normals ?? d.normals,
     backdrop: o.backdrop ?? d.backdrop,
     maxPolygons: limitOf(o, 'maxPolygons'),

@@ -60,6 +60,7 @@ import { solidOf } from './scene/bounds.js';
 import { highlightTurn } from './shade/probe.js';
 import { Refinements } from './shade/refined.js';
 import { DraftMeshes } from './tessellate/simplify.js';
+import { layerRuns } from './faces/texture.js';
 
 /** What a Text draws while its face is not read yet. */
 const EMPTY_TEXT = new MeshBuilder().build({ convex: false });
@@ -98,6 +99,7 @@ export class Renderer {
   private meshes: (Mesh | null)[] = [];
   private bases: (Mesh | null)[] = [];
   private readonly refined = new Refinements();
+  private readonly runScratch = { order: new Uint32Array(0) };
   /** Meshes read from files, simplified for draft frames (tessellate/simplify.ts). */
   private readonly drafts = new DraftMeshes((base, m) => this.prepareDraft(base, m));
   /** This frame's largest screen error, in pixels, of a mesh drawn simplified. */
@@ -128,6 +130,7 @@ export class Renderer {
     this.faces.rimReach = this.frame.outlines.reach = 1.5 + 2 * this.options.tolerancePx;
     this.faces.trueOutlines = this.options.tessellation === 'auto';
     this.faces.tolerance = this.options.shadingTolerance / 255;
+    this.faces.tex.tolerance = this.options.textureTolerance;
     this.exact = this.options.visibility === 'exact' ? new ExactVisibility() : null;
     const t = this.options.tessellation;
     const levels = t === 'auto' ? LEVELS.length : 1;
@@ -198,6 +201,7 @@ export class Renderer {
     const culled = this.chooseMeshes();
     frame.begin(width, height);
     frame.overlap = this.faces.overlap;
+    frame.textures = scene.textures;
     // 4. sky: the Background behind everything
     const bg = scene.background;
     if (bg && this.options.backdrop) {
@@ -206,6 +210,8 @@ export class Renderer {
     // 5–6. order and faces, into the frame
     if (this.exact) this.drawExact(this.exact);
     else this.drawPainter();
+    // the lights over textured faces, each run of them one blending layer
+    if (scene.textures.length > 0) layerRuns(frame, this.runScratch);
     // fills within a step of one another drawn in one, where the tolerance allows it (pipeline/palette.ts)
     if (this.options.shadingTolerance >= 1.5) this.palette.apply(frame);
     // 7. lines: strokes and dots over the faces, hidden where they are
@@ -480,13 +486,14 @@ export class Renderer {
     const id = s.id;
     const cached = this.bases[id];
     if (!cached || this.levels[id] !== level || this.versions[id] !== s.geometryVersion) {
-      this.bases[id] = s.kind === 'mesh' ? meshOfGeometry(g as MeshGeometryNode, this.options.normals)
+      this.bases[id] = s.kind === 'mesh' ? meshOfGeometry(g as MeshGeometryNode, this.options.normals, textured(s))
         : unitMesh(g as PrimitiveNode, (s.kind === 'sphere' ? this.sphereDetail : this.roundDetail)[level]!, 2 ** level);
       this.levels[id] = level;
       this.versions[id] = s.geometryVersion;
     }
     const mesh = this.bases[id]!;
-    return s.kind === 'mesh' && this.draftLevel > 0 ? this.draftOf(s, mesh) : mesh;
+    // (a simplified mesh's faces lie on none of the file's, so a textured one keeps its own)
+    return s.kind === 'mesh' && this.draftLevel > 0 && !textured(s) ? this.draftOf(s, mesh) : mesh;
   }
 
   /**
@@ -589,4 +596,9 @@ export function cameraFor(scene: SceneState, viewpoint?: number | string): Camer
     if (!vp) throw new OptionError(`no Viewpoint has description or DEF '${viewpoint}'`);
   }
   return Camera.from(vp, scene.navigationInfo);
+}
+
+/** Whether a shape's Appearance has a texture: its file mesh is made with texture coordinates. */
+function textured(s: ShapeInstance): boolean {
+  return (s.shape.appearance?.texture ?? null) !== null;
 }

@@ -10,9 +10,10 @@
 
 import { execFileSync } from 'node:child_process';
 import { pathToFileURL, fileURLToPath } from 'node:url';
-import { relative, resolve, sep } from 'node:path';
+import { join, relative, resolve, sep } from 'node:path';
 import { statSync } from 'node:fs';
 import { readLimited, textOfBytes } from './files.js';
+import { placeImages } from './images.js';
 import { encoderFor, type EncodeSettings, type Encoder, type Format } from './formats.js';
 import { now } from '../base/clock.js';
 import { LimitError } from '../limits.js';
@@ -62,6 +63,9 @@ export interface FrameSettings {
   encode?: EncodeSettings;
   /** What standard input held, read once by the command: the input named '-'. */
   stdin?: Uint8Array;
+  /** --embed-images (PNG and PDF output embed whatever this says), and the directory the outputs go to (cli/images.ts). */
+  embedImages?: boolean;
+  outputDir?: string;
 }
 
 /** The input that names standard input, and the name messages give it. */
@@ -221,6 +225,9 @@ function read(file: string, settings: FrameSettings): Loaded {
     const scene = parseWithInlines(textOfBytes(bytes, label, options), label, options, settings.network === true);
     warnings = scene.warnings.map((w) => warningLine(label, w));
     const state = new SceneState(scene, options);
+    const format = settings.encode?.format ?? 'svg';
+    warnings.push(...sceneImages(state, label, settings.outputDir === undefined ? null : join(settings.outputDir, 'x'),
+      settings.embedImages === true || format !== 'svg', settings.network === true, options).map((w) => `${label}: ${w}`));
     return { state, camera: cameraFor(state, options.viewpoint), warnings };
   } catch (e) {
     return { error: problem(label, e), warnings };
@@ -265,6 +272,12 @@ export function parseWithInlines(text: string, file: string, options: StringOpti
   };
   const scene = parseX3D(text, { file, parser: 'xml', ...limits, externProtos });
   return loadInlinesSync(scene, read, { parser: 'xml', ...limits, externProtos, base: baseOf(file), name });
+}
+
+/** Places the scene's texture images for an output at `output` (null: standard output); cli/images.ts. */
+export function sceneImages(state: SceneState, label: string, output: string | null, embed: boolean, network: boolean, options: StringOptions): string[] {
+  const maxBytes = limitOf(options, 'maxBytes');
+  return placeImages(state, { output, embed, base: baseOf(label), fetch: network ? (url) => fetchSync(url, maxBytes) : null, maxBytes });
 }
 
 /** The URL an input's relative Inline urls resolve against: its own, or the working directory's for standard input. */

@@ -22,11 +22,12 @@ import { now } from '../base/clock.js';
 import { Interrupted, fileIdentity, makeDirectory, readLimited, readStream, removeEmpty, textOfBytes, writeInterruptible } from './files.js';
 import { FORMATS, MissingDependency, creationDate, encoderFor, formatOfPath, type EncodeSettings, type Encoder, type Format } from './formats.js';
 import {
-  STDIN, STDIN_LABEL, encodeStatsLine, fileLabel, fileProblem, parseWithInlines, problem, statsLines, warningLine, type FrameSettings, type FrameTask,
+  STDIN, STDIN_LABEL, encodeStatsLine, fileLabel, fileProblem, parseWithInlines, problem, sceneImages, statsLines, warningLine, type FrameSettings, type FrameTask,
 } from './frame.js';
 import { runBatch } from './pool.js';
 import { DEFAULT_SIZE, OptionError, limitOf, type NormalWeighting, type Style, type Shading, type TessellationOption, type Visibility } from '../options.js';
 import { renderSvg, type StringOptions } from '../render-to-string.js';
+import { SceneState } from '../scene/state.js';
 import { checkBytes } from '../x3d/decode.js';
 
 const USAGE = `usage: x3d-svg INPUT.x3d [-o OUTPUT.svg|.png|.pdf] [options]
@@ -76,7 +77,10 @@ options:
       --max-depth N       refuse elements nested deeper than N (default 512)
       --max-files N       refuse a scene whose Inlines name more files (1000)
       --network           let Inlines read http and https files (default:
-                          local files only)
+                          local files only); with --embed-images, images too
+      --embed-images      put texture images into the SVG as data: URLs
+                          (default: referenced by paths relative to the
+                          output; a PNG or PDF always embeds them)
   -q, --quiet             do not print warnings
       --stats             print polygon counts and timing to standard error
   -h, --help              show this help
@@ -215,6 +219,7 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
         quiet: { type: 'boolean', short: 'q' },
         stats: { type: 'boolean' },
         network: { type: 'boolean' },
+        'embed-images': { type: 'boolean' },
         help: { type: 'boolean', short: 'h' },
         version: { type: 'boolean' },
       },
@@ -297,7 +302,9 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
     if (refused !== null) return refused;
     const stdin = inputs.includes(STDIN) ? await readStdin(io, options) : undefined;
     if (stdin instanceof Error) { io.stderr(`${stdin.message}\n`); return 1; }
-    const settings: FrameSettings = { options, stats: o.stats === true, network: o.network === true, encode, ...(stdin ? { stdin } : {}) };
+    const settings: FrameSettings = {
+      options, stats: o.stats === true, network: o.network === true, encode, embedImages: o['embed-images'] === true, outputDir: dir, ...(stdin ? { stdin } : {}),
+    };
     return batch(inputs, dir, settings, { jobs, views, quiet: o.quiet === true }, io);
   }
   const input = inputs[0]!, label = fileLabel(input);
@@ -324,10 +331,13 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
     }
     const text = textOfBytes(bytes, label, options);
     const scene = parseWithInlines(text, label, options, o.network === true);
+    const state = new SceneState(scene, options);
+    const placed = sceneImages(state, label, output, o['embed-images'] === true || encode.format !== 'svg', o.network === true, options);
     if (!o.quiet) {
       for (const w of scene.warnings) io.stderr(`${warningLine(label, w)}\n`);
+      for (const w of placed) io.stderr(`${label}: ${w}\n`);
     }
-    const out = renderSvg(scene, options);
+    const out = renderSvg(state, options);
     if (o.stats) for (const line of statsLines(label, out)) io.stderr(`${line}\n`);
     const t = now();
     data = await encoder(out.svg);

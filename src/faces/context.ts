@@ -19,6 +19,7 @@ import { FogState } from '../shade/fog.js';
 import type { LightSet } from '../shade/lighting.js';
 import { Patches } from '../shade/patches.js';
 import { Strips, type PieceSink } from '../shade/strips.js';
+import { TextureFaces } from './texture.js';
 
 /** Scratch space reused across shapes and frames. */
 export class FaceScratch {
@@ -155,6 +156,9 @@ export class FacePass {
   /** This frame's fog (off without a bound Fog). */
   fog = new FogState();
   readonly t = new FaceScratch();
+  /** The texturing of the shape being drawn (faces/texture.ts), and the overlay colour of the face being drawn (0: none). */
+  readonly tex = new TextureFaces();
+  overlayColor = 0;
 
   /**
    * The shape being drawn: whether its polygons are filled, its hatch style

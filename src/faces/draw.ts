@@ -42,6 +42,7 @@ import { FacePass, shows, type FaceScratch, type FaceTarget } from './context.js
 import { fragmentWedges, reachPastOutline, reachUnder, roomOnEdges, surface, wedges, writePiece } from './seams.js';
 import { solidOf } from '../scene/bounds.js';
 import { closedConvex, roundOutline } from './outline.js';
+import { addOver, lightOver } from './texture.js';
 
 // The record slots (pipeline/record.ts) as this module's own constants: the
 // hot loops read them as constants, where an imported binding is loaded anew
@@ -138,6 +139,8 @@ export function drawShape(c: FacePass, s: ShapeInstance, mesh: Mesh, solid: bool
 
   // Vertices → (X, Y, W) and outcodes.
   toClip(mat4.multiply(t.matrix, view.viewProjection, s.object), mesh.positions, 0, mesh.vertexCount, t.clip, 3, t.codes, view);
+  c.tex.begin(s, mesh, t.matrix);
+  const textured = c.tex.image >= 0;
   surface(c, s, mesh, solid, t.clip, 0, 0);
   const side = t.side;
   // A Text's glyph triangles lie in one plane and nowhere over one another:
@@ -152,13 +155,15 @@ export function drawShape(c: FacePass, s: ShapeInstance, mesh: Mesh, solid: bool
   // of a primitive cannot overlap one another, but where one reaches under
   // its neighbour it is painted before it (Frame.mustFollow). (A mesh may
   // pass as convex and still overlap itself: a flat one with faces over faces.)
-  const grouped = order === BACK_THEN_FRONT && (flat || s.kind !== 'mesh');
+  // (a textured face is its pieces, then its light over them: in that order, so never a group's)
+  const grouped = order === BACK_THEN_FRONT && (flat || s.kind !== 'mesh') && !textured;
   // a see-through convex body: each side one layer, composited whole (pipeline/frame.ts); with exact
   // visibility only, where a body's faces are drawn together (painter's order mixes them with others')
   const body = mesh.convex && (solid || passes === 2) && c.meshOrder;
   // a small convex body: each side one group masked by its outline (pipeline/outlines.ts)
-  const masked = body && c.masks && c.overlap > 0 && !flat && fitsMask(t.screen, mesh.vertexCount) && closedConvex(s, mesh);
-  const layered = masked || (body && s.material.transparency > 0);
+  const masked = body && c.masks && c.overlap > 0 && !flat && !textured && fitsMask(t.screen, mesh.vertexCount) && closedConvex(s, mesh);
+  // (a textured face's light is in a blend layer instead: faces/texture.ts)
+  const layered = masked || (body && s.material.transparency > 0 && !textured);
   for (let pass = 0; pass < passes; pass++) {
     if (grouped) frame.beginGroup();
     // as in drawFragments: the front side 2·id, the back 2·id + 1 (two passes: the back first)
@@ -176,6 +181,7 @@ export function drawShape(c: FacePass, s: ShapeInstance, mesh: Mesh, solid: bool
     if (grouped) frame.endGroup();
   }
   frame.setLayer(-1);
+  c.tex.end();
 }
 
 /** The most pixels across, each way, a shape drawn masked by its outline may cover (a mask's cost grows with its area, its gain with the outline's share of it). */
@@ -366,6 +372,7 @@ export function drawFragments(
       mat4.transformPointInto(t.eye, 0, s.inverse, view.eye[0]!, view.eye[1]!, view.eye[2]!);
       if (s.id !== patched) t.nextStamp();
       c.beginFill(s);
+      c.tex.begin(s, mesh, t.matrix);
     }
     const codes = t.codes, p = t.clipper.points;
     toClip(local ? t.matrix : view.viewProjection, pos, a, n, p, CLIP_STRIDE, codes, view);
@@ -377,7 +384,7 @@ export function drawFragments(
     if ((all & REJECT) !== 0) { frame.stats.culledFrustum++; continue; }
     const back = behind[i] === 1;
     // a piece of a see-through convex body: its side's layer (pipeline/frame.ts)
-    frame.setLayer(s.material.transparency > 0 && mesh.convex ? s.id * 2 + (back ? 1 : 0) : -1);
+    frame.setLayer(s.material.transparency > 0 && mesh.convex && c.tex.image < 0 ? s.id * 2 + (back ? 1 : 0) : -1);
     // Edge tags (pipeline/record.ts). A cut by the BSP joins another piece
     // of the same face: the piece on the far side of the splitter is drawn
     // first and reaches under the other. A face's own edge reaches under
@@ -431,6 +438,7 @@ export function drawFragments(
     c.patch = -1;
   }
   frame.setLayer(-1);
+  c.tex.end();
   return kept;
 }
 
@@ -508,6 +516,15 @@ function vertexColor(c: FacePass, s: ShapeInstance, mesh: Mesh, v: number, back:
   return o;
 }
 
+/** Face f's emissive and specular terms at its centre (a textured shape's overlay material), packed. */
+function overlayOf(c: FacePass, s: ShapeInstance, mesh: Mesh, f: number, back: boolean): number {
+  const normals = mesh.faceNormals, centres = mesh.faceCenters, w = c.t.world, view = c.view;
+  mat4.transformDirectionInto(w, 0, s.normal, normals[f * 3]!, normals[f * 3 + 1]!, normals[f * 3 + 2]!);
+  const len = (back ? -1 : 1) / (Math.hypot(w[0]!, w[1]!, w[2]!) || 1);
+  mat4.transformPointInto(w, 3, s.object, centres[f * 3]!, centres[f * 3 + 1]!, centres[f * 3 + 2]!);
+  return shade(s.texture.overlay!, w[0]! * len, w[1]! * len, w[2]! * len, w[3]!, w[4]!, w[5]!, view.eye, c.lights, c.headlight, s.lights);
+}
+
 /** Vertices first … first + count − 1 of `pos` (x y z) through m to (X, Y, W) in out (`stride` apart), and their outcodes. */
 function toClip(
   m: mat4.Mat4, pos: Float64Array, first: number, count: number, out: Float64Array, stride: number, codes: Uint16Array, view: View,
@@ -542,14 +559,16 @@ class FaceSink implements FaceTarget {
   constructor(private readonly c: FacePass) {}
 
   piece(buf: Float64Array, m: number, color: number, gradient: Float64Array | null): void {
-    const frame = this.c.frame;
+    const c = this.c, frame = c.frame;
     writePiece(buf, m, frame);
+    const textured = c.tex.image >= 0 && c.tex.under(frame, this.face, this.alpha, this.depth);
     frame.polygon(color, this.alpha, this.depth, this.shape, this.face);
     if (gradient) {
       frame.shadeLast(gradient[0]!, gradient[1]!, gradient[2]!, gradient[3]!, packRgb(gradient, 4), packRgb(gradient, 7), this.key);
       frame.stats.gradients++;
     }
-    this.c.hatchOver();
+    if (textured) overTexture(c);
+    c.hatchOver();
   }
 }
 
@@ -593,6 +612,7 @@ function emitFace(
   }
   depth /= n;
   const alpha = 1 - s.material.transparency;
+  c.overlayColor = c.tex.overlay ? overlayOf(c, s, mesh, f, back) : 0;
 
   if (!c.filled) {
     // hatched, not filled: the outline in the pattern alone
@@ -650,6 +670,15 @@ function emitFace(
     color = packRgb(rgb, 0);
   } else color = shade(s.material, nx, ny, nz, w[3]!, w[4]!, w[5]!, view.eye, c.lights, c.headlight, s.lights);
   writePiece(poly, n, frame);
+  const textured = c.tex.image >= 0 && c.tex.under(frame, f, alpha, depth);
   frame.polygon(color, alpha, depth, s.id, f);
+  if (textured) overTexture(c);
   c.hatchOver();
+}
+
+/** A textured face's own polygon, just closed over its pieces: its light over them, then its emissive and specular terms. */
+function overTexture(c: FacePass): void {
+  const added = c.tex.overlay;
+  lightOver(c.frame, c.tex.first, added);
+  if (added) addOver(c.frame, c.overlayColor);
 }

@@ -46,6 +46,15 @@ export interface Mesh {
   /** Per vertex: a number shared by all vertices at the same position (a box's corner is one place). */
   readonly places: Uint32Array;
   /**
+   * Texture frames, 9 numbers per face, or null for a mesh made without
+   * texture coordinates: the face's point at texture coordinates (s, t) is
+   * O + s·S + t·T, stored as O, S, T (object space). Texture coordinates
+   * are affine over a face, so this holds on the whole face and its pieces
+   * (clipped, cut by a BSP, subdivided). NaN for a face whose coordinates
+   * span no area.
+   */
+  readonly texFrames: Float64Array | null;
+  /**
    * Every vertex lies on or behind every face plane (within a tolerance
    * relative to the mesh size). An open surface can pass this test too.
    */
@@ -64,6 +73,10 @@ export class MeshBuilder {
   private readonly starts: number[] = [0];
   private readonly centreNormals: number[] = [];
   private readonly col: number[] = [];
+  /** 9 per face once a face has texture coordinates (see Mesh.texFrames). */
+  private frames: number[] | null = null;
+  private source: Mesh | null = null;
+  private sourceFace = -1;
 
   vertex(x: number, y: number, z: number, nx: number, ny: number, nz: number): number {
     this.pos.push(x, y, z);
@@ -88,6 +101,40 @@ export class MeshBuilder {
     this.starts.push(this.idx.length);
     const len = Math.hypot(nx, ny, nz) || 1;
     this.centreNormals.push(nx / len, ny / len, nz / len);
+    const src = this.source?.texFrames;
+    if (src && !this.frames) this.frames = new Array<number>((this.starts.length - 2) * 9).fill(NaN);
+    if (this.frames) for (let k = 0; k < 9; k++) this.frames.push(src ? src[this.sourceFace * 9 + k]! : NaN);
+  }
+
+  /** The faces added from now on are pieces of face f of `mesh` (null: of none), and take its texture frame. */
+  piecesOf(mesh: Mesh | null, f = -1): void {
+    this.source = mesh;
+    this.sourceFace = f;
+  }
+
+  /**
+   * Adds a face with texture coordinates: s t per corner in `st`. A face
+   * whose coordinates are not one affine map of its corners (a quad given
+   * any four pairs) is added as the fan of triangles 18.2.3 interpolates
+   * over, unless `exact` is false.
+   */
+  texturedFace(vertices: readonly number[], st: ArrayLike<number>, nx = NaN, ny = NaN, nz = NaN, exact = true): void {
+    const n = vertices.length;
+    if (!this.frames) this.frames = new Array<number>((this.starts.length - 1) * 9).fill(NaN);
+    // (`exact` false: a primitive's quad, whose coordinates are within a facet's curvature of affine,
+    // stays one face with the frame that fits its corners best)
+    const f = exact ? frameOf(this.pos, vertices, st, scratchFrame) : fitFrame(this.pos, vertices, st, scratchFrame);
+    if (exact && n > 3 && !(f && affineOver(this.pos, vertices, st, scratchFrame))) {
+      for (let k = 1; k + 1 < n; k++) {
+        fanCorners[0] = vertices[0]!; fanCorners[1] = vertices[k]!; fanCorners[2] = vertices[k + 1]!;
+        fanSt[0] = st[0]!; fanSt[1] = st[1]!; fanSt[2] = st[k * 2]!; fanSt[3] = st[k * 2 + 1]!; fanSt[4] = st[k * 2 + 2]!; fanSt[5] = st[k * 2 + 3]!;
+        this.texturedFace(fanCorners, fanSt, nx, ny, nz);
+      }
+      return;
+    }
+    this.face(vertices, nx, ny, nz);
+    const o = this.frames.length - 9;
+    for (let k = 0; k < 9; k++) this.frames[o + k] = f ? scratchFrame[k]! : NaN;
   }
 
   /**
@@ -174,8 +221,82 @@ export class MeshBuilder {
       bounds,
       maxFaceVertices,
       convex,
+      texFrames: this.frames ? Float64Array.from(this.frames) : null,
     };
   }
+}
+
+const scratchFrame = new Float64Array(9);
+const fanCorners = [0, 0, 0];
+const fanSt = [0, 0, 0, 0, 0, 0];
+
+/**
+ * The texture frame (O, S, T: see Mesh.texFrames) of a face from its
+ * corners' positions and coordinates, into out: from the fan triangle
+ * whose coordinates span the largest area. False when none spans any.
+ */
+function frameOf(pos: readonly number[], v: readonly number[], st: ArrayLike<number>, out: Float64Array): boolean {
+  let best = 0, k = -1;
+  for (let j = 1; j + 1 < v.length; j++) {
+    const d = Math.abs((st[j * 2]! - st[0]!) * (st[j * 2 + 3]! - st[1]!) - (st[j * 2 + 2]! - st[0]!) * (st[j * 2 + 1]! - st[1]!));
+    if (d > best) { best = d; k = j; }
+  }
+  if (k < 0 || !(best > 1e-14)) return false;
+  const s1 = st[k * 2]! - st[0]!, t1 = st[k * 2 + 1]! - st[1]!, s2 = st[k * 2 + 2]! - st[0]!, t2 = st[k * 2 + 3]! - st[1]!;
+  const det = s1 * t2 - s2 * t1;
+  const a = v[0]! * 3, b = v[k]! * 3, c = v[k + 1]! * 3;
+  for (let i = 0; i < 3; i++) {
+    const d1 = pos[b + i]! - pos[a + i]!, d2 = pos[c + i]! - pos[a + i]!;
+    // [d1 d2] = [S T]·[[s1 s2] [t1 t2]]: S and T from the inverse
+    const S = (d1 * t2 - d2 * t1) / det, T = (d2 * s1 - d1 * s2) / det;
+    out[3 + i] = S;
+    out[6 + i] = T;
+    out[i] = pos[a + i]! - st[0]! * S - st[1]! * T;
+  }
+  return true;
+}
+
+/** The frame that puts the corners' coordinates nearest their positions, in least squares (exact for a triangle), into out. */
+function fitFrame(pos: readonly number[], v: readonly number[], st: ArrayLike<number>, out: Float64Array): boolean {
+  const n = v.length;
+  let ms = 0, mt = 0;
+  for (let k = 0; k < n; k++) { ms += st[k * 2]!; mt += st[k * 2 + 1]!; }
+  ms /= n; mt /= n;
+  let ss = 0, sT = 0, tt = 0;
+  for (let k = 0; k < n; k++) {
+    const ds = st[k * 2]! - ms, dt = st[k * 2 + 1]! - mt;
+    ss += ds * ds; sT += ds * dt; tt += dt * dt;
+  }
+  const det = ss * tt - sT * sT;
+  if (!(Math.abs(det) > 1e-14 * (ss * tt + 1e-300))) return false;
+  for (let i = 0; i < 3; i++) {
+    let m = 0, ps = 0, pt = 0;
+    for (let k = 0; k < n; k++) m += pos[v[k]! * 3 + i]!;
+    m /= n;
+    for (let k = 0; k < n; k++) {
+      const p = pos[v[k]! * 3 + i]! - m;
+      ps += p * (st[k * 2]! - ms); pt += p * (st[k * 2 + 1]! - mt);
+    }
+    out[3 + i] = (ps * tt - pt * sT) / det;
+    out[6 + i] = (pt * ss - ps * sT) / det;
+    out[i] = m - ms * out[3 + i]! - mt * out[6 + i]!;
+  }
+  return true;
+}
+
+/** Whether every corner of the face is where the frame puts its coordinates (to 1e-4 of the face's size). */
+function affineOver(pos: readonly number[], v: readonly number[], st: ArrayLike<number>, fr: Float64Array): boolean {
+  let size = 0;
+  for (let k = 1; k < v.length; k++) {
+    size = Math.max(size, Math.hypot(pos[v[k]! * 3]! - pos[v[0]! * 3]!, pos[v[k]! * 3 + 1]! - pos[v[0]! * 3 + 1]!, pos[v[k]! * 3 + 2]! - pos[v[0]! * 3 + 2]!));
+  }
+  for (let k = 0; k < v.length; k++) {
+    const s = st[k * 2]!, t = st[k * 2 + 1]!;
+    let d = 0;
+    for (let i = 0; i < 3; i++) d += (fr[i]! + s * fr[3 + i]! + t * fr[6 + i]! - pos[v[k]! * 3 + i]!) ** 2;
+    if (Math.sqrt(d) > 1e-4 * size) return false;
+  }
+  return true;
 }
 
 const bits = new Float64Array(1);

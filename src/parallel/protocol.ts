@@ -8,7 +8,7 @@
 
 import type { StyleStats } from '../style/picture.js';
 import type { OutputOptions } from '../options.js';
-import { Frame, type FrameStats } from '../pipeline/frame.js';
+import { Frame, type FrameStats, type FrameTexture } from '../pipeline/frame.js';
 import { Strokes } from '../pipeline/strokes.js';
 import type { FaceData } from '../text/fonts.js';
 import type { PathLayer, Pattern } from '../svg/layers.js';
@@ -68,6 +68,10 @@ export interface PackedFrame {
   start: Uint32Array<ArrayBuffer>;
   color: Uint32Array<ArrayBuffer>;
   paint: Uint8Array<ArrayBuffer>;
+  blend: Uint8Array<ArrayBuffer>;
+  texture: Int32Array<ArrayBuffer>;
+  affine: Float64Array<ArrayBuffer>;
+  textures: FrameTexture[];
   pattern: Uint32Array<ArrayBuffer>;
   patternStyle: Uint8Array<ArrayBuffer>;
   patternColor: Uint32Array<ArrayBuffer>;
@@ -127,6 +131,8 @@ export function packFrame(f: Frame): { packed: PackedFrame; transfer: ArrayBuffe
   const packed: PackedFrame = {
     width: f.width, height: f.height, overlap: f.overlap, count: n, patterns: f.patterns,
     xy: f.xy.slice(0, v * 2), start: f.start.slice(0, n + 1), color: f.color.slice(0, n), paint: f.paint.slice(0, n),
+    blend: f.blend.slice(0, n), texture: f.texture.slice(0, n), affine: f.affine.slice(0, n * 6),
+    textures: f.textures.map((t) => ({ id: t.id, href: t.href, repeatS: t.repeatS, repeatT: t.repeatT })),
     pattern: f.pattern.slice(0, n), patternStyle: f.patternStyle.slice(0, f.patterns), patternColor: f.patternColor.slice(0, f.patterns),
     gradient: f.gradient.slice(0, n * 4), stops: f.stops.slice(0, n * 2), gradientKey: f.gradientKey.slice(0, n), alpha: f.alpha.slice(0, n), depth: f.depth.slice(0, n),
     shape: f.shape.slice(0, n), face: f.face.slice(0, n), order: f.order.slice(0, n), group: f.group.slice(0, n), layer: f.layer.slice(0, n),
@@ -137,7 +143,7 @@ export function packFrame(f: Frame): { packed: PackedFrame; transfer: ArrayBuffe
     strokes: packStrokes(f.strokes), stats: { ...f.stats },
   };
   const st = packed.strokes;
-  const transfer = [packed.xy, packed.start, packed.color, packed.paint, packed.pattern, packed.patternStyle, packed.patternColor,
+  const transfer = [packed.xy, packed.start, packed.color, packed.paint, packed.blend, packed.texture, packed.affine, packed.pattern, packed.patternStyle, packed.patternColor,
     packed.gradient, packed.stops, packed.gradientKey, packed.alpha, packed.depth, packed.shape, packed.face, packed.order, packed.group, packed.layer,
     packed.mask, packed.outlineStart, packed.outlineXY, packed.followStart, packed.follows, st.xy, st.style, st.shape, st.styleColor, st.styleAlpha, st.styleWidth, st.styleType, st.order, st.styleStart].map((a) => a.buffer as ArrayBuffer);
   return { packed, transfer };
@@ -158,6 +164,9 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
   into.start = cap(into.start, n + 1, (k) => new Uint32Array(k));
   into.color = cap(into.color, n, (k) => new Uint32Array(k));
   into.paint = cap(into.paint, n, (k) => new Uint8Array(k));
+  into.blend = cap(into.blend, n, (k) => new Uint8Array(k));
+  into.texture = cap(into.texture, n, (k) => new Int32Array(k));
+  into.affine = cap(into.affine, n * 6, (k) => new Float64Array(k));
   into.pattern = cap(into.pattern, n, (k) => new Uint32Array(k));
   into.gradient = cap(into.gradient, n * 4, (k) => new Float64Array(k));
   into.stops = cap(into.stops, n * 2, (k) => new Uint32Array(k));
@@ -180,6 +189,8 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
   into.height = parts[0]!.height;
   into.overlap = parts[0]!.overlap;
   into.patterns = 0;
+  // every group reads the one scene: its texture images are the same
+  into.textures = parts[0]!.textures;
   // the first group draws the sky and ground
   into.backdropAlpha = parts[0]!.backdropAlpha;
   const stats = into.stats;
@@ -198,6 +209,9 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
     }
     into.color.set(p.color, q);
     into.paint.set(p.paint, q);
+    into.blend.set(p.blend, q);
+    into.texture.set(p.texture, q);
+    into.affine.set(p.affine, q * 6);
     into.gradient.set(p.gradient, q * 4);
     into.stops.set(p.stops, q * 2);
     // a patch's key, made apart from the other groups' keys
@@ -265,6 +279,10 @@ export function unpackFrame(p: PackedFrame, into = new Frame()): Frame {
   into.start = p.start;
   into.color = p.color;
   into.paint = p.paint;
+  into.blend = p.blend;
+  into.texture = p.texture;
+  into.affine = p.affine;
+  into.textures = p.textures;
   into.pattern = p.pattern;
   into.patternStyle = p.patternStyle;
   into.patternColor = p.patternColor;

@@ -208,7 +208,7 @@ export class Batches {
         // overlaps. Otherwise what matters is whether it may join the latest
         // batch of its paint before the unit: whether it overlaps anything
         // painted after that batch began (then the bound is past it).
-        const kind = paint[p]!, own = kind === 1 && keys[p]! < 0, opaque = alpha[p]! >= 1 || layer[p]! >= 0;
+        const kind = paint[p]!, own = alone(kind, keys[p]!), opaque = alpha[p]! >= 1 || layer[p]! >= 0;
         const latest = own ? -1 : this.latest(paintKey(kind, color[p]!, pattern[p]!, keys[p]!), alphaKey(layer[p]!, alpha[p]!), mask, shift, stamp);
         let blocked = false;
         if (latest >= 0) {
@@ -244,7 +244,7 @@ export class Batches {
       for (let u = i; u < j; u++) {
         const p = order[u]!, kind = paint[p]!;
         positionOf[p] = u;
-        if ((kind === 1 && keys[p]! < 0) || bound[u]! < 0) {
+        if (alone(kind, keys[p]!) || bound[u]! < 0) {
           batchOf[u] = made++;
           continue;
         }
@@ -326,6 +326,11 @@ export class Batches {
 /** Two fills (0xRRGGBB; a gradient's mean colour) within NEAR steps of 255 in every channel. */
 function near(a: number, b: number): boolean {
   return Math.abs((a >>> 16) - (b >>> 16)) <= NEAR && Math.abs(((a >>> 8) & 255) - ((b >>> 8) & 255)) <= NEAR && Math.abs((a & 255) - (b & 255)) <= NEAR;
+}
+
+/** A polygon that is a batch of its own: one with a gradient of its own, one filled with an image (its map is its own). */
+function alone(kind: number, key: number): boolean {
+  return (kind === 1 && key < 0) || kind === 3;
 }
 
 /** What a polygon is painted with: its colour, its pattern, or the gradient it shares (see Frame.gradientKey). */

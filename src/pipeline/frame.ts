@@ -16,6 +16,34 @@ import { Labels } from './labels.js';
 import { Outlines } from './outlines.js';
 import { Strokes } from './strokes.js';
 
+/**
+ * How a polygon of a textured face paints over what is under it (Frame.blend):
+ * an image piece is normal (its `blend` marks which run of textured faces it
+ * may join: faces/texture.ts); the light over the pieces multiplies; the
+ * emissive and specular terms add. The light and added polygons are put in
+ * layers of their own (BLEND_LAYER on), which writers composite with the
+ * layer's blend mode (layerBlend).
+ */
+export const BLEND_NORMAL = 0;
+export const BLEND_MULTIPLY = 2;
+export const BLEND_ADD = 3;
+/** Layer numbers from here on are blend layers: even ones multiply, odd ones add. */
+export const BLEND_LAYER = 1 << 29;
+
+/** The blend mode a layer is composited with (BLEND_NORMAL for a see-through or masked layer). */
+export function layerBlend(layer: number): number {
+  return layer < BLEND_LAYER ? BLEND_NORMAL : (layer & 1) === 0 ? BLEND_MULTIPLY : BLEND_ADD;
+}
+
+/** A texture image the frame's pieces are filled with (scene/texture.ts's TextureImage). */
+export interface FrameTexture {
+  readonly id: number;
+  /** What the picture references, or null: none (the pieces are not drawn). */
+  readonly href: string | null;
+  readonly repeatS: boolean;
+  readonly repeatT: boolean;
+}
+
 export interface FrameStats {
   /** Shapes in the scene, and those culled whole by the view frustum. */
   shapes: number;
@@ -33,6 +61,9 @@ export interface FrameStats {
   shadingPieces: number;
   /** Polygons drawn a second time, hatched over their fill (FillProperties). */
   hatches: number;
+  /** Pieces of textured polygons filled with their image (pipeline: faces/texture.ts), and pieces added by cutting them for perspective. */
+  texturePieces: number;
+  textureCuts: number;
   /** Polygons of the bound Background's sky and ground (first in the draw order, shape −1). */
   backdrop: number;
   drawn: number;
@@ -78,7 +109,7 @@ export interface FrameStats {
 export function emptyStats(): FrameStats {
   return {
     shapes: 0, shapesCulled: 0, polygonsIn: 0, culledBackface: 0, culledFrustum: 0, culledOccluded: 0, clipped: 0, gradients: 0, shadingPieces: 0,
-    hatches: 0, backdrop: 0, segments: 0, dots: 0, strokeTests: 0, strokesUnhidden: 0, drawn: 0, clusters: 0, splits: 0, clustersSorted: 0, rebuilds: 0, occluded: 0, moving: 0, movingConflicts: 0, simplifiedPx: 0, refinementsHeld: 0, attributesWritten: 0, elements: 0, computeMs: 0, writeMs: 0,
+    hatches: 0, texturePieces: 0, textureCuts: 0, backdrop: 0, segments: 0, dots: 0, strokeTests: 0, strokesUnhidden: 0, drawn: 0, clusters: 0, splits: 0, clustersSorted: 0, rebuilds: 0, occluded: 0, moving: 0, movingConflicts: 0, simplifiedPx: 0, refinementsHeld: 0, attributesWritten: 0, elements: 0, computeMs: 0, writeMs: 0,
   };
 }
 
@@ -97,8 +128,15 @@ export class Frame {
   start = new Uint32Array(257);
   /** 0xRRGGBB per polygon: its fill, or for a gradient its mean colour. */
   color = new Uint32Array(256);
-  /** How the polygon is filled: 0 flat, 1 with a gradient (Gouraud shading), 2 with a hatch pattern. */
+  /** How the polygon is filled: 0 flat, 1 with a gradient (Gouraud shading), 2 with a hatch pattern, 3 with a texture image. */
   paint = new Uint8Array(256);
+  /** How the polygon paints over what is under it: BLEND_NORMAL, BLEND_MULTIPLY or BLEND_ADD (see BLEND_LAYER). */
+  blend = new Uint8Array(256);
+  /** Per image-filled polygon: its image's tile, 2 × its index into `textures` plus 1 for the clamped tile (svg/textures.ts), and the affine map a b c d e f from texture coordinates to the screen (x = a s + c t + e, y = b s + d t + f). */
+  texture = new Int32Array(256);
+  affine = new Float64Array(6 * 256);
+  /** The scene's texture images (set by the renderer each frame). */
+  textures: readonly FrameTexture[] = [];
   /** Per pattern-filled polygon: its pattern, an index into patternStyle and patternColor. */
   pattern = new Uint32Array(256);
   /** The hatch patterns of this frame, each once: style 1–6 and line colour 0xRRGGBB. */
@@ -192,7 +230,7 @@ export class Frame {
     this.followCount = this.followsClosed = 0;
     const s = this.stats;
     s.shapes = s.shapesCulled = s.polygonsIn = s.culledBackface = s.culledFrustum = s.culledOccluded = s.clipped = 0;
-    s.gradients = s.shadingPieces = s.hatches = s.backdrop = 0;
+    s.gradients = s.shadingPieces = s.hatches = s.texturePieces = s.textureCuts = s.backdrop = 0;
     s.segments = s.dots = s.strokeTests = s.strokesUnhidden = 0;
     this.strokes.begin();
     this.labels.begin();
@@ -220,6 +258,9 @@ export class Frame {
       this.start = grow(this.start, n);
       this.color = grow(this.color, n);
       this.paint = grow(this.paint, n);
+      this.blend = grow(this.blend, n);
+      this.texture = grow(this.texture, n);
+      this.affine = grow(this.affine, n * 6);
       this.pattern = grow(this.pattern, n);
       this.gradient = grow(this.gradient, n * 4);
       this.stops = grow(this.stops, n * 2);
@@ -236,6 +277,7 @@ export class Frame {
     }
     this.color[p] = color;
     this.paint[p] = 0;
+    this.blend[p] = 0;
     this.alpha[p] = alpha;
     this.depth[p] = depth;
     this.shape[p] = shape;
@@ -247,6 +289,42 @@ export class Frame {
     this.followsClosed = this.followCount;
     this.followStart[p + 1] = this.followCount;
     this.count = p + 1;
+  }
+
+  /** Vertices written since the last polygon closed (the one being written). */
+  get pending(): number {
+    return this.vertices - this.start[this.count]!;
+  }
+
+  /** Fills the polygon just closed with texture image k under the affine map (a b c d e f; see `affine`). */
+  textureLast(k: number, a: number, b: number, c: number, d: number, e: number, f: number): void {
+    const p = this.count - 1, o = p * 6, m = this.affine;
+    this.paint[p] = 3;
+    this.texture[p] = k;
+    m[o] = a; m[o + 1] = b; m[o + 2] = c; m[o + 3] = d; m[o + 4] = e; m[o + 5] = f;
+    this.stats.texturePieces++;
+  }
+
+  /** How the polygon just closed paints over what is under it (BLEND_…). */
+  blendLast(mode: number): void {
+    this.blend[this.count - 1] = mode;
+  }
+
+  /** Forgets the polygon just closed (its vertices and its orders). */
+  dropLast(): void {
+    this.count--;
+    this.vertices = this.start[this.count]!;
+    this.followCount = this.followsClosed = this.followStart[this.count]!;
+  }
+
+  /** Closes a copy of the polygon just closed, flat in colour c. */
+  copyLast(c: number): void {
+    const p = this.count - 1;
+    const a = this.start[p]!, n = this.start[p + 1]! - a;
+    this.reserve(n);
+    this.xy.copyWithin(this.vertices * 2, a * 2, (a + n) * 2);
+    this.vertices += n;
+    this.polygon(c, this.alpha[p]!, this.depth[p]!, this.shape[p]!, this.face[p]!);
   }
 
   /** A key for a gradient polygons of this frame share (see gradientKey). */
@@ -305,12 +383,7 @@ export class Frame {
 
   /** Closes a copy of the polygon just closed, filled with pattern k: the hatching over its fill. */
   hatchLast(k: number): void {
-    const p = this.count - 1;
-    const a = this.start[p]!, n = this.start[p + 1]! - a;
-    this.reserve(n);
-    this.xy.copyWithin(this.vertices * 2, a * 2, (a + n) * 2);
-    this.vertices += n;
-    this.polygon(this.patternColor[k]!, this.alpha[p]!, this.depth[p]!, this.shape[p]!, this.face[p]!);
+    this.copyLast(this.patternColor[k]!);
     this.patternLast(k);
   }
 

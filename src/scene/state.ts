@@ -43,6 +43,7 @@ import { relist, type LightInstance } from './lights.js';
 import { NO_GATES, innermostAnchor, lodLevel, open, type Gate, type LodInstance } from './gates.js';
 import { billboardTurn } from './billboard.js';
 import { localMatrix, sameMatrix, type LocalMatrix } from './transform.js';
+import { TextureImages, emptyTexture, resolveTexture, texturedMaterial, type ResolvedTexture, type TextureImage } from './texture.js';
 
 export type { PrimitiveKind } from './bounds.js';
 export type { LightInstance } from './lights.js';
@@ -68,6 +69,8 @@ export interface ShapeInstance {
   readonly material: ResolvedMaterial;
   readonly fill: ResolvedFill;
   readonly line: ResolvedLine;
+  /** Its texture (scene/texture.ts): image null when untextured. */
+  readonly texture: ResolvedTexture;
   /** Indices into SceneState.lights that light this shape. */
   lights: number[];
   /**
@@ -131,6 +134,9 @@ interface ResolvedLook {
   readonly material: ResolvedMaterial;
   readonly fill: ResolvedFill;
   readonly line: ResolvedLine;
+  readonly texture: ResolvedTexture;
+  /** The file its texture's urls are relative to: the Inline's it was read from, or null. */
+  readonly base: string | null;
 }
 
 /** What one mesh geometry node's points are, shared by all its instances (ShapeInstance.hull). */
@@ -199,6 +205,11 @@ export class SceneState {
   private worldTitle = '';
   private info: string[] | null = null;
   private readonly looks = new Map<ShapeNode, ResolvedLook>();
+  private readonly images = new TextureImages();
+  /** The scene's texture images, one per texture node (TextureImage.id indexes it). */
+  get textures(): readonly TextureImage[] {
+    return this.images.list;
+  }
   private readonly points = new Map<GeometryNode, MeshPoints>();
 
   private readonly maxShapes: number;
@@ -398,6 +409,8 @@ export class SceneState {
         },
         fill: { filled: true, hatched: false, hatchColor: new Float64Array(3), hatchStyle: 1, given: false },
         line: { applied: false, linetype: 1, widthScale: 1, given: false, pointScale: 1, pointMin: 1, pointMax: 1, attenuation: new Float64Array([1, 0, 0]) },
+        texture: emptyTexture(),
+        base: this.inlinePath.length > 0 ? this.inlinePath[this.inlinePath.length - 1]!.source : null,
       };
       this.looks.set(shape, look);
     }
@@ -421,6 +434,7 @@ export class SceneState {
       material: look.material,
       fill: look.fill,
       line: look.line,
+      texture: look.texture,
       lights: [],
       hull: null,
       hullBounds: points?.bounds ?? NO_POINTS,
@@ -533,6 +547,26 @@ export class SceneState {
     return false;
   }
 
+  /**
+   * A texture image could not be read (none of its urls loads): the shapes
+   * that use it are drawn untextured from the next update.
+   */
+  textureFailed(image: TextureImage): void {
+    if (image.failed) return;
+    image.failed = true;
+    this.changed.add(image.node);
+    this.version++;
+  }
+
+  /** A texture image's pixels have been read: its components and mean colour are known. */
+  textureRead(image: TextureImage, components: number, mean: number): void {
+    if (image.components === components && image.mean === mean) return;
+    image.components = components;
+    image.mean = mean;
+    this.changed.add(image.node);
+    this.version++;
+  }
+
   /** A face Text is drawn with has been read (text/fonts.ts): each Text's bounds and place in the order are made again from its extent. */
   facesArrived(): void {
     for (const s of this.shapes) if (s.geometry.nodeType === 'Text') this.changed.add(s.geometry);
@@ -565,7 +599,8 @@ export class SceneState {
     if (!a) return false;
     return changed.has(a) || (!!a.material && changed.has(a.material))
       || (!!a.fillProperties && changed.has(a.fillProperties)) || (!!a.lineProperties && changed.has(a.lineProperties))
-      || (!!a.pointProperties && changed.has(a.pointProperties));
+      || (!!a.pointProperties && changed.has(a.pointProperties))
+      || (!!a.texture && changed.has(a.texture)) || (!!a.textureTransform && changed.has(a.textureTransform));
   }
 
   /** A mesh geometry's Coordinate, Color or Normal node changed. */
@@ -635,6 +670,8 @@ export class SceneState {
     for (const [shape, look] of this.looks) {
       if (!all && !changed.has(shape) && !this.appearanceChanged(shape)) continue;
       resolveMaterial(look.material, shape);
+      resolveTexture(look.texture, shape, this.images, look.base);
+      texturedMaterial(look.material, look.texture);
       resolveFill(look.fill, shape);
       resolveLine(look.line, shape);
     }

@@ -29,6 +29,8 @@ import { SvgChrome } from './chrome.js';
 import { LabelLayer, StrokeLayer } from './strokes-dom.js';
 import { LayerGroups } from './layer-groups.js';
 import { CoordinateTexts, HATCH_TILE, POW10, hatchPath, hatchTransform, hexColor, opacityText, outlineText, pointsText } from './format.js';
+import { layerBlend } from '../pipeline/frame.js';
+import { affineText, blendStyle, tileId, tilePatternText } from './textures.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 /** Writers made so far: each takes the next number for its gradient ids. */
@@ -37,6 +39,9 @@ const PAGE_TAG = Math.floor(Math.random() * 36 ** 4).toString(36).padStart(4, '0
 /** Fill state of a slot whose polygon points at its gradient; at pattern k, PATTERN_FILL − k. */
 const GRADIENT_FILL = -2;
 const PATTERN_FILL = -3;
+/** Fill state of a slot filled with its image pattern (a large negative, below any PATTERN_FILL − k). */
+const TEXTURE_FILL = -0x40000000;
+
 
 const GRADIENT_ATTRIBUTES = ['x1', 'y1', 'x2', 'y2'];
 
@@ -58,6 +63,11 @@ export class SvgDomWriter {
   private readonly patternPaths: SVGPathElement[] = [];
   private readonly patternStyles: number[] = [];
   private readonly patternColors: number[] = [];
+  /** Texture tiles by frame variant (2 × image + clamped), with the image address they were made for. */
+  private readonly tiles = new Map<number, { el: SVGPatternElement; key: string }>();
+  /** Per slot: its image pattern once made, and the tile reference and map last written (two texts per slot). */
+  private readonly texturePatterns: (SVGPatternElement | undefined)[] = [];
+  private readonly textureTexts: string[] = [];
   /** Per slot: its element, a <polygon> for a batch of one polygon or a <path>, and the slot's element of the other kind once made. */
   private readonly pool: (SVGPolygonElement | SVGPathElement)[] = [];
   private readonly others: (SVGPolygonElement | SVGPathElement | null)[] = [];
@@ -207,7 +217,14 @@ export class SvgDomWriter {
       // a batch's fill is that of each of its polygons (a gradient's batch is its polygon alone, or a patch's polygons, which share it)
       const p = members[first[i]!]!;
       const paint = frame.paint[p]!;
-      if (paint === 1) {
+      if (paint === 3) {
+        written += this.writeTexture(i, frame, p, precision);
+        if (this.colors[i] !== TEXTURE_FILL) {
+          el.setAttribute('fill', `url(#${this.idPrefix}p${i})`);
+          this.colors[i] = TEXTURE_FILL;
+          written++;
+        }
+      } else if (paint === 1) {
         written += this.writeGradient(i, frame, p, scale, texts);
         if (this.colors[i] !== GRADIENT_FILL) {
           el.setAttribute('fill', `url(#${this.idPrefix}${i})`);
@@ -241,12 +258,12 @@ export class SvgDomWriter {
     }
     keyStart[n] = k;
     written += this.layers.place(this.group, this.pool, n, layered, (i) => frame.layer[members[first[i]!]!]!, (i) => {
-      const a = frame.alpha[members[first[i]!]!]!;
-      return a < 1 ? opacityText(a) || '0' : '';
+      const p = members[first[i]!]!, a = frame.alpha[p]!;
+      return a < 1 && layerBlend(frame.layer[p]!) === 0 ? opacityText(a) || '0' : '';
     }, (i) => {
       const m = frame.mask[members[first[i]!]!]!;
       return m >= 0 ? outlineText(frame.outlines, m, precision) : '';
-    });
+    }, (i) => blendStyle(layerBlend(frame.layer[members[first[i]!]!]!)));
     // this frame's keys become the next frame's old ones (buffers swap, none made)
     this.keys = old;
     this.oldKeys = keys;
@@ -341,6 +358,38 @@ export class SvgDomWriter {
         written++;
       }
     }
+    return written;
+  }
+
+  /** Brings slot i's image pattern up to frame polygon p's (its tile and its map); returns the attributes written. */
+  private writeTexture(i: number, frame: Frame, p: number, precision: number): number {
+    let written = 0;
+    const doc = this.svg.ownerDocument, v = frame.texture[p]!, texture = frame.textures[v >> 1];
+    // the tile, once per image and variant (remade if the image's address changed)
+    const key = `${texture?.href ?? ''}`;
+    let tile = this.tiles.get(v);
+    if (!tile || tile.key !== key) {
+      tile?.el.remove();
+      const holder = doc.createElementNS(SVG_NS, 'g');
+      holder.innerHTML = texture?.href ? tilePatternText(tileId(this.idPrefix, v), texture, (v & 1) === 1) : '';
+      const el = (holder.firstElementChild as SVGPatternElement | null) ?? (doc.createElementNS(SVG_NS, 'pattern') as SVGPatternElement);
+      el.setAttribute('id', tileId(this.idPrefix, v));
+      this.defs.appendChild(el);
+      this.tiles.set(v, (tile = { el, key }));
+      written += 3;
+    }
+    let el = this.texturePatterns[i];
+    if (!el) {
+      el = doc.createElementNS(SVG_NS, 'pattern') as SVGPatternElement;
+      el.setAttribute('id', `${this.idPrefix}p${i}`);
+      this.defs.appendChild(el);
+      this.texturePatterns[i] = el;
+      this.textureTexts[i * 2] = this.textureTexts[i * 2 + 1] = '';
+      written++;
+    }
+    const href = `#${tileId(this.idPrefix, v)}`, map = affineText(frame, p, precision);
+    if (href !== this.textureTexts[i * 2]) { el.setAttribute('href', href); this.textureTexts[i * 2] = href; written++; }
+    if (map !== this.textureTexts[i * 2 + 1]) { el.setAttribute('patternTransform', map); this.textureTexts[i * 2 + 1] = map; written++; }
     return written;
   }
 

@@ -19,6 +19,8 @@ export class LayerGroups {
   private readonly maskPaths: (SVGPathElement | null)[] = [];
   private readonly outlines: string[] = [];
   private readonly maskRefs: string[] = [];
+  /** Per run: the group's style ('' none): a blend layer's mix-blend-mode. */
+  private readonly styles: string[] = [];
 
   /** Masks go in `defs`, with ids made from `idPrefix`. */
   constructor(private readonly defs: SVGDefsElement | null = null, private readonly idPrefix = '') {}
@@ -29,12 +31,13 @@ export class LayerGroups {
   /**
    * Puts slots 0 … n − 1 of `pool` in the root or in their layer's group:
    * layerOf(i) is slot i's layer (−1: none), opacityOf(i) its opacity text
-   * ('' opaque), outlineOf(i) its outline's path data ('' unmasked).
+   * ('' opaque), outlineOf(i) its outline's path data ('' unmasked),
+   * styleOf(i) its group's style ('' none: a blend layer's mix-blend-mode).
    * `any`: some slot has a layer. Returns the elements moved and attributes written.
    */
   place(
     root: SVGGElement, pool: readonly Element[], n: number, any: boolean, layerOf: (i: number) => number, opacityOf: (i: number) => string,
-    outlineOf: (i: number) => string = () => '',
+    outlineOf: (i: number) => string = () => '', styleOf: (i: number) => string = () => '',
   ): number {
     if (!any && this.runs === 0) return 0;
     if (this.wanted.length < pool.length) this.wanted = new Int32Array(pool.length * 2);
@@ -50,6 +53,7 @@ export class LayerGroups {
           this.maskPaths.push(null);
           this.outlines.push('');
           this.maskRefs.push('');
+          this.styles.push('');
         }
         const g = this.groups[runs]!;
         if (this.opacities[runs] !== o) {
@@ -59,6 +63,13 @@ export class LayerGroups {
           written++;
         }
         written += this.mask(runs, g, this.defs ? outlineOf(i) : '');
+        const style = styleOf(i);
+        if (this.styles[runs] !== style) {
+          if (style) g.setAttribute('style', style);
+          else g.removeAttribute('style');
+          this.styles[runs] = style;
+          written++;
+        }
         runs++;
       }
       wanted[i] = l >= 0 ? runs - 1 : -1;

@@ -7,7 +7,8 @@
  * style and colour) are defined first, in <defs>.
  */
 
-import type { Frame } from '../pipeline/frame.js';
+import { layerBlend, type Frame } from '../pipeline/frame.js';
+import { affineText, blendStyle, tileId, tilePatternText } from './textures.js';
 import {
   escapeXml, formatNumber, hatchPattern, hexColor, labelsText, opacityText, outlineMask, outlineText, pointsText, strokesText,
 } from './format.js';
@@ -57,6 +58,19 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
       formatNumber(g[p * 4 + 1]!, d)}" x2="${formatNumber(g[p * 4 + 2]!, d)}" y2="${formatNumber(g[p * 4 + 3]!, d)
     }"><stop offset="0" stop-color="${hexColor(c[p * 2]!)}"/><stop offset="1" stop-color="${hexColor(c[p * 2 + 1]!)}"/></linearGradient>`);
   }
+  // texture tiles, each once, then each image-filled polygon's own map (svg/textures.ts)
+  const tiles = new Set<number>();
+  for (let i = 0; i < frame.count; i++) {
+    const p = order[i]!;
+    if (frame.paint[p] !== 3 || !frame.textures[frame.texture[p]! >> 1]?.href) continue;
+    if (!defs) { parts.push('<defs>'); defs = true; }
+    const v = frame.texture[p]!;
+    if (!tiles.has(v)) {
+      tiles.add(v);
+      parts.push(tilePatternText(tileId(prefix, v), frame.textures[v >> 1]!, (v & 1) === 1));
+    }
+    parts.push(`<pattern id="${prefix}p${i}" href="#${tileId(prefix, v)}" patternTransform="${affineText(frame, p, o.precision)}"/>`);
+  }
   for (let k = 0; k < frame.patterns; k++) {
     if (!defs) { parts.push('<defs>'); defs = true; }
     parts.push(hatchPattern(`${prefix}h${k}`, frame.patternStyle[k]!, frame.patternColor[k]!));
@@ -94,16 +108,19 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
       }
       if (lay >= 0) {
         // a see-through layer's group has its opacity; a masked one's, its outline's mask
-        const m = frame.mask[p]!;
-        const opacity = frame.alpha[p]! < 1 ? ` opacity="${opacityText(frame.alpha[p]!) || '0'}"` : '';
-        parts.push(`<g${opacity}${m >= 0 && masked[m] ? ` mask="url(#${prefix}m${m})"` : ''}>`);
+        const m = frame.mask[p]!, mode = blendStyle(layerBlend(lay));
+        // (a blend layer's polygons, the light over textured faces, are opaque: faces/texture.ts)
+        const opacity = frame.alpha[p]! < 1 && !mode ? ` opacity="${opacityText(frame.alpha[p]!) || '0'}"` : '';
+        parts.push(`<g${opacity}${m >= 0 && masked[m] ? ` mask="url(#${prefix}m${m})"` : ''}${mode ? ` style="${mode}"` : ''}>`);
       }
       layer = lay;
     }
     // in a layer each polygon is opaque: the group has the opacity
     const op = lay >= 0 ? '' : opacityText(frame.alpha[p]!);
     const paint = frame.paint[p]!;
-    const fill = paint === 1 ? `url(#${gradientId(frame, prefix, p, i)})` : paint === 2 ? `url(#${prefix}h${frame.pattern[p]})` : hexColor(frame.color[p]!);
+    if (paint === 3 && !frame.textures[frame.texture[p]! >> 1]?.href) continue;
+    const fill = paint === 1 ? `url(#${gradientId(frame, prefix, p, i)})` : paint === 2 ? `url(#${prefix}h${frame.pattern[p]})`
+      : paint === 3 ? `url(#${prefix}p${i})` : hexColor(frame.color[p]!);
     // polygons of one group (pipeline/frame.ts: painted in any order, nowhere over one another, as a Text's
     // glyph triangles) that share a plain fill are one <path>: no anti-aliased seam shows between them
     // (a patch's faces face one way, so one path paints their union as the polygons would, where opaque)

@@ -55,12 +55,14 @@ interface CacheEntry {
 }
 
 const cache = new WeakMap<MeshGeometryNode, CacheEntry>();
+/** The same for meshes made with texture coordinates (a textured shape's). */
+const texturedCache = new WeakMap<MeshGeometryNode, CacheEntry>();
 
 /** Everything a node's mesh depends on; fields are replaced, not edited in place, when they change. */
 function inputsOf(n: MeshGeometryNode): unknown[] {
   const out: unknown[] = Object.values(n);
   if ('coord' in n) out.push(n.coord?.point);
-  out.push(n.color?.color, n.normal?.vector);
+  out.push(n.color?.color, n.normal?.vector, n.texCoord?.point);
   return out;
 }
 
@@ -75,12 +77,12 @@ function same(a: readonly unknown[], b: readonly unknown[]): boolean {
  * per node and weighting until one of its fields (or its Coordinate, Color
  * or Normal data) is given a new value.
  */
-export function meshOfGeometry(node: MeshGeometryNode, weighting: NormalWeighting = DEFAULT_WEIGHTING): Mesh {
-  const inputs = inputsOf(node);
-  const hit = cache.get(node);
+export function meshOfGeometry(node: MeshGeometryNode, weighting: NormalWeighting = DEFAULT_WEIGHTING, textured = false): Mesh {
+  const inputs = inputsOf(node), store = textured ? texturedCache : cache;
+  const hit = store.get(node);
   if (hit && hit.weighting === weighting && same(hit.inputs, inputs)) return hit.mesh;
-  const mesh = buildMesh(node, weighting);
-  cache.set(node, { weighting, inputs, mesh });
+  const mesh = buildMesh(node, weighting, textured);
+  store.set(node, { weighting, inputs, mesh });
   return mesh;
 }
 
@@ -107,10 +109,44 @@ function reversed(r: ResolvedFaces): ResolvedFaces {
     }
     return out;
   };
-  return { ...r, coord: flip(r.coord)!, color: flip(r.color), normal: flip(r.normal) };
+  return { ...r, coord: flip(r.coord)!, color: flip(r.color), normal: flip(r.normal), texCoord: flip(r.texCoord) };
 }
 
-function buildMesh(node: MeshGeometryNode, weighting: NormalWeighting): Mesh {
+/**
+ * Texture coordinates per corner, s t each: the node's, or the default
+ * mapping (13.3.6) over the points' bounding box: s from 0 to 1 along its
+ * longest side, t from 0 along the next longest at the same scale (ties go
+ * to X, then Y, then Z).
+ */
+function cornerTexCoords(r: ResolvedFaces): Float64Array {
+  const n = r.coord.length, out = new Float64Array(n * 2);
+  if (r.texCoords && r.texCoord) {
+    for (let k = 0; k < n; k++) {
+      out[k * 2] = r.texCoords[r.texCoord[k]! * 2]!;
+      out[k * 2 + 1] = r.texCoords[r.texCoord[k]! * 2 + 1]!;
+    }
+    return out;
+  }
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let k = 0; k < n; k++) {
+    for (let a = 0; a < 3; a++) {
+      const v = r.positions[r.coord[k]! * 3 + a]!;
+      if (v < lo[a]!) lo[a] = v;
+      if (v > hi[a]!) hi[a] = v;
+    }
+  }
+  const size = [0, 1, 2].map((a) => Math.max(0, hi[a]! - lo[a]!));
+  const axes = [0, 1, 2].sort((a, b) => size[b]! - size[a]! || a - b);
+  const sa = axes[0]!, ta = axes[1]!, scale = size[sa]! > 0 ? 1 / size[sa]! : 1;
+  for (let k = 0; k < n; k++) {
+    const p = r.coord[k]! * 3;
+    out[k * 2] = (r.positions[p + sa]! - lo[sa]!) * scale;
+    out[k * 2 + 1] = (r.positions[p + ta]! - lo[ta]!) * scale;
+  }
+  return out;
+}
+
+function buildMesh(node: MeshGeometryNode, weighting: NormalWeighting, textured: boolean): Mesh {
   let r = resolveFaces(node);
   if (!node.ccw) r = reversed(r);
   const { positions, faceStart, coord } = r;
@@ -173,24 +209,37 @@ function buildMesh(node: MeshGeometryNode, weighting: NormalWeighting): Mesh {
 
   const keepConvex = node.nodeType !== 'IndexedFaceSet' || node.convex;
   let budget = CUT_BUDGET;
+  // a face as its corners (numbers into the resolved lists): their vertices, and their texture coordinates
+  const st = textured ? cornerTexCoords(r) : null;
+  const vs: number[] = [], uv: number[] = [];
+  const put = (corners: readonly number[]): void => {
+    vs.length = uv.length = 0;
+    for (const k of corners) vs.push(vertexOf[k]!);
+    if (!st) { b.face(vs); return; }
+    for (const k of corners) uv.push(st[k * 2]!, st[k * 2 + 1]!);
+    b.texturedFace(vs, uv);
+  };
   const ring: number[] = [];
   const flat: number[] = [];
   for (let f = 0; f + 1 < faceStart.length; f++) {
     const s = faceStart[f]!, e = faceStart[f + 1]!;
     ring.length = 0;
-    for (let k = s; k < e; k++) ring.push(vertexOf[k]!);
+    for (let k = s; k < e; k++) ring.push(k);
     const n = e - s;
     if (n === 3 || (keepConvex && planarConvex(positions, coord, s, e))) {
       // a convex face of very many corners becomes a fan, so no polygon the renderer gets has more than MAX_CORNERS
-      if (n <= MAX_CORNERS) b.face(ring);
-      else fan(ring, b);
+      if (n <= MAX_CORNERS) put(ring);
+      else fan(ring, put);
       continue;
     }
-    if ((budget -= n * n) < 0) fan(ring, b);
-    else triangulate(positions, coord, s, e, ring, flat, b);
+    if ((budget -= n * n) < 0) fan(ring, put);
+    else triangulate(positions, coord, s, e, ring, flat, put);
   }
   return b.build();
 }
+
+/** Where a face made of resolved corners goes (buildMesh's `put`). */
+type Put = (corners: readonly number[]) => void;
 
 /** Newell vector of corners s..e−1 into `nv`. */
 const nv = new Float64Array(3);
@@ -256,14 +305,14 @@ function planarConvex(pos: Float64Array, coord: Uint32Array, s: number, e: numbe
  */
 export const MAX_CORNERS = 256;
 
-/** A fan of triangles from the first corner (mesh vertices in `ring`). */
-function fan(ring: readonly number[], b: MeshBuilder): void {
-  for (let k = 1; k + 1 < ring.length; k++) b.face([ring[0]!, ring[k]!, ring[k + 1]!]);
+/** A fan of triangles from the first corner (resolved corners in `ring`). */
+function fan(ring: readonly number[], b: Put): void {
+  for (let k = 1; k + 1 < ring.length; k++) b([ring[0]!, ring[k]!, ring[k + 1]!]);
 }
 
-/** Cuts corners s..e−1 (mesh vertices in `ring`) into triangles with earcut. */
+/** Cuts corners s..e−1 (resolved corners in `ring`) into triangles with earcut. */
 function triangulate(pos: Float64Array, coord: Uint32Array, s: number, e: number,
-  ring: number[], flat: number[], b: MeshBuilder): void {
+  ring: number[], flat: number[], b: Put): void {
   newell(pos, coord, s, e);
   const ax = Math.abs(nv[0]!), ay = Math.abs(nv[1]!), az = Math.abs(nv[2]!);
   // Drop the axis the normal is largest along; keep the other two as 2D coordinates.
@@ -289,8 +338,8 @@ function triangulate(pos: Float64Array, coord: Uint32Array, s: number, e: number
       - (flat[j * 2 + 1]! - flat[i * 2 + 1]!) * (flat[k * 2]! - flat[i * 2]!);
     // (u, w) is a right-handed pair about the dropped axis except when dropping y.
     const handed = drop === 1 ? -1 : 1;
-    if (cross * sign * handed >= 0) b.face([ring[i]!, ring[j]!, ring[k]!]);
-    else b.face([ring[i]!, ring[k]!, ring[j]!]);
+    if (cross * sign * handed >= 0) b([ring[i]!, ring[j]!, ring[k]!]);
+    else b([ring[i]!, ring[k]!, ring[j]!]);
   }
 }
 

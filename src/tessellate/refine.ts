@@ -208,6 +208,7 @@ function rebuild(mesh: Mesh, split: Set<number>, edgeKey: (a: number, b: number)
   for (let f = 0; f < mesh.faceCount; f++) {
     const a = starts[f]!, e = starts[f + 1]!, n = e - a;
     const fx = fn[f * 3]!, fy = fn[f * 3 + 1]!, fz = fn[f * 3 + 2]!;
+    b.piecesOf(mesh, f);
     ring.length = 0;
     let cut = 0;
     for (let k = a; k < e; k++) {

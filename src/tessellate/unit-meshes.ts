@@ -65,8 +65,12 @@ export function unitBox(cells = 1): Mesh {
         p0[2]! + ((p1[2]! - p0[2]!) * i) / n + ((p3[2]! - p0[2]!) * j) / n, nx, ny, nz);
       const grid: number[][] = [];
       for (let j = 0; j <= n; j++) { const row: number[] = []; for (let i = 0; i <= n; i++) row.push(at(i, j)); grid.push(row); }
+      // each face's corners are listed from the one at the image's lower left seen from outside (13.3.1)
       for (let j = 0; j < n; j++) {
-        for (let i = 0; i < n; i++) b.face([grid[j]![i]!, grid[j]![i + 1]!, grid[j + 1]![i + 1]!, grid[j + 1]![i]!], nx, ny, nz);
+        for (let i = 0; i < n; i++) {
+          b.texturedFace([grid[j]![i]!, grid[j]![i + 1]!, grid[j + 1]![i + 1]!, grid[j + 1]![i]!],
+            [i / n, j / n, (i + 1) / n, j / n, (i + 1) / n, (j + 1) / n, i / n, (j + 1) / n], nx, ny, nz);
+        }
       }
     }
     return b.build({ convex: true });
@@ -76,6 +80,15 @@ export function unitBox(cells = 1): Mesh {
 /** Point on the unit circle at angle t, in the XZ plane: (sin t, cos t). */
 const cx = (t: number): number => Math.sin(t);
 const cz = (t: number): number => Math.cos(t);
+
+/**
+ * The texture's s at the i-th of n points round the axis (angle 2πi/n from
+ * +Z): 13.3.2, 13.3.3 and 13.3.7 start the image at the back (−Z) and wrap
+ * it counter-clockwise seen from above, so the front (+Z) is s = ½.
+ */
+const around = (i: number, n: number): number => (((i * 2 + n) % (2 * n)) / (2 * n));
+/** The next point's s: past 1 at the seam, so a face there does not run back across the image. */
+const next = (i: number, n: number): number => around(i, n) + 1 / n;
 
 export function unitSphere(d: Detail): Mesh {
   const n = Math.max(3, d.segments), rings = Math.max(2, d.rings);
@@ -100,13 +113,16 @@ export function unitSphere(d: Detail): Mesh {
       const t = (2 * Math.PI * (i + 0.5)) / n;
       return [Math.cos(phi) * cx(t), Math.sin(phi), Math.cos(phi) * cz(t)];
     };
+    // t runs from 0 at the south pole to 1 at the north (13.3.7)
     for (let i = 0; i < n; i++) {
-      const i1 = (i + 1) % n;
-      b.face([top, grid[0]![i]!, grid[0]![i1]!], ...centre(0, i));
+      const i1 = (i + 1) % n, s0 = around(i, n), s1 = next(i, n), mid = (s0 + s1) / 2;
+      b.texturedFace([top, grid[0]![i]!, grid[0]![i1]!], [mid, 1, s0, 1 - 1 / rings, s1, 1 - 1 / rings], ...centre(0, i));
       for (let j = 0; j + 1 < grid.length; j++) {
-        b.face([grid[j + 1]![i]!, grid[j + 1]![i1]!, grid[j]![i1]!, grid[j]![i]!], ...centre(j + 1, i));
+        const lo = 1 - (j + 2) / rings, hi = 1 - (j + 1) / rings;
+        // (a band's quad is a trapezoid: its coordinates are affine to within the facet's curvature)
+        b.texturedFace([grid[j + 1]![i]!, grid[j + 1]![i1]!, grid[j]![i1]!, grid[j]![i]!], [s0, lo, s1, lo, s1, hi, s0, hi], ...centre(j + 1, i), false);
       }
-      b.face([grid[grid.length - 1]![i]!, bottom, grid[grid.length - 1]![i1]!], ...centre(rings - 1, i));
+      b.texturedFace([grid[grid.length - 1]![i]!, bottom, grid[grid.length - 1]![i1]!], [s0, 1 / rings, mid, 0, s1, 1 / rings], ...centre(rings - 1, i));
     }
     return b.build({ convex: true });
   });
@@ -114,19 +130,24 @@ export function unitSphere(d: Detail): Mesh {
 
 /** A cap at height y facing up (+1) or down (−1): one polygon, or a fan of triangles. */
 function cap(b: MeshBuilder, n: number, y: number, facing: 1 | -1, fan: boolean): void {
-  const ring: number[] = [];
+  const ring: number[] = [], st: number[] = [];
   for (let k = 0; k < n; k++) {
     // counter-clockwise seen from outside: increasing angle on top, decreasing below
     const i = facing > 0 ? k : (n - k) % n;
     const t = (2 * Math.PI * i) / n;
     ring.push(b.vertex(cx(t), y, cz(t), 0, facing, 0));
+    // the image's disc (13.3.3): seen from above with −Z up on the top, from below with +Z up on the bottom
+    st.push(0.5 + cx(t) / 2, 0.5 - (facing * cz(t)) / 2);
   }
   if (!fan) {
-    b.face(ring, 0, facing, 0);
+    b.texturedFace(ring, st, 0, facing, 0);
     return;
   }
   const c = b.vertex(0, y, 0, 0, facing, 0);
-  for (let k = 0; k < n; k++) b.face([c, ring[k]!, ring[(k + 1) % n]!], 0, facing, 0);
+  for (let k = 0; k < n; k++) {
+    const k1 = (k + 1) % n;
+    b.texturedFace([c, ring[k]!, ring[k1]!], [0.5, 0.5, st[k * 2]!, st[k * 2 + 1]!, st[k1 * 2]!, st[k1 * 2 + 1]!], 0, facing, 0);
+  }
 }
 
 export function unitCylinder(d: Detail, parts: Parts): Mesh {
@@ -142,8 +163,8 @@ export function unitCylinder(d: Detail, parts: Parts): Mesh {
         hi.push(b.vertex(cx(t), 1, cz(t), cx(t), 0, cz(t)));
       }
       for (let i = 0; i < n; i++) {
-        const i1 = (i + 1) % n, t = (2 * Math.PI * (i + 0.5)) / n;
-        b.face([lo[i]!, lo[i1]!, hi[i1]!, hi[i]!], cx(t), 0, cz(t));
+        const i1 = (i + 1) % n, t = (2 * Math.PI * (i + 0.5)) / n, s0 = around(i, n), s1 = next(i, n);
+        b.texturedFace([lo[i]!, lo[i1]!, hi[i1]!, hi[i]!], [s0, 0, s1, 0, s1, 1, s0, 1], cx(t), 0, cz(t));
       }
     }
     if (parts.top) cap(b, n, 1, 1, d.fan);
@@ -168,7 +189,8 @@ export function unitCone(d: Detail, parts: Pick<Parts, 'side' | 'bottom'>): Mesh
         const t = (2 * Math.PI * (i + 0.5)) / n;
         // the apex has no normal of its own: each facet's apex takes its mid-angle normal
         const apex = b.vertex(0, 1, 0, 2 * cx(t), 1, 2 * cz(t));
-        b.face([apex, base[i]!, base[(i + 1) % n]!], 2 * cx(t), 1, 2 * cz(t));
+        const s0 = around(i, n), s1 = next(i, n);
+        b.texturedFace([apex, base[i]!, base[(i + 1) % n]!], [(s0 + s1) / 2, 1, s0, 0, s1, 0], 2 * cx(t), 1, 2 * cz(t));
       }
     }
     if (parts.bottom) cap(b, n, -1, -1, d.fan);

@@ -27,6 +27,7 @@ import { rasterize, type ImageOptions } from './export.js';
 import { sceneDescription } from './keys.js';
 import { SceneState } from '../scene/state.js';
 import { drawPicture, pictureOf, pictureWriter } from '../style/draw.js';
+import { loadImages, placeImages } from './images.js';
 import type { Picture, PictureWriter, StyleStats } from '../style/picture.js';
 import type { X3DScene } from '../x3d/graph.js';
 import { parseX3D } from '../x3d/parse.js';
@@ -324,6 +325,7 @@ export class Viewer {
     const reparse = text === undefined ? null : () => parseX3D(text, { ...this.options, file: options.file, externProtos: this.parts.reader(base) });
     const scene = typeof source === 'string' ? reparse!() : source;
     const state = new SceneState(scene, this.options);
+    placeImages(state, base);
     const bound = options.viewpoint ?? this.options.viewpoint;
     const camera = cameraFor(state, bound);
     const renderer = new Renderer(state, renderOptionsFor(this.style, this.options));
@@ -354,12 +356,15 @@ export class Viewer {
     this.motion.loaded(now() - t0, this.interactive && !this.workers.active);
     this.sourceText = text ?? null;
     this.parts.start(scene, base, reparse);
+    this.images(state, base);
     return scene;
   }
 
   /** The scene flattened again (an inlined file arrived), drawn from the camera it has now. */
   private rebuild(scene: X3DScene): void {
     const state = new SceneState(scene, this.options);
+    const base = SceneParts.base(this.base, this.svg.ownerDocument.baseURI);
+    placeImages(state, base);
     const renderer = new Renderer(state, renderOptionsFor(this.style, this.options));
     renderer.deferRefinements = true;
     renderer.render(this.camera, this.width, this.height);
@@ -374,7 +379,20 @@ export class Viewer {
     const picture = drawPicture(renderer, this.style, this.precision, this.pen, this.styles);
     this.show(() => picture, t0);
     this.workers.start(scene, state, renderer, renderer.frame.stats.computeMs);
+    this.images(state, base);
     this.options.onChange?.('inline');
+  }
+
+  /** Loads the scene's texture images (ui/images.ts), drawing again as each is settled. */
+  private images(state: SceneState, base: string): void {
+    loadImages(state, base, {
+      current: (s) => s === this.state && !this.destroyed,
+      report: (e) => this.report(e),
+      redraw: () => {
+        this.renderer?.invalidate();
+        this.requestRender();
+      },
+    });
   }
 
   /**

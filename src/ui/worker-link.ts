@@ -75,6 +75,8 @@ export class WorkerLink {
         onFrame: (frame, styled, askedAt, _ms, draft) => {
           try {
             this.shownDraft = draft;
+            // the page's texture images: their addresses are made and tried here (ui/images.ts)
+            frame.textures = state.textures;
             this.host.frame(frame, styled, askedAt, draft);
           } catch (e) {
             this.host.report(e);

@@ -172,7 +172,7 @@ function turn(out: number[], r: readonly number[], o: number, x: number, z: numb
 
 function build(n: ExtrusionNode): IndexedFaceSetNode {
   const spineN = Math.floor(n.spine.length / 3), csN = Math.floor(n.crossSection.length / 2);
-  const points: number[] = [], coordIndex: number[] = [];
+  const points: number[] = [], coordIndex: number[] = [], tex: number[] = [], texIndex: number[] = [];
   if (spineN >= 2 && csN >= 2) {
     const frames = spineFrames(n.spine);
     const closedCs = csN > 2 && same(n.crossSection, 0, csN - 1, 2);
@@ -195,21 +195,41 @@ function build(n: ExtrusionNode): IndexedFaceSetNode {
     for (let k = 0; joined && k < ring; k++) joined = same(points, k, last * ring + k, 3);
     const at = (i: number, k: number): number => (joined && i === last ? 0 : i) * ring + (closedCs && k === ring ? 0 : k);
     const segments = closedCs ? ring : ring - 1;
+    // texture coordinates (13.3.5.1): s along the cross-section, t along the spine, each by length from 0 to 1;
+    // a closed cross-section's last point has s = 1, its first s = 0 (the seam)
+    const sAt = lengths(n.crossSection, 2, csN), tAt = lengths(n.spine, 3, spineN);
+    for (let i = 0; i < spineN; i++) for (let k = 0; k < csN; k++) tex.push(sAt[k]!, tAt[i]!);
+    const ts = (i: number, k: number): number => i * csN + k;
     for (let i = 0; i < last; i++) {
       for (let k = 0; k < segments; k++) {
         const a = at(i, k), b = at(i, k + 1), c = at(i + 1, k + 1), d = at(i + 1, k);
-        if (flat(points, a, b, c, d)) coordIndex.push(a, b, c, d, -1);
-        else coordIndex.push(a, b, c, -1, a, c, d, -1);
+        const ta = ts(i, k), tb = ts(i, k + 1), tc = ts(i + 1, k + 1), td = ts(i + 1, k);
+        if (flat(points, a, b, c, d)) { coordIndex.push(a, b, c, d, -1); texIndex.push(ta, tb, tc, td, -1); }
+        else { coordIndex.push(a, b, c, -1, a, c, d, -1); texIndex.push(ta, tb, tc, -1, ta, tc, td, -1); }
       }
     }
     if (ring >= 3) {
       // a concave cross-section's caps are cut here, in the cross-section's own plane (the sides stay quads)
       // (earcut is quadratic on outlines with many reflex corners: past CUT_BUDGET the caps stay whole, drawn as fans)
       const cuts = n.convex || ring === 3 || ring * ring > CUT_BUDGET ? null : earcut(n.crossSection.slice(0, ring * 2), undefined, 2);
+      // the caps' texture: the cross-section scaled and moved so its larger side runs from 0 to 1, s along x, t along z
+      const capBase = tex.length / 2;
+      let x0 = Infinity, z0 = Infinity, x1 = -Infinity, z1 = -Infinity;
+      for (let k = 0; k < ring; k++) {
+        const x = n.crossSection[k * 2]!, z = n.crossSection[k * 2 + 1]!;
+        x0 = Math.min(x0, x); x1 = Math.max(x1, x); z0 = Math.min(z0, z); z1 = Math.max(z1, z);
+      }
+      const size = Math.max(x1 - x0, z1 - z0) || 1;
+      for (let k = 0; k < ring; k++) tex.push((n.crossSection[k * 2]! - x0) / size, (n.crossSection[k * 2 + 1]! - z0) / size);
       const cap = (i: number, reverse: boolean): void => {
         if (!cuts) {
-          for (let k = 0; k < ring; k++) coordIndex.push(at(i, reverse ? ring - 1 - k : k));
+          for (let k = 0; k < ring; k++) {
+            const c = reverse ? ring - 1 - k : k;
+            coordIndex.push(at(i, c));
+            texIndex.push(capBase + c);
+          }
           coordIndex.push(-1);
+          texIndex.push(-1);
           return;
         }
         // earcut's triangles turn counter-clockwise whatever the outline does: each is put the way round
@@ -218,6 +238,7 @@ function build(n: ExtrusionNode): IndexedFaceSetNode {
         for (let t = 0; t + 2 < cuts.length; t += 3) {
           const tri = turnsLeft !== reverse ? [cuts[t]!, cuts[t + 1]!, cuts[t + 2]!] : [cuts[t]!, cuts[t + 2]!, cuts[t + 1]!];
           coordIndex.push(at(i, tri[0]!), at(i, tri[1]!), at(i, tri[2]!), -1);
+          texIndex.push(capBase + tri[0]!, capBase + tri[1]!, capBase + tri[2]!, -1);
         }
       };
       if (n.beginCap) cap(0, true);
@@ -228,9 +249,22 @@ function build(n: ExtrusionNode): IndexedFaceSetNode {
     nodeType: 'IndexedFaceSet', line: n.line, column: n.column,
     coord: { nodeType: 'Coordinate', line: n.line, column: n.column, point: points },
     coordIndex, convex: true, creaseAngle: n.creaseAngle, ccw: n.ccw, solid: n.solid,
-    color: null, normal: null, texCoord: null, colorIndex: [], normalIndex: [], texCoordIndex: [],
+    color: null, normal: null, texCoord: { nodeType: 'TextureCoordinate', line: n.line, column: n.column, point: tex },
+    colorIndex: [], normalIndex: [], texCoordIndex: texIndex,
     colorPerVertex: true, normalPerVertex: true,
   } as IndexedFaceSetNode;
+}
+
+/** Each of the first `count` points (`stride` numbers each) as its length along the polyline from the first, over the whole length (0 to 1). */
+function lengths(pts: readonly number[], stride: number, count: number): number[] {
+  const out = [0];
+  let total = 0;
+  for (let i = 1; i < count; i++) {
+    let d = 0;
+    for (let a = 0; a < stride; a++) d += (pts[i * stride + a]! - pts[(i - 1) * stride + a]!) ** 2;
+    out.push((total += Math.sqrt(d)));
+  }
+  return out.map((v, i) => (total > 0 ? v / total : i / Math.max(1, count - 1)));
 }
 
 /** Twice the signed area of the first `n` points of a cross-section (x z pairs). */

@@ -13,7 +13,7 @@ export type FieldType =
   | 'SFVec2f' | 'SFVec3f' | 'SFVec3d' | 'SFRotation' | 'SFColor' | 'SFColorRGBA'
   | 'MFBool' | 'MFInt32' | 'MFFloat' | 'MFDouble' | 'MFString'
   | 'MFVec2f' | 'MFVec3f' | 'MFVec3d' | 'MFRotation' | 'MFColor' | 'MFColorRGBA'
-  | 'SFNode' | 'MFNode';
+  | 'SFImage' | 'SFNode' | 'MFNode';
 
 export type FieldValue = boolean | number | string | number[] | string[] | boolean[];
 
@@ -184,6 +184,21 @@ function parseMFString(text: string): ParseResult {
 }
 
 /**
+ * SFImage (5.3.6): width, height and components, then one whole number per
+ * pixel, often hexadecimal (0xFF00FF). A pixel of four components fills 32
+ * bits, past SFInt32's range, so the numbers are read as unsigned.
+ */
+function parseImage(text: string): ParseResult {
+  const { nums, bad } = numbers(text, false, false);
+  if (bad !== null) return { ok: false, reason: `"${bad}" is not a whole number` };
+  for (const v of nums) {
+    if (!Number.isInteger(v) || v < 0 || v > 0xffffffff) return { ok: false, reason: `${v} is not a whole number from 0 to 0xFFFFFFFF` };
+  }
+  if (nums.length < 3) return { ok: false, reason: `expected width, height and components, found ${nums.length} number(s)` };
+  return { ok: true, value: nums };
+}
+
+/**
  * `entries`: an MFInt32 index list, whose entries are judged one by one by
  * the node that holds it — an entry that is not an int32 does not cost the
  * whole list (see numbers()).
@@ -212,6 +227,8 @@ export function parseField(type: FieldType, text: string, entries = false): Pars
     case 'SFNode':
     case 'MFNode':
       return { ok: false, reason: 'node fields are given as child elements, not attributes' };
+    case 'SFImage':
+      return parseImage(text);
     default: {
       const n = TUPLE[type]!;
       const integer = type === 'SFInt32' || type === 'MFInt32';

@@ -119,6 +119,42 @@ export interface AppearanceNode extends NodeBase {
   material: MaterialNode | null;
   /** X3D 4 (12.4.6): the size of a PointSet's dots. */
   pointProperties: PointPropertiesNode | null;
+  /** 18.4: the image over the shape's faces. */
+  texture: TextureNode | null;
+  textureTransform: TextureTransformNode | null;
+}
+
+/** ImageTexture (18.4.1): the first of its urls that loads. */
+export interface ImageTextureNode extends NodeBase {
+  nodeType: 'ImageTexture';
+  url: string[];
+  repeatS: boolean;
+  repeatT: boolean;
+}
+
+/** PixelTexture (18.4.4): an image given pixel by pixel (SFImage: width, height, components, pixels bottom row first). */
+export interface PixelTextureNode extends NodeBase {
+  nodeType: 'PixelTexture';
+  image: number[];
+  repeatS: boolean;
+  repeatT: boolean;
+}
+
+export type TextureNode = ImageTextureNode | PixelTextureNode;
+
+/** TextureTransform (18.4.9): a 2D transform of the texture coordinates, about `center`. */
+export interface TextureTransformNode extends NodeBase {
+  nodeType: 'TextureTransform';
+  center: [number, number];
+  rotation: number;
+  scale: [number, number];
+  translation: [number, number];
+}
+
+/** TextureCoordinate (18.4.8): s t pairs, flat. */
+export interface TextureCoordinateNode extends NodeBase {
+  nodeType: 'TextureCoordinate';
+  point: number[];
 }
 
 /** 12.4.2: how polygons are filled — plainly, hatched over, or both, or neither. */
@@ -327,8 +363,7 @@ export interface NormalNode extends NodeBase {
 interface MeshFields {
   color: ColorNode | ColorRGBANode | null;
   normal: NormalNode | null;
-  /** Texture coordinates are not read yet: always null. */
-  texCoord: null;
+  texCoord: TextureCoordinateNode | null;
   ccw: boolean;
   colorPerVertex: boolean;
   normalPerVertex: boolean;
@@ -458,13 +493,14 @@ export interface TextNode extends NodeBase {
 export type StrokeGeometryNode = IndexedLineSetNode | LineSetNode | PointSetNode;
 export type GeometryNode = PrimitiveNode | MeshGeometryNode | StrokeGeometryNode | TextNode;
 /** Nodes that feed a mesh geometry node its per-vertex data. */
-export type VertexDataNode = CoordinateNode | ColorNode | ColorRGBANode | NormalNode;
+export type VertexDataNode = CoordinateNode | ColorNode | ColorRGBANode | NormalNode | TextureCoordinateNode;
 export type GroupingNode = GroupNode | TransformNode | StaticGroupNode | SwitchNode | CollisionNode | AnchorNode | LODNode | BillboardNode;
 export type ChildNode =
   | GroupingNode | InlineNode | ShapeNode | ViewpointNode | NavigationInfoNode | FogNode | BackgroundNode
   | DirectionalLightNode | PointLightNode | SpotLightNode | WorldInfoNode;
 export type X3DNode =
-  | ChildNode | AppearanceNode | MaterialNode | FillPropertiesNode | LinePropertiesNode | PointPropertiesNode | FontStyleNode | GeometryNode | VertexDataNode;
+  | ChildNode | AppearanceNode | MaterialNode | FillPropertiesNode | LinePropertiesNode | PointPropertiesNode | FontStyleNode | GeometryNode | VertexDataNode
+  | TextureNode | TextureTransformNode;
 
 export type WarningCode =
   | 'unknown-node'        // not an X3D node at all

@@ -29,7 +29,7 @@
  */
 
 import { extrusionFaceSet, extrusionPolygons } from './extrusion.js';
-import type { MeshGeometryNode, WarningCode, X3DNode } from './graph.js';
+import type { MeshGeometryNode, TextureCoordinateNode, WarningCode, X3DNode } from './graph.js';
 
 /** Something wrong with one node, found after it is read. */
 export interface NodeIssue {
@@ -56,6 +56,14 @@ export interface ResolvedFaces {
   readonly normals: Float64Array | null;
   /** Normal of each corner; null with `normals`. */
   readonly normal: Uint32Array | null;
+  /**
+   * s t per texture coordinate (a TextureCoordinate's points, or an
+   * ElevationGrid's default grid), or null when the node has none it can
+   * use: the mesh then takes the default mapping (13.3.6's bounding box).
+   */
+  readonly texCoords: Float64Array | null;
+  /** Texture coordinate of each corner; null with `texCoords`. */
+  readonly texCoord: Uint32Array | null;
 }
 
 /**
@@ -92,6 +100,7 @@ class Faces {
   readonly coord: Uint32Array;
   readonly color: Uint32Array;
   readonly normal: Uint32Array;
+  readonly tex: Uint32Array;
   faces = 0;
   corners = 0;
   badCoord = 0;
@@ -101,6 +110,7 @@ class Faces {
   degenerate = 0;
   badColor = 0;
   badNormal = 0;
+  badTex = 0;
   private readonly ring: number[] = [];
   private readonly sources: number[] = [];
 
@@ -109,11 +119,14 @@ class Faces {
     readonly colorAttr: Attribute | null,
     readonly normalAttr: Attribute | null,
     maxCorners: number, maxFaces: number, readonly keep = true,
+    readonly texAttr: Attribute | null = null,
+    private readonly vertexTex: (k: number, p: number) => number = byPoint,
   ) {
     this.starts = new Uint32Array(keep ? maxFaces + 1 : 1);
     this.coord = new Uint32Array(keep ? maxCorners : 0);
     this.color = new Uint32Array(keep ? maxCorners : 0);
     this.normal = new Uint32Array(keep ? maxCorners : 0);
+    this.tex = new Uint32Array(keep && texAttr ? maxCorners : 0);
   }
 
   /**
@@ -163,11 +176,14 @@ class Faces {
       let c = faceColor, nn = faceNormal;
       if (ca?.perVertex && (c = pick(ca, ordinal, sources[i]!, corners[i]!, vertexColor)) < 0) this.badColor++;
       if (na?.perVertex && (nn = pick(na, ordinal, sources[i]!, corners[i]!, vertexNormal)) < 0) this.badNormal++;
+      let tc = 0;
+      if (this.texAttr && (tc = pick(this.texAttr, ordinal, sources[i]!, corners[i]!, this.vertexTex)) < 0) this.badTex++;
       if (this.keep) {
         const k = this.corners + i;
         this.coord[k] = corners[i]!;
         this.color[k] = c;
         this.normal[k] = nn;
+        if (this.texAttr) this.tex[k] = tc;
       }
     }
     this.corners += corners.length;
@@ -238,7 +254,7 @@ function issueFor(a: Attribute, bad: number, nodeType: string, issues: NodeIssue
   // The explicit index list is to blame when there is one, else the value list.
   const byIndex = a.index.length > 0;
   const field = byIndex ? a.indexField : a.listField;
-  const list = a.what === 'colour' ? 'Color' : 'Normal';
+  const list = a.what === 'colour' ? 'Color' : a.what === 'normal' ? 'Normal' : 'TextureCoordinate';
   const size = a.list.length / a.stride;
   const what = a.perVertex ? (bad > 1 ? 'corners' : 'corner') : (bad > 1 ? 'faces' : 'face');
   const why = byIndex
@@ -279,7 +295,9 @@ function finish(n: MeshGeometryNode, f: Faces, issues: NodeIssue[] | undefined, 
     }
     if (colorAttr && f.badColor > 0) issueFor(colorAttr, f.badColor, t, issues);
     if (normalAttr && f.badNormal > 0) issueFor(normalAttr, f.badNormal, t, issues);
+    if (f.texAttr && f.badTex > 0) issueFor(f.texAttr, f.badTex, t, issues);
   }
+  const useTex = f.texAttr !== null && f.badTex === 0;
   const useColor = colorAttr !== null && f.badColor === 0;
   const useNormal = normalAttr !== null && f.badNormal === 0;
   if (!f.keep) return EMPTY;
@@ -291,7 +309,14 @@ function finish(n: MeshGeometryNode, f: Faces, issues: NodeIssue[] | undefined, 
     color: useColor ? f.color.subarray(0, f.corners) : null,
     normals: useNormal ? triples(normalAttr.list, 3) : null,
     normal: useNormal ? f.normal.subarray(0, f.corners) : null,
+    texCoords: useTex ? Float64Array.from(f.texAttr.list.slice(0, f.texAttr.list.length - (f.texAttr.list.length % 2))) : null,
+    texCoord: useTex ? f.tex.subarray(0, f.corners) : null,
   };
+}
+
+/** A node's TextureCoordinate as an attribute, always per vertex (13.3.6: texCoordIndex, else coordIndex). */
+function texAttribute(n: MeshGeometryNode, index: readonly number[], indexField: string): Attribute | null {
+  return attributeOf(n.texCoord?.point, 2, true, index, 'texCoord', indexField, 'texture coordinate');
 }
 
 /** A per-vertex lookup through an explicit index list parallel to the node's own (−1 when short). */
@@ -300,7 +325,7 @@ const byPoint = (_k: number, p: number): number => p;
 
 const EMPTY: ResolvedFaces = {
   positions: new Float64Array(0), faceStart: new Uint32Array(1), coord: new Uint32Array(0),
-  colors: null, color: null, normals: null, normal: null,
+  colors: null, color: null, normals: null, normal: null, texCoords: null, texCoord: null,
 };
 
 function resolveIndexedFaceSet(n: Extract<MeshGeometryNode, { nodeType: 'IndexedFaceSet' }>,
@@ -310,7 +335,9 @@ function resolveIndexedFaceSet(n: Extract<MeshGeometryNode, { nodeType: 'Indexed
   const normalAttr = normalAttribute(n, n.normalIndex, 'normalIndex');
   // every face has a corner, so neither corners nor faces outnumber the entries
   const ci = n.coordIndex;
-  const f = new Faces(positions, colorAttr, normalAttr, ci.length, ci.length, keep);
+  const texIndex = n.texCoordIndex.length > 0 ? n.texCoordIndex : [];
+  const f = new Faces(positions, colorAttr, normalAttr, ci.length, ci.length, keep,
+    texAttribute(n, texIndex, 'texCoordIndex'), texIndex.length > 0 ? through(texIndex) : byPoint);
   const vColor = n.colorIndex.length > 0 ? through(n.colorIndex) : byPoint;
   const vNormal = n.normalIndex.length > 0 ? through(n.normalIndex) : byPoint;
   let ordinal = 0;
@@ -347,7 +374,7 @@ function resolveTriangles(n: Extract<MeshGeometryNode, { nodeType: 'IndexedTrian
     });
   }
   // Colours and normals per vertex follow the point (11.4); there is no colorIndex.
-  const f = new Faces(positions, colorAttribute(n, [], ''), normalAttribute(n, [], ''), triangles * 3, triangles, keep);
+  const f = new Faces(positions, colorAttribute(n, [], ''), normalAttribute(n, [], ''), triangles * 3, triangles, keep, texAttribute(n, [], ''));
   const pts = [0, 0, 0], src = [0, 0, 0];
   for (let t = 0; t < triangles; t++) {
     for (let c = 0; c < 3; c++) {
@@ -391,7 +418,10 @@ function resolveElevationGrid(n: Extract<MeshGeometryNode, { nodeType: 'Elevatio
     }
   }
   const cellCount = cells ? (xd - 1) * (zd - 1) : 0;
-  const f = new Faces(positions, colorAttribute(n, [], ''), normalAttribute(n, [], ''), cellCount * 6, cellCount * 2, keep);
+  // without a TextureCoordinate, the grid's own (13.3.4): s = i / (xDimension − 1), t = j / (zDimension − 1)
+  const grid: TextureCoordinateNode | null = n.texCoord ?? (cells && keep ? gridTexCoords(xd, zd) : null);
+  const f = new Faces(positions, colorAttribute(n, [], ''), normalAttribute(n, [], ''), cellCount * 6, cellCount * 2, keep,
+    attributeOf(grid?.point, 2, true, [], 'texCoord', '', 'texture coordinate'));
   if (cells) {
     const tri = [0, 0, 0];
     for (let j = 0; j + 1 < zd; j++) {
@@ -406,6 +436,17 @@ function resolveElevationGrid(n: Extract<MeshGeometryNode, { nodeType: 'Elevatio
     }
   }
   return finish(n, f, issues, 'height');
+}
+
+function gridTexCoords(xd: number, zd: number): TextureCoordinateNode {
+  const point = new Array<number>(xd * zd * 2);
+  for (let j = 0; j < zd; j++) {
+    for (let i = 0; i < xd; i++) {
+      point[(i + j * xd) * 2] = i / (xd - 1);
+      point[(i + j * xd) * 2 + 1] = j / (zd - 1);
+    }
+  }
+  return { nodeType: 'TextureCoordinate', point } as TextureCoordinateNode;
 }
 
 /**

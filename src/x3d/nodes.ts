@@ -12,12 +12,12 @@ import { checkMeshGeometry, type NodeIssue } from './indices.js';
 import { checkStrokes } from './strokes.js';
 import { checkText } from './text-check.js';
 import { X3D4_NODES } from './x3d4-nodes.js';
-import { urlKind } from './urls.js';
+import { imageUrlKind, urlKind } from './urls.js';
 
 /** Which SFNode/MFNode fields a node may be put into. */
 export type NodeKind =
   | 'child' | 'geometry' | 'appearance' | 'material' | 'fillProperties' | 'lineProperties' | 'pointProperties' | 'metadata'
-  | 'coordinate' | 'color' | 'normal' | 'texCoord' | 'fontStyle';
+  | 'coordinate' | 'color' | 'normal' | 'texCoord' | 'fontStyle' | 'texture' | 'textureTransform';
 
 export interface FieldSpec {
   readonly name: string;
@@ -80,7 +80,7 @@ const entries = (name: string): FieldSpec => ({ name, type: 'MFInt32', value: []
 const unsupported = (fs: FieldSpec): FieldSpec => ({ ...fs, unsupported: true });
 /** The node fields and flags all mesh geometry shares (11.2.3, 13.2). */
 const meshNodes = [
-  node('color', 'color'), node('normal', 'normal'), unsupported(node('texCoord', 'texCoord')),
+  node('color', 'color'), node('normal', 'normal'), node('texCoord', 'texCoord'),
 ];
 const meshFlags = [
   f('ccw', 'SFBool', true), f('colorPerVertex', 'SFBool', true), f('normalPerVertex', 'SFBool', true),
@@ -160,6 +160,35 @@ const checkHatchStyle = (n: X3DNode): NodeIssue[] => {
   }];
 };
 
+/** An ImageTexture url that names no image x3d-svg can read (not http(s), relative or data:). */
+const checkTextureUrls = (n: X3DNode): NodeIssue[] => {
+  if (n.nodeType !== 'ImageTexture') return [];
+  return n.url.filter((u) => !imageUrlKind(u)).map((u) => ({
+    code: 'unsafe-url' as const, field: 'url',
+    message: `field 'url' of <ImageTexture>: '${u.length > 60 ? `${u.slice(0, 60)}…` : u}' is not an http(s), relative or data: URL; it is not read`,
+  }));
+};
+
+/** Most pixels a PixelTexture may have (4096 × 4096): its image is made into a PNG in memory. */
+export const MAX_PIXEL_TEXTURE = 4096 * 4096;
+
+/**
+ * A PixelTexture's image (5.3.6): width, height, components 0–4, then one
+ * number per pixel. One whose counts do not agree is read as no image,
+ * which 18.4.4 says disables texturing.
+ */
+const checkPixelTexture = (n: X3DNode): NodeIssue[] => {
+  if (n.nodeType !== 'PixelTexture') return [];
+  const [w = 0, h = 0, c = 0] = n.image;
+  const why = !(Number.isInteger(w) && Number.isInteger(h) && w >= 0 && h >= 0) ? `its size ${w} × ${h} is not two whole numbers`
+    : !(Number.isInteger(c) && c >= 0 && c <= 4) ? `${c} components is not 0 to 4`
+      : w * h > MAX_PIXEL_TEXTURE ? `${w} × ${h} pixels is more than x3d-svg reads (${MAX_PIXEL_TEXTURE.toLocaleString('en-US')})`
+        : n.image.length !== 3 + w * h ? `it gives ${n.image.length - 3} pixel value(s) for ${w} × ${h} pixels` : '';
+  if (!why) return [];
+  n.image = [0, 0, 0];
+  return [{ code: 'bad-value', field: 'image', message: `field 'image' of <PixelTexture>: ${why}; the shape is drawn untextured` }];
+};
+
 const TABLE: readonly NodeSpec[] = [
   // 10.4.1
   { name: 'Group', kind: 'child', containerField: 'children', fields: grouping },
@@ -221,14 +250,36 @@ const TABLE: readonly NodeSpec[] = [
       metadata, node('appearance', 'appearance'), node('geometry', 'geometry'), ...bbox,
     ],
   },
-  // 12.4.1 (its texture and shaders fields take nodes that are not in this
-  // table, so those children are reported as unsupported)
+  // 12.4.1 (its shaders field takes nodes that are not in this table, and
+  // so does texture for MultiTexture and the 3D textures: those children are
+  // reported as unsupported)
   {
     name: 'Appearance', kind: 'appearance', containerField: 'appearance', fields: [
       metadata, node('fillProperties', 'fillProperties'), node('lineProperties', 'lineProperties'), node('material', 'material'),
-      node('pointProperties', 'pointProperties'),
+      node('pointProperties', 'pointProperties'), node('texture', 'texture'), node('textureTransform', 'textureTransform'),
     ],
   },
+  // 18.4.1 (textureProperties takes a node not in this table)
+  {
+    name: 'ImageTexture', kind: 'texture', containerField: 'texture', check: checkTextureUrls, fields: [
+      metadata, f('url', 'MFString', []), f('repeatS', 'SFBool', true), f('repeatT', 'SFBool', true),
+    ],
+  },
+  // 18.4.4
+  {
+    name: 'PixelTexture', kind: 'texture', containerField: 'texture', check: checkPixelTexture, fields: [
+      metadata, f('image', 'SFImage', [0, 0, 0]), f('repeatS', 'SFBool', true), f('repeatT', 'SFBool', true),
+    ],
+  },
+  // 18.4.9
+  {
+    name: 'TextureTransform', kind: 'textureTransform', containerField: 'textureTransform', fields: [
+      metadata, f('center', 'SFVec2f', [0, 0]), f('rotation', 'SFFloat', 0), f('scale', 'SFVec2f', [1, 1]),
+      f('translation', 'SFVec2f', [0, 0]),
+    ],
+  },
+  // 18.4.8
+  { name: 'TextureCoordinate', kind: 'texCoord', containerField: 'texCoord', fields: [metadata, f('point', 'MFVec2f', [])] },
   // 12.4.2 (hatchStyle: any value of the International Register of Graphical
   // Items is allowed; checkHatchStyle warns about those not drawn)
   {
@@ -309,7 +360,7 @@ const TABLE: readonly NodeSpec[] = [
       entries('coordIndex'),
       f('creaseAngle', 'SFFloat', 0, NON_NEGATIVE),
       entries('normalIndex'),
-      unsupported(entries('texCoordIndex')),
+      entries('texCoordIndex'),
     ],
   },
   // 13.3.5

@@ -17,3 +17,15 @@ export function urlKind(url: string): 'fragment' | 'url' | null {
   if (scheme === undefined) return 'url'; // relative, or //host/… (the page's own scheme)
   return scheme === 'http' || scheme === 'https' ? 'url' : null;
 }
+
+/**
+ * Whether an ImageTexture url is one x3d-svg reads: http(s), relative, or a
+ * data: URL of an image (png, jpeg, gif, svg+xml, webp), which the picture
+ * can carry as it is.
+ */
+export function imageUrlKind(url: string): 'url' | 'data' | null {
+  const u = url.trim();
+  if (/^data:image\/(png|jpeg|jpg|gif|svg\+xml|webp)[;,]/i.test(u)) return 'data';
+  const k = urlKind(u);
+  return k === 'url' ? 'url' : null;
+}

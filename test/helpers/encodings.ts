@@ -69,6 +69,8 @@ function jsonValue(node: string, field: string, text: string): string {
     return JSON.stringify(r.ok ? r.value : []);
   }
   const tokens = text.trim().split(/[\s,]+/).filter(Boolean);
+  // JSON numbers are decimal: an SFImage's hexadecimal pixels written as their values
+  if (type === 'SFImage') return `[${tokens.map((t) => (/^0x/i.test(t) ? String(parseInt(t, 16)) : t)).join(',')}]`;
   if (type === 'SFBool') return tokens[0] === 'true' ? 'true' : 'false';
   if (type === 'SFInt32' || type === 'SFFloat' || type === 'SFDouble' || type === 'SFTime') return tokens[0] ?? '0';
   return `[${tokens.join(',')}]`;

@@ -37,6 +37,10 @@ function valueOf(type: FieldType): fc.Arbitrary<string> {
     case 'MFInt32': return fc.array(fc.integer({ min: -1, max: 9 }), { maxLength: 8 }).map((v) => v.join(' '));
     case 'SFFloat': case 'SFDouble': case 'SFTime': return NUMBER;
     case 'MFFloat': case 'MFDouble': return fc.array(NUMBER, { maxLength: 6 }).map((v) => v.join(' '));
+    // width, height, components, then a pixel each (hexadecimal or decimal); now and then a count that is wrong
+    case 'SFImage': return fc.tuple(fc.integer({ min: 0, max: 2 }), fc.integer({ min: 0, max: 2 }), fc.integer({ min: 1, max: 4 }), fc.integer({ min: -1, max: 1 }))
+      .chain(([w, h, c, off]) => fc.array(fc.constantFrom('0xFF00FF', '0x80', '255', '0', '0xFFFFFFFF'), { minLength: Math.max(0, w * h + (off > 0 ? 0 : off)), maxLength: Math.max(0, w * h + (off > 0 ? 0 : off)) })
+        .map((px) => [w, h, c, ...px].join(' ')));
     default:
       if (n === undefined) return fc.constant('');
       if (type.startsWith('SF')) return fc.array(NUMBER, { minLength: n, maxLength: n }).map((v) => v.join(' '));

@@ -104,11 +104,11 @@ describe.each(BOTH)('parseX3D with %s', (_name, parse) => {
   });
 
   it('names a field that is read but not drawn once per node type, with how many times the file gives it', () => {
-    const ifs = '<Shape><IndexedFaceSet coordIndex="0 1 2" texCoordIndex="0 1 2"><Coordinate point="0 0 0 1 0 0 0 1 0"/></IndexedFaceSet></Shape>';
-    const s = parse(x3d(ifs + ifs + ifs + '<Group bboxDisplay="true"/>'));
+    const group = '<Transform bboxDisplay="true"><Shape><Box/></Shape></Transform>';
+    const s = parse(x3d(group + group + group + '<Group bboxDisplay="true"/>'));
     const fields = s.warnings.filter((w) => w.code === 'unsupported-field').map((w) => [w.node, w.field, w.count, w.message]);
     expect(fields).toEqual([
-      ['IndexedFaceSet', 'texCoordIndex', 3, "field 'texCoordIndex' of <IndexedFaceSet> is read but not drawn yet (3 in the file)"],
+      ['Transform', 'bboxDisplay', 3, "field 'bboxDisplay' of <Transform> is read but not drawn yet (3 in the file)"],
       ['Group', 'bboxDisplay', 1, "field 'bboxDisplay' of <Group> is read but not drawn yet"],
     ]);
   });

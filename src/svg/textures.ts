@@ -1,0 +1,92 @@
+/**
+ * Texture images in SVG: each image is defined once as a <pattern> of one
+ * tile in texture coordinates (s to the right, t up, the image's top row
+ * at t = 1), and each image-filled polygon has a <pattern> of its own that
+ * takes the tile by href and adds its affine map to the screen as its
+ * patternTransform. A pattern repeats its tile, as repeatS and repeatT
+ * TRUE ask (18.2.3). A texture that clamps has a second tile, for the
+ * polygons whose coordinates run past 0 or 1 on a clamped axis: the image,
+ * and each edge's outermost pixels stretched out to CLAMP_REACH (a nested
+ * <svg> whose viewBox is a sliver at the image's edge), so a coordinate
+ * past the edge takes the edge's colour.
+ */
+
+import type { Frame, FrameTexture } from '../pipeline/frame.js';
+import { BLEND_ADD, BLEND_MULTIPLY } from '../pipeline/frame.js';
+import { escapeXml, formatNumber } from './format.js';
+
+/** How far past the image a clamped tile reaches, in texture units. */
+const CLAMP_REACH = 64;
+/** The sliver of the image an edge is stretched from (a pixel of an image up to 10,000 pixels across). */
+const SLIVER = 1e-4;
+
+export interface TilePart {
+  /** Where on the tile, in image coordinates (x = s, y = 1 − t). */
+  readonly x: number;
+  readonly y: number;
+  readonly width: number;
+  readonly height: number;
+  /** The part of the image shown there (x y width height of the unit image), or null for all of it. */
+  readonly view: readonly [number, number, number, number] | null;
+}
+
+export interface Tile {
+  /** The tile's extent in image coordinates. */
+  readonly x: number;
+  readonly y: number;
+  readonly width: number;
+  readonly height: number;
+  readonly parts: readonly TilePart[];
+}
+
+/** The tile of a texture: `clamped` for the variant polygons past its edges use. */
+export function textureTile(t: FrameTexture, clamped: boolean): Tile {
+  const cs = clamped && !t.repeatS, ct = clamped && !t.repeatT;
+  const xs = cs ? [-CLAMP_REACH, 0, 1] : [0], ys = ct ? [-CLAMP_REACH, 0, 1] : [0];
+  const span = (v: number, clamp: boolean): [number, number, number] => (!clamp || v === 0 ? [v, 1, v === 0 ? 0 : 0]
+    : v < 0 ? [v, CLAMP_REACH, 0] : [1, CLAMP_REACH, 1 - SLIVER]);
+  const parts: TilePart[] = [];
+  for (const x of xs) {
+    for (const y of ys) {
+      const [px, pw, vx] = span(x, cs), [py, ph, vy] = span(y, ct);
+      const whole = x === 0 && y === 0;
+      parts.push({
+        x: px, y: py, width: pw, height: ph,
+        view: whole ? null : [x === 0 ? 0 : vx, y === 0 ? 0 : vy, x === 0 ? 1 : SLIVER, y === 0 ? 1 : SLIVER],
+      });
+    }
+  }
+  return {
+    x: cs ? -CLAMP_REACH : 0, y: ct ? -CLAMP_REACH : 0, width: cs ? 2 * CLAMP_REACH + 1 : 1, height: ct ? 2 * CLAMP_REACH + 1 : 1, parts,
+  };
+}
+
+/** The id of texture k's tile (variant 0 or 1: clamped), under the writer's prefix. */
+export const tileId = (prefix: string, variant: number): string => `${prefix}t${variant}`;
+
+/** The tile pattern of frame texture variant `v` (2 × image id + clamped) as SVG text. */
+export function tilePatternText(id: string, t: FrameTexture, clamped: boolean): string {
+  const tile = textureTile(t, clamped), href = escapeXml(t.href ?? '');
+  const parts = tile.parts.map((p) => {
+    const image = `<image href="${href}" width="1" height="1" preserveAspectRatio="none"/>`;
+    if (!p.view) return image;
+    return `<svg x="${p.x}" y="${p.y}" width="${p.width}" height="${p.height}" viewBox="${p.view.join(' ')}" preserveAspectRatio="none" overflow="hidden">${image}</svg>`;
+  });
+  // the tile in texture coordinates: t up, so the image is turned over about t = ½
+  return `<pattern id="${id}" patternUnits="userSpaceOnUse" x="${tile.x}" y="${1 - tile.y - tile.height}" width="${tile.width}" height="${tile.height}">`
+    + `<g transform="matrix(1 0 0 -1 0 1)">${parts.join('')}</g></pattern>`;
+}
+
+/** Polygon p's patternTransform: the affine map from texture coordinates to the screen. */
+export function affineText(frame: Frame, p: number, digits: number): string {
+  const a = frame.affine, o = p * 6;
+  // the map's scale is pixels per texture unit: keep digits enough for a repeat far across the picture
+  const d = digits + 3;
+  return `matrix(${formatNumber(a[o]!, d)} ${formatNumber(a[o + 1]!, d)} ${formatNumber(a[o + 2]!, d)} ${formatNumber(a[o + 3]!, d)} ${
+    formatNumber(a[o + 4]!, digits)} ${formatNumber(a[o + 5]!, digits)})`;
+}
+
+/** The CSS a polygon painted with blend mode `mode` needs ('' for none). */
+export function blendStyle(mode: number): string {
+  return mode === BLEND_MULTIPLY ? 'mix-blend-mode:multiply' : mode === BLEND_ADD ? 'mix-blend-mode:plus-lighter' : '';
+}
