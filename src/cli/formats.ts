@@ -84,7 +84,10 @@ export async function pngEncoder(scale: number): Promise<(svg: string) => Uint8A
   // The renderer draws Text as paths; its <text> labels are transparent,
   // for searching only, so no system font is needed (loading them is slow).
   const options = { fitTo: { mode: 'zoom', value: scale }, font: { loadSystemFonts: false }, logLevel: 'off' };
-  return (svg) => new Uint8Array(new Resvg(svg, options).render().asPng());
+  // resvg composites mix-blend-mode but not plus-lighter (CSS Compositing level 2), which it would
+  // paint as normal: the emissive and specular terms over a textured face (faces/texture.ts) are
+  // added by `screen` instead, a + b − ab, off from the sum by the product of the two
+  return (svg) => new Uint8Array(new Resvg(svg.replaceAll('mix-blend-mode:plus-lighter', 'mix-blend-mode:screen'), options).render().asPng());
 }
 
 /**

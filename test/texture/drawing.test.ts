@@ -6,7 +6,7 @@
 import { mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { encode } from 'fast-png';
+import { PNG } from 'pngjs';
 import { JSDOM } from 'jsdom';
 import { describe, expect, it } from 'vitest';
 import { main } from '../../src/cli/main.js';
@@ -141,7 +141,9 @@ describe('the writers', () => {
 
 describe('the command', () => {
   const dir = mkdtempSync(join(tmpdir(), 'x3d-svg-textures-'));
-  const png = encode({ width: 2, height: 2, data: new Uint8Array([255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 0]), channels: 3, depth: 8 });
+  const four = new PNG({ width: 2, height: 2 });
+  four.data.set([255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255]);
+  const png = PNG.sync.write(four);
   writeFileSync(join(dir, 'four.png'), png);
   writeFileSync(join(dir, 'notes.txt'), 'not an image');
   const file = join(dir, 'scene.x3d');
@@ -173,5 +175,16 @@ describe('the command', () => {
     expect(r.code).toBe(0);
     expect(r.err).toMatch(/bad\.x3d: <ImageTexture> at line \d+, column \d+: missing\.png: cannot read \(ENOENT\); notes\.txt is not a PNG, JPEG, GIF, WebP or SVG image; its shapes are drawn untextured/);
     expect(r.out).not.toContain('<image');
+  });
+});
+
+describe("a PixelTexture's PNG", () => {
+  it('holds its pixels, the bottom row first in the file turned to the top row of the image', () => {
+    const svg = renderToString(scene(`<PixelTexture image="2 2 4 0xFF000080 0x00FF00FF 0x0000FFFF 0xFFFFFF00"/>`));
+    const url = /<image href="data:image\/png;base64,([^"]+)"/.exec(svg)![1]!;
+    const img = PNG.sync.read(Buffer.from(url, 'base64'));
+    expect([img.width, img.height]).toEqual([2, 2]);
+    // PNG rows from the top: the file's second row (blue, clear white) first
+    expect(Array.from(img.data)).toEqual([0, 0, 255, 255, 255, 255, 255, 0, 255, 0, 0, 128, 0, 255, 0, 255]);
   });
 });
