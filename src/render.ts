@@ -61,6 +61,7 @@ import { highlightTurn } from './shade/probe.js';
 import { Refinements } from './shade/refined.js';
 import { DraftMeshes } from './tessellate/simplify.js';
 import { layerRuns } from './faces/texture.js';
+import { Panorama } from './backdrop/panorama.js';
 
 /** What a Text draws while its face is not read yet. */
 const EMPTY_TEXT = new MeshBuilder().build({ convex: false });
@@ -100,6 +101,7 @@ export class Renderer {
   private bases: (Mesh | null)[] = [];
   private readonly refined = new Refinements();
   private readonly runScratch = { order: new Uint32Array(0) };
+  private readonly panorama = new Panorama();
   /** Meshes read from files, simplified for draft frames (tessellate/simplify.ts). */
   private readonly drafts = new DraftMeshes((base, m) => this.prepareDraft(base, m));
   /** This frame's largest screen error, in pixels, of a mesh drawn simplified. */
@@ -206,6 +208,8 @@ export class Renderer {
     const bg = scene.background;
     if (bg && this.options.backdrop) {
       frame.stats.backdrop = this.sky.draw(frame, view, bg.node, scene.worldOf(this.skyWorld, bg.parent), this.options.shadingTolerance / 255);
+      // and its panorama's images, in front of them
+      frame.stats.backdrop += this.panorama.draw(frame, view, scene.panorama(), this.skyWorld, this.options.textureTolerance);
     }
     // 5–6. order and faces, into the frame
     if (this.exact) this.drawExact(this.exact);

@@ -35,8 +35,7 @@ export function placeImages(state: SceneState, p: ImagePlacement): string[] {
     const why: string[] = [];
     const href = firstReadable(image, p, why);
     if (href === null) {
-      const n = image.node;
-      warnings.push(`<ImageTexture> at line ${n.line}, column ${n.column}: ${why.join('; ') || 'it has no url'}; its shapes are drawn untextured`);
+      warnings.push(`${image.label}: ${why.join('; ') || 'it has no url'}; its shapes are drawn untextured`);
       state.textureFailed(image);
       continue;
     }

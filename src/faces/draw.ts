@@ -680,5 +680,5 @@ function emitFace(
 function overTexture(c: FacePass): void {
   const added = c.tex.overlay;
   lightOver(c.frame, c.tex.first, added);
-  if (added) addOver(c.frame, c.overlayColor);
+  if (added) addOver(c.frame, c.tex.first, c.overlayColor);
 }

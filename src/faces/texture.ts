@@ -42,6 +42,7 @@ import type { Mesh } from '../geometry/mesh.js';
 import type { Frame } from '../pipeline/frame.js';
 import { BLEND_ADD, BLEND_LAYER, BLEND_MULTIPLY, BLEND_NORMAL } from '../pipeline/frame.js';
 import type { ShapeInstance } from '../scene/state.js';
+import type { TextureImage } from '../scene/texture.js';
 
 /** How far the affine map of a piece may be from the projective one, in pixels. */
 export const TEXTURE_TOLERANCE_PX = 0.5;
@@ -54,6 +55,7 @@ const MAX_DEPTH = 6;
 const MAX_STRIPS = 512;
 /** How far past 0 or 1 a clamped coordinate may run and still be drawn from the plain tile (the seam overlap's reach). */
 const CLAMP_SLACK = 0.01;
+const IDENTITY = new Float64Array([1, 0, 0, 1, 0, 0]);
 /** Grey of the pieces' colour (Frame.color) when the image's mean is not known. */
 const UNKNOWN_MEAN = 0x808080;
 
@@ -63,8 +65,9 @@ export class TextureFaces {
   image = -1;
   /** Pieces are cut until within this many pixels (RenderOptions.textureTolerance). */
   tolerance = TEXTURE_TOLERANCE_PX;
-  private mesh: Mesh | null = null;
-  private shape: ShapeInstance | null = null;
+  private frames: Float64Array | null = null;
+  private shapeId = -1;
+  private added = false;
   private mean = UNKNOWN_MEAN;
   private clampS = false;
   private clampT = false;
@@ -82,16 +85,27 @@ export class TextureFaces {
   /** Starts a shape: textured when it has an image and its mesh texture frames. `matrix` maps its object space to clip X Y W. */
   begin(s: ShapeInstance, mesh: Mesh, matrix: mat4.Mat4): void {
     const img = s.texture.image;
-    this.image = img && mesh.texFrames && s.fill.filled ? img.id : -1;
-    if (this.image < 0) return;
-    this.mesh = mesh;
-    this.shape = s;
-    this.mean = img!.mean >= 0 ? img!.mean : UNKNOWN_MEAN;
-    this.clampS = !img!.repeatS;
-    this.clampT = !img!.repeatT;
+    this.image = -1;
+    if (img && mesh.texFrames && s.fill.filled) this.beginImage(img, mesh.texFrames, matrix, s.id, s.texture.matrix, s.texture.overlay !== null);
+  }
+
+  /**
+   * Starts drawing `image` over faces whose texture frames are `frames`
+   * (Mesh.texFrames), through `matrix` to clip X Y W, as shape `shape`'s
+   * pieces; `transform` is the texture transform (ResolvedTexture.matrix),
+   * `overlay` whether emissive and specular terms are added over them.
+   */
+  beginImage(image: TextureImage, frames: Float64Array, matrix: mat4.ReadonlyMat4, shape: number, transform: Float64Array = IDENTITY, overlay = false): void {
+    const a = transform, det = a[0]! * a[3]! - a[1]! * a[2]!, b = this.back;
+    if (!(Math.abs(det) > 1e-300)) { this.image = -1; return; }
+    this.image = image.id;
+    this.frames = frames;
+    this.shapeId = shape;
+    this.added = overlay;
+    this.mean = image.mean >= 0 ? image.mean : UNKNOWN_MEAN;
+    this.clampS = !image.repeatS;
+    this.clampT = !image.repeatT;
     this.m.set(matrix);
-    const a = s.texture.matrix, det = a[0]! * a[3]! - a[1]! * a[2]!, b = this.back;
-    if (Math.abs(det) < 1e-300) { this.image = -1; return; }
     b[0] = a[3]! / det; b[1] = -a[1]! / det; b[2] = -a[2]! / det; b[3] = a[0]! / det;
     b[4] = -(b[0]! * a[4]! + b[2]! * a[5]!);
     b[5] = -(b[1]! * a[4]! + b[3]! * a[5]!);
@@ -99,7 +113,7 @@ export class TextureFaces {
 
   end(): void {
     this.image = -1;
-    this.mesh = this.shape = null;
+    this.frames = null;
   }
 
   /**
@@ -108,8 +122,9 @@ export class TextureFaces {
    * them, each closed as a polygon of its own; the polygon's vertices are
    * then written again, for the caller to close. Returns false (writing
    * nothing) when the face's texture frame is degenerate or seen edge on.
+   * The pieces carry face number `face` (default f).
    */
-  under(frame: Frame, f: number, alpha: number, depth: number): boolean {
+  under(frame: Frame, f: number, alpha: number, depth: number, face = f): boolean {
     if (!this.homography(f)) return false;
     const n = frame.pending, a = frame.start[frame.count]!, xy = frame.xy;
     if (n < 3) return false;
@@ -149,7 +164,7 @@ export class TextureFaces {
         const g = this.fit, e0 = g[0]!, e1 = g[1]!, e2 = g[2]!, e3 = g[3]!, e4 = g[4]!, e5 = g[5]!;
         const wide = this.band(v, m, from - d, to, sign, this.piece);
         if (wide >= 3) {
-          this.emit(frame, this.piece, wide, alpha, depth, f, e0, e1, e2, e3, e4, e5);
+          this.emit(frame, this.piece, wide, alpha, depth, face, e0, e1, e2, e3, e4, e5);
           made++;
         }
       }
@@ -166,7 +181,7 @@ export class TextureFaces {
 
   /** The overlay colour of face f is drawn by the caller: whether the shape has one. */
   get overlay(): boolean {
-    return this.image >= 0 && this.shape!.texture.overlay !== null;
+    return this.image >= 0 && this.added;
   }
 
   /** The polygon's part within the picture (a pixel beyond each edge), x y s t q each, into this.view; returns its corners. */
@@ -208,7 +223,7 @@ export class TextureFaces {
 
   /** H for face f (through the texture transform's inverse) and its inverse; false when degenerate. */
   private homography(f: number): boolean {
-    const fr = this.mesh!.texFrames!, o = f * 9, m = this.m, b = this.back, h = this.h;
+    const fr = this.frames!, o = f * 9, m = this.m, b = this.back, h = this.h;
     if (!(fr[o] === fr[o])) return false;
     // P(s', t') = O + S·s + T·t with (s, t) = back(s', t'): O' = O + e·S + f·T, S' = a·S + b·T, T' = c·S + d·T
     for (let r = 0; r < 3; r++) {
@@ -358,7 +373,7 @@ export class TextureFaces {
     a: number, b: number, c: number, d: number, e: number, g: number): void {
     frame.reserve(m);
     for (let i = 0; i < m; i++) frame.vertex(p[i * 5]!, p[i * 5 + 1]!);
-    frame.polygon(this.mean, alpha, depth, this.shape!.id, f);
+    frame.polygon(this.mean, alpha, depth, this.shapeId, f);
     // a piece whose coordinates run past the image on an axis that clamps takes the clamped tile (svg/textures.ts)
     let past = false;
     for (let i = 0; i < m && !past; i++) {
@@ -443,15 +458,36 @@ function invert3(out: Float64Array, m: Float64Array): boolean {
 export function lightOver(frame: Frame, first: number, added: boolean): void {
   const p = frame.count - 1;
   const white = frame.paint[p] === 1 ? frame.stops[p * 2] === 0xffffff && frame.stops[p * 2 + 1] === 0xffffff : frame.color[p] === 0xffffff;
+  // the pieces' own colour (Frame.color, what the regions and pen-and-ink styles fill and tone with):
+  // the image's mean colour times the light
+  const light = frame.color[p]!;
+  for (let q = first; q < p; q++) if (frame.paint[q] === 3) frame.color[q] = multiplied(frame.color[q]!, light);
   if (white && !added) { frame.dropLast(); return; }
   frame.blendLast(BLEND_MULTIPLY);
   for (let q = first; q < p; q++) if (frame.paint[q] === 3) frame.blend[q] = added ? BLEND_ADD : BLEND_MULTIPLY;
 }
 
-/** Closes a copy of the face's outline in colour c (its emissive and specular terms, black for none), added over it. */
-export function addOver(frame: Frame, c: number): void {
+/**
+ * Closes a copy of the face's outline in colour c (its emissive and
+ * specular terms, black for none), added over it; the pieces first … (see
+ * lightOver) take it into their own colour.
+ */
+export function addOver(frame: Frame, first: number, c: number): void {
+  for (let q = first; q < frame.count; q++) if (frame.paint[q] === 3) frame.color[q] = added(frame.color[q]!, c);
   frame.copyLast(c);
   frame.blendLast(BLEND_ADD);
+}
+
+/** 0xRRGGBB times 0xRRGGBB, channel by channel; and their sum, clamped. */
+function multiplied(a: number, b: number): number {
+  let out = 0;
+  for (let k = 16; k >= 0; k -= 8) out |= Math.round((((a >>> k) & 0xff) * ((b >>> k) & 0xff)) / 255) << k;
+  return out;
+}
+function added(a: number, b: number): number {
+  let out = 0;
+  for (let k = 16; k >= 0; k -= 8) out |= Math.min(255, ((a >>> k) & 0xff) + ((b >>> k) & 0xff)) << k;
+  return out;
 }
 
 /**

@@ -117,6 +117,9 @@ export class RegionMap {
       if (options.include && !options.include(shape)) continue;
       const filled = options.filled?.(shape) ?? true;
       if (frame.paint[p] === 2 && filled) continue;
+      // a textured face is its image's pieces, in its mean colour times the light (faces/texture.ts): the light and
+      // added terms drawn over them in the shaded style are not regions of their own
+      if (frame.blend[p] !== 0 && frame.paint[p] !== 3) continue;
       const opaque = filled && frame.alpha[p]! >= 1;
       let path: Path64 = [];
       let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;

@@ -30,104 +30,35 @@ import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
 import type {
-  AnchorNode, BackgroundNode, StrokeGeometryNode, TextNode, BillboardNode, ChildNode, InlineNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, ShapeNode, TransformNode,
-  ViewpointNode, X3DNode, X3DScene,
+  BackgroundNode, StrokeGeometryNode, TextNode, BillboardNode, ChildNode, InlineNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, ShapeNode, TransformNode,
+  X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
 import { declaredSegments, isStrokeGeometry } from '../x3d/strokes.js';
 import { declaredTextPolygons } from '../x3d/text-check.js';
 import { InlineCycleError } from '../x3d/inlines.js';
 import { backgroundCss, resolveFill, resolveLine, resolveMaterial, type ResolvedFill, type ResolvedLine, type ResolvedMaterial } from './appearance.js';
-import { UNIT_RADIUS, kindOf, pointGeometry, pointsBounds, pointsOf, sizeScale, sphereAround, type PrimitiveKind } from './bounds.js';
+import { UNIT_RADIUS, kindOf, pointGeometry, pointsBounds, pointsOf, sizeScale, sphereAround } from './bounds.js';
+import type { BoxInstance, ShapeInstance, ViewpointInstance } from './instances.js';
 import { relist, type LightInstance } from './lights.js';
 import { NO_GATES, innermostAnchor, lodLevel, open, type Gate, type LodInstance } from './gates.js';
 import { billboardTurn } from './billboard.js';
 import { localMatrix, sameMatrix, type LocalMatrix } from './transform.js';
-import { TextureImages, emptyTexture, resolveTexture, texturedMaterial, type ResolvedTexture, type TextureImage } from './texture.js';
+import { TextureImages, emptyTexture, panoramaImages, resolveTexture, texturedMaterial, type ResolvedTexture, type TextureImage } from './texture.js';
 
 export type { PrimitiveKind } from './bounds.js';
+export type { BoxInstance, ShapeInstance, ViewpointInstance } from './instances.js';
 export type { LightInstance } from './lights.js';
 export { MAX_SHAPE_LIGHTS } from './lights.js';
 
-export interface ShapeInstance {
-  readonly id: number;
-  readonly shape: ShapeNode;
-  readonly geometry: GeometryNode;
-  readonly kind: PrimitiveKind;
-  /** The Transform instance the shape sits in (see SceneState.transformNodes), or −1 for none. */
-  readonly parent: number;
-  /** World matrix times the primitive's size: maps the unit mesh to world space. */
-  readonly object: mat4.Mat4;
-  readonly inverse: mat4.Mat4;
-  readonly normal: mat4.Mat4;
-  /** False for zero scale or zero size: not displayed (10.4.4). */
-  drawable: boolean;
-  /** World bounding sphere x y z r. */
-  readonly bounds: Float64Array;
-  /** Largest world radius of the round cross-section (for tessellation detail); 0 for a box. */
-  roundRadius: number;
-  readonly material: ResolvedMaterial;
-  readonly fill: ResolvedFill;
-  readonly line: ResolvedLine;
-  /** Its texture (scene/texture.ts): image null when untextured. */
-  readonly texture: ResolvedTexture;
-  /** Indices into SceneState.lights that light this shape. */
-  lights: number[];
-  /**
-   * Mesh geometry: its points in object space (x y z each), whose convex
-   * hull holds the mesh — what visibility/support.ts needs of it — and their
-   * bounding sphere x y z r; null for a primitive.
-   */
-  hull: Float64Array | null;
-  readonly hullBounds: Float64Array;
-  /** Bumped whenever the geometry node's fields may have changed (renderers rebuild their mesh). */
-  geometryVersion: number;
-  /** Bumped when the shape moved, changed size or geometry, or stopped (or started) being drawn. */
-  placementVersion: number;
-  /** The grouping nodes on its path that may hide it (see Gate). */
-  readonly gates: readonly Gate[];
-  /**
-   * Under a Billboard: it turns with the viewer, so visibility places it
-   * anew each frame instead of building it into the static order.
-   */
-  readonly moving: boolean;
-  /**
-   * The innermost grouping node on its path that gives a bounding box
-   * (bboxSize not −1 −1 −1), as an index into SceneState.boxes, or −1:
-   * what that box leaves out of view, this shape is out of view too.
-   */
-  readonly box: number;
-  /** The innermost Anchor on its path: the shape is a link (scene/links.ts), or null. */
-  readonly anchor: AnchorNode | null;
-}
-
 const isLight = (n: ChildNode): n is LightNode =>
   n.nodeType === 'DirectionalLight' || n.nodeType === 'PointLight' || n.nodeType === 'SpotLight';
-
-export interface ViewpointInstance {
-  readonly node: ViewpointNode;
-  /** The Transform instance it sits in, or −1. */
-  readonly parent: number;
-  /** The Viewpoint's parent coordinate system. */
-  readonly world: mat4.Mat4;
-  /** In an inlined file: listed after the scene's own, and never bound first. */
-  readonly inlined: boolean;
-}
 
 const _m = mat4.create();
 const _s = mat4.create();
 const _old = mat4.create();
 const _eye = new Float64Array(3);
 const _up = new Float64Array(3);
-
-/** A grouping node's bounding box, given in the file (10.2.2), for culling what it holds. */
-export interface BoxInstance {
-  readonly node: { readonly bboxCenter: readonly number[]; readonly bboxSize: readonly number[] };
-  /** The Transform instance whose coordinates the box is in, or −1. */
-  readonly parent: number;
-  /** World bounding sphere of the box: x y z r. */
-  readonly sphere: Float64Array;
-}
 
 /** What one Shape node resolves to, shared by all its instances. */
 interface ResolvedLook {
@@ -242,6 +173,7 @@ export class SceneState {
     this.title = this.worldTitle || scene.meta['title'] || '';
     this.worldInfo = this.info ?? [];
     this.refresh(true);
+    this.panorama(); // its images among the textures from the start, for whoever reads them
   }
 
   private walk(nodes: readonly ChildNode[], parent: number, scope: readonly number[], depth: number, gates: readonly Gate[]): void {
@@ -547,24 +479,22 @@ export class SceneState {
     return false;
   }
 
-  /**
-   * A texture image could not be read (none of its urls loads): the shapes
-   * that use it are drawn untextured from the next update.
-   */
+  /** A texture image none of whose urls loads: what uses it is drawn untextured from the next update. */
   textureFailed(image: TextureImage): void {
-    if (image.failed) return;
-    image.failed = true;
+    this.textureRead(image, image.components, image.mean, true);
+  }
+
+  /** A texture image's pixels were read (its components and mean colour are known), or it failed to load. */
+  textureRead(image: TextureImage, components: number, mean: number, failed = image.failed): void {
+    if (image.components === components && image.mean === mean && image.failed === failed) return;
+    Object.assign(image, { components, mean, failed });
     this.changed.add(image.node);
     this.version++;
   }
 
-  /** A texture image's pixels have been read: its components and mean colour are known. */
-  textureRead(image: TextureImage, components: number, mean: number): void {
-    if (image.components === components && image.mean === mean) return;
-    image.components = components;
-    image.mean = mean;
-    this.changed.add(image.node);
-    this.version++;
+  /** The bound Background's six panorama images (nulls: none), registered with the scene's textures. */
+  panorama(): readonly (TextureImage | null)[] {
+    return this.background ? panoramaImages(this.images, this.background.node) : [];
   }
 
   /** A face Text is drawn with has been read (text/fonts.ts): each Text's bounds and place in the order are made again from its extent. */

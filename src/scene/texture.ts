@@ -14,7 +14,7 @@
  */
 
 import { MAX_PIXEL_TEXTURE } from '../x3d/nodes.js';
-import type { PixelTextureNode, ShapeNode, TextureNode } from '../x3d/graph.js';
+import type { BackgroundNode, ImageTextureNode, PixelTextureNode, ShapeNode, TextureNode } from '../x3d/graph.js';
 import { imageUrlKind } from '../x3d/urls.js';
 import type { ResolvedMaterial } from './appearance.js';
 import { pngDataUrl } from './png.js';
@@ -24,6 +24,8 @@ export interface TextureImage {
   /** Its number in SceneState.textures (writers define it once under this number). */
   readonly id: number;
   readonly node: TextureNode;
+  /** What messages name it by: `<ImageTexture> at line 3, column 5`, or a Background's side. */
+  readonly label: string;
   /** The urls to try, in order, as written (ImageTexture), or the PixelTexture's data URL. */
   readonly urls: readonly string[];
   /** The file the urls are relative to (an Inline's, absolute), or null for the scene's own. */
@@ -66,12 +68,12 @@ export class TextureImages {
   readonly list: TextureImage[] = [];
   private readonly byNode = new Map<TextureNode, TextureImage>();
 
-  of(node: TextureNode, base: string | null): TextureImage {
+  of(node: TextureNode, base: string | null, label = `<${node.nodeType}> at line ${node.line}, column ${node.column}`): TextureImage {
     let image = this.byNode.get(node);
     if (!image) {
       const urls = node.nodeType === 'ImageTexture' ? node.url.map((u) => u.trim()).filter((u) => imageUrlKind(u) !== null) : pixelUrls(node);
       image = {
-        id: this.list.length, node, urls, base, href: urls[0] ?? null, repeatS: node.repeatS, repeatT: node.repeatT,
+        id: this.list.length, node, label, urls, base, href: urls[0] ?? null, repeatS: node.repeatS, repeatT: node.repeatT,
         components: node.nodeType === 'PixelTexture' ? (node.image[2] ?? 0) : 0,
         mean: node.nodeType === 'PixelTexture' ? pixelMean(node) : -1, failed: urls.length === 0,
       };
@@ -82,6 +84,33 @@ export class TextureImages {
     return image;
   }
 }
+
+/** The sides of a Background's panorama in the order backdrop/panorama.ts draws them. */
+export const PANORAMA_SIDES = ['frontUrl', 'backUrl', 'leftUrl', 'rightUrl', 'topUrl', 'bottomUrl'] as const;
+
+/**
+ * A Background's six panorama images (24.4.1), each one of the scene's
+ * texture images (so the page and the command read them as they read any
+ * ImageTexture's), clamped at its edges; null for a side without one.
+ * Made once per url list a side is given.
+ */
+export function panoramaImages(images: TextureImages, b: BackgroundNode): (TextureImage | null)[] {
+  let sides = panoramas.get(b);
+  if (!sides) panoramas.set(b, (sides = PANORAMA_SIDES.map(() => null)));
+  return PANORAMA_SIDES.map((side, k) => {
+    const urls = b[side];
+    if (urls.length === 0) return null;
+    let node = sides[k]!;
+    if (!node || node.url !== urls) {
+      node = { nodeType: 'ImageTexture', url: urls, repeatS: false, repeatT: false, line: b.line, column: b.column } as ImageTextureNode;
+      sides[k] = node;
+    }
+    const image = images.of(node, null, `<Background> at line ${b.line}, column ${b.column}: its ${side}`);
+    return image.failed || image.href === null ? null : image;
+  });
+}
+
+const panoramas = new WeakMap<BackgroundNode, (ImageTextureNode | null)[]>();
 
 function absolute(url: string, base: string): string {
   try {

@@ -52,8 +52,7 @@ export function loadImages(state: SceneState, base: string, host: ImageHost): vo
       if (!host.current(state)) return;
       if (k >= urls.length) {
         state.textureFailed(image);
-        const n = image.node;
-        host.report(new Error(`<${n.nodeType}> at line ${n.line}, column ${n.column}: `
+        host.report(new Error(`${image.label}: `
           + `${urls.length > 1 ? `none of its ${urls.length} urls` : `'${shortUrl(urls[0]!)}'`} could be read as an image; its shapes are drawn untextured`));
         host.redraw();
         return;

@@ -450,13 +450,13 @@ const TABLE: readonly NodeSpec[] = [
       f('visibilityLimit', 'SFFloat', 0, NON_NEGATIVE),
     ],
   },
-  // 24.2.1 (x3d-svg draws one colour: its sky's first; checkBackground names what it does not draw)
+  // 24.4.1: the sky and ground bands (backdrop/sky.ts) and the panorama's six images (backdrop/panorama.ts)
   {
     name: 'Background', kind: 'child', containerField: 'children', check: checkBackgroundNode, fields: [
       metadata, f('skyColor', 'MFColor', [0, 0, 0], UNIT), f('skyAngle', 'MFFloat', [], { min: 0, max: 3.1416 }),
       f('groundColor', 'MFColor', [], UNIT), f('groundAngle', 'MFFloat', [], GROUND_ANGLE),
       f('transparency', 'SFFloat', 0, UNIT),
-      ...['backUrl', 'bottomUrl', 'frontUrl', 'leftUrl', 'rightUrl', 'topUrl'].map((u) => unsupported(f(u, 'MFString', []))),
+      ...['backUrl', 'bottomUrl', 'frontUrl', 'leftUrl', 'rightUrl', 'topUrl'].map((u) => f(u, 'MFString', [])),
     ],
   },
   // 24.4.1 (fogType: LINEAR or EXPONENTIAL; another value is read as LINEAR, with a warning)
