@@ -27,13 +27,31 @@ describe('Background', () => {
     expect(rect(draw('<Background skyColor="0.2 0.4 1"/>', { background: null }))).toBeNull();
   });
 
-  it('names what it does not draw yet: images; its bands are drawn over its first sky colour', () => {
-    const scene = parseXml(x3d('<Background skyColor="0 0 1 1 1 1" skyAngle="1.2" groundColor="0 1 0" frontUrl=\'"front.png"\'/>'));
-    expect(scene.warnings.map((w) => [w.code, w.field])).toEqual([['unsupported-field', 'frontUrl']]);
-    const out = renderSvg(scene, { width: 32, height: 32 });
+  it('draws its bands over its first sky colour, and its panorama over them, each image the right way up from inside', () => {
+    const scene = parseXml(x3d(`<Viewpoint position="0 0 0" fieldOfView="1.5"/><Background skyColor="0 0 1 1 1 1" skyAngle="1.2" groundColor="0 1 0"
+      frontUrl='"front.png"' topUrl='"top.png"'/>`));
+    expect(scene.warnings).toEqual([]);
+    const out = renderSvg(scene, { width: 64, height: 64 });
     expect(rect(out.svg)).toBe('#0000ff');
-    // the lower half green ground, the upper half in sky bands
-    expect(out.stats.backdrop).toBeGreaterThan(2);
     expect(out.svg).toContain('fill="#00ff00"');
+    // the front image fills the view (90° of it at 86°), as one piece seen head on, after the bands
+    expect(out.svg.match(/<image href="front\.png"/g)).toHaveLength(1);
+    expect(out.svg).not.toContain('top.png"');
+    const piece = /<pattern id="[^"]+" href="#[^"]+" patternTransform="matrix\(([^)]+)\)"\/>/.exec(out.svg)!;
+    const [a, b, c, d, e, f] = piece[1]!.split(' ').map(Number);
+    // s runs to the right and t up: (0, 0) at the lower left, beyond the picture's corner (the cube's face is wider than the view)
+    expect(a).toBeGreaterThan(0); expect(d).toBeLessThan(0); expect(Math.abs(b!) + Math.abs(c!)).toBeLessThan(1e-6);
+    expect(e).toBeLessThan(0); expect(f).toBeGreaterThan(64);
+    const body = out.svg.slice(out.svg.indexOf('</defs>'));
+    expect(body.indexOf('fill="#00ff00"')).toBeLessThan(body.indexOf('fill="url(#'));
+  });
+
+  it('turns its panorama with the Transforms around it, not with the viewer', () => {
+    const at = (extra: string): string => renderSvg(parseXml(x3d(`<Viewpoint position="5 3 2" fieldOfView="1.5" orientation="0 1 0 1.5708"/>
+      <Transform rotation="0 1 0 ${extra}"><Background frontUrl='"front.png"' leftUrl='"left.png"'/></Transform>`)), { width: 64, height: 64 }).svg;
+    // looking along −X: the left image ahead; the Background turned a quarter about +Y brings the front image there
+    expect(at('0')).toContain('href="left.png"');
+    expect(at('0')).not.toContain('href="front.png"');
+    expect(at('1.5708')).toContain('href="front.png"');
   });
 });
