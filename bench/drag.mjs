@@ -65,7 +65,7 @@ export async function dragInPage([text, options, duration]) {
       maxLevel = Math.max(maxLevel, v.quality);
       maxError = Math.max(maxError, v.stats.simplifiedPx ?? 0);
     }
-    const draftDrawn = v.stats.drawn;
+    const draftDrawn = v.stats.drawn, draftElements = v.stats.elements;
     fire('pointerup', x);
     // until a full-quality frame is on screen; it shows the same camera as the last draft frame
     const up = performance.now();
@@ -82,6 +82,7 @@ export async function dragInPage([text, options, duration]) {
     const frameMs = 1000 / 60;
     return {
       fps: 1000 / mean, p95: sorted[Math.floor(sorted.length * 0.95)] ?? length, maxLevel, maxError, draftDrawn, fullDrawn: v.stats.drawn, settle, refined,
+      draftElements, fullElements: v.stats.elements,
       // from the oldest camera change a picture shows to the picture written, plus the paint that shows it (one display frame)
       latency: (lat[Math.floor(lat.length / 2)] ?? length) + frameMs, latencyP95: (lat[Math.floor(lat.length * 0.95)] ?? length) + frameMs,
       inWorker: v.inWorker,

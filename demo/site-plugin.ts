@@ -209,6 +209,13 @@ export function sitePlugin(root: string): Plugin {
           this.emitFile({ type: 'asset', fileName: `scenes/parts/${file}`, source: readFileSync(join(parts, file)) });
         }
       }
+      // the images the scenes' textures name
+      const images = join(scenesDir, 'images');
+      if (existsSync(images)) {
+        for (const file of readdirSync(images).filter((f) => /\.(png|jpe?g|gif|svg|webp)$/i.test(f))) {
+          this.emitFile({ type: 'asset', fileName: `scenes/images/${file}`, source: readFileSync(join(images, file)) });
+        }
+      }
       for (const e of styleExports(scenesDir)) this.emitFile({ type: 'asset', fileName: e.name, source: e.svg });
     },
   };

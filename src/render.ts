@@ -149,7 +149,8 @@ export class Renderer {
    * default; 3 makes the tessellation 16× coarser, with at most 32
    * segments, and meshes within max(1 px, 16 × tolerancePx), 8 px by
    * default (errors as the simplifier estimates them:
-   * tessellate/simplify.ts). The next render() recomputes.
+   * tessellate/simplify.ts). Textures are cut for perspective within 4,
+   * 16 and 64 × textureTolerance. The next render() recomputes.
    */
   setDraft(level: number): void {
     const l = Math.max(0, Math.min(DRAFT_LEVELS, Math.floor(level) || 0));
@@ -161,6 +162,9 @@ export class Renderer {
     o.maxSegments = l >= 3 ? Math.min(32, f.maxSegments) : f.maxSegments;
     this.faces.gouraud = o.shading === 'gouraud';
     this.faces.masks = f.outlineMasks && l === 0;
+    // textures within 4, 16, 64 × textureTolerance (2, 8, 32 px by default): a textured face's pieces are most of its cost
+    o.textureTolerance = f.textureTolerance * (l >= 3 ? 64 : l >= 2 ? 16 : l >= 1 ? 4 : 1);
+    this.faces.tex.tolerance = o.textureTolerance;
     this.invalidate();
   }
 

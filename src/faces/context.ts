@@ -196,6 +196,7 @@ export class FacePass {
     this.headlight = headlight;
     this.fog = fog;
     this.patches.begin();
+    this.tex.beginFrame();
   }
 
   /** The fill settings for shape s. */

@@ -50,7 +50,15 @@ export const TEXTURE_TOLERANCE_PX = 0.5;
 const OVERLAP_PX = 1;
 /** Most pieces one polygon is cut into; most cuts deep. */
 const MAX_PIECES = 4096;
+/**
+ * Most pieces cutting may add in one frame (the picture's elements grow
+ * with them): past it, a polygon is drawn in the pieces it has, each off
+ * by more than the tolerance, rather than a frame of millions of elements.
+ */
+export const MAX_FRAME_PIECES = 200_000;
 const MAX_DEPTH = 6;
+/** The thinnest band a cut makes, in pixels. */
+const MIN_BAND_PX = 0.005;
 /** Most strips one cut makes. */
 const MAX_STRIPS = 512;
 /** How far past 0 or 1 a clamped coordinate may run and still be drawn from the plain tile (the seam overlap's reach). */
@@ -144,8 +152,12 @@ export class TextureFaces {
     if (m >= 3) {
       // Pieces are bands of it between two values of q (lines of constant W), cut depth first from
       // a stack of (from, to, level); each is judged as it is.
-      const v = this.view, sign = v[4]! < 0 ? -1 : 1;
-      const d = qGradient(v, 0, m) * OVERLAP_PX;
+      const v = this.view, sign = v[4]! < 0 ? -1 : 1, grad = qGradient(v, 0, m);
+      const d = grad * OVERLAP_PX;
+      // no more pieces than the polygon has pixels, nor bands thinner than MIN_BAND_PX (a sliver, however
+      // stretched its texture, is not cut into thousands)
+      const most = Math.min(MAX_PIECES, Math.max(1, Math.ceil(area(v, m))));
+      this.thinnest = grad * MIN_BAND_PX;
       const stack = this.stack;
       let top = 0;
       stack[top++] = -Infinity; stack[top++] = Infinity; stack[top++] = 0;
@@ -154,9 +166,9 @@ export class TextureFaces {
         const k = this.band(v, m, from, to, sign, this.piece);
         if (k < 3) continue;
         const err = this.fitPiece(this.piece, 0, k);
-        if (err > this.tolerance && level < MAX_DEPTH && made + 2 <= MAX_PIECES) {
+        if (err > this.tolerance && level < MAX_DEPTH && made + 2 <= most && this.budget > 0) {
           const strips = this.cut(this.piece, k, from, to, err, level, top);
-          if (strips > 0) { top += strips * 3; continue; }
+          if (strips > 0) { top += strips * 3; this.budget -= strips - 1; continue; }
         }
         // The stack gives the bands in order of falling q, each drawn before the one beyond its lower
         // cut: it reaches OVERLAP_PX past that cut, under that band, which covers it there (so what it
@@ -178,6 +190,15 @@ export class TextureFaces {
 
   /** The frame index of the first piece of the polygon last cut (lightOver). */
   first = 0;
+  /** The thinnest band, in q (MIN_BAND_PX across). */
+  private thinnest = 0;
+  /** Pieces cutting may still add this frame (MAX_FRAME_PIECES). */
+  private budget = MAX_FRAME_PIECES;
+
+  /** A new frame: the cutting budget afresh. */
+  beginFrame(): void {
+    this.budget = MAX_FRAME_PIECES;
+  }
 
   /** The overlay colour of face f is drawn by the caller: whether the shape has one. */
   get overlay(): boolean {
@@ -331,7 +352,9 @@ export class TextureFaces {
     if (!(hi > lo * (1 + 1e-12))) return 0;
     lo = Math.max(lo, from);
     hi = Math.min(hi, to);
-    const strips = Math.max(2, Math.min(MAX_STRIPS, Number.isFinite(err) ? Math.ceil(err / this.tolerance) : 2));
+    const thickest = Math.floor((hi - lo) / this.thinnest);
+    if (thickest < 2) return 0;
+    const strips = Math.max(2, Math.min(MAX_STRIPS, thickest, Number.isFinite(err) ? Math.ceil(err / this.tolerance) : 2));
     if (this.stack.length < top + strips * 3) {
       const grown = new Float64Array((top + strips * 3) * 2);
       grown.set(this.stack);
@@ -375,13 +398,27 @@ export class TextureFaces {
     for (let i = 0; i < m; i++) frame.vertex(p[i * 5]!, p[i * 5 + 1]!);
     frame.polygon(this.mean, alpha, depth, this.shapeId, f);
     // a piece whose coordinates run past the image on an axis that clamps takes the clamped tile (svg/textures.ts)
-    let past = false;
-    for (let i = 0; i < m && !past; i++) {
+    let s0 = Infinity, t0 = Infinity, s1 = -Infinity, t1 = -Infinity;
+    for (let i = 0; i < m; i++) {
       const s = p[i * 5 + 2]!, t = p[i * 5 + 3]!;
-      past = (this.clampS && (s < -CLAMP_SLACK || s > 1 + CLAMP_SLACK)) || (this.clampT && (t < -CLAMP_SLACK || t > 1 + CLAMP_SLACK));
+      if (s < s0) s0 = s;
+      if (s > s1) s1 = s;
+      if (t < t0) t0 = t;
+      if (t > t1) t1 = t;
     }
-    frame.textureLast(this.image * 2 + (past ? 1 : 0), a, b, c, d, e, g);
+    const past = (this.clampS && (s0 < -CLAMP_SLACK || s1 > 1 + CLAMP_SLACK)) || (this.clampT && (t0 < -CLAMP_SLACK || t1 > 1 + CLAMP_SLACK));
+    frame.textureLast(this.image * 2 + (past ? 1 : 0), a, b, c, d, e, g, s0, t0, s1, t1);
   }
+}
+
+/** The area of polygon p (m corners, x y first of each 5), in square pixels. */
+function area(p: Float64Array, m: number): number {
+  let a = 0;
+  for (let i = 0; i < m; i++) {
+    const j = (i + 1) % m;
+    a += p[i * 5]! * p[j * 5 + 1]! - p[j * 5]! * p[i * 5 + 1]!;
+  }
+  return Math.abs(a) / 2;
 }
 
 /** |∇q| in q per pixel over the piece (q is affine on the screen). */

@@ -71,6 +71,7 @@ export interface PackedFrame {
   blend: Uint8Array<ArrayBuffer>;
   texture: Int32Array<ArrayBuffer>;
   affine: Float64Array<ArrayBuffer>;
+  texBox: Float64Array<ArrayBuffer>;
   textures: FrameTexture[];
   pattern: Uint32Array<ArrayBuffer>;
   patternStyle: Uint8Array<ArrayBuffer>;
@@ -131,8 +132,8 @@ export function packFrame(f: Frame): { packed: PackedFrame; transfer: ArrayBuffe
   const packed: PackedFrame = {
     width: f.width, height: f.height, overlap: f.overlap, count: n, patterns: f.patterns,
     xy: f.xy.slice(0, v * 2), start: f.start.slice(0, n + 1), color: f.color.slice(0, n), paint: f.paint.slice(0, n),
-    blend: f.blend.slice(0, n), texture: f.texture.slice(0, n), affine: f.affine.slice(0, n * 6),
-    textures: f.textures.map((t) => ({ id: t.id, href: t.href, repeatS: t.repeatS, repeatT: t.repeatT })),
+    blend: f.blend.slice(0, n), texture: f.texture.slice(0, n), affine: f.affine.slice(0, n * 6), texBox: f.texBox.slice(0, n * 4),
+    textures: f.textures.map((t) => ({ id: t.id, href: t.href, repeatS: t.repeatS, repeatT: t.repeatT, nearest: t.nearest === true })),
     pattern: f.pattern.slice(0, n), patternStyle: f.patternStyle.slice(0, f.patterns), patternColor: f.patternColor.slice(0, f.patterns),
     gradient: f.gradient.slice(0, n * 4), stops: f.stops.slice(0, n * 2), gradientKey: f.gradientKey.slice(0, n), alpha: f.alpha.slice(0, n), depth: f.depth.slice(0, n),
     shape: f.shape.slice(0, n), face: f.face.slice(0, n), order: f.order.slice(0, n), group: f.group.slice(0, n), layer: f.layer.slice(0, n),
@@ -143,7 +144,7 @@ export function packFrame(f: Frame): { packed: PackedFrame; transfer: ArrayBuffe
     strokes: packStrokes(f.strokes), stats: { ...f.stats },
   };
   const st = packed.strokes;
-  const transfer = [packed.xy, packed.start, packed.color, packed.paint, packed.blend, packed.texture, packed.affine, packed.pattern, packed.patternStyle, packed.patternColor,
+  const transfer = [packed.xy, packed.start, packed.color, packed.paint, packed.blend, packed.texture, packed.affine, packed.texBox, packed.pattern, packed.patternStyle, packed.patternColor,
     packed.gradient, packed.stops, packed.gradientKey, packed.alpha, packed.depth, packed.shape, packed.face, packed.order, packed.group, packed.layer,
     packed.mask, packed.outlineStart, packed.outlineXY, packed.followStart, packed.follows, st.xy, st.style, st.shape, st.styleColor, st.styleAlpha, st.styleWidth, st.styleType, st.order, st.styleStart].map((a) => a.buffer as ArrayBuffer);
   return { packed, transfer };
@@ -167,6 +168,7 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
   into.blend = cap(into.blend, n, (k) => new Uint8Array(k));
   into.texture = cap(into.texture, n, (k) => new Int32Array(k));
   into.affine = cap(into.affine, n * 6, (k) => new Float64Array(k));
+  into.texBox = cap(into.texBox, n * 4, (k) => new Float64Array(k));
   into.pattern = cap(into.pattern, n, (k) => new Uint32Array(k));
   into.gradient = cap(into.gradient, n * 4, (k) => new Float64Array(k));
   into.stops = cap(into.stops, n * 2, (k) => new Uint32Array(k));
@@ -212,6 +214,7 @@ export function mergeFrames(parts: readonly PackedFrame[], into: Frame): Frame {
     into.blend.set(p.blend, q);
     into.texture.set(p.texture, q);
     into.affine.set(p.affine, q * 6);
+    into.texBox.set(p.texBox, q * 4);
     into.gradient.set(p.gradient, q * 4);
     into.stops.set(p.stops, q * 2);
     // a patch's key, made apart from the other groups' keys
@@ -282,6 +285,7 @@ export function unpackFrame(p: PackedFrame, into = new Frame()): Frame {
   into.blend = p.blend;
   into.texture = p.texture;
   into.affine = p.affine;
+  into.texBox = p.texBox;
   into.textures = p.textures;
   into.pattern = p.pattern;
   into.patternStyle = p.patternStyle;

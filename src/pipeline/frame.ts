@@ -42,6 +42,8 @@ export interface FrameTexture {
   readonly href: string | null;
   readonly repeatS: boolean;
   readonly repeatT: boolean;
+  /** Magnified by its nearest pixel, not smoothed (a PixelTexture's few pixels, as X_ITE draws them). */
+  readonly nearest?: boolean;
 }
 
 export interface FrameStats {
@@ -135,6 +137,8 @@ export class Frame {
   /** Per image-filled polygon: its image's tile, 2 × its index into `textures` plus 1 for the clamped tile (svg/textures.ts), and the affine map a b c d e f from texture coordinates to the screen (x = a s + c t + e, y = b s + d t + f). */
   texture = new Int32Array(256);
   affine = new Float64Array(6 * 256);
+  /** Per image-filled polygon: the box of its texture coordinates, s0 t0 s1 t1 (writers draw only that much of the image: svg/textures.ts). */
+  texBox = new Float64Array(4 * 256);
   /** The scene's texture images (set by the renderer each frame). */
   textures: readonly FrameTexture[] = [];
   /** Per pattern-filled polygon: its pattern, an index into patternStyle and patternColor. */
@@ -261,6 +265,7 @@ export class Frame {
       this.blend = grow(this.blend, n);
       this.texture = grow(this.texture, n);
       this.affine = grow(this.affine, n * 6);
+      this.texBox = grow(this.texBox, n * 4);
       this.pattern = grow(this.pattern, n);
       this.gradient = grow(this.gradient, n * 4);
       this.stops = grow(this.stops, n * 2);
@@ -296,9 +301,10 @@ export class Frame {
     return this.vertices - this.start[this.count]!;
   }
 
-  /** Fills the polygon just closed with texture image k under the affine map (a b c d e f; see `affine`). */
-  textureLast(k: number, a: number, b: number, c: number, d: number, e: number, f: number): void {
-    const p = this.count - 1, o = p * 6, m = this.affine;
+  /** Fills the polygon just closed with texture image k under the affine map (a b c d e f; see `affine`), its coordinates within s0 … s1, t0 … t1. */
+  textureLast(k: number, a: number, b: number, c: number, d: number, e: number, f: number, s0: number, t0: number, s1: number, t1: number): void {
+    const p = this.count - 1, o = p * 6, m = this.affine, box = this.texBox;
+    box[p * 4] = s0; box[p * 4 + 1] = t0; box[p * 4 + 2] = s1; box[p * 4 + 3] = t1;
     this.paint[p] = 3;
     this.texture[p] = k;
     m[o] = a; m[o + 1] = b; m[o + 2] = c; m[o + 3] = d; m[o + 4] = e; m[o + 5] = f;

@@ -38,6 +38,8 @@ export interface TextureImage {
   href: string | null;
   repeatS: boolean;
   repeatT: boolean;
+  /** Magnified by its nearest pixel (a PixelTexture: its pixels are the picture's, not samples to smooth). */
+  readonly nearest: boolean;
   /** 1–4 components when known (a PixelTexture's, a decoded image's), else 0 (taken as RGB). */
   components: number;
   /** The image's mean colour 0xRRGGBB, when known (its pixels were read), else −1. */
@@ -52,7 +54,8 @@ export interface ResolvedTexture {
   image: TextureImage | null;
   /**
    * The TextureTransform (18.4.9) as an affine map of texture coordinates,
-   * a b c d e f: s' = a s + c t + e, t' = b s + d t + f.
+   * a b c d e f: s' = a s + c t + e, t' = b s + d t + f (the texel a point
+   * of coordinates s t shows).
    */
   readonly matrix: Float64Array;
   /** The emissive and specular terms, drawn over the lit image; null when they add nothing. */
@@ -74,6 +77,7 @@ export class TextureImages {
       const urls = node.nodeType === 'ImageTexture' ? node.url.map((u) => u.trim()).filter((u) => imageUrlKind(u) !== null) : pixelUrls(node);
       image = {
         id: this.list.length, node, label, urls, base, href: urls[0] ?? null, repeatS: node.repeatS, repeatT: node.repeatT,
+        nearest: node.nodeType === 'PixelTexture',
         components: node.nodeType === 'PixelTexture' ? (node.image[2] ?? 0) : 0,
         mean: node.nodeType === 'PixelTexture' ? pixelMean(node) : -1, failed: urls.length === 0,
       };
@@ -158,12 +162,13 @@ export function resolveTexture(out: ResolvedTexture, shape: ShapeNode, images: T
   if (!tt) {
     m.set([1, 0, 0, 1, 0, 0]);
   } else {
-    // s' = R·(S·(s − C)) + C + T, as X_ITE and X3DOM read 18.4.9's −C × S × R × C × T
+    // 18.4.9: Tc' = −C × S × R × C × T × Tc, applied right to left: s' = S·R·(s + T + C) − C (as X_ITE does;
+    // bench:textures matches it within 2.5 of 255 on each of the five fields alone)
     const [cs, ct] = tt.center, [ss, st] = tt.scale, [ts, tq] = tt.translation;
     const cos = Math.cos(tt.rotation), sin = Math.sin(tt.rotation);
-    m[0] = cos * ss; m[1] = sin * ss; m[2] = -sin * st; m[3] = cos * st;
-    m[4] = -(m[0] * cs + m[2] * ct) + cs + ts;
-    m[5] = -(m[1] * cs + m[3] * ct) + ct + tq;
+    m[0] = ss * cos; m[1] = st * sin; m[2] = -ss * sin; m[3] = st * cos;
+    m[4] = m[0] * (ts + cs) + m[2] * (tq + ct) - cs;
+    m[5] = m[1] * (ts + cs) + m[3] * (tq + ct) - ct;
   }
   return out;
 }

@@ -30,9 +30,16 @@ import { LabelLayer, StrokeLayer } from './strokes-dom.js';
 import { LayerGroups } from './layer-groups.js';
 import { CoordinateTexts, HATCH_TILE, POW10, hatchPath, hatchTransform, hexColor, opacityText, outlineText, pointsText } from './format.js';
 import { layerBlend } from '../pipeline/frame.js';
-import { affineText, blendStyle, tileId, tilePatternText } from './textures.js';
+import { affineText, blendStyle, pieceWindow, tileId, tilePatternText } from './textures.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
+
+/** An image element's address and magnification (svg/textures.ts). */
+function setImage(img: Element, href: string, nearest: boolean): void {
+  img.setAttribute('href', href);
+  if (nearest) img.setAttribute('image-rendering', 'optimizeSpeed');
+  else img.removeAttribute('image-rendering');
+}
 /** Writers made so far: each takes the next number for its gradient ids. */
 let writers = 0;
 const PAGE_TAG = Math.floor(Math.random() * 36 ** 4).toString(36).padStart(4, '0') + '-';
@@ -65,7 +72,7 @@ export class SvgDomWriter {
   private readonly patternColors: number[] = [];
   /** Texture tiles by frame variant (2 × image + clamped), with the image address they were made for. */
   private readonly tiles = new Map<number, { el: SVGPatternElement; key: string }>();
-  /** Per slot: its image pattern once made, and the tile reference and map last written (two texts per slot). */
+  /** Per slot: its image pattern once made, and what it last held: its window (or the tile it refers to), the window's content, and its map (three texts per slot). */
   private readonly texturePatterns: (SVGPatternElement | undefined)[] = [];
   private readonly textureTexts: string[] = [];
   /** Per slot: its element, a <polygon> for a batch of one polygon or a <path>, and the slot's element of the other kind once made. */
@@ -361,35 +368,80 @@ export class SvgDomWriter {
     return written;
   }
 
-  /** Brings slot i's image pattern up to frame polygon p's (its tile and its map); returns the attributes written. */
+  /**
+   * Brings slot i's image pattern up to frame polygon p's: its own window
+   * of the image, or the image's tile by href (svg/textures.ts), and its
+   * map; returns the attributes written.
+   */
   private writeTexture(i: number, frame: Frame, p: number, precision: number): number {
     let written = 0;
-    const doc = this.svg.ownerDocument, v = frame.texture[p]!, texture = frame.textures[v >> 1];
-    // the tile, once per image and variant (remade if the image's address changed)
-    const key = `${texture?.href ?? ''}`;
-    let tile = this.tiles.get(v);
-    if (!tile || tile.key !== key) {
-      tile?.el.remove();
-      const holder = doc.createElementNS(SVG_NS, 'g');
-      holder.innerHTML = texture?.href ? tilePatternText(tileId(this.idPrefix, v), texture, (v & 1) === 1) : '';
-      const el = (holder.firstElementChild as SVGPatternElement | null) ?? (doc.createElementNS(SVG_NS, 'pattern') as SVGPatternElement);
-      el.setAttribute('id', tileId(this.idPrefix, v));
-      this.defs.appendChild(el);
-      this.tiles.set(v, (tile = { el, key }));
-      written += 3;
-    }
+    const doc = this.svg.ownerDocument, v = frame.texture[p]!;
     let el = this.texturePatterns[i];
     if (!el) {
       el = doc.createElementNS(SVG_NS, 'pattern') as SVGPatternElement;
       el.setAttribute('id', `${this.idPrefix}p${i}`);
+      el.setAttribute('patternUnits', 'userSpaceOnUse');
       this.defs.appendChild(el);
       this.texturePatterns[i] = el;
-      this.textureTexts[i * 2] = this.textureTexts[i * 2 + 1] = '';
+      for (let k = 0; k < 3; k++) this.textureTexts[i * 3 + k] = '';
       written++;
     }
-    const href = `#${tileId(this.idPrefix, v)}`, map = affineText(frame, p, precision);
-    if (href !== this.textureTexts[i * 2]) { el.setAttribute('href', href); this.textureTexts[i * 2] = href; written++; }
-    if (map !== this.textureTexts[i * 2 + 1]) { el.setAttribute('patternTransform', map); this.textureTexts[i * 2 + 1] = map; written++; }
+    const w = pieceWindow(frame, p, precision), texts = this.textureTexts;
+    if (w) {
+      const box = `${w.x} ${w.y} ${w.width} ${w.height}`;
+      if (texts[i * 3] !== box) {
+        if (texts[i * 3]!.startsWith('#') || texts[i * 3] === '') el.removeAttribute('href');
+        el.setAttribute('x', w.x); el.setAttribute('y', w.y); el.setAttribute('width', w.width); el.setAttribute('height', w.height);
+        texts[i * 3] = box;
+        written += 4;
+      }
+      // its copies of the image: elements kept, their transforms set (a new <image> would be decoded again)
+      const kids = el.children;
+      while (kids.length > w.images.length) { el.lastElementChild!.remove(); written++; }
+      const look = `${w.href} ${w.nearest}`;
+      if (texts[i * 3 + 1] !== look) {
+        for (const k of kids) setImage(k, w.href, w.nearest);
+        texts[i * 3 + 1] = look;
+      }
+      for (let k = 0; k < w.images.length; k++) {
+        let img = kids[k];
+        if (!img) {
+          img = doc.createElementNS(SVG_NS, 'image');
+          img.setAttribute('width', '1');
+          img.setAttribute('height', '1');
+          img.setAttribute('preserveAspectRatio', 'none');
+          setImage(img, w.href, w.nearest);
+          el.appendChild(img);
+          written += 4;
+        }
+        if (img.getAttribute('transform') !== w.images[k]) { img.setAttribute('transform', w.images[k]!); written++; }
+      }
+    } else {
+      // the image's tile, once per image and variant (made again if the image's address changed)
+      const texture = frame.textures[v >> 1], key = texture?.href ?? '';
+      let tile = this.tiles.get(v);
+      if (!tile || tile.key !== key) {
+        tile?.el.remove();
+        const holder = doc.createElementNS(SVG_NS, 'g');
+        holder.innerHTML = texture?.href ? tilePatternText(tileId(this.idPrefix, v), texture, (v & 1) === 1) : '';
+        const made = (holder.firstElementChild as SVGPatternElement | null) ?? (doc.createElementNS(SVG_NS, 'pattern') as SVGPatternElement);
+        made.setAttribute('id', tileId(this.idPrefix, v));
+        this.defs.appendChild(made);
+        this.tiles.set(v, (tile = { el: made, key }));
+        written += 3;
+      }
+      const href = `#${tileId(this.idPrefix, v)}`;
+      if (texts[i * 3] !== href) {
+        for (const a of ['x', 'y', 'width', 'height']) el.removeAttribute(a);
+        if (el.firstChild) el.replaceChildren();
+        texts[i * 3 + 1] = '';
+        el.setAttribute('href', href);
+        texts[i * 3] = href;
+        written++;
+      }
+    }
+    const map = affineText(frame, p, precision);
+    if (map !== texts[i * 3 + 2]) { el.setAttribute('patternTransform', map); texts[i * 3 + 2] = map; written++; }
     return written;
   }
 

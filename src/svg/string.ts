@@ -8,7 +8,7 @@
  */
 
 import { layerBlend, type Frame } from '../pipeline/frame.js';
-import { affineText, blendStyle, tileId, tilePatternText } from './textures.js';
+import { affineText, blendStyle, pieceWindow, tileId, tilePatternText, windowImageText } from './textures.js';
 import {
   escapeXml, formatNumber, hatchPattern, hexColor, labelsText, opacityText, outlineMask, outlineText, pointsText, strokesText,
 } from './format.js';
@@ -65,11 +65,18 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
     if (frame.paint[p] !== 3 || !frame.textures[frame.texture[p]! >> 1]?.href) continue;
     if (!defs) { parts.push('<defs>'); defs = true; }
     const v = frame.texture[p]!;
+    // its own window of the image where it lies within one period of it, else the image's tile
+    const w = pieceWindow(frame, p, o.precision), map = affineText(frame, p, o.precision);
+    if (w) {
+      parts.push(`<pattern id="${prefix}p${i}" patternUnits="userSpaceOnUse" x="${w.x}" y="${w.y}" width="${w.width}" height="${w.height}" patternTransform="${map}">${
+        w.images.map((m) => windowImageText(w, m)).join('')}</pattern>`);
+      continue;
+    }
     if (!tiles.has(v)) {
       tiles.add(v);
       parts.push(tilePatternText(tileId(prefix, v), frame.textures[v >> 1]!, (v & 1) === 1));
     }
-    parts.push(`<pattern id="${prefix}p${i}" href="#${tileId(prefix, v)}" patternTransform="${affineText(frame, p, o.precision)}"/>`);
+    parts.push(`<pattern id="${prefix}p${i}" href="#${tileId(prefix, v)}" patternTransform="${map}"/>`);
   }
   for (let k = 0; k < frame.patterns; k++) {
     if (!defs) { parts.push('<defs>'); defs = true; }

@@ -68,7 +68,7 @@ export const tileId = (prefix: string, variant: number): string => `${prefix}t${
 export function tilePatternText(id: string, t: FrameTexture, clamped: boolean): string {
   const tile = textureTile(t, clamped), href = escapeXml(t.href ?? '');
   const parts = tile.parts.map((p) => {
-    const image = `<image href="${href}" width="1" height="1" preserveAspectRatio="none"/>`;
+    const image = `<image href="${href}" width="1" height="1" preserveAspectRatio="none"${t.nearest ? ' image-rendering="optimizeSpeed"' : ''}/>`;
     if (!p.view) return image;
     return `<svg x="${p.x}" y="${p.y}" width="${p.width}" height="${p.height}" viewBox="${p.view.join(' ')}" preserveAspectRatio="none" overflow="hidden">${image}</svg>`;
   });
@@ -90,3 +90,58 @@ export function affineText(frame: Frame, p: number, digits: number): string {
 export function blendStyle(mode: number): string {
   return mode === BLEND_MULTIPLY ? 'mix-blend-mode:multiply' : mode === BLEND_ADD ? 'mix-blend-mode:plus-lighter' : '';
 }
+
+/**
+ * A piece's own tile, when its coordinates span less than two periods of
+ * the image (the box of them, reaching WINDOW_PX past on screen): the
+ * window of the image the piece shows, and the image's copies (one per
+ * period it overlaps, where it repeats) in it. A browser draws a pattern by rasterizing its
+ * whole tile at the scale it is shown at — the whole image for each piece,
+ * however thin the piece — so a window the size of the piece costs what
+ * the piece shows (bench:textures, "Dragging"). Null: the piece takes the
+ * image's tile (it spans two periods or more, or runs past a clamped edge).
+ */
+export function pieceWindow(frame: Frame, p: number, digits: number): PieceWindow | null {
+  const v = frame.texture[p]!, t = frame.textures[v >> 1];
+  if (!t?.href || (v & 1) === 1) return null;
+  const a = frame.affine, o = p * 6, box = frame.texBox, b = p * 4;
+  // a pixel on screen, in texture units along each axis
+  const ps = WINDOW_PX / (Math.hypot(a[o]!, a[o + 1]!) || 1), pt = WINDOW_PX / (Math.hypot(a[o + 2]!, a[o + 3]!) || 1);
+  const s0 = box[b]! - ps, t0 = box[b + 1]! - pt, s1 = box[b + 2]! + ps, t1 = box[b + 3]! + pt;
+  if (!(s1 - s0 < 2 && t1 - t0 < 2) || !Number.isFinite(s0 + s1 + t0 + t1)) return null;
+  // the periods of the image the window overlaps (a clamped axis has one, the image itself)
+  const cells = (lo: number, hi: number, repeat: boolean): number[] => {
+    if (!repeat) return [0];
+    const out: number[] = [];
+    for (let k = Math.floor(lo); k <= Math.floor(hi); k++) out.push(k);
+    return out;
+  };
+  const d = digits + 4, images: string[] = [];
+  // each copy of the image over [ks, ks + 1] × [kt, kt + 1], its top row at t = kt + 1, in the tile's own coordinates (origin at s0, t0)
+  for (const ks of cells(s0, s1, t.repeatS)) {
+    for (const kt of cells(t0, t1, t.repeatT)) images.push(`matrix(1 0 0 -1 ${formatNumber(ks - s0, d)} ${formatNumber(kt - t0 + 1, d)})`);
+  }
+  return {
+    x: formatNumber(s0, d), y: formatNumber(t0, d), width: formatNumber(s1 - s0, d), height: formatNumber(t1 - t0, d),
+    href: t.href, nearest: t.nearest === true, images,
+  };
+}
+
+/** A piece's window of its image (pieceWindow): the tile's box in texture coordinates, and the transform of each copy of the image in it. */
+export interface PieceWindow {
+  readonly x: string;
+  readonly y: string;
+  readonly width: string;
+  readonly height: string;
+  readonly href: string;
+  readonly nearest: boolean;
+  readonly images: readonly string[];
+}
+
+/** A copy of the image in a tile, as SVG text. */
+export function windowImageText(w: PieceWindow, transform: string): string {
+  return `<image href="${escapeXml(w.href)}" width="1" height="1" preserveAspectRatio="none"${w.nearest ? ' image-rendering="optimizeSpeed"' : ''} transform="${transform}"/>`;
+}
+
+/** How far past a piece its window of the image reaches, in pixels (its anti-aliased edge samples there). */
+const WINDOW_PX = 2;

@@ -4,9 +4,9 @@
  * read from (an Inline's, or the scene's), so the picture references them
  * wherever the page is. Then each image is tried as the page loads it
  * (CORS rules apply, as for any image): its urls in order (18.4.1), the
- * first that loads kept; one none of whose urls loads is a warning, and
- * its shapes are drawn untextured, in their material's colour — never a
- * hole in the picture. An image the page may read the pixels of (same
+ * first that loads kept; one none of whose urls loads is a warning (among
+ * the scene's, code 'image-failed'), and its shapes are drawn untextured,
+ * in their material's colour — never a hole in the picture. An image the page may read the pixels of (same
  * origin, or served for CORS) gives its mean colour, which the regions
  * and pen-and-ink styles use.
  */
@@ -17,7 +17,8 @@ import type { TextureImage } from '../scene/texture.js';
 export interface ImageHost {
   /** The scene still shown is this one. */
   current(state: SceneState): boolean;
-  report(e: Error): void;
+  /** A texture image could not be read: a warning (its shapes are drawn in their material). */
+  warn(message: string, image: TextureImage): void;
   /** Draws again: an image's address or state changed. */
   redraw(): void;
 }
@@ -52,8 +53,8 @@ export function loadImages(state: SceneState, base: string, host: ImageHost): vo
       if (!host.current(state)) return;
       if (k >= urls.length) {
         state.textureFailed(image);
-        host.report(new Error(`${image.label}: `
-          + `${urls.length > 1 ? `none of its ${urls.length} urls` : `'${shortUrl(urls[0]!)}'`} could be read as an image; its shapes are drawn untextured`));
+        host.warn(`${image.label}: ${urls.length > 1 ? `none of its ${urls.length} urls could` : `'${shortUrl(urls[0]!)}' could not`} be read as an image; `
+          + 'its shapes are drawn untextured', image);
         host.redraw();
         return;
       }

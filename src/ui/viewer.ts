@@ -387,7 +387,11 @@ export class Viewer {
   private images(state: SceneState, base: string): void {
     loadImages(state, base, {
       current: (s) => s === this.state && !this.destroyed,
-      report: (e) => this.report(e),
+      warn: (message, image) => {
+        const n = image.node;
+        state.scene.warnings.push({ code: 'image-failed', message, node: n.nodeType, line: n.line, column: n.column });
+        console.warn(`x3d-svg: ${message}`);
+      },
       redraw: () => {
         this.renderer?.invalidate();
         this.requestRender();

@@ -514,6 +514,7 @@ export type WarningCode =
   | 'bad-value'
   | 'unsafe-url'          // an Anchor url of a scheme that is never followed (javascript:, data: …)
   | 'inline-failed'       // an Inline none of whose urls could be read
+  | 'image-failed'        // no url of a texture image could be read: its shapes are drawn untextured
   | 'unknown-import'      // an IMPORT or EXPORT naming what is not there
   | 'out-of-range'
   | 'duplicate-def'

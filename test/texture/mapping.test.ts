@@ -202,3 +202,27 @@ describe('perspective pieces', () => {
     expect(counts[1]).toBeGreaterThan(counts[2]!);
   });
 });
+
+describe('pieces on slivers', () => {
+  it("cuts no polygon into more pieces than it has pixels: the NIST Extrusion's sliver faces, their texture stretched", async () => {
+    const { readFileSync } = await import('node:fs');
+    const st = new SceneState(parseX3D(readFileSync('../shared/conformance/Geometry/Extrusion/test_texture.x3d', 'utf8')));
+    const r = new Renderer(st);
+    r.render(cameraFor(st), 512, 512);
+    const f = r.frame;
+    expect(f.stats.texturePieces).toBeGreaterThan(0);
+    // per face: its pieces against its drawn area
+    const pieces = new Map<number, number>(), area = new Map<number, number>();
+    for (let p = 0; p < f.count; p++) {
+      if (f.paint[p] !== 3) continue;
+      pieces.set(f.face[p]!, (pieces.get(f.face[p]!) ?? 0) + 1);
+      let a = 0;
+      for (let v = f.start[p]!, e = f.start[p + 1]!; v < e; v++) {
+        const w = v + 1 < e ? v + 1 : f.start[p]!;
+        a += f.xy[v * 2]! * f.xy[w * 2 + 1]! - f.xy[w * 2]! * f.xy[v * 2 + 1]!;
+      }
+      area.set(f.face[p]!, (area.get(f.face[p]!) ?? 0) + Math.abs(a) / 2);
+    }
+    for (const [face, n] of pieces) expect(n, `face ${face}`).toBeLessThanOrEqual(Math.max(1, Math.ceil(area.get(face)!)) * 2 + 2);
+  });
+});
