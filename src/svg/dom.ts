@@ -30,16 +30,10 @@ import { LabelLayer, StrokeLayer } from './strokes-dom.js';
 import { LayerGroups } from './layer-groups.js';
 import { CoordinateTexts, HATCH_TILE, POW10, hatchPath, hatchTransform, hexColor, opacityText, outlineText, pointsText } from './format.js';
 import { layerBlend } from '../pipeline/frame.js';
-import { affineText, blendStyle, pieceWindow, tileId, tilePatternText } from './textures.js';
+import { affineText, blendStyle, imageId, pieceWindow, tileId, tilePatternText } from './textures.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
-/** An image element's address and magnification (svg/textures.ts). */
-function setImage(img: Element, href: string, nearest: boolean): void {
-  img.setAttribute('href', href);
-  if (nearest) img.setAttribute('image-rendering', 'optimizeSpeed');
-  else img.removeAttribute('image-rendering');
-}
 /** Writers made so far: each takes the next number for its gradient ids. */
 let writers = 0;
 const PAGE_TAG = Math.floor(Math.random() * 36 ** 4).toString(36).padStart(4, '0') + '-';
@@ -70,6 +64,10 @@ export class SvgDomWriter {
   private readonly patternPaths: SVGPathElement[] = [];
   private readonly patternStyles: number[] = [];
   private readonly patternColors: number[] = [];
+  /** Texture images' one <image> each, by FrameTexture.id, with the address and magnification last written. */
+  private readonly images = new Map<number, { el: Element; key: string }>();
+  /** The images this frame's pieces use (the others' elements are removed after it). */
+  private readonly imagesUsed = new Set<number>();
   /** Texture tiles by frame variant (2 × image + clamped), with the image address they were made for. */
   private readonly tiles = new Map<number, { el: SVGPatternElement; key: string }>();
   /** Per slot: its image pattern once made, and what it last held: its window (or the tile it refers to), the window's content, and its map (three texts per slot). */
@@ -264,6 +262,14 @@ export class SvgDomWriter {
       }
     }
     keyStart[n] = k;
+    // an image no piece uses any more (its shapes drawn untextured, or out of view) leaves <defs>
+    for (const [id, entry] of this.images) {
+      if (this.imagesUsed.has(id)) continue;
+      entry.el.remove();
+      this.images.delete(id);
+      written++;
+    }
+    this.imagesUsed.clear();
     written += this.layers.place(this.group, this.pool, n, layered, (i) => frame.layer[members[first[i]!]!]!, (i) => {
       const p = members[first[i]!]!, a = frame.alpha[p]!;
       return a < 1 && layerBlend(frame.layer[p]!) === 0 ? opacityText(a) || '0' : '';
@@ -395,26 +401,23 @@ export class SvgDomWriter {
         texts[i * 3] = box;
         written += 4;
       }
-      // its copies of the image: elements kept, their transforms set (a new <image> would be decoded again)
-      const kids = el.children;
+      // its copies of the image: <use> of the image's one element, kept, their transforms set
+      written += this.writeImage(frame, w.image);
+      const kids = el.children, ref = `#${imageId(this.idPrefix, w.image)}`;
       while (kids.length > w.images.length) { el.lastElementChild!.remove(); written++; }
-      const look = `${w.href} ${w.nearest}`;
-      if (texts[i * 3 + 1] !== look) {
-        for (const k of kids) setImage(k, w.href, w.nearest);
-        texts[i * 3 + 1] = look;
+      if (texts[i * 3 + 1] !== ref) {
+        for (const k of kids) k.setAttribute('href', ref);
+        texts[i * 3 + 1] = ref;
       }
       for (let k = 0; k < w.images.length; k++) {
-        let img = kids[k];
-        if (!img) {
-          img = doc.createElementNS(SVG_NS, 'image');
-          img.setAttribute('width', '1');
-          img.setAttribute('height', '1');
-          img.setAttribute('preserveAspectRatio', 'none');
-          setImage(img, w.href, w.nearest);
-          el.appendChild(img);
-          written += 4;
+        let use = kids[k];
+        if (!use) {
+          use = doc.createElementNS(SVG_NS, 'use');
+          use.setAttribute('href', ref);
+          el.appendChild(use);
+          written += 2;
         }
-        if (img.getAttribute('transform') !== w.images[k]) { img.setAttribute('transform', w.images[k]!); written++; }
+        if (use.getAttribute('transform') !== w.images[k]) { use.setAttribute('transform', w.images[k]!); written++; }
       }
     } else {
       // the image's tile, once per image and variant (made again if the image's address changed)
@@ -443,6 +446,28 @@ export class SvgDomWriter {
     const map = affineText(frame, p, precision);
     if (map !== texts[i * 3 + 2]) { el.setAttribute('patternTransform', map); texts[i * 3 + 2] = map; written++; }
     return written;
+  }
+
+  /** Texture image k's one <image> in <defs>, made or brought up to its address; returns the attributes written. */
+  private writeImage(frame: Frame, k: number): number {
+    this.imagesUsed.add(k);
+    const t = frame.textures[k]!, key = `${t.href ?? ''} ${t.nearest === true}`;
+    let entry = this.images.get(k);
+    if (entry && entry.key === key) return 0;
+    if (!entry) {
+      const img = this.svg.ownerDocument.createElementNS(SVG_NS, 'image');
+      img.setAttribute('id', imageId(this.idPrefix, k));
+      img.setAttribute('width', '1');
+      img.setAttribute('height', '1');
+      img.setAttribute('preserveAspectRatio', 'none');
+      this.defs.appendChild(img);
+      this.images.set(k, (entry = { el: img, key: '' }));
+    }
+    entry.el.setAttribute('href', t.href ?? '');
+    if (t.nearest) entry.el.setAttribute('image-rendering', 'optimizeSpeed');
+    else entry.el.removeAttribute('image-rendering');
+    entry.key = key;
+    return 2;
   }
 
   /** Brings the <pattern> elements up to the frame's list of patterns; returns the attributes written. */

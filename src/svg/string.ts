@@ -8,7 +8,7 @@
  */
 
 import { layerBlend, type Frame } from '../pipeline/frame.js';
-import { affineText, blendStyle, pieceWindow, tileId, tilePatternText, windowImageText } from './textures.js';
+import { affineText, blendStyle, imageDefText, imageId, pieceWindow, tileId, tilePatternText, windowImageText } from './textures.js';
 import {
   escapeXml, formatNumber, hatchPattern, hexColor, labelsText, opacityText, outlineMask, outlineText, pointsText, strokesText,
 } from './format.js';
@@ -59,7 +59,7 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
     }"><stop offset="0" stop-color="${hexColor(c[p * 2]!)}"/><stop offset="1" stop-color="${hexColor(c[p * 2 + 1]!)}"/></linearGradient>`);
   }
   // texture tiles, each once, then each image-filled polygon's own map (svg/textures.ts)
-  const tiles = new Set<number>();
+  const tiles = new Set<number>(), images = new Set<number>();
   for (let i = 0; i < frame.count; i++) {
     const p = order[i]!;
     if (frame.paint[p] !== 3 || !frame.textures[frame.texture[p]! >> 1]?.href) continue;
@@ -68,8 +68,12 @@ export function frameToSvg(frame: Frame, o: SvgTextOptions): string {
     // its own window of the image where it lies within one period of it, else the image's tile
     const w = pieceWindow(frame, p, o.precision), map = affineText(frame, p, o.precision);
     if (w) {
+      if (!images.has(w.image)) {
+        images.add(w.image);
+        parts.push(imageDefText(imageId(prefix, w.image), frame.textures[w.image]!));
+      }
       parts.push(`<pattern id="${prefix}p${i}" patternUnits="userSpaceOnUse" x="${w.x}" y="${w.y}" width="${w.width}" height="${w.height}" patternTransform="${map}">${
-        w.images.map((m) => windowImageText(w, m)).join('')}</pattern>`);
+        w.images.map((m) => windowImageText(prefix, w, m)).join('')}</pattern>`);
       continue;
     }
     if (!tiles.has(v)) {

@@ -121,10 +121,7 @@ export function pieceWindow(frame: Frame, p: number, digits: number): PieceWindo
   for (const ks of cells(s0, s1, t.repeatS)) {
     for (const kt of cells(t0, t1, t.repeatT)) images.push(`matrix(1 0 0 -1 ${formatNumber(ks - s0, d)} ${formatNumber(kt - t0 + 1, d)})`);
   }
-  return {
-    x: formatNumber(s0, d), y: formatNumber(t0, d), width: formatNumber(s1 - s0, d), height: formatNumber(t1 - t0, d),
-    href: t.href, nearest: t.nearest === true, images,
-  };
+  return { x: formatNumber(s0, d), y: formatNumber(t0, d), width: formatNumber(s1 - s0, d), height: formatNumber(t1 - t0, d), image: t.id, images };
 }
 
 /** A piece's window of its image (pieceWindow): the tile's box in texture coordinates, and the transform of each copy of the image in it. */
@@ -133,14 +130,22 @@ export interface PieceWindow {
   readonly y: string;
   readonly width: string;
   readonly height: string;
-  readonly href: string;
-  readonly nearest: boolean;
+  /** The texture image (FrameTexture.id): its copies are <use> of its one <image> in <defs> (imageId). */
+  readonly image: number;
   readonly images: readonly string[];
 }
 
-/** A copy of the image in a tile, as SVG text. */
-export function windowImageText(w: PieceWindow, transform: string): string {
-  return `<image href="${escapeXml(w.href)}" width="1" height="1" preserveAspectRatio="none"${w.nearest ? ' image-rendering="optimizeSpeed"' : ''} transform="${transform}"/>`;
+/** The id of texture image k's one <image> element, under the writer's prefix. */
+export const imageId = (prefix: string, k: number): string => `${prefix}i${k}`;
+
+/** Texture image t's one <image> element, as SVG text: the unit square, its top row at y = 0. */
+export function imageDefText(id: string, t: FrameTexture): string {
+  return `<image id="${id}" href="${escapeXml(t.href ?? '')}" width="1" height="1" preserveAspectRatio="none"${t.nearest ? ' image-rendering="optimizeSpeed"' : ''}/>`;
+}
+
+/** A copy of the image in a piece's window, as SVG text. */
+export function windowImageText(prefix: string, w: PieceWindow, transform: string): string {
+  return `<use href="#${imageId(prefix, w.image)}" transform="${transform}"/>`;
 }
 
 /** How far past a piece its window of the image reaches, in pixels (its anti-aliased edge samples there). */

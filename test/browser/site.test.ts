@@ -370,6 +370,10 @@ describe('benchmark page', () => {
 describe.skipIf(!HAVE_CONFORMANCE)('conformance gallery', () => {
   it('lists every scene with its description and draws the ones in view', async () => {
     const { page, errors } = await open('conformance.html');
+    // the one image the NIST scenes' textures name, vts.jpg, is not in the corpus: those requests fail (and their
+    // shapes are drawn untextured); every other request answers
+    const missing: string[] = [];
+    page.on('response', (r) => { if (r.status() >= 400) missing.push(new URL(r.url()).pathname); });
     await page.waitForSelector('.card .picture svg');
     expect(await page.locator('.card').count()).toBe(220);
     expect(await page.textContent('#summary')).toMatch(/^220 scenes: \d+ rendered fully, \d+ partly, \d+ not at all\.$/);
@@ -380,7 +384,8 @@ describe.skipIf(!HAVE_CONFORMANCE)('conformance gallery', () => {
     expect(shown).toBeGreaterThan(10);
     expect(shown).toBeLessThan(220);
     await page.screenshot({ path: 'test-output/conformance.png' });
-    expect(errors).toEqual([]);
+    expect(missing.filter((u) => !u.endsWith('/vts.jpg'))).toEqual([]);
+    expect(errors.filter((e) => !(missing.length > 0 && /^Failed to load resource: the server responded with a status of 404/.test(e)))).toEqual([]);
     await page.close();
   });
 });

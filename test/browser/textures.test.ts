@@ -42,23 +42,24 @@ describe('textures in a page, in Chromium', () => {
       const el = document.querySelector('x3d-svg') as HTMLElement & { warnings: { code: string; message: string }[] };
       const svg = el.shadowRoot!.querySelector('svg')!;
       return {
-        hrefs: [...svg.querySelectorAll('image')].map((i) => i.getAttribute('href') ?? ''),
+        hrefs: [...new Set([...svg.querySelectorAll('defs image')].map((i) => i.getAttribute('href') ?? ''))],
         blue: [...svg.querySelectorAll('polygon, path')].some((p) => p.getAttribute('fill') === '#0000ff' && p.getAttribute('display') !== 'none'),
         warned: el.warnings.filter((w) => w.code === 'image-failed').map((w) => w.message),
       };
     });
     // the failed image: its shape in its own colour, once the page has tried its url
     await expect.poll(async () => (await live()).blue, { timeout: 20_000 }).toBe(true);
-    expect((await live()).warned).toEqual([`<ImageTexture> at line 3, column 94: 'http://127.0.0.1:${new URL(site.url).port}/worlds/nothing.png' could not be read as an image; its shapes are drawn untextured`]);
+    expect((await live()).warned).toEqual([`<ImageTexture> at line 4, column 113: 'http://127.0.0.1:${new URL(site.url).port}/worlds/nothing.png' could not be read as an image; its shapes are drawn untextured`]);
     // the checker, at the absolute url of the first of its urls that loaded
     await expect.poll(async () => (await live()).hrefs, { timeout: 20_000 }).toEqual([`${site.url}/scenes/images/checker.png`]);
     // on screen: the left quad shows the checker's light and dark squares (unlit: the image as it is)
     await page.waitForTimeout(300);
     const shot = PNG.sync.read(await page.screenshot({ clip: { x: 0, y: 0, width: 320, height: 240 } }));
     const px = (x: number, y: number): number[] => Array.from(shot.data.subarray((y * 320 + x) * 4, (y * 320 + x) * 4 + 3));
-    // the quad spans about x 40–145 and y 67–173 at 320 × 240 (2 m at 6 m, a 45° view): sample square centres
-    const light = px(Math.round(40 + 105 * (1.5 / 8)), Math.round(173 - 106 * (0.5 / 8)));
-    const dark = px(Math.round(40 + 105 * (0.5 / 8)), Math.round(173 - 106 * (0.5 / 8)));
+    // the quad, x −2.1 … −0.1 and y −1 … 1 at 6 m under a 45° view of 240 px: 48.3 px a metre about the centre (160, 120)
+    const f = 120 / Math.tan(Math.PI / 8) / 6, at = (s: number, t: number): number[] => px(Math.round(160 + (-2.1 + 2 * s) * f), Math.round(120 - (-1 + 2 * t) * f));
+    // the centres of the squares (1, 0) and (0, 0) of the checker: light and dark
+    const light = at(1.5 / 8, 0.5 / 8), dark = at(0.5 / 8, 0.5 / 8);
     expect(light.every((c) => c > 180)).toBe(true);
     expect(dark.every((c) => c < 80)).toBe(true);
     expect(errors).toEqual([]);

@@ -35,9 +35,9 @@ describe('Background', () => {
     expect(rect(out.svg)).toBe('#0000ff');
     expect(out.svg).toContain('fill="#00ff00"');
     // the front image fills the view (90° of it at 86°), as one piece seen head on, after the bands
-    expect(out.svg.match(/<image href="front\.png"/g)).toHaveLength(1);
+    expect(out.svg.match(/<image id="[^"]+" href="front\.png"/g)).toHaveLength(1);
     expect(out.svg).not.toContain('top.png"');
-    const piece = /<pattern id="[^"]+" href="#[^"]+" patternTransform="matrix\(([^)]+)\)"\/>/.exec(out.svg)!;
+    const piece = /<pattern id="[^"]+" [^>]*patternTransform="matrix\(([^)]+)\)"/.exec(out.svg)!;
     const [a, b, c, d, e, f] = piece[1]!.split(' ').map(Number);
     // s runs to the right and t up: (0, 0) at the lower left, beyond the picture's corner (the cube's face is wider than the view)
     expect(a).toBeGreaterThan(0); expect(d).toBeLessThan(0); expect(Math.abs(b!) + Math.abs(c!)).toBeLessThan(1e-6);

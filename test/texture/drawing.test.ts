@@ -105,12 +105,17 @@ describe('the writers', () => {
   it('define each image once and give each piece its map, in the string and in a live picture alike', () => {
     const text = scene(`<Material ambientIntensity="0"/><PixelTexture ${PIXELS}/>`, `<NavigationInfo headlight="false"/><DirectionalLight direction="0 0 -1" intensity="0.5"/>`);
     const svg = renderToString(text, { shading: 'flat' });
-    expect(svg.match(/<image href="data:image\/png;base64,/g)).toHaveLength(1);
-    const piece = /<pattern id="([^"]+)" href="#([^"]+)" patternTransform="matrix\(([^)]+)\)"\/>/.exec(svg)!;
+    // the image once, in <defs>; the piece's own window of it uses it
+    expect(svg.match(/<image id="([^"]+)" href="data:image\/png;base64,/g)).toHaveLength(1);
+    const image = /<image id="([^"]+)"/.exec(svg)![1]!;
+    const piece = /<pattern id="([^"]+)" patternUnits="userSpaceOnUse" x="([^"]+)" y="([^"]+)" width="([^"]+)" height="([^"]+)" patternTransform="matrix\(([^)]+)\)">(.*?)<\/pattern>/.exec(svg)!;
     expect(piece).not.toBeNull();
+    expect(piece[7]).toContain(`<use href="#${image}"`);
     expect(svg).toContain(`fill="url(#${piece[1]})"`);
+    // the window: the whole image, a hair past each edge (the piece is the whole square)
+    expect(Number(piece[2])).toBeLessThan(0); expect(Number(piece[4])).toBeGreaterThan(1); expect(Number(piece[4])).toBeLessThan(1.1);
     // head on at 200 px across a 2 m square 5 m away: s and t run along x and −y
-    const [a, b, c, d] = piece[3]!.split(' ').map(Number);
+    const [a, b, c, d] = piece[6]!.split(' ').map(Number);
     expect(a).toBeGreaterThan(0); expect(d).toBeLessThan(0); expect(Math.abs(b!)).toBeLessThan(1e-6); expect(Math.abs(c!)).toBeLessThan(1e-6);
     expect(svg).toMatch(/<g style="mix-blend-mode:multiply">\n<polygon points="[^"]+" fill="#808080"\/>\n<\/g>/);
 
@@ -121,10 +126,10 @@ describe('the writers', () => {
     const r = new Renderer(st, { shading: 'flat' });
     r.render(cameraFor(st), 200, 200);
     w.write(r.frame, 2, null, '');
-    const tiles = el.querySelectorAll('defs > pattern > g > image');
-    expect(tiles).toHaveLength(1);
+    const images = el.querySelectorAll('defs > image');
+    expect(images).toHaveLength(1);
     const own = el.querySelector(`defs > pattern[patternTransform]`)!;
-    expect(own.getAttribute('href')).toMatch(/^#/);
+    expect(own.querySelector('use')!.getAttribute('href')).toBe(`#${images[0]!.id}`);
     expect(el.querySelector(`[fill="url(#${own.id})"]`)).not.toBeNull();
     expect(el.querySelector('g[style="mix-blend-mode:multiply"] > [fill="#808080"]')).not.toBeNull();
   });
@@ -160,12 +165,12 @@ describe('the command', () => {
     const r = await run([file, '-o', join(sub, 'a.svg')]);
     expect(r.code).toBe(0);
     expect(r.err).toBe('');
-    expect(readFileSync(join(sub, 'a.svg'), 'utf8')).toMatch(/<image href="\.\.\/four\.png"/);
+    expect(readFileSync(join(sub, 'a.svg'), 'utf8')).toMatch(/<image id="[^"]+" href="\.\.\/four\.png"/);
   });
 
   it('embeds it as a data: URL with --embed-images', async () => {
     const r = await run([file, '--embed-images']);
-    expect(r.out).toContain(`<image href="data:image/png;base64,${Buffer.from(png).toString('base64')}"`);
+    expect(r.out).toContain(` href="data:image/png;base64,${Buffer.from(png).toString('base64')}"`);
   });
 
   it('says when no url can be read, and draws the shape untextured', async () => {
@@ -181,7 +186,7 @@ describe('the command', () => {
 describe("a PixelTexture's PNG", () => {
   it('holds its pixels, the bottom row first in the file turned to the top row of the image', () => {
     const svg = renderToString(scene(`<PixelTexture image="2 2 4 0xFF000080 0x00FF00FF 0x0000FFFF 0xFFFFFF00"/>`));
-    const url = /<image href="data:image\/png;base64,([^"]+)"/.exec(svg)![1]!;
+    const url = /<image id="[^"]+" href="data:image\/png;base64,([^"]+)"/.exec(svg)![1]!;
     const img = PNG.sync.read(Buffer.from(url, 'base64'));
     expect([img.width, img.height]).toEqual([2, 2]);
     // PNG rows from the top: the file's second row (blue, clear white) first
