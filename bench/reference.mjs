@@ -15,20 +15,13 @@ import { chromium } from 'playwright-core';
 import { Renderer, SceneState, cameraFor, parseX3D } from '../dist/index.js';
 import { rotateInto } from '../dist/math/quat.js';
 import { raycast } from '../test/reference/raycast.mjs';
-import { CHROMIUM, SWIFTSHADER, serve } from '../test/helpers/browser-serve.mjs';
+import { CHROMIUM, SWIFTSHADER, serve, xitePage } from '../test/helpers/browser-serve.mjs';
 import { writeSection } from './report.mjs';
 
 const W = 320, H = 240;
 const SCENES = ['seed.x3d', 'timing-spheres-10-cone.x3d', 'golf.x3d', 'interlocking-bars.x3d', 'pierced-box.x3d', 'creased-and-smooth.x3d', 'vertex-colors.x3d', 'point-and-spot-lights.x3d', 'extrusion.x3d'];
 
-const PAGE = `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,">
-<script src="/node_modules/x_ite/dist/x_ite.min.js"></script>
-<script src="/dist/x3d-svg.iife.js"></script>
-<body style="margin:0;background:#000">
-<x3d-canvas id="xite" splashScreen="false" notifications="false" contextMenu="false" timings="false"
-  style="width:${W}px;height:${H}px;display:block"></x3d-canvas>
-<div id="ours" style="width:${W}px;height:${H}px"></div>
-</body>`;
+const PAGE = xitePage(W, H);
 
 // Backgrounds: the sky and ground against the spec's formula (colour linear in the angle from the zenith), and X_ITE
 const SKY = 'skyColor="0 0.1 0.5, 0.3 0.5 0.9, 0.9 0.9 1" skyAngle="1.2 1.57" groundColor="0.1 0.2 0.05, 0.3 0.4 0.2, 0.6 0.55 0.4" groundAngle="0.9 1.5"';

@@ -24,7 +24,8 @@ import { PNG } from 'pngjs';
 import { chromium } from 'playwright-core';
 import { Renderer, SceneState, cameraFor, parseX3D, renderSvg } from '../dist/index.js';
 import { placeImages } from '../dist/ui/images.js';
-import { CHROMIUM, SWIFTSHADER, serve } from '../test/helpers/browser-serve.mjs';
+import { CHROMIUM, SWIFTSHADER, serve, xitePage } from '../test/helpers/browser-serve.mjs';
+import { floorMiss } from '../test/helpers/textures.mjs';
 import { dragInPage } from './drag.mjs';
 import { writeResults, writeSection } from './report.mjs';
 
@@ -95,14 +96,8 @@ for (const rel of INDEX.split('\n').map((l) => l.split('\t')[0]).filter((p) => p
   rows.push({ name: rel, file, group: 'conformance' });
 }
 
-const PAGE = `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,">
-<script src="/node_modules/x_ite/dist/x_ite.min.js"></script>
-<script src="/dist/x3d-svg.iife.js"></script>
-<body style="margin:0;background:#000">
-<x3d-canvas id="xite" splashScreen="false" notifications="false" contextMenu="false" timings="false"
-  style="width:${W}px;height:${H}px;display:block"></x3d-canvas>
-<div id="ours" style="width:${W}px;height:${H}px;overflow:hidden"></div><div id="host"></div>
-</body>`;
+// X_ITE's canvas and our picture under it, each W × H, and a host for the Viewer
+const PAGE = xitePage(W, H, '<div id="host"></div>');
 const site = await serve('.', { '/textures.html': PAGE });
 const browser = await chromium.launch({ executablePath: CHROMIUM, args: SWIFTSHADER });
 const page = await browser.newPage({ viewport: { width: 700, height: 1000 } });
@@ -169,13 +164,25 @@ const save = (name, rgba) => {
   png.data = Buffer.from(rgba);
   writeFileSync(`test-output/textures/${name.replace(/[^a-z0-9]+/gi, '-')}.png`, PNG.sync.write(png));
 };
+/**
+ * Whether the two browsers' rules for the image's colour draw the scene differently: a textured shape whose diffuse
+ * colour is not white, or whose geometry has colours (X3D 3.3: the image replaces them, which x3d-svg follows;
+ * X3D 4 and X_ITE: it multiplies them).
+ */
+function ruleDiffers(file) {
+  const text = readFileSync(file, 'utf8');
+  const looks = text.match(/<Shape\b[\s\S]*?<\/Shape>/g) ?? [];
+  return looks.some((shape) => /<(ImageTexture|PixelTexture)\b/.test(shape)
+    && (/<Color(RGBA)?\b/.test(shape) || !/<Material\b[^>]*diffuseColor=['"]1 1 1['"]/.test(shape)) && /<Material\b/.test(shape));
+}
+
 const accuracy = [];
 for (const r of rows) {
   if (ONLY && !ONLY.includes(r.name)) continue;
   const textured = await pictures(r.file);
   if (SAVE) { save(`${r.name}-ours`, textured.ours); save(`${r.name}-xite`, textured.xite); }
   const plain = await pictures(r.file.replace('.x3d', '-plain.x3d'));
-  accuracy.push({ ...r, textured: differ(textured.ours, textured.xite), plain: differ(plain.ours, plain.xite) });
+  accuracy.push({ ...r, textured: differ(textured.ours, textured.xite), plain: differ(plain.ours, plain.xite), rule: ruleDiffers(r.file) });
   console.error(`${r.name}: ${accuracy.at(-1).textured.mean.toFixed(2)} (untextured ${accuracy.at(-1).plain.mean.toFixed(2)})`);
 }
 
@@ -183,37 +190,6 @@ if (ONLY) { await browser.close(); await site.close(); process.exit(0); }
 
 // 2. the floor, tolerance by tolerance
 const FLOOR_FILE = rows[0].file;
-const eye = [0, 1.5, 6], tilt = -0.15;
-/** The largest miss, px, where each piece shows: the last piece over each sample pixel, against the exact ray–plane mapping. */
-function floorError(frame, w, h) {
-  const focal = Math.min(w, h) / 2 / Math.tan(0.45), pieces = [];
-  for (let i = 0; i < frame.count; i++) if (frame.paint[frame.order[i]] === 3) pieces.push(frame.order[i]);
-  const inside = (p, x, y) => {
-    const o = frame.start[p], n = frame.start[p + 1] - o;
-    let pos = 0, neg = 0;
-    for (let k = 0; k < n; k++) {
-      const ax = frame.xy[(o + k) * 2], ay = frame.xy[(o + k) * 2 + 1], bx = frame.xy[(o + (k + 1) % n) * 2], by = frame.xy[(o + (k + 1) % n) * 2 + 1];
-      const c = (bx - ax) * (y - ay) - (by - ay) * (x - ax);
-      if (c > 0) pos++; else if (c < 0) neg++;
-    }
-    return pos === 0 || neg === 0;
-  };
-  let worst = 0;
-  for (let y = 0.5; y < h; y += 1.3) {
-    for (let x = 0.5; x < w; x += 7.7) {
-      let top = -1;
-      for (const p of pieces) if (inside(p, x, y)) top = p;
-      if (top < 0) continue;
-      const dx = x - w / 2, dy = -(y - h / 2), dz = -focal;
-      const wy = dy * Math.cos(tilt) - dz * Math.sin(tilt), wz = dy * Math.sin(tilt) + dz * Math.cos(tilt);
-      if (!(wy < 0)) continue;
-      const t = -eye[1] / wy, px = eye[0] + dx * t, pz = eye[2] + wz * t;
-      const s = ((px + 50) / 100) * 20, tt = ((50 - pz) / 100) * 20, m = frame.affine.subarray(top * 6, top * 6 + 6);
-      worst = Math.max(worst, Math.hypot(m[0] * s + m[2] * tt + m[4] - x, m[1] * s + m[3] * tt + m[5] - y));
-    }
-  }
-  return worst;
-}
 const pareto = [];
 const floorState = new SceneState(parseX3D(readFileSync(FLOOR_FILE, 'utf8'), { parser: 'xml' }));
 placeImages(floorState, `${site.url}/${FLOOR_FILE}`);
@@ -227,7 +203,7 @@ for (const tolerance of [0.125, 0.25, 0.5, 1, 2, 4, 8, 16]) {
     times.push(performance.now() - t0);
   }
   times.sort((a, b) => a - b);
-  const error = floorError(r.frame, 640, 480), pieces = r.frame.stats.texturePieces;
+  const error = floorMiss(r.frame, 640, 480, { eye: [0, 1.5, 6], tilt: -0.15, fov: 0.9, repeat: 20 }).worst, pieces = r.frame.stats.texturePieces;
   const { svg } = renderSvg(floorState, { width: 640, height: 480, textureTolerance: tolerance });
   const show = await page.evaluate(async (s) => {
     const host = document.getElementById('ours');
@@ -277,9 +253,9 @@ const pct = (v) => `${(v * 100).toFixed(1)} %`;
 const accuracyTable = (group) => [
   '| scene | textured: mean \\|ΔRGB\\| | off by > 20 | untextured: mean \\|ΔRGB\\| | off by > 20 |',
   '|---|---:|---:|---:|---:|',
-  ...accuracy.filter((r) => r.group === group).map((r) => `| ${r.name} | ${f(r.textured.mean)} | ${pct(r.textured.off)} | ${f(r.plain.mean)} | ${pct(r.plain.off)} |`),
+  ...accuracy.filter((r) => r.group === group).map((r) => `| ${r.name}${r.rule ? ' †' : ''} | ${f(r.textured.mean)} | ${pct(r.textured.off)} | ${f(r.plain.mean)} | ${pct(r.plain.off)} |`),
 ].join('\n');
-const mean = (group, k) => { const a = accuracy.filter((r) => r.group === group); return a.reduce((s, r) => s + r[k].mean, 0) / a.length; };
+const mean = (group, k) => { const a = accuracy.filter((r) => r.group === group && !r.rule); return a.reduce((s, r) => s + r[k].mean, 0) / a.length; };
 const report = [
   `Machine: ${cpus()[0]?.model ?? 'unknown'} × ${cpus().length}, Node ${process.version}, headless Chromium ${version} (Debian; X_ITE through SwiftShader). \`npm run bench:textures\`.`,
   '',
@@ -291,7 +267,9 @@ const report = [
   '',
   accuracyTable('conformance'),
   '',
-  `Means: own scenes ${f(mean('own', 'textured'))} textured against ${f(mean('own', 'plain'))} untextured; conformance ${f(mean('conformance', 'textured'))} against ${f(mean('conformance', 'plain'))}.`,
+  `† The two rules for the image's colour differ there: X3D 3.3 says an RGB image replaces the diffuse colour (and a Color node's), which x3d-svg follows; X_ITE multiplies them, as X3D 4 does. The scenes of our own give their textured shapes a white diffuse colour, where the two rules agree, but for the one row that shows the difference; the conformance scenes' textured Materials without a diffuseColor are made white the same way.`,
+  '',
+  `Means over the rows without †: own scenes ${f(mean('own', 'textured'))} textured against ${f(mean('own', 'plain'))} untextured; conformance ${f(mean('conformance', 'textured'))} against ${f(mean('conformance', 'plain'))}.`,
   '',
   `**Perspective pieces, error against cost**: the checkerboard floor at 640×480 at each \`textureTolerance\`. Error: the largest miss, in pixels, between where a piece's affine map puts the texture and where the exact projection does, sampled where each piece shows (every 7.7 × 1.3 px). Compute: \`Renderer.render\`, median of 7. Show: Chromium taking the SVG text into the page until the next frame, median of 5.`,
   '',

@@ -464,8 +464,8 @@ export class SvgDomWriter {
       this.images.set(k, (entry = { el: img, key: '' }));
     }
     entry.el.setAttribute('href', t.href ?? '');
-    if (t.nearest) entry.el.setAttribute('image-rendering', 'optimizeSpeed');
-    else entry.el.removeAttribute('image-rendering');
+    if (t.nearest) { entry.el.setAttribute('image-rendering', 'optimizeSpeed'); entry.el.setAttribute('style', 'image-rendering:pixelated'); }
+    else { entry.el.removeAttribute('image-rendering'); entry.el.removeAttribute('style'); }
     entry.key = key;
     return 2;
   }

@@ -68,7 +68,7 @@ export const tileId = (prefix: string, variant: number): string => `${prefix}t${
 export function tilePatternText(id: string, t: FrameTexture, clamped: boolean): string {
   const tile = textureTile(t, clamped), href = escapeXml(t.href ?? '');
   const parts = tile.parts.map((p) => {
-    const image = `<image href="${href}" width="1" height="1" preserveAspectRatio="none"${t.nearest ? ' image-rendering="optimizeSpeed"' : ''}/>`;
+    const image = `<image href="${href}" width="1" height="1" preserveAspectRatio="none"${t.nearest ? NEAREST : ''}/>`;
     if (!p.view) return image;
     return `<svg x="${p.x}" y="${p.y}" width="${p.width}" height="${p.height}" viewBox="${p.view.join(' ')}" preserveAspectRatio="none" overflow="hidden">${image}</svg>`;
   });
@@ -135,12 +135,15 @@ export interface PieceWindow {
   readonly images: readonly string[];
 }
 
+/** How an image is magnified by its nearest pixel: the attribute SVG readers know, and the CSS browsers follow. */
+export const NEAREST = ' image-rendering="optimizeSpeed" style="image-rendering:pixelated"';
+
 /** The id of texture image k's one <image> element, under the writer's prefix. */
 export const imageId = (prefix: string, k: number): string => `${prefix}i${k}`;
 
 /** Texture image t's one <image> element, as SVG text: the unit square, its top row at y = 0. */
 export function imageDefText(id: string, t: FrameTexture): string {
-  return `<image id="${id}" href="${escapeXml(t.href ?? '')}" width="1" height="1" preserveAspectRatio="none"${t.nearest ? ' image-rendering="optimizeSpeed"' : ''}/>`;
+  return `<image id="${id}" href="${escapeXml(t.href ?? '')}" width="1" height="1" preserveAspectRatio="none"${t.nearest ? NEAREST : ''}/>`;
 }
 
 /** A copy of the image in a piece's window, as SVG text. */

@@ -3,3 +3,4 @@ export const CHROMIUM: string;
 export const FLAGS: string[];
 export const UNTHROTTLED: string[];
 export const SWIFTSHADER: string[];
+export function xitePage(w: number, h: number, more?: string): string;

@@ -58,3 +58,19 @@ export const UNTHROTTLED = ['--disable-frame-rate-limit', '--disable-gpu-vsync']
 
 /** For WebGL pages (X_ITE): software WebGL through SwiftShader instead of no GPU at all. */
 export const SWIFTSHADER = FLAGS.filter((f) => f !== '--disable-gpu').concat(['--use-angle=swiftshader', '--enable-unsafe-swiftshader']);
+
+/**
+ * A page with X_ITE (its canvas #xite, w × h, on black) and the script-tag
+ * bundle, and #ours below it, w × h, for x3d-svg's picture of the same
+ * scene; `more`: markup after them.
+ */
+export function xitePage(w, h, more = '') {
+  return `<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,">
+<script src="/node_modules/x_ite/dist/x_ite.min.js"></script>
+<script src="/dist/x3d-svg.iife.js"></script>
+<body style="margin:0;background:#000">
+<x3d-canvas id="xite" splashScreen="false" notifications="false" contextMenu="false" timings="false"
+  style="width:${w}px;height:${h}px;display:block"></x3d-canvas>
+<div id="ours" style="width:${w}px;height:${h}px;overflow:hidden"></div>${more}
+</body>`;
+}

@@ -14,6 +14,7 @@ import { unitBox, unitCylinder, unitSphere } from '../../src/tessellate/unit-mes
 import type { IndexedFaceSetNode } from '../../src/x3d/graph.js';
 import { parseX3D } from '../../src/x3d/parse.js';
 import { x3d } from '../helpers/parse.js';
+import { floorMiss } from '../helpers/textures.mjs';
 
 /** Every corner of every face of the mesh lies where its frame puts (s, t), for the s t `st` gives the corner. */
 function frameHolds(mesh: Mesh, st: (f: number, k: number) => [number, number] | null): number {
@@ -142,43 +143,13 @@ describe('perspective pieces', () => {
       const W = 400, H = 300;
       r.render(cameraFor(st), W, H);
       const f = r.frame;
-      // the camera as the file gives it: eye, orientation −0.15 about X, vertical field of view 0.9 over the shorter side
-      const eye = [0, 1.5, 6], a = -0.15, focal = Math.min(W, H) / 2 / Math.tan(0.45);
-      // the pieces in draw order; at each sample pixel, the last one over it is what shows there
-      const pieces: number[] = [];
-      for (let i = 0; i < f.count; i++) if (f.paint[f.order[i]!] === 3) pieces.push(f.order[i]!);
-      const inside = (p: number, x: number, y: number): boolean => {
-        const o = f.start[p]!, n = f.start[p + 1]! - o;
-        let pos = 0, neg = 0;
-        for (let k = 0; k < n; k++) {
-          const ax = f.xy[(o + k) * 2]!, ay = f.xy[(o + k) * 2 + 1]!, bx = f.xy[(o + (k + 1) % n) * 2]!, by = f.xy[(o + (k + 1) % n) * 2 + 1]!;
-          const c = (bx - ax) * (y - ay) - (by - ay) * (x - ax);
-          if (c > 0) pos++; else if (c < 0) neg++;
-        }
-        return pos === 0 || neg === 0;
-      };
-      let worst = 0, samples = 0;
-      for (let y = 0.5; y < H; y += 1.7) {
-        for (let x = 0.5; x < W; x += 13.3) {
-          let top = -1;
-          for (const p of pieces) if (inside(p, x, y)) top = p;
-          if (top < 0) continue;
-          // the ray through the pixel, in the camera's frame (x right, y up, −z ahead), turned by the orientation
-          const dx = x - W / 2, dy = -(y - H / 2), dz = -focal;
-          const wy = dy * Math.cos(a) - dz * Math.sin(a), wz = dy * Math.sin(a) + dz * Math.cos(a);
-          if (!(wy < 0)) continue;
-          const t = -eye[1]! / wy, px = eye[0]! + dx * t, pz = eye[2]! + wz * t;
-          // the texture point there: s = (x + 50)/100, t = (50 − z)/100, times the transform's scale
-          const s = ((px + 50) / 100) * 20, tt = ((50 - pz) / 100) * 20, m = f.affine.subarray(top * 6, top * 6 + 6);
-          worst = Math.max(worst, Math.hypot(m[0]! * s + m[2]! * tt + m[4]! - x, m[1]! * s + m[3]! * tt + m[5]! - y));
-          samples++;
-        }
-      }
+      // the camera as the file gives it: eye, orientation −0.15 about X, field of view 0.9; the image 20 times across
+      const { worst, samples, pieces } = floorMiss(f, W, H, { eye: [0, 1.5, 6], tilt: -0.15, fov: 0.9, repeat: 20, dx: 13.3, dy: 1.7 });
       expect(samples).toBeGreaterThan(1000);
-      expect(pieces.length).toBeGreaterThan(10);
+      expect(pieces).toBeGreaterThan(10);
       // where each piece shows, the bound holds (a hair for the estimate's samples)
       expect(worst).toBeLessThan(tolerance * 1.1);
-      expect(f.stats.texturePieces).toBe(pieces.length);
+      expect(f.stats.texturePieces).toBe(pieces);
     });
   }
 
