@@ -16,7 +16,7 @@ export function layeredSvg(p: Picture, o: PictureText): string {
   const l = p.layers!;
   // lines and dots stay lines and dots, over the regions
   return layersToSvg(l.layers, p.frame.width, p.frame.height, o.background, o.title, l.patterns, l.links ?? [],
-    strokesText(p.frame.strokes, o.precision) + labelsText(p.frame.labels, o.precision));
+    strokesText(p.frame.strokes, o.precision) + labelsText(p.frame.labels, o.precision), l.defs ?? '');
 }
 
 /** Layers into an <svg> in place (svg/paths-dom.ts). */
@@ -32,7 +32,7 @@ export class LayeredWriter implements PictureWriter {
 
   write(p: Picture, precision: number, background: string | null, title: string): number {
     const l = p.layers!;
-    return this.dom.write(l.layers, p.frame.width, p.frame.height, background, title, l.patterns) + this.strokes.write(p.frame.strokes, precision)
+    return this.dom.write(l.layers, p.frame.width, p.frame.height, background, title, l.patterns, l.defs ?? '') + this.strokes.write(p.frame.strokes, precision)
       + this.labels.write(p.frame.labels, precision);
   }
 

@@ -36,6 +36,8 @@ export interface Layers {
   links?: LinkArea[];
   /** Hatch patterns the layers use (FillProperties in the regions style). */
   patterns: Pattern[];
+  /** What else the layers refer to, as markup for <defs>: a textured region's images and windows (style/regions.ts). */
+  defs?: string;
   stats: StyleStats;
 }
 

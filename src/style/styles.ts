@@ -79,7 +79,7 @@ export function drawStyle(renderer: Renderer, style: Exclude<Style, 'shaded'>, d
   const t1 = now();
   const links = linkAreas(map, shapes, digits);
   const stats: StyleStats = { regions: map.regions.length, overlays: map.overlays.length, clipped: map.clipped, strokes: 0, outlines: 0, solid: 0, mapMs: t1 - t0, inkMs: 0 };
-  if (style === 'regions') return { ...regionLayers(map, digits, scene, renderer.frame.backdropAlpha), links, map, illustration: null, stats };
+  if (style === 'regions') return { ...regionLayers(map, digits, scene, renderer.frame.backdropAlpha, renderer.frame), links, map, illustration: null, stats };
   let scratch = scratches.get(renderer);
   if (!scratch) scratches.set(renderer, scratch = new PenScratch());
   const ill = illustrate(map, map.boundary(), {

@@ -20,6 +20,8 @@ export interface PathLayer {
   stroke?: string;
   strokeWidth?: string;
   dash?: string;
+  /** CSS for the path (a textured region's light: its mix-blend-mode). */
+  style?: string;
 }
 
 /** A FillProperties hatch pattern the layers refer to as url(#id). */
@@ -52,16 +54,18 @@ export function layerElement(l: PathLayer): string {
   if (l.fillOpacity) a += ` fill-opacity="${l.fillOpacity}"`;
   if (l.stroke) a += ` stroke="${l.stroke}" stroke-width="${l.strokeWidth ?? '1'}" stroke-linecap="round" stroke-linejoin="round"`;
   if (l.dash) a += ` stroke-dasharray="${l.dash}"`;
+  if (l.style) a += ` style="${l.style}"`;
   return a + '/>';
 }
 
 export function layersToSvg(layers: readonly PathLayer[], width: number, height: number, background: string | null, title: string,
   patterns: readonly Pattern[] = [], links: readonly { d: string; href: string; target: string | null; title: string }[] = [],
-  strokes = ''): string {
+  strokes = '', defs = ''): string {
   const w = formatNumber(width, 3), h = formatNumber(height, 3);
   const parts = [`<svg xmlns="http://www.w3.org/2000/svg" width="${w}" height="${h}" viewBox="0 0 ${w} ${h}">`];
   if (title) parts.push(`<title>${escapeXml(title)}</title>`);
-  if (patterns.length > 0) parts.push(`<defs>${patterns.map((p) => hatchPattern(p.id, p.style, p.color)).join('')}</defs>`);
+  // the hatch patterns, and the textured regions' images and windows of them (style/regions.ts)
+  if (patterns.length > 0 || defs) parts.push(`<defs>${patterns.map((p) => hatchPattern(p.id, p.style, p.color)).join('')}${defs}</defs>`);
   if (background !== null) parts.push(`<rect width="${w}" height="${h}" fill="${escapeXml(background)}"/>`);
   parts.push('<g fill-rule="nonzero">');
   for (const l of layers) if (l.d) parts.push(layerElement(l));

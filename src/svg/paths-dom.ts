@@ -10,12 +10,14 @@ import { HATCH_TILE, hatchPath, hatchTransform, hexColor } from './format.js';
 import type { PathLayer, Pattern } from './layers.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
-const ATTRS = ['d', 'fill', 'fill-opacity', 'stroke', 'stroke-width', 'stroke-dasharray'] as const;
+const ATTRS = ['d', 'fill', 'fill-opacity', 'stroke', 'stroke-width', 'stroke-dasharray', 'style'] as const;
 
 export class PathsDomWriter {
   private readonly chrome: SvgChrome;
   private readonly group: SVGGElement;
   private readonly defs: SVGDefsElement;
+  private raw: Element | null = null;
+  private rawDefs = '';
   /** Hatch patterns made so far, by id (an id names one style and colour, so a pattern never changes). */
   private readonly patterns = new Set<string>();
   private readonly pool: SVGPathElement[] = [];
@@ -33,8 +35,15 @@ export class PathsDomWriter {
 
   /** Writes the layers; returns how many attributes changed. */
   write(layers: readonly PathLayer[], width: number, height: number, background: string | null, title: string,
-    patterns: readonly Pattern[] = []): number {
+    patterns: readonly Pattern[] = [], defs = ''): number {
     let written = 0;
+    // the textured regions' images and windows (style/regions.ts), as one piece of markup
+    if (defs !== this.rawDefs) {
+      if (!this.raw) { this.raw = this.svg.ownerDocument.createElementNS(SVG_NS, 'g'); this.defs.appendChild(this.raw); }
+      this.raw.innerHTML = defs;
+      this.rawDefs = defs;
+      written++;
+    }
     for (const p of patterns) {
       if (this.patterns.has(p.id)) continue;
       this.patterns.add(p.id);
@@ -67,8 +76,8 @@ export class PathsDomWriter {
     for (let i = 0; i < this.pool.length; i++) {
       const el = this.pool[i]!, old = this.values[i]!, l = shown[i];
       const next: (string | null)[] = l
-        ? [l.d, l.fill ?? 'none', l.fillOpacity ?? null, l.stroke ?? null, l.stroke ? l.strokeWidth ?? '1' : null, l.dash ?? null]
-        : ['', 'none', null, null, null, null];
+        ? [l.d, l.fill ?? 'none', l.fillOpacity ?? null, l.stroke ?? null, l.stroke ? l.strokeWidth ?? '1' : null, l.dash ?? null, l.style ?? null]
+        : ['', 'none', null, null, null, null, null];
       for (let a = 0; a < ATTRS.length; a++) {
         if (next[a] === old[a]) continue;
         old[a] = next[a]!;

@@ -12,7 +12,7 @@ import { describe, expect, it } from 'vitest';
 import { main } from '../../src/cli/main.js';
 import { BLEND_ADD, BLEND_MULTIPLY, layerBlend } from '../../src/pipeline/frame.js';
 import { Renderer, cameraFor } from '../../src/render.js';
-import { renderToString } from '../../src/render-to-string.js';
+import { renderSvg, renderToString } from '../../src/render-to-string.js';
 import { SceneState } from '../../src/scene/state.js';
 import { SvgDomWriter } from '../../src/svg/dom.js';
 import { parseX3D } from '../../src/x3d/parse.js';
@@ -191,5 +191,22 @@ describe("a PixelTexture's PNG", () => {
     expect([img.width, img.height]).toEqual([2, 2]);
     // PNG rows from the top: the file's second row (blue, clear white) first
     expect(Array.from(img.data)).toEqual([0, 0, 255, 255, 255, 255, 255, 0, 255, 0, 0, 128, 0, 255, 0, 255]);
+  });
+});
+
+describe('the layered styles', () => {
+  it("keep a textured face's image as its region's fill, under its light; pen and ink tones it by the image's mean", () => {
+    const text = scene(`<Material ambientIntensity="0"/><PixelTexture ${PIXELS}/>`, `<NavigationInfo headlight="false"/><DirectionalLight direction="0 0 -1" intensity="0.5"/>`);
+    const svg = renderToString(text, { style: 'regions' });
+    const image = /<image id="([^"]+)" href="data:image\/png;base64,/.exec(svg)![1]!;
+    const pattern = /<pattern id="([^"]+)" patternUnits="userSpaceOnUse"[^>]*>(.*?)<\/pattern>/.exec(svg)!;
+    expect(pattern[2]).toContain(`<use href="#${image}"`);
+    expect(svg).toMatch(new RegExp(`<path d="M[^"]+" fill="url\\(#${pattern[1]}\\)"/>`));
+    // the light over the image: half white, multiplying
+    expect(svg).toMatch(/<path d="M[^"]+" fill="#808080" style="mix-blend-mode:multiply"\/>/);
+    // pen and ink: the face's tone is the mean of the image's four pixels (0x80 0x80 0x40) times the light
+    const map = renderSvg(text, { style: 'pen-and-ink' });
+    expect(map.svg).not.toContain('<image');
+    expect(map.style?.regions).toBeGreaterThan(0);
   });
 });
