@@ -13,7 +13,7 @@
 import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Plugin } from 'vite';
-import { renderSvg } from '../dist/index.js';
+import { SceneState, parseX3D, renderSvg } from '../dist/index.js';
 
 /** The files of dist/ that a page with the script tag needs, by the name it asks for them. */
 export const BUNDLES = [
@@ -105,7 +105,7 @@ ${list.map(card).join('\n')}
 }
 
 /** The scenes styles.html shows in every drawing style, and the size of their exported files. */
-export const STYLE_SCENES = ['seed.x3d', 'golf.x3d', 'hatching.x3d'];
+export const STYLE_SCENES = ['seed.x3d', 'golf.x3d', 'hatching.x3d', 'textures.x3d'];
 const STYLES = [
   ['shaded', 'Shaded (the default)'], ['regions', 'Flat regions'], ['pen-and-ink', 'Pen and ink'],
 ] as const;
@@ -120,7 +120,10 @@ export function styleExports(scenesDir: string): { name: string; svg: string; by
   for (const file of STYLE_SCENES) {
     const text = readFileSync(join(scenesDir, file), 'utf8');
     for (const [style] of STYLES) {
-      const { svg } = renderSvg(text, { file, style, width: EXPORT_WIDTH, height: EXPORT_HEIGHT });
+      // an exported file sits in styles/: its images are where the scene's are, in scenes/
+      const state = new SceneState(parseX3D(text, { file }));
+      for (const image of state.textures) if (image.href && !/^[a-z][\w+.-]*:/i.test(image.href)) image.href = `../scenes/${image.href}`;
+      const { svg } = renderSvg(state, { style, width: EXPORT_WIDTH, height: EXPORT_HEIGHT });
       out.push({ name: exportName(file, style), svg, bytes: Buffer.byteLength(svg), elements: (svg.match(/<(polygon|path|linearGradient|pattern)\b/g) ?? []).length });
     }
   }

@@ -243,7 +243,7 @@ describe('drawing styles page', () => {
     const { page, errors } = await open('styles.html');
     const cards = page.locator('figure.scene');
     const n = await cards.count();
-    expect(n).toBe(9);
+    expect(n).toBe(12);
     const drawn: { scene: string; drawing: string; polygons: number; paths: number; error: string | null }[] = [];
     for (let i = 0; i < n; i++) {
       const card = cards.nth(i);
@@ -269,11 +269,16 @@ describe('drawing styles page', () => {
       }
     }
     const links = await page.$$eval('figcaption a[download]', (as) => as.map((a) => (a as HTMLAnchorElement).getAttribute('href')!));
-    expect(links.length).toBe(9);
+    expect(links.length).toBe(12);
     for (const href of links) {
       const svg = readFileSync(join('dist-site', href), 'utf8');
       expect(svg.startsWith('<svg xmlns="http://www.w3.org/2000/svg"'), href).toBe(true);
     }
+    // the textured scene's exports reference its images where the site has them, relative to the export
+    const regions = readFileSync(join('dist-site', 'styles/textures.regions.svg'), 'utf8');
+    const hrefs = [...new Set([...regions.matchAll(/<image id="[^"]+" href="([^"]+)"/g)].map((m) => m[1]!))];
+    expect(hrefs.length).toBeGreaterThan(1);
+    for (const href of hrefs.filter((h) => !h.startsWith('data:'))) expect(existsSync(join('dist-site/styles', href)), href).toBe(true);
     await page.evaluate(() => window.scrollTo(0, 0));
     await page.screenshot({ path: 'test-output/styles.png', fullPage: true });
     expect(errors).toEqual([]);
