@@ -34,7 +34,7 @@ export function pngDataUrl(image: readonly number[], w: number, h: number, c: nu
   header[9] = COLOR_TYPE[c]!;
   const png = concat([
     new Uint8Array([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]),
-    chunk('IHDR', header), chunk('IDAT', zlibSync(raw, { level: 9 })), chunk('IEND', new Uint8Array(0)),
+    chunk('IHDR', header), chunk('IDAT', zlibSync(raw, { level: 6 })), chunk('IEND', new Uint8Array(0)),
   ]);
   return `data:image/png;base64,${base64(png)}`;
 }

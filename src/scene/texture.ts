@@ -66,6 +66,9 @@ export function emptyTexture(): ResolvedTexture {
   return { image: null, matrix: new Float64Array([1, 0, 0, 1, 0, 0]), overlay: null };
 }
 
+/** Most urls of one ImageTexture tried (18.4.1 tries them in order until one loads). */
+export const MAX_IMAGE_URLS = 16;
+
 /** The scene's texture images: one per texture node, numbered as met. */
 export class TextureImages {
   readonly list: TextureImage[] = [];
@@ -74,7 +77,9 @@ export class TextureImages {
   of(node: TextureNode, base: string | null, label = `<${node.nodeType}> at line ${node.line}, column ${node.column}`): TextureImage {
     let image = this.byNode.get(node);
     if (!image) {
-      const urls = node.nodeType === 'ImageTexture' ? node.url.map((u) => u.trim()).filter((u) => imageUrlKind(u) !== null) : pixelUrls(node);
+      // (the first MAX_IMAGE_URLS urls that can name an image: a file of a million urls is not a million requests)
+      const urls = node.nodeType === 'ImageTexture'
+        ? node.url.map((u) => u.trim()).filter((u) => imageUrlKind(u) !== null).slice(0, MAX_IMAGE_URLS) : pixelUrls(node);
       image = {
         id: this.list.length, node, label, urls, base, href: urls[0] ?? null, repeatS: node.repeatS, repeatT: node.repeatT,
         nearest: node.nodeType === 'PixelTexture',

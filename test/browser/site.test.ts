@@ -375,8 +375,8 @@ describe('benchmark page', () => {
 describe.skipIf(!HAVE_CONFORMANCE)('conformance gallery', () => {
   it('lists every scene with its description and draws the ones in view', async () => {
     const { page, errors } = await open('conformance.html');
-    // the one image the NIST scenes' textures name, vts.jpg, is not in the corpus: those requests fail (and their
-    // shapes are drawn untextured); every other request answers
+    // the images the NIST scenes name (vts.jpg for their textures, sky1.jpg and the like for a Background's) are not in
+    // the corpus: those requests fail (and what names them is drawn untextured); every other request answers
     const missing: string[] = [];
     page.on('response', (r) => { if (r.status() >= 400) missing.push(new URL(r.url()).pathname); });
     await page.waitForSelector('.card .picture svg');
@@ -389,7 +389,7 @@ describe.skipIf(!HAVE_CONFORMANCE)('conformance gallery', () => {
     expect(shown).toBeGreaterThan(10);
     expect(shown).toBeLessThan(220);
     await page.screenshot({ path: 'test-output/conformance.png' });
-    expect(missing.filter((u) => !u.endsWith('/vts.jpg'))).toEqual([]);
+    expect(missing.filter((u) => !/\.(jpe?g|png|gif)$/i.test(u))).toEqual([]);
     expect(errors.filter((e) => !(missing.length > 0 && /^Failed to load resource: the server responded with a status of 404/.test(e)))).toEqual([]);
     await page.close();
   });

@@ -92,7 +92,8 @@ async function domHash(x3dsvg, document, text, name, style) {
     await v.styleReady;
     v.load(text, { file: name });
     // the live writer's ids carry a tag of the page and a count of writers
-    return sha(host.innerHTML.replace(/x3dsvg[a-z0-9]+-\d+-/g, 'x3dsvg-'));
+    // (a page makes an image's url absolute against its own address, which differs from page to page: the file's name stays)
+    return sha(host.innerHTML.replace(/x3dsvg[a-z0-9]+-\d+-/g, 'x3dsvg-').replace(/ href="[^"#][^"]*\//g, ' href="'));
   } catch (e) {
     return sha(`error: ${e.message}`);
   } finally {

@@ -210,3 +210,12 @@ describe('the layered styles', () => {
     expect(map.style?.regions).toBeGreaterThan(0);
   });
 });
+
+describe('hostile texture input', () => {
+  it('tries no more than 16 of an ImageTexture\'s urls, however many it gives', () => {
+    const urls = Array.from({ length: 10_000 }, (_, i) => `"u${i}.png"`).join(' ');
+    const st = new SceneState(parseX3D(scene(`<ImageTexture url='${urls}'/>`)));
+    expect(st.textures[0]!.urls).toHaveLength(16);
+    expect(st.textures[0]!.urls[15]).toBe('u15.png');
+  });
+});
