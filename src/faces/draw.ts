@@ -516,13 +516,24 @@ function vertexColor(c: FacePass, s: ShapeInstance, mesh: Mesh, v: number, back:
   return o;
 }
 
-/** Face f's emissive and specular terms at its centre (a textured shape's overlay material), packed. */
-function overlayOf(c: FacePass, s: ShapeInstance, mesh: Mesh, f: number, back: boolean): number {
-  const normals = mesh.faceNormals, centres = mesh.faceCenters, w = c.t.world, view = c.view;
+/**
+ * Face f's surface normal at its centre (world, unit; turned to the eye's
+ * side for a back face) and its centre (world), into t.world [0..2] and
+ * [3..5]: what the lighting equation at the face centre takes.
+ */
+function faceFrame(c: FacePass, s: ShapeInstance, mesh: Mesh, f: number, back: boolean): Float64Array {
+  const normals = mesh.faceNormals, centres = mesh.faceCenters, w = c.t.world;
   mat4.transformDirectionInto(w, 0, s.normal, normals[f * 3]!, normals[f * 3 + 1]!, normals[f * 3 + 2]!);
   const len = (back ? -1 : 1) / (Math.hypot(w[0]!, w[1]!, w[2]!) || 1);
+  w[0] = w[0]! * len; w[1] = w[1]! * len; w[2] = w[2]! * len;
   mat4.transformPointInto(w, 3, s.object, centres[f * 3]!, centres[f * 3 + 1]!, centres[f * 3 + 2]!);
-  return shade(s.texture.overlay!, w[0]! * len, w[1]! * len, w[2]! * len, w[3]!, w[4]!, w[5]!, view.eye, c.lights, c.headlight, s.lights);
+  return w;
+}
+
+/** Face f's emissive and specular terms at its centre (a textured shape's overlay material), packed. */
+function overlayOf(c: FacePass, s: ShapeInstance, mesh: Mesh, f: number, back: boolean): number {
+  const w = faceFrame(c, s, mesh, f, back);
+  return shade(s.texture.overlay!, w[0]!, w[1]!, w[2]!, w[3]!, w[4]!, w[5]!, c.view.eye, c.lights, c.headlight, s.lights);
 }
 
 /** Vertices first … first + count − 1 of `pos` (x y z) through m to (X, Y, W) in out (`stride` apart), and their outcodes. */
@@ -647,12 +658,7 @@ function emitFace(
 
   // Flat shading with the surface's analytic normal at the face centre;
   // a visible back face (solid FALSE) is lit from its own side.
-  const normals = mesh.faceNormals, centres = mesh.faceCenters, w = t.world, view = c.view;
-  mat4.transformDirectionInto(w, 0, s.normal, normals[f * 3]!, normals[f * 3 + 1]!, normals[f * 3 + 2]!);
-  let nx = w[0]!, ny = w[1]!, nz = w[2]!;
-  const len = (back ? -1 : 1) / (Math.hypot(nx, ny, nz) || 1);
-  nx *= len; ny *= len; nz *= len;
-  mat4.transformPointInto(w, 3, s.object, centres[f * 3]!, centres[f * 3 + 1]!, centres[f * 3 + 2]!);
+  const w = faceFrame(c, s, mesh, f, back), view = c.view, nx = w[0]!, ny = w[1]!, nz = w[2]!;
   let color: number;
   if (mesh.colors) {
     // a mesh with colours: the mean of the face's vertex colours stands in for the material's

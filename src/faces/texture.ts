@@ -527,6 +527,9 @@ function added(a: number, b: number): number {
   return out;
 }
 
+/** A run's parts in the order they are painted: the pieces (−1), the lights, the added terms. */
+const RUN_PARTS = [-1, BLEND_MULTIPLY, BLEND_ADD] as const;
+
 /**
  * Puts the textured faces' lights in blend layers, so they multiply the
  * image as one group (svg writers: mix-blend-mode on the layer's group):
@@ -554,7 +557,7 @@ export function layerRuns(frame: Frame, scratch: { order: Uint32Array }): number
       if (paint[q] === 3 ? blend[q] !== kind : blend[q] === BLEND_NORMAL) break;
     }
     let k = 0;
-    for (const want of [-1, BLEND_MULTIPLY, BLEND_ADD]) {
+    for (const want of RUN_PARTS) {
       for (let u = i; u < j; u++) {
         const q = order[u]!, is = paint[q] === 3 ? -1 : blend[q]!;
         if (is === want) tmp[k++] = q;

@@ -121,7 +121,8 @@ export function panoramaImages(images: TextureImages, b: BackgroundNode): (Textu
 
 const panoramas = new WeakMap<BackgroundNode, (ImageTextureNode | null)[]>();
 
-function absolute(url: string, base: string): string {
+/** A url made absolute against `base` (as it is, where it cannot be). */
+export function absolute(url: string, base: string): string {
   try {
     return new URL(url, base).href;
   } catch {

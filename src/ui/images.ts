@@ -12,7 +12,7 @@
  */
 
 import type { SceneState } from '../scene/state.js';
-import type { TextureImage } from '../scene/texture.js';
+import { absolute, type TextureImage } from '../scene/texture.js';
 
 export interface ImageHost {
   /** The scene still shown is this one. */
@@ -25,14 +25,7 @@ export interface ImageHost {
 
 /** The image's urls as the page reads them: absolute against its file, or `base` (data: URLs as they are). */
 export function absoluteUrls(image: TextureImage, base: string): string[] {
-  return image.urls.map((u) => {
-    if (/^data:/i.test(u)) return u;
-    try {
-      return new URL(u, image.base ?? base).href;
-    } catch {
-      return u;
-    }
-  });
+  return image.urls.map((u) => (/^data:/i.test(u) ? u : absolute(u, image.base ?? base)));
 }
 
 /** Points every image of the scene at its first url, made absolute (before the first frame). */
