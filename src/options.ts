@@ -311,6 +311,13 @@ export interface OutputOptions extends RenderOptions, Limits {
 export interface StringOptions extends OutputOptions, Pick<ParseOptions, 'file' | 'parser' | 'DOMParser'> {
   /** Prefix of the SVG's gradient and pattern ids (default: made from the picture; see svg/string.ts). */
   idPrefix?: string;
+  /**
+   * Draw the scene as it is this many seconds after it loads (0–3600): its
+   * TimeSensors and ROUTEs run from the load at a fixed step of 1/60 s, the
+   * load at a fixed moment, so the picture is the same every time. Applies
+   * when the scene is given as text or a parsed scene.
+   */
+  time?: number;
 }
 
 /** The output options every picture has, checked, with their defaults. */
@@ -391,6 +398,12 @@ export interface ViewerOptions extends OutputOptions, Pick<ParseOptions, 'parser
   navigation?: NavigationMode;
   /** Draw coarser frames while the camera moves to keep 30 frames per second (default true). */
   adaptive?: boolean;
+  /**
+   * Play the scene's animation (TimeSensors and ROUTEs) once it loads
+   * (default true). A reader who prefers reduced motion gets it paused
+   * until play() is called.
+   */
+  autoplay?: boolean;
   /**
    * Hears errors that happen between calls — in an animation frame or an
    * input event — instead of letting them reach the page (default: console.error).

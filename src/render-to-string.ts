@@ -15,6 +15,7 @@ import { linkedStyles } from './style/link.js';
 import type { StyleStats } from './style/picture.js';
 import type { X3DScene } from './x3d/graph.js';
 import { parseX3D } from './x3d/parse.js';
+import { runTo } from './animate/animation.js';
 
 export type { StringOptions };
 
@@ -24,9 +25,13 @@ export type { StringOptions };
  */
 export function renderSvg(scene: X3DScene | SceneState | string, options: StringOptions = {}): RenderedSvg {
   const checked = checkOutput(options);
-  const state = scene instanceof SceneState
-    ? scene
-    : new SceneState(typeof scene === 'string' ? parseX3D(scene, options) : scene, options);
+  let state: SceneState;
+  if (scene instanceof SceneState) state = scene;
+  else {
+    const parsed = typeof scene === 'string' ? parseX3D(scene, options) : scene;
+    state = new SceneState(parsed, options);
+    if (options.time !== undefined) runTo(parsed, state, options.time);
+  }
   return draw(state, cameraFor(state, options.viewpoint), options, checked);
 }
 

@@ -21,6 +21,7 @@ import { OptionError, limitOf, type Limits } from '../options.js';
 import { cameraFor } from '../render.js';
 import { renderSvg, renderSvgFrom, type StringOptions } from '../render-to-string.js';
 import type { Camera } from '../scene/camera.js';
+import { runTo } from '../animate/animation.js';
 import { SceneState } from '../scene/state.js';
 import { rotateAbout } from '../ui/navigate.js';
 import type { X3DScene, X3DWarning } from '../x3d/graph.js';
@@ -228,6 +229,7 @@ function read(file: string, settings: FrameSettings): Loaded {
     const format = settings.encode?.format ?? 'svg';
     warnings.push(...sceneImages(state, label, settings.outputDir === undefined ? null : join(settings.outputDir, 'x'),
       settings.embedImages === true || format !== 'svg', settings.network === true, options).map((w) => `${label}: ${w}`));
+    if (options.time !== undefined) warnings.push(...runTo(scene, state, options.time).warnings.map((w) => `${label}: ${w}`));
     return { state, camera: cameraFor(state, options.viewpoint), warnings };
   } catch (e) {
     return { error: problem(label, e), warnings };

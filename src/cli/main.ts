@@ -29,6 +29,7 @@ import { DEFAULT_SIZE, OptionError, limitOf, type NormalWeighting, type Style, t
 import { renderSvg, type StringOptions } from '../render-to-string.js';
 import { SceneState } from '../scene/state.js';
 import { checkBytes } from '../x3d/decode.js';
+import { MAX_RUN_SECONDS, runTo } from '../animate/animation.js';
 
 const USAGE = `usage: x3d-svg INPUT.x3d [-o OUTPUT.svg|.png|.pdf] [options]
        x3d-svg INPUT.x3d... -d DIR [--format F] [--turntable N] [-j N] [options]
@@ -50,6 +51,8 @@ options:
                           sharper picture of twice the width and height)
       --turntable N       N views of each scene turning about the vertical,
                           view k at k*360/N degrees (needs -d)
+      --time T            the scene as it is T seconds after it loads (0-3600):
+                          its TimeSensors and ROUTEs run at a fixed step
   -j, --jobs N            worker threads that draw with -d (default: one per
                           core; 1: no workers, this thread draws)
       --width PX          picture width in pixels (default 512)
@@ -146,6 +149,12 @@ function number(name: string, v: string | undefined): number | undefined {
   return n;
 }
 
+function seconds(v: string | undefined): number | undefined {
+  const t = number('time', v);
+  if (t !== undefined && !(t >= 0 && t <= MAX_RUN_SECONDS)) throw new UsageError(`--time expects seconds from 0 to ${MAX_RUN_SECONDS}, got '${v}'`);
+  return t;
+}
+
 function tessellation(v: string | undefined): TessellationOption | undefined {
   if (v === undefined || v === 'auto') return v === undefined ? undefined : 'auto';
   if (v === 'seed') return 'seed';
@@ -194,6 +203,7 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
         format: { type: 'string', short: 'f' },
         scale: { type: 'string' },
         turntable: { type: 'string' },
+        time: { type: 'string' },
         jobs: { type: 'string', short: 'j' },
         width: { type: 'string' },
         height: { type: 'string' },
@@ -269,6 +279,7 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
       precision: number('precision', o.precision),
       background: o.background,
       viewpoint,
+      time: seconds(o.time),
       maxPolygons: limit('max-polygons', o['max-polygons']),
       maxShapes: limit('max-shapes', o['max-shapes']),
       maxLights: limit('max-lights', o['max-lights']),
@@ -333,6 +344,7 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
     const scene = parseWithInlines(text, label, options, o.network === true);
     const state = new SceneState(scene, options);
     const placed = sceneImages(state, label, output, o['embed-images'] === true || encode.format !== 'svg', o.network === true, options);
+    if (options.time !== undefined) placed.push(...runTo(scene, state, options.time).warnings);
     if (!o.quiet) {
       for (const w of scene.warnings) io.stderr(`${warningLine(label, w)}\n`);
       for (const w of placed) io.stderr(`${label}: ${w}\n`);

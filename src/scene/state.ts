@@ -385,8 +385,12 @@ export class SceneState {
    * Throws TypeError for an unknown field or a bad value.
    */
   setField(node: X3DNode, field: string, value: FieldValue): void {
-    const v = coerceField(node.nodeType, field, value);
-    (node as unknown as Record<string, unknown>)[field] = v;
+    this.changeField(node, field, coerceField(node.nodeType, field, value));
+  }
+
+  /** setField for a value already of the field's type (an event of the scene's own, src/animate/): not checked again. */
+  changeField(node: X3DNode, field: string, value: FieldValue): void {
+    (node as unknown as Record<string, unknown>)[field] = value;
     if (node.nodeType === 'Transform') {
       const local = this.locals.get(node);
       if (local) local.stale = true;

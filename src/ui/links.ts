@@ -10,12 +10,39 @@
  * Anchors; with them, each frame costs one pass over the polygons.
  */
 
+import { cancelFrame, requestFrame } from '../base/clock.js';
 import type { Frame } from '../pipeline/frame.js';
 import { anchorLink, type AnchorLink } from '../scene/links.js';
 import type { ShapeInstance } from '../scene/state.js';
 import type { AnchorNode } from '../x3d/graph.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
+
+/**
+ * A pointer over a shape that is a link (an Anchor's; `isLink` tells from
+ * the pointer's page position) shows the link cursor: looked up once per
+ * animation frame at most, and not while a button is held (a drag).
+ * Returns what detaches it.
+ */
+export function hoverLinks(svg: SVGSVGElement, isLink: (clientX: number, clientY: number) => boolean): () => void {
+  let pending = 0, x = 0, y = 0;
+  const look = (): void => {
+    pending = 0;
+    svg.style.cursor = isLink(x, y) ? 'pointer' : '';
+  };
+  const move = (e: PointerEvent): void => {
+    if (e.buttons !== 0) return;
+    x = e.clientX;
+    y = e.clientY;
+    if (!pending) pending = requestFrame(look);
+  };
+  svg.addEventListener('pointermove', move as EventListener);
+  return () => {
+    svg.removeEventListener('pointermove', move as EventListener);
+    if (pending) cancelFrame(pending);
+    svg.style.cursor = '';
+  };
+}
 
 interface Item {
   readonly el: SVGGElement;

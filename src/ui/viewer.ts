@@ -37,10 +37,11 @@ import { Motion } from './motion.js';
 import { fitSphere, orbit, pan, standardView, zoom, type ViewName } from './navigate.js';
 import { pickShape } from './pick.js';
 import { anchorLink, type AnchorLink } from '../scene/links.js';
-import { LinkLayer } from './links.js';
+import { LinkLayer, hoverLinks } from './links.js';
 import { Transition, transitionFor } from './transition.js';
 import { SceneParts } from './parts.js';
 import { WorkerLink } from './worker-link.js';
+import { Playback, prefersReducedMotion } from './playback.js';
 
 export type { NavigationMode, ViewerOptions };
 
@@ -118,6 +119,8 @@ export class Viewer {
   private readonly stopFaces: () => void;
   /** Whether the <svg> is this viewer's own (made in the target element): destroy() removes it then. */
   private readonly ownsSvg: boolean;
+  /** The scene's animation, ticked while it plays (ui/playback.ts). */
+  private playback: Playback | null = null;
 
   /** `target`: an <svg> to draw into, or an element to put a new <svg> in. */
   constructor(target: Element, options: ViewerOptions = {}) {
@@ -207,40 +210,16 @@ export class Viewer {
         fitAll: () => this.fitAll(),
         activate: (x, y) => this.follow(x, y),
       }, (active) => { if (!active) this.motion.settle(); }, (cx, cy, out) => this.toPicture(cx, cy, out), (e) => this.report(e)));
-      this.detach.push(this.hoverLinks());
+      const at = new Float64Array(2);
+      this.detach.push(hoverLinks(this.svg, (cx, cy) => {
+        this.toPicture(cx, cy, at);
+        const shown = this.workers.shown ?? this.renderer?.frame;
+        const id = shown && this.state ? pickShape(shown, at[0]!, at[1]!) : -1;
+        const anchor = id >= 0 ? this.state!.shapes[id]!.anchor : null;
+        return !!anchor && !!anchorLink(anchor);
+      }));
       this.links = new LinkLayer(this.svg, (link) => this.followLink(link));
     }
-  }
-
-  /**
-   * A pointer over a shape that is a link (an Anchor's) shows the link
-   * cursor; looked up once per animation frame at most, and not while a
-   * button is held (a drag).
-   */
-  private hoverLinks(): () => void {
-    const svg = this.svg, at = new Float64Array(2);
-    let pending = 0, x = 0, y = 0;
-    const look = (): void => {
-      pending = 0;
-      this.toPicture(x, y, at);
-      const shown = this.workers.shown ?? this.renderer?.frame;
-      const id = shown && this.state ? pickShape(shown, at[0]!, at[1]!) : -1;
-      const anchor = id >= 0 ? this.state!.shapes[id]!.anchor : null;
-      const link = anchor ? anchorLink(anchor) : null;
-      svg.style.cursor = link ? 'pointer' : '';
-    };
-    const move = (e: PointerEvent): void => {
-      if (e.buttons !== 0) return;
-      x = e.clientX;
-      y = e.clientY;
-      if (!pending) pending = requestFrame(look);
-    };
-    svg.addEventListener('pointermove', move as EventListener);
-    return () => {
-      svg.removeEventListener('pointermove', move as EventListener);
-      if (pending) cancelFrame(pending);
-      svg.style.cursor = '';
-    };
   }
 
   /** The loaded scene, or null before the first successful load. */
@@ -326,6 +305,7 @@ export class Viewer {
     const scene = typeof source === 'string' ? reparse!() : source;
     const state = new SceneState(scene, this.options);
     placeImages(state, base);
+    const playback = this.animate(scene, state);
     const bound = options.viewpoint ?? this.options.viewpoint;
     const camera = cameraFor(state, bound);
     const renderer = new Renderer(state, renderOptionsFor(this.style, this.options));
@@ -352,7 +332,11 @@ export class Viewer {
     this.setMode(this.options.navigation ?? first).catch((e: unknown) => this.report(e));
     this.show(() => picture, t0);
     const ink = picture?.layers ? picture.layers.stats.mapMs + picture.layers.stats.inkMs : 0;
-    this.workers.start(scene, state, renderer, renderer.frame.stats.computeMs + ink);
+    this.playback?.stop();
+    this.playback = playback;
+    // an animated scene changes the page's copy of the scene: it is drawn here, not in a worker
+    if (!playback.animated) this.workers.start(scene, state, renderer, renderer.frame.stats.computeMs + ink);
+    if (this.options.autoplay !== false && !prefersReducedMotion(this.svg)) playback.play();
     this.motion.loaded(now() - t0, this.interactive && !this.workers.active);
     this.sourceText = text ?? null;
     this.parts.start(scene, base, reparse);
@@ -365,6 +349,11 @@ export class Viewer {
     const state = new SceneState(scene, this.options);
     const base = SceneParts.base(this.base, this.svg.ownerDocument.baseURI);
     placeImages(state, base);
+    // the inlined file's nodes and routes join the animation, which starts again with them
+    const playing = this.playback && !this.playback.paused;
+    this.playback?.stop();
+    this.playback = this.animate(scene, state);
+    if (playing) this.playback.play();
     const renderer = new Renderer(state, renderOptionsFor(this.style, this.options));
     renderer.deferRefinements = true;
     renderer.render(this.camera, this.width, this.height);
@@ -378,7 +367,7 @@ export class Viewer {
     const t0 = now();
     const picture = drawPicture(renderer, this.style, this.precision, this.pen, this.styles);
     this.show(() => picture, t0);
-    this.workers.start(scene, state, renderer, renderer.frame.stats.computeMs);
+    if (!this.playback.animated) this.workers.start(scene, state, renderer, renderer.frame.stats.computeMs);
     this.images(state, base);
     this.options.onChange?.('inline');
   }
@@ -518,6 +507,25 @@ export class Viewer {
     });
   }
 
+  /** Plays the scene's animation (it plays on load unless `autoplay` is false or the reader prefers reduced motion). */
+  play(): void { this.playback?.play(); }
+  pause(): void { this.playback?.pause(); }
+  /** Whether the animation is paused (true for a scene with nothing to play). */
+  get paused(): boolean { return this.playback?.paused ?? true; }
+  /** Seconds the scene's animation has played since it loaded; set a later time to run it on to there. */
+  get time(): number { return this.playback?.time ?? 0; }
+  set time(t: number) { if (this.playback && t > this.playback.time) this.playback.step(t - this.playback.time); }
+
+  /** The event model of a scene, ticked at its load, drawing again whenever a tick changes the scene. */
+  private animate(scene: X3DScene, state: SceneState): Playback {
+    const doc = this.svg.ownerDocument;
+    return new Playback(scene, state, {
+      changed: () => this.requestRender(),
+      visible: () => doc.visibilityState !== 'hidden',
+      warn: (message) => this.report(new Error(message)),
+    }, now, requestFrame, cancelFrame);
+  }
+
   resize(width: number, height: number): void {
     this.width = checkSize('width', width, this.width);
     this.height = checkSize('height', height, this.height);
@@ -586,6 +594,7 @@ export class Viewer {
 
   destroy(): void {
     this.destroyed = true;
+    this.playback?.stop();
     this.stopFaces();
     this.renderer?.release();
     this.workers.destroy();

@@ -495,9 +495,20 @@ export type GeometryNode = PrimitiveNode | MeshGeometryNode | StrokeGeometryNode
 /** Nodes that feed a mesh geometry node its per-vertex data. */
 export type VertexDataNode = CoordinateNode | ColorNode | ColorRGBANode | NormalNode | TextureCoordinateNode;
 export type GroupingNode = GroupNode | TransformNode | StaticGroupNode | SwitchNode | CollisionNode | AnchorNode | LODNode | BillboardNode;
+/** The nodes that make and pass on events (x3d/event-nodes.ts lists them and their fields; src/animate/ runs them). */
+export type EventNodeType =
+  | 'TimeSensor' | 'ColorInterpolator' | 'CoordinateInterpolator' | 'CoordinateInterpolator2D' | 'NormalInterpolator'
+  | 'OrientationInterpolator' | 'PositionInterpolator' | 'PositionInterpolator2D' | 'ScalarInterpolator' | 'EaseInEaseOut'
+  | 'SplinePositionInterpolator' | 'SplinePositionInterpolator2D' | 'SplineScalarInterpolator'
+  | 'BooleanFilter' | 'BooleanSequencer' | 'BooleanToggle' | 'BooleanTrigger' | 'IntegerSequencer' | 'IntegerTrigger' | 'TimeTrigger';
+/** Its fields are the table's (read by name in src/animate/). */
+export interface EventNode extends NodeBase {
+  nodeType: EventNodeType;
+}
+
 export type ChildNode =
   | GroupingNode | InlineNode | ShapeNode | ViewpointNode | NavigationInfoNode | FogNode | BackgroundNode
-  | DirectionalLightNode | PointLightNode | SpotLightNode | WorldInfoNode;
+  | DirectionalLightNode | PointLightNode | SpotLightNode | WorldInfoNode | EventNode;
 export type X3DNode =
   | ChildNode | AppearanceNode | MaterialNode | FillPropertiesNode | LinePropertiesNode | PointPropertiesNode | FontStyleNode | GeometryNode | VertexDataNode
   | TextureNode | TextureTransformNode;
@@ -521,6 +532,7 @@ export type WarningCode =
   | 'costly-faces'        // faces of so many corners that cutting them all exactly costs too much: some are fanned
   | 'unknown-proto'       // a ProtoInstance naming no prototype declared before it
   | 'no-header'           // a ClassicVRML or VRML97 file without its first line, read as such by its name
+  | 'bad-route'           // a ROUTE whose ends are not there, or whose fields cannot be joined
   | 'more-warnings'       // the file gave more warnings than are kept (parse.ts, MAX_WARNINGS): how many more
   | 'unknown-use'
   | 'use-cycle'
@@ -562,6 +574,18 @@ export interface X3DScene {
   readonly exports?: ReadonlyMap<string, X3DNode>;
   /** IMPORT statements: the Inline (by DEF), the name it exports, the local name. */
   readonly imports?: readonly ImportStatement[];
+  /** ROUTE statements whose ends name nodes of the file, in file order (4.4.8.2). */
+  readonly routes?: readonly Route[];
+}
+
+/** <ROUTE fromNode fromField toNode toField> with its ends found: events of one field go on to another. */
+export interface Route {
+  readonly fromNode: X3DNode;
+  readonly fromField: string;
+  readonly toNode: X3DNode;
+  readonly toField: string;
+  readonly line: number;
+  readonly column: number;
 }
 
 /** <IMPORT inlineDEF importedDEF AS> (4.4.6): a node exported by an Inline's file, under a local name. */

@@ -12,6 +12,7 @@ import { checkMeshGeometry, type NodeIssue } from './indices.js';
 import { checkStrokes } from './strokes.js';
 import { checkText } from './text-check.js';
 import { X3D4_NODES } from './x3d4-nodes.js';
+import { EVENT_NODE_SPECS } from './event-nodes.js';
 import { imageUrlKind, urlKind } from './urls.js';
 
 /** Which SFNode/MFNode fields a node may be put into. */
@@ -511,6 +512,8 @@ const TABLE: readonly NodeSpec[] = [
   },
   // 7.4.7
   { name: 'WorldInfo', kind: 'child', containerField: 'children', fields: [metadata, f('info', 'MFString', []), f('title', 'SFString', '')] },
+  // sensors, interpolators and event utilities (./event-nodes.ts)
+  ...EVENT_NODE_SPECS,
 ];
 
 export const NODE_SPECS: ReadonlyMap<string, NodeSpec> = new Map(TABLE.map((s) => [s.name, s]));

@@ -12,7 +12,8 @@
  */
 
 import { outOfRange, parseField, rangeText, separatesValues, tupleSize, type FieldValue } from './fields.js';
-import type { ChildNode, ImportStatement, WarningCode, X3DNode, X3DScene, X3DWarning } from './graph.js';
+import type { ChildNode, ImportStatement, Route, WarningCode, X3DNode, X3DScene, X3DWarning } from './graph.js';
+import { resolveRoutes, type RouteStatement } from './routes.js';
 import {
   NODE_SPECS, OTHER_X3D_NODES, STATEMENTS, fieldNameIgnoringCase, fieldSpec, internalFields, nodeNameIgnoringCase,
   type NodeKind, type NodeSpec,
@@ -113,8 +114,34 @@ class Reader {
     this.warnings.push(w);
   }
 
+  /** ROUTE statements as met, found once the whole file is read (x3d/routes.ts). */
+  readonly routeStatements: RouteStatement[] = [];
+  /** DEF names of nodes skipped (a type not drawn yet), so a ROUTE naming one says why it is ignored. */
+  private readonly skippedDefs = new Map<string, string>();
+
+  /** The file's ROUTEs with their ends found; a warning for each left out. */
+  routes(): Route[] {
+    const { routes, problems } = resolveRoutes(this.routeStatements, this.defs);
+    for (const [s, message] of problems) {
+      const skipped = this.skippedDefs.get(this.defs.has(s.fromNode) ? s.toNode : s.fromNode);
+      const text = skipped && !(this.defs.has(s.fromNode) && this.defs.has(s.toNode))
+        ? `ROUTE ${s.fromNode}.${s.fromField} TO ${s.toNode}.${s.toField}: <${skipped}> is not supported yet; the route is ignored` : message;
+      this.warn('bad-route', { name: 'ROUTE', line: s.line, column: s.column, attributes: [], children: [] }, 'ROUTE', text);
+    }
+    return routes;
+  }
+
+  private route(el: XmlElement): void {
+    this.routeStatements.push({
+      fromNode: attr(el, 'fromNode') ?? '', fromField: attr(el, 'fromField') ?? '', toNode: attr(el, 'toNode') ?? '', toField: attr(el, 'toField') ?? '',
+      line: el.line, column: el.column,
+    });
+  }
+
   /** Reports every element of a skipped subtree so no node type is dropped silently. */
   private skip(el: XmlElement): void {
+    const def = attr(el, 'DEF');
+    if (def !== undefined && !this.skippedDefs.has(def)) this.skippedDefs.set(def, el.name);
     const known = NODE_SPECS.has(el.name);
     if (!known) {
       this.noteUnsupported(el, OTHER_X3D_NODES.has(el.name) ? 'X3D node' : STATEMENTS.has(el.name) ? 'statement' : 'element');
@@ -156,6 +183,10 @@ class Reader {
   readChildren(el: XmlElement, target: X3DNode | null, parentName: string, into: ChildNode[] | null): void {
     for (const c of el.children) {
       if (this.statement(c, target === null)) continue;
+      if (c.name === 'ROUTE') {
+        this.route(c);
+        continue;
+      }
       const child = this.readNode(c);
       if (!child) continue;
       const spec = NODE_SPECS.get(child.nodeType)!;
@@ -479,6 +510,7 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
       reader.warn('misplaced-node', el, el.name, `<${el.name}> cannot be a child of <X3D>; it is ignored`);
     }
   }
+  const routes = reader.routes();
   if (reader.dropped > 0) {
     reader.warnings.push({
       code: 'more-warnings', node: 'X3D', line: root.line, column: root.column, count: reader.dropped,
@@ -495,6 +527,7 @@ export function parseX3D(text: string, options: ParseOptions = {}): X3DScene {
     encoding,
     ...(reader.exports.size > 0 ? { exports: reader.exports } : {}),
     ...(reader.imports.length > 0 ? { imports: reader.imports } : {}),
+    ...(routes.length > 0 ? { routes } : {}),
     ...(unread.length > 0 ? { externProtos: unread } : {}),
   };
   if (file !== undefined) (scene as { file?: string }).file = file;

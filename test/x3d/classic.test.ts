@@ -119,7 +119,11 @@ describe('ClassicVRML', () => {
     const s = classic('DEF T TimeSensor {} DEF G Group {} ROUTE T.fraction_changed TO G.set_x EXPORT G AS H DEF I Inline { url "x.x3dv" } IMPORT I.E AS F');
     expect(s.exports?.get('H')?.nodeType).toBe('Group');
     expect(s.imports).toMatchObject([{ inline: 'I', name: 'E', as: 'F' }]);
-    expect(s.warnings.map((w) => w.node)).toEqual(expect.arrayContaining(['TimeSensor', 'ROUTE']));
+    expect(s.children.map((n) => n.nodeType)).toEqual(['TimeSensor', 'Group', 'Inline']);
+    // Group has no field x: the route is left out, with a warning naming both ends
+    expect(s.warnings.filter((w) => w.node === 'ROUTE').map((w) => [w.code, w.message])).toEqual([
+      ['bad-route', "ROUTE T.fraction_changed TO G.set_x: <Group> has no field 'set_x'; the route is ignored"],
+    ]);
   });
 
   it("a Script's interface declarations are read through, values and all", () => {
