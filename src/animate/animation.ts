@@ -25,6 +25,8 @@ import { TimeSensorClock, type SensorEvent } from './time-sensor.js';
 /** What the animation changes the scene through: SceneState.changeField. */
 export interface FieldSink {
   changeField(node: X3DNode, field: string, value: FieldValue): void;
+  /** A bindable node (Viewpoint…) is bound (on) or unbound by a set_bind event; absent: binding is not followed. */
+  bind?(node: X3DNode, on: boolean): void;
 }
 
 /** Scene time (seconds since 1970, as X3D's time fields count) at the load of a scene run to a time given (the command's --time): fixed, so its pictures do not depend on the clock. */
@@ -119,10 +121,17 @@ export class Animation {
     return this.events;
   }
 
-  /** An event from outside the scene's own nodes (a sensor of the page), carried in the current tick's cascade. */
-  inject(node: X3DNode, field: string, value: FieldValue): void {
-    this.send(node, field, value);
+  /**
+   * Events from outside the event graph (the page's pointer and keys
+   * through the sensors), sent at one new timestamp, the scene time
+   * staying where the last tick left it; returns the events carried.
+   */
+  inject(events: readonly (readonly [X3DNode, string, FieldValue])[]): number {
+    this.tickNumber++;
+    this.events = 0;
+    for (const [node, field, value] of events) this.send(node, field, value);
     this.cascade();
+    return this.events;
   }
 
   private cascade(): void {
@@ -150,6 +159,10 @@ export class Animation {
 
   /** An event reaches field of node. */
   private receive(node: X3DNode, field: string, value: FieldValue): void {
+    if (field === 'set_bind') {
+      this.sink.bind?.(node, value === true);
+      return;
+    }
     const behaviour = BEHAVIOURS[node.nodeType];
     if (behaviour && behaviour(node as EventNode, field, value, this)) return;
     // an inputOutput field: set, then sent on; a value outside the field's range is not taken
@@ -170,9 +183,15 @@ export class Animation {
     this.send(node, field, value);
   }
 
-  /** For the behaviours: node sends field. */
+  /** For the behaviours, and a bindable node's isBound and bindTime: node sends field. */
   emit(node: X3DNode, field: string, value: FieldValue): void {
     this.send(node, field, value);
+  }
+
+  /** A bindable node was bound or unbound (by an event or by the page): it says so, at the time now. */
+  bound(node: X3DNode, on: boolean): void {
+    this.send(node, 'isBound', on);
+    if (on) this.send(node, 'bindTime', this.now);
   }
 }
 
@@ -180,6 +199,7 @@ const EVENT_TYPES = new Set([
   'TimeSensor', 'ColorInterpolator', 'CoordinateInterpolator', 'CoordinateInterpolator2D', 'NormalInterpolator', 'OrientationInterpolator',
   'PositionInterpolator', 'PositionInterpolator2D', 'ScalarInterpolator', 'EaseInEaseOut', 'SplinePositionInterpolator', 'SplinePositionInterpolator2D',
   'SplineScalarInterpolator', 'BooleanFilter', 'BooleanSequencer', 'BooleanToggle', 'BooleanTrigger', 'IntegerSequencer', 'IntegerTrigger', 'TimeTrigger',
+  'TouchSensor', 'PlaneSensor', 'CylinderSensor', 'SphereSensor', 'KeySensor', 'StringSensor', 'ProximitySensor', 'VisibilitySensor',
 ]);
 const isEventNode = (n: X3DNode): n is EventNode => EVENT_TYPES.has(n.nodeType);
 

@@ -8,6 +8,8 @@
  * written into `out`; nothing is allocated per call.
  */
 
+import * as quat from '../math/quat.js';
+
 /** The segment of `key` the fraction lies in and how far along it (0–1); −1 for no keys. Before the first key or after the last, the end value holds. */
 export function segment(key: readonly number[], fraction: number, out: Float64Array): number {
   const n = key.length;
@@ -39,42 +41,13 @@ export function lerpValues(values: readonly number[], size: number, i: number, t
  */
 export function slerpRotation(values: readonly number[], i: number, t: number, out: number[]): void {
   const a = i * 4, b = Math.min(i + 1, values.length / 4 - 1) * 4;
-  const q0 = quat(values, a, _q0), q1 = quat(values, b, _q1);
-  let dot = q0[0]! * q1[0]! + q0[1]! * q1[1]! + q0[2]! * q1[2]! + q0[3]! * q1[3]!;
-  // the shorter way round: q and −q are one rotation
-  if (dot < 0) {
-    for (let k = 0; k < 4; k++) q1[k] = -q1[k]!;
-    dot = -dot;
-  }
-  let s0: number, s1: number;
-  if (dot > 0.9999995) {
-    s0 = 1 - t;
-    s1 = t;
-  } else {
-    const theta = Math.acos(Math.min(1, dot)), sin = Math.sin(theta);
-    s0 = Math.sin((1 - t) * theta) / sin;
-    s1 = Math.sin(t * theta) / sin;
-  }
-  let x = s0 * q0[0]! + s1 * q1[0]!, y = s0 * q0[1]! + s1 * q1[1]!, z = s0 * q0[2]! + s1 * q1[2]!, w = s0 * q0[3]! + s1 * q1[3]!;
-  const len = Math.hypot(x, y, z, w) || 1;
-  x /= len; y /= len; z /= len; w /= len;
-  const sinHalf = Math.hypot(x, y, z);
-  if (sinHalf < 1e-12) {
-    // no turn: keep the first value's axis
-    out[0] = values[a]!; out[1] = values[a + 1]!; out[2] = values[a + 2]!; out[3] = 0;
-    return;
-  }
-  out[0] = x / sinHalf; out[1] = y / sinHalf; out[2] = z / sinHalf;
-  out[3] = 2 * Math.atan2(sinHalf, w);
+  quat.fromAxisAngle(_q0, values[a]!, values[a + 1]!, values[a + 2]!, values[a + 3]!);
+  quat.fromAxisAngle(_q1, values[b]!, values[b + 1]!, values[b + 2]!, values[b + 3]!);
+  quat.toAxisAngle(_r, quat.slerp(_q0, _q0, _q1, t));
+  for (let k = 0; k < 4; k++) out[k] = _r[k]!;
 }
 
-const _q0 = new Float64Array(4), _q1 = new Float64Array(4);
-function quat(v: readonly number[], at: number, out: Float64Array): Float64Array {
-  const x = v[at]!, y = v[at + 1]!, z = v[at + 2]!, len = Math.hypot(x, y, z), half = v[at + 3]! / 2;
-  const s = len > 0 ? Math.sin(half) / len : 0;
-  out[0] = x * s; out[1] = y * s; out[2] = z * s; out[3] = Math.cos(half);
-  return out;
-}
+const _q0 = quat.create(), _q1 = quat.create(), _r = new Float64Array(4);
 
 /**
  * Colours i and i+1 mixed by t in HSV (19.4.2): hue the shorter way

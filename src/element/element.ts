@@ -35,7 +35,7 @@ import { fetchScene, fileLabel, sourcesOf } from './sources.js';
 import { STYLE } from './style.js';
 import { fillToolbar, type ToolbarControls } from './toolbar.js';
 
-const ATTRIBUTES = ['src', 'url', 'width', 'height', 'viewpoint', 'navigation', 'drawing', 'shading', 'visibility', 'tessellation', 'background', 'toolbar', 'adaptive'] as const;
+const ATTRIBUTES = ['src', 'url', 'width', 'height', 'viewpoint', 'navigation', 'drawing', 'shading', 'visibility', 'tessellation', 'background', 'toolbar', 'adaptive', 'autoplay'] as const;
 /** Attributes that change how the scene is drawn: a new one makes a new Viewer for the same scene. */
 const DRAWING = new Set(['navigation', 'drawing', 'shading', 'visibility', 'tessellation', 'background', 'adaptive']);
 
@@ -111,6 +111,12 @@ export function createElementClass(): CustomElementConstructor {
     toBlob(type?: string, options?: ImageOptions): Promise<Blob> {
       return this.current ? this.current.toBlob(type, options) : Promise.reject(new Error('No scene is shown yet: await the element\'s ready first'));
     }
+    /** The scene's animation: play, pause, whether paused, and how long it has played (set a later time to run it on). */
+    play(): void { this.current?.play(); this.controls?.sync(); }
+    pause(): void { this.current?.pause(); this.controls?.sync(); }
+    get paused(): boolean { return this.current?.paused ?? true; }
+    get time(): number { return this.current?.time ?? 0; }
+    set time(t: number) { if (this.current) this.current.time = t; }
     get source(): string | null { return this.text; }
     set source(text: string | null) {
       this.text = text;
@@ -371,7 +377,7 @@ export function createElementClass(): CustomElementConstructor {
       const o: ViewerOptions = {};
       const shading = this.getAttribute('shading'), visibility = this.getAttribute('visibility');
       const tessellation = this.getAttribute('tessellation'), background = this.getAttribute('background');
-      const navigation = this.getAttribute('navigation'), adaptive = this.getAttribute('adaptive');
+      const navigation = this.getAttribute('navigation'), adaptive = this.getAttribute('adaptive'), autoplay = this.getAttribute('autoplay');
       const drawing = this.getAttribute('drawing');
       try {
         if (drawing !== null) o.style = oneOf('drawing', drawing, ['shaded', 'regions', 'pen-and-ink'] as const);
@@ -384,6 +390,7 @@ export function createElementClass(): CustomElementConstructor {
         if (background !== null) o.background = background === 'none' ? null : background;
         if (navigation !== null) o.navigation = oneOf('navigation', navigation.toUpperCase(), ['EXAMINE', 'WALK', 'FLY', 'LOOKAT', 'NONE']) as NavigationMode;
         if (adaptive !== null) o.adaptive = adaptive !== 'false';
+        if (autoplay !== null) o.autoplay = autoplay !== 'false';
       } catch (e) {
         this.fail(e, this.label());
         return null;

@@ -1,7 +1,7 @@
 /**
  * The element's toolbar: the fixed views, Reset and Fit all; the Viewpoint
  * and navigation menus where there is a choice; Save SVG, Save PNG and
- * Print; and the `?` button for the keys, at the end of the last row. The
+ * Print; Play or Pause for a scene that moves; and the `?` button for the keys, at the end of the last row. The
  * controls wrap one by one, a little space after each kind setting them
  * apart (at a row's end it is out of sight).
  */
@@ -29,6 +29,10 @@ export interface ToolbarControls {
   viewpoint: HTMLSelectElement | null;
   mode: HTMLSelectElement | null;
   keys: HTMLButtonElement;
+  /** Play or Pause, for a scene with an animation (null otherwise). */
+  play: HTMLButtonElement | null;
+  /** Shows the viewer's playing state again (after play() or pause() from the page). */
+  sync(): void;
 }
 
 /** Fills `bar` with the controls for `v`. */
@@ -49,7 +53,7 @@ export function fillToolbar(bar: HTMLElement, v: Viewer, name: string, host: Too
   button('Reset', 'Back to the Viewpoint (Home)', () => v.view('reset'));
   button('Fit all', 'Show the whole scene (A)', () => v.fitAll()).className = 'end';
 
-  const out: ToolbarControls = { viewpoint: null, mode: null, keys: null! };
+  const out: ToolbarControls = { viewpoint: null, mode: null, keys: null!, play: null, sync: () => undefined };
   const vps = v.viewpoints, modes = v.modes;
   if (vps.length > 1) {
     const select = out.viewpoint = doc.createElement('select');
@@ -72,6 +76,16 @@ export function fillToolbar(bar: HTMLElement, v: Viewer, name: string, host: Too
     bar.append(select);
   }
 
+  if (v.animated) {
+    const play = out.play = button('', '', () => { if (v.paused) v.play(); else v.pause(); out.sync(); });
+    play.className = 'end';
+    out.sync = () => {
+      play.textContent = v.paused ? 'Play' : 'Pause';
+      play.title = v.paused ? 'Play the scene\'s animation' : 'Pause the scene\'s animation';
+      play.setAttribute('aria-pressed', String(!v.paused));
+    };
+    out.sync();
+  }
   button('Save SVG', 'Download the view as an SVG file', () => host.save('svg'));
   button('Save PNG', 'Download the view as a PNG image', () => host.save('png'));
   button('Print', 'Print the view alone, on one page', () => host.print());

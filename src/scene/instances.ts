@@ -4,7 +4,7 @@
  */
 
 import type * as mat4 from '../math/mat4.js';
-import type { AnchorNode, GeometryNode, ShapeNode, ViewpointNode } from '../x3d/graph.js';
+import type { EventNode, AnchorNode, GeometryNode, ShapeNode, ViewpointNode } from '../x3d/graph.js';
 import type { ResolvedFill, ResolvedLine, ResolvedMaterial } from './appearance.js';
 import type { PrimitiveKind } from './bounds.js';
 import type { Gate } from './gates.js';
@@ -60,6 +60,8 @@ export interface ShapeInstance {
   readonly box: number;
   /** The innermost Anchor on its path: the shape is a link (scene/links.ts), or null. */
   readonly anchor: AnchorNode | null;
+  /** The pointing sensors that sense it: those of the innermost group on its path that has any (20.2.1). */
+  readonly sensors: readonly EventNode[];
 }
 
 export interface ViewpointInstance {

@@ -30,10 +30,11 @@ import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
 import type {
-  BackgroundNode, StrokeGeometryNode, TextNode, BillboardNode, ChildNode, InlineNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, ShapeNode, TransformNode,
+  BackgroundNode, EventNode, StrokeGeometryNode, TextNode, BillboardNode, ChildNode, InlineNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, ShapeNode, TransformNode,
   X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
+import { POINTING_SENSORS, SENSORS } from '../x3d/event-nodes.js';
 import { declaredSegments, isStrokeGeometry } from '../x3d/strokes.js';
 import { declaredTextPolygons } from '../x3d/text-check.js';
 import { InlineCycleError } from '../x3d/inlines.js';
@@ -115,6 +116,13 @@ export class SceneState {
   private readonly inlinePath: InlineNode[] = [];
   /** The box the shapes being flattened are inside (walk), −1 for none. */
   private box = -1;
+  /** The pointing sensors that sense the shapes being walked (the innermost group's that has any). */
+  private sensorScope: readonly EventNode[] = [];
+  /**
+   * Every sensor of the scene, with the Transform instance whose coordinates
+   * it reports in (where it is first met) and its path's grouping nodes.
+   */
+  readonly sensors = new Map<EventNode, { readonly parent: number; readonly gates: readonly Gate[] }>();
   /** Increments whenever some shape's placementVersion does. */
   placementVersion = 0;
 
@@ -196,6 +204,16 @@ export class SceneState {
       (here ??= scope.slice()).push(i);
     }
     const lights = here ?? scope;
+    // pointing sensors among these nodes sense the shapes below them, in place of any further out (20.2.1)
+    const outerSensors = this.sensorScope;
+    for (const n of nodes) {
+      if (!SENSORS.has(n.nodeType)) continue;
+      if (!this.sensors.has(n as EventNode)) this.sensors.set(n as EventNode, { parent, gates });
+      if (POINTING_SENSORS.has(n.nodeType)) {
+        if (this.sensorScope === outerSensors) this.sensorScope = [];
+        (this.sensorScope as EventNode[]).push(n as EventNode);
+      }
+    }
     // a lowered maxShapes still leaves room for the grouping a plain scene of that many shapes has
     const maxVisits = Math.max(8 * this.maxShapes, 1_000_000);
     if ((this.visited += nodes.length) > maxVisits) {
@@ -212,6 +230,7 @@ export class SceneState {
       this.flattenNode(n, parent, lights, depth, gates);
       this.box = outer;
     }
+    this.sensorScope = outerSensors;
   }
 
   /** Flattens one node of walk(). */
@@ -376,6 +395,7 @@ export class SceneState {
       moving: parent >= 0 && this.turning[parent] === 1,
       box: this.box,
       anchor: innermostAnchor(gates),
+      sensors: this.sensorScope,
     });
   }
 

@@ -25,10 +25,13 @@ const SVG_NS = 'http://www.w3.org/2000/svg';
  * Returns what detaches it.
  */
 export function hoverLinks(svg: SVGSVGElement, isLink: (clientX: number, clientY: number) => boolean): () => void {
-  let pending = 0, x = 0, y = 0;
+  let pending = 0, x = 0, y = 0, shown = false;
+  // the cursor is changed only as the pointer comes onto a link or leaves one (a sensor may have set it otherwise)
   const look = (): void => {
     pending = 0;
-    svg.style.cursor = isLink(x, y) ? 'pointer' : '';
+    const link = isLink(x, y);
+    if (link !== shown) svg.style.cursor = link ? 'pointer' : '';
+    shown = link;
   };
   const move = (e: PointerEvent): void => {
     if (e.buttons !== 0) return;

@@ -12,8 +12,13 @@
  * - A tick whose events changed nothing draws nothing.
  */
 
-import { Animation, FIXED_STEP, type FieldSink } from '../animate/animation.js';
-import type { X3DScene } from '../x3d/graph.js';
+import { Animation, FIXED_STEP } from '../animate/animation.js';
+import { PointerSensors } from '../animate/pointer.js';
+import type { SceneState } from '../scene/state.js';
+import type { Camera } from '../scene/camera.js';
+import { cancelFrame, now, requestFrame } from '../base/clock.js';
+import type { FieldValue } from '../x3d/fields.js';
+import type { X3DNode, X3DScene } from '../x3d/graph.js';
 
 export interface PlaybackHost {
   /** The scene changed: draw it again. */
@@ -22,10 +27,17 @@ export interface PlaybackHost {
   visible(): boolean;
   /** A warning of the animation (an event the scene could not take). */
   warn(message: string): void;
+  /** An event bound (on) or unbound a Viewpoint. */
+  bind(node: X3DNode, on: boolean): void;
+  /** An event changed a field of a Viewpoint. */
+  viewpointChanged(node: X3DNode): void;
 }
 
 export class Playback {
   readonly animation: Animation;
+  /** The scene's pointing sensors (null when it has none), whose events flush() carries. */
+  readonly pointer: PointerSensors | null;
+  private readonly pending: [X3DNode, string, FieldValue][] = [];
   private playing = false;
   private frame = 0;
   /** Scene time at load, and how long it has played. */
@@ -35,11 +47,40 @@ export class Playback {
   private last = 0;
   private warned = 0;
 
-  constructor(scene: X3DScene, sink: FieldSink, private readonly host: PlaybackHost, private readonly clock: () => number,
+  constructor(scene: X3DScene, state: SceneState, private readonly host: PlaybackHost, private readonly clock: () => number,
     private readonly schedule: (f: () => void) => number, private readonly cancel: (id: number) => void) {
-    this.animation = new Animation(scene, sink);
+    this.animation = new Animation(scene, {
+      changeField: (node, field, value) => {
+        state.changeField(node, field, value);
+        if (node.nodeType === 'Viewpoint') host.viewpointChanged(node);
+      },
+      bind: (node, on) => host.bind(node, on),
+    });
+    const pointing = [...state.sensors.keys()].some((s) => s.nodeType !== 'KeySensor' && s.nodeType !== 'StringSensor'
+      && s.nodeType !== 'ProximitySensor' && s.nodeType !== 'VisibilitySensor');
+    this.pointer = pointing ? new PointerSensors({
+      frameOf: (sensor, out) => state.worldOf(out, state.sensors.get(sensor)?.parent ?? -1),
+      send: (sensor, field, value) => { this.pending.push([sensor, field, value]); },
+      now: () => this.epoch + this.played,
+    }) : null;
     this.epoch = Date.now() / 1000;
     this.tick();
+  }
+
+  /** Says the scene's Viewpoint `from` is unbound and `to` bound (isBound, bindTime), however that came about. */
+  rebound(from: X3DNode | null, to: X3DNode | null): void {
+    if (from === to) return;
+    if (from) this.pending.push([from, 'isBound', false]);
+    if (to) this.pending.push([to, 'isBound', true], [to, 'bindTime', this.epoch + this.played]);
+    this.flush();
+  }
+
+  /** Carries the events the page's sensors sent since the last call, at one timestamp. */
+  flush(): void {
+    if (this.pending.length === 0) return;
+    const events = this.pending.splice(0);
+    if (this.animation.inject(events) > 0 || events.length > 0) this.host.changed();
+    this.report();
   }
 
   /** Seconds the scene has played since it loaded. */
@@ -51,13 +92,13 @@ export class Playback {
     return !this.playing;
   }
 
-  /** Whether there is anything to play: TimeSensors and routes. */
+  /** Whether there is anything to play (TimeSensors and routes) or to touch (pointing sensors). */
   get animated(): boolean {
-    return this.animation.animated;
+    return this.animation.animated || (this.pointer !== null && this.animation.routes.length > 0);
   }
 
   play(): void {
-    if (this.playing || !this.animated) return;
+    if (this.playing || !this.animation.animated) return;
     this.playing = true;
     this.last = this.clock();
     this.ask();
@@ -106,6 +147,11 @@ export class Playback {
   private tick(): void {
     const a = this.animation;
     if (a.tick(this.epoch + this.played) > 0) this.host.changed();
+    this.report();
+  }
+
+  private report(): void {
+    const a = this.animation;
     while (this.warned < a.warnings.length) this.host.warn(a.warnings[this.warned++]!);
   }
 }
@@ -114,4 +160,47 @@ export class Playback {
 export function prefersReducedMotion(el: Element): boolean {
   const win = el.ownerDocument.defaultView;
   return typeof win?.matchMedia === 'function' && win.matchMedia('(prefers-reduced-motion: reduce)').matches;
+}
+
+/** What the Viewer gives playbackFor: its camera, its bound Viewpoint, and how to draw and report. */
+export interface ViewerSide {
+  /** Whether the scene is still the Viewer's. */
+  readonly current: boolean;
+  readonly boundIndex: number;
+  readonly camera: Camera;
+  setViewpoint(index: number): void;
+  changed(): void;
+  visible(): boolean;
+  warn(message: string): void;
+}
+
+/**
+ * The Playback of a scene in a Viewer: an event binding a Viewpoint binds
+ * it as the page would (unbinding the bound one goes to another), and the
+ * camera follows the bound Viewpoint when events move it.
+ */
+export function playbackFor(scene: X3DScene, state: SceneState, v: ViewerSide): Playback {
+  const index = (node: X3DNode): number => state.viewpoints.findIndex((p) => p.node === node);
+  return new Playback(scene, state, {
+    changed: () => v.changed(),
+    visible: () => v.visible(),
+    warn: (message) => v.warn(message),
+    bind: (node, on) => {
+      const i = index(node);
+      if (i >= 0 && on) v.setViewpoint(i);
+      else if (i >= 0 && i === v.boundIndex && state.viewpoints.length > 1) v.setViewpoint(i === 0 ? 1 : 0);
+    },
+    viewpointChanged: (node) => {
+      if (v.current && index(node) === v.boundIndex) v.camera.setViewpoint(state.viewpoints[v.boundIndex]!);
+    },
+  }, now, requestFrame, cancelFrame);
+}
+
+/** Tells whether the element is on screen as that changes (IntersectionObserver; always on screen without one). Returns what stops it. */
+export function watchOnScreen(el: Element, set: (on: boolean) => void): () => void {
+  const win = el.ownerDocument.defaultView as (Window & typeof globalThis) | null;
+  if (!win || typeof win.IntersectionObserver !== 'function') return () => undefined;
+  const observer = new win.IntersectionObserver((entries) => { for (const e of entries) set(e.isIntersecting); });
+  observer.observe(el);
+  return () => observer.disconnect();
 }

@@ -41,7 +41,8 @@ import { LinkLayer, hoverLinks } from './links.js';
 import { Transition, transitionFor } from './transition.js';
 import { SceneParts } from './parts.js';
 import { WorkerLink } from './worker-link.js';
-import { Playback, prefersReducedMotion } from './playback.js';
+import { playbackFor, prefersReducedMotion, watchOnScreen, type Playback } from './playback.js';
+import { attachSensors, hitOf } from './sensors.js';
 
 export type { NavigationMode, ViewerOptions };
 
@@ -119,8 +120,10 @@ export class Viewer {
   private readonly stopFaces: () => void;
   /** Whether the <svg> is this viewer's own (made in the target element): destroy() removes it then. */
   private readonly ownsSvg: boolean;
-  /** The scene's animation, ticked while it plays (ui/playback.ts). */
+  /** The scene's animation, ticked while it plays (ui/playback.ts), and whether the picture is on screen. */
   private playback: Playback | null = null;
+  private onScreen = true;
+  private readonly at = new Float64Array(2);
 
   /** `target`: an <svg> to draw into, or an element to put a new <svg> in. */
   constructor(target: Element, options: ViewerOptions = {}) {
@@ -202,8 +205,19 @@ export class Viewer {
       },
       travelTo: (to) => this.travelTo(to, true),
     };
+    this.detach.push(watchOnScreen(this.svg, (on) => { this.onScreen = on; }));
     if (interactive) {
       this.svg.setAttribute('tabindex', '0');
+      // the scene's pointing sensors take the pointer where it is over a shape they sense (ui/sensors.ts)
+      this.detach.push(attachSensors(this.svg, {
+        sensors: () => this.playback?.pointer ?? null,
+        flush: () => this.playback?.flush(),
+        hitAt: (cx, cy) => {
+          this.toPicture(cx, cy, this.at);
+          const r = this.renderer;
+          return hitOf(this.workers.shown ?? r?.frame ?? null, this.state!, this.camera, (id) => r?.meshOf(id) ?? null, this.width, this.height, this.at[0]!, this.at[1]!);
+        },
+      }));
       this.detach.push(attachControls(this.svg, () => this.handler, {
         reset: () => this.view('reset'),
         stepViewpoint: (by) => this.stepViewpoint(by),
@@ -223,24 +237,16 @@ export class Viewer {
   }
 
   /** The loaded scene, or null before the first successful load. */
-  get scene(): SceneState | null {
-    return this.state;
-  }
+  get scene(): SceneState | null { return this.state; }
 
   /** Counts and times for the last frame that was computed (updated in place). */
-  get stats(): FrameStats | null {
-    return this.lastStats;
-  }
+  get stats(): FrameStats | null { return this.lastStats; }
 
   /** For the regions and pen-and-ink styles: the last frame's regions, strokes, outlines and times (null for 'shaded'). */
-  get styleStats(): StyleStats | null {
-    return this.lastStyleStats;
-  }
+  get styleStats(): StyleStats | null { return this.lastStyleStats; }
 
   /** The navigation mode in use. */
-  get mode(): NavigationMode {
-    return this.navMode;
-  }
+  get mode(): NavigationMode { return this.navMode; }
 
   /** The modes the scene's NavigationInfo lets the user choose (ANY: all of them). */
   get modes(): NavigationMode[] {
@@ -286,9 +292,7 @@ export class Viewer {
   }
 
   /** A transition between views is under way. */
-  get transitioning(): boolean {
-    return this.transition !== null;
-  }
+  get transitioning(): boolean { return this.transition !== null; }
 
   /**
    * Shows a scene given as X3D text or a parsed scene. Throws X3DParseError
@@ -421,19 +425,13 @@ export class Viewer {
   }
 
   /** Whether frames are computed in a worker (options.worker). */
-  get inWorker(): boolean {
-    return this.workers.active;
-  }
+  get inWorker(): boolean { return this.workers.active; }
 
   /** Time from the oldest camera change the last picture shows being asked for to the picture written, ms. */
-  get latency(): number {
-    return this.lastLatency;
-  }
+  get latency(): number { return this.lastLatency; }
 
   /** Pictures written into the <svg> so far (new frames, not animation frames). */
-  get framesShown(): number {
-    return this.written;
-  }
+  get framesShown(): number { return this.written; }
 
   /** Renders now if anything changed; returns whether the SVG was recomputed (with a worker: whether a frame was asked for). */
   render(): boolean {
@@ -510,6 +508,8 @@ export class Viewer {
   /** Plays the scene's animation (it plays on load unless `autoplay` is false or the reader prefers reduced motion). */
   play(): void { this.playback?.play(); }
   pause(): void { this.playback?.pause(); }
+  /** Whether the scene has an animation to play (TimeSensors and ROUTEs). */
+  get animated(): boolean { return this.playback?.animation.animated ?? false; }
   /** Whether the animation is paused (true for a scene with nothing to play). */
   get paused(): boolean { return this.playback?.paused ?? true; }
   /** Seconds the scene's animation has played since it loaded; set a later time to run it on to there. */
@@ -518,12 +518,16 @@ export class Viewer {
 
   /** The event model of a scene, ticked at its load, drawing again whenever a tick changes the scene. */
   private animate(scene: X3DScene, state: SceneState): Playback {
-    const doc = this.svg.ownerDocument;
-    return new Playback(scene, state, {
+    const v = this, doc = this.svg.ownerDocument;
+    return playbackFor(scene, state, {
+      get current() { return v.state === state; },
+      get boundIndex() { return v.boundIndex; },
+      get camera() { return v.camera; },
+      setViewpoint: (i) => this.setViewpoint(i),
       changed: () => this.requestRender(),
-      visible: () => doc.visibilityState !== 'hidden',
+      visible: () => doc.visibilityState !== 'hidden' && this.onScreen,
       warn: (message) => this.report(new Error(message)),
-    }, now, requestFrame, cancelFrame);
+    });
   }
 
   resize(width: number, height: number): void {
@@ -535,9 +539,10 @@ export class Viewer {
   /** Binds a Viewpoint (index or description) and goes to it. */
   setViewpoint(viewpoint: number | string, options: MoveOptions = {}): void {
     if (!this.state) return;
-    const to = cameraFor(this.state, viewpoint);
+    const to = cameraFor(this.state, viewpoint), was = this.state.viewpoints[this.boundIndex]?.node ?? null;
     this.bound = viewpoint;
     this.boundIndex = indexOf(this.state, viewpoint);
+    this.playback?.rebound(was, this.state.viewpoints[this.boundIndex]?.node ?? null);
     this.travelTo(to, options.animate ?? true);
     this.options.onChange?.('viewpoint');
   }

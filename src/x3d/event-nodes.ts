@@ -24,7 +24,7 @@ interface NodeSpec {
   readonly fields: readonly FieldSpec[];
 }
 
-const f = (name: string, type: FieldType, value: FieldValue, range?: Range): FieldSpec => (range ? { name, type, value, range } : { name, type, value });
+const f = (name: string, type: FieldType, value: FieldValue | null, range?: Range): FieldSpec => (range ? { name, type, value, range } : { name, type, value });
 const metadata: FieldSpec = { name: 'metadata', type: 'SFNode', value: null, accepts: 'metadata' };
 const POSITIVE: Range = { min: 0, max: Infinity, minOpen: true };
 
@@ -65,7 +65,41 @@ export const EVENT_NODE_SPECS: readonly NodeSpec[] = [
   { name: 'IntegerSequencer', kind: 'child', containerField: 'children', fields: keyed('MFInt32') },
   { name: 'IntegerTrigger', kind: 'child', containerField: 'children', fields: [metadata, f('integerKey', 'SFInt32', -1)] },
   { name: 'TimeTrigger', kind: 'child', containerField: 'children', fields: [metadata] },
+  // 20.4: pointing device sensors
+  { name: 'TouchSensor', kind: 'child', containerField: 'children', fields: [metadata, f('description', 'SFString', ''), f('enabled', 'SFBool', true)] },
+  {
+    name: 'PlaneSensor', kind: 'child', containerField: 'children', fields: [
+      metadata, f('autoOffset', 'SFBool', true), f('axisRotation', 'SFRotation', [0, 0, 1, 0]), f('description', 'SFString', ''), f('enabled', 'SFBool', true),
+      f('maxPosition', 'SFVec2f', [-1, -1]), f('minPosition', 'SFVec2f', [0, 0]), f('offset', 'SFVec3f', [0, 0, 0]),
+    ],
+  },
+  {
+    name: 'CylinderSensor', kind: 'child', containerField: 'children', fields: [
+      metadata, f('autoOffset', 'SFBool', true), f('axisRotation', 'SFRotation', [0, 0, 1, 0]), f('description', 'SFString', ''),
+      f('diskAngle', 'SFFloat', Math.PI / 12, { min: 0, max: Math.PI / 2, minOpen: true, maxOpen: true }), f('enabled', 'SFBool', true),
+      f('maxAngle', 'SFFloat', -1), f('minAngle', 'SFFloat', 0), f('offset', 'SFFloat', 0),
+    ],
+  },
+  {
+    name: 'SphereSensor', kind: 'child', containerField: 'children', fields: [
+      metadata, f('autoOffset', 'SFBool', true), f('description', 'SFString', ''), f('enabled', 'SFBool', true), f('offset', 'SFRotation', [0, 1, 0, 0]),
+    ],
+  },
+  // 21.4: key device sensors
+  { name: 'KeySensor', kind: 'child', containerField: 'children', fields: [metadata, f('enabled', 'SFBool', true)] },
+  { name: 'StringSensor', kind: 'child', containerField: 'children', fields: [metadata, f('deletionAllowed', 'SFBool', true), f('enabled', 'SFBool', true)] },
+  // 22.4: environmental sensors
+  ...['ProximitySensor', 'VisibilitySensor'].map((name): NodeSpec => ({
+    name, kind: 'child', containerField: 'children', fields: [
+      metadata, f('center', 'SFVec3f', [0, 0, 0]), f('enabled', 'SFBool', true), f('size', 'SFVec3f', [0, 0, 0], { min: 0, max: Infinity }),
+    ],
+  })),
 ];
+
+/** The pointing device sensors: a shape under one (a descendant of its parent group) is sensed by it (20.2.1). */
+export const POINTING_SENSORS: ReadonlySet<string> = new Set(['TouchSensor', 'PlaneSensor', 'CylinderSensor', 'SphereSensor']);
+/** Every sensor the scene's walk keeps a place for (its coordinate system, for the environmental ones). */
+export const SENSORS: ReadonlySet<string> = new Set([...POINTING_SENSORS, 'KeySensor', 'StringSensor', 'ProximitySensor', 'VisibilitySensor']);
 
 /** The type of the values an interpolator or sequencer sends: its keyValue's single-value type. */
 const SINGLE: Partial<Record<FieldType, FieldType>> = {
@@ -101,6 +135,16 @@ export const EVENTS: ReadonlyMap<string, readonly EventSpec[]> = new Map<string,
   ['IntegerSequencer', [...ins('SFFloat', 'set_fraction'), ...ins('SFBool', 'next', 'previous'), ...outs('SFInt32', 'value_changed')]],
   ['IntegerTrigger', [...ins('SFBool', 'set_boolean'), ...outs('SFInt32', 'triggerValue')]],
   ['TimeTrigger', [...ins('SFBool', 'set_boolean'), ...outs('SFTime', 'triggerTime')]],
+  ['TouchSensor', [...outs('SFVec3f', 'hitNormal_changed', 'hitPoint_changed'), ...outs('SFVec2f', 'hitTexCoord_changed'), ...outs('SFBool', 'isActive', 'isOver'), ...outs('SFTime', 'touchTime')]],
+  ['PlaneSensor', [...outs('SFBool', 'isActive', 'isOver'), ...outs('SFVec3f', 'trackPoint_changed', 'translation_changed')]],
+  ['CylinderSensor', [...outs('SFBool', 'isActive', 'isOver'), ...outs('SFRotation', 'rotation_changed'), ...outs('SFVec3f', 'trackPoint_changed')]],
+  ['SphereSensor', [...outs('SFBool', 'isActive', 'isOver'), ...outs('SFRotation', 'rotation_changed'), ...outs('SFVec3f', 'trackPoint_changed')]],
+  ['KeySensor', [...outs('SFInt32', 'actionKeyPress', 'actionKeyRelease'), ...outs('SFBool', 'altKey', 'controlKey', 'shiftKey', 'isActive'), ...outs('SFString', 'keyPress', 'keyRelease')]],
+  ['StringSensor', [...outs('SFString', 'enteredText', 'finalText'), ...outs('SFBool', 'isActive')]],
+  ['ProximitySensor', [...outs('SFVec3f', 'centerOfRotation_changed', 'position_changed'), ...outs('SFRotation', 'orientation_changed'), ...outs('SFTime', 'enterTime', 'exitTime'), ...outs('SFBool', 'isActive')]],
+  ['VisibilitySensor', [...outs('SFTime', 'enterTime', 'exitTime'), ...outs('SFBool', 'isActive')]],
+  // bindable nodes (7.2.2): bound by an event, and saying when
+  ...['Viewpoint', 'OrthoViewpoint', 'NavigationInfo', 'Background', 'Fog'].map((name): [string, EventSpec[]] => [name, [...ins('SFBool', 'set_bind'), ...outs('SFBool', 'isBound'), ...outs('SFTime', 'bindTime')]]),
 ]);
 
 /** Fields of the drawn nodes a ROUTE may not reach once the scene is running (initializeOnly in 19775-1). */

@@ -500,7 +500,8 @@ export type EventNodeType =
   | 'TimeSensor' | 'ColorInterpolator' | 'CoordinateInterpolator' | 'CoordinateInterpolator2D' | 'NormalInterpolator'
   | 'OrientationInterpolator' | 'PositionInterpolator' | 'PositionInterpolator2D' | 'ScalarInterpolator' | 'EaseInEaseOut'
   | 'SplinePositionInterpolator' | 'SplinePositionInterpolator2D' | 'SplineScalarInterpolator'
-  | 'BooleanFilter' | 'BooleanSequencer' | 'BooleanToggle' | 'BooleanTrigger' | 'IntegerSequencer' | 'IntegerTrigger' | 'TimeTrigger';
+  | 'BooleanFilter' | 'BooleanSequencer' | 'BooleanToggle' | 'BooleanTrigger' | 'IntegerSequencer' | 'IntegerTrigger' | 'TimeTrigger'
+  | 'TouchSensor' | 'PlaneSensor' | 'CylinderSensor' | 'SphereSensor' | 'KeySensor' | 'StringSensor' | 'ProximitySensor' | 'VisibilitySensor';
 /** Its fields are the table's (read by name in src/animate/). */
 export interface EventNode extends NodeBase {
   nodeType: EventNodeType;

@@ -92,7 +92,9 @@ class Reader {
     const code: WarningCode = what === 'element' ? 'unknown-node' : 'unsupported-node';
     const message = what === 'element'
       ? `<${el.name}> is not an X3D node; it is skipped`
-      : `<${el.name}> (${what}) is not supported yet; it is skipped`;
+      : el.name === 'Script'
+        ? '<Script> is not run: a script is code from the file, which x3d-svg does not execute; the rest of the scene still animates'
+        : `<${el.name}> (${what}) is not supported yet; it is skipped`;
     const w: X3DWarning = { code, message, node: el.name, line: el.line, column: el.column, count: 1 };
     this.unsupported.set(el.name, w);
     this.warnings.push(w);
@@ -125,7 +127,7 @@ class Reader {
     for (const [s, message] of problems) {
       const skipped = this.skippedDefs.get(this.defs.has(s.fromNode) ? s.toNode : s.fromNode);
       const text = skipped && !(this.defs.has(s.fromNode) && this.defs.has(s.toNode))
-        ? `ROUTE ${s.fromNode}.${s.fromField} TO ${s.toNode}.${s.toField}: <${skipped}> is not supported yet; the route is ignored` : message;
+        ? `ROUTE ${s.fromNode}.${s.fromField} TO ${s.toNode}.${s.toField}: <${skipped}> ${skipped === 'Script' ? 'is not run' : 'is not supported yet'}; the route is ignored` : message;
       this.warn('bad-route', { name: 'ROUTE', line: s.line, column: s.column, attributes: [], children: [] }, 'ROUTE', text);
     }
     return routes;

@@ -36,14 +36,14 @@ function run(body: string): { scene: X3DScene; a: Animation; at: (t: number) => 
 
 describe('ROUTE statements', () => {
   it('joins fields by their names, set_ and _changed included, and checks both ends', () => {
-    const scene = parse(`<Transform DEF='T'/><TimeSensor DEF='C'/><PositionInterpolator DEF='P'/><TouchSensor DEF='Touch'/><Material DEF='M'/>
+    const scene = parse(`<Transform DEF='T'/><TimeSensor DEF='C'/><PositionInterpolator DEF='P'/><Script DEF='Touch'/><Material DEF='M'/>
       <ROUTE fromNode='C' fromField='fraction_changed' toNode='P' toField='set_fraction'/>
       <ROUTE fromNode='P' fromField='value_changed' toNode='T' toField='translation'/>
       <ROUTE fromNode='T' fromField='translation_changed' toNode='T' toField='set_scale'/>
       <ROUTE fromNode='P' fromField='value_changed' toNode='T' toField='rotation'/>
       <ROUTE fromNode='C' fromField='set_fraction' toNode='P' toField='set_fraction'/>
       <ROUTE fromNode='C' fromField='fraction_changed' toNode='Nobody' toField='set_fraction'/>
-      <ROUTE fromNode='Touch' fromField='touchTime' toNode='C' toField='startTime'/>
+      <ROUTE fromNode='Touch' fromField='now' toNode='C' toField='startTime'/>
       <ROUTE fromNode='C' fromField='cycleTime' toNode='M' toField='shininess'/>
       <ROUTE fromNode='C' fromField='isActive' toNode='T' toField='bboxSize'/>`);
     expect(scene.routes!.map((r) => `${r.fromNode.DEF}.${r.fromField}>${r.toNode.DEF}.${r.toField}`)).toEqual([
@@ -54,11 +54,12 @@ describe('ROUTE statements', () => {
       [5, 'ROUTE P.value_changed TO T.rotation: P.value_changed sends SFVec3f, T.rotation takes SFRotation; the route is ignored'],
       [6, "ROUTE C.set_fraction TO P.set_fraction: <TimeSensor> has no field 'set_fraction'; the route is ignored"],
       [7, "ROUTE C.fraction_changed TO Nobody.set_fraction: no node is named 'Nobody' (DEF); the route is ignored"],
-      [8, 'ROUTE Touch.touchTime TO C.startTime: <TouchSensor> is not supported yet; the route is ignored'],
+      [8, 'ROUTE Touch.now TO C.startTime: <Script> is not run; the route is ignored'],
       [9, 'ROUTE C.cycleTime TO M.shininess: C.cycleTime sends SFTime, M.shininess takes SFFloat; the route is ignored'],
       [10, "ROUTE C.isActive TO T.bboxSize: 'bboxSize' of <Transform> is set only when the node is made (initializeOnly); the route is ignored"],
     ]);
     expect(scene.warnings.some((w) => w.message.includes('statement'))).toBe(false);
+    expect(scene.warnings.find((w) => w.node === 'Script')?.message).toMatch(/^<Script> is not run: .* the rest of the scene still animates$/);
   });
 
   it('are read from ClassicVRML and JSON as from XML', () => {
