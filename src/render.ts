@@ -76,6 +76,9 @@ const MAX_BOX_LEVEL = 4;
 const HIGHLIGHT_PX = 3;
 
 
+/** Frames in a row whose moving shapes cost more to place than the static order costs to build, before those moved by events join it. */
+const SETTLE_AFTER = 3;
+
 export class Renderer {
   readonly frame = new Frame();
   private readonly view = new View();
@@ -108,6 +111,9 @@ export class Renderer {
   private simplifiedPx = 0;
   private levels = new Int32Array(0);
   private versions = new Int32Array(0);
+  /** The last time the exact order of the static shapes was built, and frames in a row whose moving shapes cost more to place. */
+  private staticBuildMs = 0;
+  private costlyPlacing = 0;
   /** Per shape instance: 1 when it passed frustum culling this frame. */
   private visible = new Uint8Array(0);
   /** Per bounding box a group gives (SceneState.boxes): 1 when it is out of view this frame. */
@@ -346,7 +352,9 @@ export class Renderer {
   private drawExact(x: ExactVisibility): void {
     const frame = this.frame, stats = frame.stats, meshes = this.meshes, shapes = this.scene.shapes;
     const view = this.view;
+    const before = now();
     x.prepare(this.scene, meshes);
+    if (x.stats.rebuilds > 0) this.staticBuildMs = now() - before;
     if (x.fallback) {
       this.drawPainter();
       return;
@@ -362,8 +370,12 @@ export class Renderer {
       stats.culledFrustum += mesh.faceCount;
     }
     // shapes that turn with the viewer, slotted into the static order
-    const moving = this.moving;
-    moving.place(x, view, shapes, meshes, this.visible, x.tolerance);
+    const moving = this.moving, placing = now();
+    moving.place(x, view, shapes, meshes, this.visible, x.tolerance, this.scene.movingVersion);
+    // slotting moving shapes in (and clustering them with what they meet) costing more frame after frame than
+    // building the static order: shapes that events move are built into it instead (SceneState.settleAnimated)
+    this.costlyPlacing = now() - placing > Math.max(this.staticBuildMs, 1) ? this.costlyPlacing + 1 : 0;
+    if (this.costlyPlacing >= SETTLE_AFTER && this.scene.settleAnimated()) this.costlyPlacing = 0;
     stats.moving = moving.count;
     for (const c of moving.clusters) stats.moving += c.moving.length;
     stats.movingConflicts = moving.conflicts;

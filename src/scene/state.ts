@@ -116,6 +116,8 @@ export class SceneState {
   private readonly inlinePath: InlineNode[] = [];
   /** The box the shapes being flattened are inside (walk), −1 for none. */
   private box = -1;
+  /** The nodes a ROUTE reaches (the scene's and its Inlines'): what sits under them may change from frame to frame. */
+  private readonly animated = new Set<X3DNode>();
   /** The pointing sensors that sense the shapes being walked (the innermost group's that has any). */
   private sensorScope: readonly EventNode[] = [];
   /**
@@ -125,6 +127,8 @@ export class SceneState {
   readonly sensors = new Map<EventNode, { readonly parent: number; readonly gates: readonly Gate[] }>();
   /** Increments whenever some shape's placementVersion does. */
   placementVersion = 0;
+  /** Increments when shapes stop being placed frame by frame (settleAnimated). */
+  movingVersion = 0;
 
   private readonly locals = new Map<TransformNode, LocalMatrix>();
   /** Per Transform instance: 1 when the current refresh recomputed its world matrix. */
@@ -172,6 +176,7 @@ export class SceneState {
     this.maxLights = limitOf(options, 'maxLights');
     this.maxDepth = limitOf(options, 'maxDepth');
     this.maxPolygons = limitOf(options, 'maxPolygons');
+    for (const r of scene.routes ?? []) this.animated.add(r.toNode);
     this.walk(scene.children, -1, [], 0, NO_GATES);
     // the scene's own Viewpoints first, those of inlined files after them (their numbers stay as files arrive)
     if (this.viewpoints.some((v) => v.inlined)) this.viewpoints.sort((a, b) => Number(a.inlined) - Number(b.inlined));
@@ -248,7 +253,8 @@ export class SceneState {
           this.turning = grow(this.turning, t * 2);
         }
         this.transformParents[t] = parent;
-        this.turning[t] = n.nodeType === 'Billboard' || (parent >= 0 && this.turning[parent] === 1) ? 1 : 0;
+        // what moves between frames (a Billboard, a Transform events change) is placed each frame, not built into the static order
+        this.turning[t] = n.nodeType === 'Billboard' || this.animated.has(n) || (parent >= 0 && this.turning[parent] === 1) ? 1 : 0;
         if (n.nodeType === 'Billboard') {
           this.billboards.push(t);
           this.turns = grow(this.turns, (t + 1) * 16);
@@ -274,6 +280,7 @@ export class SceneState {
               this.inlinePath[this.inlinePath.length - 1]?.source ?? this.scene.file);
           }
           this.inlinePath.push(n);
+          for (const r of n.scene.routes ?? []) this.animated.add(r.toNode);
           this.inlined++;
           this.walk(n.scene.children, parent, lights, depth + 1, gates.concat({ node: n, choice: -1, lod: null }));
           this.inlined--;
@@ -392,11 +399,35 @@ export class SceneState {
       geometryVersion: 0,
       placementVersion: 0,
       gates,
-      moving: parent >= 0 && this.turning[parent] === 1,
+      // under a Billboard or a Transform that moves, in a Switch or LOD events change, or of a geometry they change
+      moving: (parent >= 0 && this.turning[parent] === 1) || gates.some((g) => this.animated.has(g.node)) || this.animated.has(geometry)
+        || ('coord' in geometry && !!geometry.coord && this.animated.has(geometry.coord)),
       box: this.box,
       anchor: innermostAnchor(gates),
       sensors: this.sensorScope,
     });
+  }
+
+  /**
+   * Shapes that move because events change them (not those in a Billboard)
+   * are built into the static order from now on, and that order is built
+   * again whenever one of them moves (the renderer asks for this when
+   * placing them each frame costs more than building it). Returns whether
+   * there were any.
+   */
+  settleAnimated(): boolean {
+    let any = false;
+    for (const s of this.shapes) {
+      if (!s.moving || s.gates.some((g) => g.node.nodeType === 'Billboard')) continue;
+      (s as { moving: boolean }).moving = false;
+      any = true;
+    }
+    if (any) {
+      this.placementVersion++;
+      this.movingVersion++;
+      this.version++;
+    }
+    return any;
   }
 
   /**

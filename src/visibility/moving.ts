@@ -72,19 +72,24 @@ export class MovingShapes {
   /** Last frame's clusters' BSPs by their members (reused while nothing in them moved). */
   private built = new Map<string, ClusterBsp>();
 
-  /** The moving shapes among `shapes` (none: the common case costs one pass). */
+  /** The moving shapes among `shapes` (none: the common case costs one pass), as of the scene's placementVersion. */
   private list: ShapeInstance[] | null = null;
   private listFor: readonly ShapeInstance[] | null = null;
+  private listVersion = -1;
 
-  place(x: ExactVisibility, view: View, shapes: readonly ShapeInstance[], meshes: readonly (Mesh | null)[], visible: Uint8Array, eps: number): void {
+  place(x: ExactVisibility, view: View, shapes: readonly ShapeInstance[], meshes: readonly (Mesh | null)[], visible: Uint8Array, eps: number, version = 0): void {
     this.count = 0;
     this.conflicts = 0;
     this.intersecting = 0;
     if (this.clusters.length > 0) this.clusters = [];
-    if (this.listFor !== shapes) {
+    // which shapes move can change too (SceneState.settleAnimated), and then the placement version does
+    if (this.listFor !== shapes || this.listVersion !== version) {
       this.listFor = shapes;
+      this.listVersion = version;
       const list = shapes.filter((s) => s.moving);
       this.list = list.length > 0 ? list : null;
+      // no static item is drawn in a moving shape's cluster any more
+      this.absorbed.fill(0);
     }
     if (!this.list) return;
     const e = view.eye;
