@@ -14,6 +14,8 @@
 
 import { Animation, FIXED_STEP } from '../animate/animation.js';
 import { PointerSensors } from '../animate/pointer.js';
+import { KeySensors } from '../animate/keys.js';
+import { EnvironmentSensors } from '../animate/environment.js';
 import type { SceneState } from '../scene/state.js';
 import type { Camera } from '../scene/camera.js';
 import { cancelFrame, now, requestFrame } from '../base/clock.js';
@@ -35,8 +37,10 @@ export interface PlaybackHost {
 
 export class Playback {
   readonly animation: Animation;
-  /** The scene's pointing sensors (null when it has none), whose events flush() carries. */
+  /** The scene's pointing sensors and key sensors (null when it has none), whose events flush() carries. */
   readonly pointer: PointerSensors | null;
+  readonly keys: KeySensors | null;
+  private readonly environment: EnvironmentSensors | null;
   private readonly pending: [X3DNode, string, FieldValue][] = [];
   private playing = false;
   private frame = 0;
@@ -63,6 +67,11 @@ export class Playback {
       send: (sensor, field, value) => { this.pending.push([sensor, field, value]); },
       now: () => this.epoch + this.played,
     }) : null;
+    const around = [...state.sensors.keys()].filter((s) => s.nodeType === 'ProximitySensor' || s.nodeType === 'VisibilitySensor');
+    this.environment = around.length > 0 ? new EnvironmentSensors(around, (sensor, out) => state.worldOf(out, state.sensors.get(sensor)?.parent ?? -1),
+      (sensor, field, value) => { this.pending.push([sensor, field, value]); }) : null;
+    const keyed = [...state.sensors.keys()].filter((s) => s.nodeType === 'KeySensor' || s.nodeType === 'StringSensor');
+    this.keys = keyed.length > 0 ? new KeySensors(keyed, (sensor, field, value) => { this.pending.push([sensor, field, value]); }) : null;
     this.epoch = Date.now() / 1000;
     this.tick();
   }
@@ -75,11 +84,18 @@ export class Playback {
     this.flush();
   }
 
+  /** A frame drawn from `camera` at this size is on screen: the ProximitySensors and VisibilitySensors look at it. */
+  observe(camera: Camera, width: number, height: number): void {
+    if (!this.environment) return;
+    this.environment.observe(camera, width, height, this.epoch + this.played);
+    this.flush();
+  }
+
   /** Carries the events the page's sensors sent since the last call, at one timestamp. */
   flush(): void {
     if (this.pending.length === 0) return;
     const events = this.pending.splice(0);
-    if (this.animation.inject(events) > 0 || events.length > 0) this.host.changed();
+    if (this.animation.inject(events) > 0) this.host.changed();
     this.report();
   }
 

@@ -13,6 +13,7 @@ import type { Camera } from '../scene/camera.js';
 import type { SceneState } from '../scene/state.js';
 import type { Mesh } from '../geometry/mesh.js';
 import type { Hit, PointerSensors, Ray } from '../animate/pointer.js';
+import type { KeySensors } from '../animate/keys.js';
 import { pickPolygon } from './pick.js';
 
 /** What the wiring reads of the Viewer. */
@@ -117,5 +118,21 @@ export function attachSensors(svg: SVGSVGElement, host: SensorHost): () => void 
   return () => {
     for (const [type, fn] of listeners) svg.removeEventListener(type, fn as EventListener, { capture: true });
     if (cursorSet) svg.style.cursor = '';
+  };
+}
+
+/** Keys pressed while the picture has the focus go to the scene's key sensors too (navigation still has them). Returns what detaches it. */
+export function attachKeys(svg: SVGSVGElement, host: { keys(): KeySensors | null; flush(): void }): () => void {
+  const on = (e: KeyboardEvent): void => {
+    const keys = host.keys();
+    if (!keys || e.repeat) return;
+    keys.key(e.key, e.type === 'keydown');
+    host.flush();
+  };
+  svg.addEventListener('keydown', on);
+  svg.addEventListener('keyup', on);
+  return () => {
+    svg.removeEventListener('keydown', on);
+    svg.removeEventListener('keyup', on);
   };
 }

@@ -42,7 +42,7 @@ import { Transition, transitionFor } from './transition.js';
 import { SceneParts } from './parts.js';
 import { WorkerLink } from './worker-link.js';
 import { playbackFor, prefersReducedMotion, watchOnScreen, type Playback } from './playback.js';
-import { attachSensors, hitOf } from './sensors.js';
+import { attachKeys, attachSensors, hitOf } from './sensors.js';
 
 export type { NavigationMode, ViewerOptions };
 
@@ -208,6 +208,7 @@ export class Viewer {
     this.detach.push(watchOnScreen(this.svg, (on) => { this.onScreen = on; }));
     if (interactive) {
       this.svg.setAttribute('tabindex', '0');
+      this.detach.push(attachKeys(this.svg, { keys: () => this.playback?.keys ?? null, flush: () => this.playback?.flush() }));
       // the scene's pointing sensors take the pointer where it is over a shape they sense (ui/sensors.ts)
       this.detach.push(attachSensors(this.svg, {
         sensors: () => this.playback?.pointer ?? null,
@@ -488,6 +489,7 @@ export class Viewer {
     this.lastWrite = done;
     this.written++;
     this.motion.written(start);
+    this.playback?.observe(this.camera, this.width, this.height);
     // shapes drawn unrefined because they were still changing: once this view holds, the next frame refines them
     if ((this.transition && !this.workers.active) || frame.stats.refinementsHeld > 0) this.requestRender();
   }
