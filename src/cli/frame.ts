@@ -16,12 +16,13 @@ import { readLimited, textOfBytes } from './files.js';
 import { placeImages } from './images.js';
 import { encoderFor, type EncodeSettings, type Encoder, type Format } from './formats.js';
 import { now } from '../base/clock.js';
-import { LimitError } from '../limits.js';
+import { LimitError, count } from '../limits.js';
 import { OptionError, limitOf, type Limits } from '../options.js';
 import { cameraFor } from '../render.js';
 import { renderSvg, renderSvgFrom, type StringOptions } from '../render-to-string.js';
 import type { Camera } from '../scene/camera.js';
 import { runTo } from '../animate/animation.js';
+import { renderAnimatedSvg, type AnimatedSvgResult } from '../render-animated.js';
 import { SceneState } from '../scene/state.js';
 import { rotateAbout } from '../ui/navigate.js';
 import type { X3DScene, X3DWarning } from '../x3d/graph.js';
@@ -67,6 +68,15 @@ export interface FrameSettings {
   /** --embed-images (PNG and PDF output embed whatever this says), and the directory the outputs go to (cli/images.ts). */
   embedImages?: boolean;
   outputDir?: string;
+  /** --animate and --fps: each file one animated SVG (render-animated.ts). */
+  animate?: { duration: number; fps: number };
+}
+
+/** What an animated SVG leaves out or could not do, as warnings. */
+export function animatedWarnings(r: AnimatedSvgResult): string[] {
+  const out = [...r.warnings];
+  if (r.substituted > 0) out.push(`${count(r.substituted)} polygons over the frames are drawn in their colour: an animated SVG has no texture images or hatching`);
+  return out;
 }
 
 /** The input that names standard input, and the name messages give it. */
@@ -190,6 +200,14 @@ export class FrameRenderer {
     const label = frameLabel(task);
     try {
       const { options } = this.settings;
+      const animate = this.settings.animate;
+      if (animate) {
+        const t0 = now(), played = renderAnimatedSvg(loaded.state.scene, { ...options, ...animate });
+        result.warnings.push(...animatedWarnings(played).map((w) => `${label}: ${w}`));
+        result.data = played.svg;
+        if (this.settings.stats) result.stats = [`${label}: ${played.frames} frames, ${count(played.svg.length)} characters, ${(now() - t0).toFixed(0)} ms`];
+        return result;
+      }
       const out = task.views > 0
         ? renderSvgFrom(loaded.state, turntableCamera(loaded.state, loaded.camera, task.view, task.views), options)
         : renderSvg(loaded.state, options);

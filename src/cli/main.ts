@@ -22,7 +22,7 @@ import { now } from '../base/clock.js';
 import { Interrupted, fileIdentity, makeDirectory, readLimited, readStream, removeEmpty, textOfBytes, writeInterruptible } from './files.js';
 import { FORMATS, MissingDependency, creationDate, encoderFor, formatOfPath, type EncodeSettings, type Encoder, type Format } from './formats.js';
 import {
-  STDIN, STDIN_LABEL, encodeStatsLine, fileLabel, fileProblem, parseWithInlines, problem, sceneImages, statsLines, warningLine, type FrameSettings, type FrameTask,
+  STDIN, STDIN_LABEL, animatedWarnings, encodeStatsLine, fileLabel, fileProblem, parseWithInlines, problem, sceneImages, statsLines, warningLine, type FrameSettings, type FrameTask,
 } from './frame.js';
 import { runBatch } from './pool.js';
 import { DEFAULT_SIZE, OptionError, limitOf, type NormalWeighting, type Style, type Shading, type TessellationOption, type Visibility } from '../options.js';
@@ -30,6 +30,8 @@ import { renderSvg, type StringOptions } from '../render-to-string.js';
 import { SceneState } from '../scene/state.js';
 import { checkBytes } from '../x3d/decode.js';
 import { MAX_RUN_SECONDS, runTo } from '../animate/animation.js';
+import { MAX_FRAMES, renderAnimatedSvg } from '../render-animated.js';
+import { count } from '../limits.js';
 
 const USAGE = `usage: x3d-svg INPUT.x3d [-o OUTPUT.svg|.png|.pdf] [options]
        x3d-svg INPUT.x3d... -d DIR [--format F] [--turntable N] [-j N] [options]
@@ -53,6 +55,9 @@ options:
                           view k at k*360/N degrees (needs -d)
       --time T            the scene as it is T seconds after it loads (0-3600):
                           its TimeSensors and ROUTEs run at a fixed step
+      --animate SECONDS   one SVG that plays the first SECONDS of the scene's
+                          animation by itself, over and over (SMIL, no script)
+      --fps F             frames a second of --animate (default 12, up to 60)
   -j, --jobs N            worker threads that draw with -d (default: one per
                           core; 1: no workers, this thread draws)
       --width PX          picture width in pixels (default 512)
@@ -149,6 +154,24 @@ function number(name: string, v: string | undefined): number | undefined {
   return n;
 }
 
+/** --animate and --fps, checked against what they cannot go with. */
+function animation(seconds: string | undefined, fps: string | undefined, o: Record<string, unknown>): { duration: number; fps: number } | undefined {
+  if (seconds === undefined) {
+    if (fps !== undefined) throw new UsageError('--fps sets the frames a second of --animate: give --animate SECONDS too');
+    return undefined;
+  }
+  const duration = number('animate', seconds)!, rate = fps === undefined ? 12 : number('fps', fps)!;
+  if (!(duration > 0 && duration <= MAX_RUN_SECONDS)) throw new UsageError(`--animate expects seconds above 0, up to ${MAX_RUN_SECONDS}, got '${seconds}'`);
+  if (!(rate > 0 && rate <= 60)) throw new UsageError(`--fps expects frames a second above 0, up to 60, got '${fps}'`);
+  if (Math.round(duration * rate) > MAX_FRAMES) throw new UsageError(`--animate ${seconds} at ${rate} frames a second is more than ${MAX_FRAMES} frames`);
+  if (o.time !== undefined) throw new UsageError('--animate plays the scene from its load: give it or --time, not both');
+  if (o.turntable !== undefined) throw new UsageError('--animate draws one view of each scene: give it or --turntable, not both');
+  const format = typeof o.format === 'string' ? o.format : typeof o.output === 'string' ? o.output.split('.').pop()!.toLowerCase() : 'svg';
+  if (format === 'png' || format === 'pdf') throw new UsageError(`--animate writes an animated SVG, not ${format.toUpperCase()}`);
+  if (o.style !== undefined && o.style !== 'shaded') throw new UsageError('--animate draws the shaded style only');
+  return { duration, fps: rate };
+}
+
 function seconds(v: string | undefined): number | undefined {
   const t = number('time', v);
   if (t !== undefined && !(t >= 0 && t <= MAX_RUN_SECONDS)) throw new UsageError(`--time expects seconds from 0 to ${MAX_RUN_SECONDS}, got '${v}'`);
@@ -204,6 +227,8 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
         scale: { type: 'string' },
         turntable: { type: 'string' },
         time: { type: 'string' },
+        animate: { type: 'string' },
+        fps: { type: 'string' },
         jobs: { type: 'string', short: 'j' },
         width: { type: 'string' },
         height: { type: 'string' },
@@ -262,7 +287,9 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
   if (inputs.filter((f) => f === STDIN).length > 1) return usage(io, "standard input is read once: give '-' once");
 
   let options: StringOptions, jobs: number | undefined, views: number | undefined, encode: EncodeSettings;
+  let animate: { duration: number; fps: number } | undefined;
   try {
+    animate = animation(o.animate, o.fps, o);
     const vp = o.viewpoint;
     const viewpoint = vp === undefined ? undefined : /^\d+$/.test(vp) ? Number(vp) : vp;
     options = {
@@ -315,6 +342,7 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
     if (stdin instanceof Error) { io.stderr(`${stdin.message}\n`); return 1; }
     const settings: FrameSettings = {
       options, stats: o.stats === true, network: o.network === true, encode, embedImages: o['embed-images'] === true, outputDir: dir, ...(stdin ? { stdin } : {}),
+      ...(animate ? { animate } : {}),
     };
     return batch(inputs, dir, settings, { jobs, views, quiet: o.quiet === true }, io);
   }
@@ -349,11 +377,18 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
       for (const w of scene.warnings) io.stderr(`${warningLine(label, w)}\n`);
       for (const w of placed) io.stderr(`${label}: ${w}\n`);
     }
-    const out = renderSvg(state, options);
-    if (o.stats) for (const line of statsLines(label, out)) io.stderr(`${line}\n`);
-    const t = now();
-    data = await encoder(out.svg);
-    if (o.stats && encode.format !== 'svg') io.stderr(`${encodeStatsLine(label, encode.format, data, now() - t)}\n`);
+    if (animate) {
+      const t0 = now(), played = renderAnimatedSvg(scene, { ...options, ...animate });
+      if (!o.quiet) for (const w of animatedWarnings(played)) io.stderr(`${label}: ${w}\n`);
+      if (o.stats) io.stderr(`${label}: ${played.frames} frames, ${count(played.svg.length)} characters, ${(now() - t0).toFixed(0)} ms\n`);
+      data = played.svg;
+    } else {
+      const out = renderSvg(state, options);
+      if (o.stats) for (const line of statsLines(label, out)) io.stderr(`${line}\n`);
+      const t = now();
+      data = await encoder(out.svg);
+      if (o.stats && encode.format !== 'svg') io.stderr(`${encodeStatsLine(label, encode.format, data, now() - t)}\n`);
+    }
   } catch (e) {
     if (e instanceof UsageError || e instanceof OptionError) { io.stderr(`x3d-svg: ${e.message}\n`); return 2; }
     io.stderr(`${problem(label, e)}\n`);

@@ -1,0 +1,67 @@
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { renderAnimatedSvg } from '../../src/render-animated.js';
+import { renderToString } from '../../src/render-to-string.js';
+import { main } from '../../src/cli/main.js';
+
+const demo = readFileSync('scenes/animation.x3d', 'utf8');
+const size = { width: 160, height: 120 };
+
+/** The polygons (as "x,y x,y …" corner lists) an animated document shows at frame k of n. */
+function frameOf(svg: string, k: number, n: number): string[] {
+  const at = (element: string, name: string, fixed: string): string => {
+    const m = new RegExp(`<animate attributeName="${name}"[^>]*keyTimes="([^"]*)" values="([^"]*)"`).exec(element);
+    if (!m) return fixed;
+    const times = m[1]!.split(';').map(Number), values = m[2]!.split(';');
+    let v = values[0]!;
+    for (let i = 0; i < times.length; i++) if (times[i]! <= k / n + 1e-9) v = values[i]!;
+    return v;
+  };
+  const out: string[] = [];
+  for (const m of svg.matchAll(/<path d="([^"]*)" fill="[^"]*"[^>]*>(.*?)<\/path>/g)) {
+    const [, d, inner] = m;
+    if (at(inner!, 'display', /display="none"/.test(m[0]) ? 'none' : 'inline') === 'none') continue;
+    for (const sub of at(inner!, 'd', d!).split('Z')) if (sub) out.push(sub.slice(1));
+  }
+  return out.sort();
+}
+/** The polygons of a still picture (not the outlines its masks are made of, in <defs>). */
+function still(svg: string): string[] {
+  const body = svg.slice(svg.indexOf('</defs>') + 1);
+  return [...body.matchAll(/<polygon points="([^"]*)"/g)].map((m) => m[1]!)
+    .concat([...body.matchAll(/<path d="([^"]*)" fill/g)].flatMap((m) => m[1]!.split('Z').filter(Boolean).map((s) => s.slice(1)))).sort();
+}
+
+describe('animated SVG', () => {
+  it('shows, at each frame, the polygons of the scene at that time', () => {
+    const r = renderAnimatedSvg(demo, { ...size, duration: 1, fps: 4 });
+    expect(r.frames).toBe(4);
+    expect(r.svg).toMatch(/<animate attributeName="d" dur="1s" repeatCount="indefinite" calcMode="discrete" keyTimes="0;/);
+    for (let k = 0; k < 4; k++) expect(frameOf(r.svg, k, 4)).toEqual(still(renderToString(demo, { ...size, time: k / 4 })));
+  });
+
+  it('writes a still scene once: nothing in it animates', () => {
+    const r = renderAnimatedSvg(readFileSync('scenes/seed.x3d', 'utf8'), { ...size, duration: 2, fps: 10 });
+    expect(r.frames).toBe(20);
+    expect(r.svg).not.toMatch(/<animate/);
+    expect(frameOf(r.svg, 0, 20)).toEqual(still(renderToString(readFileSync('scenes/seed.x3d', 'utf8'), size)));
+  });
+
+  it('the command writes it with --animate and --fps, and refuses what does not go with them', async () => {
+    const out: string[] = [], err: string[] = [];
+    const io = { stdout: (d: string | Uint8Array) => { out.push(String(d)); }, stderr: (t: string) => { err.push(t); } };
+    expect(await main(['scenes/animation.x3d', '--animate', '0.5', '--fps', '4', '--width', '80', '--height', '60'], io)).toBe(0);
+    expect(out.join('')).toMatch(/^<svg [^]*<animate attributeName=/);
+    for (const [args, message] of [
+      [['--fps', '4'], /--fps sets the frames a second of --animate/],
+      [['--animate', '1', '--time', '2'], /give it or --time, not both/],
+      [['--animate', '1', '-o', 'x.png'], /not PNG/],
+      [['--animate', '0'], /--animate expects seconds above 0/],
+      [['--animate', '100', '--fps', '60'], /more than 3600 frames/],
+    ] as [string[], RegExp][]) {
+      err.length = 0;
+      expect(await main(['scenes/animation.x3d', ...args], io)).toBe(2);
+      expect(err.join('')).toMatch(message);
+    }
+  });
+});
