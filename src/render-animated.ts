@@ -46,6 +46,8 @@ export function renderAnimatedSvg(scene: X3DScene | string, options: AnimatedOpt
   const animation = new Animation(parsed, state);
   const own = options.background !== undefined && options.backdrop === undefined ? { ...options, backdrop: false } : options;
   const renderer = new Renderer(state, renderOptionsFor('shaded', own));
+  // the static order kept from frame to frame, so still shapes keep their elements
+  renderer.settleMoving = false;
   const camera = cameraFor(state, options.viewpoint);
   const bound = options.background === undefined ? state.backgroundColor() : undefined;
   const writer = new AnimatedSvg(out.width, out.height, out.precision, bound === undefined ? out.background : bound, state.title, idPrefix);

@@ -111,6 +111,13 @@ export class Renderer {
   private simplifiedPx = 0;
   private levels = new Int32Array(0);
   private versions = new Int32Array(0);
+  /**
+   * Whether shapes that events move may join the static order when placing
+   * them each frame costs more (default true). An animated SVG keeps them
+   * apart, so the static order, and the elements it draws, stay the same
+   * from frame to frame.
+   */
+  settleMoving = true;
   /** The last time the exact order of the static shapes was built, and frames in a row whose moving shapes cost more to place. */
   private staticBuildMs = 0;
   private costlyPlacing = 0;
@@ -375,7 +382,7 @@ export class Renderer {
     // slotting moving shapes in (and clustering them with what they meet) costing more frame after frame than
     // building the static order: shapes that events move are built into it instead (SceneState.settleAnimated)
     this.costlyPlacing = now() - placing > Math.max(this.staticBuildMs, 1) ? this.costlyPlacing + 1 : 0;
-    if (this.costlyPlacing >= SETTLE_AFTER && this.scene.settleAnimated()) this.costlyPlacing = 0;
+    if (this.settleMoving && this.costlyPlacing >= SETTLE_AFTER && this.scene.settleAnimated()) this.costlyPlacing = 0;
     stats.moving = moving.count;
     for (const c of moving.clusters) stats.moving += c.moving.length;
     stats.movingConflicts = moving.conflicts;

@@ -2,20 +2,20 @@
  * Frames of an animation as one SVG document that plays itself, with no
  * script: SMIL <animate> elements, discrete, looping.
  *
- * Each frame's polygons are gathered into batches as the live picture's are
- * (pipeline/batch.ts), each batch split by shape. A run is known across
- * frames by its shape and its place among that shape's runs, and each is one
- * element of the document (a "slot"), in an order that is every frame's
- * paint order at once: the frames' orders merged (a topological order of
- * "painted before" between each frame's neighbours). Where no order suits
- * every frame, the k-th run of every frame is the k-th element, which is
- * right for any frames. An attribute whose text is the same in every frame is written
- * once; one that changes gets an <animate> that holds each text from the
- * frame it first appears in until the next change, so a still part of the
- * scene costs what a still picture does and a moving one a text per frame
- * it moves in. A slot a frame does not use is hidden for that frame. The
- * same goes for each slot's gradient (its ends and stop colours) and for the
- * line styles' paths.
+ * A polygon is known across frames by its shape, its face and which piece
+ * of that face it is (a "key"). The document's elements (slots) are kept in
+ * one order, and each frame is laid over it as it arrives: the frame's keys
+ * are matched to the slots' in order (a longest common subsequence of the
+ * two), a matched polygon shows
+ * in its slot, and one left over gets a new slot at its place in the order.
+ * So every frame is painted in its own order exactly, and a polygon that
+ * stays where it was keeps its element. An attribute whose text is the same
+ * in every frame a slot shows in is written once; one that changes gets an
+ * <animate> holding each text from the frame it first appears in until the
+ * next change; a slot a frame does not use is hidden for that frame. A
+ * still part of the scene costs what a still picture does, a moving one a
+ * text per frame it moves in. Line styles are elements of their own, the
+ * k-th style of each frame in the k-th.
  *
  * What the animated document leaves out of a frame: texture images and
  * hatching (their faces show their colour), the see-through layers' group
@@ -24,16 +24,21 @@
  */
 
 import type { Frame } from '../pipeline/frame.js';
-import { Batches } from '../pipeline/batch.js';
 import { escapeXml, formatNumber, hexColor, opacityText, strokePaint, strokePath } from './format.js';
 
-/** One slot's attribute texts in one frame. */
+/** One polygon's attribute texts in one frame. */
 interface SlotFrame {
   d: string;
   fill: string;
   opacity: string;
   /** Its gradient's x1 y1 x2 y2 and two stop colours, or null for a flat fill. */
   gradient: string[] | null;
+}
+
+/** A slot: its key, and what it shows in each frame (undefined: hidden then). */
+interface Slot {
+  readonly key: string;
+  readonly frames: (SlotFrame | undefined)[];
 }
 
 /** A line style's element in one frame: its path and its paint, as attribute name–value pairs. */
@@ -43,9 +48,9 @@ interface StrokeFrame {
 }
 
 export class AnimatedSvg {
-  /** Per frame: its slots in paint order, each slot's key (shape and place among its batches), and its line styles. */
-  private readonly frames: { slots: SlotFrame[]; keys: string[]; strokes: StrokeFrame[] }[] = [];
-  private readonly batches = new Batches();
+  private slots: Slot[] = [];
+  private readonly strokes: StrokeFrame[][] = [];
+  private count = 0;
   /** Polygons drawn in a colour for want of their texture or hatching, over all frames. */
   substituted = 0;
 
@@ -54,61 +59,74 @@ export class AnimatedSvg {
 
   /** Takes the frame's picture (the frame may be drawn into again afterwards). */
   add(frame: Frame): void {
-    const b = this.batches, digits = this.precision, xy = frame.xy, g = frame.gradient, c = frame.stops;
-    b.build(frame, 0);
-    const slots: SlotFrame[] = [], keys: string[] = [], seen = new Map<number, number>();
-    for (let i = 0; i < b.count; i++) {
-      // a batch's members may be painted in any order among themselves: a run per shape, so a shape that stays
-      // still keeps its elements (a batch's key is its shape and its place among that shape's runs)
-      const byShape = new Map<number, number[]>();
-      for (let m = b.start[i]!; m < b.start[i + 1]!; m++) {
-        const p = b.members[m]!, shape = frame.shape[p]!;
-        const list = byShape.get(shape);
-        if (list) list.push(p);
-        else byShape.set(shape, [p]);
-      }
-      for (const [shape, run] of byShape) {
-        const k = seen.get(shape) ?? 0;
-        seen.set(shape, k + 1);
-        keys.push(`${shape}:${k}`);
-        let d = '';
-        for (const p of run) {
-          const a = frame.start[p]!, e = frame.start[p + 1]!;
-          if (e === a) continue;
-          d += `M${formatNumber(xy[a * 2]!, digits)},${formatNumber(xy[a * 2 + 1]!, digits)}`;
-          for (let v = a + 1; v < e; v++) d += ` ${formatNumber(xy[v * 2]!, digits)},${formatNumber(xy[v * 2 + 1]!, digits)}`;
-          d += 'Z';
-        }
-        const p = run[0]!, paint = frame.paint[p]!;
-        if (paint === 2 || paint === 3) this.substituted += run.length;
-        slots.push({
-          d,
-          fill: paint === 1 ? 'gradient' : hexColor(frame.color[p]!),
-          opacity: opacityText(frame.alpha[p]!),
-          gradient: paint === 1 ? [g[p * 4]!, g[p * 4 + 1]!, g[p * 4 + 2]!, g[p * 4 + 3]!].map((x) => formatNumber(x, digits)).concat(hexColor(c[p * 2]!), hexColor(c[p * 2 + 1]!)) : null,
-        });
-      }
+    const digits = this.precision, order = frame.order, xy = frame.xy, g = frame.gradient, c = frame.stops;
+    const polygons: SlotFrame[] = [], keys: string[] = [], seen = new Map<string, number>();
+    for (let i = 0; i < frame.count; i++) {
+      const p = order[i]!, a = frame.start[p]!, e = frame.start[p + 1]!;
+      if (e === a) continue;
+      const face = `${frame.shape[p]}:${frame.face[p]}`, k = seen.get(face) ?? 0;
+      seen.set(face, k + 1);
+      keys.push(`${face}:${k}`);
+      let d = `M${formatNumber(xy[a * 2]!, digits)},${formatNumber(xy[a * 2 + 1]!, digits)}`;
+      for (let v = a + 1; v < e; v++) d += ` ${formatNumber(xy[v * 2]!, digits)},${formatNumber(xy[v * 2 + 1]!, digits)}`;
+      const paint = frame.paint[p]!;
+      if (paint === 2 || paint === 3) this.substituted++;
+      polygons.push({
+        d: `${d}Z`,
+        fill: paint === 1 ? '' : hexColor(frame.color[p]!),
+        opacity: opacityText(frame.alpha[p]!),
+        gradient: paint === 1 ? [g[p * 4]!, g[p * 4 + 1]!, g[p * 4 + 2]!, g[p * 4 + 3]!].map((x) => formatNumber(x, digits)).concat(hexColor(c[p * 2]!), hexColor(c[p * 2 + 1]!)) : null,
+      });
     }
-    const strokes: StrokeFrame[] = [];
-    const s = frame.strokes;
+    this.merge(keys, polygons);
+    const strokes: StrokeFrame[] = [], s = frame.strokes;
     for (let k = 0; k < s.styles; k++) {
-      if (s.styleStart[k + 1] === s.styleStart[k]) continue;
-      strokes.push({ d: strokePath(s, k, digits), paint: strokePaint(s, k) });
+      if (s.styleStart[k + 1] !== s.styleStart[k]) strokes.push({ d: strokePath(s, k, digits), paint: strokePaint(s, k) });
     }
-    this.frames.push({ slots, keys, strokes });
+    this.strokes.push(strokes);
+    this.count++;
+  }
+
+  /** The frame's polygons laid over the slots: matched in order, the rest given slots where they fall. */
+  private merge(keys: readonly string[], polygons: readonly SlotFrame[]): void {
+    const f = this.count, old = this.slots;
+    const matches = matchInOrder(old.map((s) => s.key), keys);
+    const next: Slot[] = [];
+    const fresh = (j: number): Slot => {
+      const frames = new Array<SlotFrame | undefined>(f);
+      frames.push(polygons[j]!);
+      return { key: keys[j]!, frames };
+    };
+    let i = 0, j = 0;
+    const hideUpTo = (end: number): void => {
+      for (; i < end; i++) { old[i]!.frames.push(undefined); next.push(old[i]!); }
+    };
+    for (const [a, b] of matches) {
+      hideUpTo(a);
+      for (; j < b; j++) next.push(fresh(j));
+      old[a]!.frames.push(polygons[b]!);
+      next.push(old[a]!);
+      i = a + 1;
+      j = b + 1;
+    }
+    hideUpTo(old.length);
+    for (; j < keys.length; j++) next.push(fresh(j));
+    this.slots = next;
   }
 
   /** The document, playing its frames `fps` a second, over and over. */
   toString(fps: number): string {
-    const n = this.frames.length, w = formatNumber(this.width, 3), h = formatNumber(this.height, 3);
+    const n = this.count, w = formatNumber(this.width, 3), h = formatNumber(this.height, 3);
     const dur = `${formatNumber(n / fps, 4)}s`;
     const times = Array.from({ length: n }, (_, k) => formatNumber(k / n, 6));
     /** An attribute over the frames: written once when it never changes, else an <animate> at its changes. */
-    const animate = (name: string, values: (string | undefined)[]): { fixed: string | null; element: string } => {
+    const animate = (name: string, values: readonly (string | undefined)[]): { fixed: string; element: string } => {
       const at: number[] = [], texts: string[] = [];
       let last: string | undefined;
+      // a frame the slot is hidden in keeps the text it had (or takes the next one's): no change there
+      const first = values.find((v) => v !== undefined) ?? '';
       for (let k = 0; k < n; k++) {
-        const v = values[k] ?? last ?? '';
+        const v = values[k] ?? last ?? first;
         if (k === 0 || v !== last) { at.push(k); texts.push(v); }
         last = v;
       }
@@ -121,80 +139,83 @@ export class AnimatedSvg {
     const parts = [`<svg xmlns="http://www.w3.org/2000/svg" width="${w}" height="${h}" viewBox="0 0 ${w} ${h}">`];
     if (this.title) parts.push(`<title>${escapeXml(this.title)}</title>`);
     if (this.background !== null) parts.push(`<rect width="${w}" height="${h}" fill="${escapeXml(this.background)}"/>`);
-    // the slots: by key in an order right for every frame, or else by place in the paint order
-    const order = mergedOrder(this.frames.map((f) => f.keys));
-    const placed = order ? this.frames.map((f) => { const m = new Map<string, SlotFrame>(); f.keys.forEach((k, i) => m.set(k, f.slots[i]!)); return m; }) : null;
-    const slots = order ? order.length : Math.max(0, ...this.frames.map((f) => f.slots.length));
-    const slotOf = (f: number, i: number): SlotFrame | undefined => (placed ? placed[f]!.get(order![i]!) : this.frames[f]!.slots[i]);
-    for (let f = 0; f < n; f++) {
-      for (let i = 0; i < slots; i++) {
-        const s = slotOf(f, i);
-        if (s && s.gradient && s.fill === 'gradient') s.fill = `url(#${this.idPrefix}${i})`;
+    const defs: string[] = [], body: string[] = [];
+    this.slots.forEach((slot, i) => {
+      const per = slot.frames;
+      const id = `${this.idPrefix}${i}`;
+      if (per.some((s) => s?.gradient)) {
+        const g = (k: number): (string | undefined)[] => per.map((s) => s?.gradient?.[k]);
+        const ends = ['x1', 'y1', 'x2', 'y2'].map((name, k) => ({ name, a: animate(name, g(k)) }));
+        const stops = [4, 5].map((k) => animate('stop-color', g(k)));
+        defs.push(`<linearGradient id="${id}" gradientUnits="userSpaceOnUse" ${ends.map((e) => `${e.name}="${e.a.fixed}"`).join(' ')}>`
+          + ends.map((e) => e.a.element).join('')
+          + stops.map((s, k) => `<stop offset="${k}" stop-color="${s.fixed}">${s.element}</stop>`).join('') + '</linearGradient>');
       }
+      const d = animate('d', per.map((s) => s?.d)), fill = animate('fill', per.map((s) => (s ? s.fill || `url(#${id})` : undefined)));
+      const opacity = animate('fill-opacity', per.map((s) => (s ? s.opacity || '1' : undefined)));
+      const shown = animate('display', Array.from({ length: n }, (_, k) => (per[k] ? 'inline' : 'none')));
+      const op = opacity.fixed !== '1' ? ` fill-opacity="${opacity.fixed}"` : '';
+      body.push(`<path d="${d.fixed}" fill="${fill.fixed}"${op}${shown.fixed === 'none' ? ' display="none"' : ''}>`
+        + `${d.element}${fill.element}${opacity.element}${shown.element}</path>`);
+    });
+    if (defs.length > 0) {
+      parts.push('<defs>');
+      for (const d of defs) parts.push(d);
+      parts.push('</defs>');
     }
-    // gradients: a slot's, in the frames where it has one
-    const defs: string[] = [];
-    for (let i = 0; i < slots; i++) {
-      const gs = this.frames.map((_, f) => slotOf(f, i)?.gradient ?? undefined);
-      if (!gs.some((g) => g)) continue;
-      const attr = (k: number): { fixed: string | null; element: string } => animate(['x1', 'y1', 'x2', 'y2'][k]!, gs.map((g) => g?.[k]));
-      const ends = [0, 1, 2, 3].map(attr), stops = [4, 5].map((k) => animate('stop-color', gs.map((g) => g?.[k])));
-      defs.push(`<linearGradient id="${this.idPrefix}${i}" gradientUnits="userSpaceOnUse" ${ends.map((e, k) => `${['x1', 'y1', 'x2', 'y2'][k]}="${e.fixed}"`).join(' ')}>`
-        + ends.map((e) => e.element).join('')
-        + stops.map((s, k) => `<stop offset="${k}" stop-color="${s.fixed}">${s.element}</stop>`).join('') + '</linearGradient>');
-    }
-    if (defs.length > 0) parts.push('<defs>', ...defs, '</defs>');
     parts.push('<g>');
-    for (let i = 0; i < slots; i++) parts.push(this.element(this.frames.map((_, f) => slotOf(f, i)), animate));
-    const strokeSlots = Math.max(0, ...this.frames.map((f) => f.strokes.length));
-    if (strokeSlots > 0) parts.push('<g class="strokes">');
-    for (let i = 0; i < strokeSlots; i++) {
-      const per = this.frames.map((f) => f.strokes[i]);
+    for (const b of body) parts.push(b);
+    const styles = this.strokes.reduce((most, s) => Math.max(most, s.length), 0);
+    if (styles > 0) parts.push('<g class="strokes">');
+    for (let i = 0; i < styles; i++) {
+      const per = this.strokes.map((s) => s[i]);
       const d = animate('d', per.map((s) => s?.d)), shown = animate('display', per.map((s) => (s ? 'inline' : 'none')));
-      // the paint of a line style's element: what its first frame has (a style's element changes style seldom)
+      // a line style's paint as its first frame has it (a style's element seldom changes style)
       const paint = (per.find((s) => s)?.paint ?? []).map(([k, v]) => ` ${k}="${escapeXml(v)}"`).join('');
       parts.push(`<path d="${d.fixed}"${paint}${shown.fixed === 'none' ? ' display="none"' : ''}>${d.element}${shown.element}</path>`);
     }
-    if (strokeSlots > 0) parts.push('</g>');
+    if (styles > 0) parts.push('</g>');
     parts.push('</g>', '</svg>');
     return parts.join('\n') + '\n';
-  }
-
-  private element(per: (SlotFrame | undefined)[], animate: (name: string, values: (string | undefined)[]) => { fixed: string | null; element: string }): string {
-    const d = animate('d', per.map((s) => s?.d)), fill = animate('fill', per.map((s) => s?.fill));
-    const opacity = animate('fill-opacity', per.map((s) => (s ? s.opacity || '1' : undefined)));
-    const shown = animate('display', per.map((s) => (s ? 'inline' : 'none')));
-    const op = opacity.fixed && opacity.fixed !== '1' ? ` fill-opacity="${opacity.fixed}"` : '';
-    return `<path d="${d.fixed}" fill="${fill.fixed}"${op}${shown.fixed === 'none' ? ' display="none"' : ''}>`
-      + `${d.element}${fill.element}${opacity.element}${shown.element}</path>`;
   }
 }
 
 /**
- * One order of all the keys that keeps every list's order (a topological
- * sort of the lists' neighbour pairs, ties to the key met first), or null
- * when the lists disagree (a cycle).
+ * Pairs (i, j) of equal entries of a and b, in order, as many as there can
+ * be: a longest common subsequence. Entries of b are all different (a
+ * frame's keys), so it is a longest increasing run of the places in a of
+ * b's entries (Hunt and Szymanski, 1977; the run found by patience sorting
+ * in O(m log m)); an entry a holds several times offers each of its
+ * places, latest first, so no entry of b is used twice.
  */
-function mergedOrder(lists: readonly (readonly string[])[]): string[] | null {
-  const index = new Map<string, number>(), keys: string[] = [];
-  for (const l of lists) for (const k of l) if (!index.has(k)) { index.set(k, keys.length); keys.push(k); }
-  const after: Set<number>[] = keys.map(() => new Set()), before = new Int32Array(keys.length);
-  for (const l of lists) {
-    for (let i = 1; i < l.length; i++) {
-      const a = index.get(l[i - 1]!)!, b = index.get(l[i]!)!;
-      if (!after[a]!.has(b)) { after[a]!.add(b); before[b]!++; }
+export function matchInOrder(a: readonly string[], b: readonly string[]): [number, number][] {
+  const places = new Map<string, number[]>();
+  a.forEach((key, i) => {
+    const list = places.get(key);
+    if (list) list.push(i);
+    else places.set(key, [i]);
+  });
+  // tails[l]: the index (into the candidates) ending the best run of length l + 1 found so far
+  const candA: number[] = [], candB: number[] = [], previous: number[] = [], tails: number[] = [];
+  for (let j = 0; j < b.length; j++) {
+    const list = places.get(b[j]!);
+    if (!list) continue;
+    for (let q = list.length - 1; q >= 0; q--) {
+      const i = list[q]!;
+      // the first run whose end is at or after i: this one ends it instead
+      let lo = 0, hi = tails.length;
+      while (lo < hi) {
+        const mid = (lo + hi) >> 1;
+        if (candA[tails[mid]!]! < i) lo = mid + 1;
+        else hi = mid;
+      }
+      const c = candA.push(i) - 1;
+      candB.push(j);
+      previous.push(lo > 0 ? tails[lo - 1]! : -1);
+      tails[lo] = c;
     }
   }
-  // Kahn's algorithm, the ready keys taken in the order they were first met
-  const ready: number[] = [];
-  for (let k = 0; k < keys.length; k++) if (before[k] === 0) ready.push(k);
-  const out: string[] = [];
-  while (ready.length > 0) {
-    let best = 0;
-    for (let r = 1; r < ready.length; r++) if (ready[r]! < ready[best]!) best = r;
-    const k = ready.splice(best, 1)[0]!;
-    out.push(keys[k]!);
-    for (const b of after[k]!) if (--before[b]! === 0) ready.push(b);
-  }
-  return out.length === keys.length ? out : null;
+  const pairs: [number, number][] = [];
+  for (let c = tails.length > 0 ? tails[tails.length - 1]! : -1; c >= 0; c = previous[c]!) pairs.push([candA[c]!, candB[c]!]);
+  return pairs.reverse();
 }

@@ -7,7 +7,7 @@ import { main } from '../../src/cli/main.js';
 const demo = readFileSync('scenes/animation.x3d', 'utf8');
 const size = { width: 160, height: 120 };
 
-/** The polygons (as "x,y x,y …" corner lists) an animated document shows at frame k of n. */
+/** The polygons (as "x,y x,y …" corner lists) an animated document shows at frame k of n, in paint order. */
 function frameOf(svg: string, k: number, n: number): string[] {
   const at = (element: string, name: string, fixed: string): string => {
     const m = new RegExp(`<animate attributeName="${name}"[^>]*keyTimes="([^"]*)" values="([^"]*)"`).exec(element);
@@ -23,17 +23,17 @@ function frameOf(svg: string, k: number, n: number): string[] {
     if (at(inner!, 'display', /display="none"/.test(m[0]) ? 'none' : 'inline') === 'none') continue;
     for (const sub of at(inner!, 'd', d!).split('Z')) if (sub) out.push(sub.slice(1));
   }
-  return out.sort();
+  return out;
 }
-/** The polygons of a still picture (not the outlines its masks are made of, in <defs>). */
+/** The polygons of a still picture, in paint order (not the outlines its masks are made of, in <defs>). */
 function still(svg: string): string[] {
   const body = svg.slice(svg.indexOf('</defs>') + 1);
-  return [...body.matchAll(/<polygon points="([^"]*)"/g)].map((m) => m[1]!)
-    .concat([...body.matchAll(/<path d="([^"]*)" fill/g)].flatMap((m) => m[1]!.split('Z').filter(Boolean).map((s) => s.slice(1)))).sort();
+  return [...body.matchAll(/<polygon points="([^"]*)"|<path d="([^"]*)" fill/g)]
+    .flatMap((m) => (m[1] !== undefined ? [m[1]] : m[2]!.split('Z').filter(Boolean).map((s) => s.slice(1))));
 }
 
 describe('animated SVG', () => {
-  it('shows, at each frame, the polygons of the scene at that time', () => {
+  it('shows, at each frame, the polygons of the scene at that time, painted in its order', () => {
     const r = renderAnimatedSvg(demo, { ...size, duration: 1, fps: 4 });
     expect(r.frames).toBe(4);
     expect(r.svg).toMatch(/<animate attributeName="d" dur="1s" repeatCount="indefinite" calcMode="discrete" keyTimes="0;/);
@@ -44,7 +44,25 @@ describe('animated SVG', () => {
     const r = renderAnimatedSvg(readFileSync('scenes/seed.x3d', 'utf8'), { ...size, duration: 2, fps: 10 });
     expect(r.frames).toBe(20);
     expect(r.svg).not.toMatch(/<animate/);
+    expect(r.svg.match(/<path /g)!.length).toBe(frameOf(r.svg, 0, 20).length);
     expect(frameOf(r.svg, 0, 20)).toEqual(still(renderToString(readFileSync('scenes/seed.x3d', 'utf8'), size)));
+  });
+
+  it('keeps the elements of shapes that hold still while others move', () => {
+    // a ball bouncing in front of a row of still boxes
+    const boxes = [-3, -1.5, 0, 1.5, 3].map((x) => `<Transform translation='${x} 0 -2'><Shape><Appearance><Material/></Appearance><Box/></Shape></Transform>`).join('');
+    const text = `<X3D><Scene><Viewpoint position='0 0 10'/>${boxes}<Transform DEF='B'><Shape><Appearance><Material diffuseColor='1 0 0'/></Appearance><Sphere radius='0.5'/></Shape></Transform>
+      <TimeSensor DEF='C' cycleInterval='1' loop='true'/><PositionInterpolator DEF='P' key='0 0.5 1' keyValue='-3 0 0 3 0 0 -3 0 0'/>
+      <ROUTE fromNode='C' fromField='fraction_changed' toNode='P' toField='set_fraction'/><ROUTE fromNode='P' fromField='value_changed' toNode='B' toField='translation'/></Scene></X3D>`;
+    const r = renderAnimatedSvg(text, { ...size, duration: 1, fps: 8 });
+    for (let k = 0; k < 8; k++) expect(frameOf(r.svg, k, 8)).toEqual(still(renderToString(text, { ...size, time: k / 8 })));
+    // the boxes' elements never change: each box polygon (as the boxes alone draw) is an element with nothing animated
+    const alone = new Set(still(renderToString(`<X3D><Scene><Viewpoint position='0 0 10'/>${boxes}</Scene></X3D>`, size)));
+    const fixed = new Set([...r.svg.matchAll(/<path d="M([^"]*)Z" fill="[^"]*"[^>]*><\/path>/g)].map((m) => m[1]!));
+    expect(alone.size).toBeGreaterThan(10);
+    for (const d of alone) expect(fixed.has(d)).toBe(true);
+    // and the ball's move
+    expect(r.svg).toMatch(/<animate attributeName="d"/);
   });
 
   it('the command writes it with --animate and --fps, and refuses what does not go with them', async () => {
