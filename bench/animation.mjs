@@ -4,7 +4,9 @@
 // cut through. "Moving" is how x3d-svg draws it: the shapes under a
 // Transform a ROUTE reaches are kept out of the static visibility order
 // and slotted into it each frame (visibility/moving.ts), so the static
-// order is built once. "Rebuilt" is the same scene and the same events
+// order is built once (SceneState.startAnimation, as a playing Viewer
+// does; and when slotting costs more three frames in a row, they join the
+// static order, SceneState.settleAnimated). "Rebuilt" is the same scene and the same events
 // given to a scene state that does not know of the routes: every frame
 // that moves a box builds the visibility order of the whole scene again.
 // The two take turns frame by frame in one run (Node, the renderer's
@@ -62,6 +64,7 @@ for (const n of [1, 4, 16, 64]) {
   // moving: the state knows the routes; rebuilt: a copy of the scene whose state does not
   const a = parseX3D(text, { parser: 'xml' }), b = parseX3D(text, { parser: 'xml' });
   const movingState = new SceneState(a), rebuiltState = new SceneState({ ...b, routes: undefined });
+  movingState.startAnimation();
   const ways = [
     { name: 'moving', state: movingState, anim: new Animation(a, movingState) },
     { name: 'rebuilt', state: rebuiltState, anim: new Animation(b, rebuiltState) },

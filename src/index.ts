@@ -14,6 +14,7 @@ export { InlineCycleError, loadInlines, loadInlinesSync, type InlineOptions } fr
 export type * from './x3d/graph.js';
 export type { FieldType, FieldValue } from './x3d/fields.js';
 export { renderToString, renderSvg, renderSvgFrom } from './render-to-string.js';
+export { renderAnimatedSvg, type AnimatedOptions, type AnimatedSvgResult } from './render-animated.js';
 export { loadFonts } from './text/load.js';
 export {
   OptionError, DEFAULT_LIMITS, type Limits, type OutputOptions, type StringOptions, type ParseOptions, type RenderOptions, type Shading,

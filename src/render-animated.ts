@@ -44,6 +44,7 @@ export function renderAnimatedSvg(scene: X3DScene | string, options: AnimatedOpt
   const parsed = typeof scene === 'string' ? parseX3D(scene, options) : scene;
   const state = new SceneState(parsed, options);
   const animation = new Animation(parsed, state);
+  state.startAnimation();
   const own = options.background !== undefined && options.backdrop === undefined ? { ...options, backdrop: false } : options;
   const renderer = new Renderer(state, renderOptionsFor('shaded', own));
   // the static order kept from frame to frame, so still shapes keep their elements

@@ -118,6 +118,9 @@ export class SceneState {
   private box = -1;
   /** The nodes a ROUTE reaches (the scene's and its Inlines'): what sits under them may change from frame to frame. */
   private readonly animated = new Set<X3DNode>();
+  /** Per Transform instance: a route reaches it or one above it; and the shapes that events may move. */
+  private routed = new Uint8Array(64);
+  private readonly animatable: ShapeInstance[] = [];
   /** The pointing sensors that sense the shapes being walked (the innermost group's that has any). */
   private sensorScope: readonly EventNode[] = [];
   /**
@@ -254,7 +257,9 @@ export class SceneState {
         }
         this.transformParents[t] = parent;
         // what moves between frames (a Billboard, a Transform events change) is placed each frame, not built into the static order
-        this.turning[t] = n.nodeType === 'Billboard' || this.animated.has(n) || (parent >= 0 && this.turning[parent] === 1) ? 1 : 0;
+        this.turning[t] = n.nodeType === 'Billboard' || (parent >= 0 && this.turning[parent] === 1) ? 1 : 0;
+        this.routed = grow(this.routed, t + 1);
+        this.routed[t] = this.animated.has(n) || (parent >= 0 && this.routed[parent] === 1) ? 1 : 0;
         if (n.nodeType === 'Billboard') {
           this.billboards.push(t);
           this.turns = grow(this.turns, (t + 1) * 16);
@@ -400,12 +405,35 @@ export class SceneState {
       placementVersion: 0,
       gates,
       // under a Billboard or a Transform that moves, in a Switch or LOD events change, or of a geometry they change
-      moving: (parent >= 0 && this.turning[parent] === 1) || gates.some((g) => this.animated.has(g.node)) || this.animated.has(geometry)
-        || ('coord' in geometry && !!geometry.coord && this.animated.has(geometry.coord)),
+      moving: parent >= 0 && this.turning[parent] === 1,
       box: this.box,
       anchor: innermostAnchor(gates),
       sensors: this.sensorScope,
     });
+    // under a Transform or Switch a route reaches, or of a geometry it changes: moving once the animation runs (startAnimation)
+    if ((parent >= 0 && this.routed[parent] === 1) || gates.some((g) => this.animated.has(g.node)) || this.animated.has(geometry)
+      || ('coord' in geometry && !!geometry.coord && this.animated.has(geometry.coord))) this.animatable.push(this.shapes[this.shapes.length - 1]!);
+  }
+
+  /**
+   * The animation is about to run frame after frame (a page playing it, an
+   * animated document): the shapes events may move are placed into the
+   * static visibility order each frame from now on, as a Billboard's are,
+   * so that order is not built again when they move. A picture of one
+   * moment (renderToString, with or without `time`) leaves them in it.
+   */
+  startAnimation(): void {
+    let any = false;
+    for (const s of this.animatable) {
+      if (s.moving) continue;
+      (s as { moving: boolean }).moving = true;
+      any = true;
+    }
+    if (any) {
+      this.placementVersion++;
+      this.movingVersion++;
+      this.version++;
+    }
   }
 
   /**
@@ -417,7 +445,7 @@ export class SceneState {
    */
   settleAnimated(): boolean {
     let any = false;
-    for (const s of this.shapes) {
+    for (const s of this.animatable) {
       if (!s.moving || s.gates.some((g) => g.node.nodeType === 'Billboard')) continue;
       (s as { moving: boolean }).moving = false;
       any = true;

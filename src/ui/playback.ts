@@ -73,6 +73,8 @@ export class Playback {
     const keyed = [...state.sensors.keys()].filter((s) => s.nodeType === 'KeySensor' || s.nodeType === 'StringSensor');
     this.keys = keyed.length > 0 ? new KeySensors(keyed, (sensor, field, value) => { this.pending.push([sensor, field, value]); }) : null;
     this.epoch = Date.now() / 1000;
+    // what events move is placed each frame, not built into the static order
+    if (this.animated) state.startAnimation();
     this.tick();
   }
 

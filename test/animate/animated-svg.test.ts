@@ -1,7 +1,10 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { renderAnimatedSvg } from '../../src/render-animated.js';
-import { renderToString } from '../../src/render-to-string.js';
+import { renderSvg, renderToString } from '../../src/render-to-string.js';
+import { runTo } from '../../src/animate/animation.js';
+import { SceneState } from '../../src/scene/state.js';
+import { parseX3D } from '../../src/x3d/parse.js';
 import { main } from '../../src/cli/main.js';
 
 const demo = readFileSync('scenes/animation.x3d', 'utf8');
@@ -32,12 +35,20 @@ function still(svg: string): string[] {
     .flatMap((m) => (m[1] !== undefined ? [m[1]] : m[2]!.split('Z').filter(Boolean).map((s) => s.slice(1))));
 }
 
+/** The scene drawn at time t as a playing picture draws it: what events move slotted into the static order (and so not refined for its light). */
+function playing(text: string, t: number): string {
+  const scene = parseX3D(text), state = new SceneState(scene);
+  state.startAnimation();
+  runTo(scene, state, t);
+  return renderSvg(state, size).svg;
+}
+
 describe('animated SVG', () => {
   it('shows, at each frame, the polygons of the scene at that time, painted in its order', () => {
     const r = renderAnimatedSvg(demo, { ...size, duration: 1, fps: 4 });
     expect(r.frames).toBe(4);
     expect(r.svg).toMatch(/<animate attributeName="d" dur="1s" repeatCount="indefinite" calcMode="discrete" keyTimes="0;/);
-    for (let k = 0; k < 4; k++) expect(frameOf(r.svg, k, 4)).toEqual(still(renderToString(demo, { ...size, time: k / 4 })));
+    for (let k = 0; k < 4; k++) expect(frameOf(r.svg, k, 4)).toEqual(still(playing(demo, k / 4)));
   });
 
   it('writes a still scene once: nothing in it animates', () => {
@@ -55,7 +66,7 @@ describe('animated SVG', () => {
       <TimeSensor DEF='C' cycleInterval='1' loop='true'/><PositionInterpolator DEF='P' key='0 0.5 1' keyValue='-3 0 0 3 0 0 -3 0 0'/>
       <ROUTE fromNode='C' fromField='fraction_changed' toNode='P' toField='set_fraction'/><ROUTE fromNode='P' fromField='value_changed' toNode='B' toField='translation'/></Scene></X3D>`;
     const r = renderAnimatedSvg(text, { ...size, duration: 1, fps: 8 });
-    for (let k = 0; k < 8; k++) expect(frameOf(r.svg, k, 8)).toEqual(still(renderToString(text, { ...size, time: k / 8 })));
+    for (let k = 0; k < 8; k++) expect(frameOf(r.svg, k, 8)).toEqual(still(playing(text, k / 8)));
     // the boxes' elements never change: each box polygon (as the boxes alone draw) is an element with nothing animated
     const alone = new Set(still(renderToString(`<X3D><Scene><Viewpoint position='0 0 10'/>${boxes}</Scene></X3D>`, size)));
     const fixed = new Set([...r.svg.matchAll(/<path d="M([^"]*)Z" fill="[^"]*"[^>]*><\/path>/g)].map((m) => m[1]!));
