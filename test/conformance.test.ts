@@ -13,7 +13,7 @@ import { CONFORMANCE_DIR, HAVE_CONFORMANCE } from './helpers/conformance.js';
 import { parseXml } from './helpers/parse.js';
 
 const ROOT = CONFORMANCE_DIR;
-const STRUCTURE = new Set(['X3D', 'head', 'meta', 'component', 'unit', 'Scene']);
+const STRUCTURE = new Set(['X3D', 'head', 'meta', 'component', 'unit', 'Scene', 'ROUTE']);
 /** Prototype statements, which are expanded (x3d/protos.ts) rather than read as nodes. */
 const PROTOTYPES = new Set(['ProtoDeclare', 'ProtoInterface', 'ProtoBody', 'ProtoInstance', 'ExternProtoDeclare', 'fieldValue', 'IS', 'connect']);
 

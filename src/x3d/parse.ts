@@ -134,9 +134,10 @@ class Reader {
   }
 
   private route(el: XmlElement): void {
+    // X3D written into an HTML page comes with its attribute names in lower case
+    const at = (name: string): string => attr(el, name) ?? el.attributes.find(([k]) => k.toLowerCase() === name.toLowerCase())?.[1] ?? '';
     this.routeStatements.push({
-      fromNode: attr(el, 'fromNode') ?? '', fromField: attr(el, 'fromField') ?? '', toNode: attr(el, 'toNode') ?? '', toField: attr(el, 'toField') ?? '',
-      line: el.line, column: el.column,
+      fromNode: at('fromNode'), fromField: at('fromField'), toNode: at('toNode'), toField: at('toField'), line: el.line, column: el.column,
     });
   }
 

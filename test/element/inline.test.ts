@@ -89,16 +89,14 @@ describe('inline <X3D> written as X3DOM pages write it', () => {
       <Shape><Sphere/><Appearance><Material diffuseColor="0 1 0"/></Appearance></Shape>
     </Scene></X3D>`);
     // every drawable node is where its author put it: nothing fell into a self-closed tag before it
-    expect(scene.children.map((c) => c.nodeType)).toEqual(['Background', 'NavigationInfo', 'Viewpoint', 'Fog', 'Transform', 'Shape']);
-    const spun = (scene.children[4] as TransformNode).children[0] as ShapeNode;
+    expect(scene.children.map((c) => c.nodeType)).toEqual(['Background', 'NavigationInfo', 'TimeSensor', 'Viewpoint', 'Fog', 'Transform', 'PositionInterpolator', 'Shape']);
+    const spun = (scene.children[5] as TransformNode).children[0] as ShapeNode;
     expect(spun.appearance?.material?.diffuseColor).toEqual([1, 0, 0]); // the Appearance left the Text it fell into
-    expect((scene.children[5] as ShapeNode).geometry?.nodeType).toBe('Sphere');
-    // the nodes not drawn yet are each named once, none as unknown, none as misplaced
+    expect((scene.children[7] as ShapeNode).geometry?.nodeType).toBe('Sphere');
+    // none named as unknown or misplaced, and the route joins the two (its attributes' names in the page's lower case)
     const codes = scene.warnings.map((w) => `${w.code} ${w.node}`);
-    expect(codes.filter((c) => c.startsWith('misplaced') || c.startsWith('unknown'))).toEqual([]);
-    for (const n of ['TimeSensor', 'PositionInterpolator', 'ROUTE']) {
-      expect(codes.some((c) => c.endsWith(` ${n}`)), n).toBe(true);
-    }
+    expect(codes.filter((c) => c.startsWith('misplaced') || c.startsWith('unknown') || c.startsWith('bad-route'))).toEqual([]);
+    expect(scene.routes?.map((r) => `${r.fromNode.DEF}.${r.fromField} ${r.toNode.DEF}.${r.toField}`)).toEqual(['clock.fraction_changed path.set_fraction']);
   });
 
   it('holds a node only in a field it has: a Viewpoint keeps its NavigationInfo, not the Transform after it', () => {

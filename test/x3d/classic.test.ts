@@ -130,7 +130,7 @@ describe('ClassicVRML', () => {
     const s = classic(`DEF S Script { inputOnly SFFloat set_f outputOnly SFBool b initializeOnly SFNode n USE G_none
       inputOutput MFString m [ "a" "}" ] url "ecmascript: function set_f(v) { }" } Group {}`);
     expect(s.children.map((n) => n.nodeType)).toEqual(['Group']);
-    expect(s.warnings.find((w) => w.node === 'Script')?.message).toMatch(/not supported yet/);
+    expect(s.warnings.find((w) => w.node === 'Script')?.message).toMatch(/^<Script> is not run: /);
   });
 
   it('an unknown node is read through by the shape of its values and reported once', () => {

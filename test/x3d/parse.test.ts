@@ -100,7 +100,7 @@ describe.each(BOTH)('parseX3D with %s', (_name, parse) => {
     }
     const s = parse(x3d(names.filter((n) => !NODE_SPECS.has(n)).map((n) => `<${n}/>`).join('')));
     expect(s.warnings.filter((w) => w.code === 'unknown-node')).toEqual([]);
-    expect(s.warnings.find((w) => w.node === 'SphereSensor')?.message).toBe('<SphereSensor> (X3D node) is not supported yet; it is skipped');
+    expect(s.warnings.find((w) => w.node === 'ViewpointGroup')?.message).toBe('<ViewpointGroup> (X3D node) is not supported yet; it is skipped');
   });
 
   it('names a field that is read but not drawn once per node type, with how many times the file gives it', () => {
