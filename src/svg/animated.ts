@@ -35,11 +35,15 @@ interface SlotFrame {
   gradient: string[] | null;
 }
 
-/** A slot: its key, and what it shows in each frame (undefined: hidden then). */
+/** A slot: its key, the text of what it last showed, and what it shows in each frame (undefined: hidden then). */
 interface Slot {
   readonly key: string;
+  content: string;
   readonly frames: (SlotFrame | undefined)[];
 }
+
+/** All a polygon's attribute texts as one string: two polygons that paint the same have the same. */
+const contentOf = (p: SlotFrame): string => `${p.d}|${p.fill}|${p.opacity}|${p.gradient?.join(' ') ?? ''}`;
 
 /** A line style's element in one frame: its path and its paint, as attribute name–value pairs. */
 interface StrokeFrame {
@@ -90,12 +94,16 @@ export class AnimatedSvg {
   /** The frame's polygons laid over the slots: matched in order, the rest given slots where they fall. */
   private merge(keys: readonly string[], polygons: readonly SlotFrame[]): void {
     const f = this.count, old = this.slots;
-    const matches = matchInOrder(old.map((s) => s.key), keys);
+    // a polygon goes to a slot that last showed the very same (whatever its key: a face cut into other pieces,
+    // a polygon found again after a frame without it), else to one of its key
+    const byContent = placesOf(old.map((s) => s.content)), byKey = placesOf(old.map((s) => s.key));
+    const contents = polygons.map(contentOf);
+    const matches = matchCandidates(keys.length, (j) => byContent.get(contents[j]!) ?? byKey.get(keys[j]!));
     const next: Slot[] = [];
     const fresh = (j: number): Slot => {
       const frames = new Array<SlotFrame | undefined>(f);
       frames.push(polygons[j]!);
-      return { key: keys[j]!, frames };
+      return { key: keys[j]!, content: contents[j]!, frames };
     };
     let i = 0, j = 0;
     const hideUpTo = (end: number): void => {
@@ -105,6 +113,7 @@ export class AnimatedSvg {
       hideUpTo(a);
       for (; j < b; j++) next.push(fresh(j));
       old[a]!.frames.push(polygons[b]!);
+      old[a]!.content = contents[b]!;
       next.push(old[a]!);
       i = a + 1;
       j = b + 1;
@@ -189,16 +198,31 @@ export class AnimatedSvg {
  * places, latest first, so no entry of b is used twice.
  */
 export function matchInOrder(a: readonly string[], b: readonly string[]): [number, number][] {
+  const places = placesOf(a);
+  return matchCandidates(b.length, (j) => places.get(b[j]!));
+}
+
+/** Each entry's places in the list. */
+function placesOf(list: readonly string[]): Map<string, number[]> {
   const places = new Map<string, number[]>();
-  a.forEach((key, i) => {
-    const list = places.get(key);
-    if (list) list.push(i);
+  list.forEach((key, i) => {
+    const at = places.get(key);
+    if (at) at.push(i);
     else places.set(key, [i]);
   });
+  return places;
+}
+
+/**
+ * matchInOrder with the places each of m entries may go to given
+ * (ascending; undefined: none): pairs (place, entry), as many as there can
+ * be in order, each place and entry used once.
+ */
+function matchCandidates(m: number, placesFor: (j: number) => readonly number[] | undefined): [number, number][] {
   // tails[l]: the index (into the candidates) ending the best run of length l + 1 found so far
   const candA: number[] = [], candB: number[] = [], previous: number[] = [], tails: number[] = [];
-  for (let j = 0; j < b.length; j++) {
-    const list = places.get(b[j]!);
+  for (let j = 0; j < m; j++) {
+    const list = placesFor(j);
     if (!list) continue;
     for (let q = list.length - 1; q >= 0; q--) {
       const i = list[q]!;
