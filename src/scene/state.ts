@@ -423,17 +423,7 @@ export class SceneState {
    * moment (renderToString, with or without `time`) leaves them in it.
    */
   startAnimation(): void {
-    let any = false;
-    for (const s of this.animatable) {
-      if (s.moving) continue;
-      (s as { moving: boolean }).moving = true;
-      any = true;
-    }
-    if (any) {
-      this.placementVersion++;
-      this.movingVersion++;
-      this.version++;
-    }
+    this.placeAnimated(true);
   }
 
   /**
@@ -444,10 +434,15 @@ export class SceneState {
    * there were any.
    */
   settleAnimated(): boolean {
+    return this.placeAnimated(false);
+  }
+
+  /** The shapes events may move (not those in a Billboard) placed each frame (moving) or in the static order; whether any changed. */
+  private placeAnimated(moving: boolean): boolean {
     let any = false;
     for (const s of this.animatable) {
-      if (!s.moving || s.gates.some((g) => g.node.nodeType === 'Billboard')) continue;
-      (s as { moving: boolean }).moving = false;
+      if (s.moving === moving || s.gates.some((g) => g.node.nodeType === 'Billboard')) continue;
+      (s as { moving: boolean }).moving = moving;
       any = true;
     }
     if (any) {
