@@ -73,7 +73,8 @@ export async function pictureHashes(x3dsvg, files, document) {
     }
     for (const style of STYLES) {
       out[`${name} ${style}`] = sha(draw(scene, { style }));
-      if (document) out[`${name} ${style} dom`] = await domHash(x3dsvg, document, scene, name, style);
+      // a scene of its own: a Viewer plays the scene's animation, which changes its nodes' fields
+      if (document) out[`${name} ${style} dom`] = await domHash(x3dsvg, document, typeof scene === 'string' ? scene : sceneOf(x3dsvg, text, f), name, style);
     }
     if (!name.startsWith('scenes/')) continue;
     for (const [variant, options] of Object.entries(VARIANTS)) out[`${name} shaded ${variant}`] = sha(draw(scene, options));
