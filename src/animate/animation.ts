@@ -25,8 +25,12 @@ import { TimeSensorClock, type SensorEvent } from './time-sensor.js';
 /** What the animation changes the scene through: SceneState.changeField. */
 export interface FieldSink {
   changeField(node: X3DNode, field: string, value: FieldValue): void;
-  /** A bindable node (Viewpoint…) is bound (on) or unbound by a set_bind event; absent: binding is not followed. */
-  bind?(node: X3DNode, on: boolean): void;
+  /**
+   * A bindable node is bound (on) or unbound by a set_bind event: the node
+   * bound before and after, which then say so (isBound, bindTime); null
+   * where the sink does not bind that node. Absent: binding is not followed.
+   */
+  bind?(node: X3DNode, on: boolean): { was: X3DNode | null; now: X3DNode | null } | null;
 }
 
 /** Scene time (seconds since 1970, as X3D's time fields count) at the load of a scene run to a time given (the command's --time): fixed, so its pictures do not depend on the clock. */
@@ -65,6 +69,7 @@ export class Animation {
   private tickNumber = 0;
   private readonly sent = new Map<X3DNode, Map<string, number>>();
   private readonly queue: [X3DNode, string, FieldValue][] = [];
+  private cascading = false;
   private readonly sensorEvents: SensorEvent[] = [];
   /** The time of the last tick (seconds), and whether the scene's clock has been started. */
   now = 0;
@@ -127,6 +132,11 @@ export class Animation {
    * staying where the last tick left it; returns the events carried.
    */
   inject(events: readonly (readonly [X3DNode, string, FieldValue])[]): number {
+    // sent from within a cascade (a Viewpoint the page binds because an event asked): they join it
+    if (this.cascading) {
+      for (const [node, field, value] of events) this.send(node, field, value);
+      return 0;
+    }
     this.tickNumber++;
     this.events = 0;
     for (const [node, field, value] of events) this.send(node, field, value);
@@ -136,11 +146,16 @@ export class Animation {
 
   private cascade(): void {
     const q = this.queue;
-    for (let i = 0; i < q.length && this.events < MAX_EVENTS; i++) {
-      const [node, field, value] = q[i]!;
-      this.receive(node, field, value);
+    this.cascading = true;
+    try {
+      for (let i = 0; i < q.length && this.events < MAX_EVENTS; i++) {
+        const [node, field, value] = q[i]!;
+        this.receive(node, field, value);
+      }
+    } finally {
+      this.cascading = false;
+      q.length = 0;
     }
-    q.length = 0;
   }
 
   /** Node's field sends value (once a timestamp): it goes along each route from there. */
@@ -160,7 +175,11 @@ export class Animation {
   /** An event reaches field of node. */
   private receive(node: X3DNode, field: string, value: FieldValue): void {
     if (field === 'set_bind') {
-      this.sink.bind?.(node, value === true);
+      const change = this.sink.bind?.(node, value === true);
+      if (change && change.was !== change.now) {
+        if (change.was) this.bound(change.was, false);
+        if (change.now) this.bound(change.now, true);
+      }
       return;
     }
     const behaviour = BEHAVIOURS[node.nodeType];

@@ -148,6 +148,9 @@ export class SceneState {
   background: { readonly node: BackgroundNode; readonly parent: number } | null = null;
   /** The bound Fog (the first one) and the Transform instance it sits in. */
   fog: { readonly node: FogNode; readonly parent: number } | null = null;
+  /** Every Background and Fog met, and the binding stacks of each (top last, 7.2.2): what events bind or unbind. */
+  private readonly bindables = new Map<X3DNode, { readonly node: BackgroundNode | FogNode; readonly parent: number }>();
+  private readonly stacks: Record<'Background' | 'Fog', X3DNode[]> = { Background: [], Fog: [] };
   private worldTitle = '';
   private info: string[] | null = null;
   private readonly looks = new Map<ShapeNode, ResolvedLook>();
@@ -315,11 +318,13 @@ export class SceneState {
         if (this.inlined === 0) this.navigation ??= n;
         break;
       case 'Fog':
-        // the first Fog is bound (24.2.1)
+        // the first Fog is bound (24.2.1); the others wait on the binding stack's bottom
         if (this.inlined === 0) this.fog ??= { node: n, parent };
+        this.bindables.set(n, { node: n, parent });
         break;
       case 'Background':
         if (this.inlined === 0) this.background ??= { node: n, parent };
+        this.bindables.set(n, { node: n, parent });
         break;
       case 'WorldInfo':
         if (this.inlined > 0) break;
@@ -451,6 +456,29 @@ export class SceneState {
       this.version++;
     }
     return any;
+  }
+
+  /**
+   * A set_bind event for a Background or Fog (7.2.2): TRUE puts it on top of
+   * its binding stack, bound; FALSE takes it off, and what is under it is
+   * bound. Returns the node bound before and after (the same: nothing
+   * changed), or null for a node this scene does not bind.
+   */
+  bind(node: X3DNode, on: boolean): { was: X3DNode | null; now: X3DNode | null } | null {
+    const entry = this.bindables.get(node);
+    if (!entry) return null;
+    const type = entry.node.nodeType as 'Background' | 'Fog', stack = this.stacks[type];
+    const current = type === 'Background' ? this.background : this.fog;
+    if (stack.length === 0 && current) stack.push(current.node);
+    const was = stack[stack.length - 1] ?? null;
+    const at = stack.indexOf(node);
+    if (at >= 0) stack.splice(at, 1);
+    if (on) stack.push(node);
+    const top = stack[stack.length - 1] ?? null, bound = top ? this.bindables.get(top)! : null;
+    if (type === 'Background') this.background = bound as { node: BackgroundNode; parent: number } | null;
+    else this.fog = bound as { node: FogNode; parent: number } | null;
+    if (top !== was) this.version++;
+    return { was, now: top };
   }
 
   /**

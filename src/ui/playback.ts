@@ -58,7 +58,16 @@ export class Playback {
         state.changeField(node, field, value);
         if (node.nodeType === 'Viewpoint') host.viewpointChanged(node);
       },
-      bind: (node, on) => host.bind(node, on),
+      // a Viewpoint is bound by the page (its camera moves there); a Background or Fog by the scene
+      bind: (node, on) => {
+        if (node.nodeType !== 'Viewpoint') {
+          const change = state.bind(node, on);
+          if (change && change.was !== change.now) host.changed();
+          return change;
+        }
+        host.bind(node, on);
+        return null;
+      },
     });
     const pointing = [...state.sensors.keys()].some((s) => s.nodeType !== 'KeySensor' && s.nodeType !== 'StringSensor'
       && s.nodeType !== 'ProximitySensor' && s.nodeType !== 'VisibilitySensor');

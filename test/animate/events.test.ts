@@ -265,3 +265,20 @@ describe('the scene at a time after its load', () => {
     expect(FIXED_EPOCH).toBeGreaterThan(3600);
   });
 });
+
+describe('bindable nodes (7.2.2)', () => {
+  it('set_bind binds a Background on top of its stack, FALSE gives the one under it back; isBound and bindTime say so', () => {
+    const scene = parse(`<Background DEF='Blue' skyColor='0 0 1'/><Background DEF='Red' skyColor='1 0 0'/>
+      <TimeSensor DEF='C' startTime='1000' cycleInterval='1'/><BooleanSequencer DEF='Q' key='0 0.5' keyValue='true false'/>
+      <ROUTE fromNode='C' fromField='fraction_changed' toNode='Q' toField='set_fraction'/><ROUTE fromNode='Q' fromField='value_changed' toNode='Red' toField='set_bind'/>
+      <BooleanToggle DEF='Seen'/><ROUTE fromNode='Red' fromField='isBound' toNode='Seen' toField='set_boolean'/>`);
+    const state = new SceneState(scene), a = new Animation(scene, state);
+    expect(state.backgroundColor()).toBe('#0000ff');
+    a.tick(1000.1);
+    expect(state.background?.node.DEF).toBe('Red');
+    expect(state.backgroundColor()).toBe('#ff0000');
+    expect(named(scene, 'Seen').toggle).toBe(true);
+    a.tick(1000.6);
+    expect(state.background?.node.DEF).toBe('Blue');
+  });
+});
