@@ -72,6 +72,7 @@ function load(): void {
     const scene = viewer.load(current.text, { file: current.file });
     showMessages(scene, null);
     fillMenus(viewer);
+    showPlay(viewer);
     keys.update(viewer.mode);
     // `?` lists the keys here too: the picture's description says so
     const desc = viewer.svg.querySelector('desc');
@@ -82,6 +83,20 @@ function load(): void {
   }
   report();
 }
+
+/** Play or Pause, for a scene that moves. */
+const play = $<HTMLButtonElement>('play');
+function showPlay(v: Viewer): void {
+  play.hidden = !v.animated;
+  play.textContent = v.paused ? 'Play' : 'Pause';
+  play.setAttribute('aria-pressed', String(!v.paused));
+}
+play.addEventListener('click', () => {
+  if (!viewer) return;
+  if (viewer.paused) viewer.play();
+  else viewer.pause();
+  showPlay(viewer);
+});
 
 /** The navigation modes the scene allows and its Viewpoints, for the two menus. */
 function fillMenus(v: Viewer): void {
