@@ -202,6 +202,25 @@ describe('demo site', () => {
     expect(errors).toEqual([]);
     await page.close();
   });
+
+  it('has Play and Pause for a scene that moves, and none for one that does not', async () => {
+    const { page, errors } = await open('index.html');
+    await page.waitForSelector('#stage svg > g > path, #stage svg > g > polygon, #stage svg > g > g > path, #stage svg > g > g > polygon');
+    expect(await page.locator('#play').isHidden()).toBe(true);
+    await page.selectOption('#scene', { label: 'animation.x3d' });
+    await expect.poll(() => page.locator('#play').textContent(), { timeout: 10_000 }).toBe('Pause');
+    const moving = (): Promise<string> => page.locator('#stage svg').innerHTML();
+    const first = await moving();
+    await expect.poll(moving, { timeout: 10_000 }).not.toBe(first);
+    await page.click('#play');
+    expect(await page.locator('#play').textContent()).toBe('Play');
+    await page.waitForTimeout(100);
+    const held = await moving();
+    await page.waitForTimeout(300);
+    expect(await moving()).toBe(held);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
 });
 
 describe('gallery of scenes/', () => {
