@@ -96,15 +96,16 @@ for (const n of [1, 4, 16, 64]) {
 // the animated SVG: size, and playback in Chromium
 const played = [];
 const { page, version, close } = await openViewerPage();
-for (const [label, text, duration, fps] of [
+for (const [label, text, duration, fps, options = {}] of [
   ['scenes/animation.x3d (all five shapes move or change)', readFileSync('scenes/animation.x3d', 'utf8'), 6, 12],
+  ['scenes/animation.x3d, flat shading', readFileSync('scenes/animation.x3d', 'utf8'), 6, 12, { shading: 'flat' }],
   ['4 spinning boxes among 60 still spheres', sceneWith(60, 4), 4, 12],
   ['scenes/seed.x3d (still)', readFileSync('scenes/seed.x3d', 'utf8'), 2, 12],
 ]) {
   const t0 = performance.now();
-  const r = renderAnimatedSvg(text, { width: 480, height: 360, duration, fps });
+  const r = renderAnimatedSvg(text, { width: 480, height: 360, duration, fps, ...options });
   const ms = performance.now() - t0;
-  const one = renderToString(text, { width: 480, height: 360 }).length;
+  const one = renderToString(text, { width: 480, height: 360, ...options }).length;
   const play = await page.evaluate(async (svg) => {
     document.body.innerHTML = `<div id="a">${svg}</div>`;
     const raf = () => new Promise((r) => requestAnimationFrame(r));
@@ -131,7 +132,6 @@ await close();
 
 const cpu = cpus()[0]?.model.replace(/\s+/g, ' ').trim() ?? 'unknown CPU';
 const lines = [
-  `_Run on ${new Date().toISOString().slice(0, 10)}._`, '',
   `${cpu} × ${cpus().length}, Node ${process.version}; ${W} × ${H}; ${FRAMES} frames 1/30 s apart, the camera still, the two ways taking turns frame by frame; the median compute per frame (the renderer only).`, '',
   '| spinning boxes N | still spheres M | polygons drawn | moving: ms a frame | rebuilt: ms a frame | rebuilt ÷ moving | shapes slotted a frame | slotted into a cluster |',
   '|---:|---:|---:|---:|---:|---:|---:|---:|',
