@@ -339,6 +339,7 @@ export class Viewer {
     const ink = picture?.layers ? picture.layers.stats.mapMs + picture.layers.stats.inkMs : 0;
     this.playback?.stop();
     this.playback = playback;
+    playback.observe(camera, this.width, this.height);
     // an animated scene changes the page's copy of the scene: it is drawn here, not in a worker
     if (!playback.animated) this.workers.start(scene, state, renderer, renderer.frame.stats.computeMs + ink);
     if (this.options.autoplay !== false && !prefersReducedMotion(this.svg)) playback.play();
