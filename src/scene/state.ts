@@ -99,7 +99,8 @@ export class SceneState {
   private turning = new Uint8Array(64);
   private turned = new Uint8Array(0);
   private readonly turnMatrices = new Map<number, mat4.Mat4>();
-  readonly navigationInfo: NavigationInfoNode | null;
+  /** The bound NavigationInfo (events may bind another: bind()). */
+  navigationInfo: NavigationInfoNode | null;
   readonly title: string;
   /** The first WorldInfo's info strings. */
   readonly worldInfo: readonly string[];
@@ -149,8 +150,8 @@ export class SceneState {
   /** The bound Fog (the first one) and the Transform instance it sits in. */
   fog: { readonly node: FogNode; readonly parent: number } | null = null;
   /** Every Background and Fog met, and the binding stacks of each (top last, 7.2.2): what events bind or unbind. */
-  private readonly bindables = new Map<X3DNode, { readonly node: BackgroundNode | FogNode; readonly parent: number }>();
-  private readonly stacks: Record<'Background' | 'Fog', X3DNode[]> = { Background: [], Fog: [] };
+  private readonly bindables = new Map<X3DNode, { readonly node: BackgroundNode | FogNode | NavigationInfoNode; readonly parent: number }>();
+  private readonly stacks: Record<'Background' | 'Fog' | 'NavigationInfo', X3DNode[]> = { Background: [], Fog: [], NavigationInfo: [] };
   private worldTitle = '';
   private info: string[] | null = null;
   private readonly looks = new Map<ShapeNode, ResolvedLook>();
@@ -316,6 +317,7 @@ export class SceneState {
       case 'NavigationInfo':
         // bindable nodes in inlined files are not bound first (the scene's own are)
         if (this.inlined === 0) this.navigation ??= n;
+        this.bindables.set(n, { node: n, parent });
         break;
       case 'Fog':
         // the first Fog is bound (24.2.1); the others wait on the binding stack's bottom
@@ -459,7 +461,9 @@ export class SceneState {
   }
 
   /**
-   * A set_bind event for a Background or Fog (7.2.2): TRUE puts it on top of
+   * A set_bind event for a Background, Fog or NavigationInfo (7.2.2; the
+   * NavigationInfo's headlight and visibilityLimit follow it, the modes a
+   * Viewer offers stay those of the first): TRUE puts it on top of
    * its binding stack, bound; FALSE takes it off, and what is under it is
    * bound. Returns the node bound before and after (the same: nothing
    * changed), or null for a node this scene does not bind.
@@ -467,16 +471,17 @@ export class SceneState {
   bind(node: X3DNode, on: boolean): { was: X3DNode | null; now: X3DNode | null } | null {
     const entry = this.bindables.get(node);
     if (!entry) return null;
-    const type = entry.node.nodeType as 'Background' | 'Fog', stack = this.stacks[type];
-    const current = type === 'Background' ? this.background : this.fog;
-    if (stack.length === 0 && current) stack.push(current.node);
+    const type = entry.node.nodeType as 'Background' | 'Fog' | 'NavigationInfo', stack = this.stacks[type];
+    const current = type === 'Background' ? this.background?.node : type === 'Fog' ? this.fog?.node : this.navigationInfo;
+    if (stack.length === 0 && current) stack.push(current);
     const was = stack[stack.length - 1] ?? null;
     const at = stack.indexOf(node);
     if (at >= 0) stack.splice(at, 1);
     if (on) stack.push(node);
     const top = stack[stack.length - 1] ?? null, bound = top ? this.bindables.get(top)! : null;
     if (type === 'Background') this.background = bound as { node: BackgroundNode; parent: number } | null;
-    else this.fog = bound as { node: FogNode; parent: number } | null;
+    else if (type === 'Fog') this.fog = bound as { node: FogNode; parent: number } | null;
+    else this.navigationInfo = (bound?.node as NavigationInfoNode | undefined) ?? null;
     if (top !== was) this.version++;
     return { was, now: top };
   }

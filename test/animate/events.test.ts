@@ -282,3 +282,17 @@ describe('bindable nodes (7.2.2)', () => {
     expect(state.background?.node.DEF).toBe('Blue');
   });
 });
+
+describe('NavigationInfo binding', () => {
+  it('set_bind makes another NavigationInfo the bound one: its headlight lights the scene', () => {
+    const scene = parse(`<NavigationInfo DEF='Lit'/><NavigationInfo DEF='Dark' headlight='false'/>
+      <TimeSensor DEF='C' startTime='1000' cycleInterval='1'/><BooleanSequencer DEF='Q' key='0 0.5' keyValue='true false'/>
+      <ROUTE fromNode='C' fromField='fraction_changed' toNode='Q' toField='set_fraction'/><ROUTE fromNode='Q' fromField='value_changed' toNode='Dark' toField='set_bind'/>`);
+    const state = new SceneState(scene), a = new Animation(scene, state);
+    expect(state.navigationInfo?.DEF).toBe('Lit');
+    a.tick(1000.1);
+    expect(state.navigationInfo?.headlight).toBe(false);
+    a.tick(1000.6);
+    expect(state.navigationInfo?.DEF).toBe('Lit');
+  });
+});
