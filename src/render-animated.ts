@@ -6,7 +6,7 @@
  * the Viewpoint's camera. Works anywhere; no DOM needed.
  */
 
-import { FIXED_EPOCH, FIXED_STEP, MAX_RUN_SECONDS, Animation } from './animate/animation.js';
+import { FIXED_EPOCH, FIXED_STEP, MAX_RUN_SECONDS, Animation, lookAround } from './animate/animation.js';
 import { OptionError, checkIdPrefix, renderOptionsFor, resolveOutput, type StringOptions } from './options.js';
 import { Renderer, cameraFor } from './render.js';
 import { SceneState } from './scene/state.js';
@@ -52,13 +52,19 @@ export function renderAnimatedSvg(scene: X3DScene | string, options: AnimatedOpt
   const camera = cameraFor(state, options.viewpoint);
   const bound = options.background === undefined ? state.backgroundColor() : undefined;
   const writer = new AnimatedSvg(out.width, out.height, out.precision, bound === undefined ? out.background : bound, state.title, idPrefix);
-  // the event graph at its fixed step, each frame drawn at its own time exactly
-  animation.tick(FIXED_EPOCH);
+  // the event graph at its fixed step, each frame drawn at its own time exactly; the environmental sensors
+  // look from the camera after each tick
+  const look = lookAround(animation, { state, camera, width: out.width, height: out.height });
+  const tick = (time: number): void => {
+    animation.tick(time);
+    look?.(time);
+  };
+  tick(FIXED_EPOCH);
   let t = 0;
   for (let k = 0; k < frames; k++) {
     const at = k / fps;
-    while (t + FIXED_STEP < at - 1e-9) animation.tick(FIXED_EPOCH + (t += FIXED_STEP));
-    if (at > t) animation.tick(FIXED_EPOCH + (t = at));
+    while (t + FIXED_STEP < at - 1e-9) tick(FIXED_EPOCH + (t += FIXED_STEP));
+    if (at > t) tick(FIXED_EPOCH + (t = at));
     renderer.render(camera, out.width, out.height);
     writer.add(renderer.frame);
   }

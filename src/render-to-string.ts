@@ -30,7 +30,10 @@ export function renderSvg(scene: X3DScene | SceneState | string, options: String
   else {
     const parsed = typeof scene === 'string' ? parseX3D(scene, options) : scene;
     state = new SceneState(parsed, options);
-    if (options.time !== undefined) runTo(parsed, state, options.time);
+    if (options.time !== undefined) {
+      const camera = cameraFor(state, options.viewpoint);
+      runTo(parsed, state, options.time, { state, camera, width: checked.width, height: checked.height });
+    }
   }
   return draw(state, cameraFor(state, options.viewpoint), options, checked);
 }

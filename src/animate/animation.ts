@@ -21,6 +21,9 @@ import { outOfRange, rangeText, tupleSize, type FieldValue } from '../x3d/fields
 import { fieldSpec } from '../x3d/nodes.js';
 import { easeFraction, hermite, hsvColor, lerpValues, segment, slerpNormals, slerpRotation } from './interpolate.js';
 import { TimeSensorClock, type SensorEvent } from './time-sensor.js';
+import { EnvironmentSensors } from './environment.js';
+import type { Camera } from '../scene/camera.js';
+import type { SceneState } from '../scene/state.js';
 
 /** What the animation changes the scene through: SceneState.changeField. */
 export interface FieldSink {
@@ -45,15 +48,45 @@ export const MAX_RUN_SECONDS = 3600;
  * the load at FIXED_STEP, the last tick at `seconds` exactly. Returns the
  * animation (its warnings say what the scene could not take).
  */
-export function runTo(scene: X3DScene, sink: FieldSink, seconds: number): Animation {
+export function runTo(scene: X3DScene, sink: FieldSink, seconds: number, view?: Viewed): Animation {
   if (!(seconds >= 0) || seconds > MAX_RUN_SECONDS) throw new RangeError(`a time of ${seconds} s is outside 0 to ${MAX_RUN_SECONDS} s`);
-  const a = new Animation(scene, sink);
-  a.tick(FIXED_EPOCH);
-  if (!a.animated) return a;
+  const a = new Animation(scene, sink), look = view ? lookAround(a, view) : null;
+  const tick = (t: number): void => {
+    a.tick(t);
+    look?.(t);
+  };
+  tick(FIXED_EPOCH);
+  if (!a.animated && !look) return a;
   const steps = Math.floor(seconds / FIXED_STEP + 1e-9);
-  for (let k = 1; k <= steps; k++) a.tick(FIXED_EPOCH + k * FIXED_STEP);
-  if (seconds > steps * FIXED_STEP) a.tick(FIXED_EPOCH + seconds);
+  for (let k = 1; k <= steps; k++) tick(FIXED_EPOCH + k * FIXED_STEP);
+  if (seconds > steps * FIXED_STEP) tick(FIXED_EPOCH + seconds);
   return a;
+}
+
+/** The camera a scene is drawn from, for its ProximitySensors and VisibilitySensors in a run with no viewer (the command's). */
+export interface Viewed {
+  readonly state: SceneState;
+  readonly camera: Camera;
+  readonly width: number;
+  readonly height: number;
+}
+
+/**
+ * What a run's environmental sensors see after each tick, from the one
+ * camera (null when the scene has none): their events are carried at once.
+ */
+export function lookAround(a: Animation, view: Viewed): ((now: number) => void) | null {
+  const { state } = view;
+  const around = [...state.sensors.keys()].filter((s) => s.nodeType === 'ProximitySensor' || s.nodeType === 'VisibilitySensor');
+  if (around.length === 0) return null;
+  const events: [X3DNode, string, FieldValue][] = [];
+  const sensors = new EnvironmentSensors(around, (sensor, out) => state.worldOf(out, state.sensors.get(sensor)?.parent ?? -1),
+    (sensor, field, value) => { events.push([sensor, field, value]); });
+  return (now) => {
+    state.update();
+    sensors.observe(view.camera, view.width, view.height, now);
+    if (events.length > 0) a.inject(events.splice(0));
+  };
 }
 
 /** Most events one tick may carry: a cascade past it is cut short (a runaway scene). */

@@ -17,11 +17,11 @@ import { placeImages } from './images.js';
 import { encoderFor, type EncodeSettings, type Encoder, type Format } from './formats.js';
 import { now } from '../base/clock.js';
 import { LimitError, count } from '../limits.js';
-import { OptionError, limitOf, type Limits } from '../options.js';
+import { OptionError, limitOf, resolveOutput, type Limits } from '../options.js';
 import { cameraFor } from '../render.js';
 import { renderSvg, renderSvgFrom, type StringOptions } from '../render-to-string.js';
 import type { Camera } from '../scene/camera.js';
-import { runTo } from '../animate/animation.js';
+import { runTo, type Viewed } from '../animate/animation.js';
 import { renderAnimatedSvg, type AnimatedSvgResult } from '../render-animated.js';
 import { SceneState } from '../scene/state.js';
 import { rotateAbout } from '../ui/navigate.js';
@@ -70,6 +70,12 @@ export interface FrameSettings {
   outputDir?: string;
   /** --animate and --fps: each file one animated SVG (render-animated.ts). */
   animate?: { duration: number; fps: number };
+}
+
+/** The Viewpoint's camera and the picture's size, for a run's ProximitySensors and VisibilitySensors (animate/animation.ts). */
+export function viewOf(state: SceneState, options: StringOptions): Viewed {
+  const out = resolveOutput(options);
+  return { state, camera: cameraFor(state, options.viewpoint), width: out.width, height: out.height };
 }
 
 /** What an animated SVG leaves out or could not do, as warnings. */
@@ -247,7 +253,7 @@ function read(file: string, settings: FrameSettings): Loaded {
     const format = settings.encode?.format ?? 'svg';
     warnings.push(...sceneImages(state, label, settings.outputDir === undefined ? null : join(settings.outputDir, 'x'),
       settings.embedImages === true || format !== 'svg', settings.network === true, options).map((w) => `${label}: ${w}`));
-    if (options.time !== undefined) warnings.push(...runTo(scene, state, options.time).warnings.map((w) => `${label}: ${w}`));
+    if (options.time !== undefined) warnings.push(...runTo(scene, state, options.time, viewOf(state, options)).warnings.map((w) => `${label}: ${w}`));
     return { state, camera: cameraFor(state, options.viewpoint), warnings };
   } catch (e) {
     return { error: problem(label, e), warnings };

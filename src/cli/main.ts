@@ -22,7 +22,7 @@ import { now } from '../base/clock.js';
 import { Interrupted, fileIdentity, makeDirectory, readLimited, readStream, removeEmpty, textOfBytes, writeInterruptible } from './files.js';
 import { FORMATS, MissingDependency, creationDate, encoderFor, formatOfPath, type EncodeSettings, type Encoder, type Format } from './formats.js';
 import {
-  STDIN, STDIN_LABEL, animatedWarnings, encodeStatsLine, fileLabel, fileProblem, parseWithInlines, problem, sceneImages, statsLines, warningLine, type FrameSettings, type FrameTask,
+  STDIN, STDIN_LABEL, animatedWarnings, viewOf, encodeStatsLine, fileLabel, fileProblem, parseWithInlines, problem, sceneImages, statsLines, warningLine, type FrameSettings, type FrameTask,
 } from './frame.js';
 import { runBatch } from './pool.js';
 import { DEFAULT_SIZE, OptionError, limitOf, type NormalWeighting, type Style, type Shading, type TessellationOption, type Visibility } from '../options.js';
@@ -372,7 +372,7 @@ export async function main(argv: readonly string[], io: CliIO = defaultIO): Prom
     const scene = parseWithInlines(text, label, options, o.network === true);
     const state = new SceneState(scene, options);
     const placed = sceneImages(state, label, output, o['embed-images'] === true || encode.format !== 'svg', o.network === true, options);
-    if (options.time !== undefined) placed.push(...runTo(scene, state, options.time).warnings);
+    if (options.time !== undefined) placed.push(...runTo(scene, state, options.time, viewOf(state, options)).warnings);
     if (!o.quiet) {
       for (const w of scene.warnings) io.stderr(`${warningLine(label, w)}\n`);
       for (const w of placed) io.stderr(`${label}: ${w}\n`);

@@ -4,6 +4,7 @@ import { parseX3D } from '../../src/x3d/parse.js';
 import { SceneState } from '../../src/scene/state.js';
 import { Animation, FIXED_EPOCH, runTo } from '../../src/animate/animation.js';
 import { renderToString } from '../../src/render-to-string.js';
+import { cameraFor } from '../../src/render.js';
 import type { X3DNode, X3DScene } from '../../src/x3d/graph.js';
 
 const x3d = (body: string): string => `<X3D><Scene>${body}</Scene></X3D>`;
@@ -294,5 +295,21 @@ describe('NavigationInfo binding', () => {
     expect(state.navigationInfo?.headlight).toBe(false);
     a.tick(1000.6);
     expect(state.navigationInfo?.DEF).toBe('Lit');
+  });
+});
+
+describe('environmental sensors in a run with no viewer', () => {
+  it('a ProximitySensor round the Viewpoint starts an animation at the load, in the picture of a later time', () => {
+    const text = x3d(`<Viewpoint position='0 0 8'/><ProximitySensor DEF='Near' size='20 20 20'/>
+      <TimeSensor DEF='C' cycleInterval='1'/><PositionInterpolator DEF='P' key='0 1' keyValue='0 0 0 0 2 0'/>
+      <Transform DEF='T'><Shape><Box/></Shape></Transform>
+      <ROUTE fromNode='Near' fromField='enterTime' toNode='C' toField='startTime'/>
+      <ROUTE fromNode='C' fromField='fraction_changed' toNode='P' toField='set_fraction'/><ROUTE fromNode='P' fromField='value_changed' toNode='T' toField='translation'/>`);
+    const scene = parseX3D(text, { parser: 'xml' }), state = new SceneState(scene);
+    runTo(scene, state, 0.5, { state, camera: cameraFor(state), width: 100, height: 100 });
+    // entered at the load: half a cycle later the box is half way up
+    expect((named(scene, 'T').translation as number[])[1]).toBeCloseTo(1, 1);
+    // and the picture of that time shows it so, not the file's still box
+    expect(renderToString(text, { time: 0.5 })).not.toBe(renderToString(text, { time: 0 }));
   });
 });
