@@ -30,16 +30,19 @@ import * as mat4 from '../math/mat4.js';
 import { coerceField } from '../x3d/create.js';
 import type { FieldValue } from '../x3d/fields.js';
 import type {
-  BackgroundNode, EventNode, StrokeGeometryNode, TextNode, BillboardNode, ChildNode, InlineNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, ShapeNode, TransformNode,
+  BackgroundNode, StrokeGeometryNode, TextNode, BillboardNode, ChildNode, InlineNode, FogNode, MeshGeometryNode, GeometryNode, LightNode, NavigationInfoNode, ShapeNode, TransformNode,
   X3DNode, X3DScene,
 } from '../x3d/graph.js';
 import { declaredPolygons, isMeshGeometry } from '../x3d/indices.js';
-import { POINTING_SENSORS, SENSORS } from '../x3d/event-nodes.js';
+import { AnimatedShapes } from './animated.js';
+import { SensorScopes } from './sensors.js';
+import { appearanceChanged, meshDataChanged, placeShape } from './changes.js';
+import { BindingStacks, type BoundInstance } from './binding.js';
 import { declaredSegments, isStrokeGeometry } from '../x3d/strokes.js';
 import { declaredTextPolygons } from '../x3d/text-check.js';
 import { InlineCycleError } from '../x3d/inlines.js';
 import { backgroundCss, resolveFill, resolveLine, resolveMaterial, type ResolvedFill, type ResolvedLine, type ResolvedMaterial } from './appearance.js';
-import { UNIT_RADIUS, kindOf, pointGeometry, pointsBounds, pointsOf, sizeScale, sphereAround } from './bounds.js';
+import { kindOf, pointsBounds, pointsOf, sphereAround } from './bounds.js';
 import type { BoxInstance, ShapeInstance, ViewpointInstance } from './instances.js';
 import { relist, type LightInstance } from './lights.js';
 import { NO_GATES, innermostAnchor, lodLevel, open, type Gate, type LodInstance } from './gates.js';
@@ -121,14 +124,10 @@ export class SceneState {
   private readonly animated = new Set<X3DNode>();
   /** Per Transform instance: a route reaches it or one above it; and the shapes that events may move. */
   private routed = new Uint8Array(64);
-  private readonly animatable: ShapeInstance[] = [];
-  /** The pointing sensors that sense the shapes being walked (the innermost group's that has any). */
-  private sensorScope: readonly EventNode[] = [];
-  /**
-   * Every sensor of the scene, with the Transform instance whose coordinates
-   * it reports in (where it is first met) and its path's grouping nodes.
-   */
-  readonly sensors = new Map<EventNode, { readonly parent: number; readonly gates: readonly Gate[] }>();
+  private readonly animatable = new AnimatedShapes();
+  private readonly sensorScopes = new SensorScopes();
+  /** Every sensor of the scene, with the Transform instance whose coordinates it reports in and its path's grouping nodes. */
+  readonly sensors = this.sensorScopes.all;
   /** Increments whenever some shape's placementVersion does. */
   placementVersion = 0;
   /** Increments when shapes stop being placed frame by frame (settleAnimated). */
@@ -149,9 +148,8 @@ export class SceneState {
   background: { readonly node: BackgroundNode; readonly parent: number } | null = null;
   /** The bound Fog (the first one) and the Transform instance it sits in. */
   fog: { readonly node: FogNode; readonly parent: number } | null = null;
-  /** Every Background and Fog met, and the binding stacks of each (top last, 7.2.2): what events bind or unbind. */
-  private readonly bindables = new Map<X3DNode, { readonly node: BackgroundNode | FogNode | NavigationInfoNode; readonly parent: number }>();
-  private readonly stacks: Record<'Background' | 'Fog' | 'NavigationInfo', X3DNode[]> = { Background: [], Fog: [], NavigationInfo: [] };
+  /** Every Background, Fog and NavigationInfo met, on the binding stacks events bind and unbind them on. */
+  private readonly bindables = new BindingStacks();
   private worldTitle = '';
   private info: string[] | null = null;
   private readonly looks = new Map<ShapeNode, ResolvedLook>();
@@ -216,16 +214,8 @@ export class SceneState {
       (here ??= scope.slice()).push(i);
     }
     const lights = here ?? scope;
-    // pointing sensors among these nodes sense the shapes below them, in place of any further out (20.2.1)
-    const outerSensors = this.sensorScope;
-    for (const n of nodes) {
-      if (!SENSORS.has(n.nodeType)) continue;
-      if (!this.sensors.has(n as EventNode)) this.sensors.set(n as EventNode, { parent, gates });
-      if (POINTING_SENSORS.has(n.nodeType)) {
-        if (this.sensorScope === outerSensors) this.sensorScope = [];
-        (this.sensorScope as EventNode[]).push(n as EventNode);
-      }
-    }
+    // pointing sensors among these nodes sense the shapes below them, in place of any further out
+    const outerSensors = this.sensorScopes.enter(nodes, parent, gates);
     // a lowered maxShapes still leaves room for the grouping a plain scene of that many shapes has
     const maxVisits = Math.max(8 * this.maxShapes, 1_000_000);
     if ((this.visited += nodes.length) > maxVisits) {
@@ -242,7 +232,7 @@ export class SceneState {
       this.flattenNode(n, parent, lights, depth, gates);
       this.box = outer;
     }
-    this.sensorScope = outerSensors;
+    this.sensorScopes.current = outerSensors;
   }
 
   /** Flattens one node of walk(). */
@@ -317,16 +307,16 @@ export class SceneState {
       case 'NavigationInfo':
         // bindable nodes in inlined files are not bound first (the scene's own are)
         if (this.inlined === 0) this.navigation ??= n;
-        this.bindables.set(n, { node: n, parent });
+        this.bindables.add(n, parent);
         break;
       case 'Fog':
         // the first Fog is bound (24.2.1); the others wait on the binding stack's bottom
         if (this.inlined === 0) this.fog ??= { node: n, parent };
-        this.bindables.set(n, { node: n, parent });
+        this.bindables.add(n, parent);
         break;
       case 'Background':
         if (this.inlined === 0) this.background ??= { node: n, parent };
-        this.bindables.set(n, { node: n, parent });
+        this.bindables.add(n, parent);
         break;
       case 'WorldInfo':
         if (this.inlined > 0) break;
@@ -415,11 +405,11 @@ export class SceneState {
       moving: parent >= 0 && this.turning[parent] === 1,
       box: this.box,
       anchor: innermostAnchor(gates),
-      sensors: this.sensorScope,
+      sensors: this.sensorScopes.current,
     });
     // under a Transform or Switch a route reaches, or of a geometry it changes: moving once the animation runs (startAnimation)
     if ((parent >= 0 && this.routed[parent] === 1) || gates.some((g) => this.animated.has(g.node)) || this.animated.has(geometry)
-      || ('coord' in geometry && !!geometry.coord && this.animated.has(geometry.coord))) this.animatable.push(this.shapes[this.shapes.length - 1]!);
+      || ('coord' in geometry && !!geometry.coord && this.animated.has(geometry.coord))) this.animatable.add(this.shapes[this.shapes.length - 1]!);
   }
 
   /**
@@ -430,60 +420,38 @@ export class SceneState {
    * moment (renderToString, with or without `time`) leaves them in it.
    */
   startAnimation(): void {
-    this.placeAnimated(true);
+    if (this.animatable.place(true)) this.movedAnimated();
   }
 
   /**
-   * Shapes that move because events change them (not those in a Billboard)
-   * are built into the static order from now on, and that order is built
-   * again whenever one of them moves (the renderer asks for this when
-   * placing them each frame costs more than building it). Returns whether
-   * there were any.
+   * Shapes events move (not a Billboard's) join the static order, built again whenever one moves: the renderer
+   * asks for this when placing them each frame costs more. Returns whether there were any.
    */
   settleAnimated(): boolean {
-    return this.placeAnimated(false);
-  }
-
-  /** The shapes events may move (not those in a Billboard) placed each frame (moving) or in the static order; whether any changed. */
-  private placeAnimated(moving: boolean): boolean {
-    let any = false;
-    for (const s of this.animatable) {
-      if (s.moving === moving || s.gates.some((g) => g.node.nodeType === 'Billboard')) continue;
-      (s as { moving: boolean }).moving = moving;
-      any = true;
-    }
-    if (any) {
-      this.placementVersion++;
-      this.movingVersion++;
-      this.version++;
-    }
+    const any = this.animatable.place(false);
+    if (any) this.movedAnimated();
     return any;
   }
 
+  private movedAnimated(): void {
+    this.placementVersion++; this.movingVersion++; this.version++;
+  }
+
   /**
-   * A set_bind event for a Background, Fog or NavigationInfo (7.2.2; the
-   * NavigationInfo's headlight and visibilityLimit follow it, the modes a
-   * Viewer offers stay those of the first): TRUE puts it on top of
-   * its binding stack, bound; FALSE takes it off, and what is under it is
-   * bound. Returns the node bound before and after (the same: nothing
-   * changed), or null for a node this scene does not bind.
+   * A set_bind event for a Background, Fog or NavigationInfo (scene/binding.ts;
+   * the NavigationInfo's headlight and visibilityLimit follow it, the modes a
+   * Viewer offers stay those of the first). Returns the node bound before and
+   * after (the same: nothing changed), or null for a node this scene does not bind.
    */
   bind(node: X3DNode, on: boolean): { was: X3DNode | null; now: X3DNode | null } | null {
-    const entry = this.bindables.get(node);
-    if (!entry) return null;
-    const type = entry.node.nodeType as 'Background' | 'Fog' | 'NavigationInfo', stack = this.stacks[type];
-    const current = type === 'Background' ? this.background?.node : type === 'Fog' ? this.fog?.node : this.navigationInfo;
-    if (stack.length === 0 && current) stack.push(current);
-    const was = stack[stack.length - 1] ?? null;
-    const at = stack.indexOf(node);
-    if (at >= 0) stack.splice(at, 1);
-    if (on) stack.push(node);
-    const top = stack[stack.length - 1] ?? null, bound = top ? this.bindables.get(top)! : null;
-    if (type === 'Background') this.background = bound as { node: BackgroundNode; parent: number } | null;
-    else if (type === 'Fog') this.fog = bound as { node: FogNode; parent: number } | null;
+    const change = this.bindables.bind(node, on, (type) => (type === 'Background' ? this.background?.node : type === 'Fog' ? this.fog?.node : this.navigationInfo) ?? null);
+    if (!change) return null;
+    const bound = change.bound;
+    if (node.nodeType === 'Background') this.background = bound as BoundInstance<BackgroundNode> | null;
+    else if (node.nodeType === 'Fog') this.fog = bound as BoundInstance<FogNode> | null;
     else this.navigationInfo = (bound?.node as NavigationInfoNode | undefined) ?? null;
-    if (top !== was) this.version++;
-    return { was, now: top };
+    if (change.now !== change.was) this.version++;
+    return { was: change.was, now: change.now };
   }
 
   /**
@@ -631,26 +599,7 @@ export class SceneState {
   /** The instance's transform moved in this refresh, or a or b (or b's mesh data) changed. */
   private touches(parent: number, a: X3DNode, b?: X3DNode | null): boolean {
     const changed = this.changed;
-    return (parent >= 0 && this.moved[parent] === 1) || changed.has(a) || (!!b && changed.has(b)) || (!!b && this.meshDataChanged(b));
-  }
-
-  /** The shape's Appearance or a node in it changed. */
-  private appearanceChanged(shape: ShapeNode): boolean {
-    const a = shape.appearance, changed = this.changed;
-    if (!a) return false;
-    return changed.has(a) || (!!a.material && changed.has(a.material))
-      || (!!a.fillProperties && changed.has(a.fillProperties)) || (!!a.lineProperties && changed.has(a.lineProperties))
-      || (!!a.pointProperties && changed.has(a.pointProperties))
-      || (!!a.texture && changed.has(a.texture)) || (!!a.textureTransform && changed.has(a.textureTransform));
-  }
-
-  /** A mesh geometry's Coordinate, Color or Normal node changed. */
-  private meshDataChanged(g: X3DNode): boolean {
-    if (g.nodeType === 'Text') return !!g.fontStyle && this.changed.has(g.fontStyle);
-    if (!isMeshGeometry(g) && !isStrokeGeometry(g)) return false;
-    const changed = this.changed;
-    const coord = 'coord' in g ? g.coord : null;
-    return (!!coord && changed.has(coord)) || (!!g.color && changed.has(g.color)) || ('normal' in g && !!g.normal && changed.has(g.normal));
+    return (parent >= 0 && this.moved[parent] === 1) || changed.has(a) || (!!b && changed.has(b)) || (!!b && meshDataChanged(this.changed, b));
   }
 
   /** The world matrix of Transform instance t (the identity for −1) into out. */
@@ -659,30 +608,6 @@ export class SceneState {
     const w = this.worlds;
     for (let k = 0; k < 16; k++) out[k] = w[t * 16 + k]!;
     return out;
-  }
-
-  /** World matrices and bounds of one shape. */
-  private place(s: ShapeInstance): void {
-    this.worldOf(_m, s.parent);
-    const scale = sizeScale(_s, s.geometry);
-    s.drawable = false;
-    if (!scale) return;
-    mat4.multiply(s.object, _m, scale);
-    if (!mat4.invert(s.inverse, s.object) || !mat4.normalMatrix(s.normal, s.object)) return;
-    const k = mat4.maxScale(s.object);
-    if (!(k > 0) || !Number.isFinite(k)) return;
-    if (pointGeometry(s.kind) && !(s.hullBounds[3]! >= 0)) return; // no points at all
-    s.drawable = open(s.gates);
-    if (pointGeometry(s.kind)) {
-      const h = s.hullBounds;
-      mat4.transformPointInto(s.bounds, 0, s.object, h[0]!, h[1]!, h[2]!);
-      s.bounds[3] = h[3]! * k;
-    } else {
-      mat4.transformPointInto(s.bounds, 0, s.object, 0, 0, 0);
-      s.bounds[3] = UNIT_RADIUS[s.kind] * k;
-    }
-    // the circle's radius on screen: a sphere's any axis, a cylinder's or cone's cross-section only
-    s.roundRadius = s.kind === 'box' || pointGeometry(s.kind) ? 0 : s.kind === 'sphere' ? k : mat4.maxScaleXZ(s.object);
   }
 
   private refresh(all: boolean): void {
@@ -709,7 +634,7 @@ export class SceneState {
     }
     // What Shape nodes and mesh geometry resolve to, once per node however many instances share it.
     for (const [shape, look] of this.looks) {
-      if (!all && !changed.has(shape) && !this.appearanceChanged(shape)) continue;
+      if (!all && !changed.has(shape) && !appearanceChanged(this.changed, shape)) continue;
       resolveMaterial(look.material, shape);
       resolveTexture(look.texture, shape, this.images, look.base);
       texturedMaterial(look.material, look.texture);
@@ -717,23 +642,23 @@ export class SceneState {
       resolveLine(look.line, shape);
     }
     for (const [g, p] of this.points) {
-      if (!all && !changed.has(g) && !this.meshDataChanged(g)) continue;
+      if (!all && !changed.has(g) && !meshDataChanged(this.changed, g)) continue;
       p.points = pointsOf(g as MeshGeometryNode | StrokeGeometryNode | TextNode);
       pointsBounds(p.points, p.bounds);
     }
     const placed = this.placed;
     placed.length = 0;
     for (const s of this.shapes) {
-      if (!all && !this.touches(s.parent, s.shape, s.geometry) && !this.appearanceChanged(s.shape) && !this.gated(s.gates)) continue;
+      if (!all && !this.touches(s.parent, s.shape, s.geometry) && !appearanceChanged(this.changed, s.shape) && !this.gated(s.gates)) continue;
       placed.push(s);
-      const geometry = all || changed.has(s.geometry) || this.meshDataChanged(s.geometry);
+      const geometry = all || changed.has(s.geometry) || meshDataChanged(this.changed, s.geometry);
       if (geometry) {
         s.geometryVersion++; // its fields (side, top, solid, points …) may have changed
         if (s.kind === 'mesh') s.hull = this.points.get(s.geometry)!.points;
       }
       _old.set(s.object);
       const wasDrawable = s.drawable;
-      this.place(s);
+      placeShape(s, this.worldOf(_m, s.parent));
       if (geometry || s.drawable !== wasDrawable || (s.drawable && !sameMatrix(_old, s.object))) {
         s.placementVersion++;
         // what turns with the viewer is placed each frame, not built into the static order
